@@ -1,0 +1,2 @@
+# app: the executables (composition roots). See README.md.
+add_subdirectory(cli)

@@ -1,0 +1,153 @@
+// rollbench-cli analyze: the dynamic error of a device record against a reference record.
+#include <QFile>
+#include <QJsonArray>
+#include <QTextStream>
+#include <cmath>
+#include <cstdio>
+
+#include "command_line.h"
+#include "commands.h"
+#include "dsp/record_analysis.h"
+#include "io/csv_reader.h"
+#include "json/analysis_json.h"
+
+namespace rb::cli {
+namespace {
+
+const char* kSynopsis =
+    "rollbench-cli analyze --reference REF.csv --device DEV.csv [--column NAME] "
+    "[--reference-column NAME] [--device-column NAME] [--time-column NAME] [--band LO:HI] "
+    "[--max-lag SECONDS] [--window tukey|parzen|bartlett|none] [--json] [--psd-out FILE.csv]";
+
+void declareOptions(CommandLine& cl) {
+  cl.addValue("reference", "REF.csv", "reference record: the stand's angle (CSV with time)");
+  cl.addValue("device", "DEV.csv", "device record: the sensor's output (CSV with time)");
+  cl.addValue("column", "NAME", "angle column in both files");
+  cl.addValue("reference-column", "NAME", "angle column in the reference file");
+  cl.addValue("device-column", "NAME", "angle column in the device file");
+  cl.addValue("time-column", "NAME", "time column in both files (seconds or ISO-8601)");
+  cl.addValue("band", "LO:HI", "the sensor's working band in Hz");
+  cl.addValue("max-lag", "SECONDS", "correlation interval M, overriding the rule");
+  cl.addValue("window", "NAME", "lag window: tukey (default), parzen, bartlett, none");
+  cl.addValue("rate", "HZ", "rate of the common grid (default: the lower record rate)");
+  cl.addValue("lowest-frequency", "HZ", "slowest motion of interest for the rule of M (default 1/30)");
+  cl.addValue("cal-offset", "DEG", "static calibration: offset removed from the device");
+  cl.addValue("cal-scale", "K", "static calibration: scale removed from the device");
+  cl.addFlag("json", "print one JSON object");
+  cl.addFlag("detail", "with --json: also the Welch PSD, transfer function and R_e");
+  cl.addValue("psd-out", "FILE.csv", "write the error PSD as CSV");
+}
+
+io::AngleRecord load(const CommandLine& cl, const QString& fileOption, const QString& columnOption) {
+  io::CsvOptions csv;
+  csv.timeColumn = cl.value("time-column").toStdString();
+  csv.valueColumn = (cl.isSet(columnOption) ? cl.value(columnOption) : cl.value("column")).toStdString();
+  return io::readAngleRecord(cl.required(fileOption).toStdString(), csv);
+}
+
+dsp::AnalysisOptions analysisOptions(const CommandLine& cl) {
+  dsp::AnalysisOptions o;
+  if (cl.isSet("window")) {
+    const auto w = dsp::parseLagWindow(cl.value("window").toStdString());
+    if (!w) throw CliError("--window '" + cl.value("window").toStdString() +
+                           "': expected tukey, parzen, bartlett or none");
+    o.window = *w;
+  }
+  if (cl.isSet("band")) {
+    const auto [lo, hi] = parseRange("band", cl.value("band"));
+    o.workingBand = dsp::Band{lo, hi};
+  }
+  o.maxLag_s = cl.number("max-lag");
+  if (auto f = cl.number("lowest-frequency")) o.lowestFrequency_hz = *f;
+  if (cl.isSet("cal-offset") || cl.isSet("cal-scale"))
+    o.calibration = dsp::StaticCalibration{cl.number("cal-offset").value_or(0.0),
+                                           cl.number("cal-scale").value_or(1.0)};
+  return o;
+}
+
+QJsonObject recordJson(const io::AngleRecord& r) {
+  return {{"file", QString::fromStdString(r.source)},
+          {"time_column", QString::fromStdString(r.timeColumn)},
+          {"angle_column", QString::fromStdString(r.valueColumn)},
+          {"rows", static_cast<qint64>(r.series.size())},
+          {"iso_time", r.isoTime}};
+}
+
+QJsonArray gapsJson(const std::vector<dsp::Gap>& gaps) {
+  QJsonArray a;
+  for (const auto& g : gaps)
+    a.append(QJsonObject{{"record", QString::fromStdString(g.record)},
+                         {"sample", static_cast<qint64>(g.index)},
+                         {"length_s", g.length_s}});
+  return a;
+}
+
+void writePsd(const QString& path, const dsp::Spectrum& psd) {
+  QFile file(path);
+  if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text))
+    throw CliError(path.toStdString() + ": cannot write (" + file.errorString().toStdString() + ")");
+  QTextStream out(&file);
+  out.setRealNumberPrecision(12);
+  out << "frequency_hz,density_deg2_per_hz\n";
+  for (std::size_t j = 0; j < psd.density.size(); ++j) out << psd.frequency_hz[j] << ',' << psd.density[j] << '\n';
+  out.flush();
+  if (file.error() != QFileDevice::NoError)
+    throw CliError(path.toStdString() + ": write failed (" + file.errorString().toStdString() + ")");
+}
+
+void printSummary(const dsp::RecordAnalysis& a, const dsp::AnalysisOptions& o,
+                  const io::AngleRecord& ref, const io::AngleRecord& dev) {
+  const auto& r = a.result;
+  std::printf("Reference  %s  (column %s, %zu rows)\n", ref.source.c_str(), ref.valueColumn.c_str(), ref.series.size());
+  std::printf("Device     %s  (column %s, %zu rows)\n", dev.source.c_str(), dev.valueColumn.c_str(), dev.series.size());
+  std::printf("Grid       %zu samples at %.6g Hz over %.1f s\n", r.samples, r.sampleRate_hz, r.duration_s);
+  for (const auto& g : a.aligned.gaps)
+    std::printf("Gap        %s record: %.3f s before sample %zu\n", g.record.c_str(), g.length_s, g.index);
+  std::printf("Bias       %+.4f deg (removed)\n", r.bias_deg);
+  std::printf("Error RMS  %.4f deg   95%% CI [%.4f, %.4f] deg   (nu = %.0f)\n", r.errorRms_deg,
+              r.ciLow_deg, r.ciHigh_deg, r.degreesOfFreedom);
+  std::printf("Checks     sample RMS %.4f deg, Welch RMS %.4f deg\n", r.sampleRms_deg, r.welchRms_deg);
+  if (r.band)
+    std::printf("Band       %.4g-%.4g Hz: RMS %.4f deg; below %.1f %%, above %.1f %%\n", r.band->low_hz,
+                r.band->high_hz, r.bandRms_deg, 100 * r.shareBelowBand, 100 * r.shareAboveBand);
+  std::printf("Motion     %.1f %% of the variance explained by the motion; latency %.4f s\n",
+              100 * r.motionShare, r.latency_s);
+  std::printf("Lag        M = %zu samples (%.1f s), %s window\n", r.maxLag, r.maxLag_s,
+              dsp::lagWindowName(r.window).c_str());
+  std::printf("Drift      %.1f %% below %.3g Hz;  HF noise %.1f %%\n", 100 * r.diagnostics.driftShare,
+              o.driftCutoff_hz, 100 * r.diagnostics.hfNoiseShare);
+  for (const auto& p : r.diagnostics.peaks)
+    std::printf("Peak       %.4f Hz (T = %.2f s): %.1f %% of the variance\n", p.frequency_hz,
+                1.0 / p.frequency_hz, 100 * p.share);
+  for (const auto& f : r.diagnostics.flags) std::printf("Flag       %s\n", f.c_str());
+}
+
+}  // namespace
+
+int runAnalyze(const QStringList& args) {
+  CommandLine cl("analyze", kSynopsis);
+  declareOptions(cl);
+  if (!cl.parse(args)) return kOk;
+  const dsp::AnalysisOptions options = analysisOptions(cl);
+  const auto ref = load(cl, "reference", "reference-column");
+  const auto dev = load(cl, "device", "device-column");
+  if (ref.isoTime != dev.isoTime)
+    throw CliError("cannot align " + ref.source + " and " + dev.source +
+                   ": one has ISO-8601 timestamps, the other seconds; name a common --time-column");
+  dsp::AlignOptions align;
+  align.rateHz = cl.number("rate");
+  const auto analysis = dsp::analyzeRecords(ref.series, dev.series, align, options);
+  if (cl.isSet("psd-out")) writePsd(cl.value("psd-out"), analysis.result.psd);
+  if (cl.isSet("json")) {
+    QJsonObject o = json::analysisToJson(analysis.result, cl.isSet("detail"));
+    o["reference"] = recordJson(ref);
+    o["device"] = recordJson(dev);
+    o["gaps"] = gapsJson(analysis.aligned.gaps);
+    printJson(o);
+  } else {
+    printSummary(analysis, options, ref, dev);
+  }
+  return kOk;
+}
+
+}  // namespace rb::cli

@@ -1,0 +1,64 @@
+// rollbench-cli: the headless front end. Scripts and QA depend on its forms and JSON keys.
+#include <QCoreApplication>
+#include <QGuiApplication>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <memory>
+
+#include "command_line.h"
+#include "commands.h"
+#include "version/version.h"
+
+namespace {
+
+struct Command {
+  const char* name;
+  const char* summary;
+  int (*run)(const QStringList&);
+  bool needsGui;  // draws documents (QtGui), so it gets a QGuiApplication on "offscreen"
+};
+
+const Command kCommands[] = {
+    {"analyze", "dynamic error of a device record against a reference record", rb::cli::runAnalyze, false},
+};
+
+void printUsage() {
+  std::printf("usage: rollbench-cli COMMAND [OPTIONS]   (rollbench-cli COMMAND --help for its options)\n\n");
+  for (const auto& c : kCommands) std::printf("  %-12s %s\n", c.name, c.summary);
+  std::printf("\n  --version    print the version\n");
+}
+
+std::unique_ptr<QCoreApplication> makeApplication(int& argc, char** argv, bool gui) {
+  if (!gui) return std::make_unique<QCoreApplication>(argc, argv);
+  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+  return std::make_unique<QGuiApplication>(argc, argv);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+    printUsage();
+    return argc < 2 ? rb::cli::kBadInput : rb::cli::kOk;
+  }
+  if (!std::strcmp(argv[1], "--version")) {
+    std::printf("rollbench-cli %s (git %s)\n", rb::kVersion, rb::kGitHash);
+    return rb::cli::kOk;
+  }
+  for (const auto& command : kCommands) {
+    if (std::strcmp(argv[1], command.name) != 0) continue;
+    auto app = makeApplication(argc, argv, command.needsGui);
+    QCoreApplication::setApplicationName("rollbench-cli");
+    QCoreApplication::setApplicationVersion(rb::kVersion);
+    try {
+      return command.run(QCoreApplication::arguments().mid(2));
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "rollbench-cli %s: %s\n", command.name, e.what());
+      return rb::cli::kBadInput;
+    }
+  }
+  std::fprintf(stderr, "rollbench-cli: unknown command '%s'\n", argv[1]);
+  printUsage();
+  return rb::cli::kBadInput;
+}

@@ -1,0 +1,5 @@
+# core: the method and everything without a GUI. See README.md for what each target may use.
+add_subdirectory(dsp)
+add_subdirectory(io)
+add_subdirectory(json)
+add_subdirectory(version)

@@ -1,0 +1,17 @@
+# rollbench_dsp: the numerical engine. Plain C++20 + FFTW + Eigen; no Qt.
+add_library(rollbench_dsp STATIC
+  correlation.cpp
+  diagnostics.cpp
+  dynamic_error.cpp
+  fft.cpp
+  lag_window.cpp
+  record_analysis.cpp
+  resample.cpp
+  spectrum.cpp
+  statistics.cpp
+  transfer.cpp
+  welch.cpp
+)
+target_include_directories(rollbench_dsp PUBLIC ${PROJECT_SOURCE_DIR}/core)
+target_link_libraries(rollbench_dsp PUBLIC PkgConfig::FFTW3 Eigen3::Eigen)
+rollbench_apply_warnings(rollbench_dsp)

@@ -1,0 +1,83 @@
+#include "dsp/correlation.h"
+
+#include "dsp/error.h"
+#include "dsp/fft.h"
+
+namespace rb::dsp {
+namespace {
+
+// Lags 0..maxLag of an unnormalised circular correlation, scaled to the biased estimate.
+std::vector<double> positiveLags(const std::vector<double>& circular, std::size_t maxLag,
+                                 double scale) {
+  std::vector<double> r(maxLag + 1);
+  for (std::size_t k = 0; k <= maxLag; ++k) r[k] = circular[k] * scale;
+  return r;
+}
+
+std::vector<double> negativeLags(const std::vector<double>& circular, std::size_t maxLag,
+                                 double scale) {
+  const std::size_t n = circular.size();
+  std::vector<double> r(maxLag + 1);
+  r[0] = circular[0] * scale;
+  for (std::size_t k = 1; k <= maxLag; ++k) r[k] = circular[n - k] * scale;
+  return r;
+}
+
+}  // namespace
+
+std::vector<double> CorrelationSet::errorCorrelation() const {
+  std::vector<double> re(rx.size());
+  for (std::size_t k = 0; k < re.size(); ++k) re[k] = ry[k] + rx[k] - rxy[k] - ryx[k];
+  return re;
+}
+
+Correlator::Correlator(std::size_t length, std::size_t maxLag)
+    : length_(length), maxLag_(maxLag) {
+  if (length < 2) throw Error("Correlator(): records need at least 2 samples");
+  if (maxLag >= length) throw Error("Correlator(): maximum lag must be below the record length");
+  // Zero-padding to >= N + M keeps lags 0..M free of circular wrap-around.
+  fft_ = std::make_unique<RealFft>(fastFftLength(length + maxLag + 1));
+}
+
+Correlator::~Correlator() = default;
+
+std::size_t Correlator::fftLength() const { return fft_->size(); }
+
+CorrelationSet Correlator::correlate(std::span<const double> x, std::span<const double> y) {
+  if (x.size() != length_ || y.size() != length_)
+    throw Error("Correlator::correlate(): record length differs from the planned length");
+  std::vector<Complex> fx, fy;
+  fft_->forward(x, fx);
+  fft_->forward(y, fy);
+  const double scale = 1.0 / (static_cast<double>(fft_->size()) * static_cast<double>(length_));
+
+  std::vector<Complex> product(fx.size());
+  std::vector<double> circular;
+  CorrelationSet set;
+  for (std::size_t i = 0; i < fx.size(); ++i) product[i] = std::norm(fx[i]);
+  fft_->inverse(product, circular);
+  set.rx = positiveLags(circular, maxLag_, scale);
+  for (std::size_t i = 0; i < fx.size(); ++i) product[i] = std::norm(fy[i]);
+  fft_->inverse(product, circular);
+  set.ry = positiveLags(circular, maxLag_, scale);
+  // conj(X) Y is the transform of sum_n x(n) y(n+k); its negative lags give R_yx.
+  for (std::size_t i = 0; i < fx.size(); ++i) product[i] = std::conj(fx[i]) * fy[i];
+  fft_->inverse(product, circular);
+  set.rxy = positiveLags(circular, maxLag_, scale);
+  set.ryx = negativeLags(circular, maxLag_, scale);
+  return set;
+}
+
+std::vector<double> Correlator::autocorrelate(std::span<const double> x) {
+  if (x.size() != length_)
+    throw Error("Correlator::autocorrelate(): record length differs from the planned length");
+  std::vector<Complex> fx;
+  fft_->forward(x, fx);
+  for (auto& c : fx) c = std::norm(c);
+  std::vector<double> circular;
+  fft_->inverse(fx, circular);
+  return positiveLags(circular, maxLag_,
+                      1.0 / (static_cast<double>(fft_->size()) * static_cast<double>(length_)));
+}
+
+}  // namespace rb::dsp

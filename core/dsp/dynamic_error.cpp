@@ -1,0 +1,156 @@
+#include "dsp/dynamic_error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "dsp/correlation.h"
+#include "dsp/diagnostics.h"
+#include "dsp/error.h"
+#include "dsp/statistics.h"
+#include "dsp/transfer.h"
+#include "dsp/welch.h"
+
+namespace rb::dsp {
+namespace {
+
+constexpr std::size_t kMinimumSamples = 32;
+
+void checkInputs(std::span<const double> x, std::span<const double> y, double fs) {
+  if (x.size() != y.size()) throw Error("analyzeDynamicError(): reference and device differ in length");
+  if (x.size() < kMinimumSamples) {
+    std::ostringstream msg;
+    msg << "analyzeDynamicError(): " << x.size() << " samples; at least " << kMinimumSamples
+        << " are needed";
+    throw Error(msg.str());
+  }
+  if (!(fs > 0) || !std::isfinite(fs)) throw Error("analyzeDynamicError(): sample rate must be positive");
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (!std::isfinite(x[i]) || !std::isfinite(y[i])) {
+      std::ostringstream msg;
+      msg << "analyzeDynamicError(): non-finite value at sample " << i;
+      throw Error(msg.str());
+    }
+  }
+}
+
+std::vector<double> centred(std::span<const double> v, double m) {
+  std::vector<double> out(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) out[i] = v[i] - m;
+  return out;
+}
+
+std::size_t resolveMaxLag(std::size_t n, double fs, const AnalysisOptions& o) {
+  if (!o.maxLag_s) return chooseMaxLag(n, fs, o.lowestFrequency_hz);
+  if (!(*o.maxLag_s > 0)) throw Error("analyzeDynamicError(): maximum lag must be positive");
+  const auto m = static_cast<std::size_t>(std::llround(*o.maxLag_s * fs));
+  return std::clamp<std::size_t>(m, 1, n - 1);
+}
+
+// nu = N R(0)^2 / sum_{|k|<=M} R(k)^2: Bartlett's variance of the sample variance of a
+// Gaussian process, var(D) = (2/N) sum_k R(k)^2, matched to a scaled chi-square.
+double equivalentDegreesOfFreedom(const std::vector<double>& re, std::size_t n) {
+  double sum = re[0] * re[0];
+  for (std::size_t k = 1; k < re.size(); ++k) sum += 2.0 * re[k] * re[k];
+  if (!(sum > 0)) return static_cast<double>(n);
+  return std::clamp(static_cast<double>(n) * re[0] * re[0] / sum, 1.0, static_cast<double>(n));
+}
+
+void setConfidenceInterval(AnalysisResult& r, double confidence) {
+  const double alpha = 1.0 - confidence;
+  const double nu = r.degreesOfFreedom;
+  const double d = r.errorVariance_deg2;
+  r.ciLow_deg = std::sqrt(nu * d / chiSquareQuantile(nu, 1.0 - alpha / 2.0));
+  r.ciHigh_deg = std::sqrt(nu * d / chiSquareQuantile(nu, alpha / 2.0));
+}
+
+void setBand(AnalysisResult& r, const AnalysisOptions& o) {
+  if (!o.workingBand) return;
+  const Band b = *o.workingBand;
+  if (!(b.high_hz > b.low_hz) || b.low_hz < 0)
+    throw Error("analyzeDynamicError(): working band needs 0 <= low < high");
+  r.band = b;
+  r.bandVariance_deg2 = bandArea(r.psd, b);
+  r.bandRms_deg = std::sqrt(r.bandVariance_deg2);
+  if (r.errorVariance_deg2 > 0) {
+    r.shareBelowBand = bandArea(r.psd, {0.0, b.low_hz}) / r.errorVariance_deg2;
+    r.shareAboveBand = bandArea(r.psd, {b.high_hz, r.sampleRate_hz / 2.0}) / r.errorVariance_deg2;
+  }
+}
+
+double summedArea(const Spectrum& s) {
+  double sum = 0.0;
+  for (double d : s.density) sum += d;  // Welch densities already halve DC and Nyquist
+  return sum * s.step_hz();
+}
+
+void setSpectralCrossChecks(AnalysisResult& r, std::span<const double> x0, std::span<const double> y0,
+                            std::span<const double> e0, const CorrelationSet& c) {
+  const std::size_t n = x0.size();
+  const std::size_t segment = std::min(n, std::max<std::size_t>(2 * r.maxLag, 64));
+  r.welchPsd = welchPsd(e0, r.sampleRate_hz, segment);
+  r.welchRms_deg = std::sqrt(summedArea(r.welchPsd));
+  const CrossSpectra spectra = welchCrossSpectra(x0, y0, r.sampleRate_hz, segment);
+  r.transfer = transferFromSpectra(spectra);
+  const MotionSplit split = motionCorrelatedVariance(spectra);
+  r.motionVariance_deg2 = std::min(split.motionVariance, r.errorVariance_deg2);
+  r.noiseVariance_deg2 = r.errorVariance_deg2 - r.motionVariance_deg2;
+  r.motionShare = r.errorVariance_deg2 > 0 ? r.motionVariance_deg2 / r.errorVariance_deg2 : 0.0;
+  r.latency_s = apparentLatency(c.rxy, c.ryx, spectra, r.sampleRate_hz);
+}
+
+}  // namespace
+
+std::size_t chooseMaxLag(std::size_t samples, double sampleRateHz, double lowestFrequencyHz) {
+  if (samples < 2) throw Error("chooseMaxLag(): needs at least 2 samples");
+  const double byResolution = std::ceil(2.0 * sampleRateHz / std::max(lowestFrequencyHz, 1e-6));
+  const std::size_t byStability = samples / 10;
+  auto m = static_cast<std::size_t>(std::min(byResolution, static_cast<double>(byStability)));
+  m = std::max(m, std::min<std::size_t>(16, samples - 1));
+  return std::min(m, samples - 1);
+}
+
+AnalysisResult analyzeDynamicError(std::span<const double> x, std::span<const double> yRaw,
+                                   double fs, const AnalysisOptions& o) {
+  checkInputs(x, yRaw, fs);
+  if (!(o.confidence > 0 && o.confidence < 1))
+    throw Error("analyzeDynamicError(): confidence must be in (0, 1)");
+  std::vector<double> y(yRaw.begin(), yRaw.end());
+  if (o.calibration) {
+    if (!(o.calibration->scale != 0) || !std::isfinite(o.calibration->scale))
+      throw Error("analyzeDynamicError(): calibration scale must be finite and non-zero");
+    for (double& v : y) v = (v - o.calibration->offset_deg) / o.calibration->scale;
+  }
+
+  AnalysisResult r;
+  r.samples = x.size();
+  r.sampleRate_hz = fs;
+  r.duration_s = static_cast<double>(x.size()) / fs;
+  r.window = o.window;
+
+  std::vector<double> e(x.size());
+  for (std::size_t i = 0; i < e.size(); ++i) e[i] = y[i] - x[i];
+  r.bias_deg = mean(e);
+  const auto x0 = centred(x, mean(x));
+  const auto y0 = centred(y, mean(y));
+  const auto e0 = centred(e, r.bias_deg);
+
+  r.maxLag = resolveMaxLag(x.size(), fs, o);
+  r.maxLag_s = static_cast<double>(r.maxLag) / fs;
+  Correlator correlator(x.size(), r.maxLag);
+  const CorrelationSet c = correlator.correlate(x0, y0);
+  r.errorCorrelation = c.errorCorrelation();
+
+  r.psd = blackmanTukeyPsd(r.errorCorrelation, fs, o.window);
+  r.errorVariance_deg2 = totalArea(r.psd);
+  r.errorRms_deg = std::sqrt(std::max(0.0, r.errorVariance_deg2));
+  r.sampleRms_deg = std::sqrt(variance(e));
+  r.degreesOfFreedom = equivalentDegreesOfFreedom(r.errorCorrelation, x.size());
+  setConfidenceInterval(r, o.confidence);
+  setBand(r, o);
+  setSpectralCrossChecks(r, x0, y0, e0, c);
+  r.diagnostics = diagnose(r.psd, r.errorVariance_deg2, o);
+  return r;
+}
+
+}  // namespace rb::dsp

@@ -1,0 +1,97 @@
+#pragma once
+// The dynamic-error engine (Gryazin & Belova 2023): from the reference x(t) and the device
+// output y(t) on one uniform grid to the error correlation function, the error PSD, the
+// variance and RMS with a confidence interval, and the diagnostics around them.
+// See docs/method.md for every formula used here.
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "dsp/lag_window.h"
+#include "dsp/series.h"
+#include "dsp/spectrum.h"
+
+namespace rb::dsp {
+
+// y_calibrated = (y - offset_deg) / scale: a static calibration measured beforehand.
+struct StaticCalibration {
+  double offset_deg = 0.0;
+  double scale = 1.0;
+};
+
+struct AnalysisOptions {
+  LagWindow window = LagWindow::TukeyHanning;
+  std::optional<double> maxLag_s;          // overrides the rule for M
+  double lowestFrequency_hz = 1.0 / 30.0;  // slowest motion of interest (30 s roll period)
+  std::optional<Band> workingBand;         // the sensor's working band, if specified
+  double driftCutoff_hz = 0.02;            // below: drift (periods over 50 s)
+  double noiseCutoff_hz = 1.0;             // above, when no working band: high-frequency noise
+  double flagShare = 0.2;                  // a share above this raises a flag
+  std::optional<StaticCalibration> calibration;
+  double confidence = 0.95;
+};
+
+struct ErrorPeak {
+  double frequency_hz = 0.0;
+  double share = 0.0;  // of the error variance
+};
+
+struct Diagnostics {
+  double driftShare = 0.0;    // variance below driftCutoff_hz
+  double hfNoiseShare = 0.0;  // variance above the working band (or noiseCutoff_hz)
+  std::vector<std::string> flags;  // "low-frequency drift", "high-frequency noise"
+  std::vector<ErrorPeak> peaks;
+};
+
+struct TransferEstimate {
+  std::vector<double> frequency_hz;
+  std::vector<double> gain, phase_rad, coherence;
+};
+
+struct AnalysisResult {
+  std::size_t samples = 0;
+  double sampleRate_hz = 0.0;
+  double duration_s = 0.0;
+  double bias_deg = 0.0;  // mean of e after any static calibration
+
+  std::size_t maxLag = 0;  // M, in samples
+  double maxLag_s = 0.0;
+  LagWindow window = LagWindow::TukeyHanning;
+
+  double errorVariance_deg2 = 0.0;  // area under G(f), equals R_e(0)
+  double errorRms_deg = 0.0;
+  double ciLow_deg = 0.0, ciHigh_deg = 0.0;
+  double degreesOfFreedom = 0.0;
+  double sampleRms_deg = 0.0;  // direct, from e itself
+  double welchRms_deg = 0.0;   // area under the Welch PSD of e
+
+  std::optional<Band> band;
+  double bandVariance_deg2 = 0.0, bandRms_deg = 0.0;
+  double shareBelowBand = 0.0, shareAboveBand = 0.0;
+
+  double latency_s = 0.0;
+  double motionVariance_deg2 = 0.0;  // sum |H-1|^2 G_xx df over coherent bins
+  double noiseVariance_deg2 = 0.0;   // the rest
+  double motionShare = 0.0;
+
+  Diagnostics diagnostics;
+  Spectrum psd;        // G(f), deg^2/Hz
+  Spectrum welchPsd;   // Welch cross-check of e
+  TransferEstimate transfer;
+  std::vector<double> errorCorrelation;  // R_e(k), k = 0..M, deg^2
+};
+
+// The rule for the correlation interval M (docs/method.md):
+//   M = min( ceil(2 / (f_low dt)), floor(N / 10) ), and at least min(16, N - 1).
+// Two periods of the slowest motion resolve it; a tenth of the record keeps the
+// estimate's degrees of freedom high (about 2.7 N / M for Tukey-Hanning).
+std::size_t chooseMaxLag(std::size_t samples, double sampleRateHz, double lowestFrequencyHz);
+
+// x : reference angle, y : device angle, on one grid at sampleRateHz (deg).
+// Throws rb::Error on unusable input (fewer than 32 samples, non-finite values, ...).
+AnalysisResult analyzeDynamicError(std::span<const double> x, std::span<const double> y,
+                                   double sampleRateHz, const AnalysisOptions& options = {});
+
+}  // namespace rb::dsp

@@ -1,0 +1,113 @@
+#include "dsp/fft.h"
+
+#include <fftw3.h>
+
+#include <algorithm>
+#include <cstring>
+#include <mutex>
+
+#include "dsp/error.h"
+
+namespace rb::dsp {
+namespace {
+
+std::mutex& plannerMutex() {
+  static std::mutex m;  // FFTW's planner is process-global and not thread-safe
+  return m;
+}
+
+bool hasOnlySmallFactors(std::size_t n) {
+  for (std::size_t p : {2u, 3u, 5u, 7u}) {
+    while (n % p == 0) n /= p;
+  }
+  return n == 1;
+}
+
+}  // namespace
+
+std::size_t fastFftLength(std::size_t n) {
+  if (n <= 2) return 2;
+  while (!hasOnlySmallFactors(n)) ++n;
+  return n;
+}
+
+struct RealFft::Plans {
+  double* real = nullptr;
+  fftw_complex* spectrum = nullptr;
+  fftw_plan forward = nullptr;
+  fftw_plan inverse = nullptr;
+  ~Plans() {
+    std::lock_guard lock(plannerMutex());
+    if (forward) fftw_destroy_plan(forward);
+    if (inverse) fftw_destroy_plan(inverse);
+    fftw_free(real);
+    fftw_free(spectrum);
+  }
+};
+
+RealFft::RealFft(std::size_t n) : n_(n), plans_(std::make_unique<Plans>()) {
+  if (n < 2) throw Error("RealFft(): transform length must be at least 2");
+  plans_->real = fftw_alloc_real(n);
+  plans_->spectrum = fftw_alloc_complex(n / 2 + 1);
+  if (!plans_->real || !plans_->spectrum) throw Error("RealFft(): out of memory");
+  const int len = static_cast<int>(n);
+  std::lock_guard lock(plannerMutex());
+  plans_->forward =
+      fftw_plan_dft_r2c_1d(len, plans_->real, plans_->spectrum, FFTW_ESTIMATE);
+  plans_->inverse =
+      fftw_plan_dft_c2r_1d(len, plans_->spectrum, plans_->real, FFTW_ESTIMATE | FFTW_DESTROY_INPUT);
+  if (!plans_->forward || !plans_->inverse) throw Error("RealFft(): FFTW could not make a plan");
+}
+
+RealFft::~RealFft() = default;
+
+void RealFft::forward(std::span<const double> in, std::vector<Complex>& out) {
+  if (in.size() > n_) throw Error("RealFft::forward(): input longer than the transform");
+  std::copy(in.begin(), in.end(), plans_->real);
+  std::fill(plans_->real + in.size(), plans_->real + n_, 0.0);
+  fftw_execute(plans_->forward);
+  out.resize(spectrumSize());
+  std::memcpy(static_cast<void*>(out.data()), plans_->spectrum, sizeof(Complex) * out.size());
+}
+
+void RealFft::inverse(std::span<const Complex> in, std::vector<double>& out) {
+  if (in.size() != spectrumSize()) throw Error("RealFft::inverse(): spectrum size mismatch");
+  std::memcpy(static_cast<void*>(plans_->spectrum), in.data(), sizeof(Complex) * in.size());
+  fftw_execute(plans_->inverse);
+  out.assign(plans_->real, plans_->real + n_);
+}
+
+struct CosineTransform::Plan {
+  double* in = nullptr;
+  double* out = nullptr;
+  fftw_plan plan = nullptr;
+  ~Plan() {
+    std::lock_guard lock(plannerMutex());
+    if (plan) fftw_destroy_plan(plan);
+    fftw_free(in);
+    fftw_free(out);
+  }
+};
+
+CosineTransform::CosineTransform(std::size_t pointCount)
+    : points_(pointCount), plan_(std::make_unique<Plan>()) {
+  if (pointCount < 2) throw Error("CosineTransform(): needs at least 2 points");
+  plan_->in = fftw_alloc_real(pointCount);
+  plan_->out = fftw_alloc_real(pointCount);
+  if (!plan_->in || !plan_->out) throw Error("CosineTransform(): out of memory");
+  std::lock_guard lock(plannerMutex());
+  plan_->plan = fftw_plan_r2r_1d(static_cast<int>(pointCount), plan_->in, plan_->out,
+                                 FFTW_REDFT00, FFTW_ESTIMATE);
+  if (!plan_->plan) throw Error("CosineTransform(): FFTW could not make a plan");
+}
+
+CosineTransform::~CosineTransform() = default;
+
+void CosineTransform::execute(std::span<const double> in, std::vector<double>& out) {
+  if (in.size() != points_) throw Error("CosineTransform::execute(): size mismatch");
+  std::copy(in.begin(), in.end(), plan_->in);
+  fftw_execute(plan_->plan);
+  out.assign(plan_->out, plan_->out + points_);
+}
+
+}  // namespace rb::dsp

@@ -1,0 +1,57 @@
+#pragma once
+// Real-to-complex / complex-to-real FFTs and the DCT-I on FFTW, with plans made once per
+// object and reused. Planning goes through one mutex because FFTW's planner is not
+// thread-safe; execution is, so objects may live on different threads.
+#include <complex>
+#include <cstddef>
+#include <memory>
+#include <span>
+#include <vector>
+
+namespace rb::dsp {
+
+using Complex = std::complex<double>;
+
+// Smallest n' >= n whose prime factors are 2, 3, 5 and 7 (fast for FFTW).
+std::size_t fastFftLength(std::size_t n);
+
+class RealFft {
+ public:
+  // n : transform length, n >= 2
+  explicit RealFft(std::size_t n);
+  ~RealFft();
+  RealFft(const RealFft&) = delete;
+  RealFft& operator=(const RealFft&) = delete;
+
+  std::size_t size() const { return n_; }
+  std::size_t spectrumSize() const { return n_ / 2 + 1; }
+
+  // in.size() <= n; the rest is zero-padded. out gets n/2+1 bins.
+  void forward(std::span<const double> in, std::vector<Complex>& out);
+  // in.size() == n/2+1. out gets n samples, unnormalised (scaled by n).
+  void inverse(std::span<const Complex> in, std::vector<double>& out);
+
+ private:
+  struct Plans;
+  std::size_t n_;
+  std::unique_ptr<Plans> plans_;
+};
+
+// Type-I discrete cosine transform of n+1 points (FFTW REDFT00):
+// Y_j = X_0 + (-1)^j X_n + 2 sum_{k=1}^{n-1} X_k cos(pi j k / n).
+class CosineTransform {
+ public:
+  explicit CosineTransform(std::size_t pointCount);
+  ~CosineTransform();
+  CosineTransform(const CosineTransform&) = delete;
+  CosineTransform& operator=(const CosineTransform&) = delete;
+
+  void execute(std::span<const double> in, std::vector<double>& out);
+
+ private:
+  struct Plan;
+  std::size_t points_;
+  std::unique_ptr<Plan> plan_;
+};
+
+}  // namespace rb::dsp

@@ -1,0 +1,29 @@
+#pragma once
+// The sensor seen as a linear system from x to y: its frequency response, the part of the
+// error variance that the motion explains, and its apparent latency.
+#include <span>
+
+#include "dsp/dynamic_error.h"
+#include "dsp/welch.h"
+
+namespace rb::dsp {
+
+struct MotionSplit {
+  double motionVariance = 0.0;  // sum over coherent bins of |H - 1|^2 G_xx df
+  std::size_t coherentBins = 0;
+};
+
+TransferEstimate transferFromSpectra(const CrossSpectra& spectra);
+
+// Bins count as coherent when gamma^2 exceeds the 95 % significance level of zero coherence,
+// 1 - 0.05^(1/(K-1)) for K averaged segments.
+double coherenceThreshold(std::size_t segments);
+MotionSplit motionCorrelatedVariance(const CrossSpectra& spectra);
+
+// Apparent latency of y behind x, in seconds, with sub-sample resolution: the integer lag of
+// the cross-correlation peak (refined by a parabola), then a weighted least-squares fit of the
+// residual phase of H to -2 pi f tau over the coherent bins.
+double apparentLatency(std::span<const double> rxy, std::span<const double> ryx,
+                       const CrossSpectra& spectra, double sampleRateHz);
+
+}  // namespace rb::dsp

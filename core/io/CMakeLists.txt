@@ -1,0 +1,7 @@
+# rollbench_io: import of records from text files. Plain C++20; no Qt.
+add_library(rollbench_io STATIC
+  csv_reader.cpp
+  iso_time.cpp
+)
+target_link_libraries(rollbench_io PUBLIC rollbench_dsp)
+rollbench_apply_warnings(rollbench_io)

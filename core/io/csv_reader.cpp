@@ -1,0 +1,258 @@
+#include "io/csv_reader.h"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <optional>
+#include <sstream>
+
+#include "io/iso_time.h"
+
+namespace rb::io {
+namespace {
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  if (s.size() >= 2 && s.front() == '"' && s.back() == '"') s = s.substr(1, s.size() - 2);
+  return s;
+}
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return std::tolower(c); });
+  return out;
+}
+
+bool isTimeLikeName(std::string_view name) {
+  static const std::array<std::string_view, 14> names = {
+      "time", "t", "time_s", "t_s", "timestamp", "utc", "utc_iso", "datetime", "seconds",
+      "t_rel_s", "elapsed_s", "time_sec", "date_time", "host_time_s"};
+  const std::string n = lower(name);
+  return std::find(names.begin(), names.end(), n) != names.end() || n.starts_with("time");
+}
+
+char detectDelimiter(std::string_view header) {
+  if (header.find('\t') != std::string_view::npos) return '\t';
+  if (header.find(';') != std::string_view::npos) return ';';
+  return ',';
+}
+
+std::vector<std::string_view> splitFields(std::string_view line, char delimiter) {
+  std::vector<std::string_view> fields;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t end = line.find(delimiter, start);
+    fields.push_back(trim(line.substr(start, end == std::string_view::npos ? end : end - start)));
+    if (end == std::string_view::npos) break;
+    start = end + 1;
+  }
+  return fields;
+}
+
+std::optional<double> parseNumber(std::string_view s, bool decimalComma) {
+  if (s.empty()) return std::nullopt;
+  if (s.front() == '+') s.remove_prefix(1);
+  std::array<char, 64> buffer{};
+  if (decimalComma && s.find(',') != std::string_view::npos) {
+    if (s.size() >= buffer.size()) return std::nullopt;
+    std::copy(s.begin(), s.end(), buffer.begin());
+    std::replace(buffer.begin(), buffer.begin() + static_cast<std::ptrdiff_t>(s.size()), ',', '.');
+    s = std::string_view(buffer.data(), s.size());
+  }
+  double value = 0.0;
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+  if (ec != std::errc() || ptr != s.data() + s.size()) return std::nullopt;
+  return value;
+}
+
+class Parser {
+ public:
+  Parser(std::string_view text, const std::string& source, const CsvOptions& options)
+      : text_(text), source_(source), options_(options) {}
+
+  AngleRecord run() {
+    checkNotBinary();
+    readHeader();
+    if (!nextDataLine()) fail(lineNo_ + 1, "no data rows after the header");
+    chooseColumns(splitFields(line_, record_.delimiter));
+    do parseRow();
+    while (nextDataLine());
+    return std::move(record_);
+  }
+
+ private:
+  [[noreturn]] void fail(std::size_t line, const std::string& what) const {
+    std::ostringstream msg;
+    msg << source_;
+    if (line > 0) msg << ":" << line;
+    msg << ": " << what;
+    throw CsvError(msg.str());
+  }
+
+  void checkNotBinary() {
+    if (text_.empty()) fail(0, "the file is empty");
+    const void* nul = std::memchr(text_.data(), '\0', text_.size());
+    if (nul) {
+      const auto offset = static_cast<const char*>(nul) - text_.data();
+      fail(0, "not a text file (NUL byte at offset " + std::to_string(offset) + ")");
+    }
+    if (text_.starts_with("\xEF\xBB\xBF")) pos_ = 3;  // UTF-8 byte-order mark
+  }
+
+  bool nextLine() {
+    if (pos_ >= text_.size()) return false;
+    const std::size_t end = text_.find('\n', pos_);
+    const std::size_t stop = end == std::string_view::npos ? text_.size() : end;
+    line_ = text_.substr(pos_, stop - pos_);
+    if (!line_.empty() && line_.back() == '\r') line_.remove_suffix(1);
+    pos_ = stop + 1;
+    ++lineNo_;
+    return true;
+  }
+
+  bool nextDataLine() {
+    while (nextLine())
+      if (!trim(line_).empty()) return true;
+    return false;
+  }
+
+  void readHeader() {
+    if (!nextDataLine()) fail(0, "the file is empty");
+    record_.delimiter = detectDelimiter(line_);
+    record_.decimalComma = record_.delimiter != ',';
+    for (auto name : splitFields(line_, record_.delimiter)) header_.emplace_back(name);
+    const bool allNumeric = std::all_of(header_.begin(), header_.end(), [&](const std::string& h) {
+      return parseNumber(h, record_.decimalComma).has_value();
+    });
+    if (allNumeric) fail(lineNo_, "expected a header row of column names, found numbers");
+    if (header_.size() < 2) fail(lineNo_, "the header names fewer than 2 columns (time and angle)");
+  }
+
+  std::size_t columnNamed(const std::string& name) const {
+    for (std::size_t i = 0; i < header_.size(); ++i)
+      if (header_[i] == name) return i;
+    std::string known;
+    for (const auto& h : header_) known += (known.empty() ? "" : ", ") + h;
+    fail(1, "no column named '" + name + "' (columns: " + known + ")");
+  }
+
+  void chooseColumns(const std::vector<std::string_view>& first) {
+    if (first.size() != header_.size()) fieldCountError(first.size());
+    timeIndex_ = options_.timeColumn.empty() ? detectTimeColumn(first) : columnNamed(options_.timeColumn);
+    record_.isoTime = parseIsoTimestamp(first[timeIndex_]).has_value();
+    valueIndex_ = options_.valueColumn.empty() ? detectValueColumn(first) : columnNamed(options_.valueColumn);
+    record_.timeColumn = header_[timeIndex_];
+    record_.valueColumn = header_[valueIndex_];
+  }
+
+  std::size_t detectTimeColumn(const std::vector<std::string_view>& first) const {
+    for (std::size_t i = 0; i < first.size(); ++i)
+      if (parseIsoTimestamp(first[i])) return i;
+    for (std::size_t i = 0; i < header_.size(); ++i)
+      if (isTimeLikeName(header_[i])) return i;
+    return 0;
+  }
+
+  std::size_t detectValueColumn(const std::vector<std::string_view>& first) const {
+    for (std::size_t i = timeIndex_ + 1; i < first.size(); ++i)
+      if (!isTimeLikeName(header_[i]) && parseNumber(first[i], record_.decimalComma)) return i;
+    fail(lineNo_, "no numeric angle column after the time column '" + header_[timeIndex_] + "'");
+  }
+
+  [[noreturn]] void fieldCountError(std::size_t count) const {
+    fail(lineNo_, std::to_string(count) + " fields, but the header has " +
+                      std::to_string(header_.size()));
+  }
+
+  double parseTime(std::string_view field) const {
+    if (record_.isoTime) {
+      const auto t = parseIsoTimestamp(field);
+      if (!t) fail(lineNo_, "column '" + header_[timeIndex_] + "': '" + std::string(field) +
+                                "' is not an ISO-8601 timestamp");
+      return *t;
+    }
+    return parseFinite(field, timeIndex_);
+  }
+
+  double parseFinite(std::string_view field, std::size_t column) const {
+    const auto v = parseNumber(field, record_.decimalComma);
+    const std::string where = "column '" + header_[column] + "': ";
+    if (!v) fail(lineNo_, where + "'" + std::string(field.substr(0, 40)) + "' is not a number");
+    if (!std::isfinite(*v)) fail(lineNo_, where + "'" + std::string(field) + "' is not a finite number");
+    return *v;
+  }
+
+  void parseRow() {
+    fields_.clear();
+    std::size_t start = 0;
+    while (true) {
+      const std::size_t end = line_.find(record_.delimiter, start);
+      fields_.push_back(line_.substr(start, end == std::string_view::npos ? end : end - start));
+      if (end == std::string_view::npos) break;
+      start = end + 1;
+    }
+    if (fields_.size() != header_.size()) fieldCountError(fields_.size());
+    const double t = parseTime(trim(fields_[timeIndex_]));
+    const double v = parseFinite(trim(fields_[valueIndex_]), valueIndex_);
+    auto& s = record_.series;
+    if (!s.time_s.empty() && !(t > s.time_s.back())) {
+      std::ostringstream msg;
+      msg.precision(12);
+      msg << "time " << t << " s is not after the previous row's " << s.time_s.back()
+          << " s (time must increase)";
+      fail(lineNo_, msg.str());
+    }
+    if (std::fabs(v) > options_.maxAbsValue) {
+      std::ostringstream msg;
+      msg << "column '" << header_[valueIndex_] << "': " << v << " is outside +-"
+          << options_.maxAbsValue << " deg";
+      fail(lineNo_, msg.str());
+    }
+    s.time_s.push_back(t);
+    s.value.push_back(v);
+  }
+
+  std::string_view text_;
+  const std::string& source_;
+  const CsvOptions& options_;
+  std::size_t pos_ = 0;
+  std::size_t lineNo_ = 0;
+  std::string_view line_;
+  std::vector<std::string> header_;
+  std::vector<std::string_view> fields_;
+  std::size_t timeIndex_ = 0, valueIndex_ = 1;
+  AngleRecord record_;
+};
+
+std::string readWholeFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw CsvError(path + ": cannot open the file (" + std::strerror(errno) + ")");
+  in.seekg(0, std::ios::end);
+  const auto size = in.tellg();
+  if (size < 0) throw CsvError(path + ": cannot read the file");
+  std::string text(static_cast<std::size_t>(size), '\0');
+  in.seekg(0);
+  in.read(text.data(), size);
+  if (!in) throw CsvError(path + ": cannot read the file");
+  return text;
+}
+
+}  // namespace
+
+AngleRecord parseAngleRecord(std::string_view text, const std::string& source,
+                             const CsvOptions& options) {
+  AngleRecord record = Parser(text, source, options).run();
+  record.source = source;
+  return record;
+}
+
+AngleRecord readAngleRecord(const std::string& path, const CsvOptions& options) {
+  const std::string text = readWholeFile(path);
+  return parseAngleRecord(text, path, options);
+}
+
+}  // namespace rb::io

@@ -1,0 +1,105 @@
+#include "json/analysis_json.h"
+
+namespace rb::json {
+
+QJsonArray toArray(std::span<const double> values) {
+  QJsonArray a;
+  for (double v : values) a.append(v);
+  return a;
+}
+
+QJsonObject spectrumToJson(const dsp::Spectrum& s) {
+  return {{"frequency_hz", toArray(s.frequency_hz)}, {"density_deg2_per_hz", toArray(s.density)}};
+}
+
+namespace {
+
+QJsonObject diagnosticsToJson(const dsp::Diagnostics& d) {
+  QJsonArray flags, peaks;
+  for (const auto& f : d.flags) flags.append(QString::fromStdString(f));
+  for (const auto& p : d.peaks) peaks.append(QJsonObject{{"frequency_hz", p.frequency_hz}, {"share", p.share}});
+  return {{"drift_share", d.driftShare}, {"hf_noise_share", d.hfNoiseShare},
+          {"flags", flags}, {"peaks", peaks}};
+}
+
+QJsonObject transferToJson(const dsp::TransferEstimate& t) {
+  return {{"frequency_hz", toArray(t.frequency_hz)}, {"gain", toArray(t.gain)},
+          {"phase_rad", toArray(t.phase_rad)}, {"coherence", toArray(t.coherence)}};
+}
+
+QJsonArray bandToJson(const dsp::Band& b) { return {b.low_hz, b.high_hz}; }
+
+}  // namespace
+
+QJsonObject analysisToJson(const dsp::AnalysisResult& r, bool withDetail) {
+  QJsonObject o{
+      {"samples", static_cast<qint64>(r.samples)},
+      {"sample_rate_hz", r.sampleRate_hz},
+      {"duration_s", r.duration_s},
+      {"bias_deg", r.bias_deg},
+      {"error_variance_deg2", r.errorVariance_deg2},
+      {"error_rms_deg", r.errorRms_deg},
+      {"error_rms_ci95_deg", QJsonArray{r.ciLow_deg, r.ciHigh_deg}},
+      {"degrees_of_freedom", r.degreesOfFreedom},
+      {"sample_rms_deg", r.sampleRms_deg},
+      {"welch_rms_deg", r.welchRms_deg},
+      {"latency_s", r.latency_s},
+      {"motion_correlated_share", r.motionShare},
+      {"motion_correlated_variance_deg2", r.motionVariance_deg2},
+      {"noise_variance_deg2", r.noiseVariance_deg2},
+      {"max_lag_s", r.maxLag_s},
+      {"max_lag_samples", static_cast<qint64>(r.maxLag)},
+      {"window", QString::fromStdString(dsp::lagWindowName(r.window))},
+      {"diagnostics", diagnosticsToJson(r.diagnostics)},
+      {"psd", spectrumToJson(r.psd)},
+  };
+  if (r.band) {
+    o["band_hz"] = bandToJson(*r.band);
+    o["band_rms_deg"] = r.bandRms_deg;
+    o["band_variance_deg2"] = r.bandVariance_deg2;
+    o["share_below_band"] = r.shareBelowBand;
+    o["share_above_band"] = r.shareAboveBand;
+  }
+  if (withDetail) {
+    o["welch_psd"] = spectrumToJson(r.welchPsd);
+    o["transfer"] = transferToJson(r.transfer);
+    o["error_correlation_deg2"] = toArray(r.errorCorrelation);
+  }
+  return o;
+}
+
+QJsonObject optionsToJson(const dsp::AnalysisOptions& o) {
+  QJsonObject j{{"window", QString::fromStdString(dsp::lagWindowName(o.window))},
+                {"lowest_frequency_hz", o.lowestFrequency_hz},
+                {"drift_cutoff_hz", o.driftCutoff_hz},
+                {"noise_cutoff_hz", o.noiseCutoff_hz},
+                {"flag_share", o.flagShare},
+                {"confidence", o.confidence}};
+  if (o.maxLag_s) j["max_lag_s"] = *o.maxLag_s;
+  if (o.workingBand) j["band_hz"] = bandToJson(*o.workingBand);
+  if (o.calibration)
+    j["calibration"] = QJsonObject{{"offset_deg", o.calibration->offset_deg}, {"scale", o.calibration->scale}};
+  return j;
+}
+
+dsp::AnalysisOptions optionsFromJson(const QJsonObject& j) {
+  dsp::AnalysisOptions o;
+  o.window = dsp::parseLagWindow(j["window"].toString("tukey").toStdString()).value_or(o.window);
+  o.lowestFrequency_hz = j["lowest_frequency_hz"].toDouble(o.lowestFrequency_hz);
+  o.driftCutoff_hz = j["drift_cutoff_hz"].toDouble(o.driftCutoff_hz);
+  o.noiseCutoff_hz = j["noise_cutoff_hz"].toDouble(o.noiseCutoff_hz);
+  o.flagShare = j["flag_share"].toDouble(o.flagShare);
+  o.confidence = j["confidence"].toDouble(o.confidence);
+  if (j.contains("max_lag_s")) o.maxLag_s = j["max_lag_s"].toDouble();
+  if (j.contains("band_hz")) {
+    const auto b = j["band_hz"].toArray();
+    o.workingBand = dsp::Band{b.at(0).toDouble(), b.at(1).toDouble()};
+  }
+  if (j.contains("calibration")) {
+    const auto c = j["calibration"].toObject();
+    o.calibration = dsp::StaticCalibration{c["offset_deg"].toDouble(), c["scale"].toDouble(1.0)};
+  }
+  return o;
+}
+
+}  // namespace rb::json

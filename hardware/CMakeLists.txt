@@ -1,0 +1,1 @@
+# hardware: stand and sensor drivers (QtCore + QtSerialPort)

@@ -1,0 +1,20 @@
+# Tests: Qt Test executables, one folder per layer, all run by ctest under QT_QPA_PLATFORM=offscreen.
+
+# rollbench_add_test(NAME SOURCES a.cpp ... LIBS lib ...): the executable tst_NAME, the ctest NAME.
+function(rollbench_add_test name)
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  add_executable(tst_${name} ${T_SOURCES})
+  target_link_libraries(tst_${name} PRIVATE ${T_LIBS} Qt6::Test)
+  target_include_directories(tst_${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+  target_compile_definitions(tst_${name} PRIVATE
+    ROLLBENCH_SHARED_DATA="${ROLLBENCH_SHARED_DATA}"
+    ROLLBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  rollbench_apply_warnings(tst_${name})
+  add_test(NAME ${name} COMMAND tst_${name})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 300)
+  endif()
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT ${T_TIMEOUT})
+endfunction()
+
+add_subdirectory(core)

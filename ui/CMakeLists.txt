@@ -1,0 +1,1 @@
+# ui: Qt Widgets
