@@ -1,1 +1,11 @@
-# bench
+# Benchmarks (Google Benchmark). Speed targets are met here, never asserted in tests.
+find_package(benchmark REQUIRED)
+
+# rollbench_add_bench(NAME SOURCES a.cpp ... LIBS lib ...): the executable bench_NAME.
+function(rollbench_add_bench name)
+  cmake_parse_arguments(B "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(bench_${name} ${B_SOURCES})
+  target_link_libraries(bench_${name} PRIVATE ${B_LIBS} benchmark::benchmark)
+  target_compile_definitions(bench_${name} PRIVATE ROLLBENCH_SHARED_DATA="${ROLLBENCH_SHARED_DATA}")
+  rollbench_apply_warnings(bench_${name})
+endfunction()

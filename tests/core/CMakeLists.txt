@@ -1,0 +1,1 @@
+# Tests of core/: each links only the target it tests.
