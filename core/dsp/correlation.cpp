@@ -1,5 +1,7 @@
 #include "dsp/correlation.h"
 
+#include <algorithm>
+
 #include "dsp/error.h"
 #include "dsp/fft.h"
 
@@ -31,12 +33,12 @@ std::vector<double> CorrelationSet::errorCorrelation() const {
   return re;
 }
 
-Correlator::Correlator(std::size_t length, std::size_t maxLag)
+Correlator::Correlator(std::size_t length, std::size_t maxLag, std::size_t minFftLength)
     : length_(length), maxLag_(maxLag) {
   if (length < 2) throw Error("Correlator(): records need at least 2 samples");
   if (maxLag >= length) throw Error("Correlator(): maximum lag must be below the record length");
   // Zero-padding to >= N + M keeps lags 0..M free of circular wrap-around.
-  fft_ = std::make_unique<RealFft>(fastFftLength(length + maxLag + 1));
+  fft_ = std::make_unique<RealFft>(fastFftLength(std::max(length + maxLag + 1, minFftLength)));
 }
 
 Correlator::~Correlator() = default;

@@ -21,8 +21,9 @@ struct CorrelationSet {
 
 class Correlator {
  public:
-  // length : samples per record; maxLag : largest lag, 0 <= maxLag < length
-  Correlator(std::size_t length, std::size_t maxLag);
+  // length : samples per record; maxLag : largest lag, 0 <= maxLag < length;
+  // minFftLength : pad at least this far (the result does not depend on it, tests check so)
+  Correlator(std::size_t length, std::size_t maxLag, std::size_t minFftLength = 0);
   ~Correlator();
   Correlator(const Correlator&) = delete;
   Correlator& operator=(const Correlator&) = delete;

@@ -78,6 +78,13 @@ void setBand(AnalysisResult& r, const AnalysisOptions& o) {
   }
 }
 
+// Welch segments of 4 M (capped at N/4, so that at least 7 overlapped segments average) resolve
+// the lines of a multisine four times finer than the lag window, which keeps the windowed
+// cross terms of neighbouring tones out of the variance and the transfer estimate.
+std::size_t welchSegmentFor(std::size_t n, std::size_t maxLag) {
+  return std::min(n, std::max<std::size_t>(std::min(4 * maxLag, n / 4), 64));
+}
+
 double summedArea(const Spectrum& s) {
   double sum = 0.0;
   for (double d : s.density) sum += d;  // Welch densities already halve DC and Nyquist
@@ -87,7 +94,7 @@ double summedArea(const Spectrum& s) {
 void setSpectralCrossChecks(AnalysisResult& r, std::span<const double> x0, std::span<const double> y0,
                             std::span<const double> e0, const CorrelationSet& c) {
   const std::size_t n = x0.size();
-  const std::size_t segment = std::min(n, std::max<std::size_t>(2 * r.maxLag, 64));
+  const std::size_t segment = welchSegmentFor(n, r.maxLag);
   r.welchPsd = welchPsd(e0, r.sampleRate_hz, segment);
   r.welchRms_deg = std::sqrt(summedArea(r.welchPsd));
   const CrossSpectra spectra = welchCrossSpectra(x0, y0, r.sampleRate_hz, segment);
