@@ -5,6 +5,7 @@ function(rollbench_add_test name)
   cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
   add_executable(tst_${name} ${T_SOURCES})
   target_link_libraries(tst_${name} PRIVATE ${T_LIBS} Qt6::Test)
+  set_target_properties(tst_${name} PROPERTIES AUTOMOC ON)
   target_include_directories(tst_${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_definitions(tst_${name} PRIVATE
     ROLLBENCH_SHARED_DATA="${ROLLBENCH_SHARED_DATA}"
