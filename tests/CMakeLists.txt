@@ -19,3 +19,4 @@ function(rollbench_add_test name)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(app)

@@ -122,12 +122,23 @@ void printSummary(const dsp::RecordAnalysis& a, const dsp::AnalysisOptions& o,
   for (const auto& f : r.diagnostics.flags) std::printf("Flag       %s\n", f.c_str());
 }
 
+dsp::RecordAnalysis analyzeNamingFiles(const io::AngleRecord& ref, const io::AngleRecord& dev,
+                                      const dsp::AlignOptions& align, const dsp::AnalysisOptions& o) {
+  try {
+    return dsp::analyzeRecords(ref.series, dev.series, align, o);
+  } catch (const rb::Error& e) {
+    throw CliError(std::string(e.what()) + " (reference " + ref.source + ", device " + dev.source + ")");
+  }
+}
+
 }  // namespace
 
 int runAnalyze(const QStringList& args) {
   CommandLine cl("analyze", kSynopsis);
   declareOptions(cl);
   if (!cl.parse(args)) return kOk;
+  cl.required("reference");
+  cl.required("device");
   const dsp::AnalysisOptions options = analysisOptions(cl);
   const auto ref = load(cl, "reference", "reference-column");
   const auto dev = load(cl, "device", "device-column");
@@ -136,7 +147,7 @@ int runAnalyze(const QStringList& args) {
                    ": one has ISO-8601 timestamps, the other seconds; name a common --time-column");
   dsp::AlignOptions align;
   align.rateHz = cl.number("rate");
-  const auto analysis = dsp::analyzeRecords(ref.series, dev.series, align, options);
+  const auto analysis = analyzeNamingFiles(ref, dev, align, options);
   if (cl.isSet("psd-out")) writePsd(cl.value("psd-out"), analysis.result.psd);
   if (cl.isSet("json")) {
     QJsonObject o = json::analysisToJson(analysis.result, cl.isSet("detail"));

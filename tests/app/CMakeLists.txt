@@ -1,0 +1,4 @@
+# Tests of the executables, run as a user runs them (QProcess).
+rollbench_add_test(cli_analyze SOURCES tst_cli_analyze.cpp LIBS Qt6::Core)
+target_compile_definitions(tst_cli_analyze PRIVATE ROLLBENCH_CLI="$<TARGET_FILE:rollbench-cli>")
+add_dependencies(tst_cli_analyze rollbench-cli)

@@ -1,0 +1,129 @@
+// rollbench-cli analyze as scripts use it: the JSON contract, the text summary, the PSD file,
+// and bad input (a message naming the file, a non-zero exit, never a crash).
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+namespace {
+
+struct Run {
+  int exitCode;
+  QProcess::ExitStatus status;
+  QByteArray out, err;
+};
+
+Run cli(const QStringList& args) {
+  QProcess p;
+  p.start(ROLLBENCH_CLI, args);
+  p.waitForFinished(60000);
+  return {p.exitCode(), p.exitStatus(), p.readAllStandardOutput(), p.readAllStandardError()};
+}
+
+QString seapath(const char* unit) {
+  return QString(ROLLBENCH_SHARED_DATA) + "/field/openrvdas_NBP1406_" + unit +
+         "/psxn23_roll_pitch_heading_heave.csv";
+}
+
+QString writeFile(const QTemporaryDir& dir, const QString& name, const QByteArray& content) {
+  const QString path = dir.filePath(name);
+  QFile f(path);
+  f.open(QIODevice::WriteOnly);
+  f.write(content);
+  return path;
+}
+
+}  // namespace
+
+class TestCliAnalyze : public QObject {
+  Q_OBJECT
+ private slots:
+  void jsonHasEveryContractKey() {
+    QTemporaryDir dir;
+    const QString psd = dir.filePath("psd.csv");
+    const auto r = cli({"analyze", "--reference", seapath("seapath330"), "--device", seapath("seapath200"),
+                        "--column", "roll_deg", "--band", "0.05:0.3", "--json", "--psd-out", psd});
+    QCOMPARE(r.exitCode, 0);
+    const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+    for (const char* key : {"samples", "sample_rate_hz", "duration_s", "bias_deg", "error_variance_deg2",
+                            "error_rms_deg", "error_rms_ci95_deg", "sample_rms_deg", "welch_rms_deg",
+                            "band_rms_deg", "latency_s", "motion_correlated_share", "max_lag_s", "window",
+                            "diagnostics", "psd"})
+      QVERIFY2(o.contains(key), key);
+    for (const char* key : {"drift_share", "hf_noise_share", "flags", "peaks"})
+      QVERIFY2(o["diagnostics"].toObject().contains(key), key);
+    QCOMPARE(o["error_rms_ci95_deg"].toArray().size(), 2);
+    QCOMPARE(o["window"].toString(), QString("tukey"));
+    const auto f = o["psd"].toObject()["frequency_hz"].toArray();
+    QCOMPARE(f.size(), o["psd"].toObject()["density_deg2_per_hz"].toArray().size());
+    QVERIFY(std::fabs(o["bias_deg"].toDouble() - 0.228) < 0.005);  // PROVENANCE.txt
+    QFile csv(psd);
+    QVERIFY(csv.open(QIODevice::ReadOnly));
+    QCOMPARE(csv.readLine().trimmed(), QByteArray("frequency_hz,density_deg2_per_hz"));
+    int rows = 0;
+    while (!csv.readLine().isEmpty()) ++rows;
+    QCOMPARE(rows, f.size());
+  }
+
+  void summaryIsReadable() {
+    const auto r = cli({"analyze", "--reference", seapath("seapath330"), "--device", seapath("seapath200"),
+                        "--window", "parzen", "--max-lag", "40"});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY(r.out.contains("Error RMS"));
+    QVERIFY(r.out.contains("parzen window"));
+    QVERIFY(r.out.contains("M = 40 samples"));
+  }
+
+  void badInputFailsCleanly_data() {
+    QTest::addColumn<QByteArray>("content");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("empty") << QByteArray() << "the file is empty";
+    QTest::newRow("header only") << QByteArray("time,roll\n") << "no data rows";
+    QTest::newRow("one row") << QByteArray("time,roll\n0,1\n") << "fewer than 2 samples";
+    QTest::newRow("few rows") << QByteArray("time,roll\n0,1\n1,2\n2,3\n") << "at least 32 are needed";
+    QTest::newRow("NaN") << QByteArray("time,roll\n0,1\n1,NaN\n") << "not a finite number";
+    QTest::newRow("text") << QByteArray("time,roll\n0,1\n1,x1\n") << "'x1' is not a number";
+    QTest::newRow("non-monotonic") << QByteArray("time,roll\n5,1\n4,1\n") << "is not after";
+    QTest::newRow("garbage") << QByteArray("\x89PNG\r\n\x1a\n\x00\x00\x00\rIHDR", 16) << "not a text file";
+    QTest::newRow("absurd") << QByteArray("time,roll\n0,1\n1,99999\n") << "outside";
+    QTest::newRow("no overlap") << QByteArray("time,roll\n100000,1\n100001,2\n") << "do not overlap";
+  }
+  void badInputFailsCleanly() {
+    QFETCH(QByteArray, content);
+    QFETCH(QString, message);
+    QTemporaryDir dir;
+    QByteArray good = "time,roll\n";
+    for (int i = 0; i < 100; ++i) good += QByteArray::number(i) + "," + QByteArray::number(i % 7) + "\n";
+    const QString ref = writeFile(dir, "ref.csv", good);
+    const QString dev = writeFile(dir, "dev.csv", content);
+    const auto r = cli({"analyze", "--reference", ref, "--device", dev});
+    QCOMPARE(r.status, QProcess::NormalExit);
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(QString(r.err).contains(message), r.err.constData());
+    QVERIFY2(QString(r.err).contains("dev.csv"), r.err.constData());
+  }
+
+  void missingFileAndBadOptions_data() {
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("missing file") << QStringList{"--reference", "/no/such.csv", "--device", "/no/such.csv"}
+                                  << "/no/such.csv: cannot open";
+    QTest::newRow("missing --device") << QStringList{"--reference", "/no/such.csv"} << "--device is required";
+    QTest::newRow("bad window") << QStringList{"--reference", "a", "--device", "b", "--window", "hamming"}
+                                << "expected tukey, parzen, bartlett or none";
+    QTest::newRow("bad band") << QStringList{"--reference", "a", "--device", "b", "--band", "3:1"} << "LO:HI";
+    QTest::newRow("unknown option") << QStringList{"--frobnicate"} << "Unknown option";
+  }
+  void missingFileAndBadOptions() {
+    QFETCH(QStringList, args);
+    QFETCH(QString, message);
+    const auto r = cli(QStringList{"analyze"} + args);
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(QString(r.err).contains(message), r.err.constData());
+  }
+};
+
+QTEST_GUILESS_MAIN(TestCliAnalyze)
+#include "tst_cli_analyze.moc"
