@@ -7,7 +7,10 @@ install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/rollbench.svg
         DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
 install(FILES rollbench-cli.1 rollbench.1 rollbench-devsim.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(FILES serial-access.md 60-rollbench-serial.rules.example ${PROJECT_SOURCE_DIR}/README.md
-        DESTINATION ${CMAKE_INSTALL_DOCDIR})
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/rollbench)
+
+# The real ship-roll record the demo uses, with its provenance.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rollbench/data)
 
 set(CPACK_PACKAGE_NAME "rollbench")
 set(CPACK_PACKAGE_VENDOR "RollBench")
