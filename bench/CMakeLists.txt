@@ -9,3 +9,8 @@ function(rollbench_add_bench name)
   target_compile_definitions(bench_${name} PRIVATE ROLLBENCH_SHARED_DATA="${ROLLBENCH_SHARED_DATA}")
   rollbench_apply_warnings(bench_${name})
 endfunction()
+
+# The dynamic-error engine and CSV import against bare FFTs and scipy (see bench/README.md).
+rollbench_add_bench(analysis
+  SOURCES bench_main.cpp bench_analysis.cpp bench_csv.cpp roll_signals.cpp csv_text.cpp
+  LIBS rollbench_dsp rollbench_io)

@@ -1,6 +1,8 @@
 // rollbench-cli: the headless front end. Scripts and QA depend on its forms and JSON keys.
 #include <QCoreApplication>
 #include <QGuiApplication>
+#include <malloc.h>
+
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -38,6 +40,10 @@ std::unique_ptr<QCoreApplication> makeApplication(int& argc, char** argv, bool g
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Analyses of long records allocate and free buffers of several MB; keeping them in the heap
+  // instead of returning them to the kernel avoids re-faulting them on every analysis.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
     printUsage();
     return argc < 2 ? rb::cli::kBadInput : rb::cli::kOk;

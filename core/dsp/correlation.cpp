@@ -9,20 +9,33 @@ namespace rb::dsp {
 namespace {
 
 // Lags 0..maxLag of an unnormalised circular correlation, scaled to the biased estimate.
-std::vector<double> positiveLags(const std::vector<double>& circular, std::size_t maxLag,
+std::vector<double> positiveLags(std::span<const double> circular, std::size_t maxLag,
                                  double scale) {
   std::vector<double> r(maxLag + 1);
   for (std::size_t k = 0; k <= maxLag; ++k) r[k] = circular[k] * scale;
   return r;
 }
 
-std::vector<double> negativeLags(const std::vector<double>& circular, std::size_t maxLag,
+std::vector<double> negativeLags(std::span<const double> circular, std::size_t maxLag,
                                  double scale) {
   const std::size_t n = circular.size();
   std::vector<double> r(maxLag + 1);
   r[0] = circular[0] * scale;
   for (std::size_t k = 1; k <= maxLag; ++k) r[k] = circular[n - k] * scale;
   return r;
+}
+
+// The inverse transform of conj(A) B, computed in the plan's own buffers; the view stays
+// valid until the next transform.
+std::span<const double> inverseOfProduct(RealFft& fft, const std::vector<Complex>& a,
+                                         const std::vector<Complex>& b) {
+  const auto product = fft.spectrumBuffer();
+  for (std::size_t i = 0; i < product.size(); ++i) {
+    const double ar = a[i].real(), ai = a[i].imag(), br = b[i].real(), bi = b[i].imag();
+    product[i] = Complex(ar * br + ai * bi, ar * bi - ai * br);
+  }
+  fft.executeInverse();
+  return fft.realBuffer();
 }
 
 }  // namespace
@@ -48,23 +61,14 @@ std::size_t Correlator::fftLength() const { return fft_->size(); }
 CorrelationSet Correlator::correlate(std::span<const double> x, std::span<const double> y) {
   if (x.size() != length_ || y.size() != length_)
     throw Error("Correlator::correlate(): record length differs from the planned length");
-  std::vector<Complex> fx, fy;
-  fft_->forward(x, fx);
-  fft_->forward(y, fy);
+  fft_->forward(x, fx_);
+  fft_->forward(y, fy_);
   const double scale = 1.0 / (static_cast<double>(fft_->size()) * static_cast<double>(length_));
-
-  std::vector<Complex> product(fx.size());
-  std::vector<double> circular;
   CorrelationSet set;
-  for (std::size_t i = 0; i < fx.size(); ++i) product[i] = std::norm(fx[i]);
-  fft_->inverse(product, circular);
-  set.rx = positiveLags(circular, maxLag_, scale);
-  for (std::size_t i = 0; i < fx.size(); ++i) product[i] = std::norm(fy[i]);
-  fft_->inverse(product, circular);
-  set.ry = positiveLags(circular, maxLag_, scale);
+  set.rx = positiveLags(inverseOfProduct(*fft_, fx_, fx_), maxLag_, scale);
+  set.ry = positiveLags(inverseOfProduct(*fft_, fy_, fy_), maxLag_, scale);
   // conj(X) Y is the transform of sum_n x(n) y(n+k); its negative lags give R_yx.
-  for (std::size_t i = 0; i < fx.size(); ++i) product[i] = std::conj(fx[i]) * fy[i];
-  fft_->inverse(product, circular);
+  const auto circular = inverseOfProduct(*fft_, fx_, fy_);
   set.rxy = positiveLags(circular, maxLag_, scale);
   set.ryx = negativeLags(circular, maxLag_, scale);
   return set;

@@ -5,6 +5,7 @@
 //   R_yx(k) = 1/N sum_n y(n) x(n+k) = R_xy(-k)
 // Inputs are used as given: remove the means first for covariances.
 #include <cstddef>
+#include <complex>
 #include <memory>
 #include <span>
 #include <vector>
@@ -36,6 +37,7 @@ class Correlator {
   std::size_t length_;
   std::size_t maxLag_;
   std::unique_ptr<RealFft> fft_;
+  std::vector<std::complex<double>> fx_, fy_;  // kept across calls: no n-sized allocations
 };
 
 }  // namespace rb::dsp

@@ -85,6 +85,17 @@ std::size_t welchSegmentFor(std::size_t n, std::size_t maxLag) {
   return std::min(n, std::max<std::size_t>(std::min(4 * maxLag, n / 4), 64));
 }
 
+// e = y - x and Welch's estimate is linear in the record, so G_ee = G_xx + G_yy - 2 Re G_xy:
+// the error PSD without a third pass of segment FFTs.
+Spectrum errorWelchPsd(const CrossSpectra& s) {
+  Spectrum psd;
+  psd.frequency_hz = s.frequency_hz;
+  psd.density.resize(s.gxx.size());
+  for (std::size_t j = 0; j < s.gxx.size(); ++j)
+    psd.density[j] = std::max(0.0, s.gxx[j] + s.gyy[j] - 2.0 * s.gxy[j].real());
+  return psd;
+}
+
 double summedArea(const Spectrum& s) {
   double sum = 0.0;
   for (double d : s.density) sum += d;  // Welch densities already halve DC and Nyquist
@@ -92,12 +103,12 @@ double summedArea(const Spectrum& s) {
 }
 
 void setSpectralCrossChecks(AnalysisResult& r, std::span<const double> x0, std::span<const double> y0,
-                            std::span<const double> e0, const CorrelationSet& c) {
+                            const CorrelationSet& c) {
   const std::size_t n = x0.size();
   const std::size_t segment = welchSegmentFor(n, r.maxLag);
-  r.welchPsd = welchPsd(e0, r.sampleRate_hz, segment);
-  r.welchRms_deg = std::sqrt(summedArea(r.welchPsd));
   const CrossSpectra spectra = welchCrossSpectra(x0, y0, r.sampleRate_hz, segment);
+  r.welchPsd = errorWelchPsd(spectra);
+  r.welchRms_deg = std::sqrt(summedArea(r.welchPsd));
   r.transfer = transferFromSpectra(spectra);
   const MotionSplit split = motionCorrelatedVariance(spectra);
   r.motionVariance_deg2 = std::min(split.motionVariance, r.errorVariance_deg2);
@@ -140,7 +151,6 @@ AnalysisResult analyzeDynamicError(std::span<const double> x, std::span<const do
   r.bias_deg = mean(e);
   const auto x0 = centred(x, mean(x));
   const auto y0 = centred(y, mean(y));
-  const auto e0 = centred(e, r.bias_deg);
 
   r.maxLag = resolveMaxLag(x.size(), fs, o);
   r.maxLag_s = static_cast<double>(r.maxLag) / fs;
@@ -155,7 +165,7 @@ AnalysisResult analyzeDynamicError(std::span<const double> x, std::span<const do
   r.degreesOfFreedom = equivalentDegreesOfFreedom(r.errorCorrelation, x.size());
   setConfidenceInterval(r, o.confidence);
   setBand(r, o);
-  setSpectralCrossChecks(r, x0, y0, e0, c);
+  setSpectralCrossChecks(r, x0, y0, c);
   r.diagnostics = diagnose(r.psd, r.errorVariance_deg2, o);
   return r;
 }

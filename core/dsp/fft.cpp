@@ -77,6 +77,14 @@ void RealFft::inverse(std::span<const Complex> in, std::vector<double>& out) {
   out.assign(plans_->real, plans_->real + n_);
 }
 
+std::span<double> RealFft::realBuffer() { return {plans_->real, n_}; }
+
+std::span<Complex> RealFft::spectrumBuffer() {
+  return {reinterpret_cast<Complex*>(plans_->spectrum), spectrumSize()};
+}
+
+void RealFft::executeInverse() { fftw_execute(plans_->inverse); }
+
 struct CosineTransform::Plan {
   double* in = nullptr;
   double* out = nullptr;

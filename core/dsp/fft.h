@@ -31,6 +31,12 @@ class RealFft {
   // in.size() == n/2+1. out gets n samples, unnormalised (scaled by n).
   void inverse(std::span<const Complex> in, std::vector<double>& out);
 
+  // Zero-copy use of the plan's own buffers (large records: no n-sized copies or allocations):
+  // fill spectrumBuffer(), executeInverse(), read realBuffer() (n samples, scaled by n).
+  std::span<double> realBuffer();
+  std::span<Complex> spectrumBuffer();
+  void executeInverse();
+
  private:
   struct Plans;
   std::size_t n_;

@@ -1,0 +1,57 @@
+#!/bin/sh
+# Runs bench_analysis and scipy_reference.py in one go on this machine and prints
+#   N, ours (ms), scipy (ms), speed-up, bare FFTs (ms), ratio; CSV MB/s.
+# Builds nothing: build the target bench_analysis first.
+#   bench/compare.sh [BUILD_DIR]     (default: build-bench beside this folder)
+# Environment: PYTHON (default /usr/bin/python3, Debian's numpy/scipy), REPETITIONS (default 5).
+# Exit status: 0, 1 when our sigma and scipy's disagree (> 1e-9 relative), 2 on a setup problem.
+set -eu
+here=$(cd "$(dirname "$0")" && pwd)
+build=${1:-$here/../build-bench}
+binary=$build/bench/bench_analysis
+python=${PYTHON:-/usr/bin/python3}
+repetitions=${REPETITIONS:-5}
+[ -x "$binary" ] || { echo "compare.sh: $binary not found; build the target bench_analysis" >&2; exit 2; }
+"$python" -c "import numpy, scipy" 2>/dev/null || { echo "compare.sh: $python lacks numpy/scipy" >&2; exit 2; }
+
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+echo "== C++ engine ($binary), $repetitions repetitions, medians"
+"$binary" --export="$work" --benchmark_repetitions="$repetitions" \
+  --benchmark_report_aggregates_only=true --benchmark_out="$work/cpp.json" \
+  --benchmark_out_format=json >/dev/null
+echo "== numpy/scipy ($python)"
+agree=0
+"$python" "$here/scipy_reference.py" --data "$work" --out "$work/scipy.json" || agree=$?
+
+"$python" - "$work/cpp.json" "$work/scipy.json" <<'PY'
+import json, sys
+cpp, py = (json.load(open(p)) for p in sys.argv[1:3])
+median = {b["run_name"]: b for b in cpp["benchmarks"] if b.get("aggregate_name") == "median"}
+def ms(name):
+    return median[name]["real_time"]
+ctx = cpp["context"]
+print(f"{ctx['date']}  {ctx['num_cpus']} CPUs @ {ctx['mhz_per_cpu']} MHz  "
+      f"numpy {py['numpy']}  scipy {py['scipy']}")
+head = ("N", "M", "ours ms", "same-work ms", "scipy ms", "speed-up", "signal ms", "speed-up",
+        "bare FFTs ms", "ratio", "sigma rel.diff")
+print("".join(f"{h:>15}" for h in head))
+for r in py["results"]:
+    n = r["N"]
+    ours, same, bare = ms(f"BM_Analyze/{n}"), ms(f"BM_CorrelationPsd/{n}"), ms(f"BM_BareFfts/{n}")
+    row = (n, r["M"], f"{ours:.2f}", f"{same:.2f}", f"{r['rfft_ms']:.2f}", f"{r['rfft_ms'] / ours:.2f}x",
+           f"{r['signal_ms']:.2f}", f"{r['signal_ms'] / ours:.2f}x", f"{bare:.2f}",
+           f"{ours / bare:.2f}x", f"{r['rfft_relative_difference']:.1e}")
+    print("".join(f"{str(c):>15}" for c in row))
+print("ours = analyzeDynamicError (all of it); same-work = the scipy script's steps in C++;")
+print("speed-up = scipy / ours; ratio = ours / bare FFTs (target: speed-up >= 20x, ratio <= 3x)")
+for name, b in sorted(median.items()):
+    if "Csv" in name:
+        print(f"{name:<28} {b['file_MB'] / (b['real_time'] / 1e3):8.1f} MB/s wall  ({b['file_MB']:.1f} MB, "
+              f"{b['real_time']:.1f} ms)  target >= 50 MB/s")
+PY
+if [ "$agree" -ne 0 ]; then
+  echo "compare.sh: sigma of scipy and ours disagree (see above)" >&2
+  exit 1
+fi
