@@ -14,3 +14,9 @@ endfunction()
 rollbench_add_bench(analysis
   SOURCES bench_main.cpp bench_analysis.cpp bench_csv.cpp roll_signals.cpp csv_text.cpp
   LIBS rollbench_dsp rollbench_io)
+
+# Program synthesis and prediction (issue 3: 60 harmonics over 15 min under 50 ms).
+rollbench_add_bench(synthesis SOURCES bench_synthesis.cpp LIBS rollbench_program)
+
+# Hardware ingest: 2 x 1 kHz over pseudo-terminals (CPU share, highest rate without loss).
+rollbench_add_bench(ingest SOURCES bench_ingest.cpp LIBS rollbench_hardware)

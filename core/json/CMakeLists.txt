@@ -1,6 +1,10 @@
 # rollbench_json: results as JSON (QtCore only), shared by the CLI, sessions and the GUI.
 add_library(rollbench_json STATIC
   analysis_json.cpp
+  json_fields.cpp
+  linearity_json.cpp
+  program_json.cpp
 )
 target_link_libraries(rollbench_json PUBLIC rollbench_dsp Qt6::Core)
+target_link_libraries(rollbench_json PUBLIC rollbench_program)
 rollbench_apply_warnings(rollbench_json)

@@ -1,0 +1,77 @@
+// rollbench-cli linearity: gain and phase of a harmonic run (stage 1), reference vs device.
+#include <cmath>
+#include <cstdio>
+
+#include "cli_records.h"
+#include "commands.h"
+#include "dsp/resample.h"
+#include "json/linearity_json.h"
+#include "program/linearity.h"
+
+namespace rb::cli {
+namespace {
+
+const char* kSynopsis =
+    "rollbench-cli linearity --reference REF.csv --device DEV.csv --period S [--column NAME]\n"
+    "    [--reference-column NAME] [--device-column NAME] [--time-column NAME] [--settling S]\n"
+    "    [--until S] [--drift] [--amplitude DEG] [--tolerance K] [--json]";
+
+void declareOptions(CommandLine& cl) {
+  cl.addValue("reference", "REF.csv", "reference record: the stand's angle (CSV with time)");
+  cl.addValue("device", "DEV.csv", "device record: the sensor's output (CSV with time)");
+  cl.addValue("period", "S", "period of the harmonic run");
+  cl.addValue("column", "NAME", "angle column in both files");
+  cl.addValue("reference-column", "NAME", "angle column in the reference file");
+  cl.addValue("device-column", "NAME", "angle column in the device file");
+  cl.addValue("time-column", "NAME", "time column in both files (seconds or ISO-8601)");
+  cl.addValue("settling", "S", "skipped at the start of the common span (default: one period)");
+  cl.addValue("until", "S", "fit only before this time from the start of the common span");
+  cl.addFlag("drift", "also fit a linear drift");
+  cl.addValue("amplitude", "DEG", "nominal amplitude of the run (default: the fitted reference)");
+  cl.addValue("tolerance", "K", "pass when |gain - 1| <= K (default 0.01); exit code 1 otherwise");
+  cl.addFlag("json", "print one JSON object");
+}
+
+void printSummary(const program::LinearityPoint& p, double tolerance) {
+  std::printf("Period       %.4g s\n", p.period_s);
+  std::printf("Amplitude    reference %.4f deg, device %.4f deg\n", p.amplitudeReference_deg,
+              p.amplitudeDevice_deg);
+  std::printf("Gain K       %.5f  (%s, tolerance %.4g)\n", p.gain, p.pass ? "pass" : "FAIL",
+              tolerance);
+  std::printf("Phase        %+.3f deg (negative: the device lags)\n", p.phase_deg);
+  std::printf("Residual     %.4f deg RMS; THD %.3f %%\n", p.residual_deg, 100.0 * p.thd);
+}
+
+}  // namespace
+
+int runLinearity(const QStringList& args) {
+  CommandLine cl("linearity", kSynopsis);
+  declareOptions(cl);
+  if (!cl.parse(args)) return kOk;
+  cl.required("period");
+  const double period = *cl.number("period");
+  if (!(period > 0.0)) throw CliError("linearity: --period must be positive");
+  const double tolerance = cl.number("tolerance").value_or(0.01);
+  if (!(tolerance > 0.0)) throw CliError("linearity: --tolerance must be positive");
+  const auto ref = loadRecord(cl, "reference", "reference-column");
+  const auto dev = loadRecord(cl, "device", "device-column");
+  if (ref.isoTime != dev.isoTime)
+    throw CliError("cannot align " + ref.source + " and " + dev.source +
+                   ": one has ISO-8601 timestamps, the other seconds; name a common --time-column");
+  const auto aligned = dsp::alignRecords(ref.series, dev.series);
+  program::SineFitOptions fit;
+  fit.settling_s = cl.number("settling").value_or(period);
+  fit.until_s = cl.number("until").value_or(0.0);
+  fit.fitDrift = cl.isSet("drift");
+  auto point =
+      program::measureLinearity(aligned.reference, aligned.device, period, 0.0, fit, tolerance);
+  point.amplitude_deg = cl.number("amplitude").value_or(point.amplitudeReference_deg);
+  if (cl.isSet("json")) {
+    printJson(json::linearityResultToJson(point, tolerance));
+  } else {
+    printSummary(point, tolerance);
+  }
+  return point.pass ? kOk : kFailed;
+}
+
+}  // namespace rb::cli

@@ -1,0 +1,12 @@
+# Tests of core/program: spectra, sea models, synthesis, limits, equalisation, linearity, JSON, CLI.
+rollbench_add_test(program_sea_models SOURCES tst_sea_models.cpp LIBS rollbench_program)
+rollbench_add_test(program_record_spectrum SOURCES tst_record_spectrum.cpp LIBS rollbench_program rollbench_io)
+rollbench_add_test(program_synthesis SOURCES tst_synthesis.cpp LIBS rollbench_program rollbench_io)
+rollbench_add_test(program_limits SOURCES tst_program_limits.cpp LIBS rollbench_program)
+rollbench_add_test(program_linearity SOURCES tst_linearity.cpp LIBS rollbench_program)
+rollbench_add_test(program_equalisation SOURCES tst_equalisation.cpp LIBS rollbench_program)
+rollbench_add_test(program_waveform SOURCES tst_waveform_program.cpp LIBS rollbench_program rollbench_io)
+rollbench_add_test(program_json SOURCES tst_program_json.cpp LIBS rollbench_json rollbench_io)
+rollbench_add_test(program_cli SOURCES tst_program_cli.cpp LIBS rollbench_json rollbench_io)
+target_compile_definitions(tst_program_cli PRIVATE ROLLBENCH_CLI="$<TARGET_FILE:rollbench-cli>")
+add_dependencies(tst_program_cli rollbench-cli)

@@ -1,0 +1,175 @@
+// Stage 1: the sine fit, the K(T, A) table and the multisine variant, on simulated runs whose gain
+// and phase are known exactly.
+#include <QTest>
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "dsp/error.h"
+#include "program/linearity.h"
+#include "program/program_eval.h"
+#include "program/servo_model.h"
+
+using namespace rb;
+using namespace rb::program;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+struct Run {
+  dsp::UniformSeries reference, device;
+};
+
+// x = A sin(w t), y = K A sin(w t + phase) + drift t + noise; rate 100 Hz.
+Run harmonicRun(double period, double amplitude, double gain, double phaseDeg, double noise,
+                double duration, std::uint64_t seed, double drift = 0.0,
+                double secondHarmonic = 0.0) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> n(0.0, noise);
+  Run r{{0.0, 100.0, {}}, {0.0, 100.0, {}}};
+  const double w = 2.0 * kPi / period;
+  for (std::size_t i = 0; i < static_cast<std::size_t>(duration * 100.0); ++i) {
+    const double t = static_cast<double>(i) / 100.0;
+    r.reference.value.push_back(amplitude * std::sin(w * t));
+    const double phi = w * t + phaseDeg * kPi / 180.0;
+    r.device.value.push_back(gain * amplitude *
+                                 (std::sin(phi) + secondHarmonic * std::sin(2.0 * phi)) +
+                             drift * t + n(rng));
+  }
+  return r;
+}
+
+// The sensor seen through a second-order response (2 Hz, damping 0.6) with gain 0.995.
+const ServoModel kSensor({2.0, 0.6, 0.0, 0.995});
+
+Run throughSensor(const StandProgram& p, double rate) {
+  Run r{{0.0, rate, sampleAngle(p, rate)}, {0.0, rate, {}}};
+  r.device.value = kSensor.simulate(r.reference.value, rate);
+  return r;
+}
+
+}  // namespace
+
+class TestLinearity : public QObject {
+  Q_OBJECT
+ private slots:
+  void recoversGainAndPhase_data() {
+    QTest::addColumn<double>("period");
+    QTest::addColumn<double>("amplitude");
+    for (double t : kLinearityPeriods_s)
+      for (double a : kLinearityAmplitudes_deg)
+        QTest::newRow(qPrintable(QString("T %1 s, A %2 deg").arg(t).arg(a))) << t << a;
+  }
+  void recoversGainAndPhase() {
+    QFETCH(double, period);
+    QFETCH(double, amplitude);
+    const double noise = 0.01, duration = 300.0;
+    const Run run = harmonicRun(period, amplitude, 0.995, -2.5, noise, duration, 7);
+    const LinearityPoint p =
+        measureLinearity(run.reference, run.device, period, amplitude, {5.0, false, 5, 0.0});
+    // Least-squares theory: sd(K) = noise sqrt(2 / N) / A, sd(phase) = the same in rad.
+    const double samples = (duration - 5.0) * 100.0;
+    const double sdK = noise * std::sqrt(2.0 / samples) / amplitude;
+    // The criterion: K to 1e-4 and phase to 0.05 deg under 0.01 deg of noise; both are
+    // also within 5 standard deviations of the estimate.
+    QVERIFY2(std::abs(p.gain - 0.995) < 1e-4, qPrintable(QString::number(p.gain - 0.995)));
+    QVERIFY(std::abs(p.gain - 0.995) < 5.0 * sdK);
+    QVERIFY(std::abs(p.phase_deg + 2.5) < 0.05);
+    QVERIFY(std::abs(p.phase_deg + 2.5) < 5.0 * sdK * 180.0 / kPi);
+    QVERIFY(std::abs(p.residual_deg / noise - 1.0) < 0.05);  // the residual is the noise
+    QVERIFY(std::abs(p.amplitudeReference_deg - amplitude) < 1e-9);
+    QVERIFY(p.pass);
+  }
+
+  void driftIsFittedOut() {
+    // 0.002 deg/s of drift over a run that does not start at a zero of the sine's odd part.
+    const Run run = harmonicRun(7.0, 2.0, 0.995, -1.0, 0.0, 100.0, 1, 0.002);
+    SineFitOptions o{3.0, true, 5, 0.0};
+    const auto withDrift = measureLinearity(run.reference, run.device, 7.0, 2.0, o);
+    QVERIFY(std::abs(withDrift.gain - 0.995) < 1e-9);  // exact model, no noise
+    o.fitDrift = false;
+    const auto without = measureLinearity(run.reference, run.device, 7.0, 2.0, o);
+    QVERIFY(std::abs(without.gain - 0.995) > 1e-4);  // the drift leaks into the fit
+  }
+
+  void thdOfASecondHarmonic() {
+    const Run run = harmonicRun(5.0, 5.0, 1.0, 0.0, 0.0, 100.0, 1, 0.0, 0.02);
+    const auto p = measureLinearity(run.reference, run.device, 5.0, 5.0);
+    QVERIFY(std::abs(p.thd - 0.02) < 1e-9);
+    QVERIFY(std::abs(p.gain - 1.0) < 1e-9);
+  }
+
+  void fitUsesWholeCyclesAfterSettling() {
+    const Run run = harmonicRun(3.0, 2.0, 1.0, 0.0, 0.0, 20.0, 1);
+    const SineFit fit = fitSine(run.reference, 1.0 / 3.0, {4.0, false, 5, 0.0});
+    QCOMPARE(fit.cycles, 5.0);  // (20 - 4) / 3 = 5.33 -> 5 whole cycles
+    QVERIFY(std::abs(fit.end_s - fit.start_s - 15.0) < 1e-9);
+    QVERIFY_THROWS_EXCEPTION(Error, fitSine(run.reference, 1.0 / 3.0, {18.0, false, 5, 0.0}));
+  }
+
+  void tablePassFail() {
+    std::vector<LinearityPoint> points;
+    for (double k : {0.991, 0.995, 0.998, 1.004})
+      points.push_back({5.0, 5.0, k, 0.0, 0.0, 0.0, 5.0, 5.0 * k, false});
+    const auto pass = makeLinearityTable(points, 0.01);
+    QVERIFY(pass.pass);
+    QVERIFY(std::abs(pass.gainMean - 0.997) < 1e-12);
+    // Sample standard deviation of {0.991, 0.995, 0.998, 1.004}: sqrt(90e-6 / 3) = 0.0054772.
+    QVERIFY(std::abs(pass.gainStd - 0.0054772) < 1e-6);
+    const auto fail = makeLinearityTable(points, 0.006);
+    QVERIFY(!fail.pass);
+    QVERIFY(!fail.points[0].pass && fail.points[1].pass);
+  }
+
+  void multisineAgreesWithHarmonicTable_data() {
+    QTest::addColumn<double>("amplitude");
+    for (double a : kLinearityAmplitudes_deg)
+      QTest::newRow(qPrintable(QString("%1 deg").arg(a))) << a;
+  }
+  void multisineAgreesWithHarmonicTable() {
+    QFETCH(double, amplitude);
+    const double rate = 50.0;
+    const StandLimits limits;
+    const auto multi = throughSensor(
+        makeLinearityMultisine(kLinearityPeriods_s, amplitude, 2, 10.0, limits), rate);
+    // Settle 10 s after the 10 s ramp in; stop at the ramp out (2 x 210 s steady part).
+    const auto fast = measureMultisineLinearity(multi.reference, multi.device, kLinearityPeriods_s,
+                                                amplitude, {20.0, false, 5, 430.0});
+    QCOMPARE(fast.size(), kLinearityPeriods_s.size());
+    for (std::size_t k = 0; k < fast.size(); ++k) {
+      const double period = kLinearityPeriods_s[k];
+      const auto run =
+          throughSensor(makeHarmonicProgram(period, amplitude, 20, 10.0, limits), rate);
+      const double rampOut = 10.0 + 20.0 * period;
+      const auto slow =
+          measureLinearity(run.reference, run.device, period, amplitude, {20.0, false, 5, rampOut});
+      const auto h = kSensor.response(1.0 / period);
+      // The simulated sensor sees the samples joined linearly, whose gain is sinc^2(f / rate)
+      // (zero phase): the exact K is |H| sinc^2. Both variants against it: 5e-5 in K, 0.01 deg.
+      const double x = kPi / (period * rate), gain = std::abs(h) * std::pow(std::sin(x) / x, 2);
+      QVERIFY2(std::abs(slow.gain - gain) < 5e-5, qPrintable(QString::number(slow.gain - gain)));
+      QVERIFY2(std::abs(fast[k].gain - gain) < 5e-5,
+               qPrintable(QString::number(fast[k].gain - gain)));
+      QVERIFY(std::abs(slow.phase_deg - std::arg(h) * 180.0 / kPi) < 0.01);
+      QVERIFY(std::abs(fast[k].phase_deg - std::arg(h) * 180.0 / kPi) < 0.01);
+      QVERIFY(std::abs(fast[k].gain - slow.gain) < 1e-4);
+    }
+  }
+
+  void multisineProgramShape() {
+    const auto p = makeLinearityMultisine(kLinearityPeriods_s, 5.0, 2, 10.0, {});
+    QCOMPARE(commonPeriod(kLinearityPeriods_s), 210.0);
+    QCOMPARE(p.duration_s, 2 * 210.0 + 20.0);
+    QVERIFY(std::abs(p.fidelity.peakAngle_deg - 5.0) < 0.01);  // the peak is the run's amplitude
+    QVERIFY_THROWS_EXCEPTION(Error, commonPeriod({3.001, 7.003}));  // LCM 21016 s
+    StandLimits small;
+    small.maxAngle_deg = 4.0;
+    QVERIFY_THROWS_EXCEPTION(Error,
+                             makeLinearityMultisine(kLinearityPeriods_s, 5.0, 2, 10.0, small));
+    QVERIFY_THROWS_EXCEPTION(Error, makeHarmonicProgram(3.0, 5.0, 10, 5.0, small));
+  }
+};
+
+QTEST_APPLESS_MAIN(TestLinearity)
+#include "tst_linearity.moc"
