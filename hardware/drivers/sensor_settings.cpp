@@ -1,0 +1,58 @@
+#include "drivers/sensor_settings.h"
+
+#include "dsp/error.h"
+
+namespace rb::hw {
+
+QStringList formatChoices() {
+  QStringList names;
+  for (auto f : allFormats()) names << QString::fromStdString(formatName(f));
+  return names;
+}
+
+SettingsSchema formatSettings(const QString& defaultFormat) {
+  using T = SettingType;
+  return {
+      {"format", "Output format", T::Choice, defaultFormat, formatChoices(), "", 0, 0, "docs/sensor-formats.md"},
+      {"swap_axes", "Swap roll and pitch", T::Bool, false, {}, "", 0, 0, "sensor mounted turned by 90 deg"},
+      {"invert_roll", "Invert roll", T::Bool, false, {}, "", 0, 0, "sensor mounted facing aft"},
+      {"invert_pitch", "Invert pitch", T::Bool, false, {}, "", 0, 0, ""},
+      {"roll_offset", "Roll mounting offset", T::Real, 0.0, {}, "deg", -90, 90, "subtracted from roll"},
+      {"pitch_offset", "Pitch mounting offset", T::Real, 0.0, {}, "deg", -90, 90, "subtracted from pitch"},
+      {"require_checksum", "Require NMEA checksums", T::Bool, true, {}, "", 0, 0, ""},
+      {"ascii_separator", "ASCII separator", T::Choice, ",", {",", ";", " ", "\t"}, "", 0, 0, ""},
+      {"ascii_roll_column", "ASCII roll column", T::Integer, 0, {}, "", 0, 63, "0-based"},
+      {"ascii_pitch_column", "ASCII pitch column", T::Integer, 1, {}, "", -1, 63, "-1: none"},
+      {"ascii_scale", "ASCII scale to degrees", T::Real, 1.0, {}, "", 0, 0, ""},
+      {"xdr_roll_name", "XDR roll transducer", T::Text, "ROLL|HEEL", {}, "", 0, 0, "names separated by |"},
+      {"xdr_pitch_name", "XDR pitch transducer", T::Text, "PITCH|TRIM", {}, "", 0, 0, "names separated by |"},
+  };
+}
+
+SensorFormat formatFrom(const QVariantMap& s) {
+  const auto f = parseFormatName(s.value("format").toString().toStdString());
+  if (!f) throw Error("sensor format '" + s.value("format").toString().toStdString() + "' is unknown");
+  return *f;
+}
+
+ParserOptions parserOptionsFrom(const QVariantMap& s) {
+  ParserOptions o;
+  o.format = formatFrom(s);
+  o.axes.swapRollPitch = s.value("swap_axes").toBool();
+  o.axes.invertRoll = s.value("invert_roll").toBool();
+  o.axes.invertPitch = s.value("invert_pitch").toBool();
+  o.axes.rollOffset_deg = s.value("roll_offset").toDouble();
+  o.axes.pitchOffset_deg = s.value("pitch_offset").toDouble();
+  o.requireChecksum = s.value("require_checksum", true).toBool();
+  const QString sep = s.value("ascii_separator", ",").toString();
+  o.ascii.separator = sep.isEmpty() ? ',' : sep.at(0).toLatin1();
+  o.ascii.rollColumn = s.value("ascii_roll_column", 0).toInt();
+  o.ascii.pitchColumn = s.value("ascii_pitch_column", 1).toInt();
+  o.ascii.scale = s.value("ascii_scale", 1.0).toDouble();
+  if (o.ascii.scale == 0) throw Error("setting 'ascii_scale': must not be zero");
+  o.xdrRollName = s.value("xdr_roll_name", "ROLL|HEEL").toString().toStdString();
+  o.xdrPitchName = s.value("xdr_pitch_name", "PITCH|TRIM").toString().toStdString();
+  return o;
+}
+
+}  // namespace rb::hw

@@ -1,0 +1,109 @@
+#include "drivers/sim_sensor.h"
+
+#include <cmath>
+
+#include "drivers/sensor_settings.h"
+#include "frames/frame_encoder.h"
+#include "timing/host_clock.h"
+
+namespace rb::hw {
+
+SimSensor::SimSensor(QObject* parent) : AngleSensor(parent) {
+  timer_.setTimerType(Qt::PreciseTimer);
+  timer_.setInterval(1);
+  connect(&timer_, &QTimer::timeout, this, &SimSensor::tick);
+}
+
+SimSensor::~SimSensor() = default;
+
+SettingsSchema SimSensor::settingsSchema() const {
+  using T = SettingType;
+  QStringList presets;
+  for (const auto& n : sensorPresetNames()) presets << QString::fromStdString(n);
+  const auto p = sensorPreset("inclinometer");
+  SettingsSchema s{
+      {"preset", "Preset", T::Choice, "inclinometer", presets, "", 0, 0, "the values below override it when set"},
+      {"speed", "Time compression", T::Real, 1.0, {}, "x", 0.01, 1000, ""},
+      {"rate", "Output rate", T::Real, p.rate_hz, {}, "Hz", 0.1, 10000, ""},
+      {"gain", "Gain", T::Real, QVariant(), {}, "", 0, 0, ""},
+      {"lag_order", "Lag order", T::Choice, QVariant(), {"0", "1", "2"}, "", 0, 0, ""},
+      {"bandwidth", "Bandwidth", T::Real, QVariant(), {}, "Hz", 0, 0, ""},
+      {"latency", "Latency", T::Real, QVariant(), {}, "s", 0, 0, ""},
+      {"noise", "White noise", T::Real, QVariant(), {}, "deg", 0, 0, "sigma per sample"},
+      {"drift", "Bias drift", T::Real, QVariant(), {}, "deg/s", 0, 0, ""},
+      {"random_walk", "Bias random walk", T::Real, QVariant(), {}, "deg/sqrt(s)", 0, 0, ""},
+      {"resolution", "Resolution", T::Real, QVariant(), {}, "deg", 0, 0, ""},
+      {"seed", "Noise seed", T::Integer, 1, {}, "", 0, 0, ""},
+  };
+  return s + formatSettings("tss1");
+}
+
+SensorModelParams SimSensor::modelParams() const {
+  const auto s = settings();
+  SensorModelParams p = sensorPreset(s["preset"].toString().toStdString());
+  auto take = [&](const char* key, double& out) {
+    if (s.value(key).isValid() && !s.value(key).toString().isEmpty()) out = s.value(key).toDouble();
+  };
+  take("gain", p.gain), take("bandwidth", p.bandwidth_hz), take("latency", p.latency_s), take("noise", p.noise_deg);
+  take("drift", p.biasDrift_dps), take("random_walk", p.randomWalk_deg_rtHz), take("resolution", p.resolution_deg);
+  if (s.value("lag_order").isValid() && !s.value("lag_order").toString().isEmpty()) p.lagOrder = s["lag_order"].toInt();
+  p.rate_hz = s["rate"].toDouble();
+  p.seed = s["seed"].toUInt();
+  return p;
+}
+
+double SimSensor::nominalRate_hz() const { return settings().value("rate").toDouble(); }
+
+QString SimSensor::description() const {
+  return "simulated " + settings().value("preset").toString() + " (" + settings().value("format").toString().toUpper() +
+         ", " + settings().value("rate").toString() + " Hz)";
+}
+
+void SimSensor::open() {
+  model_ = std::make_unique<SensorModel>(modelParams());
+  reader_ = std::make_unique<FrameReader>(parserOptionsFrom(settings()));
+  speed_ = settings()["speed"].toDouble();
+  hostStart_ = hostNow_s();
+  simTime_ = nextSample_ = 0.0;
+  index_ = 0;
+  counters_ = {};
+  timer_.start();
+  setLinkState(LinkState::Open);
+  emit opened(true, description());
+}
+
+void SimSensor::close() {
+  timer_.stop();
+  if (linkState() == LinkState::Open) setLinkState(LinkState::Closed);
+}
+
+// The model steps on device time; each output instant is encoded in the chosen format and
+// parsed back, as a serial sensor's frame would be.
+void SimSensor::tick() {
+  const double target = (hostNow_s() - hostStart_) * speed_;
+  const double step = model_->internalStep_s(), period = 1.0 / model_->params().rate_hz;
+  const EncodeOptions encode{reader_->options().format, reader_->options().ascii, false};
+  auto block = std::make_shared<SensorBlock>();
+  for (int n = 0; simTime_ + step <= target && n < 200000; ++n) {
+    simTime_ += step;
+    const double host = hostStart_ + simTime_ / speed_;
+    model_->advance(source_ ? source_->angleAt(host) : 0.0, step);
+    if (simTime_ + 1e-12 < nextSample_) continue;
+    nextSample_ += period;
+    SensorFrame f;
+    f.roll_deg = model_->output();
+    f.pitch_deg = 0.0;
+    reader_->feed(encodeSensorFrame(f, encode, std::fmod(simTime_, 86400.0)), [&](const SensorFrame& parsed, std::size_t) {
+      block->samples.push_back({host, hostNow_s(), parsed.roll_deg, parsed.pitch_deg, parsed.heading_deg, parsed.heave_m, index_});
+    });
+    ++index_;
+  }
+  const auto& c = reader_->counters();
+  counters_ = {c.good, c.bad, 0, c.ignored};
+  if (!block->samples.empty()) {
+    emit samplesReady(std::move(block));
+    emit countersChanged();
+  }
+}
+
+}  // namespace rb::hw

@@ -1,0 +1,44 @@
+#pragma once
+// SimSensor: an in-process sensor over SensorModel (gain, lag, latency, noise, drift, random walk,
+// quantisation, output rate), sitting on a MotionSource (a SimStand) or at rest. Samples go
+// through the chosen output format's encoder and parser, so their resolution is the format's.
+// Settings: preset, rate, gain, lag_order, bandwidth, latency, noise, drift, random_walk,
+// resolution, format, speed, seed.
+#include <QTimer>
+#include <memory>
+
+#include "drivers/angle_sensor.h"
+#include "frames/frame_reader.h"
+#include "sim/motion_source.h"
+#include "sim/sensor_model.h"
+
+namespace rb::hw {
+
+class SimSensor : public AngleSensor {
+  Q_OBJECT
+ public:
+  explicit SimSensor(QObject* parent = nullptr);
+  ~SimSensor() override;
+  QString kind() const override { return "sim"; }
+  SettingsSchema settingsSchema() const override;
+  double nominalRate_hz() const override;
+  QString description() const override;
+  // Not owned; must outlive the sensor. nullptr: the sensor is at rest (angle 0).
+  void setMotionSource(const MotionSource* source) { source_ = source; }
+
+ public slots:
+  void open() override;
+  void close() override;
+
+ private:
+  void tick();
+  SensorModelParams modelParams() const;
+  const MotionSource* source_ = nullptr;
+  std::unique_ptr<SensorModel> model_;
+  std::unique_ptr<FrameReader> reader_;
+  QTimer timer_{this};  // a child: it moves with the object
+  double speed_ = 1.0, hostStart_ = 0.0, simTime_ = 0.0, nextSample_ = 0.0;
+  std::uint64_t index_ = 0;
+};
+
+}  // namespace rb::hw

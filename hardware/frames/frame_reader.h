@@ -1,0 +1,52 @@
+#pragma once
+// Framing of a byte stream into lines and frames. Bytes may arrive split anywhere; feeding a
+// stream byte by byte or in one write gives the same frames. Over-long lines, binary garbage and
+// bad frames are counted and skipped.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <string_view>
+
+#include "frames/sensor_frame.h"
+
+namespace rb::hw {
+
+// Splits on LF (a CR before it is dropped); a line longer than maxLine is discarded whole.
+class LineFramer {
+ public:
+  explicit LineFramer(std::size_t maxLine = 512) : maxLine_(maxLine) {}
+  // Calls onLine for every complete line; returns the number of lines discarded as too long.
+  std::size_t feed(std::string_view bytes, const std::function<void(std::string_view)>& onLine);
+  void reset();
+
+ private:
+  std::size_t maxLine_;
+  std::string pending_;
+  bool overflow_ = false;
+};
+
+struct FrameCounters {
+  std::uint64_t good = 0;     // frames decoded
+  std::uint64_t bad = 0;      // frames rejected: checksum, length, characters, fields
+  std::uint64_t ignored = 0;  // other sentences of a mixed stream, comments, empty lines
+  std::uint64_t bytes = 0;
+};
+
+// Lines -> frames. `lineBytes` of the callback is the frame's length on the wire (with CR LF),
+// for the transport-latency correction.
+class FrameReader {
+ public:
+  using FrameHandler = std::function<void(const SensorFrame&, std::size_t lineBytes)>;
+  explicit FrameReader(ParserOptions options) : options_(std::move(options)) {}
+  void feed(std::string_view bytes, const FrameHandler& onFrame);
+  const FrameCounters& counters() const { return counters_; }
+  const ParserOptions& options() const { return options_; }
+  void reset();
+
+ private:
+  ParserOptions options_;
+  LineFramer framer_;
+  FrameCounters counters_;
+};
+
+}  // namespace rb::hw

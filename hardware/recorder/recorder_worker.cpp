@@ -1,0 +1,142 @@
+#include "recorder/recorder_worker.h"
+
+#include "stand/stand_wire.h"
+#include "timing/host_clock.h"
+
+namespace rb::hw {
+namespace {
+
+constexpr int kLiveInterval_ms = 40;     // live blocks and progress at 25 Hz
+constexpr double kSettle_s = 0.2;        // device seconds recorded after the program ends
+
+}  // namespace
+
+RecorderWorker::RecorderWorker(std::unique_ptr<Stand> stand, std::unique_ptr<AngleSensor> sensor,
+                               std::unique_ptr<RecordSink> sink)
+    : stand_(std::move(stand)), sensor_(std::move(sensor)), sink_(std::move(sink)) {
+  healthTimer_.setInterval(kLiveInterval_ms);
+  connect(&healthTimer_, &QTimer::timeout, this, &RecorderWorker::onHealthTick);
+}
+
+RecorderWorker::~RecorderWorker() = default;
+
+void RecorderWorker::shutdown() {
+  if (phase_ != Phase::Idle && phase_ != Phase::Done) {
+    if (stand_->state() == StandState::Running) stand_->stop();
+    finish(RunOutcome::Interrupted, "the recorder was closed during the test");
+  }
+  sensor_->close();
+  stand_->close();
+}
+
+double RecorderWorker::deviceNow() const { return recordTime(hostNow_s()); }
+
+QString RecorderWorker::phaseName() const {
+  static const char* names[] = {"idle", "opening", "uploading", "pre-roll", "running", "finishing", "stopping", "done"};
+  return names[static_cast<int>(phase_)];
+}
+
+void RecorderWorker::start(const RecorderConfig& config) {
+  if (phase_ != Phase::Idle) return;
+  config_ = config;
+  progress_ = {};
+  progress_.duration_s = config.program.duration_s;
+  live_ = std::make_shared<LiveBlock>();
+  connectDrivers();
+  phase_ = Phase::Opening;
+  recordStart_ = hostNow_s();
+  stand_->open();
+  sensor_->open();
+  healthTimer_.start();
+}
+
+void RecorderWorker::connectDrivers() {
+  connect(stand_.get(), &Stand::opened, this, &RecorderWorker::onOpened);
+  connect(sensor_.get(), &AngleSensor::opened, this, &RecorderWorker::onOpened);
+  connect(stand_.get(), &Stand::programUploaded, this, &RecorderWorker::onUploaded);
+  connect(stand_.get(), &Stand::eventReceived, this, &RecorderWorker::onStandEvent);
+  connect(stand_.get(), &Stand::feedbackReady, this, &RecorderWorker::onFeedback);
+  connect(sensor_.get(), &AngleSensor::samplesReady, this, &RecorderWorker::onSamples);
+  connect(stand_.get(), &Stand::linkLost, this, [this](const QString& why) { fault("link", "stand link lost: " + why); });
+  connect(sensor_.get(), &AngleSensor::linkLost, this, [this](const QString& why) { fault("link", "sensor link lost: " + why); });
+  connect(stand_.get(), &Stand::commandFailed, this, [this](const QString& why) {
+    if (phase_ == Phase::Running || phase_ == Phase::PreRoll) fault("stand", why);
+    else note("stand", why);
+  });
+}
+
+void RecorderWorker::onOpened(bool ok, const QString& message) {
+  if (phase_ != Phase::Opening) return;
+  if (!ok) return finish(RunOutcome::Failed, message);
+  note("open", message);
+  if (++openedCount_ < 2) return;
+  phase_ = Phase::Uploading;
+  stand_->uploadProgram(config_.program);
+}
+
+void RecorderWorker::onUploaded(bool ok, const QString& message) {
+  if (phase_ != Phase::Uploading) return;
+  if (!ok) return finish(RunOutcome::Failed, message);
+  beginRecording();
+}
+
+void RecorderWorker::beginRecording() {
+  RunHeader h;
+  h.startedUtc = QDateTime::currentDateTimeUtc();
+  h.standDescription = stand_->description();
+  h.sensorDescription = sensor_->description();
+  h.standIdentity = stand_->identity();
+  h.standLimits = stand_->limits().value_or(program::StandLimits{});
+  h.program = config_.program;
+  h.sensorFormat = sensor_->kind() == "sim" ? "sim" : sensor_->settings().value("format").toString();
+  h.sensorRate_hz = sensor_->nominalRate_hz();
+  h.feedbackRate_hz = config_.feedbackRate_hz;
+  h.speed = config_.speed;
+  h.runStart_s = config_.preRoll_s;
+  h.standSettings = stand_->settings();
+  h.sensorSettings = sensor_->settings();
+  recordStart_ = hostNow_s();
+  runStartRecord_ = config_.preRoll_s;
+  lastSensorSample_ = 0;
+  sink_->begin(h);
+  stand_->setFeedbackRate(config_.feedbackRate_hz);
+  phase_ = Phase::PreRoll;
+}
+
+void RecorderWorker::onStandEvent(int code, const QString& text) {
+  note("stand", QString("#E,%1,%2").arg(code).arg(text));
+  if (code == wire::kRunFinished && phase_ == Phase::Running) {
+    phase_ = Phase::Finishing;
+    phaseDeadline_ = deviceNow() + kSettle_s;
+  } else if (code == wire::kStopped && phase_ == Phase::Stopping) {
+    finish(RunOutcome::Interrupted, faultReason_);
+  } else if (code == wire::kLimitHit || code == wire::kFault || code == wire::kWatchdog || code == wire::kEmergencyStop) {
+    fault("stand", text);
+  }
+}
+
+void RecorderWorker::onFeedback(const FeedbackBlockPtr& block) {
+  if (phase_ < Phase::PreRoll || phase_ == Phase::Done) return;
+  std::vector<FeedbackSample> samples = block->samples;
+  for (auto& s : samples) s.t_s = recordTime(s.t_s), s.arrival_s = recordTime(s.arrival_s);
+  progress_.referenceSamples += samples.size();
+  progress_.feedbackGaps += block->seqGaps;
+  if (block->seqGaps) note("health", QString("%1 feedback line(s) lost").arg(block->seqGaps));
+  if (!samples.empty()) progress_.lastReference_deg = samples.back().angle_deg;
+  sink_->appendReference(samples);
+  live_->reference.insert(live_->reference.end(), samples.begin(), samples.end());
+}
+
+void RecorderWorker::onSamples(const SensorBlockPtr& block) {
+  if (phase_ < Phase::PreRoll || phase_ == Phase::Done) return;
+  std::vector<SensorSample> samples = block->samples;
+  for (auto& s : samples) s.t_s = recordTime(s.t_s), s.arrival_s = recordTime(s.arrival_s);
+  progress_.deviceSamples += samples.size();
+  progress_.sensor = sensor_->counters();
+  lastSensorSample_ = deviceNow();
+  if (!samples.empty()) progress_.lastDevice_deg = samples.back().roll_deg;
+  sink_->appendDevice(samples);
+  live_->device.insert(live_->device.end(), samples.begin(), samples.end());
+}
+
+}  // namespace rb::hw

@@ -1,0 +1,59 @@
+#pragma once
+// The recorder's state machine, on the recorder's worker thread (internal to recorder.cpp).
+#include <QObject>
+#include <QTimer>
+#include <memory>
+
+#include "recorder/recorder.h"
+
+namespace rb::hw {
+
+class RecorderWorker : public QObject {
+  Q_OBJECT
+ public:
+  RecorderWorker(std::unique_ptr<Stand> stand, std::unique_ptr<AngleSensor> sensor, std::unique_ptr<RecordSink> sink);
+  ~RecorderWorker() override;
+  void start(const RecorderConfig& config);
+  void abort(const QString& reason) { fault("abort", reason); }
+  void shutdown();
+
+ signals:
+  void progress(const rb::hw::RecorderProgress& progress);
+  void liveData(rb::hw::LiveBlockPtr block);
+  void healthEvent(const rb::hw::RunEvent& event);
+  void finished(const rb::hw::RecorderResult& result);
+
+ private:
+  enum class Phase { Idle, Opening, Uploading, PreRoll, Running, Finishing, Stopping, Done };
+  void connectDrivers();
+  void onOpened(bool ok, const QString& message);
+  void onUploaded(bool ok, const QString& message);
+  void beginRecording();
+  void onStandEvent(int code, const QString& text);
+  void onFeedback(const FeedbackBlockPtr& block);
+  void onSamples(const SensorBlockPtr& block);
+  void onHealthTick();
+  void fault(const QString& kind, const QString& reason);
+  void finish(RunOutcome outcome, const QString& reason);
+  void note(const QString& kind, const QString& text);
+  double recordTime(double host_s) const { return (host_s - recordStart_) * config_.speed; }
+  double deviceNow() const;
+  QString phaseName() const;
+  void flushLive();
+
+  std::unique_ptr<Stand> stand_;
+  std::unique_ptr<AngleSensor> sensor_;
+  std::unique_ptr<RecordSink> sink_;
+  RecorderConfig config_;
+  Phase phase_ = Phase::Idle;
+  int openedCount_ = 0;
+  double recordStart_ = 0, runStartRecord_ = 0, phaseDeadline_ = 0, lastSensorSample_ = 0;
+  double lastCheckpoint_ = 0, rateWindowStart_ = 0, lastLive_ = 0;
+  std::uint64_t rateDevice0_ = 0, rateReference0_ = 0;
+  RecorderProgress progress_;
+  QString faultReason_;
+  QTimer healthTimer_{this};  // a child: it moves with the worker
+  std::shared_ptr<LiveBlock> live_;
+};
+
+}  // namespace rb::hw

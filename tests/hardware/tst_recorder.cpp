@@ -1,0 +1,131 @@
+// The recorder end to end: a link lost mid-run over pseudo-terminals, and a simulated test.
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include "dsp/record_analysis.h"
+#include "drivers/driver_factory.h"
+#include "emulator/device_emulator.h"
+#include "pty_support.h"
+#include "recorder/journal_sink.h"
+#include "recorder/recorder.h"
+#include "recorder/session_sink.h"
+#include "session/session_reader.h"
+
+using namespace rb::hw;
+
+namespace {
+
+RecorderResult record(std::unique_ptr<Stand> stand, std::unique_ptr<AngleSensor> sensor, const QString& path,
+                      const RecorderConfig& config, int timeout_ms) {
+  Recorder recorder(std::move(stand), std::move(sensor), std::make_unique<JournalSink>(path));
+  QSignalSpy finished(&recorder, &Recorder::finished);
+  QSignalSpy live(&recorder, &Recorder::liveData);
+  recorder.start(config);
+  if (!finished.wait(timeout_ms)) return {RunOutcome::Failed, "timeout", {}, {}};
+  // Live blocks: immutable snapshots at <= 25 Hz (>= 40 ms apart on the host clock).
+  for (qsizetype i = 1; i < live.size(); ++i) {
+    const auto a = live[i - 1].first().value<LiveBlockPtr>(), b = live[i].first().value<LiveBlockPtr>();
+    if (b->progress.phase != "done" && b->created_s - a->created_s < 0.040) return {RunOutcome::Failed, "live too fast", {}, {}};
+  }
+  return finished.first().first().value<RecorderResult>();
+}
+
+}  // namespace
+
+class TestRecorder : public QObject {
+  Q_OBJECT
+ private slots:
+  void sensorLinkLossStopsTheStand();
+  void simulatedInclinometerTest();
+  void abortedRunIsAnInterruptedSession();
+};
+
+// The sensor's pty closes 2 s into the run: the stand gets STOP within 200 ms of the loss
+// (measured on the emulator's device clock), the journal keeps both streams and says interrupted.
+void TestRecorder::sensorLinkLossStopsTheStand() {
+  EmulatorOptions o;
+  o.sensorFormat = SensorFormat::Psxn23;
+  o.sensorRate_hz = 100;
+  o.faults.disconnectSensorAt_s = 2.0;
+  DeviceEmulator emulator(o);
+  emulator.start();
+  QTemporaryDir dir;
+  const QString path = dir.filePath("loss.rbj");
+  RecorderConfig config;
+  config.program = test::rollProgram(8, 1);
+  config.preRoll_s = 0.3;
+  const auto result = record(makeStand(emulator.standPath()), makeSensor(emulator.sensorPath(), "psxn23", {{"rate", 100}}),
+                             path, config, 20000);
+  QVERIFY2(result.outcome == RunOutcome::Interrupted, qPrintable(result.reason));
+  QVERIFY2(result.reason.contains("sensor link lost"), qPrintable(result.reason));
+  const auto& s = emulator.stats();
+  QVERIFY(s.stopAfterDisconnect_s.has_value());
+  QVERIFY2(*s.stopAfterDisconnect_s <= 0.2, qPrintable(QString::number(*s.stopAfterDisconnect_s)));
+  const auto journal = readJournal(path);
+  QVERIFY(journal.damage.isEmpty());
+  QCOMPARE(int(journal.outcome.value_or(RunOutcome::Completed)), int(RunOutcome::Interrupted));
+  QVERIFY(journal.device.size() >= 200);      // 2.3 s at 100 Hz before the loss
+  QVERIFY(journal.reference.size() >= 230);   // feedback goes on until the stand is at rest
+  QVERIFY(journal.reference.back().t_s > journal.device.back().t_s);
+  QCOMPARE(journal.header["program"].toObject()["duration_s"].toDouble(), 8.0);
+}
+
+// SimStand + SimSensor ("inclinometer" preset) through the recorder at 20x; the journal's two
+// streams analysed: the error RMS is a few tenths of a degree, as for the paper's inclinometer
+// (sigma = 0.36 deg). Expected for this program from the preset's lag + latency: the motion's
+// rate RMS (2 pi f A / sqrt 2 summed) times (tau + latency) ~ 0.3 deg; accepted 0.15 .. 0.6.
+void TestRecorder::simulatedInclinometerTest() {
+  QTemporaryDir dir;
+  const QString path = dir.filePath("sim.rbj");
+  RecorderConfig config;
+  config.program = test::rollProgram(120, 5);
+  config.speed = 20;
+  config.feedbackRate_hz = 100;
+  auto stand = makeStand("sim", {{"speed", 20}});
+  auto sensor = makeSensor("sim", "tss1", {{"speed", 20}, {"preset", "inclinometer"}});
+  attachSimSensor(*sensor, *stand);
+  const auto result = record(std::move(stand), std::move(sensor), path, config, 30000);
+  QVERIFY2(result.outcome == RunOutcome::Completed, qPrintable(result.reason));
+  const auto journal = readJournal(path);
+  rb::dsp::TimedSeries ref, dev;
+  for (const auto& r : journal.reference) ref.time_s.push_back(r.t_s), ref.value.push_back(r.angle_deg);
+  for (const auto& d : journal.device) dev.time_s.push_back(d.t_s), dev.value.push_back(d.roll_deg);
+  QVERIFY(dev.size() > 11000);  // 120.5 s at 100 Hz
+  const auto a = rb::dsp::analyzeRecords(ref, dev, {}, {});
+  QVERIFY2(a.result.errorRms_deg > 0.15 && a.result.errorRms_deg < 0.6, qPrintable(QString::number(a.result.errorRms_deg)));
+}
+
+// Into a .rbsession: stopped by the operator 3 s into the run, the session keeps both streams
+// and reads back as interrupted with the reason.
+void TestRecorder::abortedRunIsAnInterruptedSession() {
+  QTemporaryDir dir;
+  const QString path = dir.filePath("abort.rbsession");
+  RecorderConfig config;
+  config.program = test::rollProgram(60, 3);
+  config.speed = 10;
+  auto stand = makeStand("sim", {{"speed", 10}});
+  auto sensor = makeSensor("sim", "psxn23", {{"speed", 10}, {"rate", 100}});
+  attachSimSensor(*sensor, *stand);
+  {
+    Recorder recorder(std::move(stand), std::move(sensor), std::make_unique<SessionSink>(path));
+    QSignalSpy finished(&recorder, &Recorder::finished);
+    connect(&recorder, &Recorder::progress, &recorder, [&](const RecorderProgress& p) {
+      if (p.runTime_s > 3.0 && p.phase == "running") recorder.abort("operator stop");
+    });
+    recorder.start(config);
+    QVERIFY(finished.wait(20000));
+    QCOMPARE(int(finished.first().first().value<RecorderResult>().outcome), int(RunOutcome::Interrupted));
+  }
+  rb::session::SessionReader reader(path);
+  const auto run = reader.lastRun(rb::session::RunKind::Dynamic);
+  QVERIFY(run.has_value());
+  QCOMPARE(int(run->status), int(rb::session::RunStatus::Interrupted));
+  const auto ref = reader.readStream(reader.streamByRole(rb::session::StreamRole::Reference)->id);
+  const auto dev = reader.readStream(reader.streamByRole(rb::session::StreamRole::Device)->id);
+  QVERIFY(ref.size() >= 300);  // 0.5 s pre-roll + 3 s run at 100 Hz, then the stop ramp
+  QVERIFY(dev.size() >= 300);
+}
+
+QTEST_MAIN(TestRecorder)
+#include "tst_recorder.moc"
