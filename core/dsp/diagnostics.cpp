@@ -48,8 +48,10 @@ Diagnostics diagnose(const Spectrum& psd, double totalVariance, const AnalysisOp
   if (!(totalVariance > 0)) return out;
   const double nyquist = psd.frequency_hz.back();
   const double noiseFrom = options.workingBand ? options.workingBand->high_hz : options.noiseCutoff_hz;
-  out.driftShare = bandArea(psd, {0.0, options.driftCutoff_hz}) / totalVariance;
-  out.hfNoiseShare = noiseFrom < nyquist ? bandArea(psd, {noiseFrom, nyquist}) / totalVariance : 0.0;
+  // Clamped: the Tukey-Hanning window's negative side lobes can make a band's area negative.
+  auto share = [&](Band b) { return std::clamp(bandArea(psd, b) / totalVariance, 0.0, 1.0); };
+  out.driftShare = share({0.0, options.driftCutoff_hz});
+  out.hfNoiseShare = noiseFrom < nyquist ? share({noiseFrom, nyquist}) : 0.0;
   if (out.driftShare > options.flagShare) out.flags.push_back("low-frequency drift");
   if (out.hfNoiseShare > options.flagShare) out.flags.push_back("high-frequency noise");
   out.peaks = findErrorPeaks(psd, totalVariance);

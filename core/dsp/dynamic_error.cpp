@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "dsp/correlation.h"
@@ -42,9 +43,11 @@ std::vector<double> centred(std::span<const double> v, double m) {
 
 std::size_t resolveMaxLag(std::size_t n, double fs, const AnalysisOptions& o) {
   if (!o.maxLag_s) return chooseMaxLag(n, fs, o.lowestFrequency_hz);
-  if (!(*o.maxLag_s > 0)) throw Error("analyzeDynamicError(): maximum lag must be positive");
-  const auto m = static_cast<std::size_t>(std::llround(*o.maxLag_s * fs));
-  return std::clamp<std::size_t>(m, 1, n - 1);
+  if (!(*o.maxLag_s > 0) || !std::isfinite(*o.maxLag_s))
+    throw Error("analyzeDynamicError(): maximum lag must be positive and finite");
+  // Clipped as a double: an override longer than the record overflows every integer type.
+  const double m = std::clamp(std::round(*o.maxLag_s * fs), 1.0, static_cast<double>(n - 1));
+  return static_cast<std::size_t>(m);
 }
 
 // nu = N R(0)^2 / sum_{|k|<=M} R(k)^2: Bartlett's variance of the sample variance of a
@@ -55,6 +58,17 @@ double equivalentDegreesOfFreedom(const std::vector<double>& re, std::size_t n) 
   if (!(sum > 0)) return static_cast<double>(n);
   return std::clamp(static_cast<double>(n) * re[0] * re[0] / sum, 1.0, static_cast<double>(n));
 }
+
+// Eq. (2) cancels correlations of size R_x(0) + R_y(0), and centring leaves rounding of the
+// means' size: a remainder below a few hundred ulps of these is rounding, not error (a pure-bias
+// device), and taken as zero so that it gives no NaN interval and no spurious shares or flags.
+double roundingLevel(const CorrelationSet& c, double meanX, double meanY) {
+  constexpr double ulps = 256.0 * std::numeric_limits<double>::epsilon();
+  const double centring = ulps * (std::fabs(meanX) + std::fabs(meanY));
+  return ulps * (c.rx[0] + c.ry[0]) + centring * centring;
+}
+
+double shareOf(double area, double total) { return std::clamp(area / total, 0.0, 1.0); }
 
 void setConfidenceInterval(AnalysisResult& r, double confidence) {
   const double alpha = 1.0 - confidence;
@@ -69,12 +83,17 @@ void setBand(AnalysisResult& r, const AnalysisOptions& o) {
   const Band b = *o.workingBand;
   if (!(b.high_hz > b.low_hz) || b.low_hz < 0)
     throw Error("analyzeDynamicError(): working band needs 0 <= low < high");
+  if (!(b.low_hz < r.sampleRate_hz / 2.0))
+    throw Error("analyzeDynamicError(): working band starts at or above fs/2");
   r.band = b;
-  r.bandVariance_deg2 = bandArea(r.psd, b);
+  // The Tukey-Hanning spectral window has negative side lobes: a band's area may dip below
+  // zero next to a strong line, but a variance cannot.
+  r.bandVariance_deg2 = std::max(0.0, bandArea(r.psd, b));
   r.bandRms_deg = std::sqrt(r.bandVariance_deg2);
   if (r.errorVariance_deg2 > 0) {
-    r.shareBelowBand = bandArea(r.psd, {0.0, b.low_hz}) / r.errorVariance_deg2;
-    r.shareAboveBand = bandArea(r.psd, {b.high_hz, r.sampleRate_hz / 2.0}) / r.errorVariance_deg2;
+    r.shareBelowBand = shareOf(bandArea(r.psd, {0.0, b.low_hz}), r.errorVariance_deg2);
+    const double above = bandArea(r.psd, {b.high_hz, r.sampleRate_hz / 2.0});
+    r.shareAboveBand = shareOf(above, r.errorVariance_deg2);
   }
 }
 
@@ -121,6 +140,8 @@ void setSpectralCrossChecks(AnalysisResult& r, std::span<const double> x0, std::
 
 std::size_t chooseMaxLag(std::size_t samples, double sampleRateHz, double lowestFrequencyHz) {
   if (samples < 2) throw Error("chooseMaxLag(): needs at least 2 samples");
+  if (!(lowestFrequencyHz > 0) || !std::isfinite(lowestFrequencyHz))  // NaN would reach a cast
+    throw Error("chooseMaxLag(): lowest frequency of interest must be positive and finite");
   const double byResolution = std::ceil(2.0 * sampleRateHz / std::max(lowestFrequencyHz, 1e-6));
   const std::size_t byStability = samples / 10;
   auto m = static_cast<std::size_t>(std::min(byResolution, static_cast<double>(byStability)));
@@ -137,6 +158,8 @@ AnalysisResult analyzeDynamicError(std::span<const double> x, std::span<const do
   if (o.calibration) {
     if (!(o.calibration->scale != 0) || !std::isfinite(o.calibration->scale))
       throw Error("analyzeDynamicError(): calibration scale must be finite and non-zero");
+    if (!std::isfinite(o.calibration->offset_deg))
+      throw Error("analyzeDynamicError(): calibration offset must be finite");
     for (double& v : y) v = (v - o.calibration->offset_deg) / o.calibration->scale;
   }
 
@@ -160,7 +183,8 @@ AnalysisResult analyzeDynamicError(std::span<const double> x, std::span<const do
 
   r.psd = blackmanTukeyPsd(r.errorCorrelation, fs, o.window);
   r.errorVariance_deg2 = totalArea(r.psd);
-  r.errorRms_deg = std::sqrt(std::max(0.0, r.errorVariance_deg2));
+  if (r.errorVariance_deg2 <= roundingLevel(c, mean(x), mean(y))) r.errorVariance_deg2 = 0.0;
+  r.errorRms_deg = std::sqrt(r.errorVariance_deg2);
   r.sampleRms_deg = std::sqrt(variance(e));
   r.degreesOfFreedom = equivalentDegreesOfFreedom(r.errorCorrelation, x.size());
   setConfidenceInterval(r, o.confidence);

@@ -9,6 +9,10 @@
 namespace rb::dsp {
 namespace {
 
+// A day at 1 kHz and then some: a longer grid is a corrupt time column, not a record, and would
+// only end in an allocation failure (or, beyond 2^64, an undefined conversion).
+constexpr double kMaxGridSamples = 1e8;
+
 void checkRecord(const TimedSeries& r, const char* name) {
   if (r.time_s.size() != r.value.size())
     throw Error(std::string("alignRecords(): ") + name + " record has unequal time and value counts");
@@ -82,7 +86,14 @@ AlignedPair alignRecords(const TimedSeries& reference, const TimedSeries& device
         << device.time_s.back() << " s)";
     throw Error(msg.str());
   }
-  const auto count = static_cast<std::size_t>(std::floor((end - start) * rate + 1e-9)) + 1;
+  const double steps = std::floor((end - start) * rate + 1e-9);
+  if (!(steps < kMaxGridSamples)) {
+    std::ostringstream msg;
+    msg << "alignRecords(): an overlap of " << end - start << " s at " << rate << " Hz needs more than "
+        << kMaxGridSamples << " grid samples";
+    throw Error(msg.str());
+  }
+  const auto count = static_cast<std::size_t>(steps) + 1;
   if (count < 2) throw Error("alignRecords(): the overlap holds fewer than 2 grid samples");
 
   findGaps(reference, "reference", options.gapFactor, out.gaps);

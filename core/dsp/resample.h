@@ -36,7 +36,7 @@ struct AlignedPair {
 };
 
 // Throws rb::Error when a record has < 2 samples, non-increasing or non-finite time,
-// or the records do not overlap.
+// the records do not overlap, or the overlap needs more than 1e8 grid samples.
 AlignedPair alignRecords(const TimedSeries& reference, const TimedSeries& device,
                          const AlignOptions& options = {});
 

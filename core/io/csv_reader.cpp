@@ -55,7 +55,10 @@ std::vector<std::string_view> splitFields(std::string_view line, char delimiter)
 
 std::optional<double> parseNumber(std::string_view s, bool decimalComma) {
   if (s.empty()) return std::nullopt;
-  if (s.front() == '+') s.remove_prefix(1);
+  if (s.front() == '+') {
+    s.remove_prefix(1);
+    if (!s.empty() && (s.front() == '+' || s.front() == '-')) return std::nullopt;  // "+-5"
+  }
   std::array<char, 64> buffer{};
   if (decimalComma && s.find(',') != std::string_view::npos) {
     if (s.size() >= buffer.size()) return std::nullopt;
@@ -122,6 +125,7 @@ class Parser {
 
   void readHeader() {
     if (!nextDataLine()) fail(0, "the file is empty");
+    headerLine_ = lineNo_;
     record_.delimiter = detectDelimiter(line_);
     record_.decimalComma = record_.delimiter != ',';
     for (auto name : splitFields(line_, record_.delimiter)) header_.emplace_back(name);
@@ -137,7 +141,7 @@ class Parser {
       if (header_[i] == name) return i;
     std::string known;
     for (const auto& h : header_) known += (known.empty() ? "" : ", ") + h;
-    fail(1, "no column named '" + name + "' (columns: " + known + ")");
+    fail(headerLine_, "no column named '" + name + "' (columns: " + known + ")");
   }
 
   void chooseColumns(const std::vector<std::string_view>& first) {
@@ -221,6 +225,7 @@ class Parser {
   const CsvOptions& options_;
   std::size_t pos_ = 0;
   std::size_t lineNo_ = 0;
+  std::size_t headerLine_ = 0;
   std::string_view line_;
   std::vector<std::string> header_;
   std::vector<std::string_view> fields_;
