@@ -1,0 +1,17 @@
+#pragma once
+// The parts of `rollbench-cli session` (cmd_session.cpp, cmd_session_edit.cpp, cmd_session_info.cpp).
+#include <QJsonObject>
+
+#include "command_line.h"
+#include "session/session_reader.h"
+
+namespace rb::cli {
+
+void declareSessionOptions(CommandLine& cl);
+QJsonObject sessionInfoJson(const session::SessionReader& reader);
+void printSessionInfo(const QJsonObject& info);
+int runExport(const CommandLine& cl, const QString& path);
+int runReanalyze(const CommandLine& cl, const QString& path);
+int runImport(const CommandLine& cl);
+
+}  // namespace rb::cli

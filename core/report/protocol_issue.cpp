@@ -1,0 +1,82 @@
+// issueProtocol: render, sign, write, record in the session.
+#include <QCryptographicHash>
+#include <QFile>
+#include <QFileInfo>
+#include <QSaveFile>
+
+#include "dsp/error.h"
+#include "report/protocol.h"
+#include "session/session_writer.h"
+
+namespace rb::report {
+namespace {
+
+void writeFile(const QString& path, const QByteArray& bytes) {
+  QSaveFile file(path);
+  if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit())
+    throw rb::Error(path.toStdString() + ": cannot write (" + file.errorString().toStdString() + ")");
+}
+
+CertificateSummary prepareCertificate(const CertificateStore& store, const IssueOptions& o, const QString& lab) {
+  if (!store.exists()) {
+    if (!o.createTestCertificate)
+      throw rb::Error("issueProtocol(): no certificate database at " + store.directory().toStdString());
+    store.create();
+  }
+  store.activate();
+  if (o.nickname.isEmpty() && store.signingCertificates().empty() && o.createTestCertificate)
+    return store.createTestCertificate(lab);
+  return store.find(o.nickname);
+}
+
+}  // namespace
+
+IssuedProtocol issueProtocol(const QString& sessionPath, const QString& outputPdf, const IssueOptions& o) {
+  ProtocolOptions protocol = o.protocol;
+  const CertificateStore store(o.nssDirectory);
+  ProtocolDocument document;
+  {
+    const session::SessionReader reader(sessionPath);
+    if (o.sign) protocol.signingCertificate = prepareCertificate(store, o, reader.metadata().lab.name);
+    if (!protocol.issued.isValid()) protocol.issued = QDateTime::currentDateTimeUtc();
+    document = renderProtocol(reader, protocol);
+  }
+  IssuedProtocol issued{document.protocolId, outputPdf, document.pages, o.sign, false, {}, document.deviations,
+                        document.conformity};
+  if (o.sign) {
+    const QString unsignedPath = outputPdf + ".unsigned.pdf";
+    writeFile(unsignedPath, document.pdf);
+    SignOptions sign;
+    sign.nickname = protocol.signingCertificate->nickname;
+    sign.password = o.password;
+    sign.reason = QStringLiteral("Test protocol %1").arg(document.protocolId);
+    sign.signatureText = QStringLiteral("%1\n%2").arg(protocol.signingCertificate->subject, document.protocolId);
+    try {
+      signPdf(unsignedPath, outputPdf, store, sign);
+    } catch (...) {
+      QFile::remove(unsignedPath);
+      throw;
+    }
+    QFile::remove(unsignedPath);
+    issued.selfSigned = protocol.signingCertificate->selfSigned;
+    issued.signer = protocol.signingCertificate->subject;
+  } else {
+    writeFile(outputPdf, document.pdf);
+  }
+  if (o.recordInSession) {
+    QFile file(outputPdf);
+    file.open(QIODevice::ReadOnly);
+    const QByteArray sha = QCryptographicHash::hash(file.readAll(), QCryptographicHash::Sha256).toHex();
+    session::WriterOptions writerOptions;
+    writerOptions.actor = protocol.authorisedBy;
+    auto writer = session::SessionWriter::openForAppend(sessionPath, writerOptions);
+    writer->recordProtocol({document.protocolId, protocol.issued.toUTC().toString(Qt::ISODate), languageCode(protocol.language),
+                            protocol.authorisedBy, protocol.replaces, protocol.amendmentReason, sha, issued.isSigned,
+                            issued.signer, issued.selfSigned});
+    writer->close();
+    if (writer->failed()) throw rb::Error(sessionPath.toStdString() + ": " + writer->failure().toStdString());
+  }
+  return issued;
+}
+
+}  // namespace rb::report

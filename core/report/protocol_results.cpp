@@ -1,0 +1,188 @@
+// The results section of the protocol (7.8.2.1 m, 7.8.3.1 c): sigma with its CI, bias with its
+// uncertainty, the linearity table, the amplitude spectra, the error PSD, diagnostics, and the
+// statement of conformity by the decision rule.
+#include <QJsonArray>
+#include <cmath>
+#include <numeric>
+
+#include "dsp/fft.h"
+#include "dsp/resample.h"
+#include "report/protocol_content.h"
+
+namespace rb::report {
+namespace {
+
+QString deg(double v, int decimals = 4) { return QString::number(v, 'f', decimals) + QString::fromUtf8("\u00b0"); }
+
+std::vector<double> numbers(const QJsonArray& a) {
+  std::vector<double> out;
+  for (const auto& v : a) out.push_back(v.toDouble());
+  return out;
+}
+
+std::optional<session::AnalysisRecord> latestOfKind(const session::SessionReader& s, const QString& kind) {
+  std::optional<session::AnalysisRecord> best;
+  for (auto& a : s.analyses())
+    if (a.kind == kind && (!best || a.runId > best->runId || (a.runId == best->runId && a.revision > best->revision)))
+      best = a;
+  return best;
+}
+
+Block linearityTable(const QJsonObject& lin, const ProtocolTexts& t) {
+  Block b{Block::Kind::Table, {}, {}, {t.linearityHeaders.split('|'), {}}, {}};
+  for (const auto& v : lin["points"].toArray()) {
+    const QJsonObject p = v.toObject();
+    b.table.rows.push_back({QString::number(p["period_s"].toDouble(), 'g', 4), QString::number(p["amplitude_deg"].toDouble(), 'g', 4),
+                            QString::number(p["gain"].toDouble(), 'f', 4), QString::number(p["phase_deg"].toDouble(), 'f', 2),
+                            QString::number(p["residual_deg"].toDouble(), 'f', 4), QString::number(p["thd"].toDouble(), 'f', 4),
+                            p["pass"].toBool() ? t.yes : t.no});
+  }
+  return b;
+}
+
+// The amplitude spectrum of the stand's reference angle over the run: 2 |X_k| / N.
+PlotSeries reproducedSpectrum(const session::SessionReader& s, const session::RunInfo& run, const QString& name) {
+  PlotSeries out{name, {}, {}, false};
+  const auto ref = s.streamByRole(session::StreamRole::Reference);
+  if (!ref) return out;
+  const auto record = s.readStream(ref->id, {run.start_s, std::isfinite(run.end_s) ? run.end_s : INFINITY});
+  if (record.size() < 16) return out;
+  const double rate = dsp::medianRate(record);
+  const auto n = static_cast<std::size_t>((record.time_s.back() - record.time_s.front()) * rate) + 1;
+  auto x = dsp::interpolateLinear(record, record.time_s.front(), rate, n);
+  const double mean = std::accumulate(x.begin(), x.end(), 0.0) / x.size();
+  for (double& v : x) v -= mean;
+  dsp::RealFft fft(x.size());
+  std::vector<dsp::Complex> spectrum;
+  fft.forward(x, spectrum);
+  for (std::size_t k = 1; k < spectrum.size(); ++k) {
+    out.x.push_back(k * rate / x.size());
+    out.y.push_back(2.0 * std::abs(spectrum[k]) / x.size());
+  }
+  return out;
+}
+
+PlotSeries targetSpectrum(const QJsonObject& program, const QString& name) {
+  PlotSeries out{name, {}, {}, true};
+  for (const auto& v : program["harmonics"].toArray()) {
+    out.x.push_back(v.toObject()["frequency_hz"].toDouble());
+    out.y.push_back(v.toObject()["amplitude_deg"].toDouble());
+  }
+  return out;
+}
+
+Block amplitudePlot(const session::SessionReader& s, const session::RunInfo& run, const ProtocolTexts& t,
+                    std::optional<dsp::Band> band, QStringList& deviations) {
+  PlotSpec p{t.amplitudeTitle, t.frequency, t.amplitudeUnit, false, {}, band};
+  PlotSeries target = targetSpectrum(run.program, t.target);
+  if (target.x.empty()) deviations << t.noProgram;
+  const double maxTarget = target.x.empty() ? 0.5 : *std::max_element(target.x.begin(), target.x.end());
+  PlotSeries reproduced = reproducedSpectrum(s, run, t.reproduced);
+  std::size_t keep = 0;  // up to twice the highest program frequency
+  while (keep < reproduced.x.size() && reproduced.x[keep] <= std::max(2 * maxTarget, 0.5)) ++keep;
+  reproduced.x.resize(keep), reproduced.y.resize(keep);
+  p.series = {reproduced, target};
+  return {Block::Kind::Plot, {}, {}, {}, p};
+}
+
+Block psdPlot(const QJsonObject& r, const ProtocolTexts& t, std::optional<dsp::Band> band) {
+  const QJsonObject psd = r["psd"].toObject();
+  PlotSpec p{t.psdTitle, t.frequency, t.psdUnit, true,
+             {{"G(f)", numbers(psd["frequency_hz"].toArray()), numbers(psd["density_deg2_per_hz"].toArray()), false}}, band};
+  return {Block::Kind::Plot, {}, {}, {}, p};
+}
+
+std::vector<std::pair<QString, QString>> resultFields(const QJsonObject& r, const session::SessionMetadata& m, const ProtocolTexts& t) {
+  const QJsonArray ci = r["error_rms_ci95_deg"].toArray();
+  const double sigma = r["error_rms_deg"].toDouble(), nu = r["degrees_of_freedom"].toDouble();
+  const double u = m.stand.encoderUncertainty_deg;
+  const double biasU = 2.0 * std::sqrt(u * u + sigma * sigma / std::max(1.0, nu / 2.0));
+  std::vector<std::pair<QString, QString>> f{
+      {t.sigma, deg(sigma)},
+      {t.ci, QStringLiteral("[%1, %2]").arg(deg(ci[0].toDouble()), deg(ci[1].toDouble()))},
+      {t.dof, QString::number(nu, 'f', 0)},
+      {t.bias, QStringLiteral("%1; %2 = %3").arg(deg(r["bias_deg"].toDouble()), t.biasUncertainty, deg(biasU))}};
+  if (r.contains("band_rms_deg")) {
+    const QJsonArray b = r["band_hz"].toArray();
+    f.push_back({t.bandRms, QStringLiteral("%1 (%2\u2013%3 Hz)").arg(deg(r["band_rms_deg"].toDouble())).arg(b[0].toDouble()).arg(b[1].toDouble())});
+  }
+  f.push_back({t.record, QStringLiteral("%1 samples, %2 Hz, %3 s").arg(r["samples"].toInteger())
+                             .arg(r["sample_rate_hz"].toDouble(), 0, 'g', 6).arg(r["duration_s"].toDouble(), 0, 'f', 1)});
+  f.push_back({t.lag, QStringLiteral("%1 s (%2), %3").arg(r["max_lag_s"].toDouble(), 0, 'g', 4)
+                          .arg(r["max_lag_samples"].toInteger()).arg(r["window"].toString())});
+  f.push_back({t.latency, QStringLiteral("%1 s").arg(r["latency_s"].toDouble(), 0, 'f', 4)});
+  f.push_back({t.motionShare, QStringLiteral("%1 %").arg(100 * r["motion_correlated_share"].toDouble(), 0, 'f', 1)});
+  f.push_back({t.checks, QStringLiteral("%1, %2").arg(deg(r["sample_rms_deg"].toDouble()), deg(r["welch_rms_deg"].toDouble()))});
+  return f;
+}
+
+Block diagnosticsFields(const QJsonObject& r, const ProtocolTexts& t) {
+  const QJsonObject d = r["diagnostics"].toObject();
+  QStringList flags, peaks;
+  for (const auto& f : d["flags"].toArray()) flags << f.toString();
+  for (const auto& p : d["peaks"].toArray())
+    peaks << QStringLiteral("%1 Hz (%2 %)").arg(p.toObject()["frequency_hz"].toDouble(), 0, 'f', 4)
+                 .arg(100 * p.toObject()["share"].toDouble(), 0, 'f', 1);
+  return fields({{t.drift, QStringLiteral("%1 %").arg(100 * d["drift_share"].toDouble(), 0, 'f', 1)},
+                 {t.hfNoise, QStringLiteral("%1 %").arg(100 * d["hf_noise_share"].toDouble(), 0, 'f', 1)},
+                 {t.flags, flags.isEmpty() ? t.none : flags.join(", ")},
+                 {t.peaks, peaks.isEmpty() ? t.none : peaks.join(", ")}});
+}
+
+void decide(const QJsonObject& r, const session::SessionMetadata& m, bool linearityFailed, const ProtocolTexts& t,
+            QString& conformity, QString& text) {
+  const QJsonArray ci = r["error_rms_ci95_deg"].toArray();
+  const double sigma = r["error_rms_deg"].toDouble(), lo = ci[0].toDouble(), hi = ci[1].toDouble();
+  if (linearityFailed) {
+    conformity = "does not conform", text = t.linearityFailed;
+  } else if (!m.device.tolerance_deg) {
+    conformity = "no statement", text = t.noTolerance;
+  } else {
+    const double tol = *m.device.tolerance_deg;
+    const QString* rule = hi <= tol ? &t.conforms : lo > tol ? &t.notConforms : &t.inconclusive;
+    conformity = hi <= tol ? "conforms" : lo > tol ? "does not conform" : "inconclusive";
+    auto fixed = [](double v) { return QString::number(v, 'f', 4); };
+    text = rule->arg(fixed(sigma), fixed(lo), fixed(hi), QString::number(tol, 'g', 6));
+  }
+}
+
+}  // namespace
+
+Section buildResults(const session::SessionReader& s, const ProtocolTexts& t, QStringList& deviations,
+                     QString& conformity, QString& conformityText) {
+  Section sec{t.secResults + "  (7.8.2.1 m; 7.8.3.1 c)", {}};
+  const auto m = s.metadata();
+  if (!s.openReport().ok()) deviations << t.integrity.arg(s.openReport().issues.front().what);
+  bool linearityFailed = false;
+  if (const auto lin = latestOfKind(s, QStringLiteral("linearity"))) {
+    sec.blocks.push_back(emphasis(t.linearity));
+    sec.blocks.push_back(linearityTable(lin->result, t));
+    linearityFailed = !lin->result["pass"].toBool();
+    sec.blocks.push_back(paragraph(t.linearitySummary.arg(lin->result["gain_mean"].toDouble(), 0, 'f', 4)
+                                       .arg(lin->result["gain_std"].toDouble(), 0, 'f', 4)
+                                       .arg(lin->result["tolerance"].toDouble()).arg(linearityFailed ? t.no : t.yes)));
+  } else {
+    deviations << t.noLinearity;
+  }
+  const auto run = s.lastRun(session::RunKind::Dynamic);
+  const auto a = run ? s.latestAnalysis(run->id, QStringLiteral("dynamic")) : std::nullopt;
+  if (!a) {
+    deviations << t.noDynamic;
+    conformity = "no statement", conformityText = t.noDynamic;
+    return sec;
+  }
+  if (run->status != session::RunStatus::Completed)
+    deviations << t.runStatus.arg(session::statusName(run->status), run->statusDetail);
+  if (a->revision > 1) deviations << t.revision.arg(a->revision).arg(a->reason);
+  const auto band = m.device.workingBand;
+  sec.blocks.push_back(emphasis(t.results));
+  sec.blocks.push_back(fields(resultFields(a->result, m, t)));
+  sec.blocks.push_back(amplitudePlot(s, *run, t, band, deviations));
+  sec.blocks.push_back(psdPlot(a->result, t, band));
+  sec.blocks.push_back(emphasis(t.diagnostics));
+  sec.blocks.push_back(diagnosticsFields(a->result, t));
+  decide(a->result, m, linearityFailed, t, conformity, conformityText);
+  return sec;
+}
+
+}  // namespace rb::report

@@ -1,0 +1,30 @@
+#pragma once
+// Private to core/report: every fixed text of the protocol, in English and Russian.
+#include <QString>
+
+namespace rb::report {
+
+enum class Language;
+
+struct ProtocolTexts {
+  QString title, protocolNo, pageOf, endOfReport, amendment, clause;
+  QString secLab, secCustomer, secItem, secDates, secMethod, secResults, secDeviations,
+      secConformity, secAuthorisation;
+  QString name, address, contact, location, notStated;
+  QString deviceType, model, manufacturer, serial, firmware, description, condition;
+  QString received, tested, issued, sampling, samplingText;
+  QString method, methodText, software, parameters, stand, calibration, encoderUncertainty,
+      environment, profile, operatorName;
+  QString results, sigma, ci, dof, bias, biasUncertainty, bandRms, record, lag, latency,
+      motionShare, checks, drift, hfNoise, flags, peaks, linearity, linearityHeaders,
+      linearitySummary, yes, no, diagnostics;
+  QString relateOnly, external, externalImported;
+  QString decisionRule, conforms, notConforms, inconclusive, noTolerance, linearityFailed;
+  QString noLinearity, runStatus, noProgram, revision, integrity, noDynamic, none;
+  QString authorisedBy, signedWith, testCertificate, notSigned;
+  QString psdTitle, frequency, psdUnit, amplitudeTitle, amplitudeUnit, target, reproduced, band;
+};
+
+const ProtocolTexts& protocolTexts(Language language);
+
+}  // namespace rb::report

@@ -1,0 +1,74 @@
+#pragma once
+// Embedded PDF signatures with poppler-qt6 and an NSS certificate database (DESIGN.md §5):
+// the lab's certificate (RSA; poppler 22.12 cannot sign with ECDSA P-256) is imported from
+// PKCS#12 into the database; Poppler::PDFConverter::sign writes an adbe.pkcs7.detached
+// signature with SHA-256; FormFieldSignature::validate verifies it.
+// NSS is initialised once per process: use one database directory per process.
+#include <QDateTime>
+#include <QRectF>
+#include <QString>
+#include <QStringList>
+#include <vector>
+
+namespace rb::report {
+
+// Where the lab's database lives unless configured: $ROLLBENCH_NSS_DIR, else
+// QStandardPaths::GenericDataLocation/rollbench/nss (shared by the CLI and the GUI).
+QString defaultNssDirectory();
+
+inline constexpr const char* kTestCertificateNickname = "rollbench-test";
+
+struct CertificateSummary {
+  QString nickname, subject, issuer;
+  QDateTime validFrom, validTo;
+  bool selfSigned = false;  // no lab CA behind it: the protocol says so plainly
+};
+
+class CertificateStore {
+ public:
+  explicit CertificateStore(QString directory = defaultNssDirectory());
+  const QString& directory() const { return directory_; }
+  bool exists() const;
+  void create() const;  // an empty database (no password); throws rb::Error
+  // The lab's certificate and key from a PKCS#12 file; returns its nickname.
+  QString importPkcs12(const QString& p12Path, const QString& password) const;
+  // A self-signed RSA-2048 test certificate made with openssl, imported and trusted here.
+  CertificateSummary createTestCertificate(const QString& labName) const;
+  std::vector<CertificateSummary> signingCertificates() const;
+  // The certificate to sign with: by nickname, or the only/first one; throws when none.
+  CertificateSummary find(const QString& nickname = {}) const;
+  void activate() const;  // Poppler::setNSSDir("sql:DIR")
+
+ private:
+  QString directory_;
+};
+
+struct SignOptions {
+  QString nickname;   // empty: the store's first signing certificate
+  QString password;   // of the key, if any
+  QString reason, location;
+  QString signatureText;  // shown in the visible signature box
+  int page = -1;          // 0-based; -1: the last page
+  QRectF box{0.55, 0.86, 0.38, 0.08};  // normalised page coordinates
+};
+
+// Signs `input` into `output` (which may not be the same file); throws rb::Error.
+void signPdf(const QString& input, const QString& output, const CertificateStore& store,
+             const SignOptions& options);
+
+struct VerificationResult {
+  bool loaded = false, signaturePresent = false;
+  bool signatureValid = false;      // the digest and the CMS signature hold
+  bool coversWholeDocument = false;  // nothing added after signing
+  bool certificateChecked = false, certificateTrusted = false;
+  bool selfSigned = false;
+  QString signatureStatus, certificateStatus, signer, signingTime, reason;
+  QStringList problems;
+  bool ok() const;  // valid, whole document, and (if checked) trusted
+};
+
+// Verifies every signature of the file (the report is of the last one); with checkCertificate
+// the signer's certificate must be trusted by the store's database.
+VerificationResult verifyPdf(const QString& path, const CertificateStore& store, bool checkCertificate = true);
+
+}  // namespace rb::report

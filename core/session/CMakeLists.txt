@@ -1,0 +1,24 @@
+# rollbench_session: the .rbsession SQLite store (QtCore + QtSql only). See README.md.
+add_library(rollbench_session STATIC
+  audit_chain.cpp
+  chunk_codec.cpp
+  chunk_scan.cpp
+  file_seal.cpp
+  integrity.cpp
+  metadata_store.cpp
+  schema.cpp
+  session_import.cpp
+  reader_records.cpp
+  session_compare.cpp
+  session_reader.cpp
+  session_review.cpp
+  session_types.cpp
+  session_writer.cpp
+  sql_util.cpp
+  writer_close.cpp
+  writer_records.cpp
+  writer_state.cpp
+)
+target_link_libraries(rollbench_session PUBLIC rollbench_dsp rollbench_json Qt6::Core Qt6::Sql
+  PRIVATE rollbench_version)
+rollbench_apply_warnings(rollbench_session)

@@ -1,0 +1,19 @@
+#pragma once
+// Private to the reader's .cpp files.
+#include <memory>
+
+#include "session/session_reader.h"
+#include "session/sql_util.h"
+
+namespace rb::session {
+
+struct SessionReader::Impl {
+  QString path;
+  std::unique_ptr<sql::Connection> connection;
+  IntegrityReport openReport;
+  int schemaVersion = 0;
+  QString state;
+  sql::Connection& db() { return *connection; }
+};
+
+}  // namespace rb::session

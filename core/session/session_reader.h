@@ -1,0 +1,70 @@
+#pragma once
+// Reading a .rbsession file, read-only: nothing is ever written to it, so QA can open the
+// original. Opening checks the whole-file seal and SQLite's quick check (openReport()); verify()
+// runs the full check: integrity_check, CRC-32 of every chunk, the audit hash chain, runs.
+// A damaged file still opens if SQLite can read its schema: readStream() returns the complete
+// chunks whose CRC matches (in order) and skips the others; the report says what was skipped.
+// A session interrupted while recording (kill -9, power cut) opens too: its last committed
+// samples are read from the WAL, and runs left "running" read as interrupted.
+// Use a reader on one thread (its SQLite connection is created on the constructing thread).
+#include <QString>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "dsp/series.h"
+#include "session/session_types.h"
+
+namespace rb::session {
+
+struct TimeWindow {
+  double start_s = -INFINITY, end_s = INFINITY;  // host clock, inclusive
+};
+
+struct ChunkReadStats {
+  qint64 chunksRead = 0, chunksSkipped = 0;
+  std::vector<QString> problems;
+};
+
+class SessionReader {
+ public:
+  // Throws SessionError naming the file when it is missing, not SQLite, not a session, or
+  // damaged beyond reading its schema.
+  explicit SessionReader(const QString& path);
+  ~SessionReader();
+  SessionReader(const SessionReader&) = delete;
+  SessionReader& operator=(const SessionReader&) = delete;
+
+  const QString& path() const;
+  int schemaVersion() const;
+  bool closedCleanly() const;  // false: recording was interrupted (or the file is damaged)
+  const IntegrityReport& openReport() const;
+  IntegrityReport verify() const;
+
+  SessionMetadata metadata() const;
+  std::vector<StreamInfo> streams() const;
+  std::optional<StreamInfo> stream(const QString& name) const;
+  std::optional<StreamInfo> streamByRole(StreamRole role) const;  // the first with that role
+
+  // Valid chunks only, in time order, restricted to the window.
+  dsp::TimedSeries readStream(qint64 streamId, const TimeWindow& window = {},
+                              ChunkReadStats* stats = nullptr) const;
+
+  std::vector<RunInfo> runs() const;
+  std::optional<RunInfo> run(qint64 id) const;
+  std::optional<RunInfo> lastRun(RunKind kind) const;  // latest by start time
+
+  std::vector<AnalysisRecord> analyses() const;  // all revisions, by id
+  std::optional<AnalysisRecord> latestAnalysis(qint64 runId, const QString& kind) const;
+  std::optional<AnalysisRecord> analysis(qint64 id) const;
+
+  std::vector<AuditEntry> audit() const;
+  std::vector<ProtocolRecord> protocols() const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> d_;
+};
+
+}  // namespace rb::session

@@ -1,0 +1,70 @@
+#pragma once
+// QA review of sessions: analyse a run from its stored raw streams, re-analyse with other
+// parameters (a new revision; the original is kept), check that the stored results are
+// reproduced from the raw data, and compare sessions (sigma across serial numbers).
+// All analysis goes through rb::dsp::analyzeRecords, as in the CLI and the GUI.
+#include <QJsonObject>
+#include <QStringList>
+#include <optional>
+#include <vector>
+
+#include "dsp/record_analysis.h"
+#include "session/session_reader.h"
+#include "session/session_writer.h"
+
+namespace rb::session {
+
+// Parameters of a dynamic-error analysis, as stored in analyses.parameters_json:
+// {"align": {"rate_hz"?: number, "gap_factor": number}, "analysis": rb::json::optionsToJson}.
+struct DynamicParameters {
+  dsp::AlignOptions align;
+  dsp::AnalysisOptions analysis;
+};
+QJsonObject parametersToJson(const DynamicParameters& parameters);
+DynamicParameters parametersFromJson(const QJsonObject& json);
+
+// The streams a run is analysed on: by name, or the first reference / device stream.
+struct RunStreams {
+  QString reference, device;
+};
+
+// Analyses a dynamic run from the stored streams, restricted to the run's time window.
+// Throws SessionError (no such run, no streams) or rb::Error (unusable data).
+dsp::RecordAnalysis analyzeRun(const SessionReader& reader, qint64 runId,
+                               const DynamicParameters& parameters, RunStreams* streams = nullptr);
+
+// Analyses the run from the stored raw streams and stores the result as the next revision of
+// its dynamic analysis (revision 1 the first time; otherwise parent = the latest revision,
+// which is kept). The file must be closed by writers; it is resealed. Returns the new record.
+// After recording: writer->close(); reanalyze(path, run, {}, actor, "initial analysis").
+AnalysisRecord reanalyze(const QString& path, qint64 runId, const DynamicParameters& parameters,
+                         const QString& actor, const QString& reason, RunStreams streams = {});
+
+// Recomputes a stored dynamic analysis from the raw streams with its stored parameters and
+// compares every number of the result (recursively) by relative deviation.
+struct ReproductionCheck {
+  double maxRelativeDeviation = 0.0;
+  QString worstKey;  // JSON path of the worst number, e.g. "psd.density_deg2_per_hz[12]"
+  int numbersCompared = 0;
+  QStringList mismatchedKeys;  // keys present in one result only, or of different type
+  bool reproduces(double tolerance = 1e-12) const;
+};
+ReproductionCheck checkReproduction(const SessionReader& reader, const AnalysisRecord& stored);
+
+// One row per session: the latest dynamic analysis of its last dynamic run.
+struct SessionSummary {
+  QString path, sessionId, deviceType, model, serial, testedUtc;
+  std::optional<double> errorRms_deg, ciLow_deg, ciHigh_deg, bias_deg;
+  int revision = 0;
+  bool integrityOk = false;
+};
+struct SessionComparison {
+  std::vector<SessionSummary> sessions;
+  int withResult = 0;
+  double meanRms_deg = NAN, stdRms_deg = NAN, minRms_deg = NAN, maxRms_deg = NAN;
+};
+SessionSummary summarizeSession(const QString& path);
+SessionComparison compareSessions(const QStringList& paths);
+QJsonObject comparisonToJson(const SessionComparison& comparison);
+
+}  // namespace rb::session

@@ -1,0 +1,78 @@
+// SessionWriter::Impl::finish: the end of a session file's writing (session_writer.h, close()).
+#include <QJsonDocument>
+
+#include "session/audit_chain.h"
+#include "session/file_seal.h"
+#include "session/integrity.h"
+#include "session/metadata_store.h"
+#include "session/schema.h"
+#include "session/writer_state.h"
+
+namespace rb::session {
+namespace {
+
+void interruptRunningRuns(SessionWriter::Impl& d, const QString& reason) {
+  const double end = std::isfinite(d.newest_s) ? d.newest_s : NAN;
+  sql::run(d.db(),
+           QStringLiteral("UPDATE runs SET end_s = coalesce(?, start_s), ended_utc = ?,"
+                          " status = 'interrupted', status_detail = ? WHERE status = 'running'"),
+           {std::isfinite(end) ? QVariant(end) : QVariant(QMetaType::fromType<double>()),
+            sql::utcNow(), reason});
+}
+
+// A file size limit is ours, not the disk's: lift it a little so that the final status fits.
+void liftSizeLimit(SessionWriter::Impl& d) {
+  if (d.options.maxFileBytes <= 0) return;
+  const qint64 pages = sql::scalar(d.db(), QStringLiteral("PRAGMA page_count")).toLongLong();
+  sql::run(d.db(), QStringLiteral("PRAGMA max_page_count = %1").arg(pages + 64));
+}
+
+// Out of WAL mode, then VACUUM: the pages in table order with the samples last and in time
+// order, so that a truncated copy keeps every record and a prefix of the samples. VACUUM needs
+// free space as large as the file; without it the file stays as it is, still valid.
+void leaveWalAndCompact(SessionWriter::Impl& d) {
+  sql::run(d.db(), QStringLiteral("PRAGMA wal_checkpoint(TRUNCATE)"));
+  const QString mode = sql::scalar(d.db(), QStringLiteral("PRAGMA journal_mode = DELETE")).toString();
+  if (mode.compare(QStringLiteral("delete"), Qt::CaseInsensitive) != 0)
+    throw SessionError(d.path.toStdString() +
+                       ": cannot leave WAL mode (is the file open elsewhere?); left unsealed");
+  QString error;
+  sql::tryRun(d.db(), QStringLiteral("VACUUM"), &error);
+}
+
+}  // namespace
+
+void SessionWriter::Impl::finish() {
+  closed = true;
+  if (timer) timer->stop();
+  const bool hadFailed = !failure.isEmpty();
+  try {
+    if (!hadFailed) flushBuffers(), commit();
+  } catch (const SessionError& e) {
+    fail(QString::fromUtf8(e.what()));
+  }
+  try {
+    if (!failure.isEmpty()) liftSizeLimit(*this);
+    ensureTransaction();
+    interruptRunningRuns(*this, failure.isEmpty() ? QStringLiteral("session closed during the run")
+                                                  : QStringLiteral("recording stopped: ") + failure);
+    const ContentDigest digest = contentDigest(db());
+    appendAudit(db(), actor, QStringLiteral("session.close"),
+                QString::fromUtf8(QJsonDocument(digest.toJson()).toJson(QJsonDocument::Compact)));
+    storeKey(db(), schema::kStateKey, QStringLiteral("closed"));
+    commit();
+    insertChunk.reset();
+    leaveWalAndCompact(*this);
+    connection->close();
+    QString error;
+    if (!writeSeal(path, &error) && failure.isEmpty()) failure = error;
+  } catch (const SessionError& e) {
+    if (failure.isEmpty()) failure = QString::fromUtf8(e.what());
+    if (inTransaction) db().db().rollback();
+    inTransaction = false;
+  }
+  insertChunk.reset();
+  connection->close();
+}
+
+}  // namespace rb::session

@@ -1,0 +1,4 @@
+# Tests of rollbench_report: 17025 content, Russian rendering, signature and tampering.
+rollbench_add_test(protocol SOURCES tst_protocol.cpp LIBS rollbench_report rollbench_session TIMEOUT 300)
+target_compile_definitions(tst_protocol PRIVATE ROLLBENCH_CLI="$<TARGET_FILE:rollbench-cli>")
+add_dependencies(tst_protocol rollbench-cli)

@@ -1,0 +1,196 @@
+// Round trip, re-analysis with revisions, reproduction to 1e-12, comparison, import of the real
+// NBP1406 Seapath pair.
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "dsp/record_analysis.h"
+#include "io/csv_reader.h"
+#include "session/session_import.h"
+#include "version/version.h"
+#include "session/session_reader.h"
+#include "session/session_review.h"
+#include "session_fixture.h"
+
+using namespace rb::session;
+
+class SessionStoreTest : public QObject {
+  Q_OBJECT
+
+ private:
+  QTemporaryDir dir_;
+  QString record(const QString& name, const testing::Recording& rec, int blockSize);
+
+ private slots:
+  void roundTripIsExact_data();
+  void roundTripIsExact();
+  void metadataRoundTrip();
+  void reanalysisKeepsOriginal();
+  void reproductionTo1e12();
+  void comparesSerialNumbers();
+  void importsRealSeapathPair();
+  void refusesMisuse();
+};
+
+QString SessionStoreTest::record(const QString& name, const testing::Recording& rec, int blockSize) {
+  const QString path = dir_.filePath(name);
+  auto w = SessionWriter::create(path, testing::exampleMetadata());
+  const StreamId ref = w->addStream({"stand", StreamRole::Reference, "deg", "sim stand", 50});
+  const StreamId dev = w->addStream({"sensor", StreamRole::Device, "deg", "sim TSS1", 50});
+  const RunId run = w->beginRun(RunKind::Dynamic, "dynamic", QJsonObject{{"duration_s", 60}},
+                                rec.reference.time_s.front());
+  const auto n = rec.reference.size();
+  for (std::size_t i = 0; i < n; i += blockSize) {
+    const std::size_t m = std::min<std::size_t>(blockSize, n - i);
+    w->append(ref, std::span(rec.reference.time_s).subspan(i, m), std::span(rec.reference.value).subspan(i, m));
+    w->append(dev, std::span(rec.device.time_s).subspan(i, m), std::span(rec.device.value).subspan(i, m));
+  }
+  w->endRun(run, RunStatus::Completed, rec.device.time_s.back());
+  w->close();
+  if (w->failed()) qFatal("%s", qPrintable(w->failure()));
+  reanalyze(path, run, {}, "A. Operator", "initial analysis");
+  return path;
+}
+
+void SessionStoreTest::roundTripIsExact_data() {
+  QTest::addColumn<int>("blockSize");
+  QTest::newRow("sample by sample") << 1;
+  QTest::newRow("blocks of 17") << 17;
+  QTest::newRow("one block larger than a chunk") << 100000;
+}
+
+void SessionStoreTest::roundTripIsExact() {
+  QFETCH(int, blockSize);
+  const auto rec = testing::makeRecording(120, 50, 0.1, 7);
+  const QString path = record(QStringLiteral("rt-%1.rbsession").arg(blockSize), rec, blockSize);
+  const SessionReader reader(path);
+  QVERIFY2(reader.openReport().ok(), "a fresh session must open without issues");
+  const IntegrityReport full = reader.verify();
+  QVERIFY(full.ok());
+  QVERIFY(full.sealed && full.sealMatches && full.sqliteOk && full.auditChainOk);
+  QCOMPARE(full.chunksValid, full.chunksTotal);
+  const auto ref = reader.readStream(reader.stream("stand")->id);
+  const auto dev = reader.readStream(reader.stream("sensor")->id);
+  // Exact: every double back bit for bit (QCOMPARE on vectors of double compares with ==).
+  QCOMPARE(ref.time_s, rec.reference.time_s);
+  QCOMPARE(ref.value, rec.reference.value);
+  QCOMPARE(dev.time_s, rec.device.time_s);
+  QCOMPARE(dev.value, rec.device.value);
+  const auto runs = reader.runs();
+  QCOMPARE(runs.size(), std::size_t(1));
+  QCOMPARE(runs[0].status, RunStatus::Completed);
+  QCOMPARE(runs[0].program["duration_s"].toInt(), 60);
+  QCOMPARE(reader.stream("stand")->samples, qint64(rec.reference.size()));
+}
+
+void SessionStoreTest::metadataRoundTrip() {
+  const auto rec = testing::makeRecording(20, 20, 0.1, 1);
+  const SessionReader reader(record("meta.rbsession", rec, 10));
+  const SessionMetadata m = reader.metadata(), e = testing::exampleMetadata();
+  QCOMPARE(m.device.serial, e.device.serial);
+  QCOMPARE(m.device.type, e.device.type);
+  QCOMPARE(*m.device.tolerance_deg, *e.device.tolerance_deg);
+  QCOMPARE(m.device.workingBand->high_hz, e.device.workingBand->high_hz);
+  QCOMPARE(m.customer.address, e.customer.address);
+  QCOMPARE(m.lab.name, e.lab.name);
+  QCOMPARE(m.stand.calibrationCertificate, e.stand.calibrationCertificate);
+  QCOMPARE(m.stand.encoderUncertainty_deg, e.stand.encoderUncertainty_deg);
+  QCOMPARE(*m.environment.temperature_c, 21.5);
+  QVERIFY(!m.environment.pressure_hpa);
+  QCOMPARE(m.extra.value("order"), QStringLiteral("PO-77"));
+  QCOMPARE(m.softwareVersion, QString::fromLatin1(rb::kVersion));
+  QVERIFY(!m.sessionId.isEmpty() && !m.createdUtc.isEmpty());
+}
+
+void SessionStoreTest::reanalysisKeepsOriginal() {
+  const auto rec = testing::makeRecording(120, 20, 0.1, 3);
+  const QString path = record("reanalysis.rbsession", rec, 20);
+  const qint64 run = SessionReader(path).runs().front().id;
+  const AnalysisRecord original = *SessionReader(path).latestAnalysis(run, "dynamic");
+  DynamicParameters p = parametersFromJson(original.parameters);
+  p.analysis.window = rb::dsp::LagWindow::Parzen;
+  const AnalysisRecord second = reanalyze(path, run, p, "QA: B. Reviewer", "Parzen window check");
+  QCOMPARE(second.revision, 2);
+  QCOMPARE(*second.parentId, original.id);
+  QCOMPARE(second.result["window"].toString(), QStringLiteral("parzen"));
+  const SessionReader reader(path);
+  QCOMPARE(reader.analyses().size(), std::size_t(2));
+  QCOMPARE(reader.analysis(original.id)->result, original.result);  // kept unchanged
+  QVERIFY(reader.verify().ok());
+  const auto audit = reader.audit();
+  QCOMPARE(audit.back().action, QStringLiteral("session.close"));
+  QCOMPARE(audit.back().actor, QStringLiteral("QA: B. Reviewer"));
+}
+
+void SessionStoreTest::reproductionTo1e12() {
+  const auto rec = testing::makeRecording(300, 20, 0.2, 11);
+  const QString path = record("repro.rbsession", rec, 5);
+  const SessionReader reader(path);
+  const auto stored = reader.latestAnalysis(reader.runs().front().id, "dynamic");
+  const ReproductionCheck check = checkReproduction(reader, *stored);
+  QVERIFY2(check.reproduces(1e-12), qPrintable(QStringLiteral("worst %1: %2").arg(check.worstKey).arg(check.maxRelativeDeviation)));
+  QVERIFY(check.numbersCompared > 100);
+  // Independent truth: the device adds white noise of sigma 0.2 deg; 6000 samples estimate it
+  // to about 0.2 / sqrt(2 * 6000) ~ 0.002 deg, so 0.01 deg is a safe bound.
+  QVERIFY(std::abs(stored->result["error_rms_deg"].toDouble() - 0.2) < 0.01);
+  QVERIFY(std::abs(stored->result["bias_deg"].toDouble() - 0.05) < 0.01);
+}
+
+void SessionStoreTest::comparesSerialNumbers() {
+  QStringList paths;
+  const double sigmas[] = {0.1, 0.2, 0.3};
+  for (int i = 0; i < 3; ++i) {
+    auto meta = testing::exampleMetadata();
+    const QString path = record(QStringLiteral("cmp-%1.rbsession").arg(i), testing::makeRecording(300, 10, sigmas[i], 20 + i), 10);
+    auto w = SessionWriter::openForAppend(path);
+    meta.device.serial = QStringLiteral("SN-%1").arg(i);
+    w->updateMetadata(meta);
+    w->close();
+    paths << path;
+  }
+  const SessionComparison c = compareSessions(paths);
+  QCOMPARE(c.withResult, 3);
+  QCOMPARE(c.sessions[1].serial, QStringLiteral("SN-1"));
+  // Truth: mean 0.2 and sample std 0.1 of the three noise levels, each estimated to ~0.005.
+  QVERIFY(std::abs(c.meanRms_deg - 0.2) < 0.01);
+  QVERIFY(std::abs(c.stdRms_deg - 0.1) < 0.01);
+  QVERIFY(c.sessions[0].integrityOk);
+}
+
+void SessionStoreTest::importsRealSeapathPair() {
+  const QString base = QStringLiteral(ROLLBENCH_SHARED_DATA "/field/openrvdas_NBP1406_seapath");
+  rb::io::CsvOptions csv;
+  csv.valueColumn = "roll_deg";
+  csv.timeColumn = "utc_iso";
+  const auto a = rb::io::readAngleRecord((base + "200/psxn23_roll_pitch_heading_heave.csv").toStdString(), csv);
+  const auto b = rb::io::readAngleRecord((base + "330/psxn23_roll_pitch_heading_heave.csv").toStdString(), csv);
+  const QString path = dir_.filePath("nbp1406.rbsession");
+  const qint64 run = importRecords(path, testing::exampleMetadata(), {a.series, "seapath200", "seapath200.csv"},
+                                   {b.series, "seapath330", "seapath330.csv"});
+  const SessionReader reader(path);
+  QVERIFY(reader.verify().ok());
+  const auto stored = reader.latestAnalysis(run, "dynamic");
+  QVERIFY(checkReproduction(reader, *stored).reproduces(1e-12));
+  // Independent path: the same CSVs straight through the engine, as `rollbench-cli analyze`.
+  const auto direct = rb::dsp::analyzeRecords(a.series, b.series);
+  QCOMPARE(stored->result["error_rms_deg"].toDouble(), direct.result.errorRms_deg);
+  // PROVENANCE.txt: mean roll offset seapath200 - seapath330 = +0.228 deg over the overlap; the
+  // bias is device - reference = 330 - 200 = -0.228 deg (0.02 deg allows for the different grid).
+  QVERIFY(std::abs(stored->result["bias_deg"].toDouble() + 0.228) < 0.02);
+}
+
+void SessionStoreTest::refusesMisuse() {
+  const QString path = dir_.filePath("misuse.rbsession");
+  auto w = SessionWriter::create(path, {});
+  const StreamId s = w->addStream({"a", StreamRole::Reference});
+  QVERIFY_THROWS_EXCEPTION(SessionError, w->addStream({"a", StreamRole::Device}));
+  QVERIFY(w->append(s, 1.0, 0.0));
+  QVERIFY_THROWS_EXCEPTION(SessionError, w->append(s, 1.0, 0.0));  // not after the previous
+  QVERIFY_THROWS_EXCEPTION(SessionError, w->append(s + 99, 2.0, 0.0));
+  QVERIFY_THROWS_EXCEPTION(SessionError, w->append(s, NAN, 0.0));
+  w->close();
+  QVERIFY_THROWS_EXCEPTION(SessionError, SessionWriter::create(path, {}));
+  QVERIFY_THROWS_EXCEPTION(SessionError, SessionReader(dir_.filePath("missing.rbsession")));
+}
+
+QTEST_APPLESS_MAIN(SessionStoreTest)
+#include "tst_session_store.moc"
