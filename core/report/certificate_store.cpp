@@ -69,10 +69,11 @@ QString CertificateStore::importPkcs12(const QString& p12Path, const QString& pa
 CertificateSummary CertificateStore::createTestCertificate(const QString& labName) const {
   QTemporaryDir work;
   const QString key = work.filePath("key.pem"), cert = work.filePath("cert.pem"), p12 = work.filePath("cert.p12");
-  const QString lab = safeSubjectText(labName.isEmpty() ? QStringLiteral("RollBench lab") : labName);
+  // X.509 limits CN and O to 64 characters each (RFC 5280 ub-common-name, ub-organization-name).
+  const QString lab = safeSubjectText(labName.isEmpty() ? QStringLiteral("RollBench lab") : labName).left(64);
   run(QStringLiteral("openssl"),
       {"req", "-x509", "-newkey", "rsa:2048", "-nodes", "-sha256", "-days", "825", "-keyout", key, "-out", cert,
-       "-subj", "/CN=RollBench TEST certificate (self-signed) - " + lab + "/O=" + lab,
+       "-subj", "/CN=RollBench TEST certificate (self-signed)/O=" + lab,
        // Its own trust anchor: NSS trusts a self-signed signer only as a CA that may sign itself.
        "-addext", "keyUsage=critical,digitalSignature,nonRepudiation,keyCertSign",
        "-addext", "basicConstraints=critical,CA:TRUE"});

@@ -5,7 +5,12 @@ namespace rb::hw {
 QSerialPort* openSerialPort(const QVariantMap& s, QObject* parent, QString* error) {
   auto* port = new QSerialPort(s.value("port").toString(), parent);
   port->setBaudRate(s.value("baud").toInt());
-  if (port->open(QIODevice::ReadWrite)) return port;
+  if (port->open(QIODevice::ReadWrite)) {
+    // Bytes from before this connection are stale (a previous connection's replies, a sensor's
+    // old frames): read as fresh they would answer the wrong command or carry wrong times.
+    port->clear(QSerialPort::Input);
+    return port;
+  }
   *error = s.value("port").toString() + ": " + port->errorString();
   delete port;
   return nullptr;

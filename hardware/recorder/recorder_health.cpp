@@ -1,5 +1,8 @@
 // The recorder's clock: run sequencing, health checks, live blocks, faults and the end.
 #include "recorder/recorder_worker.h"
+
+#include <algorithm>
+
 #include "timing/host_clock.h"
 
 namespace rb::hw {
@@ -7,6 +10,9 @@ namespace {
 
 constexpr double kCheckpoint_s = 0.25;  // host seconds between sink checkpoints
 constexpr double kLiveSpacing_s = 0.040;  // live blocks at most 25 Hz
+// In compressed time a few device periods last only milliseconds of host time, less than the
+// host's scheduling jitter: a sensor counts as silent only after this much host time as well.
+constexpr double kMinSilentHost_s = 0.1;
 
 }  // namespace
 
@@ -20,7 +26,8 @@ void RecorderWorker::onHealthTick() {
   if (phase_ == Phase::Stopping && now >= phaseDeadline_)
     return finish(RunOutcome::Interrupted, faultReason_ + " (the stand did not report rest in time)");
   if (phase_ == Phase::Running || phase_ == Phase::PreRoll) {
-    const double timeout = std::max(config_.sensorTimeout_s, 3.0 / sensor_->nominalRate_hz());
+    const double timeout = std::max({config_.sensorTimeout_s, 3.0 / sensor_->nominalRate_hz(),
+                                     kMinSilentHost_s * config_.speed});
     const double silent = now - std::max(lastSensorSample_, 0.0);
     if (lastSensorSample_ > 0 && silent > timeout) fault("health", QString("no sensor frame for %1 s").arg(silent, 0, 'f', 3));
     const auto c = sensor_->counters();

@@ -7,7 +7,9 @@
 
 namespace rb::hw {
 
-std::vector<std::string> sensorPresetNames() { return {"ideal", "inclinometer", "mems-vg", "mru"}; }
+std::vector<std::string> sensorPresetNames() {
+  return {"ideal", "inclinometer", "paper-inclinometer", "mems-vg", "mru"};
+}
 
 SensorModelParams sensorPreset(const std::string& name) {
   SensorModelParams p;
@@ -17,6 +19,13 @@ SensorModelParams sensorPreset(const std::string& name) {
     // response and 20 ms latency, a dynamic error of about 0.1 of the roll rate / (2 pi * 0.1 Hz):
     // sigma ~ 0.3 deg for a roll of 3 deg RMS at 10 s periods.
     p.gain = 0.995, p.lagOrder = 1, p.bandwidth_hz = 1.2, p.latency_s = 0.02;
+    p.noise_deg = 0.05, p.randomWalk_deg_rtHz = 0.002, p.resolution_deg = 0.01, p.rate_hz = 100;
+    return p;
+  }
+  if (name == "paper-inclinometer") {
+    // The inclinometer of Gryazin & Belova's stage 1: a flat gain K = 0.996 over 3-10 s periods
+    // (wide 10 Hz band), so its dynamic error comes from its 0.2 s latency and its noise.
+    p.gain = 0.996, p.lagOrder = 1, p.bandwidth_hz = 10.0, p.latency_s = 0.2;
     p.noise_deg = 0.05, p.randomWalk_deg_rtHz = 0.002, p.resolution_deg = 0.01, p.rate_hz = 100;
     return p;
   }
@@ -30,7 +39,7 @@ SensorModelParams sensorPreset(const std::string& name) {
     p.noise_deg = 0.005, p.resolution_deg = 0.001, p.rate_hz = 100;
     return p;
   }
-  throw Error("sensorPreset(): unknown preset '" + name + "' (ideal, inclinometer, mems-vg, mru)");
+  throw Error("sensorPreset(): unknown preset '" + name + "' (ideal, inclinometer, paper-inclinometer, mems-vg, mru)");
 }
 
 SensorModel::SensorModel(SensorModelParams p) : p_(p), bias_(p.bias_deg), rng_(p.seed) {
