@@ -6,5 +6,17 @@
 namespace rb::cli {
 
 int runAnalyze(const QStringList& args);
+int runDemo(const QStringList& args);
+int runDevices(const QStringList& args);
+int runDecode(const QStringList& args);
+int runRecord(const QStringList& args);
+
+int runSpectrum(const QStringList& args);
+int runSynthesize(const QStringList& args);
+int runLinearity(const QStringList& args);
+
+int runSession(const QStringList& args);
+int runProtocol(const QStringList& args);
+int runVerify(const QStringList& args);
 
 }  // namespace rb::cli
