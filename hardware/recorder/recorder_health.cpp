@@ -44,8 +44,10 @@ void RecorderWorker::onHealthTick() {
 
 void RecorderWorker::flushLive() {
   // A strict rate limit: a late timer catching up must not publish two blocks at once.
-  if (phase_ != Phase::Done && hostNow_s() - lastLive_ < kLiveSpacing_s) return;
-  lastLive_ = hostNow_s();
+  // One reading of the clock: the block's stamp is the instant the spacing was checked against.
+  const double hostNow = hostNow_s();
+  if (phase_ != Phase::Done && hostNow - lastLive_ < kLiveSpacing_s) return;
+  lastLive_ = hostNow;
   const double now = deviceNow();
   progress_.phase = phaseName();
   progress_.runTime_s = phase_ >= Phase::Running ? now - runStartRecord_ : 0.0;
@@ -56,7 +58,7 @@ void RecorderWorker::flushLive() {
     progress_.referenceRate_hz = (progress_.referenceSamples - rateReference0_) / span;
     rateWindowStart_ = now, rateDevice0_ = progress_.deviceSamples, rateReference0_ = progress_.referenceSamples;
   }
-  live_->created_s = hostNow_s();
+  live_->created_s = hostNow;
   live_->progress = progress_;
   emit liveData(std::move(live_));
   emit progress(progress_);
