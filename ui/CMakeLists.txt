@@ -1,1 +1,69 @@
-# ui: Qt Widgets
+# rollbench_ui: Qt Widgets — the test wizard, plots, the main window and the QA session browser.
+# Links the layers below; nothing below links Qt Widgets. See README.md.
+set(CMAKE_AUTOMOC ON)
+
+add_library(rollbench_ui STATIC
+  plots/replot_throttle.cpp
+  plots/plot_view.cpp
+  plots/spectrum_plot.cpp
+  plots/strip_chart.cpp
+  plots/linearity_chart.cpp
+  plots/qa_summary_chart.cpp
+  plots/live_analyzer.cpp
+  common/app_settings.cpp
+  common/language.cpp
+  common/settings_form.cpp
+  wizard/wizard_page.cpp
+  wizard/run_controller.cpp
+  wizard/connection_check.cpp
+  wizard/session_store_worker.cpp
+  wizard/session_store.cpp
+  wizard/setup_page.cpp
+  wizard/setup_page_devices.cpp
+  wizard/conditions_page.cpp
+  wizard/conditions_page_show.cpp
+  wizard/program_page.cpp
+  wizard/program_page_view.cpp
+  wizard/program_page_trial.cpp
+  wizard/linearity_page.cpp
+  wizard/linearity_page_run.cpp
+  wizard/recording_page.cpp
+  wizard/recording_page_run.cpp
+  wizard/results_page.cpp
+  wizard/results_page_show.cpp
+  wizard/protocol_page.cpp
+  wizard/protocol_page_preview.cpp
+  wizard/test_wizard.cpp
+  browser/session_table_model.cpp
+  browser/session_view.cpp
+  browser/session_view_actions.cpp
+  browser/session_browser.cpp
+  browser/session_browser_actions.cpp
+  main/lab_settings_dialog.cpp
+  main/device_settings_dialog.cpp
+  main/main_window.cpp
+  main/main_window_menus.cpp
+)
+target_include_directories(rollbench_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rollbench_ui PUBLIC
+  rollbench_report rollbench_hardware rollbench_session rollbench_program
+  rollbench_dsp rollbench_io rollbench_json rollbench_version
+  Qt6::Widgets Qt6::Charts Qt6::PrintSupport Qt6::Svg Qt6::Concurrent
+  QCustomPlotQt6::QCustomPlotQt6)
+rollbench_apply_warnings(rollbench_ui)
+
+# The application icon and the translations, compiled into the library (resources /icons, /i18n).
+qt_add_resources(rollbench_ui rollbench_icons
+  PREFIX /icons
+  BASE ${PROJECT_SOURCE_DIR}/resources/icons
+  FILES ${PROJECT_SOURCE_DIR}/resources/icons/rollbench.svg)
+qt_add_translations(rollbench_ui
+  TS_FILES
+    ${PROJECT_SOURCE_DIR}/resources/translations/rollbench_en.ts
+    ${PROJECT_SOURCE_DIR}/resources/translations/rollbench_ru.ts
+  RESOURCE_PREFIX /i18n
+  LUPDATE_OPTIONS -locations relative -no-obsolete)
+# Also installed as files, for the package and for translators' checks (the GUI uses the embedded copy).
+# (qt_add_translations writes the .qm files beside this folder's build, named after the .ts files.)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rollbench_en.qm ${CMAKE_CURRENT_BINARY_DIR}/rollbench_ru.qm
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/rollbench/translations)

@@ -1,0 +1,2171 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="en" sourcelanguage="en">
+<context>
+    <name>rb::ui::ConditionsPage</name>
+    <message>
+        <location filename="../../ui/wizard/conditions_page.cpp" line="+21"/>
+        <source>Operating conditions</source>
+        <translation>Operating conditions</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The ship roll the stand is to reproduce: load a field record, measure it now with the connected sensor, or model it from a sea state and the ship.</source>
+        <translation>The ship roll the stand is to reproduce: load a field record, measure it now with the connected sensor, or model it from a sea state and the ship.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+3"/>
+        <source>frequency, Hz</source>
+        <translation>frequency, Hz</translation>
+    </message>
+    <message>
+        <location line="-3"/>
+        <source>amplitude, °</source>
+        <translation>amplitude, °</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>PSD, °²/Hz</source>
+        <translation>PSD, °²/Hz</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Source</source>
+        <translation>Source</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Field record (CSV)</source>
+        <translation>&amp;Field record (CSV)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>&amp;Measure now with the sensor</source>
+        <translation>&amp;Measure now with the sensor</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sea &amp;model</source>
+        <translation>Sea &amp;model</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Browse…</source>
+        <translation>Browse…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+95"/>
+        <source>Field record</source>
+        <translation>Field record</translation>
+    </message>
+    <message>
+        <location line="-94"/>
+        <source>Records (*.csv *.txt);;All files (*)</source>
+        <translation>Records (*.csv *.txt);;All files (*)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <location line="+23"/>
+        <location line="+2"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location line="-24"/>
+        <source>File</source>
+        <translation>File</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Angle column</source>
+        <translation>Angle column</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Measure for</source>
+        <translation>Measure for</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Compute spectrum</source>
+        <translation>&amp;Compute spectrum</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>JONSWAP</source>
+        <translation>JONSWAP</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Pierson–Moskowitz (ITTC)</source>
+        <translation>Pierson–Moskowitz (ITTC)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Sea spectrum</source>
+        <translation>Sea spectrum</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Hs</source>
+        <translation>Hs</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Tp</source>
+        <translation>Tp</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>γ</source>
+        <translation>γ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Roll period</source>
+        <translation>Roll period</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Roll damping ζ</source>
+        <translation>Roll damping ζ</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Compute the spectrum of the operating conditions first.</source>
+        <translation>Compute the spectrum of the operating conditions first.</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Choose the field record file.</source>
+        <translation>Choose the field record file.</translation>
+    </message>
+    <message>
+        <location line="+37"/>
+        <source>Sea model</source>
+        <translation>Sea model</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1, Hs %2 m, Tp %3 s; roll period %4 s, damping %5</source>
+        <translation>%1, Hs %2 m, Tp %3 s; roll period %4 s, damping %5</translation>
+    </message>
+    <message>
+        <location filename="../../ui/wizard/conditions_page_show.cpp" line="+14"/>
+        <source>amplitude</source>
+        <translation>amplitude</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>PSD</source>
+        <translation>PSD</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1 — significant amplitude 2√m0 = %2°, σ = %3°, peak period %4 s, mean period %5 s, 95 % of the variance in %6–%7 Hz</source>
+        <translation>%1 — significant amplitude 2√m0 = %2°, σ = %3°, peak period %4 s, mean period %5 s, 95 % of the variance in %6–%7 Hz</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <location line="+21"/>
+        <source>Measure now</source>
+        <translation>Measure now</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>measured now with %1</source>
+        <translation>measured now with %1</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>The sensor link was lost: %1</source>
+        <translation>The sensor link was lost: %1</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::ConnectionCheck</name>
+    <message>
+        <location filename="../../ui/wizard/connection_check.cpp" line="+26"/>
+        <source>Stand: %1 %2, serial %3</source>
+        <translation>Stand: %1 %2, serial %3</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stand: %1</source>
+        <translation>Stand: %1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Stand limits: ±%1°, %2°/s, %3°/s²</source>
+        <translation>Stand limits: ±%1°, %2°/s, %3°/s²</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Sensor: %1</source>
+        <translation>Sensor: %1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Sensor: %1, roll %2°</source>
+        <translation>Sensor: %1, roll %2°</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Stand: no answer</source>
+        <translation>Stand: no answer</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sensor: opened, but no samples arrived</source>
+        <translation>Sensor: opened, but no samples arrived</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sensor: no answer</source>
+        <translation>Sensor: no answer</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::DeviceSettingsDialog</name>
+    <message>
+        <location filename="../../ui/main/device_settings_dialog.cpp" line="+22"/>
+        <source>Device settings</source>
+        <translation>Device settings</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Stand (serial)</source>
+        <translation>Stand (serial)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stand (simulated)</source>
+        <translation>Stand (simulated)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sensor (serial)</source>
+        <translation>Sensor (serial)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Sensor (simulated)</source>
+        <translation>Sensor (simulated)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Test connection</source>
+        <translation>&amp;Test connection</translation>
+    </message>
+    <message>
+        <location line="+39"/>
+        <source>Connecting…</source>
+        <translation>Connecting…</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Connected.</source>
+        <translation>Connected.</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Not connected.</source>
+        <translation>Not connected.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Not connected: %1</source>
+        <translation>Not connected: %1</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::LabSettingsDialog</name>
+    <message>
+        <location filename="../../ui/main/lab_settings_dialog.cpp" line="+15"/>
+        <source>Lab settings</source>
+        <translation>Lab settings</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>One person per line</source>
+        <translation>One person per line</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>empty: a self-signed test certificate</source>
+        <translation>empty: a self-signed test certificate</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Browse…</source>
+        <translation>Browse…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Signing certificate</source>
+        <translation>Signing certificate</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>PKCS#12 (*.p12 *.pfx)</source>
+        <translation>PKCS#12 (*.p12 *.pfx)</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Lab name *</source>
+        <translation>Lab name *</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Address *</source>
+        <translation>Address *</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Authorising persons</source>
+        <translation>Authorising persons</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Certificate</source>
+        <translation>Certificate</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Session folder *</source>
+        <translation>Session folder *</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Lab name</source>
+        <translation>Lab name</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Address</source>
+        <translation>Address</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Session folder</source>
+        <translation>Session folder</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Please fill in the required fields: %1.</source>
+        <translation>Please fill in the required fields: %1.</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::LinearityChart</name>
+    <message>
+        <location filename="../../ui/plots/linearity_chart.cpp" line="+30"/>
+        <source>Gain K against period</source>
+        <translation>Gain K against period</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>fail</source>
+        <translation>fail</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>±%1°</source>
+        <translation>±%1°</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>period T, s</source>
+        <translation>period T, s</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>gain K</source>
+        <translation>gain K</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>1 − tolerance</source>
+        <translation>1 − tolerance</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>1 + tolerance</source>
+        <translation>1 + tolerance</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::LinearityPage</name>
+    <message>
+        <location filename="../../ui/wizard/linearity_page.cpp" line="+28"/>
+        <location filename="../../ui/wizard/linearity_page_run.cpp" line="+40"/>
+        <location line="+48"/>
+        <source>Linearity</source>
+        <translation>Linearity</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stage 1: harmonic motion over a grid of periods and amplitudes. The gain K = |Y|/|X| of each point from a least-squares sine fit; the channel is linear when every |K − 1| is within the tolerance.</source>
+        <translation>Stage 1: harmonic motion over a grid of periods and amplitudes. The gain K = |Y|/|X| of each point from a least-squares sine fit; the channel is linear when every |K − 1| is within the tolerance.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Grid</source>
+        <translation>Grid</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Skip stage 1 (stated as a deviation in the protocol)</source>
+        <translation>Skip stage 1 (stated as a deviation in the protocol)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Run linearity</source>
+        <translation>&amp;Run linearity</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Periods, s</source>
+        <translation>Periods, s</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Amplitudes, °</source>
+        <translation>Amplitudes, °</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Cycles per point</source>
+        <translation>Cycles per point</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Tolerance on |K − 1|</source>
+        <translation>Tolerance on |K − 1|</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>time, s</source>
+        <translation>time, s</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>angle, °</source>
+        <translation>angle, °</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>stand x</source>
+        <translation>stand x</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>sensor y</source>
+        <translation>sensor y</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>Run the linearity grid, or skip stage 1.</source>
+        <translation>Run the linearity grid, or skip stage 1.</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Periods and amplitudes must be lists of positive numbers, e.g. 3, 5, 7, 10.</source>
+        <translation>Periods and amplitudes must be lists of positive numbers, e.g. 3, 5, 7, 10.</translation>
+    </message>
+    <message>
+        <location filename="../../ui/wizard/linearity_page_run.cpp" line="-58"/>
+        <source>linearity T = %1 s, A = %2°</source>
+        <translation>linearity T = %1 s, A = %2°</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Running %1…</source>
+        <translation>Running %1…</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>Linearity fit</source>
+        <translation>Linearity fit</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>The run at T = %1 s, A = %2° did not complete: %3</source>
+        <translation>The run at T = %1 s, A = %2° did not complete: %3</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>stage 1 of the test</source>
+        <translation>stage 1 of the test</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>K = %1 ± %2 over %3 points: %4</source>
+        <translation>K = %1 ± %2 over %3 points: %4</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>linear within the tolerance</source>
+        <translation>linear within the tolerance</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>NOT linear within the tolerance</source>
+        <translation>NOT linear within the tolerance</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>T = %1 s</source>
+        <translation>T = %1 s</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>K at ±%1°</source>
+        <translation>K at ±%1°</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>phase %1°, residual %2°, THD %3 %</source>
+        <translation>phase %1°, residual %2°, THD %3 %</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::MainWindow</name>
+    <message>
+        <location filename="../../ui/main/main_window.cpp" line="+30"/>
+        <source>RollBench — dynamic error of navigation sensors</source>
+        <translation>RollBench — dynamic error of navigation sensors</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Verification</source>
+        <translation>Verification</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>RollBench %1 (git %2)</source>
+        <translation>RollBench %1 (git %2)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>&lt;h2&gt;RollBench&lt;/h2&gt;&lt;p&gt;Tests the dynamic error of inclinometers, gyro verticals and other navigation sensors under ship roll reproduced on a motion stand (Gryazin &amp;amp; Belova, 2023).&lt;/p&gt;</source>
+        <translation>&lt;h2&gt;RollBench&lt;/h2&gt;&lt;p&gt;Tests the dynamic error of inclinometers, gyro verticals and other navigation sensors under ship roll reproduced on a motion stand (Gryazin &amp;amp; Belova, 2023).&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location filename="../../ui/main/main_window_menus.cpp" line="+16"/>
+        <source>&amp;New test…</source>
+        <translation>&amp;New test…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location filename="../../ui/main/main_window_menus.cpp" line="+1"/>
+        <source>&amp;Open session…</source>
+        <translation>&amp;Open session…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location filename="../../ui/main/main_window_menus.cpp" line="+2"/>
+        <source>Session &amp;browser</source>
+        <translation>Session &amp;browser</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <location filename="../../ui/main/main_window_menus.cpp" line="-1"/>
+        <source>&amp;Recent sessions</source>
+        <translation>&amp;Recent sessions</translation>
+    </message>
+    <message>
+        <location line="+47"/>
+        <source>Open session</source>
+        <translation>Open session</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>RollBench sessions (*.rbsession)</source>
+        <translation>RollBench sessions (*.rbsession)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>RollBench — %1 (read-only)</source>
+        <translation>RollBench — %1 (read-only)</translation>
+    </message>
+    <message>
+        <location filename="../../ui/main/main_window_menus.cpp" line="-3"/>
+        <source>&amp;File</source>
+        <translation>&amp;File</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>&amp;Quit</source>
+        <translation>&amp;Quit</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Settings</source>
+        <translation>&amp;Settings</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Devices…</source>
+        <translation>&amp;Devices…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Lab…</source>
+        <translation>&amp;Lab…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Lan&amp;guage</source>
+        <translation>Lan&amp;guage</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Follow the system</source>
+        <translation>Follow the system</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Help</source>
+        <translation>&amp;Help</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;About RollBench</source>
+        <translation>&amp;About RollBench</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>About RollBench</source>
+        <translation>About RollBench</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&lt;p&gt;&lt;b&gt;RollBench %1&lt;/b&gt; (git %2)&lt;/p&gt;&lt;p&gt;Measures the dynamic error of navigation sensors under ship motion reproduced on a motion stand, by the method of D. G. Gryazin and O. O. Belova (2023).&lt;/p&gt;</source>
+        <translation>&lt;p&gt;&lt;b&gt;RollBench %1&lt;/b&gt; (git %2)&lt;/p&gt;&lt;p&gt;Measures the dynamic error of navigation sensors under ship motion reproduced on a motion stand, by the method of D. G. Gryazin and O. O. Belova (2023).&lt;/p&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::PlotView</name>
+    <message>
+        <location filename="../../ui/plots/plot_view.cpp" line="+145"/>
+        <source>Fit to data</source>
+        <translation>Fit to data</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Logarithmic y axis</source>
+        <translation>Logarithmic y axis</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Export as PNG, SVG or PDF…</source>
+        <translation>Export as PNG, SVG or PDF…</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <location line="+4"/>
+        <source>Export plot</source>
+        <translation>Export plot</translation>
+    </message>
+    <message>
+        <location line="-3"/>
+        <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
+        <translation>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The plot could not be written to %1.</source>
+        <translation>The plot could not be written to %1.</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::ProgramPage</name>
+    <message>
+        <location filename="../../ui/wizard/program_page.cpp" line="+29"/>
+        <location line="+164"/>
+        <source>Stand program</source>
+        <translation>Stand program</translation>
+    </message>
+    <message>
+        <location line="-163"/>
+        <source>A multisine whose spectrum matches the target in every band, on whole cycles, within the stand&apos;s limits. Edit the harmonics if needed; a trial run equalises the program to what the stand really does.</source>
+        <translation>A multisine whose spectrum matches the target in every band, on whole cycles, within the stand&apos;s limits. Edit the harmonics if needed; a trial run equalises the program to what the stand really does.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <location line="+9"/>
+        <source>frequency, Hz</source>
+        <translation>frequency, Hz</translation>
+    </message>
+    <message>
+        <location line="-9"/>
+        <source>amplitude, °</source>
+        <translation>amplitude, °</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>phase, rad</source>
+        <translation>phase, rad</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>time, s</source>
+        <translation>time, s</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>angle, °</source>
+        <translation>angle, °</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>program</source>
+        <translation>program</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>PSD, °²/Hz</source>
+        <translation>PSD, °²/Hz</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Waveform</source>
+        <translation>Waveform</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Predicted vs target</source>
+        <translation>Predicted vs target</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Synthesis</source>
+        <translation>Synthesis</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>multisine</source>
+        <translation>multisine</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>waveform (replay the field record)</source>
+        <translation>waveform (replay the field record)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+2"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>minimum crest factor</source>
+        <translation>minimum crest factor</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>random</source>
+        <translation>random</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Synthesise</source>
+        <translation>&amp;Synthesise</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Trial run and equalise</source>
+        <translation>&amp;Trial run and equalise</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Program</source>
+        <translation>Program</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Harmonics</source>
+        <translation>Harmonics</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Duration</source>
+        <translation>Duration</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Ramps</source>
+        <translation>Ramps</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Phases</source>
+        <translation>Phases</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Seed</source>
+        <translation>Seed</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Stand limits</source>
+        <translation>Stand limits</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <location line="+1"/>
+        <source> Hz</source>
+        <translation> Hz</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Angle</source>
+        <translation>Angle</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Rate</source>
+        <translation>Rate</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Acceleration</source>
+        <translation>Acceleration</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Band</source>
+        <translation>Band</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>Synthesise a program first.</source>
+        <translation>Synthesise a program first.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The program exceeds the stand&apos;s limits; lower the amplitudes.</source>
+        <translation>The program exceeds the stand&apos;s limits; lower the amplitudes.</translation>
+    </message>
+    <message>
+        <location filename="../../ui/wizard/program_page_trial.cpp" line="+13"/>
+        <source>Equalisation needs a multisine program; a waveform is replayed as it is.</source>
+        <translation>Equalisation needs a multisine program; a waveform is replayed as it is.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+31"/>
+        <source>Equalisation</source>
+        <translation>Equalisation</translation>
+    </message>
+    <message>
+        <location line="-27"/>
+        <source>Trial runs of %1 s each…</source>
+        <translation>Trial runs of %1 s each…</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Trial run</source>
+        <translation>Trial run</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>trial %1</source>
+        <translation>trial %1</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>The trial run did not complete: %1</source>
+        <translation>The trial run did not complete: %1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The trial run recorded no stand feedback.</source>
+        <translation>The trial run recorded no stand feedback.</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>trial %1: level error up to %2 dB, phase error up to %3°</source>
+        <translation>trial %1: level error up to %2 dB, phase error up to %3°</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>✔ equalised: the stand reproduces every harmonic within ±1 dB</source>
+        <translation>✔ equalised: the stand reproduces every harmonic within ±1 dB</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>✘ not within ±1 dB after %1 trial runs</source>
+        <translation>✘ not within ±1 dB after %1 trial runs</translation>
+    </message>
+    <message>
+        <location filename="../../ui/wizard/program_page_view.cpp" line="+29"/>
+        <source>target</source>
+        <translation>target</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>predicted</source>
+        <translation>predicted</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>Row %1: &apos;%2&apos; is not a valid %3.</source>
+        <translation>Row %1: &apos;%2&apos; is not a valid %3.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>amplitude</source>
+        <translation>amplitude</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>phase</source>
+        <translation>phase</translation>
+    </message>
+    <message>
+        <location line="+45"/>
+        <source>angle %1° of ±%2° (%3 %)</source>
+        <translation>angle %1° of ±%2° (%3 %)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>rate %1°/s of %2°/s (%3 %)</source>
+        <translation>rate %1°/s of %2°/s (%3 %)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>acceleration %1°/s² of %2°/s² (%3 %)</source>
+        <translation>acceleration %1°/s² of %2°/s² (%3 %)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>band variances within %1 dB of the target</source>
+        <translation>band variances within %1 dB of the target</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>crest factor %1</source>
+        <translation>crest factor %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>amplitudes were scaled down to fit the limits</source>
+        <translation>amplitudes were scaled down to fit the limits</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::ProtocolPage</name>
+    <message>
+        <location filename="../../ui/wizard/protocol_page.cpp" line="+25"/>
+        <location line="+116"/>
+        <source>Protocol</source>
+        <translation>Protocol</translation>
+    </message>
+    <message>
+        <location line="-115"/>
+        <source>The test protocol from the session: preview it, sign it with the lab&apos;s certificate and export it. Finish saves the session.</source>
+        <translation>The test protocol from the session: preview it, sign it with the lab&apos;s certificate and export it. Finish saves the session.</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Sign with the lab&apos;s certificate</source>
+        <translation>Sign with the lab&apos;s certificate</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Issue protocol</source>
+        <translation>&amp;Issue protocol</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Export…</source>
+        <translation>&amp;Export…</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Authorised by</source>
+        <translation>Authorised by</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Language</source>
+        <translation>Language</translation>
+    </message>
+    <message>
+        <location line="+40"/>
+        <source>Issue the protocol first.</source>
+        <translation>Issue the protocol first.</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>re-issued from the test wizard</source>
+        <translation>re-issued from the test wizard</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Issuing the protocol…</source>
+        <translation>Issuing the protocol…</translation>
+    </message>
+    <message>
+        <location filename="../../ui/wizard/protocol_page_preview.cpp" line="+15"/>
+        <source>conforms</source>
+        <translation>conforms</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>does not conform</source>
+        <translation>does not conform</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>inconclusive</source>
+        <translation>inconclusive</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>no statement</source>
+        <translation>no statement</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>Protocol %1, %2 pages: %3</source>
+        <translation>Protocol %1, %2 pages: %3</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Statement of conformity: %1</source>
+        <translation>Statement of conformity: %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Deviation: %1</source>
+        <translation>Deviation: %1</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Not signed.</source>
+        <translation>Not signed.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>✔ Signature valid, signed by %1</source>
+        <translation>✔ Signature valid, signed by %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The certificate is a self-signed test certificate; the protocol says so.</source>
+        <translation>The certificate is a self-signed test certificate; the protocol says so.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>✘ Signature NOT valid: %1</source>
+        <translation>✘ Signature NOT valid: %1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <location line="+10"/>
+        <source>Export protocol</source>
+        <translation>Export protocol</translation>
+    </message>
+    <message>
+        <location line="-9"/>
+        <source>PDF (*.pdf)</source>
+        <translation>PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>The protocol could not be copied to %1.</source>
+        <translation>The protocol could not be copied to %1.</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::QaSummaryChart</name>
+    <message>
+        <location filename="../../ui/plots/qa_summary_chart.cpp" line="+14"/>
+        <source>Dynamic error σ of the listed sessions</source>
+        <translation>Dynamic error σ of the listed sessions</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <location line="+14"/>
+        <source>σ, °</source>
+        <translation>σ, °</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::RecordingPage</name>
+    <message>
+        <location filename="../../ui/wizard/recording_page.cpp" line="+23"/>
+        <location filename="../../ui/wizard/recording_page_run.cpp" line="+57"/>
+        <source>Recording</source>
+        <translation>Recording</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stage 2: the stand reproduces the program while the sensor records on the same clock. The error PSD and σ are estimated live as the record grows.</source>
+        <translation>Stage 2: the stand reproduces the program while the sensor records on the same clock. The error PSD and σ are estimated live as the record grows.</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>&amp;Start</source>
+        <translation>&amp;Start</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+100"/>
+        <source>&amp;Pause view</source>
+        <translation>&amp;Pause view</translation>
+    </message>
+    <message>
+        <location line="-97"/>
+        <source>Freezes the live plots; the recording goes on</source>
+        <translation>Freezes the live plots; the recording goes on</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Abort</source>
+        <translation>&amp;Abort</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Stop when the 95 % CI of σ is within ±</source>
+        <translation>Stop when the 95 % CI of σ is within ±</translation>
+    </message>
+    <message>
+        <location line="+32"/>
+        <location line="+4"/>
+        <source>time, s</source>
+        <translation>time, s</translation>
+    </message>
+    <message>
+        <location line="-4"/>
+        <source>angle, °</source>
+        <translation>angle, °</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>stand x</source>
+        <translation>stand x</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>sensor y</source>
+        <translation>sensor y</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>error e = y − x, °</source>
+        <translation>error e = y − x, °</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>e</source>
+        <translation>e</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+3"/>
+        <source>frequency, Hz</source>
+        <translation>frequency, Hz</translation>
+    </message>
+    <message>
+        <location line="-3"/>
+        <source>amplitude, °</source>
+        <translation>amplitude, °</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>error PSD, °²/Hz</source>
+        <translation>error PSD, °²/Hz</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>record length, s</source>
+        <translation>record length, s</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>σ and 95 % CI, °</source>
+        <translation>σ and 95 % CI, °</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>σ</source>
+        <translation>σ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>CI low</source>
+        <translation>CI low</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>CI high</source>
+        <translation>CI high</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Estimate and link health</source>
+        <translation>Estimate and link health</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>The recording is still running.</source>
+        <translation>The recording is still running.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Start the recording; the results need it.</source>
+        <translation>Start the recording; the results need it.</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>&amp;Resume view</source>
+        <translation>&amp;Resume view</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Abort requested: the stand ramps down, the record is kept.</source>
+        <translation>Abort requested: the stand ramps down, the record is kept.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>aborted by the operator</source>
+        <translation>aborted by the operator</translation>
+    </message>
+    <message>
+        <location filename="../../ui/wizard/recording_page_run.cpp" line="-37"/>
+        <source>opening</source>
+        <translation>opening</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>uploading the program</source>
+        <translation>uploading the program</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>pre-roll</source>
+        <translation>pre-roll</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>running</source>
+        <translation>running</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>stopping</source>
+        <translation>stopping</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>done</source>
+        <translation>done</translation>
+    </message>
+    <message>
+        <location line="+34"/>
+        <source>dynamic error</source>
+        <translation>dynamic error</translation>
+    </message>
+    <message>
+        <location line="+53"/>
+        <source>elapsed %1, remaining %2</source>
+        <translation>elapsed %1, remaining %2</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>sensor %1 Hz: %2 good, %3 bad, %4 missing frames; stand %5 Hz, %6 gaps</source>
+        <translation>sensor %1 Hz: %2 good, %3 bad, %4 missing frames; stand %5 Hz, %6 gaps</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>σ = %1° (95 % CI %2–%3°), bias %4°, after %5 s</source>
+        <translation>σ = %1° (95 % CI %2–%3°), bias %4°, after %5 s</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>error PSD</source>
+        <translation>error PSD</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>target</source>
+        <translation>target</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>reproduced</source>
+        <translation>reproduced</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>The CI is within ±%1 %: stopping.</source>
+        <translation>The CI is within ±%1 %: stopping.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>stopped automatically: the 95 % CI of σ is within ±%1 %</source>
+        <translation>stopped automatically: the 95 % CI of σ is within ±%1 %</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>completed</source>
+        <translation>completed</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>interrupted</source>
+        <translation>interrupted</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>failed</source>
+        <translation>failed</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Run %1.</source>
+        <translation>Run %1.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Run %1: %2</source>
+        <translation>Run %1: %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Session file</source>
+        <translation>Session file</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>The run was interrupted (%1); the session keeps what was recorded.</source>
+        <translation>The run was interrupted (%1); the session keeps what was recorded.</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::ResultsPage</name>
+    <message>
+        <location filename="../../ui/wizard/results_page.cpp" line="+17"/>
+        <source>Results</source>
+        <translation>Results</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The dynamic error from the session&apos;s raw data: its PSD, RMS σ with the 95 % confidence interval, bias, where it comes from, and the diagnostics.</source>
+        <translation>The dynamic error from the session&apos;s raw data: its PSD, RMS σ with the 95 % confidence interval, bias, where it comes from, and the diagnostics.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>frequency, Hz</source>
+        <translation>frequency, Hz</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>error PSD, °²/Hz</source>
+        <translation>error PSD, °²/Hz</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>none</source>
+        <translation>none</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Field trial</source>
+        <translation>Field trial</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>σ measured at sea</source>
+        <translation>σ measured at sea</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Diagnostics</source>
+        <translation>Diagnostics</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Analysing…</source>
+        <translation>Analysing…</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>No result</source>
+        <translation>No result</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Analysis</source>
+        <translation>Analysis</translation>
+    </message>
+    <message>
+        <location filename="../../ui/wizard/results_page_show.cpp" line="+14"/>
+        <source>low-frequency drift</source>
+        <translation>low-frequency drift</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>high-frequency noise</source>
+        <translation>high-frequency noise</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>error PSD G(f)</source>
+        <translation>error PSD G(f)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Welch cross-check</source>
+        <translation>Welch cross-check</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>σ = %1°  (95 % CI %2–%3°)</source>
+        <translation>σ = %1°  (95 % CI %2–%3°)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Bias (static error, removed): %1°</source>
+        <translation>Bias (static error, removed): %1°</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Error variance %1 °², %2 samples at %3 Hz over %4 s, M = %5 s (%6)</source>
+        <translation>Error variance %1 °², %2 samples at %3 Hz over %4 s, M = %5 s (%6)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Motion-correlated error: %1 of the variance (gain and phase errors); noise and drift: %2</source>
+        <translation>Motion-correlated error: %1 of the variance (gain and phase errors); noise and drift: %2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Apparent latency: %1 ms</source>
+        <translation>Apparent latency: %1 ms</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>In the working band %1–%2 Hz: σ = %3°; below %4, above %5</source>
+        <translation>In the working band %1–%2 Hz: σ = %3°; below %4, above %5</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Cross-checks: sample RMS %1°, Welch %2°</source>
+        <translation>Cross-checks: sample RMS %1°, Welch %2°</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The run was interrupted (%1): the result covers what was recorded.</source>
+        <translation>The run was interrupted (%1): the result covers what was recorded.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Within the specified limit σ ≤ %1°.</source>
+        <translation>Within the specified limit σ ≤ %1°.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>EXCEEDS the specified limit σ ≤ %1°.</source>
+        <translation>EXCEEDS the specified limit σ ≤ %1°.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>peak at %1 Hz: %2 of the variance</source>
+        <translation>peak at %1 Hz: %2 of the variance</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>no flags raised</source>
+        <translation>no flags raised</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Enter the σ of a sea trial to compare (the paper: 0.36° on the stand, 0.28° at sea against a fibre-optic INS).</source>
+        <translation>Enter the σ of a sea trial to compare (the paper: 0.36° on the stand, 0.28° at sea against a fibre-optic INS).</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Stand σ %1° against sea-trial σ %2°: ratio %3 (the paper: 0.36 / 0.28 = 1.29)</source>
+        <translation>Stand σ %1° against sea-trial σ %2°: ratio %3 (the paper: 0.36 / 0.28 = 1.29)</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::SessionBrowser</name>
+    <message>
+        <location filename="../../ui/browser/session_browser.cpp" line="+36"/>
+        <source>Folder…</source>
+        <translation>Folder…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Session folder</source>
+        <translation>Session folder</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Filter: device, serial, verdict…</source>
+        <translation>Filter: device, serial, verdict…</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Open</source>
+        <translation>&amp;Open</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Compare two</source>
+        <translation>&amp;Compare two</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Verify</source>
+        <translation>&amp;Verify</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Folder</source>
+        <translation>Folder</translation>
+    </message>
+    <message>
+        <location line="+34"/>
+        <source>Open session</source>
+        <translation>Open session</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Select a session in the table first.</source>
+        <translation>Select a session in the table first.</translation>
+    </message>
+    <message>
+        <location filename="../../ui/browser/session_browser_actions.cpp" line="+40"/>
+        <location line="+26"/>
+        <source>Compare</source>
+        <translation>Compare</translation>
+    </message>
+    <message>
+        <location line="-26"/>
+        <source>Select exactly two sessions to compare.</source>
+        <translation>Select exactly two sessions to compare.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Error PSDs compared</source>
+        <translation>Error PSDs compared</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>frequency, Hz</source>
+        <translation>frequency, Hz</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>error PSD, °²/Hz</source>
+        <translation>error PSD, °²/Hz</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+2"/>
+        <source>%1: σ %2°</source>
+        <translation>%1: σ %2°</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <location line="+24"/>
+        <source>Verify</source>
+        <translation>Verify</translation>
+    </message>
+    <message>
+        <location line="-24"/>
+        <source>Select the sessions to verify.</source>
+        <translation>Select the sessions to verify.</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>session intact</source>
+        <translation>session intact</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>session DAMAGED</source>
+        <translation>session DAMAGED</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>signature valid (%1)</source>
+        <translation>signature valid (%1)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>signature NOT valid: %1</source>
+        <translation>signature NOT valid: %1</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::SessionTableModel</name>
+    <message>
+        <location filename="../../ui/browser/session_table_model.cpp" line="+68"/>
+        <source>unreadable</source>
+        <translation>unreadable</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>integrity problem</source>
+        <translation>integrity problem</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>no result</source>
+        <translation>no result</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>interrupted</source>
+        <translation>interrupted</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>no limit specified</source>
+        <translation>no limit specified</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>pass</source>
+        <translation>pass</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>fail</source>
+        <translation>fail</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>no protocol</source>
+        <translation>no protocol</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>signed (%1)</source>
+        <translation>signed (%1)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>unsigned</source>
+        <translation>unsigned</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Device</source>
+        <translation>Device</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Serial</source>
+        <translation>Serial</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Date</source>
+        <translation>Date</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>σ, °</source>
+        <translation>σ, °</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Verdict</source>
+        <translation>Verdict</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Signature</source>
+        <translation>Signature</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>File</source>
+        <translation>File</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::SessionView</name>
+    <message>
+        <location filename="../../ui/browser/session_view.cpp" line="+36"/>
+        <source>frequency, Hz</source>
+        <translation>frequency, Hz</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>error PSD, °²/Hz</source>
+        <translation>error PSD, °²/Hz</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location filename="../../ui/browser/session_view_actions.cpp" line="+26"/>
+        <source>by the rule</source>
+        <translation>by the rule</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Re-analyse</source>
+        <translation>&amp;Re-analyse</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Verify</source>
+        <translation>&amp;Verify</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Lag window</source>
+        <translation>Lag window</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Maximum lag</source>
+        <translation>Maximum lag</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Reading %1…</source>
+        <translation>Reading %1…</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>Open session</source>
+        <translation>Open session</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Serial %1, firmware %2</source>
+        <translation>Serial %1, firmware %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Operator %1; customer %2; lab %3</source>
+        <translation>Operator %1; customer %2; lab %3</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Created %1 with RollBench %2 (%3)</source>
+        <translation>Created %1 with RollBench %2 (%3)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Runs</source>
+        <translation>Runs</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>σ = %1° (95 % CI %2–%3°), bias %4°, revision %5</source>
+        <translation>σ = %1° (95 % CI %2–%3°), bias %4°, revision %5</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>error PSD</source>
+        <translation>error PSD</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>No dynamic result stored.</source>
+        <translation>No dynamic result stored.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Integrity: no problem found on opening.</source>
+        <translation>Integrity: no problem found on opening.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Integrity: %1 problem(s) found.</source>
+        <translation>Integrity: %1 problem(s) found.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Protocol %1 issued %2 — %3</source>
+        <translation>Protocol %1 issued %2 — %3</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>signed by %1</source>
+        <translation>signed by %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>unsigned</source>
+        <translation>unsigned</translation>
+    </message>
+    <message>
+        <location filename="../../ui/browser/session_view_actions.cpp" line="-16"/>
+        <location line="+33"/>
+        <source>Re-analyse</source>
+        <translation>Re-analyse</translation>
+    </message>
+    <message>
+        <location line="-33"/>
+        <source>The session has no dynamic run to re-analyse.</source>
+        <translation>The session has no dynamic run to re-analyse.</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>QA re-analysis: %1 window, M %2</source>
+        <translation>QA re-analysis: %1 window, M %2</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Re-analysing…</source>
+        <translation>Re-analysing…</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Revision %1: σ = %2°</source>
+        <translation>Revision %1: σ = %2°</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>Session verified: chunks, audit chain and seal are intact.</source>
+        <translation>Session verified: chunks, audit chain and seal are intact.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Session damaged:
+%1</source>
+        <translation>Session damaged:
+%1</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::SetupPage</name>
+    <message>
+        <location filename="../../ui/wizard/setup_page.cpp" line="+37"/>
+        <source>Test setup</source>
+        <translation>Test setup</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The device under test, who tests it for whom, the conditions, and where the stand and the sensor are connected. Fields marked * are required.</source>
+        <translation>The device under test, who tests it for whom, the conditions, and where the stand and the sensor are connected. Fields marked * are required.</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Device under test</source>
+        <translation>Device under test</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>electronic inclinometer</source>
+        <translation>electronic inclinometer</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>MEMS gyro vertical</source>
+        <translation>MEMS gyro vertical</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>magnetic compass</source>
+        <translation>magnetic compass</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>inertial measurement unit</source>
+        <translation>inertial measurement unit</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>no visible damage</source>
+        <translation>no visible damage</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+5"/>
+        <location line="+1"/>
+        <source>not specified</source>
+        <translation>not specified</translation>
+    </message>
+    <message>
+        <location line="-5"/>
+        <location line="+1"/>
+        <location line="+69"/>
+        <location line="+2"/>
+        <source> Hz</source>
+        <translation> Hz</translation>
+    </message>
+    <message>
+        <location line="-66"/>
+        <source>Model</source>
+        <translation>Model</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Serial number</source>
+        <translation>Serial number</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Type</source>
+        <translation>Type</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Firmware</source>
+        <translation>Firmware</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Manufacturer</source>
+        <translation>Manufacturer</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Condition on receipt</source>
+        <translation>Condition on receipt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Specified σ limit</source>
+        <translation>Specified σ limit</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Working band</source>
+        <translation>Working band</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Operator, customer and conditions</source>
+        <translation>Operator, customer and conditions</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Operator</source>
+        <translation>Operator</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Customer</source>
+        <translation>Customer</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Customer address</source>
+        <translation>Customer address</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Temperature</source>
+        <translation>Temperature</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Humidity</source>
+        <translation>Humidity</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Notes</source>
+        <translation>Notes</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Stand, sensor and session</source>
+        <translation>Stand, sensor and session</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>&quot;sim&quot; is the built-in simulated stand; else a serial port</source>
+        <translation>&quot;sim&quot; is the built-in simulated stand; else a serial port</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&quot;sim&quot; is the built-in simulated sensor; else a serial port</source>
+        <translation>&quot;sim&quot; is the built-in simulated sensor; else a serial port</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Simulators only: device time runs this much faster</source>
+        <translation>Simulators only: device time runs this much faster</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stand settings…</source>
+        <translation>Stand settings…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sensor settings…</source>
+        <translation>Sensor settings…</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Test connection</source>
+        <translation>&amp;Test connection</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Session folder</source>
+        <translation>Session folder</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stand</source>
+        <translation>Stand</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Sensor</source>
+        <translation>Sensor</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sensor format</source>
+        <translation>Sensor format</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Simulated sensor</source>
+        <translation>Simulated sensor</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sensor rate</source>
+        <translation>Sensor rate</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Stand feedback rate</source>
+        <translation>Stand feedback rate</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Time compression</source>
+        <translation>Time compression</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>demo</source>
+        <translation>demo</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Demo operator</source>
+        <translation>Demo operator</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Demo customer</source>
+        <translation>Demo customer</translation>
+    </message>
+    <message>
+        <location line="+40"/>
+        <source>simulated stand</source>
+        <translation>simulated stand</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>The working band&apos;s upper edge must lie above its lower edge.</source>
+        <translation>The working band&apos;s upper edge must lie above its lower edge.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Session file</source>
+        <translation>Session file</translation>
+    </message>
+    <message>
+        <location filename="../../ui/wizard/setup_page_devices.cpp" line="+15"/>
+        <source>Connecting…</source>
+        <translation>Connecting…</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Connected.</source>
+        <translation>Connected.</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+5"/>
+        <source>Not connected.</source>
+        <translation>Not connected.</translation>
+    </message>
+    <message>
+        <location line="-2"/>
+        <source>Test connection</source>
+        <translation>Test connection</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Device settings</source>
+        <translation>Device settings</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Stand settings</source>
+        <translation>Stand settings</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Sensor settings</source>
+        <translation>Sensor settings</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::StripChart</name>
+    <message>
+        <location filename="../../ui/plots/strip_chart.cpp" line="+9"/>
+        <source>time, s</source>
+        <translation>time, s</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::TestWizard</name>
+    <message>
+        <location filename="../../ui/wizard/test_wizard.cpp" line="+21"/>
+        <source>New test</source>
+        <translation>New test</translation>
+    </message>
+    <message>
+        <location line="+48"/>
+        <source>Recording</source>
+        <translation>Recording</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A recording is running. Abort it? The session keeps what was recorded.</source>
+        <translation>A recording is running. Abort it? The session keeps what was recorded.</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::WizardPage</name>
+    <message>
+        <location filename="../../ui/wizard/wizard_page.cpp" line="+46"/>
+        <source>Required</source>
+        <translation>Required</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Please fill in the required fields: %1.</source>
+        <translation>Please fill in the required fields: %1.</translation>
+    </message>
+</context>
+</TS>

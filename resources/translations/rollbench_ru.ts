@@ -1,0 +1,2171 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="ru" sourcelanguage="en">
+<context>
+    <name>rb::ui::ConditionsPage</name>
+    <message>
+        <location filename="../../ui/wizard/conditions_page.cpp" line="+21"/>
+        <source>Operating conditions</source>
+        <translation>Условия эксплуатации</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The ship roll the stand is to reproduce: load a field record, measure it now with the connected sensor, or model it from a sea state and the ship.</source>
+        <translation>Качка судна, которую воспроизводит стенд: загрузите натурную запись, измерьте её сейчас подключённым датчиком или рассчитайте по модели волнения и судна.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+3"/>
+        <source>frequency, Hz</source>
+        <translation>частота, Гц</translation>
+    </message>
+    <message>
+        <location line="-3"/>
+        <source>amplitude, °</source>
+        <translation>амплитуда, °</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>PSD, °²/Hz</source>
+        <translation>СПМ, °²/Гц</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Source</source>
+        <translation>Источник</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Field record (CSV)</source>
+        <translation>&amp;Натурная запись (CSV)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>&amp;Measure now with the sensor</source>
+        <translation>&amp;Измерить сейчас датчиком</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sea &amp;model</source>
+        <translation>&amp;Модель волнения</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Browse…</source>
+        <translation>Обзор…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+95"/>
+        <source>Field record</source>
+        <translation>Натурная запись</translation>
+    </message>
+    <message>
+        <location line="-94"/>
+        <source>Records (*.csv *.txt);;All files (*)</source>
+        <translation>Записи (*.csv *.txt);;Все файлы (*)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <location line="+23"/>
+        <location line="+2"/>
+        <source> s</source>
+        <translation> с</translation>
+    </message>
+    <message>
+        <location line="-24"/>
+        <source>File</source>
+        <translation>Файл</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Angle column</source>
+        <translation>Столбец угла</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Measure for</source>
+        <translation>Измерять</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Compute spectrum</source>
+        <translation>&amp;Рассчитать спектр</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>JONSWAP</source>
+        <translation>JONSWAP</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Pierson–Moskowitz (ITTC)</source>
+        <translation>Пирсон–Московиц (МКОБ)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source> m</source>
+        <translation> м</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Sea spectrum</source>
+        <translation>Спектр волнения</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Hs</source>
+        <translation>Hs</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Tp</source>
+        <translation>Tp</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>γ</source>
+        <translation>γ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Roll period</source>
+        <translation>Период качки</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Roll damping ζ</source>
+        <translation>Демпфирование качки ζ</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Compute the spectrum of the operating conditions first.</source>
+        <translation>Сначала рассчитайте спектр условий эксплуатации.</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Choose the field record file.</source>
+        <translation>Выберите файл натурной записи.</translation>
+    </message>
+    <message>
+        <location line="+37"/>
+        <source>Sea model</source>
+        <translation>Модель волнения</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1, Hs %2 m, Tp %3 s; roll period %4 s, damping %5</source>
+        <translation>%1, Hs %2 м, Tp %3 с; период качки %4 с, демпфирование %5</translation>
+    </message>
+    <message>
+        <location filename="../../ui/wizard/conditions_page_show.cpp" line="+14"/>
+        <source>amplitude</source>
+        <translation>амплитуда</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>PSD</source>
+        <translation>СПМ</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1 — significant amplitude 2√m0 = %2°, σ = %3°, peak period %4 s, mean period %5 s, 95 % of the variance in %6–%7 Hz</source>
+        <translation>%1 — значительная амплитуда 2√m0 = %2°, σ = %3°, период пика %4 с, средний период %5 с, 95 % дисперсии в полосе %6–%7 Гц</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <location line="+21"/>
+        <source>Measure now</source>
+        <translation>Измерить сейчас</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>measured now with %1</source>
+        <translation>измерено сейчас: %1</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>The sensor link was lost: %1</source>
+        <translation>Связь с датчиком потеряна: %1</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::ConnectionCheck</name>
+    <message>
+        <location filename="../../ui/wizard/connection_check.cpp" line="+26"/>
+        <source>Stand: %1 %2, serial %3</source>
+        <translation>Стенд: %1 %2, зав. № %3</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stand: %1</source>
+        <translation>Стенд: %1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Stand limits: ±%1°, %2°/s, %3°/s²</source>
+        <translation>Пределы стенда: ±%1°, %2°/с, %3°/с²</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Sensor: %1</source>
+        <translation>Датчик: %1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Sensor: %1, roll %2°</source>
+        <translation>Датчик: %1, крен %2°</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Stand: no answer</source>
+        <translation>Стенд: нет ответа</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sensor: opened, but no samples arrived</source>
+        <translation>Датчик: открыт, но отсчёты не поступают</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sensor: no answer</source>
+        <translation>Датчик: нет ответа</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::DeviceSettingsDialog</name>
+    <message>
+        <location filename="../../ui/main/device_settings_dialog.cpp" line="+22"/>
+        <source>Device settings</source>
+        <translation>Настройки устройств</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Stand (serial)</source>
+        <translation>Стенд (последовательный порт)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stand (simulated)</source>
+        <translation>Стенд (симулятор)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sensor (serial)</source>
+        <translation>Датчик (последовательный порт)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Sensor (simulated)</source>
+        <translation>Датчик (симулятор)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Test connection</source>
+        <translation>&amp;Проверить связь</translation>
+    </message>
+    <message>
+        <location line="+39"/>
+        <source>Connecting…</source>
+        <translation>Подключение…</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Connected.</source>
+        <translation>Подключено.</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Not connected.</source>
+        <translation>Не подключено.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Not connected: %1</source>
+        <translation>Не подключено: %1</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::LabSettingsDialog</name>
+    <message>
+        <location filename="../../ui/main/lab_settings_dialog.cpp" line="+15"/>
+        <source>Lab settings</source>
+        <translation>Настройки лаборатории</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>One person per line</source>
+        <translation>По одному человеку в строке</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>empty: a self-signed test certificate</source>
+        <translation>пусто: самоподписанный тестовый сертификат</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Browse…</source>
+        <translation>Обзор…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Signing certificate</source>
+        <translation>Сертификат для подписи</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>PKCS#12 (*.p12 *.pfx)</source>
+        <translation>PKCS#12 (*.p12 *.pfx)</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Lab name *</source>
+        <translation>Название лаборатории *</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Address *</source>
+        <translation>Адрес *</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Authorising persons</source>
+        <translation>Лица, утверждающие протокол</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Certificate</source>
+        <translation>Сертификат</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Session folder *</source>
+        <translation>Папка сеансов *</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Lab name</source>
+        <translation>Название лаборатории</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Address</source>
+        <translation>Адрес</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Session folder</source>
+        <translation>Папка сеансов</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Please fill in the required fields: %1.</source>
+        <translation>Заполните обязательные поля: %1.</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::LinearityChart</name>
+    <message>
+        <location filename="../../ui/plots/linearity_chart.cpp" line="+30"/>
+        <source>Gain K against period</source>
+        <translation>Коэффициент передачи K в зависимости от периода</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>fail</source>
+        <translation>не соответствует</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>±%1°</source>
+        <translation>±%1°</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>period T, s</source>
+        <translation>период T, с</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>gain K</source>
+        <translation>коэффициент K</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>1 − tolerance</source>
+        <translation>1 − допуск</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>1 + tolerance</source>
+        <translation>1 + допуск</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::LinearityPage</name>
+    <message>
+        <location filename="../../ui/wizard/linearity_page.cpp" line="+28"/>
+        <location filename="../../ui/wizard/linearity_page_run.cpp" line="+40"/>
+        <location line="+48"/>
+        <source>Linearity</source>
+        <translation>Линейность</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stage 1: harmonic motion over a grid of periods and amplitudes. The gain K = |Y|/|X| of each point from a least-squares sine fit; the channel is linear when every |K − 1| is within the tolerance.</source>
+        <translation>Этап 1: гармоническое движение на сетке периодов и амплитуд. Коэффициент передачи K = |Y|/|X| в каждой точке — по МНК-аппроксимации синусоидой; канал линеен, если каждое |K − 1| не превышает допуска.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Grid</source>
+        <translation>Сетка</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Skip stage 1 (stated as a deviation in the protocol)</source>
+        <translation>Пропустить этап 1 (указывается в протоколе как отступление)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Run linearity</source>
+        <translation>&amp;Выполнить проверку линейности</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Periods, s</source>
+        <translation>Периоды, с</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Amplitudes, °</source>
+        <translation>Амплитуды, °</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Cycles per point</source>
+        <translation>Циклов в точке</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Tolerance on |K − 1|</source>
+        <translation>Допуск на |K − 1|</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>time, s</source>
+        <translation>время, с</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>angle, °</source>
+        <translation>угол, °</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>stand x</source>
+        <translation>стенд x</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>sensor y</source>
+        <translation>датчик y</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>Run the linearity grid, or skip stage 1.</source>
+        <translation>Выполните проверку линейности или пропустите этап 1.</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Periods and amplitudes must be lists of positive numbers, e.g. 3, 5, 7, 10.</source>
+        <translation>Периоды и амплитуды должны быть списками положительных чисел, например 3, 5, 7, 10.</translation>
+    </message>
+    <message>
+        <location filename="../../ui/wizard/linearity_page_run.cpp" line="-58"/>
+        <source>linearity T = %1 s, A = %2°</source>
+        <translation>линейность T = %1 с, A = %2°</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Running %1…</source>
+        <translation>Выполняется %1…</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>Linearity fit</source>
+        <translation>Аппроксимация линейности</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>The run at T = %1 s, A = %2° did not complete: %3</source>
+        <translation>Прогон при T = %1 с, A = %2° не завершён: %3</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>stage 1 of the test</source>
+        <translation>этап 1 испытания</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>K = %1 ± %2 over %3 points: %4</source>
+        <translation>K = %1 ± %2 по %3 точкам: %4</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>linear within the tolerance</source>
+        <translation>линеен в пределах допуска</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>NOT linear within the tolerance</source>
+        <translation>НЕ линеен в пределах допуска</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>T = %1 s</source>
+        <translation>T = %1 с</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>K at ±%1°</source>
+        <translation>K при ±%1°</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>phase %1°, residual %2°, THD %3 %</source>
+        <translation>фаза %1°, остаток %2°, КНИ %3 %</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::MainWindow</name>
+    <message>
+        <location filename="../../ui/main/main_window.cpp" line="+30"/>
+        <source>RollBench — dynamic error of navigation sensors</source>
+        <translation>RollBench — динамическая погрешность навигационных датчиков</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Verification</source>
+        <translation>Проверка</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>RollBench %1 (git %2)</source>
+        <translation>RollBench %1 (git %2)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>&lt;h2&gt;RollBench&lt;/h2&gt;&lt;p&gt;Tests the dynamic error of inclinometers, gyro verticals and other navigation sensors under ship roll reproduced on a motion stand (Gryazin &amp;amp; Belova, 2023).&lt;/p&gt;</source>
+        <translation>&lt;h2&gt;RollBench&lt;/h2&gt;&lt;p&gt;Испытание динамической погрешности инклинометров, гировертикалей и других навигационных датчиков при качке судна, воспроизводимой на стенде (Грязин и Белова, 2023).&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location filename="../../ui/main/main_window_menus.cpp" line="+16"/>
+        <source>&amp;New test…</source>
+        <translation>&amp;Новое испытание…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location filename="../../ui/main/main_window_menus.cpp" line="+1"/>
+        <source>&amp;Open session…</source>
+        <translation>&amp;Открыть сеанс…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location filename="../../ui/main/main_window_menus.cpp" line="+2"/>
+        <source>Session &amp;browser</source>
+        <translation>&amp;Обозреватель сеансов</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <location filename="../../ui/main/main_window_menus.cpp" line="-1"/>
+        <source>&amp;Recent sessions</source>
+        <translation>&amp;Недавние сеансы</translation>
+    </message>
+    <message>
+        <location line="+47"/>
+        <source>Open session</source>
+        <translation>Открыть сеанс</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>RollBench sessions (*.rbsession)</source>
+        <translation>Сеансы RollBench (*.rbsession)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>RollBench — %1 (read-only)</source>
+        <translation>RollBench — %1 (только чтение)</translation>
+    </message>
+    <message>
+        <location filename="../../ui/main/main_window_menus.cpp" line="-3"/>
+        <source>&amp;File</source>
+        <translation>&amp;Файл</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>&amp;Quit</source>
+        <translation>В&amp;ыход</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Settings</source>
+        <translation>&amp;Настройки</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Devices…</source>
+        <translation>&amp;Устройства…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Lab…</source>
+        <translation>&amp;Лаборатория…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Lan&amp;guage</source>
+        <translation>&amp;Язык</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Follow the system</source>
+        <translation>Как в системе</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Help</source>
+        <translation>&amp;Справка</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;About RollBench</source>
+        <translation>&amp;О программе RollBench</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>About RollBench</source>
+        <translation>О программе RollBench</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&lt;p&gt;&lt;b&gt;RollBench %1&lt;/b&gt; (git %2)&lt;/p&gt;&lt;p&gt;Measures the dynamic error of navigation sensors under ship motion reproduced on a motion stand, by the method of D. G. Gryazin and O. O. Belova (2023).&lt;/p&gt;</source>
+        <translation>&lt;p&gt;&lt;b&gt;RollBench %1&lt;/b&gt; (git %2)&lt;/p&gt;&lt;p&gt;Измеряет динамическую погрешность навигационных датчиков при движении судна, воспроизводимом на стенде, по методике Д. Г. Грязина и О. О. Беловой (2023).&lt;/p&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::PlotView</name>
+    <message>
+        <location filename="../../ui/plots/plot_view.cpp" line="+145"/>
+        <source>Fit to data</source>
+        <translation>Вписать данные</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Logarithmic y axis</source>
+        <translation>Логарифмическая ось y</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Export as PNG, SVG or PDF…</source>
+        <translation>Экспорт в PNG, SVG или PDF…</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <location line="+4"/>
+        <source>Export plot</source>
+        <translation>Экспорт графика</translation>
+    </message>
+    <message>
+        <location line="-3"/>
+        <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
+        <translation>Изображение PNG (*.png);;Рисунок SVG (*.svg);;Документ PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The plot could not be written to %1.</source>
+        <translation>Не удалось записать график в %1.</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::ProgramPage</name>
+    <message>
+        <location filename="../../ui/wizard/program_page.cpp" line="+29"/>
+        <location line="+164"/>
+        <source>Stand program</source>
+        <translation>Программа стенда</translation>
+    </message>
+    <message>
+        <location line="-163"/>
+        <source>A multisine whose spectrum matches the target in every band, on whole cycles, within the stand&apos;s limits. Edit the harmonics if needed; a trial run equalises the program to what the stand really does.</source>
+        <translation>Полигармонический сигнал, спектр которого совпадает с целевым в каждой полосе, на целом числе периодов и в пределах возможностей стенда. При необходимости отредактируйте гармоники; пробный прогон выравнивает программу по фактическому движению стенда.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <location line="+9"/>
+        <source>frequency, Hz</source>
+        <translation>частота, Гц</translation>
+    </message>
+    <message>
+        <location line="-9"/>
+        <source>amplitude, °</source>
+        <translation>амплитуда, °</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>phase, rad</source>
+        <translation>фаза, рад</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>time, s</source>
+        <translation>время, с</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>angle, °</source>
+        <translation>угол, °</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>program</source>
+        <translation>программа</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>PSD, °²/Hz</source>
+        <translation>СПМ, °²/Гц</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Waveform</source>
+        <translation>Форма сигнала</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Predicted vs target</source>
+        <translation>Прогноз и цель</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Synthesis</source>
+        <translation>Синтез</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>multisine</source>
+        <translation>полигармоника</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>waveform (replay the field record)</source>
+        <translation>форма сигнала (воспроизведение натурной записи)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+2"/>
+        <source> s</source>
+        <translation> с</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>minimum crest factor</source>
+        <translation>минимальный пик-фактор</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>random</source>
+        <translation>случайные</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Synthesise</source>
+        <translation>&amp;Синтезировать</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Trial run and equalise</source>
+        <translation>&amp;Пробный прогон и выравнивание</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Program</source>
+        <translation>Программа</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Harmonics</source>
+        <translation>Гармоники</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Duration</source>
+        <translation>Длительность</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Ramps</source>
+        <translation>Плавный пуск/останов</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Phases</source>
+        <translation>Фазы</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Seed</source>
+        <translation>Начальное число</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Stand limits</source>
+        <translation>Пределы стенда</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <location line="+1"/>
+        <source> Hz</source>
+        <translation> Гц</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Angle</source>
+        <translation>Угол</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Rate</source>
+        <translation>Скорость</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Acceleration</source>
+        <translation>Ускорение</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Band</source>
+        <translation>Полоса</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>Synthesise a program first.</source>
+        <translation>Сначала синтезируйте программу.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The program exceeds the stand&apos;s limits; lower the amplitudes.</source>
+        <translation>Программа выходит за пределы стенда; уменьшите амплитуды.</translation>
+    </message>
+    <message>
+        <location filename="../../ui/wizard/program_page_trial.cpp" line="+13"/>
+        <source>Equalisation needs a multisine program; a waveform is replayed as it is.</source>
+        <translation>Выравнивание возможно только для полигармонической программы; форма сигнала воспроизводится как есть.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+31"/>
+        <source>Equalisation</source>
+        <translation>Выравнивание</translation>
+    </message>
+    <message>
+        <location line="-27"/>
+        <source>Trial runs of %1 s each…</source>
+        <translation>Пробные прогоны по %1 с…</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Trial run</source>
+        <translation>Пробный прогон</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>trial %1</source>
+        <translation>проба %1</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>The trial run did not complete: %1</source>
+        <translation>Пробный прогон не завершён: %1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The trial run recorded no stand feedback.</source>
+        <translation>Пробный прогон не записал обратную связь стенда.</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>trial %1: level error up to %2 dB, phase error up to %3°</source>
+        <translation>проба %1: ошибка уровня до %2 дБ, ошибка фазы до %3°</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>✔ equalised: the stand reproduces every harmonic within ±1 dB</source>
+        <translation>✔ выровнено: стенд воспроизводит каждую гармонику в пределах ±1 дБ</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>✘ not within ±1 dB after %1 trial runs</source>
+        <translation>✘ не в пределах ±1 дБ после %1 пробных прогонов</translation>
+    </message>
+    <message>
+        <location filename="../../ui/wizard/program_page_view.cpp" line="+29"/>
+        <source>target</source>
+        <translation>цель</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>predicted</source>
+        <translation>прогноз</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>Row %1: &apos;%2&apos; is not a valid %3.</source>
+        <translation>Строка %1: «%2» — недопустимое значение (%3).</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>amplitude</source>
+        <translation>амплитуда</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>phase</source>
+        <translation>фаза</translation>
+    </message>
+    <message>
+        <location line="+45"/>
+        <source>angle %1° of ±%2° (%3 %)</source>
+        <translation>угол %1° из ±%2° (%3 %)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>rate %1°/s of %2°/s (%3 %)</source>
+        <translation>скорость %1°/с из %2°/с (%3 %)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>acceleration %1°/s² of %2°/s² (%3 %)</source>
+        <translation>ускорение %1°/с² из %2°/с² (%3 %)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>band variances within %1 dB of the target</source>
+        <translation>дисперсии в полосах в пределах %1 дБ от цели</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>crest factor %1</source>
+        <translation>пик-фактор %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>amplitudes were scaled down to fit the limits</source>
+        <translation>амплитуды уменьшены, чтобы уложиться в пределы</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::ProtocolPage</name>
+    <message>
+        <location filename="../../ui/wizard/protocol_page.cpp" line="+25"/>
+        <location line="+116"/>
+        <source>Protocol</source>
+        <translation>Протокол</translation>
+    </message>
+    <message>
+        <location line="-115"/>
+        <source>The test protocol from the session: preview it, sign it with the lab&apos;s certificate and export it. Finish saves the session.</source>
+        <translation>Протокол испытаний по данным сеанса: просмотрите его, подпишите сертификатом лаборатории и экспортируйте. «Готово» сохраняет сеанс.</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Sign with the lab&apos;s certificate</source>
+        <translation>Подписать сертификатом лаборатории</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Issue protocol</source>
+        <translation>&amp;Выпустить протокол</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Export…</source>
+        <translation>&amp;Экспорт…</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Authorised by</source>
+        <translation>Утвердил</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Language</source>
+        <translation>Язык</translation>
+    </message>
+    <message>
+        <location line="+40"/>
+        <source>Issue the protocol first.</source>
+        <translation>Сначала выпустите протокол.</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>re-issued from the test wizard</source>
+        <translation>перевыпущен из мастера испытаний</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Issuing the protocol…</source>
+        <translation>Выпуск протокола…</translation>
+    </message>
+    <message>
+        <location filename="../../ui/wizard/protocol_page_preview.cpp" line="+15"/>
+        <source>conforms</source>
+        <translation>соответствует</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>does not conform</source>
+        <translation>не соответствует</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>inconclusive</source>
+        <translation>не определено</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>no statement</source>
+        <translation>без заключения</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>Protocol %1, %2 pages: %3</source>
+        <translation>Протокол %1 (%2 стр.): %3</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Statement of conformity: %1</source>
+        <translation>Заключение о соответствии: %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Deviation: %1</source>
+        <translation>Отступление: %1</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Not signed.</source>
+        <translation>Не подписан.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>✔ Signature valid, signed by %1</source>
+        <translation>✔ Подпись действительна, подписал %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The certificate is a self-signed test certificate; the protocol says so.</source>
+        <translation>Сертификат — самоподписанный тестовый; это указано в протоколе.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>✘ Signature NOT valid: %1</source>
+        <translation>✘ Подпись НЕдействительна: %1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <location line="+10"/>
+        <source>Export protocol</source>
+        <translation>Экспорт протокола</translation>
+    </message>
+    <message>
+        <location line="-9"/>
+        <source>PDF (*.pdf)</source>
+        <translation>PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>The protocol could not be copied to %1.</source>
+        <translation>Не удалось скопировать протокол в %1.</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::QaSummaryChart</name>
+    <message>
+        <location filename="../../ui/plots/qa_summary_chart.cpp" line="+14"/>
+        <source>Dynamic error σ of the listed sessions</source>
+        <translation>Динамическая погрешность σ в списке сеансов</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <location line="+14"/>
+        <source>σ, °</source>
+        <translation>σ, °</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::RecordingPage</name>
+    <message>
+        <location filename="../../ui/wizard/recording_page.cpp" line="+23"/>
+        <location filename="../../ui/wizard/recording_page_run.cpp" line="+57"/>
+        <source>Recording</source>
+        <translation>Запись</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stage 2: the stand reproduces the program while the sensor records on the same clock. The error PSD and σ are estimated live as the record grows.</source>
+        <translation>Этап 2: стенд воспроизводит программу, датчик записывается по тем же часам. СПМ погрешности и σ оцениваются по мере записи.</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>&amp;Start</source>
+        <translation>&amp;Пуск</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+100"/>
+        <source>&amp;Pause view</source>
+        <translation>&amp;Пауза графиков</translation>
+    </message>
+    <message>
+        <location line="-97"/>
+        <source>Freezes the live plots; the recording goes on</source>
+        <translation>Останавливает обновление графиков; запись продолжается</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Abort</source>
+        <translation>&amp;Прервать</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Stop when the 95 % CI of σ is within ±</source>
+        <translation>Остановить, когда 95 % ДИ для σ в пределах ±</translation>
+    </message>
+    <message>
+        <location line="+32"/>
+        <location line="+4"/>
+        <source>time, s</source>
+        <translation>время, с</translation>
+    </message>
+    <message>
+        <location line="-4"/>
+        <source>angle, °</source>
+        <translation>угол, °</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>stand x</source>
+        <translation>стенд x</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>sensor y</source>
+        <translation>датчик y</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>error e = y − x, °</source>
+        <translation>погрешность e = y − x, °</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>e</source>
+        <translation>e</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+3"/>
+        <source>frequency, Hz</source>
+        <translation>частота, Гц</translation>
+    </message>
+    <message>
+        <location line="-3"/>
+        <source>amplitude, °</source>
+        <translation>амплитуда, °</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>error PSD, °²/Hz</source>
+        <translation>СПМ погрешности, °²/Гц</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>record length, s</source>
+        <translation>длина записи, с</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>σ and 95 % CI, °</source>
+        <translation>σ и 95 % ДИ, °</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>σ</source>
+        <translation>σ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>CI low</source>
+        <translation>нижняя граница ДИ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>CI high</source>
+        <translation>верхняя граница ДИ</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Estimate and link health</source>
+        <translation>Оценка и состояние связи</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>The recording is still running.</source>
+        <translation>Запись ещё идёт.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Start the recording; the results need it.</source>
+        <translation>Запустите запись; она нужна для результатов.</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>&amp;Resume view</source>
+        <translation>&amp;Возобновить графики</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Abort requested: the stand ramps down, the record is kept.</source>
+        <translation>Запрошено прерывание: стенд плавно останавливается, запись сохраняется.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>aborted by the operator</source>
+        <translation>прервано оператором</translation>
+    </message>
+    <message>
+        <location filename="../../ui/wizard/recording_page_run.cpp" line="-37"/>
+        <source>opening</source>
+        <translation>подключение</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>uploading the program</source>
+        <translation>загрузка программы</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>pre-roll</source>
+        <translation>предзапись</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>running</source>
+        <translation>выполнение</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>stopping</source>
+        <translation>останов</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>done</source>
+        <translation>готово</translation>
+    </message>
+    <message>
+        <location line="+34"/>
+        <source>dynamic error</source>
+        <translation>динамическая погрешность</translation>
+    </message>
+    <message>
+        <location line="+53"/>
+        <source>elapsed %1, remaining %2</source>
+        <translation>прошло %1, осталось %2</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>sensor %1 Hz: %2 good, %3 bad, %4 missing frames; stand %5 Hz, %6 gaps</source>
+        <translation>датчик %1 Гц: кадров %2 верных, %3 ошибочных, %4 пропущенных; стенд %5 Гц, пропусков %6</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>σ = %1° (95 % CI %2–%3°), bias %4°, after %5 s</source>
+        <translation>σ = %1° (95 % ДИ %2–%3°), смещение %4°, через %5 с</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>error PSD</source>
+        <translation>СПМ погрешности</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>target</source>
+        <translation>цель</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>reproduced</source>
+        <translation>воспроизведено</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>The CI is within ±%1 %: stopping.</source>
+        <translation>ДИ в пределах ±%1 %: остановка.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>stopped automatically: the 95 % CI of σ is within ±%1 %</source>
+        <translation>остановлено автоматически: 95 % ДИ для σ в пределах ±%1 %</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>completed</source>
+        <translation>завершён</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>interrupted</source>
+        <translation>прерван</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>failed</source>
+        <translation>сбой</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Run %1.</source>
+        <translation>Прогон: %1.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Run %1: %2</source>
+        <translation>Прогон: %1: %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Session file</source>
+        <translation>Файл сеанса</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>The run was interrupted (%1); the session keeps what was recorded.</source>
+        <translation>Прогон прерван (%1); сеанс сохраняет записанное.</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::ResultsPage</name>
+    <message>
+        <location filename="../../ui/wizard/results_page.cpp" line="+17"/>
+        <source>Results</source>
+        <translation>Результаты</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The dynamic error from the session&apos;s raw data: its PSD, RMS σ with the 95 % confidence interval, bias, where it comes from, and the diagnostics.</source>
+        <translation>Динамическая погрешность по исходным данным сеанса: её СПМ, СКО σ с 95 % доверительным интервалом, смещение, источники и диагностика.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>frequency, Hz</source>
+        <translation>частота, Гц</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>error PSD, °²/Hz</source>
+        <translation>СПМ погрешности, °²/Гц</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>none</source>
+        <translation>нет</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Field trial</source>
+        <translation>Натурные испытания</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>σ measured at sea</source>
+        <translation>σ, измеренное в море</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Diagnostics</source>
+        <translation>Диагностика</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Analysing…</source>
+        <translation>Анализ…</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>No result</source>
+        <translation>Нет результата</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Analysis</source>
+        <translation>Анализ</translation>
+    </message>
+    <message>
+        <location filename="../../ui/wizard/results_page_show.cpp" line="+14"/>
+        <source>low-frequency drift</source>
+        <translation>низкочастотный дрейф</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>high-frequency noise</source>
+        <translation>высокочастотный шум</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>error PSD G(f)</source>
+        <translation>СПМ погрешности G(f)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Welch cross-check</source>
+        <translation>Контроль по Уэлчу</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>σ = %1°  (95 % CI %2–%3°)</source>
+        <translation>σ = %1°  (95 % ДИ %2–%3°)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Bias (static error, removed): %1°</source>
+        <translation>Смещение (статическая погрешность, исключена): %1°</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Error variance %1 °², %2 samples at %3 Hz over %4 s, M = %5 s (%6)</source>
+        <translation>Дисперсия погрешности %1 °², %2 отсчётов при %3 Гц за %4 с, M = %5 с (%6)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Motion-correlated error: %1 of the variance (gain and phase errors); noise and drift: %2</source>
+        <translation>Погрешность, связанная с движением: %1 дисперсии (ошибки усиления и фазы); шум и дрейф: %2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Apparent latency: %1 ms</source>
+        <translation>Кажущаяся задержка: %1 мс</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>In the working band %1–%2 Hz: σ = %3°; below %4, above %5</source>
+        <translation>В рабочей полосе %1–%2 Гц: σ = %3°; ниже %4, выше %5</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Cross-checks: sample RMS %1°, Welch %2°</source>
+        <translation>Контроль: выборочное СКО %1°, по Уэлчу %2°</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The run was interrupted (%1): the result covers what was recorded.</source>
+        <translation>Прогон прерван (%1): результат относится к записанному.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Within the specified limit σ ≤ %1°.</source>
+        <translation>В пределах заданного допуска σ ≤ %1°.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>EXCEEDS the specified limit σ ≤ %1°.</source>
+        <translation>ПРЕВЫШАЕТ заданный допуск σ ≤ %1°.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>peak at %1 Hz: %2 of the variance</source>
+        <translation>пик на %1 Гц: %2 дисперсии</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>no flags raised</source>
+        <translation>признаков нет</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Enter the σ of a sea trial to compare (the paper: 0.36° on the stand, 0.28° at sea against a fibre-optic INS).</source>
+        <translation>Введите σ натурных испытаний для сравнения (в статье: 0,36° на стенде, 0,28° в море относительно волоконно-оптической ИНС).</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Stand σ %1° against sea-trial σ %2°: ratio %3 (the paper: 0.36 / 0.28 = 1.29)</source>
+        <translation>σ на стенде %1° против σ в море %2°: отношение %3 (в статье: 0,36 / 0,28 = 1,29)</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::SessionBrowser</name>
+    <message>
+        <location filename="../../ui/browser/session_browser.cpp" line="+36"/>
+        <source>Folder…</source>
+        <translation>Папка…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Session folder</source>
+        <translation>Папка сеансов</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Filter: device, serial, verdict…</source>
+        <translation>Фильтр: устройство, номер, заключение…</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Open</source>
+        <translation>&amp;Открыть</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Compare two</source>
+        <translation>&amp;Сравнить два</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Verify</source>
+        <translation>&amp;Проверить</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Folder</source>
+        <translation>Папка</translation>
+    </message>
+    <message>
+        <location line="+34"/>
+        <source>Open session</source>
+        <translation>Открыть сеанс</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Select a session in the table first.</source>
+        <translation>Сначала выберите сеанс в таблице.</translation>
+    </message>
+    <message>
+        <location filename="../../ui/browser/session_browser_actions.cpp" line="+40"/>
+        <location line="+26"/>
+        <source>Compare</source>
+        <translation>Сравнение</translation>
+    </message>
+    <message>
+        <location line="-26"/>
+        <source>Select exactly two sessions to compare.</source>
+        <translation>Выберите ровно два сеанса для сравнения.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Error PSDs compared</source>
+        <translation>Сравнение СПМ погрешности</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>frequency, Hz</source>
+        <translation>частота, Гц</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>error PSD, °²/Hz</source>
+        <translation>СПМ погрешности, °²/Гц</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+2"/>
+        <source>%1: σ %2°</source>
+        <translation>%1: σ %2°</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <location line="+24"/>
+        <source>Verify</source>
+        <translation>Проверка</translation>
+    </message>
+    <message>
+        <location line="-24"/>
+        <source>Select the sessions to verify.</source>
+        <translation>Выберите сеансы для проверки.</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>session intact</source>
+        <translation>сеанс цел</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>session DAMAGED</source>
+        <translation>сеанс ПОВРЕЖДЁН</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>signature valid (%1)</source>
+        <translation>подпись действительна (%1)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>signature NOT valid: %1</source>
+        <translation>подпись НЕдействительна: %1</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::SessionTableModel</name>
+    <message>
+        <location filename="../../ui/browser/session_table_model.cpp" line="+68"/>
+        <source>unreadable</source>
+        <translation>не читается</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>integrity problem</source>
+        <translation>нарушена целостность</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>no result</source>
+        <translation>нет результата</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>interrupted</source>
+        <translation>прерван</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>no limit specified</source>
+        <translation>допуск не задан</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>pass</source>
+        <translation>соответствует</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>fail</source>
+        <translation>не соответствует</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>no protocol</source>
+        <translation>нет протокола</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>signed (%1)</source>
+        <translation>подписан (%1)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>unsigned</source>
+        <translation>не подписан</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Device</source>
+        <translation>Устройство</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Serial</source>
+        <translation>Зав. №</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Date</source>
+        <translation>Дата</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>σ, °</source>
+        <translation>σ, °</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Verdict</source>
+        <translation>Заключение</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Signature</source>
+        <translation>Подпись</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>File</source>
+        <translation>Файл</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::SessionView</name>
+    <message>
+        <location filename="../../ui/browser/session_view.cpp" line="+36"/>
+        <source>frequency, Hz</source>
+        <translation>частота, Гц</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>error PSD, °²/Hz</source>
+        <translation>СПМ погрешности, °²/Гц</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source> s</source>
+        <translation> с</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location filename="../../ui/browser/session_view_actions.cpp" line="+26"/>
+        <source>by the rule</source>
+        <translation>по правилу</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Re-analyse</source>
+        <translation>&amp;Повторный анализ</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Verify</source>
+        <translation>&amp;Проверить</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Lag window</source>
+        <translation>Корреляционное окно</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Maximum lag</source>
+        <translation>Максимальный сдвиг</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Reading %1…</source>
+        <translation>Чтение %1…</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>Open session</source>
+        <translation>Открыть сеанс</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Serial %1, firmware %2</source>
+        <translation>Зав. № %1, прошивка %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Operator %1; customer %2; lab %3</source>
+        <translation>Оператор %1; заказчик %2; лаборатория %3</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Created %1 with RollBench %2 (%3)</source>
+        <translation>Создан %1 в RollBench %2 (%3)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Runs</source>
+        <translation>Прогоны</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>σ = %1° (95 % CI %2–%3°), bias %4°, revision %5</source>
+        <translation>σ = %1° (95 % ДИ %2–%3°), смещение %4°, редакция %5</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>error PSD</source>
+        <translation>СПМ погрешности</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>No dynamic result stored.</source>
+        <translation>Результат динамического анализа не сохранён.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Integrity: no problem found on opening.</source>
+        <translation>Целостность: при открытии проблем не найдено.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Integrity: %1 problem(s) found.</source>
+        <translation>Целостность: найдено проблем: %1.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Protocol %1 issued %2 — %3</source>
+        <translation>Протокол %1 выпущен %2 — %3</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>signed by %1</source>
+        <translation>подписал %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>unsigned</source>
+        <translation>не подписан</translation>
+    </message>
+    <message>
+        <location filename="../../ui/browser/session_view_actions.cpp" line="-16"/>
+        <location line="+33"/>
+        <source>Re-analyse</source>
+        <translation>Повторный анализ</translation>
+    </message>
+    <message>
+        <location line="-33"/>
+        <source>The session has no dynamic run to re-analyse.</source>
+        <translation>В сеансе нет динамического прогона для повторного анализа.</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>QA re-analysis: %1 window, M %2</source>
+        <translation>Повторный анализ ОТК: окно %1, M %2</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Re-analysing…</source>
+        <translation>Повторный анализ…</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Revision %1: σ = %2°</source>
+        <translation>Редакция %1: σ = %2°</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>Session verified: chunks, audit chain and seal are intact.</source>
+        <translation>Сеанс проверен: блоки данных, журнал аудита и печать целы.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Session damaged:
+%1</source>
+        <translation>Сеанс повреждён:
+%1</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::SetupPage</name>
+    <message>
+        <location filename="../../ui/wizard/setup_page.cpp" line="+37"/>
+        <source>Test setup</source>
+        <translation>Подготовка испытания</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The device under test, who tests it for whom, the conditions, and where the stand and the sensor are connected. Fields marked * are required.</source>
+        <translation>Испытуемое изделие, кто испытывает и для кого, условия, подключение стенда и датчика. Поля, отмеченные *, обязательны.</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Device under test</source>
+        <translation>Испытуемое изделие</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>electronic inclinometer</source>
+        <translation>электронный инклинометр</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>MEMS gyro vertical</source>
+        <translation>МЭМС-гировертикаль</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>magnetic compass</source>
+        <translation>магнитный компас</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>inertial measurement unit</source>
+        <translation>инерциальный измерительный блок</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>no visible damage</source>
+        <translation>видимых повреждений нет</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+5"/>
+        <location line="+1"/>
+        <source>not specified</source>
+        <translation>не задан</translation>
+    </message>
+    <message>
+        <location line="-5"/>
+        <location line="+1"/>
+        <location line="+69"/>
+        <location line="+2"/>
+        <source> Hz</source>
+        <translation> Гц</translation>
+    </message>
+    <message>
+        <location line="-66"/>
+        <source>Model</source>
+        <translation>Модель</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Serial number</source>
+        <translation>Заводской номер</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Type</source>
+        <translation>Тип</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Firmware</source>
+        <translation>Прошивка</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Manufacturer</source>
+        <translation>Изготовитель</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Condition on receipt</source>
+        <translation>Состояние при поступлении</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Specified σ limit</source>
+        <translation>Допуск на σ</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Working band</source>
+        <translation>Рабочая полоса</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Operator, customer and conditions</source>
+        <translation>Оператор, заказчик и условия</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Operator</source>
+        <translation>Оператор</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Customer</source>
+        <translation>Заказчик</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Customer address</source>
+        <translation>Адрес заказчика</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Temperature</source>
+        <translation>Температура</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Humidity</source>
+        <translation>Влажность</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Notes</source>
+        <translation>Примечания</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Stand, sensor and session</source>
+        <translation>Стенд, датчик и сеанс</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>&quot;sim&quot; is the built-in simulated stand; else a serial port</source>
+        <translation>«sim» — встроенный симулятор стенда; иначе последовательный порт</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&quot;sim&quot; is the built-in simulated sensor; else a serial port</source>
+        <translation>«sim» — встроенный симулятор датчика; иначе последовательный порт</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Simulators only: device time runs this much faster</source>
+        <translation>Только для симуляторов: время устройства идёт во столько раз быстрее</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stand settings…</source>
+        <translation>Настройки стенда…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sensor settings…</source>
+        <translation>Настройки датчика…</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Test connection</source>
+        <translation>&amp;Проверить связь</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Session folder</source>
+        <translation>Папка сеансов</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stand</source>
+        <translation>Стенд</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Sensor</source>
+        <translation>Датчик</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sensor format</source>
+        <translation>Формат датчика</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Simulated sensor</source>
+        <translation>Симулятор датчика</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sensor rate</source>
+        <translation>Частота датчика</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Stand feedback rate</source>
+        <translation>Частота обратной связи стенда</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Time compression</source>
+        <translation>Ускорение времени</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>demo</source>
+        <translation>демо</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Demo operator</source>
+        <translation>Демо-оператор</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Demo customer</source>
+        <translation>Демо-заказчик</translation>
+    </message>
+    <message>
+        <location line="+40"/>
+        <source>simulated stand</source>
+        <translation>симулятор стенда</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>The working band&apos;s upper edge must lie above its lower edge.</source>
+        <translation>Верхняя граница рабочей полосы должна быть выше нижней.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Session file</source>
+        <translation>Файл сеанса</translation>
+    </message>
+    <message>
+        <location filename="../../ui/wizard/setup_page_devices.cpp" line="+15"/>
+        <source>Connecting…</source>
+        <translation>Подключение…</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Connected.</source>
+        <translation>Подключено.</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+5"/>
+        <source>Not connected.</source>
+        <translation>Не подключено.</translation>
+    </message>
+    <message>
+        <location line="-2"/>
+        <source>Test connection</source>
+        <translation>Проверка связи</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Device settings</source>
+        <translation>Настройки устройств</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Stand settings</source>
+        <translation>Настройки стенда</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Sensor settings</source>
+        <translation>Настройки датчика</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::StripChart</name>
+    <message>
+        <location filename="../../ui/plots/strip_chart.cpp" line="+9"/>
+        <source>time, s</source>
+        <translation>время, с</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::TestWizard</name>
+    <message>
+        <location filename="../../ui/wizard/test_wizard.cpp" line="+21"/>
+        <source>New test</source>
+        <translation>Новое испытание</translation>
+    </message>
+    <message>
+        <location line="+48"/>
+        <source>Recording</source>
+        <translation>Запись</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A recording is running. Abort it? The session keeps what was recorded.</source>
+        <translation>Идёт запись. Прервать её? Сеанс сохранит записанное.</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::WizardPage</name>
+    <message>
+        <location filename="../../ui/wizard/wizard_page.cpp" line="+46"/>
+        <source>Required</source>
+        <translation>Обязательное поле</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Please fill in the required fields: %1.</source>
+        <translation>Заполните обязательные поля: %1.</translation>
+    </message>
+</context>
+</TS>

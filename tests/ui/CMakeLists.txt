@@ -1,0 +1,22 @@
+# GUI tests (offscreen): plots, wizard pages, the wizard end to end on simulators, abort, browser.
+set(CMAKE_AUTOMOC ON)
+rollbench_add_test(ui_plots SOURCES tst_plots.cpp LIBS rollbench_ui)
+rollbench_add_test(ui_wizard_pages SOURCES tst_wizard_pages.cpp ui_test_support.h LIBS rollbench_ui)
+rollbench_add_test(ui_recording_abort SOURCES tst_recording_abort.cpp ui_test_support.h
+  LIBS rollbench_ui TIMEOUT 600)
+rollbench_add_test(ui_session_browser SOURCES tst_session_browser.cpp ui_test_support.h
+  LIBS rollbench_ui)
+rollbench_add_test(wizard_end_to_end SOURCES tst_wizard_end_to_end.cpp ui_test_support.h
+  LIBS rollbench_ui TIMEOUT 900)
+
+# Not a test: screenshots of every wizard page for docs/user-guide.md (scripts/screenshots.sh).
+add_executable(rollbench_ui_tour ui_tour.cpp ui_test_support.h)
+target_link_libraries(rollbench_ui_tour PRIVATE rollbench_ui Qt6::Test)
+target_compile_definitions(rollbench_ui_tour PRIVATE ROLLBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+rollbench_apply_warnings(rollbench_ui_tour)
+
+# Not a test: the measured run of the GUI's frame times and memory (scripts/measure_gui.sh).
+add_executable(rollbench_ui_measure ui_measure.cpp ui_test_support.h)
+target_link_libraries(rollbench_ui_measure PRIVATE rollbench_ui Qt6::Test)
+target_compile_definitions(rollbench_ui_measure PRIVATE ROLLBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+rollbench_apply_warnings(rollbench_ui_measure)

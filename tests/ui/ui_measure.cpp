@@ -1,0 +1,188 @@
+// rollbench_ui_measure: a measured run of the GUI (not a test; nothing is asserted).
+//  frames  — a recording at 2 x 1 kHz (stand feedback and sensor) on the simulators, compressed
+//            `speed` times, through the real recording page with its live plots and the live
+//            error PSD refreshed every second, until the record holds 900 000 samples: the GUI
+//            thread's longest handling of a live block, the paint times of the page, the
+//            event-loop lateness of a 16 ms timer, and the live PSD's compute time.
+//  rss     — a 15-minute 1 kHz session (2 x 900 000 samples) opened in the main window's
+//            read-only view, then re-analysed: the resident set size.
+// Usage: rollbench_ui_measure frames [speed] | rss
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QEventLoop>
+#include <QFile>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "browser/session_view.h"
+#include "main/main_window.h"
+#include "session/session_import.h"
+#include "ui_test_support.h"
+
+using namespace rb;
+
+namespace {
+
+struct Stats {
+  std::vector<double> values;
+  void add(double v) { values.push_back(v); }
+  double quantile(double q) {
+    if (values.empty()) return 0;
+    std::sort(values.begin(), values.end());
+    return values[static_cast<std::size_t>(q * static_cast<double>(values.size() - 1))];
+  }
+  void print(const char* name) {
+    std::printf("%-34s n=%6zu  median %7.2f  p99 %7.2f  max %7.2f ms\n", name, values.size(),
+                quantile(0.5), quantile(0.99), quantile(1.0));
+  }
+};
+
+// Times every paint event of the widgets below a root (the cost of drawing a frame).
+class PaintTimer : public QObject {
+ public:
+  Stats paints;
+  bool eventFilter(QObject* watched, QEvent* event) override {
+    if (event->type() != QEvent::Paint) return false;
+    auto* widget = static_cast<QWidget*>(watched);
+    QElapsedTimer clock;
+    clock.start();
+    widget->removeEventFilter(this);
+    QApplication::sendEvent(widget, event);
+    widget->installEventFilter(this);
+    paints.add(static_cast<double>(clock.nsecsElapsed()) / 1e6);
+    return true;
+  }
+};
+
+long rssKb(const char* key) {
+  QFile status("/proc/self/status");
+  if (!status.open(QIODevice::ReadOnly)) return -1;
+  for (const QByteArray& line : status.readAll().split('\n')) {
+    if (line.startsWith(key)) return line.mid(static_cast<int>(strlen(key))).trimmed().split(' ').value(0).toLong();
+  }
+  return -1;
+}
+
+int measureFrames(double speed) {
+  QTemporaryDir tmp;
+  test::isolateSettings(tmp);
+  ui::TestWizard wizard({}, tmp.filePath("sessions"));
+  wizard.resize(1360, 860);
+  wizard.show();
+  wizard.setErrorHandler([](const QString& t, const QString& m) {
+    std::fprintf(stderr, "%s: %s\n", qPrintable(t), qPrintable(m));
+  });
+  test::child<QDoubleSpinBox>(wizard.setupPage(), "feedbackRate")->setValue(1000);
+  if (!test::passSetup(wizard, speed, 1000)) return 1;
+  if (!test::passConditions(wizard, 930, 48)) return 1;
+  wizard.next();
+  wizard.linearityPage()->setSkipped(true);
+  wizard.next();
+  ui::RecordingPage* page = wizard.recordingPage();
+  PaintTimer painter;
+  for (QWidget* w : page->findChildren<QWidget*>()) w->installEventFilter(&painter);
+  Stats lateness, psd;
+  QElapsedTimer clock;
+  QTimer ticker;
+  ticker.setTimerType(Qt::PreciseTimer);
+  double last = 0;
+  QObject::connect(&ticker, &QTimer::timeout, [&] {
+    const double now = static_cast<double>(clock.nsecsElapsed()) / 1e6;
+    if (last > 0) lateness.add(std::max(0.0, now - last - 16.0));
+    last = now;
+  });
+  std::size_t samples = 0;
+  page->start();
+  QObject::connect(page->analyzer(), &ui::LiveAnalyzer::analysed,
+                   [&](const std::shared_ptr<const ui::LiveResult>& r) {
+                     psd.add(r->computeTime_ms);
+                     samples = std::min(r->referenceSamples, r->deviceSamples);
+                   });
+  clock.start();
+  ticker.start(16);
+  // A plain event loop (QTest::qWaitFor would sleep 10 ms between rounds and add lateness).
+  Stats replots;
+  for (ui::PlotView* plot : page->findChildren<ui::PlotView*>()) {
+    QObject::connect(plot, &QCustomPlot::afterReplot, [&replots, plot] {
+      replots.add(plot->replotTime(false));
+    });
+  }
+  QEventLoop loop;
+  QTimer check;
+  QObject::connect(&check, &QTimer::timeout, [&] {
+    if (samples >= 900000 || page->finished()) loop.quit();
+  });
+  check.start(100);
+  loop.exec();
+  const bool filled = samples >= 900000;
+  ticker.stop();
+  const int analyses = page->liveAnalyses();
+  const double wall_s = static_cast<double>(clock.elapsed()) / 1000.0;
+  page->abort();
+  if (!QTest::qWaitFor([&] { return page->finished(); }, 60000)) return 1;
+  if (!filled) std::printf("the record did not reach 900 000 samples\n");
+  std::printf("recording 2 x 1 kHz at %.0fx: %zu samples per stream in %.1f s wall, %d live PSDs\n",
+              speed, samples, wall_s, analyses);
+  std::printf("longest live-block handling on the GUI thread: %.2f ms\n",
+              page->longestBlockHandling_ms());
+  replots.print("replot of a live plot");
+  painter.paints.print("paint of a recording-page widget");
+  lateness.print("event-loop lateness (16 ms timer)");
+  psd.print("live PSD compute (pool thread)");
+  return 0;
+}
+
+int measureRss() {
+  QTemporaryDir tmp;
+  test::isolateSettings(tmp);
+  const long before = rssKb("VmRSS:");
+  // 15 minutes at 1 kHz: a 0.07 Hz roll of 5 deg and a lagging, noisy copy.
+  session::ImportedRecord x{{}, "stand", "synthetic"}, y{{}, "sensor", "synthetic"};
+  std::uint32_t state = 7;
+  for (int i = 0; i < 900000; ++i) {
+    const double t = i / 1000.0;
+    state = state * 1664525u + 1013904223u;
+    x.series.time_s.push_back(t);
+    x.series.value.push_back(5 * std::sin(2 * M_PI * 0.07 * t));
+    y.series.time_s.push_back(t);
+    y.series.value.push_back(0.995 * 5 * std::sin(2 * M_PI * 0.07 * (t - 0.02)) +
+                             0.05 * (static_cast<double>(state >> 8) / 16777216.0 - 0.5));
+  }
+  const QString path = tmp.filePath("fifteen-minutes.rbsession");
+  session::SessionMetadata meta;
+  meta.device.serial = "RSS-1";
+  session::importRecords(path, meta, x, y);
+  x = {};
+  y = {};
+  ui::AppSettings settings;
+  ui::MainWindow window(settings);
+  window.show();
+  const long shown = rssKb("VmRSS:");
+  QSignalSpy loaded(window.sessionView(), &ui::SessionView::loaded);
+  window.openSession(path);
+  loaded.wait(120000);
+  QTest::qWait(500);
+  const long open = rssKb("VmRSS:");
+  QSignalSpy reanalysed(window.sessionView(), &ui::SessionView::reanalysed);
+  window.sessionView()->reanalyse();
+  reanalysed.wait(600000);
+  loaded.wait(120000);
+  std::printf("RSS: start %ld MB, main window %ld MB, 15-min 1 kHz session open %ld MB, "
+              "after re-analysis %ld MB, peak %ld MB\n",
+              before / 1024, shown / 1024, open / 1024, rssKb("VmRSS:") / 1024,
+              rssKb("VmHWM:") / 1024);
+  std::printf("(the peak includes generating and importing the session in this process)\n");
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  const QString mode = argc > 1 ? QString::fromLocal8Bit(argv[1]) : QString();
+  if (mode == "frames") return measureFrames(argc > 2 ? std::atof(argv[2]) : 10.0);
+  if (mode == "rss") return measureRss();
+  std::fprintf(stderr, "usage: rollbench_ui_measure frames [speed] | rss\n");
+  return 2;
+}

@@ -1,0 +1,66 @@
+#pragma once
+// Shared by the GUI tests: isolated settings, the demo record, and driving the wizard quickly
+// to a page on the simulators in compressed time.
+#include <QDoubleSpinBox>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "wizard/conditions_page.h"
+#include "wizard/linearity_page.h"
+#include "wizard/program_page.h"
+#include "wizard/recording_page.h"
+#include "wizard/results_page.h"
+#include "wizard/setup_page.h"
+#include "wizard/test_wizard.h"
+
+namespace rb::test {
+
+inline QString demoRecordPath() {
+  return QStringLiteral(ROLLBENCH_SOURCE_DIR "/resources/data/LMG1903_seapath_roll.csv");
+}
+
+// Settings and standard paths under a temporary folder, never the user's.
+inline void isolateSettings(const QTemporaryDir& dir) {
+  QStandardPaths::setTestModeEnabled(true);
+  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, dir.filePath("settings"));
+}
+
+// Collects the errors a wizard would show in message boxes.
+struct ErrorLog {
+  QStringList messages;
+  ui::TestWizard::ErrorHandler handler() {
+    return [this](const QString& title, const QString& message) {
+      messages << title + ": " + message;
+    };
+  }
+};
+
+template <typename T>
+T* child(QWidget* parent, const char* name) {
+  T* widget = parent->findChild<T*>(QString::fromLatin1(name));
+  if (!widget) qFatal("no child widget '%s'", name);
+  return widget;
+}
+
+// Fills setup with the demo on simulators at `speed`×, sensor at `rate_hz`; goes to conditions.
+inline bool passSetup(ui::TestWizard& wizard, double speed, double rate_hz) {
+  wizard.prefillDemo(demoRecordPath());
+  child<QDoubleSpinBox>(wizard.setupPage(), "speed")->setValue(speed);
+  child<QDoubleSpinBox>(wizard.setupPage(), "sensorRate")->setValue(rate_hz);
+  wizard.next();
+  return wizard.currentId() == ui::TestWizard::Conditions;
+}
+
+// Computes the field record's spectrum and goes to the program page with a short program.
+inline bool passConditions(ui::TestWizard& wizard, double programDuration_s, int harmonics) {
+  wizard.conditionsPage()->compute();
+  if (!QTest::qWaitFor([&] { return wizard.conditionsPage()->isComplete(); }, 30000)) return false;
+  wizard.programPage()->setDuration(programDuration_s);
+  wizard.programPage()->setHarmonics(harmonics);
+  wizard.next();
+  if (!QTest::qWaitFor([&] { return wizard.programPage()->isComplete(); }, 60000)) return false;
+  return wizard.currentId() == ui::TestWizard::Program;
+}
+
+}  // namespace rb::test

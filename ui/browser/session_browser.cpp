@@ -1,0 +1,109 @@
+#include "browser/session_browser.h"
+
+#include <QFileDialog>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QHeaderView>
+#include <QPushButton>
+#include <QSplitter>
+#include <QVBoxLayout>
+
+#include "report/signing.h"
+
+namespace rb::ui {
+
+SessionBrowser::SessionBrowser(QWidget* parent) : QWidget(parent) {
+  setObjectName("sessionBrowser");
+  nssDirectory_ = report::defaultNssDirectory();
+  model_ = new SessionTableModel(this);
+  proxy_ = new QSortFilterProxyModel(this);
+  proxy_->setSourceModel(model_);
+  proxy_->setSortRole(Qt::UserRole);
+  proxy_->setFilterKeyColumn(-1);
+  proxy_->setFilterCaseSensitivity(Qt::CaseInsensitive);
+  table_ = new QTableView;
+  table_->setObjectName("sessionTable");
+  table_->setModel(proxy_);
+  table_->setSortingEnabled(true);
+  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table_->horizontalHeader()->setStretchLastSection(true);
+  table_->sortByColumn(SessionTableModel::Date, Qt::DescendingOrder);
+  connect(table_, &QTableView::activated, this, &SessionBrowser::openSelected);
+  folder_ = new QLineEdit;
+  folder_->setObjectName("browserFolder");
+  connect(folder_, &QLineEdit::returnPressed, this, [this] { setFolder(folder_->text()); });
+  auto* browse = new QPushButton(tr("Folder…"));
+  connect(browse, &QPushButton::clicked, this, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Session folder"), folder_->text());
+    if (!dir.isEmpty()) setFolder(dir);
+  });
+  filter_ = new QLineEdit;
+  filter_->setObjectName("browserFilter");
+  filter_->setPlaceholderText(tr("Filter: device, serial, verdict…"));
+  filter_->setClearButtonEnabled(true);
+  connect(filter_, &QLineEdit::textChanged, proxy_, &QSortFilterProxyModel::setFilterFixedString);
+  connect(filter_, &QLineEdit::textChanged, this, &SessionBrowser::updateChart);
+  auto* open = new QPushButton(tr("&Open"));
+  auto* compare = new QPushButton(tr("&Compare two"));
+  auto* verify = new QPushButton(tr("&Verify"));
+  connect(open, &QPushButton::clicked, this, &SessionBrowser::openSelected);
+  connect(compare, &QPushButton::clicked, this, &SessionBrowser::compareSelected);
+  connect(verify, &QPushButton::clicked, this, &SessionBrowser::verifySelected);
+  chart_ = new QaSummaryChart;
+  connect(model_, &SessionTableModel::loaded, this, &SessionBrowser::updateChart);
+  connect(model_, &SessionTableModel::loaded, table_, &QTableView::resizeColumnsToContents);
+  auto* top = new QHBoxLayout;
+  top->addWidget(new QLabel(tr("Folder")));
+  top->addWidget(folder_, 2);
+  top->addWidget(browse);
+  top->addWidget(filter_, 2);
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(open);
+  buttons->addWidget(compare);
+  buttons->addWidget(verify);
+  buttons->addStretch();
+  auto* split = new QSplitter(Qt::Vertical);
+  split->addWidget(table_);
+  split->addWidget(chart_);
+  auto* layout = new QVBoxLayout(this);
+  layout->addLayout(top);
+  layout->addWidget(split, 1);
+  layout->addLayout(buttons);
+}
+
+void SessionBrowser::setFolder(const QString& folder) {
+  folder_->setText(folder);
+  model_->setFolder(folder);
+}
+
+QStringList SessionBrowser::selectedPaths() const {
+  QStringList paths;
+  for (const QModelIndex& index : table_->selectionModel()->selectedRows()) {
+    paths << model_->row(proxy_->mapToSource(index).row()).summary.path;
+  }
+  return paths;
+}
+
+void SessionBrowser::openSelected() {
+  const QStringList paths = selectedPaths();
+  if (paths.isEmpty()) {
+    emit failed(tr("Open session"), tr("Select a session in the table first."));
+    return;
+  }
+  emit openRequested(paths.first());
+}
+
+void SessionBrowser::updateChart() {
+  QList<SigmaEntry> entries;
+  std::optional<double> tolerance;
+  for (int i = 0; i < proxy_->rowCount(); ++i) {
+    const SessionRow& r = model_->row(proxy_->mapToSource(proxy_->index(i, 0)).row());
+    if (!r.summary.errorRms_deg) continue;
+    entries.append({r.summary.serial + "\n" + r.summary.testedUtc.left(10), *r.summary.errorRms_deg});
+    if (r.tolerance_deg) tolerance = r.tolerance_deg;
+  }
+  chart_->setEntries(entries, tolerance);
+}
+
+}  // namespace rb::ui

@@ -1,0 +1,99 @@
+// The browser's comparison of two sessions' error PSDs, and verification of sessions and their
+// signed protocols.
+#include <QDialog>
+#include <QFileInfo>
+#include <QVBoxLayout>
+
+#include "browser/session_browser.h"
+#include "browser/session_view.h"
+#include "common/background.h"
+#include "report/signing.h"
+#include "session/session_reader.h"
+
+namespace rb::ui {
+
+namespace {
+
+struct StoredPsd {
+  QString label;
+  dsp::Spectrum psd;
+  double sigma_deg = 0.0;
+};
+
+StoredPsd readStoredPsd(const QString& path) {
+  session::SessionReader reader(path);
+  const auto run = reader.lastRun(session::RunKind::Dynamic);
+  const auto analysis = run ? reader.latestAnalysis(run->id, "dynamic") : std::nullopt;
+  if (!analysis) throw session::SessionError(path.toStdString() + ": no dynamic result stored");
+  StoredPsd out;
+  out.psd = psdFromJson(analysis->result);
+  out.sigma_deg = analysis->result.value("error_rms_deg").toDouble();
+  out.label = reader.metadata().device.serial + " (" + QFileInfo(path).fileName() + ")";
+  return out;
+}
+
+}  // namespace
+
+void SessionBrowser::compareSelected() {
+  const QStringList paths = selectedPaths();
+  if (paths.size() != 2) {
+    emit failed(tr("Compare"), tr("Select exactly two sessions to compare."));
+    return;
+  }
+  runInBackground(
+      this, [paths] { return std::make_pair(readStoredPsd(paths[0]), readStoredPsd(paths[1])); },
+      [this](std::pair<StoredPsd, StoredPsd> pair) {
+        auto* dialog = new QDialog(this);
+        dialog->setObjectName("compareDialog");
+        dialog->setAttribute(Qt::WA_DeleteOnClose);
+        dialog->setWindowTitle(tr("Error PSDs compared"));
+        auto* plot = new SpectrumPlot;
+        plot->setObjectName("comparePlot");
+        plot->setLabels(tr("frequency, Hz"), tr("error PSD, °²/Hz"));
+        plot->setLogY(true);
+        plot->setLogX(true);
+        const auto& [a, b] = pair;
+        plot->setCurve(tr("%1: σ %2°").arg(a.label).arg(a.sigma_deg, 0, 'f', 4),
+                       QColor(31, 119, 180), a.psd);
+        plot->setCurve(tr("%1: σ %2°").arg(b.label).arg(b.sigma_deg, 0, 'f', 4),
+                       QColor(214, 39, 40), b.psd);
+        plot->fitToData();
+        auto* layout = new QVBoxLayout(dialog);
+        layout->addWidget(plot);
+        dialog->resize(900, 550);
+        dialog->show();
+      },
+      [this](const QString& error) { emit failed(tr("Compare"), error); });
+}
+
+void SessionBrowser::verifySelected() {
+  QStringList paths = selectedPaths();
+  if (paths.isEmpty()) {
+    emit failed(tr("Verify"), tr("Select the sessions to verify."));
+    return;
+  }
+  const QString nss = nssDirectory_;
+  runInBackground(
+      this,
+      [paths, nss] {
+        QStringList lines;
+        for (const QString& path : paths) {
+          const SessionRow row = readSessionRow(path);
+          session::SessionReader reader(path);
+          const bool intact = reader.verify().ok();
+          lines << QFileInfo(path).fileName() + ": " +
+                       (intact ? tr("session intact") : tr("session DAMAGED"));
+          if (row.protocolPath.isEmpty()) continue;
+          const auto check = report::verifyPdf(row.protocolPath, report::CertificateStore(nss));
+          const QString verdict = check.ok() ? tr("signature valid (%1)").arg(check.signer)
+                                             : tr("signature NOT valid: %1")
+                                                   .arg(check.problems.join("; "));
+          lines << QFileInfo(row.protocolPath).fileName() + ": " + verdict;
+        }
+        return lines.join('\n');
+      },
+      [this](const QString& report) { emit verified(report); },
+      [this](const QString& error) { emit failed(tr("Verify"), error); });
+}
+
+}  // namespace rb::ui

@@ -1,0 +1,156 @@
+#include "browser/session_view.h"
+
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QJsonArray>
+#include <QPushButton>
+#include <QSplitter>
+#include <QVBoxLayout>
+
+#include "common/background.h"
+#include "session/session_review.h"
+
+namespace rb::ui {
+
+struct SessionView::Loaded {
+  session::SessionMetadata metadata;
+  std::vector<session::RunInfo> runs;
+  std::optional<session::AnalysisRecord> dynamic, linearity;
+  session::IntegrityReport integrity;
+  std::vector<session::ProtocolRecord> protocols;
+};
+
+dsp::Spectrum psdFromJson(const QJsonObject& result) {
+  dsp::Spectrum s;
+  const QJsonObject psd = result.value("psd").toObject();
+  for (const QJsonValue& v : psd.value("frequency_hz").toArray()) s.frequency_hz.push_back(v.toDouble());
+  for (const QJsonValue& v : psd.value("density_deg2_per_hz").toArray()) s.density.push_back(v.toDouble());
+  return s;
+}
+
+SessionView::SessionView(QWidget* parent) : QWidget(parent) {
+  summary_ = new QTextBrowser;
+  summary_->setObjectName("sessionSummary");
+  psd_ = new SpectrumPlot;
+  psd_->setLabels(tr("frequency, Hz"), tr("error PSD, °²/Hz"));
+  psd_->setLogY(true);
+  psd_->setLogX(true);
+  linearity_ = new LinearityChart;
+  window_ = new QComboBox;
+  window_->setObjectName("reanalysisWindow");
+  for (auto w : {dsp::LagWindow::TukeyHanning, dsp::LagWindow::Parzen, dsp::LagWindow::Bartlett}) {
+    window_->addItem(QString::fromStdString(dsp::lagWindowName(w)), static_cast<int>(w));
+  }
+  maxLag_ = new QDoubleSpinBox;
+  maxLag_->setRange(0, 3600);
+  maxLag_->setSuffix(tr(" s"));
+  maxLag_->setSpecialValueText(tr("by the rule"));
+  auto* reanalyse = new QPushButton(tr("&Re-analyse"));
+  reanalyse->setObjectName("reanalyse");
+  connect(reanalyse, &QPushButton::clicked, this, &SessionView::reanalyse);
+  auto* verify = new QPushButton(tr("&Verify"));
+  verify->setObjectName("verify");
+  connect(verify, &QPushButton::clicked, this, &SessionView::verify);
+  log_ = new QListWidget;
+  log_->setObjectName("reviewLog");
+  auto* controls = new QFormLayout;
+  controls->addRow(tr("Lag window"), window_);
+  controls->addRow(tr("Maximum lag"), maxLag_);
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(reanalyse);
+  buttons->addWidget(verify);
+  controls->addRow(buttons);
+  auto* left = new QVBoxLayout;
+  left->addWidget(summary_, 1);
+  left->addLayout(controls);
+  left->addWidget(log_);
+  auto* right = new QVBoxLayout;
+  right->addWidget(psd_, 1);
+  right->addWidget(linearity_, 1);
+  auto* layout = new QHBoxLayout(this);
+  layout->addLayout(left, 2);
+  layout->addLayout(right, 3);
+}
+
+QString SessionView::summaryText() const { return summary_->toPlainText(); }
+
+void SessionView::open(const QString& path) {
+  path_ = path;
+  summary_->setPlainText(tr("Reading %1…").arg(QFileInfo(path).fileName()));
+  runInBackground(
+      this,
+      [path] {
+        session::SessionReader reader(path);
+        Loaded data;
+        data.metadata = reader.metadata();
+        data.runs = reader.runs();
+        data.integrity = reader.openReport();
+        data.protocols = reader.protocols();
+        if (const auto run = reader.lastRun(session::RunKind::Dynamic)) {
+          data.dynamic = reader.latestAnalysis(run->id, "dynamic");
+        }
+        for (const auto& a : reader.analyses()) {
+          if (a.kind == "linearity") data.linearity = a;
+        }
+        return data;
+      },
+      [this](Loaded data) {
+        show(data);
+        emit loaded(path_);
+      },
+      [this](const QString& error) {
+        summary_->setPlainText(error);
+        emit failed(tr("Open session"), error);
+      });
+}
+
+void SessionView::show(const Loaded& d) {
+  const auto& m = d.metadata;
+  QStringList html;
+  html << "<h3>" + (m.device.type + " " + m.device.model).toHtmlEscaped() + "</h3>";
+  html << tr("Serial %1, firmware %2").arg(m.device.serial, m.device.firmware).toHtmlEscaped();
+  html << tr("Operator %1; customer %2; lab %3")
+              .arg(m.operatorName, m.customer.name, m.lab.name)
+              .toHtmlEscaped();
+  html << tr("Created %1 with RollBench %2 (%3)")
+              .arg(m.createdUtc, m.softwareVersion, m.gitHash)
+              .toHtmlEscaped();
+  html << "<b>" + tr("Runs") + "</b>";
+  for (const auto& r : d.runs) {
+    html << QString("%1 — %2 (%3) %4")
+                .arg(session::kindName(r.kind), r.name, session::statusName(r.status), r.statusDetail)
+                .toHtmlEscaped();
+  }
+  dynamicRun_.reset();
+  if (d.dynamic) {
+    dynamicRun_ = d.dynamic->runId;
+    const QJsonObject& r = d.dynamic->result;
+    const QJsonArray ci = r.value("error_rms_ci95_deg").toArray();
+    html << "<b>" + tr("σ = %1° (95 % CI %2–%3°), bias %4°, revision %5")
+                        .arg(r.value("error_rms_deg").toDouble(), 0, 'f', 4)
+                        .arg(ci.at(0).toDouble(), 0, 'f', 4)
+                        .arg(ci.at(1).toDouble(), 0, 'f', 4)
+                        .arg(r.value("bias_deg").toDouble(), 0, 'f', 4)
+                        .arg(d.dynamic->revision) +
+                "</b>";
+    psd_->removeCurves();
+    psd_->setCurve(tr("error PSD"), QColor(214, 39, 40), psdFromJson(r));
+    psd_->fitToData();
+    psd_->replot();
+  } else {
+    html << tr("No dynamic result stored.");
+  }
+  linearity_->setTable(d.linearity ? d.linearity->result : QJsonObject{});
+  html << (d.integrity.ok() ? tr("Integrity: no problem found on opening.")
+                            : tr("Integrity: %1 problem(s) found.").arg(d.integrity.issues.size()));
+  for (const auto& p : d.protocols) {
+    html << tr("Protocol %1 issued %2 — %3")
+                .arg(p.protocolId, p.issuedUtc, p.isSigned ? tr("signed by %1").arg(p.signer)
+                                                           : tr("unsigned"))
+                .toHtmlEscaped();
+  }
+  summary_->setHtml(html.join("<br>"));
+}
+
+}  // namespace rb::ui

@@ -1,0 +1,51 @@
+#pragma once
+// One session for QA, read-only: the item, the runs and their status, the latest dynamic result
+// with its error PSD, the linearity table, the integrity check, the protocols; re-analysis with
+// other parameters (stored as a new revision, the original kept) and verification.
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QJsonObject>
+#include <QListWidget>
+#include <QTextBrowser>
+#include <QWidget>
+
+#include "plots/linearity_chart.h"
+#include "plots/spectrum_plot.h"
+
+namespace rb::ui {
+
+class SessionView : public QWidget {
+  Q_OBJECT
+ public:
+  explicit SessionView(QWidget* parent = nullptr);
+  // Reads the file in the background; loaded() or failed() follows.
+  void open(const QString& path);
+  QString path() const { return path_; }
+  QString summaryText() const;
+  void reanalyse();
+  void verify();
+
+ signals:
+  void loaded(const QString& path);
+  void failed(const QString& title, const QString& message);
+  void reanalysed(double sigma_deg);
+  void verified(bool ok, const QString& report);
+
+ private:
+  struct Loaded;
+  void show(const Loaded& data);
+
+  QString path_;
+  QTextBrowser* summary_;
+  SpectrumPlot* psd_;
+  LinearityChart* linearity_;
+  QComboBox* window_;
+  QDoubleSpinBox* maxLag_;
+  QListWidget* log_;
+  std::optional<qint64> dynamicRun_;
+};
+
+// The σ-PSD of a stored analysis result (analysisToJson's "psd").
+dsp::Spectrum psdFromJson(const QJsonObject& result);
+
+}  // namespace rb::ui

@@ -1,0 +1,71 @@
+// The session view's QA actions: re-analyse with other parameters, verify the file.
+#include "browser/session_view.h"
+#include "common/background.h"
+#include "session/session_review.h"
+
+namespace rb::ui {
+
+void SessionView::reanalyse() {
+  if (!dynamicRun_) {
+    emit failed(tr("Re-analyse"), tr("The session has no dynamic run to re-analyse."));
+    return;
+  }
+  session::DynamicParameters p;
+  {
+    session::SessionReader reader(path_);
+    if (auto stored = reader.latestAnalysis(*dynamicRun_, "dynamic")) {
+      p = session::parametersFromJson(stored->parameters);
+    }
+  }
+  p.analysis.window = static_cast<dsp::LagWindow>(window_->currentData().toInt());
+  p.analysis.maxLag_s.reset();
+  if (maxLag_->value() > 0) p.analysis.maxLag_s = maxLag_->value();
+  const QString reason = tr("QA re-analysis: %1 window, M %2")
+                             .arg(window_->currentText())
+                             .arg(maxLag_->value() > 0 ? QString::number(maxLag_->value()) + " s"
+                                                       : tr("by the rule"));
+  const QString path = path_;
+  const qint64 run = *dynamicRun_;
+  log_->addItem(tr("Re-analysing…"));
+  runInBackground(
+      this,
+      [path, run, p, reason] {
+        return session::reanalyze(path, run, p, QStringLiteral("QA"), reason);
+      },
+      [this](session::AnalysisRecord record) {
+        const double sigma = record.result.value("error_rms_deg").toDouble();
+        log_->addItem(tr("Revision %1: σ = %2°").arg(record.revision).arg(sigma, 0, 'f', 4));
+        emit reanalysed(sigma);
+        open(path_);
+      },
+      [this](const QString& error) {
+        log_->addItem(error);
+        emit failed(tr("Re-analyse"), error);
+      });
+}
+
+void SessionView::verify() {
+  const QString path = path_;
+  runInBackground(
+      this,
+      [path] {
+        session::SessionReader reader(path);
+        const session::IntegrityReport report = reader.verify();
+        QStringList lines;
+        for (const auto& issue : report.issues) lines << issue.where + ": " + issue.what;
+        return std::make_pair(report.ok(), lines);
+      },
+      [this](std::pair<bool, QStringList> outcome) {
+        const QString report = outcome.first
+                                   ? tr("Session verified: chunks, audit chain and seal are intact.")
+                                   : tr("Session damaged:\n%1").arg(outcome.second.join('\n'));
+        log_->addItem(report);
+        emit verified(outcome.first, report);
+      },
+      [this](const QString& error) {
+        log_->addItem(error);
+        emit verified(false, error);
+      });
+}
+
+}  // namespace rb::ui

@@ -1,0 +1,18 @@
+#pragma once
+// Small widget factories the pages share.
+#include <QDoubleSpinBox>
+
+namespace rb::ui {
+
+// A spin box for a quantity: range lo..hi, `decimals` places, a unit suffix (" s", " °").
+inline QDoubleSpinBox* makeSpin(double lo, double hi, double value, int decimals,
+                                const QString& suffix) {
+  auto* s = new QDoubleSpinBox;
+  s->setRange(lo, hi);
+  s->setDecimals(decimals);
+  s->setValue(value);
+  s->setSuffix(suffix);
+  return s;
+}
+
+}  // namespace rb::ui

@@ -1,0 +1,151 @@
+#include "main/main_window.h"
+
+#include <QApplication>
+#include <QCloseEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QStatusBar>
+#include <QVBoxLayout>
+
+#include "browser/session_browser.h"
+#include "browser/session_view.h"
+#include "common/language.h"
+#include "version/version.h"
+#include "wizard/conditions_page.h"
+#include "wizard/test_wizard.h"
+
+namespace rb::ui {
+
+namespace {
+enum StackPage { StartPage, BrowserPage, ViewPage };
+}
+
+MainWindow::MainWindow(AppSettings& settings, QWidget* parent)
+    : QMainWindow(parent), settings_(settings) {
+  setObjectName("mainWindow");
+  setWindowTitle(tr("RollBench — dynamic error of navigation sensors"));
+  setWindowIcon(QIcon(":/icons/rollbench.svg"));
+  pages_ = new QStackedWidget;
+  browser_ = new SessionBrowser;
+  view_ = new SessionView;
+  pages_->insertWidget(StartPage, buildStart());
+  pages_->insertWidget(BrowserPage, browser_);
+  pages_->insertWidget(ViewPage, view_);
+  setCentralWidget(pages_);
+  connect(browser_, &SessionBrowser::openRequested, this, &MainWindow::openSession);
+  connect(browser_, &SessionBrowser::failed, this, &MainWindow::showError);
+  connect(browser_, &SessionBrowser::verified, this, [this](const QString& report) {
+    QMessageBox::information(this, tr("Verification"), report);
+  });
+  connect(view_, &SessionView::failed, this, &MainWindow::showError);
+  connect(view_, &SessionView::verified, this, [this](bool, const QString& report) {
+    statusBar()->showMessage(report, 10000);
+  });
+  buildMenus();
+  refreshRecent();
+  statusBar()->showMessage(tr("RollBench %1 (git %2)").arg(rb::kVersion, rb::kGitHash));
+  restoreGeometry(settings_.windowGeometry());
+  if (geometry().width() < 600) resize(1280, 820);
+}
+
+MainWindow::~MainWindow() = default;
+
+QWidget* MainWindow::buildStart() {
+  auto* page = new QWidget;
+  auto* layout = new QVBoxLayout(page);
+  auto* title = new QLabel(tr("<h2>RollBench</h2><p>Tests the dynamic error of inclinometers, gyro "
+                              "verticals and other navigation sensors under ship roll reproduced "
+                              "on a motion stand (Gryazin &amp; Belova, 2023).</p>"));
+  title->setWordWrap(true);
+  auto* newTest = new QPushButton(QIcon(":/icons/rollbench.svg"), tr("&New test…"));
+  newTest->setObjectName("newTestButton");
+  auto* open = new QPushButton(tr("&Open session…"));
+  auto* browse = new QPushButton(tr("Session &browser"));
+  for (QPushButton* b : {newTest, open, browse}) b->setMinimumHeight(44);
+  connect(newTest, &QPushButton::clicked, this, &MainWindow::newTest);
+  connect(open, &QPushButton::clicked, this, &MainWindow::askOpenSession);
+  connect(browse, &QPushButton::clicked, this, &MainWindow::showBrowser);
+  recent_ = new QListWidget;
+  recent_->setObjectName("recentSessions");
+  connect(recent_, &QListWidget::itemActivated, this,
+          [this](QListWidgetItem* item) { openSession(item->data(Qt::UserRole).toString()); });
+  auto* recentLabel = new QLabel(tr("&Recent sessions"));
+  recentLabel->setBuddy(recent_);
+  layout->addWidget(title);
+  layout->addWidget(newTest);
+  layout->addWidget(open);
+  layout->addWidget(browse);
+  layout->addWidget(recentLabel);
+  layout->addWidget(recent_, 1);
+  auto* outer = new QWidget;
+  auto* center = new QHBoxLayout(outer);
+  center->addStretch(1);
+  center->addWidget(page, 2);
+  center->addStretch(1);
+  return outer;
+}
+
+void MainWindow::refreshRecent() {
+  recent_->clear();
+  if (recentMenu_) recentMenu_->clear();
+  for (const QString& path : settings_.recentSessions()) {
+    auto* item = new QListWidgetItem(QFileInfo(path).fileName(), recent_);
+    item->setData(Qt::UserRole, path);
+    item->setToolTip(path);
+    if (recentMenu_) {
+      recentMenu_->addAction(QFileInfo(path).fileName(), this, [this, path] { openSession(path); });
+    }
+  }
+  if (recentMenu_) recentMenu_->setEnabled(!recentMenu_->isEmpty());
+}
+
+TestWizard* MainWindow::newTest() {
+  auto* wizard = new TestWizard(settings_.lab(), settings_.sessionFolder(), this);
+  wizard->setAttribute(Qt::WA_DeleteOnClose);
+  wizard->setErrorHandler([wizard](const QString& title, const QString& message) {
+    QMessageBox::warning(wizard, title, message);
+  });
+  if (demo_) wizard->prefillDemo(demoRecord_);
+  else if (!demoRecord_.isEmpty()) wizard->conditionsPage()->setFieldRecord(demoRecord_);
+  connect(wizard, &TestWizard::sessionSaved, this, [this](const QString& path) {
+    settings_.addRecentSession(path);
+    refreshRecent();
+  });
+  wizard->show();
+  return wizard;
+}
+
+void MainWindow::askOpenSession() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open session"),
+                                                    settings_.sessionFolder(),
+                                                    tr("RollBench sessions (*.rbsession)"));
+  if (!path.isEmpty()) openSession(path);
+}
+
+void MainWindow::openSession(const QString& path) {
+  pages_->setCurrentIndex(ViewPage);
+  view_->open(path);
+  settings_.addRecentSession(path);
+  refreshRecent();
+  setWindowTitle(tr("RollBench — %1 (read-only)").arg(QFileInfo(path).fileName()));
+}
+
+void MainWindow::showBrowser() {
+  pages_->setCurrentIndex(BrowserPage);
+  if (browser_->model()->folder().isEmpty()) browser_->setFolder(settings_.sessionFolder());
+}
+
+void MainWindow::showError(const QString& title, const QString& message) {
+  QMessageBox::warning(this, title, message);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  settings_.setWindowGeometry(saveGeometry());
+  QMainWindow::closeEvent(event);
+}
+
+}  // namespace rb::ui

@@ -1,0 +1,64 @@
+#pragma once
+// The main window: start a new test (the wizard), open a session for QA review (read-only),
+// recent sessions, the session browser, device settings generated from the drivers' own
+// descriptions (with "test connection"), lab settings, the language; keyboard shortcuts for all
+// of it. Remembers its geometry and state in QSettings.
+#include <QListWidget>
+#include <QMainWindow>
+#include <QStackedWidget>
+
+#include "common/app_settings.h"
+
+namespace rb::ui {
+
+class SessionBrowser;
+class SessionView;
+class TestWizard;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  explicit MainWindow(AppSettings& settings, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  // The field record a new test starts from; with `demo`, the whole setup is prefilled too
+  // (simulated stand and inclinometer, a sample item), like `rollbench-cli demo`.
+  void setDemo(const QString& fieldRecord, bool demo) {
+    demoRecord_ = fieldRecord;
+    demo_ = demo;
+  }
+  TestWizard* newTest();
+  void openSession(const QString& path);
+  void showBrowser();
+  SessionBrowser* browser() const { return browser_; }
+  SessionView* sessionView() const { return view_; }
+  QListWidget* recentList() const { return recent_; }
+
+ signals:
+  // The composition root installs the language and rebuilds the window.
+  void languageChangeRequested(const QString& code);
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
+  void buildMenus();
+  QWidget* buildStart();
+  void refreshRecent();
+  void editLabSettings();
+  void editDeviceSettings();
+  void chooseLanguage(const QString& code);
+  void showError(const QString& title, const QString& message);
+  void askOpenSession();
+
+  AppSettings& settings_;
+  QStackedWidget* pages_;
+  QListWidget* recent_;
+  QMenu* recentMenu_ = nullptr;
+  SessionBrowser* browser_;
+  SessionView* view_;
+  QString demoRecord_;
+  bool demo_ = false;
+};
+
+}  // namespace rb::ui

@@ -1,0 +1,66 @@
+#pragma once
+// The live error PSD during a recording. Samples arrive in immutable chunks and are only
+// referenced (no copy on the GUI thread); an analysis runs on a pool thread through
+// QtConcurrent over a snapshot of the chunk lists, at most one at a time: a request made while
+// one runs is folded into a single re-run with the newest data.
+#include <QFutureWatcher>
+#include <QObject>
+#include <memory>
+#include <vector>
+
+#include "dsp/record_analysis.h"
+
+namespace rb::ui {
+
+struct SampleChunk {
+  std::vector<double> time_s;
+  std::vector<double> value;
+};
+using ChunkPtr = std::shared_ptr<const SampleChunk>;
+
+struct LiveResult {
+  dsp::AnalysisResult error;     // of the whole record so far
+  dsp::Spectrum referencePsd;    // Welch PSD of the stand's reference, for the amplitude plot
+  std::size_t referenceSamples = 0, deviceSamples = 0;
+  double computeTime_ms = 0.0;
+};
+
+class LiveAnalyzer : public QObject {
+  Q_OBJECT
+ public:
+  explicit LiveAnalyzer(dsp::AnalysisOptions options, QObject* parent = nullptr);
+  ~LiveAnalyzer() override;
+
+  void appendReference(ChunkPtr chunk);
+  void appendDevice(ChunkPtr chunk);
+  void reset();
+  // Starts an analysis, or remembers to run again when the running one finishes.
+  void request();
+  bool busy() const { return watcher_.isRunning(); }
+  int completed() const { return completed_; }
+  // Blocks until the running analysis (if any) has finished; used before shutdown.
+  void waitForIdle();
+
+ signals:
+  void analysed(std::shared_ptr<const rb::ui::LiveResult> result);
+  void failed(const QString& message);
+
+ private:
+  void start();
+  void onFinished();
+
+  dsp::AnalysisOptions options_;
+  std::vector<ChunkPtr> reference_, device_;
+  std::size_t referenceSamples_ = 0, deviceSamples_ = 0;
+  QFutureWatcher<std::shared_ptr<const LiveResult>> watcher_;
+  QString lastError_;
+  bool pending_ = false;
+  int completed_ = 0;
+};
+
+// Joins chunks into one series (exported for tests and the results page).
+dsp::TimedSeries joinChunks(const std::vector<ChunkPtr>& chunks);
+
+}  // namespace rb::ui
+
+Q_DECLARE_METATYPE(std::shared_ptr<const rb::ui::LiveResult>)

@@ -1,0 +1,168 @@
+#include "plots/plot_view.h"
+
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMenu>
+#include <QSvgGenerator>
+
+namespace rb::ui {
+
+PlotView::PlotView(QWidget* parent)
+    : QCustomPlot(parent), throttle_([this] { replot(rpQueuedReplot); }, 25.0) {
+  setInteractions(QCP::iRangeDrag | QCP::iRangeZoom | QCP::iSelectLegend);
+  setMinimumSize(240, 160);
+  legend->setVisible(false);
+  legend->setBrush(QColor(255, 255, 255, 210));
+  axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+  cursorLine_ = new QCPItemStraightLine(this);
+  cursorLine_->setPen(QPen(QColor(120, 120, 120), 0, Qt::DashLine));
+  cursorLine_->setVisible(false);
+  cursorLabel_ = new QCPItemText(this);
+  cursorLabel_->setPositionAlignment(Qt::AlignTop | Qt::AlignLeft);
+  cursorLabel_->position->setType(QCPItemPosition::ptAxisRectRatio);
+  cursorLabel_->position->setCoords(0.01, 0.01);
+  cursorLabel_->setBrush(QColor(255, 255, 255, 220));
+  cursorLabel_->setPadding(QMargins(4, 2, 4, 2));
+  cursorLabel_->setVisible(false);
+  connect(this, &QCustomPlot::mouseDoubleClick, this, [this] {
+    fitToData();
+    replot();
+  });
+}
+
+void PlotView::setLabels(const QString& xLabel, const QString& yLabel) {
+  xAxis->setLabel(xLabel);
+  yAxis->setLabel(yLabel);
+}
+
+void PlotView::setLogY(bool logY) {
+  logY_ = logY;
+  yAxis->setScaleType(logY ? QCPAxis::stLogarithmic : QCPAxis::stLinear);
+  if (logY) {
+    QSharedPointer<QCPAxisTickerLog> ticker(new QCPAxisTickerLog);
+    yAxis->setTicker(ticker);
+    yAxis->setNumberFormat("eb");
+    yAxis->setNumberPrecision(0);
+  } else {
+    yAxis->setTicker(QSharedPointer<QCPAxisTicker>(new QCPAxisTicker));
+    yAxis->setNumberFormat("gb");
+    yAxis->setNumberPrecision(6);
+  }
+  fitToData();
+  requestReplot();
+}
+
+void PlotView::setLogX(bool logX) {
+  logX_ = logX;
+  xAxis->setScaleType(logX ? QCPAxis::stLogarithmic : QCPAxis::stLinear);
+  if (logX) {
+    xAxis->setTicker(QSharedPointer<QCPAxisTicker>(new QCPAxisTickerLog));
+  } else {
+    xAxis->setTicker(QSharedPointer<QCPAxisTicker>(new QCPAxisTicker));
+  }
+  fitToData();
+  requestReplot();
+}
+
+int PlotView::addLine(const QString& name, const QColor& color) {
+  QCPGraph* graph = addGraph();
+  graph->setName(name);
+  graph->setPen(QPen(color, 1.4));
+  legend->setVisible(graphCount() > 1);
+  return graphCount() - 1;
+}
+
+void PlotView::setLineData(int index, std::span<const double> x, std::span<const double> y) {
+  QVector<double> keys(x.begin(), x.end());
+  QVector<double> values(y.begin(), y.end());
+  graph(index)->setData(keys, values, true);
+}
+
+void PlotView::fitToData() {
+  bool any = false;
+  QCPRange keys, values;
+  for (int i = 0; i < graphCount(); ++i) {
+    bool found = false;
+    const QCPRange k = graph(i)->getKeyRange(found, logX_ ? QCP::sdPositive : QCP::sdBoth);
+    if (!found) continue;
+    const auto domain = logY_ ? QCP::sdPositive : QCP::sdBoth;
+    bool foundValue = false;
+    const QCPRange v = graph(i)->getValueRange(foundValue, domain);
+    if (!foundValue) continue;
+    keys = any ? QCPRange(qMin(keys.lower, k.lower), qMax(keys.upper, k.upper)) : k;
+    values = any ? QCPRange(qMin(values.lower, v.lower), qMax(values.upper, v.upper)) : v;
+    any = true;
+  }
+  if (!any) return;
+  xAxis->setRange(keys);
+  if (logY_) {
+    yAxis->setRange(values.lower / 2.0, values.upper * 2.0);
+  } else {
+    const double margin = qMax(1e-12, 0.05 * values.size());
+    yAxis->setRange(values.lower - margin, values.upper + margin);
+  }
+}
+
+bool PlotView::exportTo(const QString& path, int width, int height) {
+  const QString suffix = QFileInfo(path).suffix().toLower();
+  if (suffix == "png") return savePng(path, width, height);
+  if (suffix == "pdf") return savePdf(path, width, height);
+  if (suffix == "svg") return exportSvg(path, width, height);
+  return false;
+}
+
+bool PlotView::exportSvg(const QString& path, int width, int height) {
+  QSvgGenerator generator;
+  generator.setFileName(path);
+  generator.setSize(QSize(width, height));
+  generator.setViewBox(QRect(0, 0, width, height));
+  generator.setTitle(xAxis->label() + " / " + yAxis->label());
+  QCPPainter painter;
+  if (!painter.begin(&generator)) return false;
+  toPainter(&painter, width, height);
+  painter.end();
+  return QFileInfo(path).size() > 0;
+}
+
+void PlotView::mouseMoveEvent(QMouseEvent* event) {
+  QCustomPlot::mouseMoveEvent(event);
+  const QPointF pos = event->position();
+  if (!axisRect()->rect().contains(pos.toPoint())) return;
+  const double x = xAxis->pixelToCoord(pos.x());
+  const double y = yAxis->pixelToCoord(pos.y());
+  cursorLine_->point1->setCoords(x, 0);
+  cursorLine_->point2->setCoords(x, 1);
+  cursorLabel_->setText(QStringLiteral("%1 = %2\n%3 = %4")
+                            .arg(xAxis->label(), QString::number(x, 'g', 5), yAxis->label(),
+                                 QString::number(y, 'g', 5)));
+  cursorLine_->setVisible(true);
+  cursorLabel_->setVisible(true);
+  requestReplot();
+}
+
+void PlotView::contextMenuEvent(QContextMenuEvent* event) {
+  QMenu menu(this);
+  menu.addAction(tr("Fit to data"), this, [this] {
+    fitToData();
+    replot();
+  });
+  QAction* log = menu.addAction(tr("Logarithmic y axis"), this, [this](bool on) { setLogY(on); });
+  log->setCheckable(true);
+  log->setChecked(logY_);
+  menu.addSeparator();
+  menu.addAction(tr("Export as PNG, SVG or PDF…"), this, &PlotView::askExport);
+  menu.exec(event->globalPos());
+}
+
+void PlotView::askExport() {
+  const QString path = QFileDialog::getSaveFileName(
+      this, tr("Export plot"), QString(),
+      tr("PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)"));
+  if (path.isEmpty()) return;
+  if (!exportTo(path)) {
+    QMessageBox::warning(this, tr("Export plot"),
+                         tr("The plot could not be written to %1.").arg(path));
+  }
+}
+
+}  // namespace rb::ui

@@ -1,0 +1,52 @@
+#pragma once
+// A QCustomPlot with what every RollBench plot needs: wheel zoom and drag pan on both axes,
+// a cursor read-out that follows the mouse, double-click to fit, a context menu to reset the
+// view, switch the y axis to log and export to PNG, SVG or PDF, and coalesced redraws.
+#include <qcustomplot.h>
+
+#include <span>
+
+#include "plots/replot_throttle.h"
+
+namespace rb::ui {
+
+class PlotView : public QCustomPlot {
+  Q_OBJECT
+ public:
+  explicit PlotView(QWidget* parent = nullptr);
+
+  void setLabels(const QString& xLabel, const QString& yLabel);
+  void setLogY(bool logY);
+  // A log frequency axis, for spectra that span decades (the error PSD up to fs/2).
+  void setLogX(bool logX);
+  bool logY() const { return logY_; }
+  bool logX() const { return logX_; }
+
+  // Adds a line graph (returns its index) and replaces a graph's data.
+  int addLine(const QString& name, const QColor& color);
+  void setLineData(int graph, std::span<const double> x, std::span<const double> y);
+
+  // Fits both axes to the data (positive values only on a log axis).
+  void fitToData();
+  // Redraw soon, at most 25 times a second however often it is asked.
+  void requestReplot() { throttle_.request(); }
+  const ReplotThrottle& throttle() const { return throttle_; }
+
+  // By the file's suffix: .png, .svg or .pdf. Returns false when it could not be written.
+  bool exportTo(const QString& path, int width = 1200, int height = 700);
+
+ protected:
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void contextMenuEvent(QContextMenuEvent* event) override;
+
+ private:
+  void askExport();
+  bool exportSvg(const QString& path, int width, int height);
+
+  ReplotThrottle throttle_;
+  QCPItemText* cursorLabel_ = nullptr;
+  QCPItemStraightLine* cursorLine_ = nullptr;
+  bool logY_ = false, logX_ = false;
+};
+
+}  // namespace rb::ui

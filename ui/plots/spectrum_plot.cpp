@@ -1,0 +1,82 @@
+#include "plots/spectrum_plot.h"
+
+#include <cmath>
+#include <vector>
+
+namespace rb::ui {
+
+SpectrumPoints peakDecimate(std::span<const double> frequency_hz, std::span<const double> value,
+                            std::size_t maxPoints, bool logFrequency) {
+  SpectrumPoints out;
+  const std::size_t n = std::min(frequency_hz.size(), value.size());
+  if (n <= maxPoints || n < 2) {
+    out.frequency_hz.assign(frequency_hz.begin(), frequency_hz.begin() + static_cast<std::ptrdiff_t>(n));
+    out.value.assign(value.begin(), value.begin() + static_cast<std::ptrdiff_t>(n));
+    return out;
+  }
+  const auto axis = [logFrequency](double f) { return logFrequency ? std::log(f) : f; };
+  const double lo = axis(frequency_hz[0]), span = axis(frequency_hz[n - 1]) - lo;
+  std::size_t i = 0;
+  for (std::size_t bin = 0; bin < maxPoints && i < n; ++bin) {
+    const double end = lo + span * static_cast<double>(bin + 1) / static_cast<double>(maxPoints);
+    const std::size_t first = i;
+    std::size_t peak = i;
+    for (; i < n && (axis(frequency_hz[i]) <= end || bin + 1 == maxPoints); ++i) {
+      if (value[i] > value[peak]) peak = i;
+    }
+    if (i > first) {  // an empty bin (sparse low frequencies on a log axis) adds nothing
+      out.frequency_hz.push_back(frequency_hz[peak]);
+      out.value.push_back(value[peak]);
+    }
+  }
+  return out;
+}
+
+SpectrumPlot::SpectrumPlot(QWidget* parent) : PlotView(parent) {
+  bandRect_ = new QCPItemRect(this);
+  bandRect_->setPen(Qt::NoPen);
+  bandRect_->setBrush(QColor(60, 160, 90, 40));
+  bandRect_->topLeft->setTypeY(QCPItemPosition::ptAxisRectRatio);
+  bandRect_->bottomRight->setTypeY(QCPItemPosition::ptAxisRectRatio);
+  bandRect_->setVisible(false);
+  bandRect_->setLayer("background");
+}
+
+int SpectrumPlot::indexOf(const QString& name) const {
+  for (int i = 0; i < graphCount(); ++i) {
+    if (graph(i)->name() == name) return i;
+  }
+  return -1;
+}
+
+void SpectrumPlot::setCurve(const QString& name, const QColor& color,
+                            std::span<const double> frequency_hz, std::span<const double> values) {
+  int index = indexOf(name);
+  if (index < 0) index = addLine(name, color);
+  // A log axis cannot show non-positive values; skip them rather than draw spikes.
+  std::vector<double> keys, shown;
+  keys.reserve(values.size());
+  shown.reserve(values.size());
+  for (std::size_t i = 0; i < values.size() && i < frequency_hz.size(); ++i) {
+    if (logY() && (values[i] <= 0.0 || frequency_hz[i] <= 0.0)) continue;
+    if (logX() && frequency_hz[i] <= 0.0) continue;
+    keys.push_back(frequency_hz[i]);
+    shown.push_back(values[i]);
+  }
+  const SpectrumPoints points = peakDecimate(keys, shown, kMaxPoints, logX());
+  setLineData(index, points.frequency_hz, points.value);
+}
+
+void SpectrumPlot::removeCurves() {
+  clearGraphs();
+  legend->setVisible(false);
+}
+
+void SpectrumPlot::setBand(std::optional<dsp::Band> band) {
+  bandRect_->setVisible(band.has_value());
+  if (!band) return;
+  bandRect_->topLeft->setCoords(band->low_hz, 0.0);
+  bandRect_->bottomRight->setCoords(band->high_hz, 1.0);
+}
+
+}  // namespace rb::ui

@@ -1,0 +1,58 @@
+#include "plots/strip_chart.h"
+
+#include <algorithm>
+
+namespace rb::ui {
+
+StripChart::StripChart(QWidget* parent) : PlotView(parent) {
+  setInteractions(QCP::iRangeZoom);
+  xAxis->setLabel(tr("time, s"));
+}
+
+void StripChart::append(int channel, std::span<const double> time_s,
+                        std::span<const double> value) {
+  if (time_s.empty()) return;
+  QCPGraph* line = graph(channel);
+  if (lastKept_.size() < static_cast<std::size_t>(graphCount())) lastKept_.resize(graphCount(), -1e300);
+  double& last = lastKept_[static_cast<std::size_t>(channel)];
+  const double step = 1.0 / displayRate_hz_;
+  QVector<double> keys, values;
+  for (std::size_t i = 0; i < std::min(time_s.size(), value.size()); ++i) {
+    if (time_s[i] < last + step) continue;
+    last = time_s[i];
+    keys.push_back(time_s[i]);
+    values.push_back(value[i]);
+  }
+  if (keys.isEmpty()) return;
+  line->addData(keys, values, true);
+  latest_s_ = std::max(latest_s_, keys.back());
+  // Keep twice the window so a zoom out still shows a little history, and memory stays flat.
+  line->data()->removeBefore(latest_s_ - 2.0 * window_s_);
+  follow();
+  requestReplot();
+}
+
+void StripChart::follow() {
+  xAxis->setRange(latest_s_ - window_s_, latest_s_);
+  bool found = false;
+  QCPRange span;
+  for (int i = 0; i < graphCount(); ++i) {
+    bool ok = false;
+    const QCPRange r = graph(i)->getValueRange(ok, QCP::sdBoth, xAxis->range());
+    if (!ok) continue;
+    span = found ? QCPRange(qMin(span.lower, r.lower), qMax(span.upper, r.upper)) : r;
+    found = true;
+  }
+  if (!found) return;
+  const double margin = qMax(1e-6, 0.08 * span.size());
+  yAxis->setRange(span.lower - margin, span.upper + margin);
+}
+
+void StripChart::clearChannels() {
+  for (int i = 0; i < graphCount(); ++i) graph(i)->data()->clear();
+  lastKept_.clear();
+  latest_s_ = 0.0;
+  requestReplot();
+}
+
+}  // namespace rb::ui

@@ -1,0 +1,48 @@
+#pragma once
+// Step 2: the operating conditions — a field record, a measurement made now with the connected
+// sensor, or a sea model through the ship's roll response — shown as amplitude spectrum and PSD
+// with their key figures (significant amplitude, peak and mean period, the 95 % band).
+#include <QButtonGroup>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLineEdit>
+#include <QPushButton>
+
+#include "plots/spectrum_plot.h"
+#include "wizard/wizard_page.h"
+
+namespace rb::ui {
+
+class ConditionsPage : public WizardPage {
+  Q_OBJECT
+ public:
+  enum Source { FieldRecord = 0, MeasureNow = 1, SeaModel = 2 };
+  explicit ConditionsPage(TestContext& context, QWidget* parent = nullptr);
+
+  bool isComplete() const override;
+  bool validatePage() override;
+  void setFieldRecord(const QString& path, const QString& column = QStringLiteral("roll_deg"));
+  void setSource(Source source);
+  // Computes the spectrum of the chosen source (in the background); completeChanged() follows.
+  void compute();
+  bool busy() const { return busy_; }
+
+ private:
+  QWidget* buildSources();
+  QWidget* buildModel();
+  void computeRecord();
+  void computeModel();
+  void measureNow();
+  void show(OperatingConditions conditions);
+
+  QButtonGroup* source_;
+  QLineEdit *path_, *column_;
+  QComboBox* seaModel_;
+  QDoubleSpinBox *hs_, *tp_, *gamma_, *rollPeriod_, *damping_, *measureDuration_;
+  QPushButton* compute_;
+  SpectrumPlot *amplitude_, *psd_;
+  QLabel* figures_;
+  bool busy_ = false;
+};
+
+}  // namespace rb::ui

@@ -1,0 +1,69 @@
+#pragma once
+// Step 4: linearity (stage 1 of the method). Harmonic runs over a grid of periods and
+// amplitudes (the paper: T = 3, 5, 7, 10 s; ±2, ±5, ±10°), each fitted with a sine at the known
+// frequency; the table K(T, A) laid out like the paper's (periods down, amplitudes across) fills
+// as the runs finish, and a Qt Charts chart shows K against period per amplitude with pass/fail.
+#include <QCheckBox>
+#include <QDoubleSpinBox>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QTableWidget>
+#include <memory>
+
+#include "plots/linearity_chart.h"
+#include "plots/strip_chart.h"
+#include "program/linearity.h"
+#include "recorder/recorder.h"
+#include "wizard/wizard_page.h"
+
+namespace rb::ui {
+
+class SessionStore;
+class RunController;
+
+class LinearityPage : public WizardPage {
+  Q_OBJECT
+ public:
+  LinearityPage(TestContext& context, SessionStore& store, QWidget* parent = nullptr);
+
+  bool isComplete() const override;
+  bool validatePage() override;
+  void setGrid(const QString& periods, const QString& amplitudes, int cycles);
+  void setSkipped(bool skipped) { skip_->setChecked(skipped); }
+  void run();
+  bool running() const { return running_; }
+  const program::LinearityTable& table() const { return table_; }
+
+ private:
+  struct GridPoint {
+    double period_s, amplitude_deg;
+  };
+  bool parseGrid(std::vector<GridPoint>& grid);
+  void runNext();
+  void onPointFinished(const hw::RecorderResult& result);
+  void finish();
+  void showTable();
+
+  SessionStore& store_;
+  QLineEdit *periods_, *amplitudes_;
+  QSpinBox* cycles_;
+  QDoubleSpinBox* tolerance_;
+  QCheckBox* skip_;
+  QPushButton* run_;
+  QTableWidget* grid_;
+  LinearityChart* chart_;
+  StripChart* live_;
+  QLabel* summary_;
+  std::unique_ptr<RunController> controller_;
+  std::vector<GridPoint> pending_;
+  std::vector<program::LinearityPoint> points_;
+  program::LinearityTable table_;
+  std::optional<qint64> lastRun_;
+  bool running_ = false, done_ = false;
+};
+
+// Parses "3, 5, 7, 10" (separated by commas, semicolons or spaces); empty on bad input.
+std::vector<double> parseNumberList(const QString& text);
+
+}  // namespace rb::ui

@@ -1,0 +1,144 @@
+// The linearity page's runs: one harmonic program per grid point, recorded into the session,
+// fitted when it ends; the table and the chart fill point by point.
+#include <QJsonDocument>
+
+#include "json/linearity_json.h"
+#include "wizard/linearity_page.h"
+#include "wizard/run_controller.h"
+#include "wizard/session_store.h"
+
+namespace rb::ui {
+
+namespace {
+
+// Ramps of one period at each end let the servo settle gently; one more period is skipped
+// before the fit.
+program::SineFitOptions fitOptions(double period_s) {
+  program::SineFitOptions options;
+  options.settling_s = 2.0 * period_s;
+  return options;
+}
+
+}  // namespace
+
+void LinearityPage::runNext() {
+  if (pending_.empty()) {
+    finish();
+    return;
+  }
+  const GridPoint point = pending_.front();
+  const QString name = tr("linearity T = %1 s, A = %2°").arg(point.period_s).arg(point.amplitude_deg);
+  summary_->setText(tr("Running %1…").arg(name));
+  live_->clearChannels();
+  controller_ = std::make_unique<RunController>();
+  connect(controller_.get(), &RunController::chunks, this,
+          [this](const ChunkPtr& x, const ChunkPtr& y) {
+            live_->append(0, x->time_s, x->value);
+            live_->append(1, y->time_s, y->value);
+          });
+  connect(controller_.get(), &RunController::finished, this, &LinearityPage::onPointFinished);
+  const bool started = attempt(tr("Linearity"), [&] {
+    const auto limits = context_.program ? context_.program->limits : program::StandLimits{};
+    const auto p = program::makeHarmonicProgram(point.period_s, point.amplitude_deg,
+                                                static_cast<std::size_t>(cycles_->value()),
+                                                point.period_s, limits);
+    controller_->start(context_.connections, p,
+                       store_.makeSink(session::RunKind::Linearity, name));
+  });
+  if (!started) {
+    running_ = false;
+    run_->setEnabled(true);
+    emit completeChanged();
+  }
+}
+
+void LinearityPage::onPointFinished(const hw::RecorderResult& result) {
+  const GridPoint point = pending_.front();
+  pending_.erase(pending_.begin());
+  const bool fitted = result.outcome == hw::RunOutcome::Completed &&
+                      attempt(tr("Linearity fit"), [&] {
+                        const auto aligned = dsp::alignRecords(joinChunks(controller_->reference()),
+                                                               joinChunks(controller_->device()));
+                        points_.push_back(program::measureLinearity(
+                            aligned.reference, aligned.device, point.period_s, point.amplitude_deg,
+                            fitOptions(point.period_s), tolerance_->value()));
+                      });
+  if (!fitted) {
+    if (result.outcome != hw::RunOutcome::Completed) {
+      showProblem(tr("The run at T = %1 s, A = %2° did not complete: %3")
+                      .arg(point.period_s)
+                      .arg(point.amplitude_deg)
+                      .arg(result.reason));
+    }
+    pending_.clear();
+    running_ = false;
+    run_->setEnabled(true);
+    emit completeChanged();
+    return;
+  }
+  table_ = program::makeLinearityTable(points_, tolerance_->value());
+  showTable();
+  runNext();
+}
+
+void LinearityPage::finish() {
+  running_ = false;
+  run_->setEnabled(true);
+  context_.linearity = json::linearityTableToJson(table_);
+  done_ = attempt(tr("Linearity"), [this] {
+    const auto run = store_.lastRunId();
+    if (!run) return;
+    session::NewAnalysis analysis;
+    analysis.runId = *run;
+    analysis.kind = "linearity";
+    analysis.reason = tr("stage 1 of the test");
+    analysis.parameters = {{"cycles", cycles_->value()}, {"tolerance", tolerance_->value()}};
+    analysis.result = context_.linearity;
+    store_.storeAnalysis(analysis);
+  });
+  summary_->setText(tr("K = %1 ± %2 over %3 points: %4")
+                        .arg(table_.gainMean, 0, 'f', 4)
+                        .arg(table_.gainStd, 0, 'f', 4)
+                        .arg(table_.points.size())
+                        .arg(table_.pass ? tr("linear within the tolerance")
+                                         : tr("NOT linear within the tolerance")));
+  emit completeChanged();
+}
+
+void LinearityPage::showTable() {
+  // Laid out like the paper's table: one row per period, one column per amplitude.
+  std::vector<double> periods, amplitudes;
+  auto addUnique = [](std::vector<double>& v, double x) {
+    if (std::find(v.begin(), v.end(), x) == v.end()) v.push_back(x);
+  };
+  for (const auto& p : points_) addUnique(periods, p.period_s), addUnique(amplitudes, p.amplitude_deg);
+  for (const auto& p : pending_) addUnique(periods, p.period_s), addUnique(amplitudes, p.amplitude_deg);
+  std::sort(periods.begin(), periods.end());
+  std::sort(amplitudes.begin(), amplitudes.end());
+  grid_->clear();
+  grid_->setRowCount(static_cast<int>(periods.size()));
+  grid_->setColumnCount(static_cast<int>(amplitudes.size()));
+  QStringList rows, columns;
+  for (double t : periods) rows << tr("T = %1 s").arg(t);
+  for (double a : amplitudes) columns << tr("K at ±%1°").arg(a);
+  grid_->setVerticalHeaderLabels(rows);
+  grid_->setHorizontalHeaderLabels(columns);
+  for (const auto& p : points_) {
+    const auto row = std::find(periods.begin(), periods.end(), p.period_s) - periods.begin();
+    const auto col = std::find(amplitudes.begin(), amplitudes.end(), p.amplitude_deg) - amplitudes.begin();
+    auto* item = new QTableWidgetItem(QString::number(p.gain, 'f', 4));
+    item->setToolTip(tr("phase %1°, residual %2°, THD %3 %")
+                         .arg(p.phase_deg, 0, 'f', 2)
+                         .arg(p.residual_deg, 0, 'f', 4)
+                         .arg(100 * p.thd, 0, 'f', 2));
+    item->setForeground(p.pass ? QColor(30, 120, 50) : QColor(176, 0, 32));
+    grid_->setItem(static_cast<int>(row), static_cast<int>(col), item);
+  }
+  if (points_.empty()) {
+    chart_->setTable({});
+    return;
+  }
+  chart_->setTable(json::linearityTableToJson(program::makeLinearityTable(points_, tolerance_->value())));
+}
+
+}  // namespace rb::ui

@@ -1,0 +1,197 @@
+#include "wizard/program_page.h"
+
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QTabWidget>
+#include <QVBoxLayout>
+
+#include "common/background.h"
+#include "common/widgets.h"
+#include "program/waveform_program.h"
+#include "wizard/run_controller.h"
+
+namespace rb::ui {
+
+namespace {
+
+struct Synthesis {
+  program::StandProgram program;
+  program::Prediction prediction;
+  std::vector<double> edges;
+};
+
+}  // namespace
+
+ProgramPage::ProgramPage(TestContext& context, SessionStore& store, QWidget* parent)
+    : WizardPage(context, parent), store_(store) {
+  setTitle(tr("Stand program"));
+  setSubTitle(tr("A multisine whose spectrum matches the target in every band, on whole cycles, "
+                 "within the stand's limits. Edit the harmonics if needed; a trial run "
+                 "equalises the program to what the stand really does."));
+  table_ = new QTableWidget(0, 3);
+  table_->setObjectName("harmonics");
+  table_->setHorizontalHeaderLabels({tr("frequency, Hz"), tr("amplitude, °"), tr("phase, rad")});
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  connect(table_, &QTableWidget::cellChanged, this, &ProgramPage::onTableEdited);
+  checks_ = new QListWidget;
+  checks_->setObjectName("checks");
+  preview_ = new PlotView;
+  preview_->setLabels(tr("time, s"), tr("angle, °"));
+  preview_->addLine(tr("program"), QColor(31, 119, 180));
+  predicted_ = new SpectrumPlot;
+  predicted_->setLabels(tr("frequency, Hz"), tr("PSD, °²/Hz"));
+  predicted_->setLogY(true);
+  auto* tabs = new QTabWidget;
+  tabs->addTab(preview_, tr("Waveform"));
+  tabs->addTab(predicted_, tr("Predicted vs target"));
+  auto* right = new QVBoxLayout;
+  right->addWidget(tabs, 3);
+  right->addWidget(checks_, 1);
+  auto* left = new QVBoxLayout;
+  left->addWidget(buildOptions());
+  left->addWidget(buildLimits());
+  left->addWidget(table_, 1);
+  layOutColumns(left, 2, right, 3);
+}
+
+QWidget* ProgramPage::buildOptions() {
+  auto* box = new QGroupBox(tr("Synthesis"));
+  auto* form = new QFormLayout(box);
+  kind_ = new QComboBox;
+  kind_->addItem(tr("multisine"));
+  kind_->addItem(tr("waveform (replay the field record)"));
+  harmonics_ = new QSpinBox;
+  harmonics_->setRange(1, 2000);
+  harmonics_->setValue(48);
+  duration_ = makeSpin(20, 7200, 900, 0, tr(" s"));
+  duration_->setObjectName("duration");
+  ramp_ = makeSpin(0, 120, 10, 1, tr(" s"));
+  phases_ = new QComboBox;
+  phases_->addItem(tr("minimum crest factor"), static_cast<int>(program::PhaseMethod::MinimumCrest));
+  phases_->addItem(tr("random"), static_cast<int>(program::PhaseMethod::Random));
+  seed_ = new QSpinBox;
+  seed_->setRange(1, 1'000'000);
+  synthesise_ = new QPushButton(tr("&Synthesise"));
+  synthesise_->setObjectName("synthesise");
+  connect(synthesise_, &QPushButton::clicked, this, &ProgramPage::synthesise);
+  trial_ = new QPushButton(tr("&Trial run and equalise"));
+  trial_->setObjectName("trial");
+  connect(trial_, &QPushButton::clicked, this, &ProgramPage::startTrial);
+  form->addRow(tr("Program"), kind_);
+  form->addRow(tr("Harmonics"), harmonics_);
+  form->addRow(tr("Duration"), duration_);
+  form->addRow(tr("Ramps"), ramp_);
+  form->addRow(tr("Phases"), phases_);
+  form->addRow(tr("Seed"), seed_);
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(synthesise_);
+  buttons->addWidget(trial_);
+  form->addRow(buttons);
+  return box;
+}
+
+QWidget* ProgramPage::buildLimits() {
+  auto* box = new QGroupBox(tr("Stand limits"));
+  auto* form = new QFormLayout(box);
+  const program::StandLimits defaults;
+  maxAngle_ = makeSpin(0.1, 90, defaults.maxAngle_deg, 1, " °");
+  maxRate_ = makeSpin(0.1, 500, defaults.maxRate_dps, 1, " °/s");
+  maxAcc_ = makeSpin(0.1, 5000, defaults.maxAcc_dps2, 1, " °/s²");
+  minF_ = makeSpin(0, 5, defaults.minFrequency_hz, 3, tr(" Hz"));
+  maxF_ = makeSpin(0.01, 50, defaults.maxFrequency_hz, 3, tr(" Hz"));
+  form->addRow(tr("Angle"), maxAngle_);
+  form->addRow(tr("Rate"), maxRate_);
+  form->addRow(tr("Acceleration"), maxAcc_);
+  auto* band = new QHBoxLayout;
+  band->addWidget(minF_);
+  band->addWidget(maxF_);
+  form->addRow(tr("Band"), band);
+  return box;
+}
+
+program::StandLimits ProgramPage::limits() const {
+  program::StandLimits l;
+  l.maxAngle_deg = maxAngle_->value();
+  l.maxRate_dps = maxRate_->value();
+  l.maxAcc_dps2 = maxAcc_->value();
+  l.minFrequency_hz = minF_->value();
+  l.maxFrequency_hz = maxF_->value();
+  return l;
+}
+
+void ProgramPage::initializePage() {
+  kind_->setEnabled(context_.conditions && context_.conditions->record.has_value());
+  if (!kind_->isEnabled()) kind_->setCurrentIndex(0);
+  if (!context_.program && !busy_) synthesise();
+}
+
+bool ProgramPage::isComplete() const { return !busy_ && context_.program.has_value(); }
+
+bool ProgramPage::validatePage() {
+  if (!context_.program) {
+    showProblem(tr("Synthesise a program first."));
+    return false;
+  }
+  if (!withinLimits_) {
+    showProblem(tr("The program exceeds the stand's limits; lower the amplitudes."));
+    return false;
+  }
+  return true;
+}
+
+void ProgramPage::setBusy(bool busy) {
+  busy_ = busy;
+  synthesise_->setEnabled(!busy);
+  trial_->setEnabled(!busy);
+  table_->setEnabled(!busy);
+  emit completeChanged();
+}
+
+void ProgramPage::synthesise() {
+  if (!context_.conditions) return;
+  showProblem({});
+  program::SynthesisOptions options;
+  options.harmonics = static_cast<std::size_t>(harmonics_->value());
+  options.duration_s = duration_->value();
+  options.ramp_s = ramp_->value();
+  options.phases = static_cast<program::PhaseMethod>(phases_->currentData().toInt());
+  options.seed = static_cast<std::uint64_t>(seed_->value());
+  const bool waveform = kind_->currentIndex() == 1;
+  const auto conditions = *context_.conditions;
+  const program::StandLimits l = limits();
+  context_.program.reset();
+  equaliser_.reset();
+  setBusy(true);
+  runInBackground(
+      this,
+      [conditions, l, options, waveform] {
+        Synthesis s;
+        if (waveform) {
+          program::WaveformOptions w;
+          w.duration_s = options.duration_s;
+          w.ramp_s = options.ramp_s;
+          s.program = program::makeWaveformProgram(*conditions.record, l, w);
+        } else {
+          program::SynthesisResult r = program::synthesizeProgram(conditions.spectrum.psd, l, options);
+          s.program = std::move(r.program);
+          s.prediction = std::move(r.prediction);
+          s.edges = std::move(r.bandEdges_hz);
+        }
+        return s;
+      },
+      [this](Synthesis s) {
+        context_.bandEdges_hz = s.edges;
+        context_.program = s.program;
+        showProgram(s.program, s.prediction);
+        setBusy(false);
+      },
+      [this](const QString& error) {
+        setBusy(false);
+        showProblem(error);
+        emit failed(tr("Stand program"), error);
+      });
+}
+
+}  // namespace rb::ui

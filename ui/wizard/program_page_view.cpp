@@ -1,0 +1,132 @@
+// The program page's views: the harmonics table (editable), the waveform preview, the predicted
+// spectrum against the target and the limit checks.
+#include <QTimer>
+
+#include "common/background.h"
+#include "program/program_eval.h"
+#include "wizard/program_page.h"
+
+namespace rb::ui {
+
+namespace {
+
+// Enough points for the preview to look smooth without drawing the whole 1 kHz program.
+constexpr double kPreviewRate_hz = 10.0;
+
+}  // namespace
+
+void ProgramPage::showProgram(const program::StandProgram& p,
+                              const program::Prediction& prediction) {
+  fillTable(p);
+  const std::vector<double> angle = program::sampleAngle(p, kPreviewRate_hz);
+  std::vector<double> t(angle.size());
+  for (std::size_t i = 0; i < t.size(); ++i) t[i] = static_cast<double>(i) / kPreviewRate_hz;
+  preview_->setLineData(0, t, angle);
+  preview_->fitToData();
+  preview_->replot();
+  predicted_->removeCurves();
+  if (context_.conditions) {
+    predicted_->setCurve(tr("target"), QColor(120, 120, 120), context_.conditions->spectrum.psd);
+  }
+  if (!prediction.spectrum.frequency_hz.empty()) {
+    predicted_->setCurve(tr("predicted"), QColor(214, 39, 40), prediction.spectrum);
+  }
+  predicted_->fitToData();
+  predicted_->replot();
+  showChecks(p, prediction);
+}
+
+void ProgramPage::fillTable(const program::StandProgram& p) {
+  filling_ = true;
+  table_->setRowCount(static_cast<int>(p.harmonics.size()));
+  for (int row = 0; row < table_->rowCount(); ++row) {
+    const auto& h = p.harmonics[static_cast<std::size_t>(row)];
+    const double values[] = {h.frequency_hz, h.amplitude_deg, h.phase_rad};
+    for (int col = 0; col < 3; ++col) {
+      auto* item = new QTableWidgetItem(QString::number(values[col], 'g', 6));
+      // Frequencies stay on the whole-cycle grid; only amplitude and phase are editable.
+      if (col == 0) item->setFlags(item->flags() & ~Qt::ItemIsEditable);
+      table_->setItem(row, col, item);
+    }
+  }
+  table_->setEnabled(!p.harmonics.empty());
+  filling_ = false;
+}
+
+void ProgramPage::onTableEdited(int row, int column) {
+  if (filling_ || !context_.program || column == 0) return;
+  auto& harmonics = context_.program->harmonics;
+  if (row < 0 || static_cast<std::size_t>(row) >= harmonics.size()) return;
+  bool ok = false;
+  const double value = table_->item(row, column)->text().toDouble(&ok);
+  if (!ok || (column == 1 && value < 0)) {
+    showProblem(tr("Row %1: '%2' is not a valid %3.")
+                    .arg(row + 1)
+                    .arg(table_->item(row, column)->text())
+                    .arg(column == 1 ? tr("amplitude") : tr("phase")));
+    return;
+  }
+  showProblem({});
+  (column == 1 ? harmonics[row].amplitude_deg : harmonics[row].phase_rad) = value;
+  equaliser_.reset();
+  // Several edits in a row are re-predicted once.
+  QTimer::singleShot(0, this, &ProgramPage::repredict);
+}
+
+void ProgramPage::repredict() {
+  if (!context_.program || !context_.conditions || busy_) return;
+  const auto p = *context_.program;
+  const auto target = context_.conditions->spectrum.psd;
+  const auto edges = context_.bandEdges_hz;
+  setBusy(true);
+  runInBackground(
+      this, [p, target, edges] { return program::predictProgram(p, target, edges); },
+      [this, p](program::Prediction prediction) {
+        context_.program->fidelity.bandErrorDbMax = prediction.bandErrorDbMax;
+        context_.program->fidelity.crestFactor = prediction.crestFactor;
+        context_.program->fidelity.peakAngle_deg = prediction.peaks.angle_deg;
+        context_.program->fidelity.peakRate_dps = prediction.peaks.rate_dps;
+        context_.program->fidelity.peakAcc_dps2 = prediction.peaks.acc_dps2;
+        setBusy(false);
+        showProgram(*context_.program, prediction);
+      },
+      [this](const QString& error) {
+        setBusy(false);
+        showProblem(error);
+      });
+}
+
+void ProgramPage::showChecks(const program::StandProgram& p,
+                             const program::Prediction& prediction) {
+  checks_->clear();
+  const program::Fidelity& f = p.fidelity;
+  const program::MotionPeaks peaks{f.peakAngle_deg, f.peakRate_dps, f.peakAcc_dps2};
+  const program::LimitUse use = program::limitUse(peaks, p.limits);
+  withinLimits_ = use.worst() <= 1.0;
+  auto add = [this](bool ok, const QString& text) {
+    auto* item = new QListWidgetItem((ok ? QStringLiteral("✔ ") : QStringLiteral("✘ ")) + text);
+    item->setForeground(ok ? QColor(30, 120, 50) : QColor(176, 0, 32));
+    checks_->addItem(item);
+  };
+  add(use.angle <= 1, tr("angle %1° of ±%2° (%3 %)")
+                          .arg(peaks.angle_deg, 0, 'f', 2)
+                          .arg(p.limits.maxAngle_deg)
+                          .arg(100 * use.angle, 0, 'f', 0));
+  add(use.rate <= 1, tr("rate %1°/s of %2°/s (%3 %)")
+                         .arg(peaks.rate_dps, 0, 'f', 2)
+                         .arg(p.limits.maxRate_dps)
+                         .arg(100 * use.rate, 0, 'f', 0));
+  add(use.acc <= 1, tr("acceleration %1°/s² of %2°/s² (%3 %)")
+                        .arg(peaks.acc_dps2, 0, 'f', 2)
+                        .arg(p.limits.maxAcc_dps2)
+                        .arg(100 * use.acc, 0, 'f', 0));
+  if (!prediction.bands.empty()) {
+    add(prediction.bandErrorDbMax <= 0.5,
+        tr("band variances within %1 dB of the target").arg(prediction.bandErrorDbMax, 0, 'f', 2));
+  }
+  add(true, tr("crest factor %1").arg(f.crestFactor, 0, 'f', 2));
+  if (f.scaled) add(false, tr("amplitudes were scaled down to fit the limits"));
+  for (const auto& w : f.warnings) add(false, QString::fromStdString(w));
+}
+
+}  // namespace rb::ui

@@ -1,0 +1,146 @@
+#include "wizard/protocol_page.h"
+
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QPixmap>
+#include <QScrollArea>
+
+#include "common/background.h"
+#include "report/preview.h"
+#include "report/protocol.h"
+
+namespace rb::ui {
+
+namespace {
+
+// Preview resolution: a page fits the wizard's width at about 80 % zoom.
+constexpr double kPreviewDpi = 72.0;
+
+}  // namespace
+
+ProtocolPage::ProtocolPage(TestContext& context, const LabSettings& lab, QWidget* parent)
+    : WizardPage(context, parent), lab_(lab) {
+  setTitle(tr("Protocol"));
+  setSubTitle(tr("The test protocol from the session: preview it, sign it with the lab's "
+                 "certificate and export it. Finish saves the session."));
+  setFinalPage(true);
+  language_ = new QComboBox;
+  language_->setObjectName("protocolLanguage");
+  language_->addItem(QStringLiteral("English"), "en");
+  language_->addItem(QStringLiteral("Русский"), "ru");
+  authorisedBy_ = new QComboBox;
+  authorisedBy_->setObjectName("authorisedBy");
+  authorisedBy_->setEditable(true);
+  authorisedBy_->addItems(lab.authorisingPersons);
+  sign_ = new QCheckBox(tr("Sign with the lab's certificate"));
+  sign_->setObjectName("sign");
+  sign_->setChecked(true);
+  issue_ = new QPushButton(tr("&Issue protocol"));
+  issue_->setObjectName("issueProtocol");
+  connect(issue_, &QPushButton::clicked, this, &ProtocolPage::issue);
+  export_ = new QPushButton(tr("&Export…"));
+  export_->setEnabled(false);
+  connect(export_, &QPushButton::clicked, this, &ProtocolPage::askExport);
+  status_ = new QLabel;
+  status_->setObjectName("protocolStatus");
+  status_->setWordWrap(true);
+  auto* authorisedLabel = new QLabel(tr("Authorised by"));
+  auto* form = new QFormLayout;
+  form->addRow(tr("Language"), language_);
+  form->addRow(authorisedLabel, authorisedBy_);
+  form->addRow(sign_);
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(issue_);
+  buttons->addWidget(export_);
+  form->addRow(buttons);
+  form->addRow(status_);
+  require(authorisedLabel, authorisedBy_);
+  auto* pages = new QWidget;
+  pagesLayout_ = new QVBoxLayout(pages);
+  pagesLayout_->setAlignment(Qt::AlignHCenter | Qt::AlignTop);
+  auto* scroll = new QScrollArea;
+  scroll->setObjectName("preview");
+  scroll->setWidget(pages);
+  scroll->setWidgetResizable(true);
+  scroll->setBackgroundRole(QPalette::Dark);
+  auto* left = new QVBoxLayout;
+  left->addLayout(form);
+  left->addStretch();
+  layOutColumns(left, 1, scroll, 2);
+}
+
+QString ProtocolPage::nssDirectory() const {
+  return lab_.nssDirectory.isEmpty() ? report::defaultNssDirectory() : lab_.nssDirectory;
+}
+
+void ProtocolPage::setLanguage(const QString& code) {
+  language_->setCurrentIndex(std::max(0, language_->findData(code)));
+}
+
+void ProtocolPage::initializePage() {
+  setLanguage(QLocale().language() == QLocale::Russian ? "ru" : "en");
+  if (authorisedBy_->currentText().isEmpty()) authorisedBy_->setEditText(context_.metadata.operatorName);
+}
+
+bool ProtocolPage::isComplete() const { return !busy_ && !context_.protocolPath.isEmpty(); }
+
+bool ProtocolPage::validatePage() {
+  if (context_.protocolPath.isEmpty()) {
+    showProblem(tr("Issue the protocol first."));
+    return false;
+  }
+  emit sessionSaved(context_.sessionPath);
+  return true;
+}
+
+void ProtocolPage::issue() {
+  const QString missing = missingMessage();
+  if (!missing.isEmpty()) {
+    showProblem(missing);
+    return;
+  }
+  showProblem({});
+  report::IssueOptions options;
+  options.protocol.language = *report::parseLanguage(language_->currentData().toString());
+  options.protocol.authorisedBy = authorisedBy_->currentText().trimmed();
+  if (!lastProtocolId_.isEmpty()) {
+    options.protocol.replaces = lastProtocolId_;
+    options.protocol.amendmentReason = tr("re-issued from the test wizard");
+  }
+  options.sign = sign_->isChecked();
+  options.nssDirectory = nssDirectory();
+  const QFileInfo session(context_.sessionPath);
+  const QString pdf = session.dir().filePath(session.completeBaseName() + ".pdf");
+  const QString sessionPath = context_.sessionPath;
+  busy_ = true;
+  issue_->setEnabled(false);
+  status_->setText(tr("Issuing the protocol…"));
+  emit completeChanged();
+  runInBackground(
+      this,
+      [sessionPath, pdf, options] {
+        Issued out;
+        out.protocol = report::issueProtocol(sessionPath, pdf, options);
+        if (out.protocol.isSigned) {
+          out.verification = report::verifyPdf(pdf, report::CertificateStore(options.nssDirectory));
+        }
+        for (int i = 0; i < out.protocol.pages; ++i) out.pages << report::renderPage(pdf, i, kPreviewDpi);
+        return out;
+      },
+      [this, pdf](Issued issued) {
+        context_.protocolPath = pdf;
+        showIssued(issued);
+      },
+      [this](const QString& error) {
+        busy_ = false;
+        issue_->setEnabled(true);
+        status_->clear();
+        showProblem(error);
+        emit failed(tr("Protocol"), error);
+        emit completeChanged();
+      });
+}
+
+}  // namespace rb::ui

@@ -1,0 +1,79 @@
+// The protocol page's read-out: the preview pages, the signature's verification, export.
+#include <QFile>
+#include <QFileDialog>
+#include <QPixmap>
+
+#include "report/protocol.h"
+#include "wizard/protocol_page.h"
+
+namespace rb::ui {
+
+namespace {
+
+// The report's conformity codes, as the operator reads them.
+QString conformityText(const QString& code) {
+  if (code == "conforms") return ProtocolPage::tr("conforms");
+  if (code == "does not conform") return ProtocolPage::tr("does not conform");
+  if (code == "inconclusive") return ProtocolPage::tr("inconclusive");
+  if (code == "no statement") return ProtocolPage::tr("no statement");
+  return code;
+}
+
+}  // namespace
+
+void ProtocolPage::showIssued(const Issued& issued) {
+  busy_ = false;
+  issue_->setEnabled(true);
+  export_->setEnabled(true);
+  lastProtocolId_ = issued.protocol.protocolId;
+  while (QLayoutItem* item = pagesLayout_->takeAt(0)) {
+    delete item->widget();
+    delete item;
+  }
+  previewPages_ = 0;
+  for (const QImage& page : issued.pages) {
+    auto* label = new QLabel;
+    label->setPixmap(QPixmap::fromImage(page));
+    label->setFrameShape(QFrame::Box);
+    pagesLayout_->addWidget(label);
+    if (!page.isNull()) ++previewPages_;
+  }
+  QStringList lines;
+  lines << tr("Protocol %1, %2 pages: %3")
+               .arg(issued.protocol.protocolId)
+               .arg(issued.protocol.pages)
+               .arg(issued.protocol.path);
+  lines << tr("Statement of conformity: %1").arg(conformityText(issued.protocol.conformity));
+  for (const QString& d : issued.protocol.deviations) lines << tr("Deviation: %1").arg(d);
+  const auto& v = issued.verification;
+  signatureValid_ = issued.protocol.isSigned && v.ok();
+  if (!issued.protocol.isSigned) {
+    lines << tr("Not signed.");
+  } else if (signatureValid_) {
+    lines << tr("✔ Signature valid, signed by %1").arg(issued.protocol.signer);
+    if (issued.protocol.selfSigned) {
+      lines << tr("The certificate is a self-signed test certificate; the protocol says so.");
+    }
+  } else {
+    lines << tr("✘ Signature NOT valid: %1").arg(v.problems.join("; "));
+  }
+  status_->setText(lines.join('\n'));
+  emit completeChanged();
+}
+
+void ProtocolPage::askExport() {
+  const QString path = QFileDialog::getSaveFileName(this, tr("Export protocol"),
+                                                    context_.protocolPath, tr("PDF (*.pdf)"));
+  if (!path.isEmpty()) exportTo(path);
+}
+
+void ProtocolPage::exportTo(const QString& path) {
+  if (QFile::exists(path)) QFile::remove(path);
+  if (!QFile::copy(context_.protocolPath, path)) {
+    const QString error = tr("The protocol could not be copied to %1.").arg(path);
+    showProblem(error);
+    emit failed(tr("Export protocol"), error);
+  }
+}
+
+}  // namespace rb::ui

@@ -1,0 +1,156 @@
+#include "wizard/recording_page.h"
+
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QVBoxLayout>
+
+#include "wizard/run_controller.h"
+#include "wizard/session_store.h"
+
+namespace rb::ui {
+
+namespace {
+
+// The live error PSD is refreshed once a second (the issue asks for >= 1 Hz).
+constexpr int kAnalysisInterval_ms = 1000;
+
+}  // namespace
+
+RecordingPage::RecordingPage(TestContext& context, SessionStore& store, QWidget* parent)
+    : WizardPage(context, parent), store_(store) {
+  setTitle(tr("Recording"));
+  setSubTitle(tr("Stage 2: the stand reproduces the program while the sensor records on the same "
+                 "clock. The error PSD and σ are estimated live as the record grows."));
+  auto* layout = new QVBoxLayout(this);
+  layout->addWidget(buildControls());
+  layout->addWidget(buildPlots(), 1);
+  addProblemLine();
+  analysisTimer_.setInterval(kAnalysisInterval_ms);
+  connect(&analysisTimer_, &QTimer::timeout, this, [this] {
+    if (analyzer_) analyzer_->request();
+  });
+}
+
+RecordingPage::~RecordingPage() {
+  analysisTimer_.stop();
+  if (analyzer_) analyzer_->waitForIdle();
+}
+
+QWidget* RecordingPage::buildControls() {
+  auto* box = new QWidget;
+  auto* row = new QHBoxLayout(box);
+  row->setContentsMargins(0, 0, 0, 0);
+  start_ = new QPushButton(tr("&Start"));
+  start_->setObjectName("startRecording");
+  pause_ = new QPushButton(tr("&Pause view"));
+  pause_->setObjectName("pauseView");
+  pause_->setCheckable(true);
+  pause_->setToolTip(tr("Freezes the live plots; the recording goes on"));
+  abort_ = new QPushButton(tr("&Abort"));
+  abort_->setObjectName("abortRecording");
+  pause_->setEnabled(false);
+  abort_->setEnabled(false);
+  connect(start_, &QPushButton::clicked, this, &RecordingPage::start);
+  connect(pause_, &QPushButton::toggled, this, &RecordingPage::setPaused);
+  connect(abort_, &QPushButton::clicked, this, &RecordingPage::abort);
+  autoStop_ = new QCheckBox(tr("Stop when the 95 % CI of σ is within ±"));
+  autoStop_->setObjectName("autoStop");
+  autoStopTolerance_ = new QDoubleSpinBox;
+  autoStopTolerance_->setRange(0.5, 50);
+  autoStopTolerance_->setValue(5);
+  autoStopTolerance_->setSuffix(" %");
+  progress_ = new QProgressBar;
+  progress_->setObjectName("progress");
+  progress_->setRange(0, 1000);
+  elapsed_ = new QLabel;
+  elapsed_->setObjectName("elapsed");
+  sigma_ = new QLabel;
+  sigma_->setObjectName("liveSigma");
+  health_ = new QLabel;
+  health_->setObjectName("health");
+  sigma_->setWordWrap(true);
+  health_->setWordWrap(true);
+  row->addWidget(start_);
+  row->addWidget(pause_);
+  row->addWidget(abort_);
+  row->addWidget(autoStop_);
+  row->addWidget(autoStopTolerance_);
+  row->addWidget(progress_, 1);
+  row->addWidget(elapsed_);
+  return box;
+}
+
+QWidget* RecordingPage::buildPlots() {
+  auto* widget = new QWidget;
+  auto* grid = new QGridLayout(widget);
+  grid->setContentsMargins(0, 0, 0, 0);
+  angles_ = new StripChart;
+  angles_->setLabels(tr("time, s"), tr("angle, °"));
+  angles_->addChannel(tr("stand x"), QColor(31, 119, 180));
+  angles_->addChannel(tr("sensor y"), QColor(255, 127, 14));
+  error_ = new StripChart;
+  error_->setLabels(tr("time, s"), tr("error e = y − x, °"));
+  error_->addChannel(tr("e"), QColor(214, 39, 40));
+  amplitudes_ = new SpectrumPlot;
+  amplitudes_->setObjectName("liveAmplitudes");
+  amplitudes_->setLabels(tr("frequency, Hz"), tr("amplitude, °"));
+  errorPsd_ = new SpectrumPlot;
+  errorPsd_->setObjectName("liveErrorPsd");
+  errorPsd_->setLabels(tr("frequency, Hz"), tr("error PSD, °²/Hz"));
+  errorPsd_->setLogY(true);
+  errorPsd_->setLogX(true);
+  convergence_ = new PlotView;
+  convergence_->setLabels(tr("record length, s"), tr("σ and 95 % CI, °"));
+  convergence_->addLine(tr("σ"), QColor(214, 39, 40));
+  convergence_->addLine(tr("CI low"), QColor(150, 150, 150));
+  convergence_->addLine(tr("CI high"), QColor(150, 150, 150));
+  events_ = new QListWidget;
+  events_->setObjectName("events");
+  auto* status = new QGroupBox(tr("Estimate and link health"));
+  auto* statusLayout = new QVBoxLayout(status);
+  statusLayout->addWidget(sigma_);
+  statusLayout->addWidget(health_);
+  statusLayout->addWidget(events_, 1);
+  grid->addWidget(angles_, 0, 0);
+  grid->addWidget(error_, 1, 0);
+  grid->addWidget(amplitudes_, 0, 1);
+  grid->addWidget(errorPsd_, 1, 1);
+  grid->addWidget(convergence_, 0, 2);
+  grid->addWidget(status, 1, 2);
+  for (int i = 0; i < 3; ++i) grid->setColumnStretch(i, 1);
+  for (int i = 0; i < 2; ++i) grid->setRowStretch(i, 1);
+  return widget;
+}
+
+bool RecordingPage::running() const { return controller_ && controller_->running(); }
+int RecordingPage::liveAnalyses() const { return analyzer_ ? analyzer_->completed() : 0; }
+
+bool RecordingPage::isComplete() const { return finished_ && context_.dynamicRunId.has_value(); }
+
+bool RecordingPage::validatePage() {
+  if (isComplete()) return true;
+  showProblem(running() ? tr("The recording is still running.")
+                        : tr("Start the recording; the results need it."));
+  return false;
+}
+
+void RecordingPage::setAutoStop(bool enabled, double relativeHalfWidth) {
+  autoStop_->setChecked(enabled);
+  autoStopTolerance_->setValue(100.0 * relativeHalfWidth);
+}
+
+void RecordingPage::setPaused(bool paused) {
+  paused_ = paused;
+  if (pause_->isChecked() != paused) pause_->setChecked(paused);
+  pause_->setText(paused ? tr("&Resume view") : tr("&Pause view"));
+}
+
+void RecordingPage::abort() {
+  if (!running()) return;
+  events_->addItem(tr("Abort requested: the stand ramps down, the record is kept."));
+  controller_->abort(tr("aborted by the operator"));
+}
+
+}  // namespace rb::ui

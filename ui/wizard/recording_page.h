@@ -1,0 +1,78 @@
+#pragma once
+// Step 5: the recording (stage 2). The stand runs the program while the sensor records; live
+// strip charts of x, y and e; live amplitude spectra, target against reproduced; the live error
+// PSD with σ and its confidence interval converging; progress with elapsed and remaining time;
+// pause (freezes the live views, the recording goes on) and abort (controlled stop, the session
+// keeps what was recorded and marks the run interrupted); link health; optional automatic stop
+// once the CI is within a tolerance.
+#include <QCheckBox>
+#include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QListWidget>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QTimer>
+#include <deque>
+#include <memory>
+
+#include "plots/live_analyzer.h"
+#include "plots/spectrum_plot.h"
+#include "plots/strip_chart.h"
+#include "recorder/recorder.h"
+#include "wizard/wizard_page.h"
+
+namespace rb::ui {
+
+class SessionStore;
+class RunController;
+
+class RecordingPage : public WizardPage {
+  Q_OBJECT
+ public:
+  RecordingPage(TestContext& context, SessionStore& store, QWidget* parent = nullptr);
+  ~RecordingPage() override;
+
+  bool isComplete() const override;
+  bool validatePage() override;
+  void start();
+  void abort();
+  void setPaused(bool paused);
+  void setAutoStop(bool enabled, double relativeHalfWidth);
+  bool running() const;
+  bool finished() const { return finished_; }
+  int liveAnalyses() const;
+  const LiveAnalyzer* analyzer() const { return analyzer_.get(); }
+  // Longest time the GUI thread spent handling one live block, and their count (measured runs).
+  double longestBlockHandling_ms() const { return longestBlock_ms_; }
+
+ private:
+  QWidget* buildControls();
+  QWidget* buildPlots();
+  void onChunks(const ChunkPtr& reference, const ChunkPtr& device);
+  void onProgress(const hw::RecorderProgress& p);
+  void onHealth(const hw::RunEvent& event);
+  void onAnalysed(const std::shared_ptr<const LiveResult>& result);
+  void onFinished(const hw::RecorderResult& result);
+  void appendError(const ChunkPtr& device);
+  bool autoStopDue(const dsp::AnalysisResult& r) const;
+
+  SessionStore& store_;
+  std::unique_ptr<RunController> controller_;
+  std::unique_ptr<LiveAnalyzer> analyzer_;
+  QTimer analysisTimer_;
+  StripChart *angles_, *error_;
+  SpectrumPlot *amplitudes_, *errorPsd_;
+  PlotView* convergence_;
+  QProgressBar* progress_;
+  QLabel *elapsed_, *sigma_, *health_;
+  QListWidget* events_;
+  QPushButton *start_, *pause_, *abort_;
+  QCheckBox* autoStop_;
+  QDoubleSpinBox* autoStopTolerance_;
+  std::deque<std::pair<double, double>> recentReference_;  // (t, x) for e = y - x on screen
+  QElapsedTimer clock_;
+  double longestBlock_ms_ = 0.0;
+  bool paused_ = false, finished_ = false;
+};
+
+}  // namespace rb::ui

@@ -1,0 +1,198 @@
+// The recording page's run: starts the recorder into the session, feeds the live views and the
+// live analysis, and closes the session when the run ends (completed or not).
+#include <cmath>
+
+#include "wizard/recording_page.h"
+#include "wizard/run_controller.h"
+#include "wizard/session_store.h"
+
+namespace rb::ui {
+
+namespace {
+
+QString clockText(double seconds) {
+  const auto s = static_cast<qint64>(std::max(0.0, std::round(seconds)));
+  return QString("%1:%2").arg(s / 60).arg(s % 60, 2, 10, QChar('0'));
+}
+
+// The recorder's phases, as the operator reads them.
+QString phaseText(const QString& phase) {
+  if (phase == "opening") return RecordingPage::tr("opening");
+  if (phase == "uploading") return RecordingPage::tr("uploading the program");
+  if (phase == "pre-roll") return RecordingPage::tr("pre-roll");
+  if (phase == "running") return RecordingPage::tr("running");
+  if (phase == "stopping") return RecordingPage::tr("stopping");
+  if (phase == "done") return RecordingPage::tr("done");
+  return phase;
+}
+
+// Amplitude per bin at the target's resolution, so target and reproduced compare like for like.
+std::vector<double> amplitudeAt(const dsp::Spectrum& psd, double step_hz) {
+  std::vector<double> a(psd.density.size());
+  for (std::size_t i = 0; i < a.size(); ++i) a[i] = std::sqrt(2.0 * std::max(0.0, psd.density[i]) * step_hz);
+  return a;
+}
+
+}  // namespace
+
+void RecordingPage::start() {
+  if (running() || !context_.program) return;
+  showProblem({});
+  finished_ = false;
+  context_.dynamicRunId.reset();
+  events_->clear();
+  angles_->clearChannels();
+  error_->clearChannels();
+  recentReference_.clear();
+  for (int i = 0; i < convergence_->graphCount(); ++i) convergence_->graph(i)->data()->clear();
+  dsp::AnalysisOptions options;
+  if (context_.metadata.device.workingBand) options.workingBand = context_.metadata.device.workingBand;
+  analyzer_ = std::make_unique<LiveAnalyzer>(options);
+  connect(analyzer_.get(), &LiveAnalyzer::analysed, this, &RecordingPage::onAnalysed);
+  controller_ = std::make_unique<RunController>();
+  connect(controller_.get(), &RunController::chunks, this, &RecordingPage::onChunks);
+  connect(controller_.get(), &RunController::progressed, this, &RecordingPage::onProgress);
+  connect(controller_.get(), &RunController::health, this, &RecordingPage::onHealth);
+  connect(controller_.get(), &RunController::finished, this, &RecordingPage::onFinished);
+  const bool started = attempt(tr("Recording"), [this] {
+    controller_->start(context_.connections, *context_.program,
+                       store_.makeSink(session::RunKind::Dynamic, tr("dynamic error")));
+  });
+  if (!started) return;
+  clock_.start();
+  analysisTimer_.start();
+  start_->setEnabled(false);
+  pause_->setEnabled(true);
+  abort_->setEnabled(true);
+  emit completeChanged();
+}
+
+void RecordingPage::onChunks(const ChunkPtr& reference, const ChunkPtr& device) {
+  QElapsedTimer handling;
+  handling.start();
+  analyzer_->appendReference(reference);
+  analyzer_->appendDevice(device);
+  for (std::size_t i = 0; i < reference->value.size(); ++i) {
+    recentReference_.emplace_back(reference->time_s[i], reference->value[i]);
+  }
+  // Two seconds of reference are enough to interpolate x at the newest sensor samples.
+  while (recentReference_.size() > 2 &&
+         recentReference_.back().first - recentReference_.front().first > 2.0) {
+    recentReference_.pop_front();
+  }
+  if (!paused_) {
+    angles_->append(0, reference->time_s, reference->value);
+    angles_->append(1, device->time_s, device->value);
+    appendError(device);
+  }
+  longestBlock_ms_ = std::max(longestBlock_ms_, static_cast<double>(handling.nsecsElapsed()) / 1e6);
+}
+
+void RecordingPage::appendError(const ChunkPtr& device) {
+  std::vector<double> t, e;
+  auto it = recentReference_.begin();
+  for (std::size_t i = 0; i < device->value.size(); ++i) {
+    const double ty = device->time_s[i];
+    while (it != recentReference_.end() && it->first < ty) ++it;
+    if (it == recentReference_.begin() || it == recentReference_.end()) continue;
+    const auto& [t1, x1] = *it;
+    const auto& [t0, x0] = *std::prev(it);
+    const double x = x0 + (x1 - x0) * (ty - t0) / (t1 - t0);
+    t.push_back(ty);
+    e.push_back(device->value[i] - x);
+  }
+  error_->append(0, t, e);
+}
+
+void RecordingPage::onProgress(const hw::RecorderProgress& p) {
+  const double share = p.duration_s > 0 ? std::clamp(p.runTime_s / p.duration_s, 0.0, 1.0) : 0.0;
+  progress_->setValue(static_cast<int>(1000 * share));
+  progress_->setFormat(phaseText(p.phase) + QString(" %p%"));
+  const double speed = context_.connections.speed;
+  elapsed_->setText(tr("elapsed %1, remaining %2")
+                        .arg(clockText(clock_.elapsed() / 1000.0))
+                        .arg(clockText((p.duration_s - p.runTime_s) / speed)));
+  health_->setText(tr("sensor %1 Hz: %2 good, %3 bad, %4 missing frames; stand %5 Hz, %6 gaps")
+                       .arg(p.deviceRate_hz, 0, 'f', 1)
+                       .arg(p.sensor.good)
+                       .arg(p.sensor.bad)
+                       .arg(p.sensor.missing)
+                       .arg(p.referenceRate_hz, 0, 'f', 1)
+                       .arg(p.feedbackGaps));
+}
+
+void RecordingPage::onHealth(const hw::RunEvent& event) {
+  events_->addItem(QString("%1 s  %2: %3").arg(event.t_s, 0, 'f', 1).arg(event.kind, event.text));
+  events_->scrollToBottom();
+}
+
+void RecordingPage::onAnalysed(const std::shared_ptr<const LiveResult>& live) {
+  const dsp::AnalysisResult& r = live->error;
+  sigma_->setText(tr("σ = %1° (95 % CI %2–%3°), bias %4°, after %5 s")
+                      .arg(r.errorRms_deg, 0, 'f', 4)
+                      .arg(r.ciLow_deg, 0, 'f', 4)
+                      .arg(r.ciHigh_deg, 0, 'f', 4)
+                      .arg(r.bias_deg, 0, 'f', 4)
+                      .arg(r.duration_s, 0, 'f', 0));
+  convergence_->graph(0)->addData(r.duration_s, r.errorRms_deg);
+  convergence_->graph(1)->addData(r.duration_s, r.ciLow_deg);
+  convergence_->graph(2)->addData(r.duration_s, r.ciHigh_deg);
+  if (!paused_) {
+    errorPsd_->setCurve(tr("error PSD"), QColor(214, 39, 40), r.psd);
+    errorPsd_->setBand(r.band);
+    errorPsd_->fitToData();
+    errorPsd_->requestReplot();
+    if (context_.conditions) {
+      const auto& target = context_.conditions->spectrum;
+      const double step = target.psd.step_hz();
+      amplitudes_->setCurve(tr("target"), QColor(120, 120, 120), target.psd.frequency_hz,
+                            target.amplitude_deg);
+      amplitudes_->setCurve(tr("reproduced"), QColor(31, 119, 180),
+                            live->referencePsd.frequency_hz, amplitudeAt(live->referencePsd, step));
+      amplitudes_->fitToData();
+      amplitudes_->xAxis->setRange(0, std::min(1.0, target.varianceBand.high_hz * 2));
+      amplitudes_->requestReplot();
+    }
+    convergence_->fitToData();
+    convergence_->requestReplot();
+  }
+  if (autoStopDue(r)) {
+    events_->addItem(tr("The CI is within ±%1 %: stopping.").arg(autoStopTolerance_->value()));
+    controller_->abort(tr("stopped automatically: the 95 % CI of σ is within ±%1 %")
+                           .arg(autoStopTolerance_->value()));
+  }
+}
+
+bool RecordingPage::autoStopDue(const dsp::AnalysisResult& r) const {
+  if (!autoStop_->isChecked() || !running() || r.errorRms_deg <= 0) return false;
+  const double halfWidth = 0.5 * (r.ciHigh_deg - r.ciLow_deg) / r.errorRms_deg;
+  return halfWidth <= autoStopTolerance_->value() / 100.0;
+}
+
+void RecordingPage::onFinished(const hw::RecorderResult& result) {
+  analysisTimer_.stop();
+  analyzer_->waitForIdle();
+  start_->setEnabled(false);  // the session is sealed: another recording is another test
+  pause_->setEnabled(false);
+  abort_->setEnabled(false);
+  finished_ = true;
+  context_.recordingInterrupted = result.outcome != hw::RunOutcome::Completed;
+  context_.recordingDetail = result.reason;
+  const QString outcome = result.outcome == hw::RunOutcome::Completed     ? tr("completed")
+                          : result.outcome == hw::RunOutcome::Interrupted ? tr("interrupted")
+                                                                          : tr("failed");
+  events_->addItem(result.reason.isEmpty() ? tr("Run %1.").arg(outcome)
+                                           : tr("Run %1: %2").arg(outcome, result.reason));
+  attempt(tr("Session file"), [this] {
+    context_.dynamicRunId = store_.lastRunId();
+    // The session is complete: seal it, so QA and the protocol read a closed file.
+    store_.close();
+  });
+  if (context_.recordingInterrupted) {
+    showProblem(tr("The run was interrupted (%1); the session keeps what was recorded.")
+                    .arg(result.reason));
+  }
+  emit completeChanged();
+}
+
+}  // namespace rb::ui

@@ -1,0 +1,102 @@
+#include "wizard/results_page.h"
+
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QVBoxLayout>
+
+#include "common/background.h"
+#include "json/analysis_json.h"
+#include "session/session_review.h"
+
+namespace rb::ui {
+
+QString formatSigma(double sigma_deg) { return QString::number(sigma_deg, 'f', 4); }
+
+ResultsPage::ResultsPage(TestContext& context, QWidget* parent) : WizardPage(context, parent) {
+  setTitle(tr("Results"));
+  setSubTitle(tr("The dynamic error from the session's raw data: its PSD, RMS σ with the 95 % "
+                 "confidence interval, bias, where it comes from, and the diagnostics."));
+  psd_ = new SpectrumPlot;
+  psd_->setObjectName("resultPsd");
+  psd_->setLabels(tr("frequency, Hz"), tr("error PSD, °²/Hz"));
+  psd_->setLogY(true);
+  psd_->setLogX(true);
+  sigma_ = new QLabel;
+  sigma_->setObjectName("sigma");
+  QFont big = sigma_->font();
+  big.setPointSizeF(big.pointSizeF() * 1.5);
+  big.setBold(true);
+  sigma_->setFont(big);
+  details_ = new QLabel;
+  details_->setObjectName("details");
+  details_->setWordWrap(true);
+  details_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  flags_ = new QListWidget;
+  flags_->setObjectName("flags");
+  fieldSigma_ = new QDoubleSpinBox;
+  fieldSigma_->setObjectName("fieldSigma");
+  fieldSigma_->setRange(0, 10);
+  fieldSigma_->setDecimals(3);
+  fieldSigma_->setSuffix(" °");
+  fieldSigma_->setSpecialValueText(tr("none"));
+  connect(fieldSigma_, &QDoubleSpinBox::valueChanged, this, &ResultsPage::updateComparison);
+  comparison_ = new QLabel;
+  comparison_->setObjectName("comparison");
+  comparison_->setWordWrap(true);
+  auto* side = new QVBoxLayout;
+  side->addWidget(sigma_);
+  side->addWidget(details_);
+  auto* field = new QGroupBox(tr("Field trial"));
+  auto* form = new QFormLayout(field);
+  form->addRow(tr("σ measured at sea"), fieldSigma_);
+  form->addRow(comparison_);
+  side->addWidget(field);
+  side->addWidget(new QLabel(tr("Diagnostics")));
+  side->addWidget(flags_, 1);
+  layOutColumns(psd_, 3, side, 2);
+}
+
+bool ResultsPage::isComplete() const { return !busy_ && context_.result.has_value(); }
+
+QString ResultsPage::shownSigma() const { return sigma_->property("sigma").toString(); }
+
+void ResultsPage::initializePage() {
+  if (!context_.result && !busy_) analyse();
+}
+
+void ResultsPage::analyse() {
+  if (!context_.dynamicRunId) return;
+  busy_ = true;
+  sigma_->setText(tr("Analysing…"));
+  emit completeChanged();
+  session::DynamicParameters parameters;
+  parameters.analysis.workingBand = context_.metadata.device.workingBand;
+  const QString path = context_.sessionPath;
+  const qint64 run = *context_.dynamicRunId;
+  const QString actor = context_.metadata.operatorName;
+  // Stored first as revision 1 of the run's analysis (the session library reseals the file);
+  // the figures shown are then computed from the same raw data by the same call QA uses.
+  runInBackground(
+      this,
+      [path, run, parameters, actor] {
+        session::reanalyze(path, run, parameters, actor, "analysis after recording");
+        const session::SessionReader reader(path);
+        return session::analyzeRun(reader, run, parameters).result;
+      },
+      [this](dsp::AnalysisResult r) {
+        busy_ = false;
+        context_.result = r;
+        show(r);
+        emit completeChanged();
+      },
+      [this](const QString& error) {
+        busy_ = false;
+        sigma_->setText(tr("No result"));
+        showProblem(error);
+        emit failed(tr("Analysis"), error);
+        emit completeChanged();
+      });
+}
+
+}  // namespace rb::ui

@@ -1,0 +1,42 @@
+#pragma once
+// Step 6: the results, computed from the session file exactly as QA and the CLI compute them
+// (session::analyzeRun → dsp::analyzeRecords) and stored in it as an analysis: the error PSD
+// with the working band shaded; σ, bias and the CI; the split of the error into the part the
+// motion explains and noise, and the latency; diagnostic flags; and the comparison with a
+// field-trial σ when one is entered (the paper: 0.36° on the stand, 0.28° at sea).
+#include <QDoubleSpinBox>
+#include <QListWidget>
+
+#include "plots/spectrum_plot.h"
+#include "wizard/wizard_page.h"
+
+namespace rb::ui {
+
+class ResultsPage : public WizardPage {
+  Q_OBJECT
+ public:
+  explicit ResultsPage(TestContext& context, QWidget* parent = nullptr);
+
+  void initializePage() override;
+  bool isComplete() const override;
+  bool busy() const { return busy_; }
+  // The σ on the page, as shown (deg), for checks against the core.
+  QString shownSigma() const;
+  void setFieldTrialSigma(double sigma_deg) { fieldSigma_->setValue(sigma_deg); }
+
+ private:
+  void analyse();
+  void show(const dsp::AnalysisResult& r);
+  void updateComparison();
+
+  SpectrumPlot* psd_;
+  QLabel *sigma_, *details_, *comparison_;
+  QListWidget* flags_;
+  QDoubleSpinBox* fieldSigma_;
+  bool busy_ = false;
+};
+
+// How σ is written on the results page and in tests: 4 decimals, in degrees.
+QString formatSigma(double sigma_deg);
+
+}  // namespace rb::ui

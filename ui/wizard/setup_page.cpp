@@ -1,0 +1,255 @@
+#include "wizard/setup_page.h"
+
+#include <QDate>
+#include <QDir>
+#include <QFileInfo>
+#include <QRegularExpression>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QVBoxLayout>
+
+#include "common/widgets.h"
+#include "drivers/settings.h"
+#include "frames/sensor_frame.h"
+#include "sim/sensor_model.h"
+#include "wizard/connection_check.h"
+#include "wizard/session_store.h"
+
+namespace rb::ui {
+
+namespace {
+
+QLabel* label(const QString& text) { return new QLabel(text); }
+
+QLineEdit* line(const QString& name) {
+  auto* edit = new QLineEdit;
+  edit->setObjectName(name);
+  return edit;
+}
+
+}  // namespace
+
+SetupPage::SetupPage(TestContext& context, SessionStore& store, QWidget* parent)
+    : WizardPage(context, parent), store_(store) {
+  setTitle(tr("Test setup"));
+  setSubTitle(tr("The device under test, who tests it for whom, the conditions, and where the "
+                 "stand and the sensor are connected. Fields marked * are required."));
+  auto* columns = new QHBoxLayout;
+  auto* left = new QVBoxLayout;
+  left->addWidget(buildItem());
+  left->addWidget(buildParties());
+  columns->addLayout(left, 1);
+  columns->addWidget(buildConnections(), 1);
+  auto* layout = new QVBoxLayout(this);
+  layout->addLayout(columns);
+  addProblemLine();
+}
+
+QWidget* SetupPage::buildItem() {
+  auto* box = new QGroupBox(tr("Device under test"));
+  auto* form = new QFormLayout(box);
+  deviceType_ = new QComboBox;
+  deviceType_->setObjectName("deviceType");
+  deviceType_->setEditable(true);
+  deviceType_->addItems({tr("electronic inclinometer"), tr("MEMS gyro vertical"),
+                         tr("magnetic compass"), tr("inertial measurement unit")});
+  model_ = line("model");
+  serial_ = line("serial");
+  firmware_ = line("firmware");
+  manufacturer_ = line("manufacturer");
+  condition_ = line("condition");
+  condition_->setText(tr("no visible damage"));
+  tolerance_ = makeSpin(0.0, 10.0, 0.5, 3, " °");
+  tolerance_->setObjectName("tolerance");
+  tolerance_->setSpecialValueText(tr("not specified"));
+  bandLow_ = makeSpin(0.0, 10.0, 0.0, 3, tr(" Hz"));
+  bandHigh_ = makeSpin(0.0, 50.0, 0.0, 3, tr(" Hz"));
+  bandLow_->setObjectName("bandLow");
+  bandHigh_->setObjectName("bandHigh");
+  bandLow_->setSpecialValueText(tr("not specified"));
+  bandHigh_->setSpecialValueText(tr("not specified"));
+  auto* modelLabel = label(tr("Model"));
+  auto* serialLabel = label(tr("Serial number"));
+  form->addRow(tr("Type"), deviceType_);
+  form->addRow(modelLabel, model_);
+  form->addRow(serialLabel, serial_);
+  form->addRow(tr("Firmware"), firmware_);
+  form->addRow(tr("Manufacturer"), manufacturer_);
+  form->addRow(tr("Condition on receipt"), condition_);
+  form->addRow(tr("Specified σ limit"), tolerance_);
+  auto* band = new QHBoxLayout;
+  band->addWidget(bandLow_);
+  band->addWidget(new QLabel("–"));
+  band->addWidget(bandHigh_);
+  form->addRow(tr("Working band"), band);
+  require(modelLabel, model_);
+  require(serialLabel, serial_);
+  return box;
+}
+
+QWidget* SetupPage::buildParties() {
+  auto* box = new QGroupBox(tr("Operator, customer and conditions"));
+  auto* form = new QFormLayout(box);
+  operator_ = line("operator");
+  customer_ = line("customer");
+  customerAddress_ = line("customerAddress");
+  temperature_ = makeSpin(-40, 80, 20, 1, " °C");
+  humidity_ = makeSpin(0, 100, 50, 0, " %");
+  notes_ = line("notes");
+  auto* operatorLabel = label(tr("Operator"));
+  auto* customerLabel = label(tr("Customer"));
+  form->addRow(operatorLabel, operator_);
+  form->addRow(customerLabel, customer_);
+  form->addRow(tr("Customer address"), customerAddress_);
+  form->addRow(tr("Temperature"), temperature_);
+  form->addRow(tr("Humidity"), humidity_);
+  form->addRow(tr("Notes"), notes_);
+  require(operatorLabel, operator_);
+  require(customerLabel, customer_);
+  return box;
+}
+
+QWidget* SetupPage::buildConnections() {
+  auto* box = new QGroupBox(tr("Stand, sensor and session"));
+  auto* form = new QFormLayout(box);
+  const QStringList ports = hw::availablePorts();
+  standPort_ = new QComboBox;
+  standPort_->setObjectName("standPort");
+  standPort_->setEditable(true);
+  standPort_->addItem("sim");
+  standPort_->addItems(ports);
+  standPort_->setToolTip(tr("\"sim\" is the built-in simulated stand; else a serial port"));
+  sensorPort_ = new QComboBox;
+  sensorPort_->setObjectName("sensorPort");
+  sensorPort_->setEditable(true);
+  sensorPort_->addItem("sim");
+  sensorPort_->addItems(ports);
+  sensorPort_->setToolTip(tr("\"sim\" is the built-in simulated sensor; else a serial port"));
+  sensorFormat_ = new QComboBox;
+  sensorFormat_->setObjectName("sensorFormat");
+  sensorFormat_->addItems({"tss1", "phtro", "ptnthpr", "prdid", "pashr", "psxn23", "xdr", "ascii"});
+  sensorPreset_ = new QComboBox;
+  sensorPreset_->setObjectName("sensorPreset");
+  for (const auto& name : hw::sensorPresetNames()) sensorPreset_->addItem(QString::fromStdString(name));
+  sensorPreset_->setCurrentText("inclinometer");
+  sensorRate_ = makeSpin(1, 2000, 100, 0, tr(" Hz"));
+  sensorRate_->setObjectName("sensorRate");
+  feedbackRate_ = makeSpin(1, 2000, 100, 0, tr(" Hz"));
+  feedbackRate_->setObjectName("feedbackRate");
+  speed_ = makeSpin(1, 1000, 1, 0, " ×");
+  speed_->setObjectName("speed");
+  speed_->setToolTip(tr("Simulators only: device time runs this much faster"));
+  auto* standSettings = new QPushButton(tr("Stand settings…"));
+  auto* sensorSettings = new QPushButton(tr("Sensor settings…"));
+  connect(standSettings, &QPushButton::clicked, this, [this] { editSettings(true); });
+  connect(sensorSettings, &QPushButton::clicked, this, [this] { editSettings(false); });
+  auto* test = new QPushButton(tr("&Test connection"));
+  test->setObjectName("testConnection");
+  connect(test, &QPushButton::clicked, this, &SetupPage::testConnection);
+  connectionStatus_ = new QLabel;
+  connectionStatus_->setObjectName("connectionStatus");
+  connectionStatus_->setWordWrap(true);
+  folder_ = line("sessionFolder");
+  auto* folderLabel = label(tr("Session folder"));
+  form->addRow(tr("Stand"), standPort_);
+  form->addRow(QString(), standSettings);
+  form->addRow(tr("Sensor"), sensorPort_);
+  form->addRow(tr("Sensor format"), sensorFormat_);
+  form->addRow(tr("Simulated sensor"), sensorPreset_);
+  form->addRow(tr("Sensor rate"), sensorRate_);
+  form->addRow(QString(), sensorSettings);
+  form->addRow(tr("Stand feedback rate"), feedbackRate_);
+  form->addRow(tr("Time compression"), speed_);
+  form->addRow(test, connectionStatus_);
+  form->addRow(folderLabel, folder_);
+  require(folderLabel, folder_);
+  return box;
+}
+
+void SetupPage::prefillDemo() {
+  deviceType_->setCurrentIndex(0);
+  model_->setText("INC-2");
+  serial_->setText("SN-0042");
+  firmware_->setText("1.0");
+  manufacturer_->setText(tr("demo"));
+  operator_->setText(tr("Demo operator"));
+  customer_->setText(tr("Demo customer"));
+  standPort_->setCurrentText("sim");
+  sensorPort_->setCurrentText("sim");
+  sensorPreset_->setCurrentText("inclinometer");
+}
+
+void SetupPage::collect() {
+  session::SessionMetadata& m = context_.metadata;
+  m.device.type = deviceType_->currentText().trimmed();
+  m.device.model = model_->text().trimmed();
+  m.device.serial = serial_->text().trimmed();
+  m.device.firmware = firmware_->text().trimmed();
+  m.device.manufacturer = manufacturer_->text().trimmed();
+  m.device.condition = condition_->text().trimmed();
+  m.device.receivedDate = QDate::currentDate().toString(Qt::ISODate);
+  m.device.tolerance_deg.reset();
+  if (tolerance_->value() > 0) m.device.tolerance_deg = tolerance_->value();
+  m.device.workingBand.reset();
+  if (bandHigh_->value() > bandLow_->value()) {
+    m.device.workingBand = dsp::Band{bandLow_->value(), bandHigh_->value()};
+  }
+  m.operatorName = operator_->text().trimmed();
+  m.customer.name = customer_->text().trimmed();
+  m.customer.address = customerAddress_->text().trimmed();
+  m.environment.temperature_c = temperature_->value();
+  m.environment.humidity_pct = humidity_->value();
+  m.environment.notes = notes_->text().trimmed();
+  Connections& c = context_.connections;
+  c.stand = standPort_->currentText().trimmed();
+  c.sensor = sensorPort_->currentText().trimmed();
+  c.sensorFormat = sensorFormat_->currentText();
+  c.standSettings = standSettings_;
+  c.sensorSettings = sensorSettings_;
+  if (c.sensor == "sim") {
+    c.sensorSettings["preset"] = sensorPreset_->currentText();
+    c.sensorSettings["format"] = c.sensorFormat;
+    c.sensorSettings["rate"] = sensorRate_->value();
+  }
+  c.speed = c.simulated() ? speed_->value() : 1.0;
+  c.feedbackRate_hz = feedbackRate_->value();
+  m.stand.model = c.stand == "sim" ? tr("simulated stand") : c.stand;
+}
+
+QString SetupPage::sessionFilePath() const {
+  const QString stamp = QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss");
+  QString serial = serial_->text().trimmed();
+  serial.replace(QRegularExpression("[^A-Za-z0-9_-]"), "_");
+  const QDir folder(folder_->text().trimmed());
+  QString path = folder.filePath(serial + "-" + stamp + session::kFileSuffix);
+  // Two tests of one item within a second get distinct files.
+  for (int n = 2; QFileInfo::exists(path); ++n) {
+    path = folder.filePath(QString("%1-%2-%3%4").arg(serial, stamp).arg(n).arg(session::kFileSuffix));
+  }
+  return path;
+}
+
+bool SetupPage::validatePage() {
+  const QString missing = missingMessage();
+  if (!missing.isEmpty()) {
+    showProblem(missing);
+    return false;
+  }
+  if (bandHigh_->value() > 0 && bandHigh_->value() <= bandLow_->value()) {
+    showProblem(tr("The working band's upper edge must lie above its lower edge."));
+    return false;
+  }
+  collect();
+  showProblem({});
+  if (store_.isOpen()) return true;
+  return attempt(tr("Session file"), [this] {
+    QDir().mkpath(folder_->text().trimmed());
+    context_.sessionPath = sessionFilePath();
+    store_.create(context_.sessionPath, context_.metadata);
+  });
+}
+
+}  // namespace rb::ui

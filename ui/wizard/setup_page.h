@@ -1,0 +1,45 @@
+#pragma once
+// Step 1: the test setup — the device under test, operator, customer, conditions, the stand and
+// sensor connections (simulators selectable, so anyone can run it) and the session file.
+// Leaving the page creates the session file (or updates its metadata when coming back).
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLineEdit>
+#include <QSpinBox>
+
+#include "wizard/wizard_page.h"
+
+namespace rb::ui {
+
+class SessionStore;
+
+class SetupPage : public WizardPage {
+  Q_OBJECT
+ public:
+  SetupPage(TestContext& context, SessionStore& store, QWidget* parent = nullptr);
+  bool validatePage() override;
+  // Fills the page like `rollbench-cli demo`: simulated stand and inclinometer, sample item.
+  void prefillDemo();
+  void setSessionFolder(const QString& folder) { folder_->setText(folder); }
+
+ private:
+  QWidget* buildItem();
+  QWidget* buildParties();
+  QWidget* buildConnections();
+  void collect();
+  void testConnection();
+  void editSettings(bool stand);
+  QString sessionFilePath() const;
+
+  SessionStore& store_;
+  QComboBox *deviceType_, *standPort_, *sensorPort_, *sensorFormat_, *sensorPreset_;
+  QLineEdit *model_, *serial_, *firmware_, *manufacturer_, *condition_;
+  QLineEdit *operator_, *customer_, *customerAddress_, *notes_, *folder_;
+  QDoubleSpinBox *tolerance_, *bandLow_, *bandHigh_, *temperature_, *humidity_, *speed_,
+      *sensorRate_, *feedbackRate_;
+  QLabel* connectionStatus_;
+  QVariantMap standSettings_, sensorSettings_;
+};
+
+}  // namespace rb::ui
