@@ -25,7 +25,8 @@ QJsonObject sessionInfoJson(const session::SessionReader& reader) {
   for (const auto& a : reader.analyses())
     analyses.append(QJsonObject{{"id", a.id}, {"run", a.runId}, {"kind", a.kind}, {"revision", a.revision},
                                 {"reason", a.reason}, {"actor", a.actor}, {"created_utc", a.createdUtc},
-                                {"error_rms_deg", a.result.value("error_rms_deg")}});
+                                {"error_rms_deg", a.result.value("error_rms_deg")},
+                                {"gain_mean", a.result.value("gain_mean")}, {"pass", a.result.value("pass")}});
   for (const auto& p : reader.protocols())
     protocols.append(QJsonObject{{"id", p.protocolId}, {"issued_utc", p.issuedUtc}, {"signed", p.isSigned},
                                  {"replaces", p.replaces}, {"self_signed", p.selfSignedCertificate}});
@@ -59,9 +60,14 @@ void printSessionInfo(const QJsonObject& o) {
   }
   for (const auto& v : o["analyses"].toArray()) {
     const QJsonObject a = v.toObject();
-    std::printf("Analysis %lld run %lld %s rev %d: sigma %s deg (%s)\n", static_cast<long long>(a["id"].toInteger()),
+    // A dynamic analysis is summed up by sigma, a linearity table by its mean gain.
+    const QString figure = a["kind"].toString() == "linearity"
+                               ? QString("K mean %1, %2").arg(a["gain_mean"].toDouble(), 0, 'f', 4)
+                                     .arg(a["pass"].toBool() ? "pass" : "fail")
+                               : QString("sigma %1 deg").arg(a["error_rms_deg"].toDouble(), 0, 'f', 4);
+    std::printf("Analysis %lld run %lld %s rev %d: %s (%s)\n", static_cast<long long>(a["id"].toInteger()),
                 static_cast<long long>(a["run"].toInteger()), qPrintable(a["kind"].toString()), a["revision"].toInt(),
-                qPrintable(QString::number(a["error_rms_deg"].toDouble(), 'f', 4)), qPrintable(a["reason"].toString()));
+                qPrintable(figure), qPrintable(a["reason"].toString()));
   }
   for (const auto& v : o["protocols"].toArray())
     std::printf("Protocol   %s issued %s%s\n", qPrintable(v.toObject()["id"].toString()),

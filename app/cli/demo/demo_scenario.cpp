@@ -131,6 +131,7 @@ DemoOutcome runDemoScenario(const DemoOptions& o, const DemoLog& log) {
     session::NewAnalysis lin;
     lin.runId = written.dynamicRun;
     lin.kind = "linearity";
+    lin.reason = "stage 1: harmonic runs on the paper's grid";
     lin.referenceStream = "stand";
     lin.deviceStream = "sensor";
     lin.result = json::linearityTableToJson(out.linearity);
