@@ -24,4 +24,6 @@ done
 echo "== recording 2 x 1 kHz at ${speed}x with live plots and the live PSD"
 "$build/tests/ui/rollbench_ui_measure" frames "$speed" 2>/dev/null
 echo "== memory with a 15-minute 1 kHz session open"
-"$build/tests/ui/rollbench_ui_measure" rss 2>/dev/null
+session="$HOME/fifteen-minutes.rbsession"
+"$build/tests/ui/rollbench_ui_measure" make-session "$session" 2>/dev/null
+"$build/tests/ui/rollbench_ui_measure" rss "$session" 2>/dev/null

@@ -2132,7 +2132,7 @@
 <context>
     <name>rb::ui::StripChart</name>
     <message>
-        <location filename="../../ui/plots/strip_chart.cpp" line="+9"/>
+        <location filename="../../ui/plots/strip_chart.cpp" line="+12"/>
         <source>time, s</source>
         <translation>time, s</translation>
     </message>

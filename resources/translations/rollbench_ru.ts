@@ -539,7 +539,7 @@
 <context>
     <name>rb::ui::MainWindow</name>
     <message>
-        <location filename="../../ui/main/main_window.cpp" line="+30"/>
+        <location filename="../../ui/main/main_window.cpp" line="+31"/>
         <source>RollBench — dynamic error of navigation sensors</source>
         <translation>RollBench — динамическая погрешность навигационных датчиков</translation>
     </message>
@@ -583,7 +583,7 @@
         <translation>&amp;Недавние сеансы</translation>
     </message>
     <message>
-        <location line="+47"/>
+        <location line="+52"/>
         <source>Open session</source>
         <translation>Открыть сеанс</translation>
     </message>
@@ -2078,7 +2078,7 @@
         <translation>Демо-заказчик</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+50"/>
         <source>simulated stand</source>
         <translation>симулятор стенда</translation>
     </message>
@@ -2132,7 +2132,7 @@
 <context>
     <name>rb::ui::StripChart</name>
     <message>
-        <location filename="../../ui/plots/strip_chart.cpp" line="+9"/>
+        <location filename="../../ui/plots/strip_chart.cpp" line="+12"/>
         <source>time, s</source>
         <translation>время, с</translation>
     </message>

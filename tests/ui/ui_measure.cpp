@@ -4,14 +4,16 @@
 //            error PSD refreshed every second, until the record holds 900 000 samples: the GUI
 //            thread's longest handling of a live block, the paint times of the page, the
 //            event-loop lateness of a 16 ms timer, and the live PSD's compute time.
-//  rss     — a 15-minute 1 kHz session (2 x 900 000 samples) opened in the main window's
-//            read-only view, then re-analysed: the resident set size.
-// Usage: rollbench_ui_measure frames [speed] | rss
+//  make-session PATH — writes a 15-minute 1 kHz session (2 x 900 000 samples);
+//  rss PATH — in a fresh process, opens it in the main window's read-only view, then
+//            re-analyses it: the resident set size.
+// Usage: rollbench_ui_measure frames [speed] | make-session PATH | rss PATH
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QEventLoop>
 #include <QFile>
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <cstdio>
 
@@ -103,9 +105,11 @@ int measureFrames(double speed) {
   ticker.start(16);
   // A plain event loop (QTest::qWaitFor would sleep 10 ms between rounds and add lateness).
   Stats replots;
+  std::map<QString, Stats> byPlot;  // by the y-axis label, to find the costly one
   for (ui::PlotView* plot : page->findChildren<ui::PlotView*>()) {
-    QObject::connect(plot, &QCustomPlot::afterReplot, [&replots, plot] {
+    QObject::connect(plot, &QCustomPlot::afterReplot, [&replots, &byPlot, plot] {
       replots.add(plot->replotTime(false));
+      byPlot[plot->yAxis->label()].add(plot->replotTime(false));
     });
   }
   QEventLoop loop;
@@ -127,17 +131,15 @@ int measureFrames(double speed) {
   std::printf("longest live-block handling on the GUI thread: %.2f ms\n",
               page->longestBlockHandling_ms());
   replots.print("replot of a live plot");
+  for (auto& [label, stats] : byPlot) stats.print(qPrintable("  replot: " + label));
   painter.paints.print("paint of a recording-page widget");
   lateness.print("event-loop lateness (16 ms timer)");
   psd.print("live PSD compute (pool thread)");
   return 0;
 }
 
-int measureRss() {
-  QTemporaryDir tmp;
-  test::isolateSettings(tmp);
-  const long before = rssKb("VmRSS:");
-  // 15 minutes at 1 kHz: a 0.07 Hz roll of 5 deg and a lagging, noisy copy.
+// A 15-minute 1 kHz session: a 0.07 Hz roll of 5 deg and a lagging, noisy copy.
+int makeSession(const QString& path) {
   session::ImportedRecord x{{}, "stand", "synthetic"}, y{{}, "sensor", "synthetic"};
   std::uint32_t state = 7;
   for (int i = 0; i < 900000; ++i) {
@@ -149,30 +151,34 @@ int measureRss() {
     y.series.value.push_back(0.995 * 5 * std::sin(2 * M_PI * 0.07 * (t - 0.02)) +
                              0.05 * (static_cast<double>(state >> 8) / 16777216.0 - 0.5));
   }
-  const QString path = tmp.filePath("fifteen-minutes.rbsession");
   session::SessionMetadata meta;
   meta.device.serial = "RSS-1";
   session::importRecords(path, meta, x, y);
-  x = {};
-  y = {};
+  return 0;
+}
+
+// In a fresh process: the main window, then the session opened read-only, then re-analysed.
+int measureRss(const QString& path) {
+  QTemporaryDir tmp;
+  test::isolateSettings(tmp);
   ui::AppSettings settings;
   ui::MainWindow window(settings);
   window.show();
+  QTest::qWait(300);
   const long shown = rssKb("VmRSS:");
   QSignalSpy loaded(window.sessionView(), &ui::SessionView::loaded);
   window.openSession(path);
-  loaded.wait(120000);
+  if (!loaded.wait(120000)) return 1;
   QTest::qWait(500);
   const long open = rssKb("VmRSS:");
+  const long openPeak = rssKb("VmHWM:");
   QSignalSpy reanalysed(window.sessionView(), &ui::SessionView::reanalysed);
   window.sessionView()->reanalyse();
-  reanalysed.wait(600000);
-  loaded.wait(120000);
-  std::printf("RSS: start %ld MB, main window %ld MB, 15-min 1 kHz session open %ld MB, "
-              "after re-analysis %ld MB, peak %ld MB\n",
-              before / 1024, shown / 1024, open / 1024, rssKb("VmRSS:") / 1024,
+  if (!reanalysed.wait(600000) || !loaded.wait(120000)) return 1;
+  std::printf("RSS: main window %ld MB; 15-min 1 kHz session open %ld MB (peak so far %ld MB); "
+              "after re-analysing it %ld MB (peak %ld MB)\n",
+              shown / 1024, open / 1024, openPeak / 1024, rssKb("VmRSS:") / 1024,
               rssKb("VmHWM:") / 1024);
-  std::printf("(the peak includes generating and importing the session in this process)\n");
   return 0;
 }
 
@@ -182,7 +188,8 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   const QString mode = argc > 1 ? QString::fromLocal8Bit(argv[1]) : QString();
   if (mode == "frames") return measureFrames(argc > 2 ? std::atof(argv[2]) : 10.0);
-  if (mode == "rss") return measureRss();
-  std::fprintf(stderr, "usage: rollbench_ui_measure frames [speed] | rss\n");
+  if (mode == "make-session" && argc > 2) return makeSession(QString::fromLocal8Bit(argv[2]));
+  if (mode == "rss" && argc > 2) return measureRss(QString::fromLocal8Bit(argv[2]));
+  std::fprintf(stderr, "usage: rollbench_ui_measure frames [speed] | make-session PATH | rss PATH\n");
   return 2;
 }

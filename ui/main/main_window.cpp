@@ -16,6 +16,7 @@
 #include "common/language.h"
 #include "version/version.h"
 #include "wizard/conditions_page.h"
+#include "wizard/setup_page.h"
 #include "wizard/test_wizard.h"
 
 namespace rb::ui {
@@ -109,6 +110,11 @@ TestWizard* MainWindow::newTest() {
   wizard->setErrorHandler([wizard](const QString& title, const QString& message) {
     QMessageBox::warning(wizard, title, message);
   });
+  QMap<QString, QVariantMap> devices;
+  for (const char* id : {"stand/serial", "stand/sim", "sensor/serial", "sensor/sim"}) {
+    devices.insert(id, settings_.deviceSettings(id));
+  }
+  wizard->setupPage()->setDeviceDefaults(devices);
   if (demo_) wizard->prefillDemo(demoRecord_);
   else if (!demoRecord_.isEmpty()) wizard->conditionsPage()->setFieldRecord(demoRecord_);
   connect(wizard, &TestWizard::sessionSaved, this, [this](const QString& path) {

@@ -6,7 +6,16 @@ namespace rb::ui {
 
 StripChart::StripChart(QWidget* parent) : PlotView(parent) {
   setInteractions(QCP::iRangeZoom);
+  // A noisy trace redrawn 25 times a second: antialiased wide pens cost ~80 ms a frame in the
+  // raster engine (measured), aliased 1-pixel lines a few.
+  setNotAntialiasedElements(QCP::aeAll);
   xAxis->setLabel(tr("time, s"));
+}
+
+int StripChart::addChannel(const QString& name, const QColor& color) {
+  const int index = addLine(name, color);
+  graph(index)->setPen(QPen(color, 1));
+  return index;
 }
 
 void StripChart::append(int channel, std::span<const double> time_s,

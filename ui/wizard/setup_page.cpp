@@ -207,8 +207,18 @@ void SetupPage::collect() {
   c.stand = standPort_->currentText().trimmed();
   c.sensor = sensorPort_->currentText().trimmed();
   c.sensorFormat = sensorFormat_->currentText();
-  c.standSettings = standSettings_;
-  c.sensorSettings = sensorSettings_;
+  // The port comes from the connection itself, never from saved settings.
+  auto saved = [this](const QString& id) {
+    QVariantMap values = defaults_.value(id);
+    values.remove("port");
+    return values;
+  };
+  c.standSettings = standSettings_.isEmpty()
+                        ? saved(c.stand == "sim" ? "stand/sim" : "stand/serial")
+                        : standSettings_;
+  c.sensorSettings = sensorSettings_.isEmpty()
+                         ? saved(c.sensor == "sim" ? "sensor/sim" : "sensor/serial")
+                         : sensorSettings_;
   if (c.sensor == "sim") {
     c.sensorSettings["preset"] = sensorPreset_->currentText();
     c.sensorSettings["format"] = c.sensorFormat;

@@ -22,6 +22,9 @@ class SetupPage : public WizardPage {
   // Fills the page like `rollbench-cli demo`: simulated stand and inclinometer, sample item.
   void prefillDemo();
   void setSessionFolder(const QString& folder) { folder_->setText(folder); }
+  // The lab's saved device settings by driver id ("stand/serial", "stand/sim", "sensor/serial",
+  // "sensor/sim"), used unless this test's own settings are edited.
+  void setDeviceDefaults(const QMap<QString, QVariantMap>& defaults) { defaults_ = defaults; }
 
  private:
   QWidget* buildItem();
@@ -40,6 +43,7 @@ class SetupPage : public WizardPage {
       *sensorRate_, *feedbackRate_;
   QLabel* connectionStatus_;
   QVariantMap standSettings_, sensorSettings_;
+  QMap<QString, QVariantMap> defaults_;
 };
 
 }  // namespace rb::ui
