@@ -62,7 +62,7 @@ void TestWizardEndToEnd::wholeWizardOnSimulators() {
   wizard.show();
 
   // 1-3: setup, the field record's spectrum, a short program.
-  QVERIFY(test::passSetup(wizard, kSpeed, kSensorRate_hz));
+  QVERIFY(test::passSetup(wizard, kSpeed, kSensorRate_hz, "inclinometer"));
   QVERIFY(test::passConditions(wizard, kProgram_s, 24));
   const auto& conditions = *wizard.context().conditions;
   // LMG1903: the roll peak near 0.068 Hz (period ~14.7 s, PROVENANCE.txt)
@@ -86,7 +86,7 @@ void TestWizardEndToEnd::wholeWizardOnSimulators() {
   QVERIFY2(errors.messages.isEmpty(), qPrintable(errors.messages.join('\n')));
   const auto& table = wizard.linearityPage()->table();
   QCOMPARE(int(table.points.size()), 6);
-  const auto preset = hw::sensorPreset("inclinometer");
+  const auto preset = hw::sensorPreset("inclinometer");  // chosen in passSetup
   for (const auto& point : table.points) {
     // 4e-3: the sensor's white noise (0.05° per sample) over 8 cycles at 50 Hz gives a gain
     // error of ~1e-3 at ±2° (1 σ), plus its bias random walk and 0.01° quantisation

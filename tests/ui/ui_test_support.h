@@ -1,6 +1,7 @@
 #pragma once
 // Shared by the GUI tests: isolated settings, the demo record, and driving the wizard quickly
 // to a page on the simulators in compressed time.
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -43,9 +44,11 @@ T* child(QWidget* parent, const char* name) {
   return widget;
 }
 
-// Fills setup with the demo on simulators at `speed`×, sensor at `rate_hz`; goes to conditions.
-inline bool passSetup(ui::TestWizard& wizard, double speed, double rate_hz) {
+// Fills setup with the demo on simulators at `speed`×, sensor at `rate_hz` (and the simulated
+// sensor `preset`, if given); goes to conditions.
+inline bool passSetup(ui::TestWizard& wizard, double speed, double rate_hz, const char* preset = nullptr) {
   wizard.prefillDemo(demoRecordPath());
+  if (preset) child<QComboBox>(wizard.setupPage(), "sensorPreset")->setCurrentText(QString::fromLatin1(preset));
   child<QDoubleSpinBox>(wizard.setupPage(), "speed")->setValue(speed);
   child<QDoubleSpinBox>(wizard.setupPage(), "sensorRate")->setValue(rate_hz);
   wizard.next();

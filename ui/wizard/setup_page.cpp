@@ -179,7 +179,9 @@ void SetupPage::prefillDemo() {
   customer_->setText(tr("Demo customer"));
   standPort_->setCurrentText("sim");
   sensorPort_->setCurrentText("sim");
-  sensorPreset_->setCurrentText("inclinometer");
+  // The same test as `rollbench-cli demo`: the paper-like inclinometer, 20 x real time.
+  sensorPreset_->setCurrentText("paper-inclinometer");
+  speed_->setValue(20);
 }
 
 void SetupPage::collect() {
