@@ -21,7 +21,7 @@ void writeColumns(const QString& path, const QStringList& header,
     throw CliError(path.toStdString() + ": cannot write (" + file.errorString().toStdString() +
                    ")");
   QTextStream out(&file);
-  out.setRealNumberPrecision(10);
+  out.setRealNumberPrecision(12);
   out << header.join(',') << '\n';
   const std::size_t rows = columns.empty() ? 0 : columns.front().size();
   for (std::size_t i = 0; i < rows; ++i) {

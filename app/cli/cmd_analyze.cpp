@@ -1,10 +1,9 @@
 // rollbench-cli analyze: the dynamic error of a device record against a reference record.
-#include <QFile>
 #include <QJsonArray>
-#include <QTextStream>
 #include <cmath>
 #include <cstdio>
 
+#include "cli_records.h"
 #include "command_line.h"
 #include "commands.h"
 #include "dsp/record_analysis.h"
@@ -36,13 +35,6 @@ void declareOptions(CommandLine& cl) {
   cl.addFlag("json", "print one JSON object");
   cl.addFlag("detail", "with --json: also the Welch PSD, transfer function and R_e");
   cl.addValue("psd-out", "FILE.csv", "write the error PSD as CSV");
-}
-
-io::AngleRecord load(const CommandLine& cl, const QString& fileOption, const QString& columnOption) {
-  io::CsvOptions csv;
-  csv.timeColumn = cl.value("time-column").toStdString();
-  csv.valueColumn = (cl.isSet(columnOption) ? cl.value(columnOption) : cl.value("column")).toStdString();
-  return io::readAngleRecord(cl.required(fileOption).toStdString(), csv);
 }
 
 dsp::AnalysisOptions analysisOptions(const CommandLine& cl) {
@@ -80,19 +72,6 @@ QJsonArray gapsJson(const std::vector<dsp::Gap>& gaps) {
                          {"sample", static_cast<qint64>(g.index)},
                          {"length_s", g.length_s}});
   return a;
-}
-
-void writePsd(const QString& path, const dsp::Spectrum& psd) {
-  QFile file(path);
-  if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text))
-    throw CliError(path.toStdString() + ": cannot write (" + file.errorString().toStdString() + ")");
-  QTextStream out(&file);
-  out.setRealNumberPrecision(12);
-  out << "frequency_hz,density_deg2_per_hz\n";
-  for (std::size_t j = 0; j < psd.density.size(); ++j) out << psd.frequency_hz[j] << ',' << psd.density[j] << '\n';
-  out.flush();
-  if (file.error() != QFileDevice::NoError)
-    throw CliError(path.toStdString() + ": write failed (" + file.errorString().toStdString() + ")");
 }
 
 void printSummary(const dsp::RecordAnalysis& a, const dsp::AnalysisOptions& o,
@@ -140,15 +119,17 @@ int runAnalyze(const QStringList& args) {
   cl.required("reference");
   cl.required("device");
   const dsp::AnalysisOptions options = analysisOptions(cl);
-  const auto ref = load(cl, "reference", "reference-column");
-  const auto dev = load(cl, "device", "device-column");
+  const auto ref = loadRecord(cl, "reference", "reference-column");
+  const auto dev = loadRecord(cl, "device", "device-column");
   if (ref.isoTime != dev.isoTime)
     throw CliError("cannot align " + ref.source + " and " + dev.source +
                    ": one has ISO-8601 timestamps, the other seconds; name a common --time-column");
   dsp::AlignOptions align;
   align.rateHz = cl.number("rate");
   const auto analysis = analyzeNamingFiles(ref, dev, align, options);
-  if (cl.isSet("psd-out")) writePsd(cl.value("psd-out"), analysis.result.psd);
+  if (cl.isSet("psd-out"))
+    writeColumns(cl.value("psd-out"), {"frequency_hz", "density_deg2_per_hz"},
+                 {analysis.result.psd.frequency_hz, analysis.result.psd.density});
   if (cl.isSet("json")) {
     QJsonObject o = json::analysisToJson(analysis.result, cl.isSet("detail"));
     o["reference"] = recordJson(ref);
