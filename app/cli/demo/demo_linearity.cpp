@@ -18,18 +18,6 @@ dsp::TimedSeries window(const std::vector<double>& t, const std::vector<double>&
   return s;
 }
 
-template <typename Sample, typename Angle>
-std::pair<std::vector<double>, std::vector<double>> columns(const std::vector<Sample>& samples, Angle angle) {
-  std::vector<double> t, v;
-  t.reserve(samples.size());
-  v.reserve(samples.size());
-  for (const auto& s : samples) {
-    t.push_back(s.t_s);
-    v.push_back(angle(s));
-  }
-  return {t, v};
-}
-
 }  // namespace
 
 program::StandProgram linearityProgram(double period_s, double amplitude_deg,
@@ -42,8 +30,8 @@ program::LinearityPoint fitLinearityRun(const RecordedRun& run, const program::S
   // Whole cycles of the steady part: after the ramp in and one settling cycle, before the ramp out.
   const double from = run.header.runStart_s + program.ramp_s + period_s;
   const double to = run.header.runStart_s + program.duration_s - program.ramp_s;
-  const auto [rt, rv] = columns(run.reference, [](const hw::FeedbackSample& s) { return s.angle_deg; });
-  const auto [dt, dv] = columns(run.device, [](const hw::SensorSample& s) { return s.roll_deg; });
+  const auto [rt, rv] = referenceColumns(run);
+  const auto [dt, dv] = deviceColumns(run);
   const auto aligned = dsp::alignRecords(window(rt, rv, from, to), window(dt, dv, from, to));
   return program::measureLinearity(aligned.reference, aligned.device, period_s, amplitude_deg, {},
                                    tolerance);

@@ -3,6 +3,7 @@
 // serial drivers on the emulator's pseudo-terminals, recorded by the Recorder into memory.
 #include <QString>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "recorder/record_sink.h"
@@ -43,6 +44,29 @@ class MemorySink : public hw::RecordSink {
  private:
   std::shared_ptr<RecordedRun> run_;
 };
+
+// A recorded stream as columns: times (shifted by `offset_s`) and the angle `angle(sample)` picks.
+template <typename Sample, typename Angle>
+std::pair<std::vector<double>, std::vector<double>> sampleColumns(const std::vector<Sample>& samples,
+                                                                  Angle angle, double offset_s = 0.0) {
+  std::vector<double> t, v;
+  t.reserve(samples.size());
+  v.reserve(samples.size());
+  for (const auto& s : samples) {
+    t.push_back(offset_s + s.t_s);
+    v.push_back(angle(s));
+  }
+  return {std::move(t), std::move(v)};
+}
+
+using Columns = std::pair<std::vector<double>, std::vector<double>>;
+// The stand's feedback angle (the reference) and the sensor's roll (the device) of a run.
+inline Columns referenceColumns(const RecordedRun& run, double offset_s = 0.0) {
+  return sampleColumns(run.reference, [](const hw::FeedbackSample& s) { return s.angle_deg; }, offset_s);
+}
+inline Columns deviceColumns(const RecordedRun& run, double offset_s = 0.0) {
+  return sampleColumns(run.device, [](const hw::SensorSample& s) { return s.roll_deg; }, offset_s);
+}
 
 // Blocks (running an event loop) until the run ends; throws rb::Error if it does not complete.
 RecordedRun recordOnEmulator(const hw::DeviceEmulator& emulator, const program::StandProgram& program,

@@ -26,21 +26,12 @@ AppendedRun appendRun(session::SessionWriter& w, const StreamIds& ids, const Rec
                  const program::StandProgram& program) {
   const double runStart = offset + run.header.runStart_s;
   const auto id = w.beginRun(kind, name, json::programToJson(program), runStart);
-  std::vector<double> t, v;
-  for (const auto& s : run.reference) {
-    t.push_back(offset + s.t_s);
-    v.push_back(s.angle_deg);
-  }
-  w.append(ids.stand, t, v);
-  double end = t.empty() ? runStart : t.back();
-  t.clear();
-  v.clear();
-  for (const auto& s : run.device) {
-    t.push_back(offset + s.t_s);
-    v.push_back(s.roll_deg);
-  }
-  w.append(ids.sensor, t, v);
-  if (!t.empty()) end = std::max(end, t.back());
+  const auto [rt, rv] = referenceColumns(run, offset);
+  const auto [dt, dv] = deviceColumns(run, offset);
+  w.append(ids.stand, rt, rv);
+  w.append(ids.sensor, dt, dv);
+  double end = rt.empty() ? runStart : rt.back();
+  if (!dt.empty()) end = std::max(end, dt.back());
   w.endRun(id, session::RunStatus::Completed, std::min(end, runStart + program.duration_s));
   return {id, end};
 }
