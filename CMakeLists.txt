@@ -36,8 +36,9 @@ if(ROLLBENCH_BUILD_TESTS)
   enable_testing()
 endif()
 
-# Shared data measured by others (read-only); tests and the main job use it.
-set(ROLLBENCH_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Folder of real reference data")
+# Real data measured by others, copied into the repository with its provenance and licences
+# (tests/data/README.md); the tests and benchmarks read it from here, never from outside.
+set(ROLLBENCH_TEST_DATA "${CMAKE_SOURCE_DIR}/tests/data")
 
 add_subdirectory(core)
 add_subdirectory(hardware)

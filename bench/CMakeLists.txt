@@ -6,7 +6,7 @@ function(rollbench_add_bench name)
   cmake_parse_arguments(B "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(bench_${name} ${B_SOURCES})
   target_link_libraries(bench_${name} PRIVATE ${B_LIBS} benchmark::benchmark)
-  target_compile_definitions(bench_${name} PRIVATE ROLLBENCH_SHARED_DATA="${ROLLBENCH_SHARED_DATA}")
+  target_compile_definitions(bench_${name} PRIVATE ROLLBENCH_TEST_DATA="${ROLLBENCH_TEST_DATA}")
   rollbench_apply_warnings(bench_${name})
 endfunction()
 

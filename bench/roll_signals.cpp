@@ -20,7 +20,7 @@ struct RollComponent {
 };
 
 // Roll spectrum of a mid-size ship: the natural period (~14.7 s, as in the Gould record of
-// ../shared/data) dominates; wave-encounter and slow yaw-coupled components ride on it.
+// tests/data) dominates; wave-encounter and slow yaw-coupled components ride on it.
 constexpr std::array<RollComponent, 5> kRoll = {{{14.7, 10.0, 0.3},
                                                   {9.5, 4.0, 1.9},
                                                   {6.2, 2.0, 4.1},

@@ -8,7 +8,7 @@ function(rollbench_add_test name)
   set_target_properties(tst_${name} PROPERTIES AUTOMOC ON)
   target_include_directories(tst_${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_definitions(tst_${name} PRIVATE
-    ROLLBENCH_SHARED_DATA="${ROLLBENCH_SHARED_DATA}"
+    ROLLBENCH_TEST_DATA="${ROLLBENCH_TEST_DATA}"
     ROLLBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   rollbench_apply_warnings(tst_${name})
   add_test(NAME ${name} COMMAND tst_${name})

@@ -23,7 +23,7 @@ Run cli(const QStringList& args) {
 }
 
 QString seapath(const char* unit) {
-  return QString(ROLLBENCH_SHARED_DATA) + "/field/openrvdas_NBP1406_" + unit +
+  return QString(ROLLBENCH_TEST_DATA) + "/field/openrvdas_NBP1406_" + unit +
          "/psxn23_roll_pitch_heading_heave.csv";
 }
 

@@ -14,7 +14,7 @@ using namespace rb::hw;
 
 namespace {
 
-QString data(const char* path) { return QString(ROLLBENCH_SHARED_DATA) + "/" + path; }
+QString data(const char* path) { return QString(ROLLBENCH_TEST_DATA) + "/" + path; }
 
 QByteArray readAll(const QString& path) {
   QFile f(path);

@@ -15,7 +15,7 @@ using namespace rb;
 
 namespace {
 
-const QString kPair = QStringLiteral(ROLLBENCH_SHARED_DATA "/field/openrvdas_NBP1406_seapath");
+const QString kPair = QStringLiteral(ROLLBENCH_TEST_DATA "/field/openrvdas_NBP1406_seapath");
 
 session::ImportedRecord record(const QString& which, const QString& name) {
   const QString path = kPair + which + "/psxn23_roll_pitch_heading_heave.csv";

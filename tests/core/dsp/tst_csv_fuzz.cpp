@@ -17,7 +17,7 @@ using namespace rb;
 
 namespace {
 
-const std::string kField = std::string(ROLLBENCH_SHARED_DATA) + "/field/openrvdas_NBP1406_seapath";
+const std::string kField = std::string(ROLLBENCH_TEST_DATA) + "/field/openrvdas_NBP1406_seapath";
 const std::string kReference = kField + "330/psxn23_roll_pitch_heading_heave.csv";
 const std::string kDevice = kField + "200/psxn23_roll_pitch_heading_heave.csv";
 

@@ -79,7 +79,7 @@ class TestCsvReader : public QObject {
   }
 
   void readsTheRealLoggerCsv() {
-    const std::string path = std::string(ROLLBENCH_SHARED_DATA) +
+    const std::string path = std::string(ROLLBENCH_TEST_DATA) +
                              "/field/openrvdas_LMG1903_seapath/psxn23_roll_pitch_heading_heave.csv";
     const auto r = io::readAngleRecord(path);
     QCOMPARE(r.timeColumn, std::string("utc_iso"));

@@ -11,7 +11,7 @@ using namespace rb;
 namespace {
 
 dsp::TimedSeries load(const char* unit) {
-  const std::string path = std::string(ROLLBENCH_SHARED_DATA) + "/field/openrvdas_NBP1406_" + unit +
+  const std::string path = std::string(ROLLBENCH_TEST_DATA) + "/field/openrvdas_NBP1406_" + unit +
                            "/psxn23_roll_pitch_heading_heave.csv";
   io::CsvOptions o;
   o.valueColumn = "roll_deg";

@@ -16,7 +16,7 @@ inline dsp::Spectrum jonswapRoll() {
 }
 
 inline QString lmg1903Path() {
-  return QStringLiteral(ROLLBENCH_SHARED_DATA
+  return QStringLiteral(ROLLBENCH_TEST_DATA
                         "/field/openrvdas_LMG1903_seapath/psxn23_roll_pitch_heading_heave.csv");
 }
 

@@ -157,7 +157,7 @@ void SessionStoreTest::comparesSerialNumbers() {
 }
 
 void SessionStoreTest::importsRealSeapathPair() {
-  const QString base = QStringLiteral(ROLLBENCH_SHARED_DATA "/field/openrvdas_NBP1406_seapath");
+  const QString base = QStringLiteral(ROLLBENCH_TEST_DATA "/field/openrvdas_NBP1406_seapath");
   rb::io::CsvOptions csv;
   csv.valueColumn = "roll_deg";
   csv.timeColumn = "utc_iso";
