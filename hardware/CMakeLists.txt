@@ -22,6 +22,9 @@ add_library(rollbench_hardware STATIC
   recorder/journal_sink.cpp
   recorder/recorder.cpp
   recorder/session_sink.cpp
+  recorder/session_store.cpp
+  recorder/session_store_worker.cpp
+  recorder/test_lifecycle.cpp
   recorder/recorder_health.cpp
   recorder/recorder_worker.cpp
   sim/motion_history.cpp
@@ -33,6 +36,7 @@ add_library(rollbench_hardware STATIC
   # headers with Q_OBJECT and no .cpp of their own, for AUTOMOC
   drivers/angle_sensor.h
   recorder/recorder_worker.h
+  recorder/session_store_worker.h
 )
 target_include_directories(rollbench_hardware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rollbench_hardware PUBLIC rollbench_session rollbench_program rollbench_json rollbench_io rollbench_dsp

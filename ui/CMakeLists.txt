@@ -16,8 +16,6 @@ add_library(rollbench_ui STATIC
   wizard/wizard_page.cpp
   wizard/run_controller.cpp
   wizard/connection_check.cpp
-  wizard/session_store_worker.cpp
-  wizard/session_store.cpp
   wizard/setup_page.cpp
   wizard/setup_page_devices.cpp
   wizard/conditions_page.cpp

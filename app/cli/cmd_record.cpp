@@ -1,6 +1,7 @@
 // rollbench-cli record: a test end to end -- the stand runs its program, the sensor streams, both
 // are recorded into a session (.rbsession) or a journal (.rbj).
 #include <QCoreApplication>
+#include <QEventLoop>
 #include <QFileInfo>
 #include <cstdio>
 
@@ -11,7 +12,7 @@
 #include "json/program_json.h"
 #include "recorder/journal_sink.h"
 #include "recorder/recorder.h"
-#include "recorder/session_sink.h"
+#include "recorder/test_lifecycle.h"
 
 namespace rb::cli {
 namespace {
@@ -34,10 +35,30 @@ void declareOptions(CommandLine& cl) {
   cl.addFlag("json", "print the result as JSON");
 }
 
-std::unique_ptr<hw::RecordSink> makeSink(const QString& path) {
+// A journal (.rbj) is its own sink; a session is created by the test's owner, on its thread.
+std::unique_ptr<hw::RecordSink> openOutput(hw::TestLifecycle& test, const QString& path) {
   if (QFileInfo::exists(path)) throw CliError(path.toStdString() + ": exists; a recording never overwrites");
   if (path.endsWith(".rbj")) return std::make_unique<hw::JournalSink>(path);
-  return std::make_unique<hw::SessionSink>(path);
+  QEventLoop loop;
+  QString failure;
+  QObject::connect(&test.session(), &hw::SessionStore::created, &loop, &QEventLoop::quit);
+  QObject::connect(&test.session(), &hw::SessionStore::failed, &loop, [&](const QString& why) {
+    failure = why;
+    loop.quit();
+  });
+  test.session().create(path, {});
+  loop.exec();
+  if (!failure.isEmpty()) throw CliError(path.toStdString() + ": " + failure.toStdString());
+  return nullptr;
+}
+
+// Seals the session (on the store's thread) and waits for it.
+void closeOutput(hw::TestLifecycle& test) {
+  if (!test.session().isOpen()) return;
+  QEventLoop loop;
+  QObject::connect(&test.session(), &hw::SessionStore::closed, &loop, &QEventLoop::quit);
+  test.session().close();
+  loop.exec();
 }
 
 void printProgress(const hw::RecorderProgress& p) {
@@ -75,23 +96,33 @@ int runRecord(const QStringList& args) {
   else standSettings["baud"] = baud;
   if (sensorAt == "sim") sensorSettings["speed"] = config.speed, sensorSettings["preset"] = cl.isSet("preset") ? cl.value("preset") : "inclinometer";
   else sensorSettings["baud"] = baud, sensorSettings["rate"] = sensorSettings["rate"].toDouble() * config.speed;
-  auto stand = hw::makeStand(standAt, standSettings);
-  auto sensor = hw::makeSensor(sensorAt, format, sensorSettings);
-  hw::attachSimSensor(*sensor, *stand);
-  hw::Recorder recorder(std::move(stand), std::move(sensor), makeSink(cl.required("out")));
+  hw::TestLifecycle test;
+  hw::RunRequest run;
+  run.name = "dynamic";
+  run.config = config;
+  run.stand = hw::makeStand(standAt, standSettings);
+  run.sensor = hw::makeSensor(sensorAt, format, sensorSettings);
+  hw::attachSimSensor(*run.sensor, *run.stand);
+  run.sink = openOutput(test, cl.required("out"));
+  const bool journal = run.sink != nullptr;
   hw::RecorderResult result;
-  QObject::connect(&recorder, &hw::Recorder::progress, [&, last = 0.0](const hw::RecorderProgress& p) mutable {
+  QObject::connect(&test, &hw::TestLifecycle::progress, [&, last = 0.0](const hw::RecorderProgress& p) mutable {
     if (p.runTime_s - last >= 1.0 || p.phase == "done") printProgress(p), last = p.runTime_s;
   });
-  QObject::connect(&recorder, &hw::Recorder::healthEvent, [](const hw::RunEvent& e) {
+  QObject::connect(&test, &hw::TestLifecycle::healthEvent, [](const hw::RunEvent& e) {
     if (e.kind != "open") std::fprintf(stderr, "\n%8.3f s  %s: %s\n", e.t_s, qPrintable(e.kind), qPrintable(e.text));
   });
-  QObject::connect(&recorder, &hw::Recorder::finished, [&](const hw::RecorderResult& r) {
+  QEventLoop loop;
+  QObject::connect(&test, &hw::TestLifecycle::runFinished, &loop, [&](const hw::RecorderResult& r) {
     result = r;
-    QCoreApplication::quit();
+    loop.quit();
   });
-  recorder.start(config);
-  QCoreApplication::exec();
+  QString refused;
+  if (!test.startRun(std::move(run), &refused)) throw CliError(refused.toStdString());
+  loop.exec();
+  closeOutput(test);
+  // The session was made before the devices opened: when nothing reached it, it is not a record.
+  if (!journal && !test.lastRun().runId) QFile::remove(cl.required("out"));
   std::fprintf(stderr, "\n");
   if (cl.isSet("json")) printJson(resultJson(result));
   else std::printf("%s: %s%s\n", qPrintable(hw::runOutcomeName(result.outcome)), qPrintable(result.location),

@@ -1,5 +1,7 @@
-// rollbench: the GUI's composition root. Creates the settings, the translation and the main
-// window, connects them, and shuts them down in order; everything else lives in ui/.
+// rollbench: the GUI's composition root. Creates the settings, the translation, the owner of
+// the test's devices, threads and session (hw::TestLifecycle) and the main window, connects
+// them, and shuts them down in order (the window, then the test: a live run stopped and its
+// thread joined, the session sealed and its thread joined); everything else lives in ui/.
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QElapsedTimer>
@@ -12,6 +14,7 @@
 #include "common/app_settings.h"
 #include "common/language.h"
 #include "main/main_window.h"
+#include "recorder/test_lifecycle.h"
 #include "version/version.h"
 #include "wizard/test_wizard.h"
 
@@ -54,20 +57,23 @@ class Gui {
     translation_.install(rb::ui::resolveLanguage(settings_.language()));
     build();
   }
-  ~Gui() { window_.reset(); }  // the window (and any wizard) before the translation
+  ~Gui() { window_.reset(); }  // the window (and any wizard) before the test and the translation
   rb::ui::MainWindow& window() { return *window_; }
 
  private:
   void build() {
-    window_ = std::make_unique<rb::ui::MainWindow>(settings_);
+    window_ = std::make_unique<rb::ui::MainWindow>(settings_, test_);
     window_->setDemo(demoRecord(), demo_);
-    // A new language rebuilds the window, so every string is translated again.
+    // A new language rebuilds the window, so every string is translated again; an open wizard
+    // (and its test) moves to the new window with its state.
     QObject::connect(window_.get(), &rb::ui::MainWindow::languageChangeRequested, window_.get(),
                      [this](const QString& code) {
                        QTimer::singleShot(0, [this, code] {
+                         rb::ui::TestWizard* wizard = window_->takeWizard();
                          window_.reset();
                          translation_.install(code);
                          build();
+                         window_->adoptWizard(wizard);
                        });
                      }, Qt::QueuedConnection);
     window_->show();
@@ -77,6 +83,7 @@ class Gui {
 
   rb::ui::AppSettings settings_;
   rb::ui::Translation translation_;
+  rb::hw::TestLifecycle test_;
   std::unique_ptr<rb::ui::MainWindow> window_;
   bool demo_, openDemo_;
 };

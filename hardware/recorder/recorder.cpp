@@ -55,7 +55,15 @@ bool Recorder::isRunning() const { return running_; }
 void Recorder::start(const RecorderConfig& config) {
   running_ = true;
   RecorderWorker* worker = worker_;
-  QMetaObject::invokeMethod(worker, [worker, config] { worker->start(config); }, Qt::QueuedConnection);
+  // A driver that throws while opening (a bad setting) fails the run with the reason; an
+  // exception must not reach the event loop, which would end the process.
+  QMetaObject::invokeMethod(worker, [worker, config] {
+    try {
+      worker->start(config);
+    } catch (const std::exception& e) {
+      worker->abort(QString::fromUtf8(e.what()));
+    }
+  }, Qt::QueuedConnection);
 }
 
 void Recorder::abort(const QString& reason) {

@@ -1,55 +1,58 @@
 #include "recorder/session_sink.h"
 
-#include "json/program_json.h"
-#include "session/session_writer.h"
+#include <QMetaObject>
+
+#include "recorder/session_store_worker.h"
 
 namespace rb::hw {
 
-SessionSink::SessionSink(QString path, session::SessionMetadata metadata)
-    : path_(std::move(path)), metadata_(std::move(metadata)) {}
+namespace {
 
-SessionSink::~SessionSink() {
-  if (writer_) writer_->close();
+// A stream's samples as time and value columns.
+template <typename Sample, typename Value>
+std::pair<std::vector<double>, std::vector<double>> columns(const std::vector<Sample>& samples,
+                                                            Value value) {
+  std::vector<double> t, v;
+  t.reserve(samples.size());
+  v.reserve(samples.size());
+  for (const auto& s : samples) t.push_back(s.t_s), v.push_back(value(s));
+  return {std::move(t), std::move(v)};
 }
 
-void SessionSink::begin(const RunHeader& h) {
-  if (metadata_.stand.model.isEmpty()) metadata_.stand.model = h.standIdentity.vendor + " " + h.standIdentity.model;
-  if (metadata_.stand.serial.isEmpty()) metadata_.stand.serial = h.standIdentity.serial;
-  writer_ = session::SessionWriter::create(path_, metadata_);
-  using session::StreamRole;
-  stand_ = writer_->addStream({"stand", StreamRole::Reference, "deg", h.standDescription, h.feedbackRate_hz});
-  sensor_ = writer_->addStream({"sensor", StreamRole::Device, "deg", h.sensorDescription, h.sensorRate_hz});
-  QJsonObject program = json::programToJson(h.program);
-  run_ = writer_->beginRun(session::RunKind::Dynamic, "dynamic", program, h.runStart_s);
-  writer_->audit("record", QString("stand %1; sensor %2; speed %3").arg(h.standDescription, h.sensorDescription).arg(h.speed));
+}  // namespace
+
+SessionSink::SessionSink(SessionStoreWorker* store, session::RunKind kind, QString runName,
+                         QString path)
+    : store_(store), kind_(kind), name_(std::move(runName)), path_(std::move(path)) {}
+
+template <typename F>
+void SessionSink::post(F f) {
+  QMetaObject::invokeMethod(store_, std::move(f), Qt::QueuedConnection);
+}
+
+void SessionSink::begin(const RunHeader& header) {
+  post([w = store_, k = kind_, n = name_, header] { w->beginRun(k, n, header); });
 }
 
 void SessionSink::appendReference(const std::vector<FeedbackSample>& samples) {
-  std::vector<double> t, v;
-  for (const auto& s : samples) t.push_back(s.t_s), v.push_back(s.angle_deg);
-  if (!t.empty()) last_s_ = std::max(last_s_, t.back());
-  writer_->append(stand_, t, v);
+  auto [t, v] = columns(samples, [](const FeedbackSample& s) { return s.angle_deg; });
+  post([w = store_, t = std::move(t), v = std::move(v)] { w->appendReference(t, v); });
 }
 
 void SessionSink::appendDevice(const std::vector<SensorSample>& samples) {
-  std::vector<double> t, v;
-  for (const auto& s : samples) t.push_back(s.t_s), v.push_back(s.roll_deg);
-  if (!t.empty()) last_s_ = std::max(last_s_, t.back());
-  writer_->append(sensor_, t, v);
+  auto [t, v] = columns(samples, [](const SensorSample& s) { return s.roll_deg; });
+  post([w = store_, t = std::move(t), v = std::move(v)] { w->appendDevice(t, v); });
 }
 
-void SessionSink::appendEvent(const RunEvent& e) {
-  writer_->audit("event", QString("%1 s %2: %3").arg(e.t_s, 0, 'f', 3).arg(e.kind, e.text));
+void SessionSink::appendEvent(const RunEvent& event) {
+  const QString detail = QString("t = %1 s: %2").arg(event.t_s, 0, 'f', 3).arg(event.text);
+  post([w = store_, k = event.kind, detail] { w->note(k, detail); });
 }
-
-void SessionSink::checkpoint() { writer_->poll(); }
 
 void SessionSink::finish(RunOutcome outcome, const QString& reason) {
-  const auto status = outcome == RunOutcome::Completed     ? session::RunStatus::Completed
-                      : outcome == RunOutcome::Interrupted ? session::RunStatus::Interrupted
-                                                           : session::RunStatus::Failed;
-  writer_->endRun(run_, status, last_s_, reason);
-  writer_->close();
+  QMetaObject::invokeMethod(
+      store_, [w = store_, outcome, reason] { w->endRun(outcome, reason); },
+      Qt::BlockingQueuedConnection);
 }
 
 }  // namespace rb::hw

@@ -1,38 +1,36 @@
 #pragma once
-// A recording straight into a .rbsession (core/session): the streams "stand" (reference = the
-// stand's feedback angle) and "sensor" (device = the sensor's roll), one dynamic run carrying
-// its program, events in the audit trail, and the run's end status (an interrupted run is
-// marked interrupted). The writer is created in begin(), on the recorder's thread, as SQLite
-// requires; the session is sealed in finish().
-#include <memory>
-
+// The one sink of a recording into a session (used by the CLI's record, the demo and the GUI):
+// a Recorder run written into a SessionStore, whose SessionWriter lives on the store's own
+// thread. The samples are turned into columns here, on the recorder's thread, and queued to the
+// store (the recorder never waits on the disk); finish() waits until the run is ended in the
+// file, so the run is closed before the recorder reports its end. The streams are "stand"
+// (reference = the stand's feedback angle) and "sensor" (device = the sensor's roll); events go
+// to the audit trail; an interrupted run is marked interrupted with its reason.
 #include "recorder/record_sink.h"
 #include "session/session_types.h"
 
-namespace rb::session {
-class SessionWriter;
-}
-
 namespace rb::hw {
+
+class SessionStoreWorker;
 
 class SessionSink : public RecordSink {
  public:
-  explicit SessionSink(QString path, session::SessionMetadata metadata = {});
-  ~SessionSink() override;
+  // Made by SessionStore::makeSink.
+  SessionSink(SessionStoreWorker* store, session::RunKind kind, QString runName, QString path);
   void begin(const RunHeader& header) override;
   void appendReference(const std::vector<FeedbackSample>& samples) override;
   void appendDevice(const std::vector<SensorSample>& samples) override;
   void appendEvent(const RunEvent& event) override;
-  void checkpoint() override;
+  void checkpoint() override {}  // the writer commits on its own timer, at most 50 ms apart
   void finish(RunOutcome outcome, const QString& reason) override;
   QString location() const override { return path_; }
 
  private:
-  QString path_;
-  session::SessionMetadata metadata_;
-  std::unique_ptr<session::SessionWriter> writer_;
-  qint64 stand_ = 0, sensor_ = 0, run_ = 0;
-  double last_s_ = 0.0;
+  template <typename F>
+  void post(F f);
+  SessionStoreWorker* store_;
+  session::RunKind kind_;
+  QString name_, path_;
 };
 
 }  // namespace rb::hw

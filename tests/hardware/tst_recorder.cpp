@@ -9,7 +9,7 @@
 #include "pty_support.h"
 #include "recorder/journal_sink.h"
 #include "recorder/recorder.h"
-#include "recorder/session_sink.h"
+#include "recorder/test_lifecycle.h"
 #include "session/session_reader.h"
 
 using namespace rb::hw;
@@ -108,14 +108,25 @@ void TestRecorder::abortedRunIsAnInterruptedSession() {
   auto sensor = makeSensor("sim", "psxn23", {{"speed", 10}, {"rate", 100}});
   attachSimSensor(*sensor, *stand);
   {
-    Recorder recorder(std::move(stand), std::move(sensor), std::make_unique<SessionSink>(path));
-    QSignalSpy finished(&recorder, &Recorder::finished);
-    connect(&recorder, &Recorder::progress, &recorder, [&](const RecorderProgress& p) {
-      if (p.runTime_s > 3.0 && p.phase == "running") recorder.abort("operator stop");
+    TestLifecycle test;
+    QSignalSpy created(&test.session(), &SessionStore::created);
+    test.session().create(path, {});
+    QVERIFY(created.wait(5000));
+    QSignalSpy finished(&test, &TestLifecycle::runFinished);
+    connect(&test, &TestLifecycle::progress, &test, [&](const RecorderProgress& p) {
+      if (p.runTime_s > 3.0 && p.phase == "running") test.stopRun("operator stop");
     });
-    recorder.start(config);
+    RunRequest run;
+    run.config = config;
+    run.stand = std::move(stand);
+    run.sensor = std::move(sensor);
+    QVERIFY(test.startRun(std::move(run)));
     QVERIFY(finished.wait(20000));
     QCOMPARE(int(finished.first().first().value<RecorderResult>().outcome), int(RunOutcome::Interrupted));
+    QVERIFY(test.lastRun().runId.has_value());
+    QSignalSpy closed(&test.session(), &SessionStore::closed);
+    test.session().close();
+    QVERIFY(closed.wait(5000));
   }
   rb::session::SessionReader reader(path);
   const auto run = reader.lastRun(rb::session::RunKind::Dynamic);

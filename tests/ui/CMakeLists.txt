@@ -6,6 +6,8 @@ rollbench_add_test(ui_recording_abort SOURCES tst_recording_abort.cpp ui_test_su
   LIBS rollbench_ui TIMEOUT 600)
 rollbench_add_test(ui_session_browser SOURCES tst_session_browser.cpp ui_test_support.h
   LIBS rollbench_ui)
+rollbench_add_test(ui_test_lifecycle SOURCES tst_test_lifecycle.cpp ui_test_support.h
+  LIBS rollbench_ui TIMEOUT 600)
 rollbench_add_test(wizard_end_to_end SOURCES tst_wizard_end_to_end.cpp ui_test_support.h
   LIBS rollbench_ui TIMEOUT 900)
 

@@ -24,7 +24,8 @@ void TestRecordingAbort::initTestCase() {
 }
 
 void TestRecordingAbort::abortKeepsTheSessionInterrupted() {
-  ui::TestWizard wizard({}, dir_.filePath("sessions"));
+  hw::TestLifecycle test;
+  ui::TestWizard wizard(test, {}, dir_.filePath("sessions"));
   test::ErrorLog errors;
   wizard.setErrorHandler(errors.handler());
   wizard.show();
@@ -46,6 +47,10 @@ void TestRecordingAbort::abortKeepsTheSessionInterrupted() {
   QVERIFY(wizard.context().recordingInterrupted);
   QVERIFY(page->isComplete());  // the interrupted record can still be analysed
   QVERIFY2(errors.messages.isEmpty(), qPrintable(errors.messages.join('\n')));
+  // Cancel (no run live: no question) seals the session on the store's thread.
+  QSignalSpy closed(&test.session(), &hw::SessionStore::closed);
+  wizard.reject();
+  QVERIFY(closed.wait(10000));
 
   session::SessionReader reader(wizard.context().sessionPath);
   QVERIFY(reader.closedCleanly());

@@ -56,7 +56,8 @@ void TestWizardEndToEnd::wholeWizardOnSimulators() {
   lab.address = "1 Test Street";
   lab.authorisingPersons = {"I. Ivanov"};
   lab.nssDirectory = dir_.filePath("nss");
-  ui::TestWizard wizard(lab, dir_.filePath("sessions"));
+  hw::TestLifecycle test;
+  ui::TestWizard wizard(test, lab, dir_.filePath("sessions"));
   test::ErrorLog errors;
   wizard.setErrorHandler(errors.handler());
   wizard.show();
@@ -104,8 +105,8 @@ void TestWizardEndToEnd::wholeWizardOnSimulators() {
   QTRY_VERIFY_WITH_TIMEOUT(wizard.recordingPage()->finished(), 300000);
   QVERIFY(!wizard.context().recordingInterrupted);
   QVERIFY(wizard.recordingPage()->liveAnalyses() >= 1);
-  wizard.next();
-  QCOMPARE(wizard.currentId(), int(ui::TestWizard::Results));
+  wizard.next();  // seals the session on the store's thread, then moves on
+  QTRY_COMPARE(wizard.currentId(), int(ui::TestWizard::Results));
 
   // 6: the σ shown is the core's result for the same session.
   QTRY_VERIFY_WITH_TIMEOUT(wizard.resultsPage()->isComplete(), 120000);

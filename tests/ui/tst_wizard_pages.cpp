@@ -46,7 +46,8 @@ void TestWizardPages::setupNamesEachMissingField_data() {
 void TestWizardPages::setupNamesEachMissingField() {
   QFETCH(QString, field);
   QFETCH(QString, named);
-  ui::TestWizard wizard({}, dir_.path());
+  hw::TestLifecycle test;
+  ui::TestWizard wizard(test, {}, dir_.path());
   test::ErrorLog errors;
   wizard.setErrorHandler(errors.handler());
   wizard.setupPage()->prefillDemo();
@@ -59,7 +60,8 @@ void TestWizardPages::setupNamesEachMissingField() {
 }
 
 void TestWizardPages::setupRefusesAnInvertedBand() {
-  ui::TestWizard wizard({}, dir_.path());
+  hw::TestLifecycle test;
+  ui::TestWizard wizard(test, {}, dir_.path());
   test::ErrorLog errors;
   wizard.setErrorHandler(errors.handler());
   wizard.setupPage()->prefillDemo();
@@ -72,7 +74,8 @@ void TestWizardPages::setupRefusesAnInvertedBand() {
 }
 
 void TestWizardPages::setupCreatesTheSession() {
-  ui::TestWizard wizard({}, dir_.filePath("sessions"));
+  hw::TestLifecycle test;
+  ui::TestWizard wizard(test, {}, dir_.filePath("sessions"));
   test::ErrorLog errors;
   wizard.setErrorHandler(errors.handler());
   wizard.show();
@@ -84,7 +87,8 @@ void TestWizardPages::setupCreatesTheSession() {
 }
 
 void TestWizardPages::conditionsNeedASpectrum() {
-  ui::TestWizard wizard({}, dir_.filePath("sessions"));
+  hw::TestLifecycle test;
+  ui::TestWizard wizard(test, {}, dir_.filePath("sessions"));
   test::ErrorLog errors;
   wizard.setErrorHandler(errors.handler());
   wizard.show();
@@ -106,7 +110,8 @@ void TestWizardPages::conditionsNameABadFile() {
   QFETCH(QString, path);
   QFETCH(QString, column);
   QFETCH(QString, named);
-  ui::TestWizard wizard({}, dir_.filePath("sessions"));
+  hw::TestLifecycle test;
+  ui::TestWizard wizard(test, {}, dir_.filePath("sessions"));
   test::ErrorLog errors;
   wizard.setErrorHandler(errors.handler());
   wizard.show();
@@ -136,7 +141,8 @@ void TestWizardPages::linearityGridMustBeNumbers() {
 }
 
 void TestWizardPages::linearityMaySkipStageOne() {
-  ui::TestWizard wizard({}, dir_.filePath("sessions"));
+  hw::TestLifecycle test;
+  ui::TestWizard wizard(test, {}, dir_.filePath("sessions"));
   ui::LinearityPage* page = wizard.linearityPage();
   QVERIFY(!page->isComplete());
   page->setGrid("3, x", "2", 4);
@@ -153,7 +159,8 @@ void TestWizardPages::linearityMaySkipStageOne() {
 }
 
 void TestWizardPages::programAndRecordingNeedTheirWork() {
-  ui::TestWizard wizard({}, dir_.filePath("sessions"));
+  hw::TestLifecycle test;
+  ui::TestWizard wizard(test, {}, dir_.filePath("sessions"));
   QVERIFY(!wizard.programPage()->validatePage());
   QVERIFY(wizard.programPage()->problem().contains("Synthesise"));
   QVERIFY(!wizard.recordingPage()->isComplete());

@@ -69,7 +69,8 @@ long rssKb(const char* key) {
 int measureFrames(double speed) {
   QTemporaryDir tmp;
   test::isolateSettings(tmp);
-  ui::TestWizard wizard({}, tmp.filePath("sessions"));
+  hw::TestLifecycle test;
+  ui::TestWizard wizard(test, {}, tmp.filePath("sessions"));
   wizard.resize(1360, 860);
   wizard.show();
   wizard.setErrorHandler([](const QString& t, const QString& m) {
@@ -162,7 +163,8 @@ int measureRss(const QString& path) {
   QTemporaryDir tmp;
   test::isolateSettings(tmp);
   ui::AppSettings settings;
-  ui::MainWindow window(settings);
+  hw::TestLifecycle test;
+  ui::MainWindow window(settings, test);
   window.show();
   QTest::qWait(300);
   const long shown = rssKb("VmRSS:");

@@ -7,6 +7,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "recorder/test_lifecycle.h"
 #include "wizard/conditions_page.h"
 #include "wizard/linearity_page.h"
 #include "wizard/program_page.h"
@@ -51,8 +52,8 @@ inline bool passSetup(ui::TestWizard& wizard, double speed, double rate_hz, cons
   if (preset) child<QComboBox>(wizard.setupPage(), "sensorPreset")->setCurrentText(QString::fromLatin1(preset));
   child<QDoubleSpinBox>(wizard.setupPage(), "speed")->setValue(speed);
   child<QDoubleSpinBox>(wizard.setupPage(), "sensorRate")->setValue(rate_hz);
-  wizard.next();
-  return wizard.currentId() == ui::TestWizard::Conditions;
+  wizard.next();  // the session file is created on the store's thread, then the wizard moves on
+  return QTest::qWaitFor([&] { return wizard.currentId() == ui::TestWizard::Conditions; }, 10000);
 }
 
 // Computes the field record's spectrum and goes to the program page with a short program.

@@ -32,7 +32,8 @@ void tour(const QString& out, const QString& language, const QTemporaryDir& tmp)
   lab.address = language == "ru" ? "Санкт-Петербург, Кронверкский пр., 49" : "49 Kronverksky Pr., St Petersburg";
   lab.authorisingPersons = {language == "ru" ? "И. И. Иванов" : "I. Ivanov"};
   lab.nssDirectory = tmp.filePath("nss");
-  ui::TestWizard wizard(lab, tmp.filePath("sessions"));
+  hw::TestLifecycle test;
+  ui::TestWizard wizard(test, lab, tmp.filePath("sessions"));
   wizard.resize(1360, 860);
   wizard.show();
   wizard.prefillDemo(test::demoRecordPath());
@@ -88,7 +89,8 @@ int main(int argc, char** argv) {
   ui::AppSettings settings;
   settings.setSessionFolder(tmp.filePath("sessions"));
   settings.addRecentSession(QDir(tmp.filePath("sessions")).entryInfoList({"*.rbsession"}).value(0).absoluteFilePath());
-  ui::MainWindow window(settings);
+  hw::TestLifecycle test;
+  ui::MainWindow window(settings, test);
   window.resize(1360, 860);
   window.show();
   save(window, out, "main-window", language);

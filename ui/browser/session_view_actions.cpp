@@ -10,16 +10,11 @@ void SessionView::reanalyse() {
     emit failed(tr("Re-analyse"), tr("The session has no dynamic run to re-analyse."));
     return;
   }
-  session::DynamicParameters p;
-  {
-    session::SessionReader reader(path_);
-    if (auto stored = reader.latestAnalysis(*dynamicRun_, "dynamic")) {
-      p = session::parametersFromJson(stored->parameters);
-    }
-  }
-  p.analysis.window = static_cast<dsp::LagWindow>(window_->currentData().toInt());
-  p.analysis.maxLag_s.reset();
-  if (maxLag_->value() > 0) p.analysis.maxLag_s = maxLag_->value();
+  // The stored parameters are read with the work, on the pool: a damaged or vanished file is a
+  // reported failure, not an exception in this slot (and no file is read on the GUI thread).
+  const auto window = static_cast<dsp::LagWindow>(window_->currentData().toInt());
+  std::optional<double> maxLag;
+  if (maxLag_->value() > 0) maxLag = maxLag_->value();
   const QString reason = tr("QA re-analysis: %1 window, M %2")
                              .arg(window_->currentText())
                              .arg(maxLag_->value() > 0 ? QString::number(maxLag_->value()) + " s"
@@ -29,7 +24,16 @@ void SessionView::reanalyse() {
   log_->addItem(tr("Re-analysing…"));
   runInBackground(
       this,
-      [path, run, p, reason] {
+      [path, run, window, maxLag, reason] {
+        session::DynamicParameters p;
+        {
+          session::SessionReader reader(path);
+          if (auto stored = reader.latestAnalysis(run, "dynamic")) {
+            p = session::parametersFromJson(stored->parameters);
+          }
+        }
+        p.analysis.window = window;
+        p.analysis.maxLag_s = maxLag;
         return session::reanalyze(path, run, p, QStringLiteral("QA"), reason);
       },
       [this](session::AnalysisRecord record) {

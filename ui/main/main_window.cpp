@@ -9,11 +9,13 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QStatusBar>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include "browser/session_browser.h"
 #include "browser/session_view.h"
 #include "common/language.h"
+#include "recorder/test_lifecycle.h"
 #include "version/version.h"
 #include "wizard/conditions_page.h"
 #include "wizard/setup_page.h"
@@ -25,8 +27,8 @@ namespace {
 enum StackPage { StartPage, BrowserPage, ViewPage };
 }
 
-MainWindow::MainWindow(AppSettings& settings, QWidget* parent)
-    : QMainWindow(parent), settings_(settings) {
+MainWindow::MainWindow(AppSettings& settings, hw::TestLifecycle& test, QWidget* parent)
+    : QMainWindow(parent), settings_(settings), test_(test) {
   setObjectName("mainWindow");
   setWindowTitle(tr("RollBench — dynamic error of navigation sensors"));
   setWindowIcon(QIcon(":/icons/rollbench.svg"));
@@ -105,7 +107,14 @@ void MainWindow::refreshRecent() {
 }
 
 TestWizard* MainWindow::newTest() {
-  auto* wizard = new TestWizard(settings_.lab(), settings_.sessionFolder(), this);
+  if (wizard_) {  // one test at a time
+    wizard_->show();
+    wizard_->raise();
+    wizard_->activateWindow();
+    statusBar()->showMessage(tr("A test is open; finish or cancel it before a new one."), 10000);
+    return wizard_;
+  }
+  auto* wizard = new TestWizard(test_, settings_.lab(), settings_.sessionFolder(), this);
   wizard->setAttribute(Qt::WA_DeleteOnClose);
   wizard->setErrorHandler([wizard](const QString& title, const QString& message) {
     QMessageBox::warning(wizard, title, message);
@@ -117,12 +126,34 @@ TestWizard* MainWindow::newTest() {
   wizard->setupPage()->setDeviceDefaults(devices);
   if (demo_) wizard->prefillDemo(demoRecord_);
   else if (!demoRecord_.isEmpty()) wizard->conditionsPage()->setFieldRecord(demoRecord_);
+  connectWizard(wizard);
+  wizard->show();
+  return wizard;
+}
+
+void MainWindow::connectWizard(TestWizard* wizard) {
+  wizard_ = wizard;
   connect(wizard, &TestWizard::sessionSaved, this, [this](const QString& path) {
     settings_.addRecentSession(path);
     refreshRecent();
   });
-  wizard->show();
+}
+
+TestWizard* MainWindow::takeWizard() {
+  TestWizard* wizard = wizard_;
+  if (!wizard) return nullptr;
+  wizard->hide();
+  wizard->setParent(nullptr);
+  disconnect(wizard, nullptr, this, nullptr);
+  wizard_ = nullptr;
   return wizard;
+}
+
+void MainWindow::adoptWizard(TestWizard* wizard) {
+  if (!wizard) return;
+  wizard->setParent(this, wizard->windowFlags());
+  connectWizard(wizard);
+  wizard->show();
 }
 
 void MainWindow::askOpenSession() {
@@ -149,7 +180,16 @@ void MainWindow::showError(const QString& title, const QString& message) {
   QMessageBox::warning(this, title, message);
 }
 
+// With a run live, asks first, then closes once the stand has stopped under control.
 void MainWindow::closeEvent(QCloseEvent* event) {
+  if (wizard_ && wizard_->runLive()) {
+    event->ignore();
+    if (closingAfterStop_) return;
+    closingAfterStop_ = wizard_->stopRunThen(tr("close RollBench"), [this] {
+      QTimer::singleShot(0, this, &QWidget::close);
+    });
+    return;
+  }
   settings_.setWindowGeometry(saveGeometry());
   QMainWindow::closeEvent(event);
 }

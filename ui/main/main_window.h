@@ -5,10 +5,17 @@
 // of it. Remembers its geometry and state in QSettings.
 #include <QListWidget>
 #include <QMainWindow>
+#include <QPointer>
 #include <QStackedWidget>
 
 #include "common/app_settings.h"
 
+namespace rb::ui {
+
+}  // namespace rb::ui
+namespace rb::hw {
+class TestLifecycle;
+}
 namespace rb::ui {
 
 class SessionBrowser;
@@ -18,7 +25,8 @@ class TestWizard;
 class MainWindow : public QMainWindow {
   Q_OBJECT
  public:
-  explicit MainWindow(AppSettings& settings, QWidget* parent = nullptr);
+  // `test` is the owner of the test's devices, threads and session (one test at a time).
+  MainWindow(AppSettings& settings, hw::TestLifecycle& test, QWidget* parent = nullptr);
   ~MainWindow() override;
 
   // The field record a new test starts from; with `demo`, the whole setup is prefilled too
@@ -27,7 +35,13 @@ class MainWindow : public QMainWindow {
     demoRecord_ = fieldRecord;
     demo_ = demo;
   }
+  // The test wizard; while a test is open, shows it again instead of opening a second one.
   TestWizard* newTest();
+  TestWizard* wizard() const { return wizard_; }
+  // For a language switch: the open wizard leaves this window (keeping its state) and is
+  // adopted by the next one.
+  TestWizard* takeWizard();
+  void adoptWizard(TestWizard* wizard);
   void openSession(const QString& path);
   void showBrowser();
   SessionBrowser* browser() const { return browser_; }
@@ -48,10 +62,14 @@ class MainWindow : public QMainWindow {
   void editLabSettings();
   void editDeviceSettings();
   void chooseLanguage(const QString& code);
+  void connectWizard(TestWizard* wizard);
   void showError(const QString& title, const QString& message);
   void askOpenSession();
 
   AppSettings& settings_;
+  hw::TestLifecycle& test_;
+  QPointer<TestWizard> wizard_;
+  bool closingAfterStop_ = false;
   QStackedWidget* pages_;
   QListWidget* recent_;
   QMenu* recentMenu_ = nullptr;

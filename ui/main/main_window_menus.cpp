@@ -4,6 +4,7 @@
 #include <QMessageBox>
 
 #include "common/language.h"
+#include "wizard/test_wizard.h"
 #include "main/device_settings_dialog.h"
 #include "main/lab_settings_dialog.h"
 #include "main/main_window.h"
@@ -46,10 +47,15 @@ void MainWindow::buildMenus() {
   });
 }
 
+// A live run is stopped first (asked); the open wizard keeps its state across the switch.
 void MainWindow::chooseLanguage(const QString& code) {
   if (code == settings_.language()) return;
-  settings_.setLanguage(code);
-  emit languageChangeRequested(resolveLanguage(code));
+  auto apply = [this, code] {
+    settings_.setLanguage(code);
+    emit languageChangeRequested(resolveLanguage(code));
+  };
+  if (wizard_) wizard_->stopRunThen(tr("switch the language"), apply);
+  else apply();
 }
 
 void MainWindow::editLabSettings() {

@@ -23,8 +23,8 @@ std::vector<double> parseNumberList(const QString& text) {
   return out;
 }
 
-LinearityPage::LinearityPage(TestContext& context, SessionStore& store, QWidget* parent)
-    : WizardPage(context, parent), store_(store) {
+LinearityPage::LinearityPage(TestContext& context, hw::TestLifecycle& test, QWidget* parent)
+    : WizardPage(context, parent), test_(test), controller_(std::make_unique<RunController>(test)) {
   setTitle(tr("Linearity"));
   setSubTitle(tr("Stage 1: harmonic motion over a grid of periods and amplitudes. The gain K "
                  "= |Y|/|X| of each point from a least-squares sine fit; the channel is linear "
@@ -78,6 +78,7 @@ LinearityPage::LinearityPage(TestContext& context, SessionStore& store, QWidget*
   right->addWidget(chart_, 3);
   right->addWidget(live_, 2);
   layOutColumns(left, 2, right, 3);
+  connectController();
 }
 
 void LinearityPage::setGrid(const QString& periods, const QString& amplitudes, int cycles) {
@@ -127,6 +128,7 @@ void LinearityPage::run() {
   showProblem({});
   points_.clear();
   done_ = false;
+  stopRequested_ = false;
   running_ = true;
   run_->setEnabled(false);
   emit completeChanged();

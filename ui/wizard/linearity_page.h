@@ -17,15 +17,19 @@
 #include "recorder/recorder.h"
 #include "wizard/wizard_page.h"
 
+namespace rb::hw {
+class TestLifecycle;
+}
+
 namespace rb::ui {
 
-class SessionStore;
 class RunController;
 
 class LinearityPage : public WizardPage {
   Q_OBJECT
  public:
-  LinearityPage(TestContext& context, SessionStore& store, QWidget* parent = nullptr);
+  LinearityPage(TestContext& context, hw::TestLifecycle& test, QWidget* parent = nullptr);
+  ~LinearityPage() override;
 
   bool isComplete() const override;
   bool validatePage() override;
@@ -33,6 +37,8 @@ class LinearityPage : public WizardPage {
   void setSkipped(bool skipped) { skip_->setChecked(skipped); }
   void run();
   bool running() const { return running_; }
+  // A controlled stop of the live grid point; the remaining points are dropped.
+  void abort(const QString& reason);
   const program::LinearityTable& table() const { return table_; }
 
  private:
@@ -42,10 +48,13 @@ class LinearityPage : public WizardPage {
   bool parseGrid(std::vector<GridPoint>& grid);
   void runNext();
   void onPointFinished(const hw::RecorderResult& result);
+  void onPointFitted(const program::LinearityPoint& point);
+  void stopGrid(const QString& problem);
+  void connectController();
   void finish();
   void showTable();
 
-  SessionStore& store_;
+  hw::TestLifecycle& test_;
   QLineEdit *periods_, *amplitudes_;
   QSpinBox* cycles_;
   QDoubleSpinBox* tolerance_;
@@ -60,7 +69,7 @@ class LinearityPage : public WizardPage {
   std::vector<program::LinearityPoint> points_;
   program::LinearityTable table_;
   std::optional<qint64> lastRun_;
-  bool running_ = false, done_ = false;
+  bool running_ = false, done_ = false, stopRequested_ = false;
 };
 
 // Parses "3, 5, 7, 10" (separated by commas, semicolons or spaces); empty on bad input.

@@ -5,7 +5,8 @@
 #include "json/linearity_json.h"
 #include "wizard/linearity_page.h"
 #include "wizard/run_controller.h"
-#include "wizard/session_store.h"
+#include "common/background.h"
+#include "recorder/test_lifecycle.h"
 
 namespace rb::ui {
 
@@ -21,6 +22,31 @@ program::SineFitOptions fitOptions(double period_s) {
 
 }  // namespace
 
+LinearityPage::~LinearityPage() = default;
+
+void LinearityPage::connectController() {
+  connect(controller_.get(), &RunController::chunks, this,
+          [this](const ChunkPtr& x, const ChunkPtr& y) {
+            live_->append(0, x->time_s, x->value);
+            live_->append(1, y->time_s, y->value);
+          });
+  connect(controller_.get(), &RunController::finished, this, &LinearityPage::onPointFinished);
+}
+
+void LinearityPage::abort(const QString& reason) {
+  if (!running_) return;
+  stopRequested_ = true;
+  controller_->abort(reason);
+}
+
+void LinearityPage::stopGrid(const QString& problem) {
+  if (!problem.isEmpty()) showProblem(problem);
+  pending_.clear();
+  running_ = false;
+  run_->setEnabled(true);
+  emit completeChanged();
+}
+
 void LinearityPage::runNext() {
   if (pending_.empty()) {
     finish();
@@ -30,54 +56,50 @@ void LinearityPage::runNext() {
   const QString name = tr("linearity T = %1 s, A = %2°").arg(point.period_s).arg(point.amplitude_deg);
   summary_->setText(tr("Running %1…").arg(name));
   live_->clearChannels();
-  controller_ = std::make_unique<RunController>();
-  connect(controller_.get(), &RunController::chunks, this,
-          [this](const ChunkPtr& x, const ChunkPtr& y) {
-            live_->append(0, x->time_s, x->value);
-            live_->append(1, y->time_s, y->value);
-          });
-  connect(controller_.get(), &RunController::finished, this, &LinearityPage::onPointFinished);
+  QString refused;
   const bool started = attempt(tr("Linearity"), [&] {
     const auto limits = context_.program ? context_.program->limits : program::StandLimits{};
     const auto p = program::makeHarmonicProgram(point.period_s, point.amplitude_deg,
                                                 static_cast<std::size_t>(cycles_->value()),
                                                 point.period_s, limits);
-    controller_->start(context_.connections, p,
-                       store_.makeSink(session::RunKind::Linearity, name));
+    controller_->start(context_.connections, p, session::RunKind::Linearity, name, &refused);
   });
-  if (!started) {
-    running_ = false;
-    run_->setEnabled(true);
-    emit completeChanged();
-  }
+  if (!started) stopGrid({});
+  else if (!controller_->running()) stopGrid(tr("The linearity run cannot start: %1.").arg(refused));
 }
 
+// The sine fit of a point runs on a pool thread; the next point starts when it is back.
 void LinearityPage::onPointFinished(const hw::RecorderResult& result) {
   const GridPoint point = pending_.front();
-  pending_.erase(pending_.begin());
-  const bool fitted = result.outcome == hw::RunOutcome::Completed &&
-                      attempt(tr("Linearity fit"), [&] {
-                        const auto aligned = dsp::alignRecords(joinChunks(controller_->reference()),
-                                                               joinChunks(controller_->device()));
-                        points_.push_back(program::measureLinearity(
-                            aligned.reference, aligned.device, point.period_s, point.amplitude_deg,
-                            fitOptions(point.period_s), tolerance_->value()));
-                      });
-  if (!fitted) {
-    if (result.outcome != hw::RunOutcome::Completed) {
-      showProblem(tr("The run at T = %1 s, A = %2° did not complete: %3")
-                      .arg(point.period_s)
-                      .arg(point.amplitude_deg)
-                      .arg(result.reason));
-    }
-    pending_.clear();
-    running_ = false;
-    run_->setEnabled(true);
-    emit completeChanged();
+  if (result.outcome != hw::RunOutcome::Completed) {
+    stopGrid(tr("The run at T = %1 s, A = %2° did not complete: %3")
+                 .arg(point.period_s)
+                 .arg(point.amplitude_deg)
+                 .arg(result.reason));
     return;
   }
+  runInBackground(
+      this,
+      [reference = joinChunks(controller_->reference()), device = joinChunks(controller_->device()),
+       point, tolerance = tolerance_->value()] {
+        const auto aligned = dsp::alignRecords(reference, device);
+        return program::measureLinearity(aligned.reference, aligned.device, point.period_s,
+                                         point.amplitude_deg, fitOptions(point.period_s),
+                                         tolerance);
+      },
+      [this](const program::LinearityPoint& fitted) { onPointFitted(fitted); },
+      [this](const QString& error) {
+        stopGrid(error);
+        emit failed(tr("Linearity fit"), error);
+      });
+}
+
+void LinearityPage::onPointFitted(const program::LinearityPoint& fitted) {
+  pending_.erase(pending_.begin());
+  points_.push_back(fitted);
   table_ = program::makeLinearityTable(points_, tolerance_->value());
   showTable();
+  if (stopRequested_) return stopGrid(tr("The linearity grid was stopped."));
   runNext();
 }
 
@@ -86,7 +108,7 @@ void LinearityPage::finish() {
   run_->setEnabled(true);
   context_.linearity = json::linearityTableToJson(table_);
   done_ = attempt(tr("Linearity"), [this] {
-    const auto run = store_.lastRunId();
+    const auto run = controller_->runId();
     if (!run) return;
     session::NewAnalysis analysis;
     analysis.runId = *run;
@@ -94,7 +116,7 @@ void LinearityPage::finish() {
     analysis.reason = tr("stage 1 of the test");
     analysis.parameters = {{"cycles", cycles_->value()}, {"tolerance", tolerance_->value()}};
     analysis.result = context_.linearity;
-    store_.storeAnalysis(analysis);
+    test_.session().storeAnalysis(analysis);  // on the store's thread; a failure is a fault
   });
   summary_->setText(tr("K = %1 ± %2 over %3 points: %4")
                         .arg(table_.gainMean, 0, 'f', 4)

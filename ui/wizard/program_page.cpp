@@ -24,8 +24,9 @@ struct Synthesis {
 
 }  // namespace
 
-ProgramPage::ProgramPage(TestContext& context, SessionStore& store, QWidget* parent)
-    : WizardPage(context, parent), store_(store) {
+ProgramPage::ProgramPage(TestContext& context, hw::TestLifecycle& test, QWidget* parent)
+    : WizardPage(context, parent), trialRun_(std::make_unique<RunController>(test)) {
+  connect(trialRun_.get(), &RunController::finished, this, &ProgramPage::onTrialFinished);
   setTitle(tr("Stand program"));
   setSubTitle(tr("A multisine whose spectrum matches the target in every band, on whole cycles, "
                  "within the stand's limits. Edit the harmonics if needed; a trial run "

@@ -18,15 +18,19 @@
 #include "recorder/recorder.h"
 #include "wizard/wizard_page.h"
 
+namespace rb::hw {
+class TestLifecycle;
+}
+
 namespace rb::ui {
 
-class SessionStore;
 class RunController;
 
 class ProgramPage : public WizardPage {
   Q_OBJECT
  public:
-  ProgramPage(TestContext& context, SessionStore& store, QWidget* parent = nullptr);
+  ProgramPage(TestContext& context, hw::TestLifecycle& test, QWidget* parent = nullptr);
+  ~ProgramPage() override;
 
   void initializePage() override;
   bool isComplete() const override;
@@ -34,6 +38,9 @@ class ProgramPage : public WizardPage {
   void synthesise();
   void startTrial();
   bool busy() const { return busy_; }
+  bool trialRunning() const;
+  // A controlled stop of a live trial run; the equalisation ends there.
+  void abortTrial(const QString& reason);
   void setDuration(double seconds) { duration_->setValue(seconds); }
   void setHarmonics(int count) { harmonics_->setValue(count); }
   program::StandLimits limits() const;
@@ -48,9 +55,9 @@ class ProgramPage : public WizardPage {
   void showChecks(const program::StandProgram& p, const program::Prediction& prediction);
   void runTrialIteration();
   void onTrialFinished(const hw::RecorderResult& result);
+  void onTrialAnalysed(const program::EqualisationStep& step);
   void setBusy(bool busy);
 
-  SessionStore& store_;
   QSpinBox *harmonics_, *seed_;
   QDoubleSpinBox *duration_, *ramp_, *maxAngle_, *maxRate_, *maxAcc_, *minF_, *maxF_;
   QComboBox *phases_, *kind_;
@@ -61,7 +68,7 @@ class ProgramPage : public WizardPage {
   SpectrumPlot* predicted_;
   std::unique_ptr<program::Equaliser> equaliser_;
   std::unique_ptr<RunController> trialRun_;
-  bool busy_ = false, filling_ = false;
+  bool busy_ = false, filling_ = false, stopRequested_ = false;
   bool withinLimits_ = false;
 };
 

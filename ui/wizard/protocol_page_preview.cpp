@@ -1,9 +1,11 @@
 // The protocol page's read-out: the preview pages, the signature's verification, export.
 #include <QFile>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QPixmap>
 
 #include "report/protocol.h"
+#include "common/background.h"
 #include "wizard/protocol_page.h"
 
 namespace rb::ui {
@@ -67,13 +69,34 @@ void ProtocolPage::askExport() {
   if (!path.isEmpty()) exportTo(path);
 }
 
+// On a pool thread: the copy goes to a temporary file beside the target and is renamed into
+// place, so a failed export leaves the target as it was; exporting onto the protocol's own path
+// leaves it alone.
 void ProtocolPage::exportTo(const QString& path) {
-  if (QFile::exists(path)) QFile::remove(path);
-  if (!QFile::copy(context_.protocolPath, path)) {
-    const QString error = tr("The protocol could not be copied to %1.").arg(path);
-    showProblem(error);
-    emit failed(tr("Export protocol"), error);
-  }
+  const QString source = context_.protocolPath;
+  runInBackground(
+      this,
+      [source, path] {
+        const QFileInfo from(source), to(path);
+        if (to.exists() && from.canonicalFilePath() == to.canonicalFilePath()) return true;
+        const QString partial = path + ".part";
+        QFile::remove(partial);
+        if (!QFile::copy(source, partial)) return false;
+        QFile::remove(path);
+        if (QFile::rename(partial, path)) return true;
+        QFile::remove(partial);
+        return false;
+      },
+      [this, path](bool ok) {
+        if (ok) return;
+        const QString error = tr("The protocol could not be copied to %1.").arg(path);
+        showProblem(error);
+        emit failed(tr("Export protocol"), error);
+      },
+      [this](const QString& error) {
+        showProblem(error);
+        emit failed(tr("Export protocol"), error);
+      });
 }
 
 }  // namespace rb::ui

@@ -7,7 +7,7 @@
 #include <QVBoxLayout>
 
 #include "wizard/run_controller.h"
-#include "wizard/session_store.h"
+#include "recorder/test_lifecycle.h"
 
 namespace rb::ui {
 
@@ -18,8 +18,8 @@ constexpr int kAnalysisInterval_ms = 1000;
 
 }  // namespace
 
-RecordingPage::RecordingPage(TestContext& context, SessionStore& store, QWidget* parent)
-    : WizardPage(context, parent), store_(store) {
+RecordingPage::RecordingPage(TestContext& context, hw::TestLifecycle& test, QWidget* parent)
+    : WizardPage(context, parent), test_(test), controller_(std::make_unique<RunController>(test)) {
   setTitle(tr("Recording"));
   setSubTitle(tr("Stage 2: the stand reproduces the program while the sensor records on the same "
                  "clock. The error PSD and σ are estimated live as the record grows."));
@@ -31,6 +31,7 @@ RecordingPage::RecordingPage(TestContext& context, SessionStore& store, QWidget*
   connect(&analysisTimer_, &QTimer::timeout, this, [this] {
     if (analyzer_) analyzer_->request();
   });
+  connectController();
 }
 
 RecordingPage::~RecordingPage() {
@@ -54,7 +55,7 @@ QWidget* RecordingPage::buildControls() {
   abort_->setEnabled(false);
   connect(start_, &QPushButton::clicked, this, &RecordingPage::start);
   connect(pause_, &QPushButton::toggled, this, &RecordingPage::setPaused);
-  connect(abort_, &QPushButton::clicked, this, &RecordingPage::abort);
+  connect(abort_, &QPushButton::clicked, this, [this] { abort(); });
   autoStop_ = new QCheckBox(tr("Stop when the 95 % CI of σ is within ±"));
   autoStop_->setObjectName("autoStop");
   autoStopTolerance_ = new QDoubleSpinBox;
@@ -127,12 +128,23 @@ QWidget* RecordingPage::buildPlots() {
 bool RecordingPage::running() const { return controller_ && controller_->running(); }
 int RecordingPage::liveAnalyses() const { return analyzer_ ? analyzer_->completed() : 0; }
 
-bool RecordingPage::isComplete() const { return finished_ && context_.dynamicRunId.has_value(); }
+bool RecordingPage::isComplete() const {
+  return finished_ && !running() && context_.dynamicRunId.has_value();
+}
 
+// The results read the sealed file: Next seals the session on the store's thread and moves on
+// once it is closed. Until then (or after Back) another dynamic run may still be recorded.
 bool RecordingPage::validatePage() {
-  if (isComplete()) return true;
-  showProblem(running() ? tr("The recording is still running.")
-                        : tr("Start the recording; the results need it."));
+  if (sealed_) return true;
+  if (closing_) return false;
+  if (!isComplete()) {
+    showProblem(running() ? tr("The recording is still running.")
+                          : tr("Start the recording; the results need it."));
+    return false;
+  }
+  closing_ = true;
+  showProblem(tr("Sealing the session file…"));
+  test_.session().close();
   return false;
 }
 
@@ -147,10 +159,12 @@ void RecordingPage::setPaused(bool paused) {
   pause_->setText(paused ? tr("&Resume view") : tr("&Pause view"));
 }
 
-void RecordingPage::abort() {
+void RecordingPage::abort() { abort(tr("aborted by the operator")); }
+
+void RecordingPage::abort(const QString& reason) {
   if (!running()) return;
   events_->addItem(tr("Abort requested: the stand ramps down, the record is kept."));
-  controller_->abort(tr("aborted by the operator"));
+  controller_->abort(reason);
 }
 
 }  // namespace rb::ui

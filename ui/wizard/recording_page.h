@@ -21,21 +21,26 @@
 #include "recorder/recorder.h"
 #include "wizard/wizard_page.h"
 
+namespace rb::hw {
+class TestLifecycle;
+}
+
 namespace rb::ui {
 
-class SessionStore;
 class RunController;
 
 class RecordingPage : public WizardPage {
   Q_OBJECT
  public:
-  RecordingPage(TestContext& context, SessionStore& store, QWidget* parent = nullptr);
+  RecordingPage(TestContext& context, hw::TestLifecycle& test, QWidget* parent = nullptr);
   ~RecordingPage() override;
 
   bool isComplete() const override;
   bool validatePage() override;
   void start();
   void abort();
+  // A controlled stop with the reason recorded in the session.
+  void abort(const QString& reason);
   void setPaused(bool paused);
   void setAutoStop(bool enabled, double relativeHalfWidth);
   bool running() const;
@@ -56,7 +61,9 @@ class RecordingPage : public WizardPage {
   void appendError(const ChunkPtr& device);
   bool autoStopDue(const dsp::AnalysisResult& r) const;
 
-  SessionStore& store_;
+  void connectController();
+
+  hw::TestLifecycle& test_;
   std::unique_ptr<RunController> controller_;
   std::unique_ptr<LiveAnalyzer> analyzer_;
   QTimer analysisTimer_;
@@ -72,7 +79,7 @@ class RecordingPage : public WizardPage {
   std::deque<std::pair<double, double>> recentReference_;  // (t, x) for e = y - x on screen
   QElapsedTimer clock_;
   double longestBlock_ms_ = 0.0;
-  bool paused_ = false, finished_ = false;
+  bool paused_ = false, finished_ = false, sealed_ = false, closing_ = false;
 };
 
 }  // namespace rb::ui

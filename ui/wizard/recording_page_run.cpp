@@ -4,7 +4,7 @@
 
 #include "wizard/recording_page.h"
 #include "wizard/run_controller.h"
-#include "wizard/session_store.h"
+#include "recorder/test_lifecycle.h"
 
 namespace rb::ui {
 
@@ -49,22 +49,37 @@ void RecordingPage::start() {
   if (context_.metadata.device.workingBand) options.workingBand = context_.metadata.device.workingBand;
   analyzer_ = std::make_unique<LiveAnalyzer>(options);
   connect(analyzer_.get(), &LiveAnalyzer::analysed, this, &RecordingPage::onAnalysed);
-  controller_ = std::make_unique<RunController>();
-  connect(controller_.get(), &RunController::chunks, this, &RecordingPage::onChunks);
-  connect(controller_.get(), &RunController::progressed, this, &RecordingPage::onProgress);
-  connect(controller_.get(), &RunController::health, this, &RecordingPage::onHealth);
-  connect(controller_.get(), &RunController::finished, this, &RecordingPage::onFinished);
-  const bool started = attempt(tr("Recording"), [this] {
-    controller_->start(context_.connections, *context_.program,
-                       store_.makeSink(session::RunKind::Dynamic, tr("dynamic error")));
+  QString refused;
+  const bool started = attempt(tr("Recording"), [&] {
+    controller_->start(context_.connections, *context_.program, session::RunKind::Dynamic,
+                       tr("dynamic error"), &refused);
   });
   if (!started) return;
+  if (!controller_->running()) {
+    showProblem(tr("The recording cannot start: %1.").arg(refused));
+    return;
+  }
   clock_.start();
   analysisTimer_.start();
   start_->setEnabled(false);
   pause_->setEnabled(true);
   abort_->setEnabled(true);
   emit completeChanged();
+}
+
+void RecordingPage::connectController() {
+  connect(controller_.get(), &RunController::chunks, this, &RecordingPage::onChunks);
+  connect(controller_.get(), &RunController::progressed, this, &RecordingPage::onProgress);
+  connect(controller_.get(), &RunController::health, this, &RecordingPage::onHealth);
+  connect(controller_.get(), &RunController::finished, this, &RecordingPage::onFinished);
+  connect(&test_.session(), &hw::SessionStore::closed, this, [this] {
+    if (!closing_) return;
+    closing_ = false;
+    sealed_ = true;
+    start_->setEnabled(false);  // the session is sealed: another recording is another test
+    showProblem({});
+    if (wizard()) wizard()->next();
+  });
 }
 
 void RecordingPage::onChunks(const ChunkPtr& reference, const ChunkPtr& device) {
@@ -169,10 +184,11 @@ bool RecordingPage::autoStopDue(const dsp::AnalysisResult& r) const {
   return halfWidth <= autoStopTolerance_->value() / 100.0;
 }
 
+// The analysis still in flight finishes on its own (the page waits for nothing here); the
+// session is sealed on the store's thread and the page completes when it is.
 void RecordingPage::onFinished(const hw::RecorderResult& result) {
   analysisTimer_.stop();
-  analyzer_->waitForIdle();
-  start_->setEnabled(false);  // the session is sealed: another recording is another test
+  start_->setEnabled(test_.session().isOpen() && !sealed_);  // another run into this session
   pause_->setEnabled(false);
   abort_->setEnabled(false);
   finished_ = true;
@@ -183,11 +199,7 @@ void RecordingPage::onFinished(const hw::RecorderResult& result) {
                                                                           : tr("failed");
   events_->addItem(result.reason.isEmpty() ? tr("Run %1.").arg(outcome)
                                            : tr("Run %1: %2").arg(outcome, result.reason));
-  attempt(tr("Session file"), [this] {
-    context_.dynamicRunId = store_.lastRunId();
-    // The session is complete: seal it, so QA and the protocol read a closed file.
-    store_.close();
-  });
+  context_.dynamicRunId = controller_->runId();
   if (context_.recordingInterrupted) {
     showProblem(tr("The run was interrupted (%1); the session keeps what was recorded.")
                     .arg(result.reason));

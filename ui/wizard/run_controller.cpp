@@ -21,38 +21,58 @@ std::unique_ptr<hw::AngleSensor> makeSensorFor(const Connections& c) {
   return hw::makeSensor(c.sensor, c.sensorFormat, withSpeed(c.sensorSettings, c.sensor, c.speed));
 }
 
-RunController::RunController(QObject* parent) : QObject(parent) {}
-
-RunController::~RunController() = default;
-
-void RunController::start(const Connections& connections, const program::StandProgram& program,
-                          std::unique_ptr<hw::RecordSink> sink) {
-  auto stand = makeStandFor(connections);
-  auto sensor = makeSensorFor(connections);
-  hw::attachSimSensor(*sensor, *stand);
-  reference_.clear();
-  device_.clear();
-  progress_ = {};
-  recorder_ = std::make_unique<hw::Recorder>(std::move(stand), std::move(sensor), std::move(sink));
-  connect(recorder_.get(), &hw::Recorder::liveData, this, &RunController::onLiveData);
-  connect(recorder_.get(), &hw::Recorder::progress, this, [this](const hw::RecorderProgress& p) {
+RunController::RunController(hw::TestLifecycle& test, QObject* parent)
+    : QObject(parent), test_(test) {
+  connect(&test_, &hw::TestLifecycle::liveData, this, &RunController::onLiveData);
+  connect(&test_, &hw::TestLifecycle::progress, this, [this](const hw::RecorderProgress& p) {
+    if (!mine_) return;
     progress_ = p;
     emit progressed(p);
   });
-  connect(recorder_.get(), &hw::Recorder::healthEvent, this, &RunController::health);
-  connect(recorder_.get(), &hw::Recorder::finished, this, &RunController::onFinished);
-  hw::RecorderConfig config;
-  config.program = program;
-  config.speed = connections.simulated() ? connections.speed : 1.0;
-  config.feedbackRate_hz = connections.feedbackRate_hz;
-  recorder_->start(config);
+  connect(&test_, &hw::TestLifecycle::healthEvent, this, [this](const hw::RunEvent& e) {
+    if (mine_) emit health(e);
+  });
+  connect(&test_, &hw::TestLifecycle::runFinished, this, [this](const hw::RecorderResult& r) {
+    if (!mine_) return;
+    progress_ = r.progress;
+    emit finished(r);
+  });
+  // Another page's run starting makes this page's results history.
+  connect(&test_, &hw::TestLifecycle::liveChanged, this, [this](bool live) {
+    if (live && !starting_) mine_ = false;
+  });
+}
+
+bool RunController::start(const Connections& connections, const program::StandProgram& program,
+                          session::RunKind kind, const QString& name, QString* why) {
+  hw::RunRequest request;
+  request.kind = kind;
+  request.name = name;
+  request.stand = makeStandFor(connections);
+  request.sensor = makeSensorFor(connections);
+  hw::attachSimSensor(*request.sensor, *request.stand);
+  request.config.program = program;
+  request.config.speed = connections.simulated() ? connections.speed : 1.0;
+  request.config.feedbackRate_hz = connections.feedbackRate_hz;
+  if (test_.runLive()) {  // refused before this page forgets its own last run
+    if (why) *why = tr("another run is live");
+    return false;
+  }
+  reference_.clear();
+  device_.clear();
+  progress_ = {};
+  starting_ = true;
+  mine_ = test_.startRun(std::move(request), why);
+  starting_ = false;
+  return mine_;
 }
 
 void RunController::abort(const QString& reason) {
-  if (running()) recorder_->abort(reason);
+  if (running()) test_.stopRun(reason);
 }
 
 void RunController::onLiveData(const hw::LiveBlockPtr& block) {
+  if (!mine_) return;
   auto reference = std::make_shared<SampleChunk>();
   for (const auto& s : block->reference) {
     reference->time_s.push_back(s.t_s);
@@ -68,11 +88,6 @@ void RunController::onLiveData(const hw::LiveBlockPtr& block) {
   progress_ = block->progress;
   emit chunks(reference, device);
   emit progressed(block->progress);
-}
-
-void RunController::onFinished(const hw::RecorderResult& result) {
-  progress_ = result.progress;
-  emit finished(result);
 }
 
 }  // namespace rb::ui

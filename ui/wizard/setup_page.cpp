@@ -16,7 +16,7 @@
 #include "frames/sensor_frame.h"
 #include "sim/sensor_model.h"
 #include "wizard/connection_check.h"
-#include "wizard/session_store.h"
+#include "recorder/test_lifecycle.h"
 
 namespace rb::ui {
 
@@ -32,8 +32,10 @@ QLineEdit* line(const QString& name) {
 
 }  // namespace
 
-SetupPage::SetupPage(TestContext& context, SessionStore& store, QWidget* parent)
-    : WizardPage(context, parent), store_(store) {
+SetupPage::SetupPage(TestContext& context, hw::TestLifecycle& test, QWidget* parent)
+    : WizardPage(context, parent), test_(test) {
+  connect(&test_.session(), &hw::SessionStore::created, this, &SetupPage::onSessionCreated);
+  connect(&test_.session(), &hw::SessionStore::failed, this, &SetupPage::onSessionFailed);
   setTitle(tr("Test setup"));
   setSubTitle(tr("The device under test, who tests it for whom, the conditions, and where the "
                  "stand and the sensor are connected. Fields marked * are required."));
@@ -221,10 +223,12 @@ void SetupPage::collect() {
   c.sensorSettings = sensorSettings_.isEmpty()
                          ? saved(c.sensor == "sim" ? "sensor/sim" : "sensor/serial")
                          : sensorSettings_;
+  // The rate field is the sensor's output rate for every sensor: a serial sensor's nominal
+  // rate sets its silence timeout and the session's stream rate.
+  c.sensorSettings["rate"] = sensorRate_->value();
   if (c.sensor == "sim") {
     c.sensorSettings["preset"] = sensorPreset_->currentText();
     c.sensorSettings["format"] = c.sensorFormat;
-    c.sensorSettings["rate"] = sensorRate_->value();
   }
   c.speed = c.simulated() ? speed_->value() : 1.0;
   c.feedbackRate_hz = feedbackRate_->value();
@@ -254,14 +258,45 @@ bool SetupPage::validatePage() {
     showProblem(tr("The working band's upper edge must lie above its lower edge."));
     return false;
   }
+  if (creating_) return false;
   collect();
   showProblem({});
-  if (store_.isOpen()) return true;
-  return attempt(tr("Session file"), [this] {
-    QDir().mkpath(folder_->text().trimmed());
+  if (created_) {
+    created_ = false;  // this is the wizard moving on after the file was created
+    return true;
+  }
+  if (test_.session().isOpen()) {
+    test_.session().updateMetadata(context_.metadata);
+    return true;
+  }
+  if (test_.testOpen()) {
+    showProblem(tr("Another test is still open; finish or cancel it first."));
+    return false;
+  }
+  attempt(tr("Session file"), [this] {
+    const QString folder = folder_->text().trimmed();
+    if (!QDir().mkpath(folder)) throw std::runtime_error(tr("Cannot create the folder %1.").arg(folder).toStdString());
     context_.sessionPath = sessionFilePath();
-    store_.create(context_.sessionPath, context_.metadata);
+    creating_ = true;
+    showProblem(tr("Creating the session file…"));
+    test_.session().create(context_.sessionPath, context_.metadata);
   });
+  return false;  // the wizard moves on once the file exists (onSessionCreated)
+}
+
+void SetupPage::onSessionCreated() {
+  if (!creating_) return;
+  creating_ = false;
+  created_ = true;
+  showProblem({});
+  if (wizard()) wizard()->next();
+}
+
+void SetupPage::onSessionFailed(const QString& reason) {
+  if (!creating_) return;
+  creating_ = false;
+  showProblem(reason);
+  emit failed(tr("Session file"), reason);
 }
 
 }  // namespace rb::ui

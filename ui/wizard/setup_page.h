@@ -1,7 +1,8 @@
 #pragma once
 // Step 1: the test setup — the device under test, operator, customer, conditions, the stand and
 // sensor connections (simulators selectable, so anyone can run it) and the session file.
-// Leaving the page creates the session file (or updates its metadata when coming back).
+// Leaving the page creates the session file on the store's thread and moves on once it exists;
+// coming back and leaving again writes the edited metadata into the session.
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -12,12 +13,16 @@
 
 namespace rb::ui {
 
-class SessionStore;
+}  // namespace rb::ui
+namespace rb::hw {
+class TestLifecycle;
+}
+namespace rb::ui {
 
 class SetupPage : public WizardPage {
   Q_OBJECT
  public:
-  SetupPage(TestContext& context, SessionStore& store, QWidget* parent = nullptr);
+  SetupPage(TestContext& context, hw::TestLifecycle& test, QWidget* parent = nullptr);
   bool validatePage() override;
   // Fills the page like `rollbench-cli demo`: simulated stand and inclinometer, sample item.
   void prefillDemo();
@@ -35,7 +40,11 @@ class SetupPage : public WizardPage {
   void editSettings(bool stand);
   QString sessionFilePath() const;
 
-  SessionStore& store_;
+  void onSessionCreated();
+  void onSessionFailed(const QString& reason);
+
+  hw::TestLifecycle& test_;
+  bool creating_ = false, created_ = false;
   QComboBox *deviceType_, *standPort_, *sensorPort_, *sensorFormat_, *sensorPreset_;
   QLineEdit *model_, *serial_, *firmware_, *manufacturer_, *condition_;
   QLineEdit *operator_, *customer_, *customerAddress_, *notes_, *folder_;

@@ -1,22 +1,25 @@
 #include "wizard/test_wizard.h"
 
+#include <QAbstractButton>
+#include <QEvent>
 #include <QMessageBox>
+#include <QShortcut>
+#include <QTimer>
 
+#include "recorder/test_lifecycle.h"
 #include "wizard/conditions_page.h"
 #include "wizard/linearity_page.h"
 #include "wizard/program_page.h"
 #include "wizard/protocol_page.h"
 #include "wizard/recording_page.h"
 #include "wizard/results_page.h"
-#include "wizard/session_store.h"
 #include "wizard/setup_page.h"
 
 namespace rb::ui {
 
-TestWizard::TestWizard(const LabSettings& lab, const QString& sessionFolder, QWidget* parent)
-    : QWizard(parent),
-      context_(std::make_unique<TestContext>()),
-      store_(std::make_unique<SessionStore>()) {
+TestWizard::TestWizard(hw::TestLifecycle& test, const LabSettings& lab,
+                       const QString& sessionFolder, QWidget* parent)
+    : QWizard(parent), context_(std::make_unique<TestContext>()), test_(test) {
   setObjectName("testWizard");
   setWindowTitle(tr("New test"));
   setWizardStyle(QWizard::ModernStyle);
@@ -28,25 +31,41 @@ TestWizard::TestWizard(const LabSettings& lab, const QString& sessionFolder, QWi
   errorHandler_ = [this](const QString& title, const QString& message) {
     QMessageBox::warning(this, title, message);
   };
-  setup_ = add(Setup, new SetupPage(*context_, *store_));
+  question_ = [this](const QString& title, const QString& text) {
+    return QMessageBox::question(this, title, text) == QMessageBox::Yes;
+  };
+  setup_ = add(Setup, new SetupPage(*context_, test_));
   setup_->setSessionFolder(sessionFolder);
   conditions_ = add(Conditions, new ConditionsPage(*context_));
-  program_ = add(Program, new ProgramPage(*context_, *store_));
-  linearity_ = add(Linearity, new LinearityPage(*context_, *store_));
-  recording_ = add(Recording, new RecordingPage(*context_, *store_));
+  program_ = add(Program, new ProgramPage(*context_, test_));
+  linearity_ = add(Linearity, new LinearityPage(*context_, test_));
+  recording_ = add(Recording, new RecordingPage(*context_, test_));
   results_ = add(Results, new ResultsPage(*context_));
   protocol_ = add(Protocol, new ProtocolPage(*context_, lab));
   connect(protocol_, &ProtocolPage::sessionSaved, this, &TestWizard::sessionSaved);
+  // Back goes through requestBack (QWizard connects the button to back() itself).
+  disconnect(button(BackButton), SIGNAL(clicked()), this, SLOT(back()));
+  connect(button(BackButton), &QAbstractButton::clicked, this, &TestWizard::requestBack);
+  auto* backKey = new QShortcut(QKeySequence(Qt::ALT | Qt::Key_Left), this);
+  connect(backKey, &QShortcut::activated, this, &TestWizard::requestBack);
+  connect(&test_, &hw::TestLifecycle::liveChanged, this, &TestWizard::updateBackButton);
+  connect(this, &QWizard::currentIdChanged, this, &TestWizard::updateBackButton);
+  connect(&test_, &hw::TestLifecycle::runFinished, this, &TestWizard::onRunFinished,
+          Qt::QueuedConnection);  // after the pages have seen the run's end
+  connect(&test_, &hw::TestLifecycle::fault, this, [this](const QString& reason) {
+    if (errorHandler_) errorHandler_(tr("Test stopped"), reason);
+  });
 }
 
 TestWizard::~TestWizard() {
-  // The pages hold the context and the store, so they go first: a running recording is aborted
-  // and its run closed in the file while the store's thread still runs.
+  // The pages hold the context, so they go first; the run and the session belong to the owner.
   for (int id : pageIds()) {
     QWizardPage* p = page(id);
     removePage(id);
     delete p;
   }
+  if (test_.runLive()) test_.stopRun(tr("the test's window was closed"));
+  test_.session().close();
 }
 
 template <typename Page>
@@ -55,6 +74,9 @@ Page* TestWizard::add(PageId id, Page* page) {
   connect(page, &WizardPage::failed, this, [this](const QString& title, const QString& message) {
     if (errorHandler_) errorHandler_(title, message);
   });
+  // QWizard re-enables Back whenever a page's completeness changes.
+  connect(page, &QWizardPage::completeChanged, this, &TestWizard::updateBackButton,
+          Qt::QueuedConnection);
   return page;
 }
 
@@ -63,15 +85,55 @@ void TestWizard::prefillDemo(const QString& fieldRecord) {
   if (!fieldRecord.isEmpty()) conditions_->setFieldRecord(fieldRecord, "roll_deg");
 }
 
-void TestWizard::reject() {
-  if (recording_->running()) {
-    const auto answer = QMessageBox::question(
-        this, tr("Recording"),
-        tr("A recording is running. Abort it? The session keeps what was recorded."));
-    if (answer != QMessageBox::Yes) return;
-    recording_->abort();
+bool TestWizard::runLive() const { return test_.runLive(); }
+
+void TestWizard::updateBackButton() {
+  if (runLive()) button(BackButton)->setEnabled(false);
+}
+
+bool TestWizard::stopRunThen(const QString& action, std::function<void()> then) {
+  if (!runLive()) {
+    then();
+    return true;
   }
-  QWizard::reject();
+  const QString text =
+      tr("A run of the stand is live. Stop it and %1? The stand ramps down under control and "
+         "the session keeps what was recorded.")
+          .arg(action);
+  if (!question_ || !question_(tr("Stop the run"), text)) return false;
+  afterStop_ = std::move(then);
+  const QString reason = tr("stopped by the operator (%1)").arg(action);
+  // Each page stops its own run (the linearity grid and the trial loop drop what follows).
+  if (linearity_->running()) linearity_->abort(reason);
+  else if (program_->trialRunning()) program_->abortTrial(reason);
+  else if (recording_->running()) recording_->abort(reason);
+  else test_.stopRun(reason);
+  return true;
+}
+
+void TestWizard::onRunFinished() {
+  if (!afterStop_ || runLive()) return;
+  auto then = std::move(afterStop_);
+  afterStop_ = nullptr;
+  then();
+}
+
+void TestWizard::requestBack() {
+  if (afterStop_) return;  // already stopping
+  stopRunThen(tr("go back"), [this] { back(); });
+}
+
+void TestWizard::reject() {
+  if (afterStop_) return;  // already stopping: closes when the stand has stopped
+  stopRunThen(tr("cancel the test"), [this] {
+    test_.session().close();
+    QWizard::reject();
+  });
+}
+
+void TestWizard::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) setWindowTitle(tr("New test"));
+  QWizard::changeEvent(event);
 }
 
 }  // namespace rb::ui

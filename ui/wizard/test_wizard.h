@@ -1,8 +1,11 @@
 #pragma once
 // The test wizard: one page per step of the method (DESIGN.md): setup, operating conditions,
-// stand program, linearity, recording, results, protocol. Owns the test's context and its
-// session store; errors reported by a page go to the error handler (a message box by default,
-// collected in tests) and never lose the session.
+// stand program, linearity, recording, results, protocol. Owns the test's context; the test's
+// devices, threads and session belong to the owner the composition root made
+// (hw::TestLifecycle). Errors reported by a page or by the owner go to the error handler (a
+// message box by default, collected in tests) and never lose the session.
+// While a run is live, Back is disabled, and Back (Alt+Left), Cancel or closing ask first, then
+// stop the stand under control and act once it has stopped.
 #include <QWizard>
 #include <functional>
 #include <memory>
@@ -12,7 +15,12 @@
 
 namespace rb::ui {
 
-class SessionStore;
+}  // namespace rb::ui
+namespace rb::hw {
+class TestLifecycle;
+}
+namespace rb::ui {
+
 class SetupPage;
 class ConditionsPage;
 class ProgramPage;
@@ -26,12 +34,24 @@ class TestWizard : public QWizard {
  public:
   enum PageId { Setup, Conditions, Program, Linearity, Recording, Results, Protocol };
   using ErrorHandler = std::function<void(const QString& title, const QString& message)>;
+  // Asks the operator a yes/no question (a message box by default; tests answer it).
+  using Question = std::function<bool(const QString& title, const QString& text)>;
 
-  TestWizard(const LabSettings& lab, const QString& sessionFolder, QWidget* parent = nullptr);
+  TestWizard(hw::TestLifecycle& test, const LabSettings& lab, const QString& sessionFolder,
+             QWidget* parent = nullptr);
   ~TestWizard() override;
 
   TestContext& context() { return *context_; }
   void setErrorHandler(ErrorHandler handler) { errorHandler_ = std::move(handler); }
+  void setQuestion(Question question) { question_ = std::move(question); }
+  // A run of this test is live (trial, linearity point or the dynamic recording).
+  bool runLive() const;
+  // Asks whether to stop the live run (`action` says what follows), and if so stops it under
+  // control and calls `then` once the stand has stopped. Without a live run, calls `then` now.
+  // Returns false when the operator declined.
+  bool stopRunThen(const QString& action, std::function<void()> then);
+  // Back, as the Back button and Alt+Left do it: while a run is live, asks and stops first.
+  void requestBack();
   // The demo: simulated stand and inclinometer, the field record, ready to go.
   void prefillDemo(const QString& fieldRecord);
 
@@ -48,14 +68,20 @@ class TestWizard : public QWizard {
 
  protected:
   void reject() override;
+  void changeEvent(QEvent* event) override;
 
  private:
   template <typename Page>
   Page* add(PageId id, Page* page);
 
   std::unique_ptr<TestContext> context_;
-  std::unique_ptr<SessionStore> store_;
+  void updateBackButton();
+  void onRunFinished();
+
+  hw::TestLifecycle& test_;
   ErrorHandler errorHandler_;
+  Question question_;
+  std::function<void()> afterStop_;  // what waits for the live run to stop
   SetupPage* setup_;
   ConditionsPage* conditions_;
   ProgramPage* program_;

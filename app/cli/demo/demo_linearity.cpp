@@ -28,8 +28,8 @@ program::StandProgram linearityProgram(double period_s, double amplitude_deg,
 program::LinearityPoint fitLinearityRun(const RecordedRun& run, const program::StandProgram& program,
                                         double period_s, double amplitude_deg, double tolerance) {
   // Whole cycles of the steady part: after the ramp in and one settling cycle, before the ramp out.
-  const double from = run.header.runStart_s + program.ramp_s + period_s;
-  const double to = run.header.runStart_s + program.duration_s - program.ramp_s;
+  const double from = run.runStart_s + program.ramp_s + period_s;
+  const double to = run.runStart_s + program.duration_s - program.ramp_s;
   const auto [rt, rv] = referenceColumns(run);
   const auto [dt, dv] = deviceColumns(run);
   const auto aligned = dsp::alignRecords(window(rt, rv, from, to), window(dt, dv, from, to));

@@ -1,12 +1,12 @@
 #pragma once
 // One run of the demo: a stand program on the emulator's stand and sensor, through the real
-// serial drivers on the emulator's pseudo-terminals, recorded by the Recorder into memory.
+// serial drivers on the emulator's pseudo-terminals, driven by the test's owner (TestLifecycle)
+// into the test's session, the samples kept for the fits.
 #include <QString>
-#include <memory>
 #include <utility>
 #include <vector>
 
-#include "recorder/record_sink.h"
+#include "recorder/test_lifecycle.h"
 
 namespace rb::hw {
 class DeviceEmulator;
@@ -19,41 +19,17 @@ inline constexpr double kSensorRate_hz = 50.0;
 inline constexpr double kFeedbackRate_hz = 50.0;
 inline constexpr double kPreRoll_s = 10.0;  // device seconds recorded before RUN
 
-struct RecordedRun {
-  hw::RunHeader header;
-  std::vector<hw::FeedbackSample> reference;
-  std::vector<hw::SensorSample> device;
-  std::vector<hw::RunEvent> events;
-  hw::RunOutcome outcome = hw::RunOutcome::Failed;
-  QString reason;
-};
+using RecordedRun = hw::RunRecord;
 
-// A RecordSink that keeps the run in memory. The recorder writes from its worker thread; the
-// owner reads only after Recorder::finished, which is delivered after finish() returns.
-class MemorySink : public hw::RecordSink {
- public:
-  explicit MemorySink(std::shared_ptr<RecordedRun> run) : run_(std::move(run)) {}
-  void begin(const hw::RunHeader& header) override { run_->header = header; }
-  void appendReference(const std::vector<hw::FeedbackSample>& s) override;
-  void appendDevice(const std::vector<hw::SensorSample>& s) override;
-  void appendEvent(const hw::RunEvent& event) override { run_->events.push_back(event); }
-  void checkpoint() override {}
-  void finish(hw::RunOutcome outcome, const QString& reason) override;
-  QString location() const override { return QStringLiteral("memory"); }
-
- private:
-  std::shared_ptr<RecordedRun> run_;
-};
-
-// A recorded stream as columns: times (shifted by `offset_s`) and the angle `angle(sample)` picks.
+// A recorded stream as columns: times and the angle `angle(sample)` picks.
 template <typename Sample, typename Angle>
 std::pair<std::vector<double>, std::vector<double>> sampleColumns(const std::vector<Sample>& samples,
-                                                                  Angle angle, double offset_s = 0.0) {
+                                                                  Angle angle) {
   std::vector<double> t, v;
   t.reserve(samples.size());
   v.reserve(samples.size());
   for (const auto& s : samples) {
-    t.push_back(offset_s + s.t_s);
+    t.push_back(s.t_s);
     v.push_back(angle(s));
   }
   return {std::move(t), std::move(v)};
@@ -61,15 +37,18 @@ std::pair<std::vector<double>, std::vector<double>> sampleColumns(const std::vec
 
 using Columns = std::pair<std::vector<double>, std::vector<double>>;
 // The stand's feedback angle (the reference) and the sensor's roll (the device) of a run.
-inline Columns referenceColumns(const RecordedRun& run, double offset_s = 0.0) {
-  return sampleColumns(run.reference, [](const hw::FeedbackSample& s) { return s.angle_deg; }, offset_s);
+inline Columns referenceColumns(const RecordedRun& run) {
+  return sampleColumns(run.reference, [](const hw::FeedbackSample& s) { return s.angle_deg; });
 }
-inline Columns deviceColumns(const RecordedRun& run, double offset_s = 0.0) {
-  return sampleColumns(run.device, [](const hw::SensorSample& s) { return s.roll_deg; }, offset_s);
+inline Columns deviceColumns(const RecordedRun& run) {
+  return sampleColumns(run.device, [](const hw::SensorSample& s) { return s.roll_deg; });
 }
 
 // Blocks (running an event loop) until the run ends; throws rb::Error if it does not complete.
-RecordedRun recordOnEmulator(const hw::DeviceEmulator& emulator, const program::StandProgram& program,
-                             double speed, const QString& sensorFormat);
+// The test's session must be open: the run is recorded into it as `kind` named `name`.
+RecordedRun recordOnEmulator(hw::TestLifecycle& test, const hw::DeviceEmulator& emulator,
+                             const program::StandProgram& program, double speed,
+                             const QString& sensorFormat, session::RunKind kind,
+                             const QString& name);
 
 }  // namespace rb::cli

@@ -3,6 +3,7 @@
 #include <QCoreApplication>
 #include <QDir>
 #include <QElapsedTimer>
+#include <QEventLoop>
 #include <QFileInfo>
 
 #include "demo/demo_protocol.h"
@@ -45,15 +46,18 @@ program::SynthesisResult standProgram(const program::RecordSpectrum& field,
   return result;
 }
 
-std::vector<LinearityRun> linearityStage(const hw::DeviceEmulator& emulator, const DemoOptions& o,
-                                         const program::StandLimits& limits, const DemoLog& log) {
+std::vector<LinearityRun> linearityStage(hw::TestLifecycle& test, const hw::DeviceEmulator& emulator,
+                                         const DemoOptions& o, const program::StandLimits& limits,
+                                         const DemoLog& log) {
   std::vector<LinearityRun> runs;
   for (double a : o.amplitudes_deg) {
     for (double t : o.periods_s) {
       LinearityRun run;
       run.program = linearityProgram(t, a, limits);
       run.program.description = QString("linearity T=%1 s A=%2 deg").arg(t).arg(a).toStdString();
-      run.recording = recordOnEmulator(emulator, run.program, o.speed, "tss1");
+      const QString name = QString("linearity T=%1 s A=%2 deg").arg(t).arg(a);
+      run.recording = recordOnEmulator(test, emulator, run.program, o.speed, "tss1",
+                                       session::RunKind::Linearity, name);
       run.point = fitLinearityRun(run.recording, run.program, t, a, kLinearityTolerance);
       log(QString("Linearity T = %1 s, A = %2 deg: K = %3, phase %4 deg (%5 + %6 samples)")
               .arg(t, 4).arg(a, 4).arg(run.point.gain, 0, 'f', 4).arg(run.point.phase_deg, 0, 'f', 2)
@@ -66,6 +70,35 @@ std::vector<LinearityRun> linearityStage(const hw::DeviceEmulator& emulator, con
 
 QString outputPath(const DemoOptions& o, const QString& id, const char* suffix) {
   return QDir(o.outDir).filePath(id + suffix);
+}
+
+// Creates the test's session and waits for it; returns its id.
+QString openSession(hw::TestLifecycle& test, const QString& path,
+                    const session::SessionMetadata& metadata) {
+  QEventLoop loop;
+  QString id, failure;
+  QObject::connect(&test.session(), &hw::SessionStore::created, &loop,
+                   [&](const QString&, const QString& sessionId) {
+                     id = sessionId;
+                     loop.quit();
+                   });
+  QObject::connect(&test.session(), &hw::SessionStore::failed, &loop, [&](const QString& why) {
+    failure = why;
+    loop.quit();
+  });
+  test.session().create(path, metadata);
+  loop.exec();
+  if (!failure.isEmpty()) throw rb::Error("demo: " + failure.toStdString());
+  return id;
+}
+
+// Seals the test's session and waits for it.
+void closeSession(hw::TestLifecycle& test) {
+  QEventLoop loop;
+  QObject::connect(&test.session(), &hw::SessionStore::closed, &loop, &QEventLoop::quit);
+  test.session().close();
+  loop.exec();
+  if (test.session().hasFailed()) throw rb::Error("demo: the session file failed");
 }
 
 }  // namespace
@@ -100,36 +133,37 @@ DemoOutcome runDemoScenario(const DemoOptions& o, const DemoLog& log) {
           .arg(emulator.standPath(), emulator.sensorPath()).arg(o.speed));
 
   out.program = standProgram(out.field, emu.limits, o.duration_s, log);
-  DemoRecordings recordings;
-  recordings.linearity = linearityStage(emulator, o, emu.limits, log);
-  std::vector<program::LinearityPoint> points;
-  for (const auto& r : recordings.linearity) points.push_back(r.point);
-  out.linearity = program::makeLinearityTable(points, kLinearityTolerance);
-
-  log(QString("Dynamic run: %1 s of the program ...").arg(o.duration_s));
-  recordings.dynamicProgram = out.program.program;
-  recordings.dynamic = recordOnEmulator(emulator, out.program.program, o.speed, "tss1");
-  emulator.stopEmulation();
-
   const auto metadata = demoMetadata(o.tolerance_deg, kLinearityTolerance);
   const QString tmpPath = QDir(o.outDir).filePath("demo-in-progress.rbsession");
   QFile::remove(tmpPath);
-  const auto written = writeDemoSession(tmpPath, metadata, recordings);
-  out.sessionId = written.sessionId;
-  out.sessionPath = outputPath(o, written.sessionId, ".rbsession");
+  hw::TestLifecycle test;
+  out.sessionId = openSession(test, tmpPath, metadata);
+  const auto linearity = linearityStage(test, emulator, o, emu.limits, log);
+  std::vector<program::LinearityPoint> points;
+  for (const auto& r : linearity) points.push_back(r.point);
+  out.linearity = program::makeLinearityTable(points, kLinearityTolerance);
+
+  log(QString("Dynamic run: %1 s of the program ...").arg(o.duration_s));
+  const auto dynamic = recordOnEmulator(test, emulator, out.program.program, o.speed, "tss1",
+                                        session::RunKind::Dynamic, "dynamic");
+  emulator.stopEmulation();
+  closeSession(test);
+  if (!dynamic.runId) throw rb::Error("demo: the dynamic run is not in the session");
+  const qint64 dynamicRun = *dynamic.runId;
+  out.sessionPath = outputPath(o, out.sessionId, ".rbsession");
   QFile::remove(out.sessionPath);
   if (!QFile::rename(tmpPath, out.sessionPath))
     throw rb::Error("demo: cannot move the session to " + out.sessionPath.toStdString());
 
   session::DynamicParameters parameters;
   parameters.analysis.workingBand = metadata.device.workingBand;
-  out.dynamic = session::reanalyze(out.sessionPath, written.dynamicRun, parameters, "demo",
+  out.dynamic = session::reanalyze(out.sessionPath, dynamicRun, parameters, "demo",
                                    "analysis after recording")
                     .result;
   {
     auto writer = session::SessionWriter::openForAppend(out.sessionPath);
     session::NewAnalysis lin;
-    lin.runId = written.dynamicRun;
+    lin.runId = dynamicRun;
     lin.kind = "linearity";
     lin.reason = "stage 1: harmonic runs on the paper's grid";
     lin.referenceStream = "stand";
@@ -139,7 +173,7 @@ DemoOutcome runDemoScenario(const DemoOptions& o, const DemoLog& log) {
     writer->close();
   }
 
-  out.protocolPath = outputPath(o, written.sessionId, ".pdf");
+  out.protocolPath = outputPath(o, out.sessionId, ".pdf");
   const auto protocol = writeDemoProtocol(out.sessionPath, out.protocolPath, o.language);
   out.verdict = protocol.verdict;
   out.selfSignedCertificate = protocol.selfSigned;
