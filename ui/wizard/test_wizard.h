@@ -52,6 +52,8 @@ class TestWizard : public QWizard {
   bool stopRunThen(const QString& action, std::function<void()> then);
   // Back, as the Back button and Alt+Left do it: while a run is live, asks and stops first.
   void requestBack();
+  // Cancel: with a run live, asks and stops it first; then seals the session and closes.
+  void reject() override;
   // The demo: simulated stand and inclinometer, the field record, ready to go.
   void prefillDemo(const QString& fieldRecord);
 
@@ -67,7 +69,6 @@ class TestWizard : public QWizard {
   void sessionSaved(const QString& path);
 
  protected:
-  void reject() override;
   void changeEvent(QEvent* event) override;
 
  private:

@@ -7,6 +7,7 @@
 #include <QFileInfo>
 
 #include "demo/demo_protocol.h"
+#include "demo/demo_linearity.h"
 #include "demo/demo_session.h"
 #include "dsp/error.h"
 #include "emulator/device_emulator.h"
