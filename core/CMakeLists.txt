@@ -2,6 +2,7 @@
 add_subdirectory(dsp)
 add_subdirectory(io)
 add_subdirectory(json)
+add_subdirectory(noise)
 add_subdirectory(program)
 add_subdirectory(report)
 add_subdirectory(session)

@@ -4,6 +4,7 @@ add_executable(rollbench-cli
   main.cpp
   command_line.cpp
   cli_records.cpp
+  cmd_allan.cpp
   cmd_analyze.cpp
   cmd_decode.cpp
   cmd_demo.cpp
@@ -28,6 +29,6 @@ target_compile_definitions(rollbench-cli PRIVATE
   ROLLBENCH_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/resources/data")
 target_link_libraries(rollbench-cli PRIVATE
   rollbench_report rollbench_session rollbench_hardware rollbench_program rollbench_io
-  rollbench_json rollbench_version Qt6::Core Qt6::Gui)
+  rollbench_json rollbench_noise rollbench_version Qt6::Core Qt6::Gui)
 rollbench_apply_warnings(rollbench-cli)
 install(TARGETS rollbench-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

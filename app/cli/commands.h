@@ -5,6 +5,7 @@
 
 namespace rb::cli {
 
+int runAllan(const QStringList& args);
 int runAnalyze(const QStringList& args);
 int runDemo(const QStringList& args);
 int runDevices(const QStringList& args);

@@ -22,6 +22,7 @@ struct Command {
 };
 
 const Command kCommands[] = {
+    {"allan", "noise of a sensor at rest: Allan deviations, noise types, IEEE 952 model", rb::cli::runAllan, false},
     {"analyze", "dynamic error of a device record against a reference record", rb::cli::runAnalyze, false},
     {"demo", "a complete simulated test: session and signed protocol", rb::cli::runDemo, true},
     {"devices", "list the serial ports", rb::cli::runDevices, false},

@@ -1,5 +1,6 @@
 # rollbench_io: import of records from text files. Plain C++20; no Qt.
 add_library(rollbench_io STATIC
+  column_text.cpp
   csv_reader.cpp
   iso_time.cpp
 )
