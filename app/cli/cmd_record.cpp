@@ -34,10 +34,12 @@ void declareOptions(CommandLine& cl) {
   cl.addFlag("json", "print the result as JSON");
 }
 
+// Both sinks create their file exclusively here, before anything runs: of two recordings
+// started onto one path, the second stops with exit 2 and the message, never mid-run.
 std::unique_ptr<hw::RecordSink> makeSink(const QString& path) {
+  if (!path.endsWith(".rbj")) return std::make_unique<hw::SessionSink>(path);
   if (QFileInfo::exists(path)) throw CliError(path.toStdString() + ": exists; a recording never overwrites");
-  if (path.endsWith(".rbj")) return std::make_unique<hw::JournalSink>(path);
-  return std::make_unique<hw::SessionSink>(path);
+  return std::make_unique<hw::JournalSink>(path);
 }
 
 void printProgress(const hw::RecorderProgress& p) {

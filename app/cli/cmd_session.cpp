@@ -27,12 +27,27 @@ QJsonObject issuesJson(const session::IntegrityReport& r) {
           {"issues", issues}};
 }
 
+// The issues and the chunk/seal/audit summary, as `session verify` and `session info` print them.
+void printIntegrity(const session::IntegrityReport& report) {
+  for (const auto& i : report.issues)
+    std::printf("%-8s %s: %s\n", i.severity == session::IntegrityIssue::Severity::Error ? "ERROR" : "warning",
+                qPrintable(i.where), qPrintable(i.what));
+  std::printf("chunks   %lld of %lld valid; seal %s; audit chain %s\n", static_cast<long long>(report.chunksValid),
+              static_cast<long long>(report.chunksTotal), report.sealed ? (report.sealMatches ? "ok" : "BROKEN") : "absent",
+              report.auditChainOk ? "ok" : "BROKEN");
+}
+
+// info runs the full check too: a damaged file is reported as verify reports it, and fails.
 int runInfo(const CommandLine& cl, const QString& path) {
   const session::SessionReader reader(path);
-  const QJsonObject info = sessionInfoJson(reader);
-  if (cl.isSet("json")) return printJson(info), kOk;
+  const session::IntegrityReport report = reader.verify();
+  QJsonObject info = sessionInfoJson(reader, report);
+  info["integrity"] = issuesJson(report);
+  if (cl.isSet("json")) return printJson(info), report.ok() ? kOk : kFailed;
   printSessionInfo(info);
-  return kOk;
+  if (!report.ok() || !report.issues.empty()) printIntegrity(report);
+  if (!report.ok()) std::printf("SESSION IS DAMAGED (details: rollbench-cli session verify)\n");
+  return report.ok() ? kOk : kFailed;
 }
 
 int runSessionVerify(const CommandLine& cl, const QString& path) {
@@ -48,25 +63,23 @@ int runSessionVerify(const CommandLine& cl, const QString& path) {
                                   {"max_relative_deviation", check.maxRelativeDeviation}, {"worst_key", check.worstKey}});
   }
   QJsonObject o = issuesJson(report);
+  o["live"] = report.live;
   o["reproduction"] = reproduced;
   const bool ok = report.ok() && allReproduce;
   o["ok"] = ok;
   if (cl.isSet("json")) {
     printJson(o);
   } else {
-    for (const auto& i : report.issues)
-      std::printf("%-8s %s: %s\n", i.severity == session::IntegrityIssue::Severity::Error ? "ERROR" : "warning",
-                  qPrintable(i.where), qPrintable(i.what));
-    std::printf("chunks   %lld of %lld valid; seal %s; audit chain %s\n", static_cast<long long>(report.chunksValid),
-                static_cast<long long>(report.chunksTotal), report.sealed ? (report.sealMatches ? "ok" : "BROKEN") : "absent",
-                report.auditChainOk ? "ok" : "BROKEN");
+    printIntegrity(report);
     for (const auto& r : reproduced) {
       const QJsonObject x = r.toObject();
       std::printf("analysis %lld rev %d: recomputed, max relative deviation %.3g%s\n",
                   static_cast<long long>(x["analysis"].toInteger()), x["revision"].toInt(),
                   x["max_relative_deviation"].toDouble(), x["reproduces"].toBool() ? "" : "  NOT REPRODUCED");
     }
-    std::printf("%s\n", ok ? "session verifies" : "SESSION FAILS VERIFICATION");
+    std::printf("%s\n", !ok ? "SESSION FAILS VERIFICATION"
+                       : report.live ? "recording in progress: what is committed so far verifies"
+                                     : "session verifies");
   }
   return ok ? kOk : kFailed;
 }

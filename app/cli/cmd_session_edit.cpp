@@ -71,7 +71,7 @@ int runExport(const CommandLine& cl, const QString& path) {
   const session::SessionReader reader(path);
   const QString dir = cl.required("out");
   if (!QDir().mkpath(dir)) throw CliError(dir.toStdString() + ": cannot create");
-  save(dir + "/session.json", QJsonDocument(sessionInfoJson(reader)).toJson());
+  save(dir + "/session.json", QJsonDocument(sessionInfoJson(reader, reader.openReport())).toJson());
   for (const auto& s : reader.streams()) save(dir + "/" + s.spec.name + ".csv", streamCsv(reader.readStream(s.id)));
   QJsonArray analyses, audit;
   for (const auto& a : reader.analyses())

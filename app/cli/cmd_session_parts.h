@@ -8,7 +8,8 @@
 namespace rb::cli {
 
 void declareSessionOptions(CommandLine& cl);
-QJsonObject sessionInfoJson(const session::SessionReader& reader);
+// With a report that found damage, the stream counts are those of the chunks that can be read.
+QJsonObject sessionInfoJson(const session::SessionReader& reader, const session::IntegrityReport& report);
 void printSessionInfo(const QJsonObject& info);
 int runExport(const CommandLine& cl, const QString& path);
 int runReanalyze(const CommandLine& cl, const QString& path);

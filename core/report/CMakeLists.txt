@@ -4,6 +4,7 @@ pkg_check_modules(POPPLER_QT6 REQUIRED IMPORTED_TARGET poppler-qt6)
 add_library(rollbench_report STATIC
   certificate_store.cpp
   pdf_layout.cpp
+  pending_file.cpp
   plot_painter.cpp
   preview.cpp
   protocol_content.cpp

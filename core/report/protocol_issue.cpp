@@ -1,10 +1,12 @@
-// issueProtocol: render, sign, write, record in the session.
+// issueProtocol: render, sign, write, record in the session; the PDF appears only when all of it
+// succeeded.
+#include <QCoreApplication>
 #include <QCryptographicHash>
 #include <QFile>
-#include <QFileInfo>
 #include <QSaveFile>
 
 #include "dsp/error.h"
+#include "report/pending_file.h"
 #include "report/protocol.h"
 #include "session/session_writer.h"
 
@@ -32,6 +34,10 @@ CertificateSummary prepareCertificate(const CertificateStore& store, const Issue
 }  // namespace
 
 IssuedProtocol issueProtocol(const QString& sessionPath, const QString& outputPdf, const IssueOptions& o) {
+  if (session::LiveLock::isHeld(sessionPath))
+    throw rb::Error(session::LiveLock::liveMessage(
+                        sessionPath, QCoreApplication::translate("rb::report", "issue a protocol of"))
+                        .toStdString());
   ProtocolOptions protocol = o.protocol;
   const CertificateStore store(o.nssDirectory);
   ProtocolDocument document;
@@ -43,29 +49,26 @@ IssuedProtocol issueProtocol(const QString& sessionPath, const QString& outputPd
   }
   IssuedProtocol issued{document.protocolId, outputPdf, document.pages, o.sign, false, {}, document.deviations,
                         document.conformity};
+  // outputPdf appears only when everything below has succeeded (PendingFile).
+  PendingFile pdf(outputPdf);
   if (o.sign) {
-    const QString unsignedPath = outputPdf + ".unsigned.pdf";
-    writeFile(unsignedPath, document.pdf);
+    const PendingFile unsignedPdf(outputPdf);
+    writeFile(unsignedPdf.path(), document.pdf);
     SignOptions sign;
     sign.nickname = protocol.signingCertificate->nickname;
     sign.password = o.password;
     sign.reason = QStringLiteral("Test protocol %1").arg(document.protocolId);
     sign.signatureText = QStringLiteral("%1\n%2").arg(protocol.signingCertificate->subject, document.protocolId);
-    try {
-      signPdf(unsignedPath, outputPdf, store, sign);
-    } catch (...) {
-      QFile::remove(unsignedPath);
-      throw;
-    }
-    QFile::remove(unsignedPath);
+    signPdf(unsignedPdf.path(), pdf.path(), store, sign);
     issued.selfSigned = protocol.signingCertificate->selfSigned;
     issued.signer = protocol.signingCertificate->subject;
   } else {
-    writeFile(outputPdf, document.pdf);
+    writeFile(pdf.path(), document.pdf);
   }
   if (o.recordInSession) {
-    QFile file(outputPdf);
-    file.open(QIODevice::ReadOnly);
+    QFile file(pdf.path());
+    if (!file.open(QIODevice::ReadOnly))
+      throw rb::Error(pdf.path().toStdString() + ": cannot read back (" + file.errorString().toStdString() + ")");
     const QByteArray sha = QCryptographicHash::hash(file.readAll(), QCryptographicHash::Sha256).toHex();
     session::WriterOptions writerOptions;
     writerOptions.actor = protocol.authorisedBy;
@@ -76,6 +79,7 @@ IssuedProtocol issueProtocol(const QString& sessionPath, const QString& outputPd
     writer->close();
     if (writer->failed()) throw rb::Error(sessionPath.toStdString() + ": " + writer->failure().toStdString());
   }
+  pdf.commit();
   return issued;
 }
 

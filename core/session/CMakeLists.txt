@@ -5,6 +5,7 @@ add_library(rollbench_session STATIC
   chunk_scan.cpp
   file_seal.cpp
   integrity.cpp
+  live_lock.cpp
   metadata_store.cpp
   schema.cpp
   session_import.cpp

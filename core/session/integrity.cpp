@@ -1,5 +1,6 @@
 #include "session/integrity.h"
 
+#include <QCoreApplication>
 #include <QCryptographicHash>
 #include <QFileInfo>
 #include <QJsonDocument>
@@ -9,6 +10,7 @@
 #include "session/audit_chain.h"
 #include "session/chunk_scan.h"
 #include "session/file_seal.h"
+#include "session/live_lock.h"
 
 namespace rb::session {
 namespace {
@@ -64,7 +66,13 @@ void checkCloseDigest(sql::Connection& c, const std::vector<AuditEntry>& audit, 
   for (auto it = audit.rbegin(); it != audit.rend(); ++it) {
     if (it->action != QLatin1String("session.close")) continue;
     const auto recorded = QJsonDocument::fromJson(it->detail.toUtf8()).object();
-    const ContentDigest now = contentDigest(c);
+    ContentDigest now;
+    try {
+      now = contentDigest(c);
+    } catch (const SessionError& e) {  // chunks unreadable (truncated, damaged pages)
+      report.add(Severity::Error, "chunks", QString::fromUtf8(e.what()));
+      return;
+    }
     if (recorded.value("sha256").toString() != now.sha256)
       report.add(Severity::Error, QStringLiteral("audit entry %1").arg(it->id),
                  QStringLiteral("the chunks or analyses differ from those recorded when the session"
@@ -103,14 +111,20 @@ ContentDigest contentDigest(sql::Connection& c) {
 void checkFileLevel(const QString& path, IntegrityReport& report) {
   report.path = path;
   if (!QFileInfo(path).isFile()) throw SessionError(path.toStdString() + ": no such session file");
+  report.live = LiveLock::isHeld(path);
   QString error;
   const auto header = readFileHeader(path, &error);
+  if (!header && report.live)
+    throw SessionError(QCoreApplication::translate("rb::session::Integrity",
+                                                   "%1: recording in progress: nothing committed yet")
+                           .arg(path).toStdString());
   if (!header) throw SessionError(path.toStdString() + ": " + error.toStdString());
   // With a write-ahead log, the newest pages (the header's page 1 too) may live in the log.
   if (QFileInfo(path + "-wal").size() > 0) {
-    report.add(Severity::Warning, "file",
-               QStringLiteral("has a write-ahead log: the file was not closed; its last commits are"
-                              " read from the log"));
+    if (!report.live)
+      report.add(Severity::Warning, "file",
+                 QStringLiteral("has a write-ahead log: the file was not closed; its last commits are"
+                                " read from the log"));
     return;
   }
   if (header->applicationId != kApplicationId)
@@ -156,7 +170,16 @@ void checkSqlite(sql::Connection& c, bool full, IntegrityReport& report) {
 }
 
 void checkSealState(const QString& state, IntegrityReport& report) {
-  if (state == QLatin1String("recording"))
+  if (report.live && state == QLatin1String("recording"))
+    report.add(Severity::Warning, "session",
+               QCoreApplication::translate("rb::session::Integrity",
+                                           "recording in progress: this is a snapshot of what the"
+                                           " writer has committed so far"));
+  else if (report.live)
+    report.add(Severity::Warning, "session",
+               QCoreApplication::translate("rb::session::Integrity",
+                                           "a review is in progress: the session is open for append"));
+  else if (state == QLatin1String("recording"))
     report.add(Severity::Warning, "session",
                QStringLiteral("recording was interrupted (kill, crash or power loss): runs left"
                               " running read as interrupted"));

@@ -99,7 +99,8 @@ std::vector<RunInfo> SessionReader::runs() const {
     out.push_back(r);
   }
   const bool anyRunning = std::any_of(out.begin(), out.end(), [](const RunInfo& r) { return r.status == RunStatus::Running; });
-  if (anyRunning) {  // the writer never ended them: the recording was interrupted
+  // The writer never ended them: the recording was interrupted, unless it is still going on.
+  if (anyRunning && !d_->openReport.live) {
     QSqlQuery last(d_->db().db());
     const double lastSample = last.exec(QStringLiteral("SELECT max(last_s) FROM chunks")) && last.next()
                                   ? realOrNan(last.value(0)) : NAN;

@@ -51,6 +51,7 @@ bool SessionReader::closedCleanly() const {
   return d_->state == QLatin1String("closed") && d_->openReport.ok();
 }
 const IntegrityReport& SessionReader::openReport() const { return d_->openReport; }
+bool SessionReader::live() const { return d_->openReport.live; }
 
 IntegrityReport SessionReader::verify() const {
   IntegrityReport report;

@@ -6,6 +6,10 @@
 // chunks whose CRC matches (in order) and skips the others; the report says what was skipped.
 // A session interrupted while recording (kill -9, power cut) opens too: its last committed
 // samples are read from the WAL, and runs left "running" read as interrupted.
+// A live session (a writer holds its LiveLock: still recording, or open for review) opens as a
+// snapshot: read-only like any other, its runs still running read as running, and the report
+// says "recording in progress" instead of an interruption. The reader never checkpoints the
+// WAL, never recovers anything into the file and never waits for the writer.
 // Use a reader on one thread (its SQLite connection is created on the constructing thread).
 #include <QString>
 #include <memory>
@@ -38,6 +42,7 @@ class SessionReader {
   const QString& path() const;
   int schemaVersion() const;
   bool closedCleanly() const;  // false: recording was interrupted (or the file is damaged)
+  bool live() const;           // a writer held the session open when it was opened
   const IntegrityReport& openReport() const;
   IntegrityReport verify() const;
 

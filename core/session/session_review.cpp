@@ -1,5 +1,6 @@
 #include "session/session_review.h"
 
+#include <QCoreApplication>
 #include <QJsonArray>
 
 #include "json/analysis_json.h"
@@ -63,6 +64,10 @@ dsp::RecordAnalysis analyzeRun(const SessionReader& reader, qint64 runId,
 
 AnalysisRecord reanalyze(const QString& path, qint64 runId, const DynamicParameters& parameters,
                          const QString& actor, const QString& reason, RunStreams streams) {
+  // Refused before any work; openForAppend refuses a writer that starts in between too.
+  if (LiveLock::isHeld(path))
+    throw SessionError(LiveLock::liveMessage(
+        path, QCoreApplication::translate("rb::session::LiveLock", "re-analyse")).toStdString());
   NewAnalysis analysis;
   {
     const SessionReader reader(path);

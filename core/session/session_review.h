@@ -36,6 +36,9 @@ dsp::RecordAnalysis analyzeRun(const SessionReader& reader, qint64 runId,
 // Analyses the run from the stored raw streams and stores the result as the next revision of
 // its dynamic analysis (revision 1 the first time; otherwise parent = the latest revision,
 // which is kept). The file must be closed by writers; it is resealed. Returns the new record.
+// Throws SessionError, changing nothing, when the session is live (a writer holds it). A session
+// whose writer died is recovered first (SessionWriter::openForAppend), so it can be re-analysed
+// any number of times with the same result.
 // After recording: writer->close(); reanalyze(path, run, {}, actor, "initial analysis").
 AnalysisRecord reanalyze(const QString& path, qint64 runId, const DynamicParameters& parameters,
                          const QString& actor, const QString& reason, RunStreams streams = {});

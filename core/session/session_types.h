@@ -164,6 +164,7 @@ struct IntegrityIssue {
 struct IntegrityReport {
   QString path;
   bool opened = false;   // SQLite could open it and read its schema
+  bool live = false;     // a writer holds it open (LiveLock): a recording or review in progress
   bool sealed = false;   // closed cleanly and carries a whole-file CRC
   bool sealMatches = false;
   bool sqliteOk = false;  // PRAGMA integrity_check said "ok"

@@ -52,9 +52,19 @@ SessionWriter::~SessionWriter() { close(); }
 std::unique_ptr<SessionWriter> SessionWriter::create(const QString& path,
                                                      const SessionMetadata& metadata,
                                                      const WriterOptions& options) {
-  if (QFileInfo::exists(path) || QFileInfo::exists(path + "-wal"))
+  // A stale log would be replayed into the new file.
+  if (QFileInfo::exists(path + "-wal"))
     throw SessionError(path.toStdString() + ": exists already; a session is never overwritten");
+  return create(LiveLock::claimNew(path), metadata, options);
+}
+
+std::unique_ptr<SessionWriter> SessionWriter::create(LiveLock claim,
+                                                     const SessionMetadata& metadata,
+                                                     const WriterOptions& options) {
+  const QString path = claim.path();
+  if (!claim.held()) throw SessionError(path.toStdString() + ": create(): the claim is not held");
   auto d = makeImpl(path, options);
+  d->lock = std::move(claim);
   d->actor = options.actor.isEmpty() ? metadata.operatorName : options.actor;
   d->sessionId = QUuid::createUuid().toString(QUuid::WithoutBraces);
   d->connection = std::make_unique<sql::Connection>(path, false);
@@ -79,12 +89,14 @@ std::unique_ptr<SessionWriter> SessionWriter::create(const QString& path,
 
 std::unique_ptr<SessionWriter> SessionWriter::openForAppend(const QString& path,
                                                             const WriterOptions& options) {
+  LiveLock lock = LiveLock::acquire(path);  // before anything reads or writes the file
   IntegrityReport report;
   checkFileLevel(path, report);
   if (!report.ok())
     throw SessionError(path.toStdString() + ": refusing to append to a damaged session: " +
                        report.issues.front().what.toStdString());
   auto d = makeImpl(path, options);
+  d->lock = std::move(lock);
   d->connection = std::make_unique<sql::Connection>(path, false);
   checkApplicationId(d->db());
   const auto keys = loadMetadataKeys(d->db());
@@ -93,6 +105,7 @@ std::unique_ptr<SessionWriter> SessionWriter::openForAppend(const QString& path,
                        keys.value(schema::kSchemaVersionKey).toStdString() + " cannot be appended to");
   d->sessionId = keys.value(schema::kSessionIdKey);
   d->actor = options.actor.isEmpty() ? keys.value("operator") : options.actor;
+  d->recovering = keys.value(schema::kStateKey) == QLatin1String("recording");
   schema::configureWriter(d->db());
   applySizeLimit(*d);
   sql::run(d->db(), QStringLiteral("PRAGMA user_version = 0"));  // unsealed until closed

@@ -12,11 +12,13 @@
 // on, failure() says why, onFailure is called once, and everything committed before stays valid.
 // close() ends the session: flushes, checkpoints, leaves WAL mode and seals the file with a
 // whole-file CRC-32 (docs/session-format.md). The destructor closes a writer not yet closed.
+// A writer holds the session's LiveLock (live_lock.h) from creation or reopening until closed.
 #include <QString>
 #include <functional>
 #include <memory>
 #include <span>
 
+#include "session/live_lock.h"
 #include "session/session_types.h"
 
 namespace rb::session {
@@ -38,8 +40,14 @@ class SessionWriter {
   // A new session file; throws SessionError if it exists or cannot be created.
   static std::unique_ptr<SessionWriter> create(const QString& path, const SessionMetadata& metadata,
                                                const WriterOptions& options = {});
+  // The same on a file claimed ahead with LiveLock::claimNew (e.g. on the thread that starts a
+  // recording, so that a taken path is refused before anything runs).
+  static std::unique_ptr<SessionWriter> create(LiveLock claim, const SessionMetadata& metadata,
+                                               const WriterOptions& options = {});
   // An existing, closed session, to add analyses, protocol records and audit entries (QA
-  // review); the file is resealed on close(). Throws SessionError if it is not a usable session.
+  // review); the file is resealed on close(). Throws SessionError if it is not a usable session
+  // or a writer holds it (live). A session left unclosed (its writer died) is recovered: runs
+  // left running become interrupted and end at the last sample the file holds.
   static std::unique_ptr<SessionWriter> openForAppend(const QString& path,
                                                       const WriterOptions& options = {});
   ~SessionWriter();

@@ -11,13 +11,21 @@
 namespace rb::session {
 namespace {
 
+// A run left running ends at the last sample the file holds after its start (as a reader shows
+// it), not at the writer's own last sample: a reopened session's writer has none, and a failed
+// writer's buffers were never stored.
 void interruptRunningRuns(SessionWriter::Impl& d, const QString& reason) {
-  const double end = std::isfinite(d.newest_s) ? d.newest_s : NAN;
   sql::run(d.db(),
-           QStringLiteral("UPDATE runs SET end_s = coalesce(?, start_s), ended_utc = ?,"
-                          " status = 'interrupted', status_detail = ? WHERE status = 'running'"),
-           {std::isfinite(end) ? QVariant(end) : QVariant(QMetaType::fromType<double>()),
-            sql::utcNow(), reason});
+           QStringLiteral("UPDATE runs SET end_s = max(start_s, coalesce((SELECT max(last_s) FROM"
+                          " chunks), start_s)), ended_utc = ?, status = 'interrupted',"
+                          " status_detail = ? WHERE status = 'running'"),
+           {sql::utcNow(), reason});
+}
+
+QString interruptionReason(const SessionWriter::Impl& d) {
+  if (!d.failure.isEmpty()) return QStringLiteral("recording stopped: ") + d.failure;
+  if (d.recovering) return QStringLiteral("recording interrupted: the session was not closed");
+  return QStringLiteral("session closed during the run");
 }
 
 // A file size limit is ours, not the disk's: lift it a little so that the final status fits.
@@ -54,8 +62,7 @@ void SessionWriter::Impl::finish() {
   try {
     if (!failure.isEmpty()) liftSizeLimit(*this);
     ensureTransaction();
-    interruptRunningRuns(*this, failure.isEmpty() ? QStringLiteral("session closed during the run")
-                                                  : QStringLiteral("recording stopped: ") + failure);
+    interruptRunningRuns(*this, interruptionReason(*this));
     const ContentDigest digest = contentDigest(db());
     appendAudit(db(), actor, QStringLiteral("session.close"),
                 QString::fromUtf8(QJsonDocument(digest.toJson()).toJson(QJsonDocument::Compact)));
@@ -73,6 +80,7 @@ void SessionWriter::Impl::finish() {
   }
   insertChunk.reset();
   connection->close();
+  lock.release();
 }
 
 }  // namespace rb::session

@@ -24,11 +24,13 @@ struct StreamBuffer {
 struct SessionWriter::Impl {
   QString path, sessionId, actor;
   WriterOptions options;
+  LiveLock lock;  // released after the connection is closed and the file sealed
   std::unique_ptr<sql::Connection> connection;
   std::optional<QSqlQuery> insertChunk;
   std::map<StreamId, StreamBuffer> streams;
   std::unique_ptr<QTimer> timer;
   bool inTransaction = false, closed = false;
+  bool recovering = false;  // reopened a session whose writer died while recording
   QString failure;
 
   // Uncommitted data: host-time span and wall-clock age.

@@ -36,7 +36,8 @@ std::uint32_t crc32(const void* data, std::size_t size, std::uint32_t crc) {
 }
 
 JournalSink::JournalSink(QString path) : file_(std::move(path)) {
-  if (!file_.open(QIODevice::WriteOnly | QIODevice::Truncate))
+  // NewOnly (O_EXCL): of two recordings started onto one path, the second is refused here.
+  if (!file_.open(QIODevice::WriteOnly | QIODevice::NewOnly))
     throw Error("JournalSink: cannot create " + file_.fileName().toStdString() + ": " + file_.errorString().toStdString());
 }
 

@@ -6,16 +6,17 @@
 namespace rb::hw {
 
 SessionSink::SessionSink(QString path, session::SessionMetadata metadata)
-    : path_(std::move(path)), metadata_(std::move(metadata)) {}
+    : path_(std::move(path)), metadata_(std::move(metadata)), claim_(session::LiveLock::claimNew(path_)) {}
 
 SessionSink::~SessionSink() {
   if (writer_) writer_->close();
+  claim_.releaseAndRemoveIfEmpty();
 }
 
 void SessionSink::begin(const RunHeader& h) {
   if (metadata_.stand.model.isEmpty()) metadata_.stand.model = h.standIdentity.vendor + " " + h.standIdentity.model;
   if (metadata_.stand.serial.isEmpty()) metadata_.stand.serial = h.standIdentity.serial;
-  writer_ = session::SessionWriter::create(path_, metadata_);
+  writer_ = session::SessionWriter::create(std::move(claim_), metadata_);
   using session::StreamRole;
   stand_ = writer_->addStream({"stand", StreamRole::Reference, "deg", h.standDescription, h.feedbackRate_hz});
   sensor_ = writer_->addStream({"sensor", StreamRole::Device, "deg", h.sensorDescription, h.sensorRate_hz});

@@ -2,11 +2,14 @@
 // A recording straight into a .rbsession (core/session): the streams "stand" (reference = the
 // stand's feedback angle) and "sensor" (device = the sensor's roll), one dynamic run carrying
 // its program, events in the audit trail, and the run's end status (an interrupted run is
-// marked interrupted). The writer is created in begin(), on the recorder's thread, as SQLite
-// requires; the session is sealed in finish().
+// marked interrupted). The file is created exclusively in the constructor (throws SessionError
+// when the path is taken, so a second recording onto it is refused before anything runs); the
+// writer is created on it in begin(), on the recorder's thread, as SQLite requires; the session
+// is sealed in finish(). A sink never begun removes the empty file it claimed.
 #include <memory>
 
 #include "recorder/record_sink.h"
+#include "session/live_lock.h"
 #include "session/session_types.h"
 
 namespace rb::session {
@@ -30,6 +33,7 @@ class SessionSink : public RecordSink {
  private:
   QString path_;
   session::SessionMetadata metadata_;
+  session::LiveLock claim_;  // until begin() hands it to the writer
   std::unique_ptr<session::SessionWriter> writer_;
   qint64 stand_ = 0, sensor_ = 0, run_ = 0;
   double last_s_ = 0.0;

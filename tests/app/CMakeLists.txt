@@ -6,3 +6,8 @@ add_dependencies(tst_cli_analyze rollbench-cli)
 rollbench_add_test(demo SOURCES tst_demo.cpp LIBS Qt6::Core TIMEOUT 900)
 target_compile_definitions(tst_demo PRIVATE ROLLBENCH_CLI="$<TARGET_FILE:rollbench-cli>")
 add_dependencies(tst_demo rollbench-cli)
+
+rollbench_add_test(cli_session SOURCES tst_cli_session.cpp LIBS Qt6::Core TIMEOUT 600)
+target_compile_definitions(tst_cli_session PRIVATE ROLLBENCH_CLI="$<TARGET_FILE:rollbench-cli>"
+  SESSION_WRITER="$<TARGET_FILE:session_crash_child>")
+add_dependencies(tst_cli_session rollbench-cli session_crash_child)
