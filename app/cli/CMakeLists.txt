@@ -3,6 +3,7 @@
 add_executable(rollbench-cli
   main.cpp
   command_line.cpp
+  cli_password.cpp
   cli_records.cpp
   cmd_analyze.cpp
   cmd_decode.cpp

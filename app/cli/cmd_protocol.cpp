@@ -2,6 +2,7 @@
 #include <QJsonArray>
 #include <cstdio>
 
+#include "cli_password.h"
 #include "command_line.h"
 #include "commands.h"
 #include "report/protocol.h"
@@ -12,7 +13,7 @@ namespace {
 const char* kSynopsis =
     "rollbench-cli protocol SESSION.rbsession --out FILE.pdf [--sign] [--language en|ru] "
     "[--authorised-by NAME] [--title TEXT] [--replaces ID --reason TEXT] [--nss DIR] [--nickname NAME] "
-    "[--password PW] [--import-p12 FILE.p12 --p12-password PW] [--no-record] [--json]";
+    "[--password-file FILE | --ask-password] [--import-p12 FILE.p12 [--p12-password-file FILE]] [--no-record] [--json]";
 
 void declareOptions(CommandLine& cl) {
   cl.addValue("out", "FILE.pdf", "the protocol to write");
@@ -24,9 +25,9 @@ void declareOptions(CommandLine& cl) {
   cl.addValue("reason", "TEXT", "with --replaces: why it is amended");
   cl.addValue("nss", "DIR", "the lab's NSS certificate database (default: $ROLLBENCH_NSS_DIR or the user data dir)");
   cl.addValue("nickname", "NAME", "the certificate to sign with (default: the first)");
-  cl.addValue("password", "PW", "password of the signing key, if any");
+  declarePasswordOptions(cl);
   cl.addValue("import-p12", "FILE.p12", "import the lab's certificate from PKCS#12 first");
-  cl.addValue("p12-password", "PW", "password of the PKCS#12 file");
+  cl.addValue("p12-password-file", "FILE", "the PKCS#12 file's password: the first line of FILE (else asked)");
   cl.addFlag("no-record", "do not record the protocol in the session");
   cl.addFlag("json", "print one JSON object");
 }
@@ -51,11 +52,12 @@ int runProtocol(const QStringList& args) {
   if (cl.isSet("nss")) o.nssDirectory = cl.value("nss");
   o.sign = cl.isSet("sign");
   o.nickname = cl.value("nickname");
-  o.password = cl.value("password");
+  o.password = databasePassword(cl);
   o.recordInSession = !cl.isSet("no-record");
   if (cl.isSet("import-p12")) {
-    const report::CertificateStore store(o.nssDirectory);
-    o.nickname = store.importPkcs12(cl.value("import-p12"), cl.value("p12-password"));
+    const auto p12Password = readPassword(cl, "p12-password-file", !cl.isSet("p12-password-file"),
+                                          "Password of the PKCS#12 file: ");
+    o.nickname = report::importPkcs12(cl.value("import-p12"), p12Password, o.nssDirectory, o.password);
   }
   const auto issued = report::issueProtocol(cl.positional()[0], cl.required("out"), o);
   if (cl.isSet("json")) {

@@ -5,6 +5,8 @@
 #include <QRegularExpression>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <cstring>
+#include <memory>
 #include <poppler-form.h>
 
 #include "dsp/error.h"
@@ -34,6 +36,34 @@ QString safeSubjectText(const QString& text) {
   return s.simplified().left(60);
 }
 
+// A password as a file an NSS tool reads (-f/-k/-w FILE): mode 0600 inside a private 0700
+// directory, removed when this goes out of scope.
+class SecretFile {
+ public:
+  explicit SecretFile(const Password& password) {
+    QFile file(dir_.filePath(QStringLiteral("secret")));
+    if (!dir_.isValid() || !file.open(QIODevice::WriteOnly) ||
+        !file.setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner) ||
+        file.write(password.utf8()) != password.utf8().size() || !file.flush())
+      throw rb::Error("CertificateStore: cannot hand a password to the NSS tools (" +
+                      file.errorString().toStdString() + ")");
+    path_ = file.fileName();
+  }
+  const QString& path() const { return path_; }
+
+ private:
+  QTemporaryDir dir_;
+  QString path_;
+};
+
+// The arguments that give a password to an NSS tool (`option` FILE); none without a password.
+QStringList passwordFileArgs(const Password& password, const QString& option,
+                             std::unique_ptr<SecretFile>& file) {
+  if (password.isEmpty()) return {};
+  file = std::make_unique<SecretFile>(password);
+  return {option, file->path()};
+}
+
 CertificateSummary summarize(const Poppler::CertificateInfo& c) {
   const QString subject = c.subjectInfo(Poppler::CertificateInfo::DistinguishedName);
   const QString issuer = c.issuerInfo(Poppler::CertificateInfo::DistinguishedName);
@@ -52,18 +82,48 @@ CertificateStore::CertificateStore(QString directory) : directory_(std::move(dir
 
 bool CertificateStore::exists() const { return QFile::exists(directory_ + "/cert9.db"); }
 
+Password Password::fromText(const QString& text) {
+  Password p;
+  p.utf8_ = text.toUtf8();
+  return p;
+}
+
+Password Password::fromFile(const QString& path) {
+  QFile file(path);
+  if (!file.open(QIODevice::ReadOnly))
+    throw rb::Error(path.toStdString() + ": cannot read the password file (" + file.errorString().toStdString() + ")");
+  Password p;
+  p.utf8_ = file.readLine();
+  while (p.utf8_.endsWith('\n') || p.utf8_.endsWith('\r')) p.utf8_.chop(1);
+  return p;
+}
+
 void CertificateStore::create() const {
   if (!QDir().mkpath(directory_))
     throw rb::Error("CertificateStore: cannot create " + directory_.toStdString());
-  run(QStringLiteral("certutil"), {"-N", "-d", "sql:" + directory_, "--empty-password"});
+  std::unique_ptr<SecretFile> secret;
+  const QStringList password = passwordFileArgs(password_, "-f", secret);
+  run(QStringLiteral("certutil"), QStringList{"-N", "-d", "sql:" + directory_} +
+                                      (password.isEmpty() ? QStringList{"--empty-password"} : password));
 }
 
-QString CertificateStore::importPkcs12(const QString& p12Path, const QString& password) const {
+QString CertificateStore::importPkcs12(const QString& p12Path, const Password& p12Password) const {
   if (!exists()) create();
-  run(QStringLiteral("pk12util"), {"-i", p12Path, "-d", "sql:" + directory_, "-W", password, "-K", ""});
-  const QString listing = run(QStringLiteral("pk12util"), {"-l", p12Path, "-W", password});
+  // A PKCS#12 file without a password: -W "" (an empty argument, no secret in it).
+  std::unique_ptr<SecretFile> p12Secret, dbSecret;
+  const QStringList p12Args = p12Password.isEmpty() ? QStringList{"-W", ""} : passwordFileArgs(p12Password, "-w", p12Secret);
+  run(QStringLiteral("pk12util"),
+      QStringList{"-i", p12Path, "-d", "sql:" + directory_} + p12Args + passwordFileArgs(password_, "-k", dbSecret));
+  const QString listing = run(QStringLiteral("pk12util"), QStringList{"-l", p12Path} + p12Args);
   const auto match = QRegularExpression(QStringLiteral("Friendly Name: (.+)")).match(listing);
   return match.hasMatch() ? match.captured(1).trimmed() : QString();
+}
+
+QString importPkcs12(const QString& p12Path, const Password& p12Password, const QString& nssDir,
+                     const Password& dbPassword) {
+  CertificateStore store(nssDir);
+  store.setPassword(dbPassword);
+  return store.importPkcs12(p12Path, p12Password);
 }
 
 CertificateSummary CertificateStore::createTestCertificate(const QString& labName) const {
@@ -77,16 +137,30 @@ CertificateSummary CertificateStore::createTestCertificate(const QString& labNam
        // Its own trust anchor: NSS trusts a self-signed signer only as a CA that may sign itself.
        "-addext", "keyUsage=critical,digitalSignature,nonRepudiation,keyCertSign",
        "-addext", "basicConstraints=critical,CA:TRUE"});
-  const QString password = QString::number(QRandomGenerator::system()->generate64(), 36);
+  const auto password = Password::fromText(QString::number(QRandomGenerator::system()->generate64(), 36));
+  const SecretFile p12Secret(password);
   run(QStringLiteral("openssl"), {"pkcs12", "-export", "-inkey", key, "-in", cert, "-name",
-                                  kTestCertificateNickname, "-out", p12, "-passout", "pass:" + password});
+                                  kTestCertificateNickname, "-out", p12, "-passout", "file:" + p12Secret.path()});
   importPkcs12(p12, password);
   // Trusted in this database only, so that this lab's own protocols verify here.
-  run(QStringLiteral("certutil"), {"-M", "-n", kTestCertificateNickname, "-t", "CT,C,C", "-d", "sql:" + directory_});
+  std::unique_ptr<SecretFile> dbSecret;
+  run(QStringLiteral("certutil"), QStringList{"-M", "-n", kTestCertificateNickname, "-t", "CT,C,C", "-d",
+                                              "sql:" + directory_} + passwordFileArgs(password_, "-f", dbSecret));
   return find(kTestCertificateNickname);
 }
 
 void CertificateStore::activate() const {
+  // NSS asks for the database's password through poppler's callback, again and again while it is
+  // given one: offer it once per operation, so that a wrong password fails instead of looping.
+  static QByteArray password;
+  static bool offered = false;
+  password = password_.utf8();
+  offered = false;
+  Poppler::setNSSPasswordCallback([](const char*) -> char* {
+    if (offered || password.isEmpty()) return nullptr;
+    offered = true;
+    return strdup(password.constData());  // NSS frees it
+  });
   // NSS is initialised once per process; poppler refuses (loudly) a second setNSSDir.
   static QString active;
   if (active == directory_) return;

@@ -48,7 +48,8 @@ struct IssueOptions {
   ProtocolOptions protocol;
   bool sign = false;
   QString nssDirectory = defaultNssDirectory();
-  QString nickname, password;         // the lab certificate; empty nickname: the first one
+  QString nickname;                   // the lab certificate; empty: the first one
+  Password password;                  // of the NSS database (the GUI asks; the CLI reads a file)
   bool createTestCertificate = true;  // when the database has none (first run): self-signed
   bool recordInSession = true;        // the protocol (and signature) into the session's records
 };

@@ -33,7 +33,8 @@ CertificateSummary prepareCertificate(const CertificateStore& store, const Issue
 
 IssuedProtocol issueProtocol(const QString& sessionPath, const QString& outputPdf, const IssueOptions& o) {
   ProtocolOptions protocol = o.protocol;
-  const CertificateStore store(o.nssDirectory);
+  CertificateStore store(o.nssDirectory);
+  store.setPassword(o.password);
   ProtocolDocument document;
   {
     const session::SessionReader reader(sessionPath);
@@ -48,7 +49,6 @@ IssuedProtocol issueProtocol(const QString& sessionPath, const QString& outputPd
     writeFile(unsignedPath, document.pdf);
     SignOptions sign;
     sign.nickname = protocol.signingCertificate->nickname;
-    sign.password = o.password;
     sign.reason = QStringLiteral("Test protocol %1").arg(document.protocolId);
     sign.signatureText = QStringLiteral("%1\n%2").arg(protocol.signingCertificate->subject, document.protocolId);
     try {

@@ -50,7 +50,7 @@ void signPdf(const QString& input, const QString& output, const CertificateStore
   converter->setPDFOptions(converter->pdfOptions() | Poppler::PDFConverter::WithChanges);
   Poppler::PDFConverter::NewSignatureData data;
   data.setCertNickname(certificate.nickname);
-  data.setPassword(o.password);
+  data.setPassword(QString::fromUtf8(store.password().utf8()));
   data.setPage(o.page >= 0 ? o.page : doc->numPages() - 1);
   data.setBoundingRectangle(o.box);
   data.setSignatureText(o.signatureText.isEmpty() ? certificate.subject : o.signatureText);

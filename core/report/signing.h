@@ -18,6 +18,24 @@ QString defaultNssDirectory();
 
 inline constexpr const char* kTestCertificateNickname = "rollbench-test";
 
+// A password of the NSS database or of a PKCS#12 file, held in memory only. It comes from a file
+// or a pipe (fromFile: `--password-file`, /dev/fd/N), the terminal or a dialog (fromText). It
+// reaches NSS tools as a file they read (-f/-k/-w FILE: mode 0600 in a private 0700 directory,
+// removed at once) and poppler through its NSS password callback: never on a command line and
+// never in a child process's environment.
+class Password {
+ public:
+  Password() = default;  // empty: no password
+  static Password fromText(const QString& text);
+  // The file's first line (without its line end); throws rb::Error naming the file.
+  static Password fromFile(const QString& path);
+  bool isEmpty() const { return utf8_.isEmpty(); }
+  const QByteArray& utf8() const { return utf8_; }
+
+ private:
+  QByteArray utf8_;
+};
+
 struct CertificateSummary {
   QString nickname, subject, issuer;
   QDateTime validFrom, validTo;
@@ -29,9 +47,14 @@ class CertificateStore {
   explicit CertificateStore(QString directory = defaultNssDirectory());
   const QString& directory() const { return directory_; }
   bool exists() const;
-  void create() const;  // an empty database (no password); throws rb::Error
-  // The lab's certificate and key from a PKCS#12 file; returns its nickname.
-  QString importPkcs12(const QString& p12Path, const QString& password) const;
+  // The password that unlocks the database's keys (empty: none); used by every operation.
+  void setPassword(const Password& password) { password_ = password; }
+  const Password& password() const { return password_; }
+  // A new database protected by password() (none when empty); throws rb::Error.
+  void create() const;
+  // The lab's certificate and key from a PKCS#12 file into the database (created first when
+  // missing); returns its nickname. Throws rb::Error (wrong password, not PKCS#12, ...).
+  QString importPkcs12(const QString& p12Path, const Password& p12Password) const;
   // A self-signed RSA-2048 test certificate made with openssl, imported and trusted here.
   CertificateSummary createTestCertificate(const QString& labName) const;
   std::vector<CertificateSummary> signingCertificates() const;
@@ -41,11 +64,16 @@ class CertificateStore {
 
  private:
   QString directory_;
+  Password password_;
 };
+
+// The same as a free function, for the settings page: imports `p12Path` (its password from
+// `p12Password`) into the NSS database in `nssDir` (unlocked by, or created with, `dbPassword`).
+QString importPkcs12(const QString& p12Path, const Password& p12Password, const QString& nssDir,
+                     const Password& dbPassword);
 
 struct SignOptions {
   QString nickname;   // empty: the store's first signing certificate
-  QString password;   // of the key, if any
   QString reason, location;
   QString signatureText;  // shown in the visible signature box
   int page = -1;          // 0-based; -1: the last page

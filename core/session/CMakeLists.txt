@@ -3,11 +3,13 @@ add_library(rollbench_session STATIC
   audit_chain.cpp
   chunk_codec.cpp
   chunk_scan.cpp
+  content_digest.cpp
   file_seal.cpp
   integrity.cpp
   metadata_store.cpp
   schema.cpp
   session_import.cpp
+  reader_evidence.cpp
   reader_records.cpp
   session_compare.cpp
   session_reader.cpp

@@ -1,6 +1,5 @@
 #include "session/integrity.h"
 
-#include <QCryptographicHash>
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <QSqlError>
@@ -8,6 +7,7 @@
 
 #include "session/audit_chain.h"
 #include "session/chunk_scan.h"
+#include "session/content_digest.h"
 #include "session/file_seal.h"
 
 namespace rb::session {
@@ -60,45 +60,25 @@ void checkAnalyses(sql::Connection& c, IntegrityReport& report) {
   if (q.lastError().isValid()) report.add(Severity::Error, "analyses", q.lastError().text());
 }
 
+// The digest recorded at the last close against the file's content now.
 void checkCloseDigest(sql::Connection& c, const std::vector<AuditEntry>& audit, IntegrityReport& report) {
   for (auto it = audit.rbegin(); it != audit.rend(); ++it) {
     if (it->action != QLatin1String("session.close")) continue;
     const auto recorded = QJsonDocument::fromJson(it->detail.toUtf8()).object();
-    const ContentDigest now = contentDigest(c);
-    if (recorded.value("sha256").toString() != now.sha256)
+    const bool legacy = !recorded.contains("content_sha256");
+    const ContentDigest then = ContentDigest::fromJson(recorded);
+    const ContentDigest now = computeContentDigest(c, legacy ? std::nullopt : std::optional(then.analysesThrough));
+    if (legacy ? recorded.value("sha256").toString() != legacyCloseDigest(c) : then.sha256 != now.sha256)
       report.add(Severity::Error, QStringLiteral("audit entry %1").arg(it->id),
-                 QStringLiteral("the chunks or analyses differ from those recorded when the session"
-                                " was closed (%1 chunks then, %2 now)")
-                     .arg(recorded.value("chunks").toInteger()).arg(now.chunks));
+                 QStringLiteral("the samples, runs, analyses or metadata differ from those recorded when"
+                                " the session was closed (%1 chunks then, %2 now)")
+                     .arg(then.chunks).arg(now.chunks));
     return;
   }
   report.add(Severity::Error, "audit", QStringLiteral("closed, but no session.close entry"));
 }
 
 }  // namespace
-
-QJsonObject ContentDigest::toJson() const {
-  return {{"chunks", chunks}, {"samples", samples}, {"analyses", analyses}, {"sha256", sha256}};
-}
-
-ContentDigest contentDigest(sql::Connection& c) {
-  ContentDigest d;
-  QCryptographicHash hash(QCryptographicHash::Sha256);
-  QSqlQuery q = sql::run(c, QStringLiteral("SELECT id, stream_id, seq, sample_count, crc32 FROM chunks ORDER BY id"));
-  while (q.next()) {
-    hash.addData(QStringLiteral("chunk %1 %2 %3 %4 %5\n").arg(q.value(0).toLongLong()).arg(q.value(1).toLongLong())
-                     .arg(q.value(2).toLongLong()).arg(q.value(3).toLongLong()).arg(q.value(4).toLongLong()).toUtf8());
-    ++d.chunks;
-    d.samples += q.value(3).toLongLong();
-  }
-  QSqlQuery a = sql::run(c, QStringLiteral("SELECT id, result_sha256 FROM analyses ORDER BY id"));
-  while (a.next()) {
-    hash.addData(QStringLiteral("analysis %1 %2\n").arg(a.value(0).toLongLong()).arg(a.value(1).toString()).toUtf8());
-    ++d.analyses;
-  }
-  d.sha256 = QString::fromLatin1(hash.result().toHex());
-  return d;
-}
 
 void checkFileLevel(const QString& path, IntegrityReport& report) {
   report.path = path;

@@ -1,22 +1,10 @@
 #pragma once
 // Checks of a session file, shared by the reader (on open and in verify()) and the writer
-// (the content digest it records when closing).
-#include <QJsonObject>
-
+// (content_digest.h: the digest it records when closing).
 #include "session/session_types.h"
 #include "session/sql_util.h"
 
 namespace rb::session {
-
-// SHA-256 over every chunk's (id, stream, seq, count, crc32) and every analysis's result hash,
-// in id order: recorded in the "session.close" audit entry, so that replacing a chunk together
-// with its CRC, or an analysis together with its hash, is still detected.
-struct ContentDigest {
-  qint64 chunks = 0, samples = 0, analyses = 0;
-  QString sha256;
-  QJsonObject toJson() const;
-};
-ContentDigest contentDigest(sql::Connection& c);
 
 // Before SQLite opens the file: the header; without a write-ahead log (a closed file) also the
 // application id, the page count and the seal. Throws SessionError when it is no session at all.

@@ -58,6 +58,16 @@ class SessionReader {
   std::optional<AnalysisRecord> latestAnalysis(qint64 runId, const QString& kind) const;
   std::optional<AnalysisRecord> analysis(qint64 id) const;
 
+  // The content digest of the evidence (content_digest.h; docs/session-format.md defines it byte
+  // for byte): as the last close stored it (64 lowercase hex; empty when the file was never
+  // closed or predates schema version 2), and recomputed from the file's bytes now over every
+  // analysis in it or through analysis id `throughAnalysis` (what a protocol states). After a
+  // clean close, recomputeContentDigest() == contentDigest(). Throws SessionError if unreadable.
+  QString contentDigest() const;
+  qint64 contentDigestAnalysesThrough() const;  // the newest analysis id the stored one covers
+  QString recomputeContentDigest() const;
+  QString recomputeContentDigest(qint64 throughAnalysis) const;
+
   std::vector<AuditEntry> audit() const;
   std::vector<ProtocolRecord> protocols() const;
 

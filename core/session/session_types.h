@@ -16,7 +16,7 @@
 
 namespace rb::session {
 
-inline constexpr int kSchemaVersion = 1;
+inline constexpr int kSchemaVersion = 2;  // 2: the content digest of the evidence (content_digest.h)
 inline constexpr const char* kFileSuffix = ".rbsession";
 
 // Misuse of the API or a file that cannot be used; the message names the file and the reason.

@@ -88,7 +88,9 @@ std::unique_ptr<SessionWriter> SessionWriter::openForAppend(const QString& path,
   d->connection = std::make_unique<sql::Connection>(path, false);
   checkApplicationId(d->db());
   const auto keys = loadMetadataKeys(d->db());
-  if (keys.value(schema::kSchemaVersionKey).toInt() != kSchemaVersion)
+  // Version 1 files are upgraded: closing records the version 2 content digest.
+  const int version = keys.value(schema::kSchemaVersionKey).toInt();
+  if (version < 1 || version > kSchemaVersion)
     throw SessionError(path.toStdString() + ": schema version " +
                        keys.value(schema::kSchemaVersionKey).toStdString() + " cannot be appended to");
   d->sessionId = keys.value(schema::kSessionIdKey);

@@ -2,8 +2,8 @@
 #include <QJsonDocument>
 
 #include "session/audit_chain.h"
+#include "session/content_digest.h"
 #include "session/file_seal.h"
-#include "session/integrity.h"
 #include "session/metadata_store.h"
 #include "session/schema.h"
 #include "session/writer_state.h"
@@ -56,7 +56,8 @@ void SessionWriter::Impl::finish() {
     ensureTransaction();
     interruptRunningRuns(*this, failure.isEmpty() ? QStringLiteral("session closed during the run")
                                                   : QStringLiteral("recording stopped: ") + failure);
-    const ContentDigest digest = contentDigest(db());
+    storeKey(db(), schema::kSchemaVersionKey, QString::number(kSchemaVersion));
+    const ContentDigest digest = computeContentDigest(db());
     appendAudit(db(), actor, QStringLiteral("session.close"),
                 QString::fromUtf8(QJsonDocument(digest.toJson()).toJson(QJsonDocument::Compact)));
     storeKey(db(), schema::kStateKey, QStringLiteral("closed"));

@@ -8,3 +8,4 @@ rollbench_add_test(session_crash SOURCES tst_session_crash.cpp LIBS rollbench_se
 target_compile_definitions(tst_session_crash PRIVATE SESSION_CRASH_CHILD="$<TARGET_FILE:session_crash_child>")
 add_dependencies(tst_session_crash session_crash_child)
 rollbench_add_test(session_damage SOURCES tst_session_damage.cpp LIBS rollbench_session TIMEOUT 600)
+rollbench_add_test(session_evidence SOURCES tst_session_evidence.cpp LIBS rollbench_session)
