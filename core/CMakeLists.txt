@@ -1,4 +1,5 @@
 # core: the method and everything without a GUI. See README.md for what each target may use.
+add_subdirectory(archive)
 add_subdirectory(dsp)
 add_subdirectory(io)
 add_subdirectory(json)

@@ -18,6 +18,9 @@ packages=(
   fonts-dejavu-core
   # benchmarks and the scipy comparison
   libbenchmark-dev python3-numpy python3-scipy
+  # the lab's archive (docs/archive.md): QtSql's PostgreSQL driver, libpq to parse connection
+  # URIs, and the server the archive tests start a throwaway cluster of
+  libqt6sql6-psql libpq-dev postgresql
   # headless GUI runs and screenshots
   xvfb xauth imagemagick
 )

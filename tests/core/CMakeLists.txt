@@ -1,4 +1,5 @@
 # Tests of core/: each links only the target it tests.
+add_subdirectory(archive)
 add_subdirectory(dsp)
 add_subdirectory(program)
 add_subdirectory(session)

@@ -1,0 +1,125 @@
+#include "archive/archive_connection.h"
+
+#include <libpq-fe.h>
+
+#include <QAtomicInteger>
+#include <QMap>
+#include <QSqlError>
+
+namespace rb::archive {
+namespace {
+
+QString quoted(QString value) {
+  value.replace('\\', "\\\\").replace('\'', "\\'");
+  return '\'' + value + '\'';
+}
+
+// keyword -> value of every option libpq found in the URL.
+QMap<QString, QString> parseWithLibpq(const QString& url) {
+  char* error = nullptr;
+  PQconninfoOption* options = PQconninfoParse(url.toUtf8().constData(), &error);
+  if (!options) {
+    const QString why = error ? QString::fromUtf8(error).trimmed() : QStringLiteral("out of memory");
+    PQfreemem(error);
+    throw ArchiveError("archive URL: " + why.toStdString() +
+                       " (a libpq URI postgresql://user@host:port/db or keyword=value pairs)");
+  }
+  QMap<QString, QString> found;
+  for (const PQconninfoOption* o = options; o->keyword; ++o)
+    if (o->val) found.insert(QString::fromUtf8(o->keyword), QString::fromUtf8(o->val));
+  PQconninfoFree(options);
+  return found;
+}
+
+QString describe(const QMap<QString, QString>& o) {
+  QString where = o.value("service").isEmpty() ? QString() : "service " + o.value("service") + ", ";
+  where += o.value("host", QStringLiteral("default host"));
+  if (o.contains("port")) where += ':' + o.value("port");
+  where += '/' + o.value("dbname", QStringLiteral("(default database)"));
+  if (o.contains("user")) where = o.value("user") + '@' + where;
+  return where;
+}
+
+}  // namespace
+
+ConnectionSpec parseConnectionUrl(const QString& url) {
+  if (url.trimmed().isEmpty()) throw ArchiveError("archive URL: empty (name the server with --db URL)");
+  QMap<QString, QString> o = parseWithLibpq(url);
+  if (o.contains("password"))
+    throw ArchiveError("archive URL: it holds a password; passwords come only from ~/.pgpass, "
+                       "PGPASSFILE or a service file (docs/archive.md), never from an argument");
+  if (!o.contains("connect_timeout")) o.insert("connect_timeout", "5");
+  if (!o.contains("application_name")) o.insert("application_name", "rollbench");
+  ConnectionSpec spec;
+  for (auto it = o.cbegin(); it != o.cend(); ++it) {
+    if (it.value().contains(';'))
+      throw ArchiveError("archive URL: the value of '" + it.key().toStdString() +
+                         "' holds ';', which QtSql's PostgreSQL driver cannot pass on");
+    spec.connectOptions += (spec.connectOptions.isEmpty() ? "" : " ") + it.key() + '=' + quoted(it.value());
+  }
+  spec.display = describe(o);
+  return spec;
+}
+
+ArchiveConnection::ArchiveConnection(const QString& url) : spec_(parseConnectionUrl(url)) {
+  static QAtomicInteger<quint64> counter;
+  name_ = QStringLiteral("rollbench-archive-%1").arg(++counter);
+  if (!QSqlDatabase::isDriverAvailable("QPSQL"))
+    throw ArchiveError("the archive needs QtSql's PostgreSQL driver (Debian package libqt6sql6-psql)");
+  db_ = QSqlDatabase::addDatabase("QPSQL", name_);
+  db_.setConnectOptions(spec_.connectOptions);
+  if (!db_.open()) {
+    const QString why = db_.lastError().text();
+    db_ = QSqlDatabase();
+    QSqlDatabase::removeDatabase(name_);
+    throw ArchiveError("archive " + spec_.display.toStdString() + ": cannot connect: " +
+                           why.toStdString(),
+                       true);
+  }
+}
+
+ArchiveConnection::~ArchiveConnection() {
+  db_.close();
+  db_ = QSqlDatabase();
+  QSqlDatabase::removeDatabase(name_);
+}
+
+QSqlQuery ArchiveConnection::run(const QString& what, const QString& sql,
+                                 std::initializer_list<QVariant> values) {
+  QSqlQuery q(db_);
+  q.setForwardOnly(true);
+  // Only statements with values are prepared (PostgreSQL cannot prepare SET, BEGIN, DO, ...).
+  bool ok = values.size() == 0 ? q.exec(sql) : q.prepare(sql);
+  for (const QVariant& v : values) q.addBindValue(v);
+  ok = ok && (values.size() == 0 || q.exec());
+  if (!ok) {
+    const QSqlError e = q.lastError();
+    const bool lost = !db_.isOpen() || e.type() == QSqlError::ConnectionError;
+    throw ArchiveError("archive " + spec_.display.toStdString() + ": " + what.toStdString() +
+                           ": " + e.databaseText().trimmed().toStdString(),
+                       lost);
+  }
+  return q;
+}
+
+QVariant ArchiveConnection::scalar(const QString& what, const QString& sql,
+                                   std::initializer_list<QVariant> values) {
+  QSqlQuery q = run(what, sql, values);
+  return q.next() ? q.value(0) : QVariant();
+}
+
+void ArchiveConnection::script(const QString& what, const QString& sql) {
+  QSqlQuery q(db_);
+  if (!q.exec(sql))
+    throw ArchiveError("archive " + spec_.display.toStdString() + ": " + what.toStdString() + ": " +
+                       q.lastError().databaseText().trimmed().toStdString());
+}
+
+void ArchiveConnection::begin() { script(QStringLiteral("begin"), QStringLiteral("BEGIN")); }
+void ArchiveConnection::commit() { script(QStringLiteral("commit"), QStringLiteral("COMMIT")); }
+void ArchiveConnection::rollback() noexcept {
+  QSqlQuery q(db_);
+  q.exec(QStringLiteral("ROLLBACK"));
+}
+
+}  // namespace rb::archive

@@ -1,0 +1,101 @@
+#include "archive/session_facts.h"
+
+#include <QCryptographicHash>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+
+#include "session/session_reader.h"
+
+namespace rb::archive {
+namespace {
+
+using session::IntegrityIssue;
+
+// STAND-IN until SessionReader::contentDigest() (issue 16) is on main: the digest the writer
+// recorded in the "session.close" audit entry; a session never closed has none, and the file's
+// own SHA-256 keys it instead.
+QString contentDigestOf(const session::SessionReader& reader, const QString& fileSha256) {
+  const auto audit = reader.audit();
+  for (auto it = audit.rbegin(); it != audit.rend(); ++it)
+    if (it->action == QLatin1String("session.close"))
+      return QJsonDocument::fromJson(it->detail.toUtf8()).object().value("sha256").toString();
+  return fileSha256;
+}
+
+std::optional<double> number(const QJsonObject& o, const char* key) {
+  return o.contains(key) && o[key].isDouble() ? std::optional<double>(o[key].toDouble())
+                                              : std::nullopt;
+}
+
+void readResult(const session::SessionReader& reader, SessionFacts& f) {
+  const auto run = reader.lastRun(session::RunKind::Dynamic);
+  std::optional<bool> linearityPass;
+  if (const auto lin = reader.lastRun(session::RunKind::Linearity))
+    if (const auto a = reader.latestAnalysis(lin->id, QStringLiteral("linearity")))
+      if (a->result.contains("pass")) linearityPass = a->result["pass"].toBool();
+  if (run) {
+    f.testedUtc = run->startedUtc;
+    if (const auto a = reader.latestAnalysis(run->id, QStringLiteral("dynamic"))) {
+      f.errorRms_deg = number(a->result, "error_rms_deg");
+      const QJsonArray ci = a->result["error_rms_ci95_deg"].toArray();
+      if (ci.size() == 2) f.ciLow_deg = ci[0].toDouble(), f.ciHigh_deg = ci[1].toDouble();
+      f.u_deg = expandedUncertainty(a->result);
+      f.analysisRevision = a->revision;
+    }
+  }
+  f.verdict = verdictOf(f.ciLow_deg, f.ciHigh_deg, f.metadata.device.tolerance_deg, linearityPass);
+}
+
+void readState(const session::SessionReader& reader, const QString& path, SessionFacts& f) {
+  const session::IntegrityReport& opened = reader.openReport();
+  // A seal that does not match is damage (verify() reports it), not the absence of a seal.
+  f.sealed = reader.closedCleanly() && opened.sealed;
+  if (!f.sealed) f.problems << QStringLiteral("not sealed: the session was not closed cleanly");
+  if (QFileInfo(path + "-wal").size() > 0)
+    f.problems << QStringLiteral("its write-ahead log %1-wal holds data the file does not").arg(path);
+  const session::IntegrityReport full = reader.verify();
+  f.intact = full.ok();
+  for (const auto& issue : full.issues)
+    if (issue.severity == IntegrityIssue::Severity::Error) f.problems << issue.where + ": " + issue.what;
+  // STAND-IN until the session signature of issue 16: a signed protocol counts as signed.
+  for (const auto& p : f.protocols) f.isSigned = f.isSigned || p.isSigned;
+}
+
+}  // namespace
+
+QString verdictOf(std::optional<double> ciLow, std::optional<double> ciHigh,
+                  std::optional<double> tolerance, std::optional<bool> linearityPass) {
+  if (linearityPass == false) return QStringLiteral("fail");
+  if (!ciLow || !ciHigh || !tolerance) return QStringLiteral("none");
+  if (*ciHigh <= *tolerance) return QStringLiteral("pass");
+  if (*ciLow > *tolerance) return QStringLiteral("fail");
+  return QStringLiteral("none");
+}
+
+std::optional<double> expandedUncertainty(const QJsonObject& result) {
+  const QJsonObject u = result["uncertainty"].toObject();
+  if (const auto expanded = number(u, "expanded_deg")) return expanded;
+  const QJsonArray ci = result["error_rms_ci95_deg"].toArray();
+  if (ci.size() == 2) return (ci[1].toDouble() - ci[0].toDouble()) / 2.0;
+  return std::nullopt;
+}
+
+SessionFacts readSessionFacts(const QString& path, const QByteArray& bytes) {
+  SessionFacts f;
+  f.fileName = QFileInfo(path).fileName();
+  f.fileBytes = bytes.size();
+  f.fileSha256 = QString::fromLatin1(QCryptographicHash::hash(bytes, QCryptographicHash::Sha256).toHex());
+  const session::SessionReader reader(path);
+  f.metadata = reader.metadata();
+  f.runs = reader.runs();
+  f.analyses = reader.analyses();
+  f.protocols = reader.protocols();
+  f.audit = reader.audit();
+  f.contentSha256 = contentDigestOf(reader, f.fileSha256);
+  readState(reader, path, f);
+  readResult(reader, f);
+  return f;
+}
+
+}  // namespace rb::archive
