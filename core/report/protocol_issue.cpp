@@ -39,7 +39,8 @@ IssuedProtocol issueProtocol(const QString& sessionPath, const QString& outputPd
                         sessionPath, QCoreApplication::translate("rb::report", "issue a protocol of"))
                         .toStdString());
   ProtocolOptions protocol = o.protocol;
-  const CertificateStore store(o.nssDirectory);
+  CertificateStore store(o.nssDirectory);
+  store.setPassword(o.password);
   ProtocolDocument document;
   {
     const session::SessionReader reader(sessionPath);
@@ -56,7 +57,6 @@ IssuedProtocol issueProtocol(const QString& sessionPath, const QString& outputPd
     writeFile(unsignedPdf.path(), document.pdf);
     SignOptions sign;
     sign.nickname = protocol.signingCertificate->nickname;
-    sign.password = o.password;
     sign.reason = QStringLiteral("Test protocol %1").arg(document.protocolId);
     sign.signatureText = QStringLiteral("%1\n%2").arg(protocol.signingCertificate->subject, document.protocolId);
     signPdf(unsignedPdf.path(), pdf.path(), store, sign);
