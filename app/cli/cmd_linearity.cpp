@@ -59,6 +59,13 @@ int runLinearity(const QStringList& args) {
     throw CliError("cannot align " + ref.source + " and " + dev.source +
                    ": one has ISO-8601 timestamps, the other seconds; name a common --time-column");
   const auto aligned = dsp::alignRecords(ref.series, dev.series);
+  if (!aligned.valid.empty()) {
+    const auto& g = aligned.gaps.front();
+    throw CliError("linearity: the " + g.record + " record " +
+                   (g.record == "reference" ? ref.source : dev.source) + " has a gap of " +
+                   std::to_string(g.length_s) + " s at t = " + std::to_string(g.start_s) +
+                   " s; a harmonic run is fitted only without gaps");
+  }
   program::SineFitOptions fit;
   fit.settling_s = cl.number("settling").value_or(period);
   fit.until_s = cl.number("until").value_or(0.0);

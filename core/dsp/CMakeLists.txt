@@ -6,6 +6,7 @@ add_library(rollbench_dsp STATIC
   fft.cpp
   lag_window.cpp
   record_analysis.cpp
+  interpolation.cpp
   resample.cpp
   spectrum.cpp
   statistics.cpp

@@ -35,10 +35,47 @@ void checkInputs(std::span<const double> x, std::span<const double> y, double fs
   }
 }
 
-std::vector<double> centred(std::span<const double> v, double m) {
+bool isValid(std::span<const std::uint8_t> valid, std::size_t i) {
+  return valid.empty() || valid[i] != 0;
+}
+
+double validMean(std::span<const double> v, std::span<const std::uint8_t> valid) {
+  if (valid.empty()) return mean(v);
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (valid[i]) sum += v[i], ++n;
+  return n ? sum / static_cast<double>(n) : 0.0;
+}
+
+// v - m at valid samples, 0 in gaps: a gap then adds nothing to any lag's sum.
+std::vector<double> centred(std::span<const double> v, double m, std::span<const std::uint8_t> valid) {
   std::vector<double> out(v.size());
-  for (std::size_t i = 0; i < v.size(); ++i) out[i] = v[i] - m;
+  for (std::size_t i = 0; i < v.size(); ++i) out[i] = isValid(valid, i) ? v[i] - m : 0.0;
   return out;
+}
+
+// With gaps, lag k has P(k) valid pairs instead of N - k: rescaling each lag's sum by
+// (N - k) / P(k) gives the biased estimate the gap-free record would have had (Bendat & Piersol,
+// Random Data, 4th ed., sec. 11.4.2, correlations of records with missing data).
+void correctForGaps(CorrelationSet& c, Correlator& correlator, std::span<const std::uint8_t> valid) {
+  if (valid.empty()) return;
+  std::vector<double> mask(valid.begin(), valid.end());
+  const auto pairs = correlator.autocorrelate(mask);  // P(k) / N
+  const double n = static_cast<double>(valid.size());
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const double f = pairs[k] > 0.5 / n ? (1.0 - static_cast<double>(k) / n) / pairs[k] : 0.0;
+    c.rx[k] *= f;
+    c.ry[k] *= f;
+    c.rxy[k] *= f;
+    c.ryx[k] *= f;
+  }
+}
+
+std::size_t countValid(std::span<const std::uint8_t> valid, std::size_t n) {
+  if (valid.empty()) return n;
+  if (valid.size() != n) throw Error("analyzeDynamicError(): the validity mask differs in length");
+  return static_cast<std::size_t>(std::count(valid.begin(), valid.end(), std::uint8_t{1}));
 }
 
 std::size_t resolveMaxLag(std::size_t n, double fs, const AnalysisOptions& o) {
@@ -121,11 +158,25 @@ double summedArea(const Spectrum& s) {
   return sum * s.step_hz();
 }
 
+// Halving the segment until one fits between the gaps: a cross-check at coarser resolution
+// rather than none.
+CrossSpectra gapFreeSpectra(std::span<const double> x0, std::span<const double> y0, double fs,
+                            std::size_t segment, std::span<const std::uint8_t> valid) {
+  for (;;) {
+    try {
+      return welchCrossSpectra(x0, y0, fs, segment, valid);
+    } catch (const Error&) {
+      if (segment < 128) throw Error("analyzeDynamicError(): no stretch of 64 samples between the gaps");
+      segment /= 2;
+    }
+  }
+}
+
 void setSpectralCrossChecks(AnalysisResult& r, std::span<const double> x0, std::span<const double> y0,
-                            const CorrelationSet& c) {
-  const std::size_t n = x0.size();
+                            const CorrelationSet& c, std::span<const std::uint8_t> valid) {
+  const std::size_t n = r.samples;
   const std::size_t segment = welchSegmentFor(n, r.maxLag);
-  const CrossSpectra spectra = welchCrossSpectra(x0, y0, r.sampleRate_hz, segment);
+  const CrossSpectra spectra = gapFreeSpectra(x0, y0, r.sampleRate_hz, segment, valid);
   r.welchPsd = errorWelchPsd(spectra);
   r.welchRms_deg = std::sqrt(summedArea(r.welchPsd));
   r.transfer = transferFromSpectra(spectra);
@@ -150,8 +201,17 @@ std::size_t chooseMaxLag(std::size_t samples, double sampleRateHz, double lowest
 }
 
 AnalysisResult analyzeDynamicError(std::span<const double> x, std::span<const double> yRaw,
-                                   double fs, const AnalysisOptions& o) {
+                                   double fs, const AnalysisOptions& o,
+                                   std::span<const std::uint8_t> valid) {
   checkInputs(x, yRaw, fs);
+  const std::size_t nValid = countValid(valid, x.size());
+  if (nValid < kMinimumSamples) {
+    std::ostringstream msg;
+    msg << "analyzeDynamicError(): " << nValid << " valid samples between the gaps; at least "
+        << kMinimumSamples << " are needed";
+    throw Error(msg.str());
+  }
+  if (nValid == x.size()) valid = {};
   if (!(o.confidence > 0 && o.confidence < 1))
     throw Error("analyzeDynamicError(): confidence must be in (0, 1)");
   std::vector<double> y(yRaw.begin(), yRaw.end());
@@ -164,32 +224,37 @@ AnalysisResult analyzeDynamicError(std::span<const double> x, std::span<const do
   }
 
   AnalysisResult r;
-  r.samples = x.size();
+  r.samples = nValid;
+  r.gridSamples = x.size();
   r.sampleRate_hz = fs;
-  r.duration_s = static_cast<double>(x.size()) / fs;
+  r.duration_s = static_cast<double>(nValid) / fs;
   r.window = o.window;
 
+  const double meanX = validMean(x, valid), meanY = validMean(y, valid);
+  r.bias_deg = meanY - meanX;
+  const auto x0 = centred(x, meanX, valid);
+  const auto y0 = centred(y, meanY, valid);
   std::vector<double> e(x.size());
-  for (std::size_t i = 0; i < e.size(); ++i) e[i] = y[i] - x[i];
-  r.bias_deg = mean(e);
-  const auto x0 = centred(x, mean(x));
-  const auto y0 = centred(y, mean(y));
+  for (std::size_t i = 0; i < e.size(); ++i) e[i] = y0[i] - x0[i];
 
-  r.maxLag = resolveMaxLag(x.size(), fs, o);
+  r.maxLag = resolveMaxLag(nValid, fs, o);
   r.maxLag_s = static_cast<double>(r.maxLag) / fs;
   Correlator correlator(x.size(), r.maxLag);
-  const CorrelationSet c = correlator.correlate(x0, y0);
+  CorrelationSet c = correlator.correlate(x0, y0);
+  correctForGaps(c, correlator, valid);
   r.errorCorrelation = c.errorCorrelation();
 
   r.psd = blackmanTukeyPsd(r.errorCorrelation, fs, o.window);
   r.errorVariance_deg2 = totalArea(r.psd);
-  if (r.errorVariance_deg2 <= roundingLevel(c, mean(x), mean(y))) r.errorVariance_deg2 = 0.0;
+  if (r.errorVariance_deg2 <= roundingLevel(c, meanX, meanY)) r.errorVariance_deg2 = 0.0;
   r.errorRms_deg = std::sqrt(r.errorVariance_deg2);
-  r.sampleRms_deg = std::sqrt(variance(e));
-  r.degreesOfFreedom = equivalentDegreesOfFreedom(r.errorCorrelation, x.size());
+  double sumSquares = 0.0;
+  for (double v : e) sumSquares += v * v;  // e is centred and 0 in the gaps
+  r.sampleRms_deg = std::sqrt(sumSquares / static_cast<double>(nValid));
+  r.degreesOfFreedom = equivalentDegreesOfFreedom(r.errorCorrelation, nValid);
   setConfidenceInterval(r, o.confidence);
   setBand(r, o);
-  setSpectralCrossChecks(r, x0, y0, c);
+  setSpectralCrossChecks(r, x0, y0, c, valid);
   r.diagnostics = diagnose(r.psd, r.errorVariance_deg2, o);
   return r;
 }

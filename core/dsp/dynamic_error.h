@@ -4,6 +4,7 @@
 // variance and RMS with a confidence interval, and the diagnostics around them.
 // See docs/method.md for every formula used here.
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
@@ -51,7 +52,8 @@ struct TransferEstimate {
 };
 
 struct AnalysisResult {
-  std::size_t samples = 0;
+  std::size_t samples = 0;      // valid pairs analysed
+  std::size_t gridSamples = 0;  // the grid, gaps included
   double sampleRate_hz = 0.0;
   double duration_s = 0.0;
   double bias_deg = 0.0;  // mean of e after any static calibration
@@ -90,8 +92,12 @@ struct AnalysisResult {
 std::size_t chooseMaxLag(std::size_t samples, double sampleRateHz, double lowestFrequencyHz);
 
 // x : reference angle, y : device angle, on one grid at sampleRateHz (deg).
-// Throws rb::Error on unusable input (fewer than 32 samples, non-finite values, ...).
+// valid : empty, or 1 for each measured pair and 0 inside a gap (AlignedPair::valid): the means,
+// the correlations (over the valid pairs of each lag) and the Welch segments use valid pairs
+// only, so a gap never enters the error.
+// Throws rb::Error on unusable input (fewer than 32 valid samples, non-finite values, ...).
 AnalysisResult analyzeDynamicError(std::span<const double> x, std::span<const double> y,
-                                   double sampleRateHz, const AnalysisOptions& options = {});
+                                   double sampleRateHz, const AnalysisOptions& options = {},
+                                   std::span<const std::uint8_t> valid = {});
 
 }  // namespace rb::dsp

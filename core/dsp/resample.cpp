@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "dsp/error.h"
+#include "dsp/interpolation.h"
 
 namespace rb::dsp {
 namespace {
@@ -12,6 +14,7 @@ namespace {
 // A day at 1 kHz and then some: a longer grid is a corrupt time column, not a record, and would
 // only end in an allocation failure (or, beyond 2^64, an undefined conversion).
 constexpr double kMaxGridSamples = 1e8;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 void checkRecord(const TimedSeries& r, const char* name) {
   if (r.time_s.size() != r.value.size())
@@ -48,7 +51,122 @@ void findGaps(const TimedSeries& r, const char* name, double factor, std::vector
   }
 }
 
+// A record with its interpolator and the spans around its gaps where it cannot be evaluated.
+class Evaluator {
+ public:
+  Evaluator(const TimedSeries& r, const char* name, double cutoffHz,
+            const std::vector<Gap>& gaps, double rateHz)
+      : r_(r), interp_(cutoffHz), rate_(rateHz) {
+    for (const auto& g : gaps)
+      if (g.record == name) holes_.push_back({g.start_s, g.start_s + g.length_s});
+  }
+  double halfWidth() const { return interp_.halfWidthS(); }
+  double passband() const { return interp_.passbandHz(); }
+  // NaN where t is within the half-width of a gap.
+  double at(double t, bool sameRate) {
+    const double hw = interp_.halfWidthS();
+    while (hole_ < holes_.size() && holes_[hole_].second <= t - hw) ++hole_;
+    if (hole_ < holes_.size() && holes_[hole_].first < t + hw) return kNaN;
+    if (sameRate) {  // the same instant on both clocks: the sample itself, not a filtered one
+      const double tol = 1e-6 / rate_;
+      while (near_ + 1 < r_.size() && r_.time_s[near_] < t - tol) ++near_;
+      if (std::fabs(r_.time_s[near_] - t) <= tol) return r_.value[near_];
+    }
+    return interp_.at(r_, t, hint_);
+  }
+
+ private:
+  const TimedSeries& r_;
+  BandLimitedInterpolator interp_;
+  double rate_;
+  std::vector<std::pair<double, double>> holes_;
+  std::size_t hole_ = 0, hint_ = 0, near_ = 0;
+};
+
+// Fills NaNs linearly between their valid neighbours (display only) and marks them invalid.
+void fillInvalid(std::vector<double>& v, std::vector<std::uint8_t>& valid) {
+  const std::size_t n = v.size();
+  std::size_t i = 0;
+  while (i < n) {
+    if (!std::isnan(v[i])) { ++i; continue; }
+    std::size_t j = i;
+    while (j < n && std::isnan(v[j])) valid[j++] = 0;
+    const double a = i > 0 ? v[i - 1] : (j < n ? v[j] : 0.0);
+    const double b = j < n ? v[j] : a;
+    for (std::size_t k = i; k < j; ++k)
+      v[k] = a + (b - a) * static_cast<double>(k - i + 1) / static_cast<double>(j - i + 1);
+    i = j;
+  }
+}
+
+void throwNoOverlap(const TimedSeries& ref, const TimedSeries& dev, double margin) {
+  std::ostringstream msg;
+  msg.precision(15);
+  if (std::max(ref.time_s.front(), dev.time_s.front()) < std::min(ref.time_s.back(), dev.time_s.back()))
+    msg << "alignRecords(): the records overlap by less than the interpolator's " << 2 * margin
+        << " s";
+  else
+    msg << "alignRecords(): the records do not overlap in time";
+  msg << " (reference " << ref.time_s.front() << "..." << ref.time_s.back() << " s, device "
+      << dev.time_s.front() << "..." << dev.time_s.back() << " s)";
+  throw Error(msg.str());
+}
+
+void checkGridSize(double samples, double span, double rate) {
+  if (samples < kMaxGridSamples) return;
+  std::ostringstream msg;
+  msg << "alignRecords(): an overlap of " << span << " s at " << rate << " Hz needs more than "
+      << kMaxGridSamples << " grid samples";
+  throw Error(msg.str());
+}
+
+TimedSeries deskewed(const TimedSeries& r, double skew) {
+  TimedSeries out = r;
+  const double mid = 0.5 * (r.time_s.front() + r.time_s.back());
+  for (double& t : out.time_s) t -= skew * (t - mid);
+  return out;
+}
+
+void finish(AlignedPair& out, double start, double rate, std::vector<double>& x,
+            std::vector<double>& y) {
+  if (x.size() < 2) throw Error("alignRecords(): the overlap holds fewer than 2 grid samples");
+  out.valid.assign(x.size(), 1);
+  fillInvalid(x, out.valid);
+  fillInvalid(y, out.valid);
+  if (std::all_of(out.valid.begin(), out.valid.end(), [](std::uint8_t v) { return v != 0; }))
+    out.valid.clear();
+  out.reference = {start, rate, std::move(x)};
+  out.device = {start, rate, std::move(y)};
+}
+
+// Both records interpolated onto t0 + k / rate.
+void alignUniform(AlignedPair& out, const TimedSeries& ref, const TimedSeries& dev, double rate) {
+  if (!(rate > 0) || !std::isfinite(rate)) throw Error("alignRecords(): grid rate must be positive");
+  Evaluator er(ref, "reference", 0.5 * std::min(rate, out.referenceRateHz), out.gaps, out.referenceRateHz);
+  Evaluator ed(dev, "device", 0.5 * std::min(rate, out.deviceRateHz), out.gaps, out.deviceRateHz);
+  const double start = std::max(ref.time_s.front() + er.halfWidth(), dev.time_s.front() + ed.halfWidth());
+  const double end = std::min(ref.time_s.back() - er.halfWidth(), dev.time_s.back() - ed.halfWidth());
+  if (!(end > start)) throwNoOverlap(ref, dev, std::max(er.halfWidth(), ed.halfWidth()));
+  const double steps = std::floor((end - start) * rate + 1e-9);
+  checkGridSize(steps, end - start, rate);
+  const auto count = static_cast<std::size_t>(steps) + 1;
+  std::vector<double> x(count), y(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    const double t = start + static_cast<double>(k) / rate;
+    x[k] = er.at(t, false);
+    y[k] = ed.at(t, false);
+  }
+  out.gridRecord = "uniform";
+  out.interpolationPassbandHz = std::min(er.passband(), ed.passband());
+  finish(out, start, rate, x, y);
+}
+
 }  // namespace
+
+std::size_t AlignedPair::validCount() const {
+  if (valid.empty()) return reference.size();
+  return static_cast<std::size_t>(std::count(valid.begin(), valid.end(), std::uint8_t{1}));
+}
 
 double medianRate(const TimedSeries& record) { return 1.0 / medianStep(record); }
 
@@ -66,40 +184,63 @@ std::vector<double> interpolateLinear(const TimedSeries& r, double t0, double ra
   return out;
 }
 
-AlignedPair alignRecords(const TimedSeries& reference, const TimedSeries& device,
+AlignedPair alignRecords(const TimedSeries& reference, const TimedSeries& deviceIn,
                          const AlignOptions& options) {
   checkRecord(reference, "reference");
-  checkRecord(device, "device");
+  checkRecord(deviceIn, "device");
+  if (!std::isfinite(options.deviceClockSkew) || std::fabs(options.deviceClockSkew) >= 0.1)
+    throw Error("alignRecords(): a clock skew must be finite and below 10 %");
+  const TimedSeries device =
+      options.deviceClockSkew != 0.0 ? deskewed(deviceIn, options.deviceClockSkew) : TimedSeries{};
+  const TimedSeries& dev = options.deviceClockSkew != 0.0 ? device : deviceIn;
   AlignedPair out;
   out.referenceRateHz = medianRate(reference);
-  out.deviceRateHz = medianRate(device);
-  const double rate = options.rateHz.value_or(std::min(out.referenceRateHz, out.deviceRateHz));
-  if (!(rate > 0) || !std::isfinite(rate)) throw Error("alignRecords(): grid rate must be positive");
-
-  const double start = std::max(reference.time_s.front(), device.time_s.front());
-  const double end = std::min(reference.time_s.back(), device.time_s.back());
-  if (!(end > start)) {
-    std::ostringstream msg;
-    msg.precision(15);
-    msg << "alignRecords(): the records do not overlap in time (reference " << reference.time_s.front()
-        << "..." << reference.time_s.back() << " s, device " << device.time_s.front() << "..."
-        << device.time_s.back() << " s)";
-    throw Error(msg.str());
-  }
-  const double steps = std::floor((end - start) * rate + 1e-9);
-  if (!(steps < kMaxGridSamples)) {
-    std::ostringstream msg;
-    msg << "alignRecords(): an overlap of " << end - start << " s at " << rate << " Hz needs more than "
-        << kMaxGridSamples << " grid samples";
-    throw Error(msg.str());
-  }
-  const auto count = static_cast<std::size_t>(steps) + 1;
-  if (count < 2) throw Error("alignRecords(): the overlap holds fewer than 2 grid samples");
-
+  out.deviceRateHz = medianRate(dev);
   findGaps(reference, "reference", options.gapFactor, out.gaps);
-  findGaps(device, "device", options.gapFactor, out.gaps);
-  out.reference = {start, rate, interpolateLinear(reference, start, rate, count)};
-  out.device = {start, rate, interpolateLinear(device, start, rate, count)};
+  findGaps(dev, "device", options.gapFactor, out.gaps);
+  if (options.rateHz) {
+    alignUniform(out, reference, dev, *options.rateHz);
+    return out;
+  }
+
+  // The slower record is the grid; at equal rates the device, so the reference is interpolated.
+  const bool deviceIsGrid = out.deviceRateHz <= out.referenceRateHz * (1.0 + 1e-9);
+  const TimedSeries& grid = deviceIsGrid ? dev : reference;
+  const TimedSeries& fast = deviceIsGrid ? reference : dev;
+  const double gridRate = deviceIsGrid ? out.deviceRateHz : out.referenceRateHz;
+  const double fastRate = deviceIsGrid ? out.referenceRateHz : out.deviceRateHz;
+  const bool sameRate = std::fabs(fastRate / gridRate - 1.0) < 1e-6;
+  Evaluator eval(fast, deviceIsGrid ? "reference" : "device", 0.5 * gridRate, out.gaps, fastRate);
+  const double hw = eval.halfWidth();
+  const double start = std::max(grid.time_s.front(), fast.time_s.front() + hw);
+  const double end = std::min(grid.time_s.back(), fast.time_s.back() - hw);
+  if (!(end >= start)) throwNoOverlap(reference, dev, hw);
+  checkGridSize((end - start) * gridRate, end - start, gridRate);
+
+  const double step = 1.0 / gridRate, gapLimit = options.gapFactor * step;
+  std::vector<double> g, f;  // the grid record's values and the faster one's
+  g.reserve(static_cast<std::size_t>((end - start) * gridRate) + 2);
+  f.reserve(g.capacity());
+  double previous = kNaN, first = kNaN;
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    const double t = grid.time_s[i];
+    if (t < start) continue;
+    if (t > end) break;
+    if (std::isnan(first)) first = t;
+    if (!std::isnan(previous) && t - previous > gapLimit) {
+      // The hole keeps its length on the grid, as invalid samples.
+      const double missing = std::max(1.0, std::round((t - previous) / step) - 1.0);
+      checkGridSize(static_cast<double>(g.size()) + missing, end - start, gridRate);
+      g.insert(g.end(), static_cast<std::size_t>(missing), kNaN);
+      f.insert(f.end(), static_cast<std::size_t>(missing), kNaN);
+    }
+    previous = t;
+    g.push_back(grid.value[i]);
+    f.push_back(eval.at(t, sameRate));
+  }
+  out.gridRecord = deviceIsGrid ? "device" : "reference";
+  out.interpolationPassbandHz = eval.passband();
+  finish(out, first, gridRate, deviceIsGrid ? f : g, deviceIsGrid ? g : f);
   return out;
 }
 

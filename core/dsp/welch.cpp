@@ -1,5 +1,6 @@
 #include "dsp/welch.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <numeric>
@@ -55,8 +56,16 @@ std::size_t welchSegmentLength(std::size_t n, std::size_t segments) {
   return std::max<std::size_t>(8, std::min(n, length));
 }
 
+bool segmentIsClean(std::span<const std::uint8_t> valid, std::size_t start, std::size_t length) {
+  if (valid.empty()) return true;
+  return std::all_of(valid.begin() + static_cast<std::ptrdiff_t>(start),
+                     valid.begin() + static_cast<std::ptrdiff_t>(start + length),
+                     [](std::uint8_t v) { return v != 0; });
+}
+
 CrossSpectra welchCrossSpectra(std::span<const double> x, std::span<const double> y, double fs,
-                               std::size_t segmentLength) {
+                               std::size_t segmentLength, std::span<const std::uint8_t> valid) {
+  if (!valid.empty() && valid.size() != x.size()) throw Error("welch(): mask differs in length");
   if (x.size() != y.size()) throw Error("welch(): records differ in length");
   checkArguments(x.size(), fs, segmentLength);
   const auto w = hann(segmentLength);
@@ -74,6 +83,7 @@ CrossSpectra welchCrossSpectra(std::span<const double> x, std::span<const double
   std::vector<double> segX, segY;
   std::vector<Complex> fx, fy;
   for (std::size_t start = 0; start + segmentLength <= x.size(); start += hop) {
+    if (!segmentIsClean(valid, start, segmentLength)) continue;
     taper(x, start, w, segX);
     taper(y, start, w, segY);
     fft.forward(segX, fx);
@@ -85,6 +95,7 @@ CrossSpectra welchCrossSpectra(std::span<const double> x, std::span<const double
     }
     ++out.segments;
   }
+  if (out.segments == 0) throw Error("welch(): no segment free of gaps");
   const double inv = 1.0 / static_cast<double>(out.segments);
   for (std::size_t j = 0; j < bins; ++j) {
     out.gxx[j] *= inv;

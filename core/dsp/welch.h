@@ -5,6 +5,7 @@
 //   Nyquist, averaged over segments. H = G_xy / G_xx is the response of y to x.
 #include <complex>
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -22,8 +23,13 @@ struct CrossSpectra {
 
 // segmentLength : samples per segment, 8 <= segmentLength <= x.size()
 Spectrum welchPsd(std::span<const double> x, double sampleRateHz, std::size_t segmentLength);
+// valid : empty, or 1 per usable sample; segments holding an invalid sample are left out.
+// Throws rb::Error when no segment is left.
 CrossSpectra welchCrossSpectra(std::span<const double> x, std::span<const double> y,
-                               double sampleRateHz, std::size_t segmentLength);
+                               double sampleRateHz, std::size_t segmentLength,
+                               std::span<const std::uint8_t> valid = {});
+// Whether samples [start, start + length) are all valid (an empty mask: all are).
+bool segmentIsClean(std::span<const std::uint8_t> valid, std::size_t start, std::size_t length);
 
 // A segment length for a record of n samples aiming at about `segments` 50 %-overlapped segments.
 std::size_t welchSegmentLength(std::size_t n, std::size_t segments = 8);

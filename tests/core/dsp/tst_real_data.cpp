@@ -26,7 +26,9 @@ class TestRealData : public QObject {
   void seapathPairGivesTheMountingOffset() {
     const auto a = dsp::analyzeRecords(load("seapath330"), load("seapath200"));
     const auto& r = a.result;
-    QCOMPARE(r.samples, std::size_t(624));  // the 624 s overlap at 1 Hz
+    // The 624 s overlap at 1 Hz, less the band-limited interpolator's 14.3 s half-width at each
+    // end (the units' clocks are 0.43 s apart, so unit 330 is interpolated onto unit 200's).
+    QCOMPARE(r.samples, std::size_t(596));
     QVERIFY2(std::fabs(r.bias_deg - 0.228) < 0.005, qPrintable(QString::number(r.bias_deg)));
     // Roll std is 0.58 deg and the correlation 0.998: the error is a few hundredths of a degree.
     QVERIFY2(r.errorRms_deg > 0.02 && r.errorRms_deg < 0.06, qPrintable(QString::number(r.errorRms_deg)));
