@@ -103,8 +103,8 @@ void throwNoOverlap(const TimedSeries& ref, const TimedSeries& dev, double margi
   std::ostringstream msg;
   msg.precision(15);
   if (std::max(ref.time_s.front(), dev.time_s.front()) < std::min(ref.time_s.back(), dev.time_s.back()))
-    msg << "alignRecords(): the records overlap by less than the interpolator's " << 2 * margin
-        << " s";
+    msg << "alignRecords(): the records overlap by less than the interpolator's "
+        << std::round(20.0 * margin) / 10.0 << " s";
   else
     msg << "alignRecords(): the records do not overlap in time";
   msg << " (reference " << ref.time_s.front() << "..." << ref.time_s.back() << " s, device "

@@ -82,7 +82,8 @@ class TestCliAnalyze : public QObject {
     QTest::newRow("empty") << QByteArray() << "the file is empty";
     QTest::newRow("header only") << QByteArray("time,roll\n") << "no data rows";
     QTest::newRow("one row") << QByteArray("time,roll\n0,1\n") << "fewer than 2 samples";
-    QTest::newRow("few rows") << QByteArray("time,roll\n0,1\n1,2\n2,3\n") << "at least 32 are needed";
+    // 3 s of a 1 Hz device: shorter than the band-limited interpolator's reach.
+    QTest::newRow("few rows") << QByteArray("time,roll\n0,1\n1,2\n2,3\n") << "overlap by less than";
     QTest::newRow("NaN") << QByteArray("time,roll\n0,1\n1,NaN\n") << "not a finite number";
     QTest::newRow("text") << QByteArray("time,roll\n0,1\n1,x1\n") << "'x1' is not a number";
     QTest::newRow("non-monotonic") << QByteArray("time,roll\n5,1\n4,1\n") << "is not after";
