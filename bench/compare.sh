@@ -1,7 +1,11 @@
 #!/bin/sh
 # Runs bench_analysis and scipy_reference.py in one go on this machine and prints
-#   N, ours (ms), scipy (ms), speed-up, bare FFTs (ms), ratio; CSV MB/s.
-# Builds nothing: build the target bench_analysis first.
+#   N, ours (ms), scipy (ms), speed-up, bare FFTs (ms), ratio; CSV MB/s;
+# then the whole process on the same 2 x 900 000-row CSV pair (written by bench_analysis
+# --export): `rollbench-cli analyze --json` against scipy_analyze.py, wall-clock medians of
+# REPETITIONS hyperfine runs each (one warm-up, page cache hot for both) and the median peak RSS
+# (GNU time), with the load average beside them.
+# Builds nothing: build the targets bench_analysis and rollbench-cli first.
 #   bench/compare.sh [BUILD_DIR]     (default: build-bench beside this folder)
 # Environment: PYTHON (default /usr/bin/python3, Debian's numpy/scipy), REPETITIONS (default 5).
 # Exit status: 0, 1 when our sigma and scipy's disagree (> 1e-9 relative), 2 on a setup problem.
@@ -9,9 +13,13 @@ set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 build=${1:-$here/../build-bench}
 binary=$build/bench/bench_analysis
+cli=$build/app/cli/rollbench-cli
 python=${PYTHON:-/usr/bin/python3}
 repetitions=${REPETITIONS:-5}
 [ -x "$binary" ] || { echo "compare.sh: $binary not found; build the target bench_analysis" >&2; exit 2; }
+[ -x "$cli" ] || { echo "compare.sh: $cli not found; build the target rollbench-cli" >&2; exit 2; }
+command -v hyperfine >/dev/null || { echo "compare.sh: hyperfine missing (scripts/setup.sh)" >&2; exit 2; }
+[ -x /usr/bin/time ] || { echo "compare.sh: GNU time missing (scripts/setup.sh)" >&2; exit 2; }
 "$python" -c "import numpy, scipy" 2>/dev/null || { echo "compare.sh: $python lacks numpy/scipy" >&2; exit 2; }
 
 work=$(mktemp -d)
@@ -50,6 +58,35 @@ for name, b in sorted(median.items()):
     if "Csv" in name:
         print(f"{name:<28} {b['file_MB'] / (b['real_time'] / 1e3):8.1f} MB/s wall  ({b['file_MB']:.1f} MB, "
               f"{b['real_time']:.1f} ms)  target >= 50 MB/s")
+PY
+
+ref=$work/reference_900000.csv
+dev=$work/device_900000.csv
+ours="$cli analyze --reference $ref --device $dev --json"
+theirs="$python $here/scipy_analyze.py $ref $dev"
+echo "== whole process on the CSV pair ($(du -m "$ref" | cut -f1) MB + $(du -m "$dev" | cut -f1) MB), load: $(cut -d' ' -f1-3 /proc/loadavg)"
+hyperfine --style basic --runs "$repetitions" --warmup 1 --export-json "$work/whole.json" \
+  -n rollbench "$ours > $work/ours.json" -n scipy "$theirs > $work/theirs.json" >/dev/null
+for i in $(seq "$repetitions"); do
+  /usr/bin/time -f %M -a -o "$work/rss_ours.txt" $ours >/dev/null
+  /usr/bin/time -f %M -a -o "$work/rss_theirs.txt" $theirs >/dev/null
+done
+"$python" - "$work" <<'PY' || agree=1
+import json, pathlib, statistics, sys
+work = pathlib.Path(sys.argv[1])
+runs = {r["command"]: r for r in json.loads((work / "whole.json").read_text())["results"]}
+rss = {name: statistics.median(int(v) for v in (work / f"rss_{name}.txt").read_text().split())
+       for name in ("ours", "theirs")}
+wall = {name: 1e3 * statistics.median(runs[cmd]["times"]) for name, cmd in (("ours", "rollbench"), ("theirs", "scipy"))}
+cpu = {name: 1e3 * (runs[cmd]["user"] + runs[cmd]["system"]) for name, cmd in (("ours", "rollbench"), ("theirs", "scipy"))}
+sigma = {name: json.loads((work / f"{name}.json").read_text())["error_rms_deg"] for name in ("ours", "theirs")}
+print(f"{'':>12}{'wall ms':>12}{'CPU ms':>12}{'peak MB':>12}{'sigma deg':>22}")
+for name, label in (("ours", "rollbench"), ("theirs", "scipy")):
+    print(f"{label:>12}{wall[name]:>12.0f}{cpu[name]:>12.0f}{rss[name] / 1024:>12.1f}{sigma[name]:>22.15g}")
+diff = abs(sigma["ours"] - sigma["theirs"]) / sigma["theirs"]
+print(f"speed-up (median wall) {wall['theirs'] / wall['ours']:.1f}x, (mean CPU) {cpu['theirs'] / cpu['ours']:.1f}x; "
+      f"sigma rel. diff {diff:.1e}  (targets: >= 10x, peak <= 120 MB)")
+sys.exit(0 if diff <= 1e-9 else 1)
 PY
 if [ "$agree" -ne 0 ]; then
   echo "compare.sh: sigma of scipy and ours disagree (see above)" >&2

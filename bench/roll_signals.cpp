@@ -2,6 +2,8 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <random>
@@ -61,6 +63,27 @@ void exportOne(const std::string& directory, std::size_t n) {
   writeOrThrow(result, resultPath);
 }
 
+void writeCsv(const std::filesystem::path& path, const std::vector<double>& angle_deg, double fs) {
+  std::ofstream out(path, std::ios::binary);
+  out << "time_s,roll_deg\n";
+  std::array<char, 64> line{};
+  for (std::size_t i = 0; i < angle_deg.size(); ++i) {
+    const int len = std::snprintf(line.data(), line.size(), "%.3f,%.6f\n",
+                                  static_cast<double>(i) / fs, angle_deg[i]);
+    out.write(line.data(), len);
+  }
+  out.flush();
+  writeOrThrow(out, path.string());
+}
+
+void exportCsvPair(const std::string& directory, std::size_t n) {
+  const RollPair p = makeRollPair(n, kSampleRate_hz);
+  const std::filesystem::path dir(directory);
+  const std::string suffix = std::to_string(n).append(".csv");
+  writeCsv(dir / ("reference_" + suffix), p.reference, kSampleRate_hz);
+  writeCsv(dir / ("device_" + suffix), p.device, kSampleRate_hz);
+}
+
 }  // namespace
 
 RollPair makeRollPair(std::size_t samples, double fs) {
@@ -81,6 +104,7 @@ RollPair makeRollPair(std::size_t samples, double fs) {
 
 void exportReferenceData(const std::string& directory) {
   for (std::size_t n : {kShortRecord, kLongRecord}) exportOne(directory, n);
+  exportCsvPair(directory, kLongRecord);
 }
 
 }  // namespace rb::bench

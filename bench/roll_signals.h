@@ -23,7 +23,9 @@ RollPair makeRollPair(std::size_t samples, double sampleRateHz);
 
 // Writes roll_<N>.f64 (N doubles of x, then N of y, native byte order) and ours_<N>.txt
 // ("samples maxLag fftLength variance_deg2 rms_deg", from analyzeDynamicError) for both record
-// lengths into `directory`. Throws rb::Error when a file cannot be written.
+// lengths into `directory`, and the whole-process pair of the long record as CSV,
+// reference_<N>.csv and device_<N>.csv ("time_s,roll_deg", 3 and 6 decimals, about 18 MB each)
+// for `rollbench-cli analyze` and scipy_analyze.py. Throws rb::Error when a file cannot be written.
 void exportReferenceData(const std::string& directory);
 
 }  // namespace rb::bench

@@ -51,7 +51,8 @@ def correlations_signal(x0, y0, m, _nfft):
     return rx, ry, cxy[centre : centre + m + 1], cxy[centre - m : centre + 1][::-1]
 
 
-def blackman_tukey_sigma(re, fs, oversample=2):
+def blackman_tukey_psd(re, fs, oversample=2):
+    """G(f_j) on the engine's grid f_j = j fs / (2 M oversample): frequencies and densities."""
     m = len(re) - 1
     grid = m * oversample
     k = np.arange(m + 1)
@@ -59,7 +60,12 @@ def blackman_tukey_sigma(re, fs, oversample=2):
     weighted[: m + 1] = 0.5 * (1.0 + np.cos(np.pi * k / m)) * re
     weighted[grid] *= 2.0  # DCT-I counts its last point once, eq. (1) every k >= 1 twice
     density = fft.dct(weighted, type=1) * (2.0 / fs)
-    area = np.trapz(density, dx=fs / (2.0 * grid))
+    return np.arange(grid + 1) * (fs / (2.0 * grid)), density
+
+
+def blackman_tukey_sigma(re, fs, oversample=2):
+    frequency, density = blackman_tukey_psd(re, fs, oversample)
+    area = np.trapz(density, dx=frequency[1])
     return math.sqrt(max(area, 0.0))
 
 

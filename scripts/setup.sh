@@ -18,6 +18,8 @@ packages=(
   fonts-dejavu-core
   # benchmarks and the scipy comparison
   libbenchmark-dev python3-numpy python3-scipy
+  # whole-process timings of bench/compare.sh (medians of repeated CLI runs); peak RSS by GNU time
+  hyperfine time
   # headless GUI runs and screenshots
   xvfb xauth imagemagick
 )

@@ -2,16 +2,38 @@
 
 #include <QFile>
 #include <QTextStream>
+#include <future>
 
 namespace rb::cli {
 
+RecordRequest recordRequest(const CommandLine& cl, const QString& fileOption,
+                            const QString& columnOption) {
+  RecordRequest r;
+  r.path = cl.required(fileOption).toStdString();
+  r.csv.timeColumn = cl.value("time-column").toStdString();
+  r.csv.valueColumn =
+      (cl.isSet(columnOption) ? cl.value(columnOption) : cl.value("column")).toStdString();
+  return r;
+}
+
 io::AngleRecord loadRecord(const CommandLine& cl, const QString& fileOption,
                            const QString& columnOption) {
-  io::CsvOptions csv;
-  csv.timeColumn = cl.value("time-column").toStdString();
-  csv.valueColumn =
-      (cl.isSet(columnOption) ? cl.value(columnOption) : cl.value("column")).toStdString();
-  return io::readAngleRecord(cl.required(fileOption).toStdString(), csv);
+  const RecordRequest r = recordRequest(cl, fileOption, columnOption);
+  return io::readAngleRecord(r.path, r.csv);
+}
+
+std::pair<io::AngleRecord, io::AngleRecord> loadRecordPair(const RecordRequest& first,
+                                                           const RecordRequest& second) {
+  auto other = std::async(std::launch::async,
+                          [&second] { return io::readAngleRecord(second.path, second.csv); });
+  io::AngleRecord a;
+  try {
+    a = io::readAngleRecord(first.path, first.csv);
+  } catch (...) {
+    other.wait();  // the second file's outcome no longer matters, but its thread must end
+    throw;
+  }
+  return {std::move(a), other.get()};
 }
 
 void writeColumns(const QString& path, const QStringList& header,

@@ -16,7 +16,8 @@ namespace {
 const char* kSynopsis =
     "rollbench-cli analyze --reference REF.csv --device DEV.csv [--column NAME] "
     "[--reference-column NAME] [--device-column NAME] [--time-column NAME] [--band LO:HI] "
-    "[--max-lag SECONDS] [--window tukey|parzen|bartlett|none] [--json] [--psd-out FILE.csv]";
+    "[--max-lag SECONDS] [--window tukey|parzen|bartlett|none] [--json [--detail] [--no-psd]] "
+    "[--psd-out FILE.csv]";
 
 void declareOptions(CommandLine& cl) {
   cl.addValue("reference", "REF.csv", "reference record: the stand's angle (CSV with time)");
@@ -34,6 +35,7 @@ void declareOptions(CommandLine& cl) {
   cl.addValue("cal-scale", "K", "static calibration: scale removed from the device");
   cl.addFlag("json", "print one JSON object");
   cl.addFlag("detail", "with --json: also the Welch PSD, transfer function and R_e");
+  cl.addFlag("no-psd", "with --json: leave the error PSD out (--psd-out writes it)");
   cl.addValue("psd-out", "FILE.csv", "write the error PSD as CSV");
 }
 
@@ -119,8 +121,8 @@ int runAnalyze(const QStringList& args) {
   cl.required("reference");
   cl.required("device");
   const dsp::AnalysisOptions options = analysisOptions(cl);
-  const auto ref = loadRecord(cl, "reference", "reference-column");
-  const auto dev = loadRecord(cl, "device", "device-column");
+  const auto [ref, dev] = loadRecordPair(recordRequest(cl, "reference", "reference-column"),
+                                         recordRequest(cl, "device", "device-column"));
   if (ref.isoTime != dev.isoTime)
     throw CliError("cannot align " + ref.source + " and " + dev.source +
                    ": one has ISO-8601 timestamps, the other seconds; name a common --time-column");
@@ -131,11 +133,13 @@ int runAnalyze(const QStringList& args) {
     writeColumns(cl.value("psd-out"), {"frequency_hz", "density_deg2_per_hz"},
                  {analysis.result.psd.frequency_hz, analysis.result.psd.density});
   if (cl.isSet("json")) {
-    QJsonObject o = json::analysisToJson(analysis.result, cl.isSet("detail"));
+    // The arrays are written as text directly: through QJsonArray they cost more than the analysis.
+    QJsonObject o = json::analysisScalarsToJson(analysis.result);
     o["reference"] = recordJson(ref);
     o["device"] = recordJson(dev);
     o["gaps"] = gapsJson(analysis.aligned.gaps);
-    printJson(o);
+    printJsonText(json::compactTextWith(
+        o, json::analysisArraysText(analysis.result, !cl.isSet("no-psd"), cl.isSet("detail"))));
   } else {
     printSummary(analysis, options, ref, dev);
   }

@@ -27,8 +27,8 @@ std::vector<double> negativeLags(std::span<const double> circular, std::size_t m
 
 // The inverse transform of conj(A) B, computed in the plan's own buffers; the view stays
 // valid until the next transform.
-std::span<const double> inverseOfProduct(RealFft& fft, const std::vector<Complex>& a,
-                                         const std::vector<Complex>& b) {
+std::span<const double> inverseOfProduct(RealFft& fft, std::span<const Complex> a,
+                                         std::span<const Complex> b) {
   const auto product = fft.spectrumBuffer();
   for (std::size_t i = 0; i < product.size(); ++i) {
     const double ar = a[i].real(), ai = a[i].imag(), br = b[i].real(), bi = b[i].imag();
@@ -58,17 +58,18 @@ Correlator::~Correlator() = default;
 
 std::size_t Correlator::fftLength() const { return fft_->size(); }
 
-CorrelationSet Correlator::correlate(std::span<const double> x, std::span<const double> y) {
+CorrelationSet Correlator::correlate(std::span<const double> x, std::span<const double> y,
+                                     double xOffset, double yOffset) {
   if (x.size() != length_ || y.size() != length_)
     throw Error("Correlator::correlate(): record length differs from the planned length");
-  fft_->forward(x, fx_);
-  fft_->forward(y, fy_);
+  fft_->forward(x, fx_, xOffset);
+  fft_->forward(y, fy_, yOffset);
   const double scale = 1.0 / (static_cast<double>(fft_->size()) * static_cast<double>(length_));
   CorrelationSet set;
-  set.rx = positiveLags(inverseOfProduct(*fft_, fx_, fx_), maxLag_, scale);
-  set.ry = positiveLags(inverseOfProduct(*fft_, fy_, fy_), maxLag_, scale);
+  set.rx = positiveLags(inverseOfProduct(*fft_, fx_.span(), fx_.span()), maxLag_, scale);
+  set.ry = positiveLags(inverseOfProduct(*fft_, fy_.span(), fy_.span()), maxLag_, scale);
   // conj(X) Y is the transform of sum_n x(n) y(n+k); its negative lags give R_yx.
-  const auto circular = inverseOfProduct(*fft_, fx_, fy_);
+  const auto circular = inverseOfProduct(*fft_, fx_.span(), fy_.span());
   set.rxy = positiveLags(circular, maxLag_, scale);
   set.ryx = negativeLags(circular, maxLag_, scale);
   return set;

@@ -10,9 +10,9 @@
 #include <span>
 #include <vector>
 
-namespace rb::dsp {
+#include "dsp/fft.h"
 
-class RealFft;
+namespace rb::dsp {
 
 struct CorrelationSet {
   std::vector<double> rx, ry, rxy, ryx;  // lags 0..maxLag
@@ -30,14 +30,16 @@ class Correlator {
   Correlator& operator=(const Correlator&) = delete;
 
   std::size_t fftLength() const;
-  CorrelationSet correlate(std::span<const double> x, std::span<const double> y);
+  // xOffset, yOffset : subtracted from every sample of x, y (their means, for covariances).
+  CorrelationSet correlate(std::span<const double> x, std::span<const double> y,
+                           double xOffset = 0.0, double yOffset = 0.0);
   std::vector<double> autocorrelate(std::span<const double> x);
 
  private:
   std::size_t length_;
   std::size_t maxLag_;
   std::unique_ptr<RealFft> fft_;
-  std::vector<std::complex<double>> fx_, fy_;  // kept across calls: no n-sized allocations
+  SpectrumBuffer fx_, fy_;  // kept across calls: no n-sized allocations
 };
 
 }  // namespace rb::dsp

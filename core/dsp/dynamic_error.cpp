@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <limits>
 #include <sstream>
 
@@ -35,9 +36,29 @@ void checkInputs(std::span<const double> x, std::span<const double> y, double fs
   }
 }
 
-std::vector<double> centred(std::span<const double> v, double m) {
-  std::vector<double> out(v.size());
-  for (std::size_t i = 0; i < v.size(); ++i) out[i] = v[i] - m;
+// Mean and population variance of e = y - x, two-pass as in statistics.h, without storing e.
+struct Moments {
+  double mean = 0.0, variance = 0.0;
+};
+
+Moments differenceMoments(std::span<const double> x, std::span<const double> y) {
+  const std::size_t n = x.size();
+  double sum = 0.0;
+  for (std::size_t i = 0; i < n; ++i) sum += y[i] - x[i];
+  const double m = sum / static_cast<double>(n);
+  double squares = 0.0;
+  for (std::size_t i = 0; i < n; ++i) squares += (y[i] - x[i] - m) * (y[i] - x[i] - m);
+  return {m, squares / static_cast<double>(n)};
+}
+
+// y_calibrated = (y - offset) / scale, after checking the calibration.
+std::vector<double> calibrated(std::span<const double> y, const StaticCalibration& c) {
+  if (!(c.scale != 0) || !std::isfinite(c.scale))
+    throw Error("analyzeDynamicError(): calibration scale must be finite and non-zero");
+  if (!std::isfinite(c.offset_deg))
+    throw Error("analyzeDynamicError(): calibration offset must be finite");
+  std::vector<double> out(y.begin(), y.end());
+  for (double& v : out) v = (v - c.offset_deg) / c.scale;
   return out;
 }
 
@@ -121,11 +142,8 @@ double summedArea(const Spectrum& s) {
   return sum * s.step_hz();
 }
 
-void setSpectralCrossChecks(AnalysisResult& r, std::span<const double> x0, std::span<const double> y0,
+void setSpectralCrossChecks(AnalysisResult& r, const CrossSpectra& spectra,
                             const CorrelationSet& c) {
-  const std::size_t n = x0.size();
-  const std::size_t segment = welchSegmentFor(n, r.maxLag);
-  const CrossSpectra spectra = welchCrossSpectra(x0, y0, r.sampleRate_hz, segment);
   r.welchPsd = errorWelchPsd(spectra);
   r.welchRms_deg = std::sqrt(summedArea(r.welchPsd));
   r.transfer = transferFromSpectra(spectra);
@@ -154,14 +172,10 @@ AnalysisResult analyzeDynamicError(std::span<const double> x, std::span<const do
   checkInputs(x, yRaw, fs);
   if (!(o.confidence > 0 && o.confidence < 1))
     throw Error("analyzeDynamicError(): confidence must be in (0, 1)");
-  std::vector<double> y(yRaw.begin(), yRaw.end());
-  if (o.calibration) {
-    if (!(o.calibration->scale != 0) || !std::isfinite(o.calibration->scale))
-      throw Error("analyzeDynamicError(): calibration scale must be finite and non-zero");
-    if (!std::isfinite(o.calibration->offset_deg))
-      throw Error("analyzeDynamicError(): calibration offset must be finite");
-    for (double& v : y) v = (v - o.calibration->offset_deg) / o.calibration->scale;
-  }
+  // No copy of the device record unless a calibration changes it.
+  const std::vector<double> yCalibrated =
+      o.calibration ? calibrated(yRaw, *o.calibration) : std::vector<double>{};
+  const std::span<const double> y = o.calibration ? std::span<const double>(yCalibrated) : yRaw;
 
   AnalysisResult r;
   r.samples = x.size();
@@ -169,27 +183,32 @@ AnalysisResult analyzeDynamicError(std::span<const double> x, std::span<const do
   r.duration_s = static_cast<double>(x.size()) / fs;
   r.window = o.window;
 
-  std::vector<double> e(x.size());
-  for (std::size_t i = 0; i < e.size(); ++i) e[i] = y[i] - x[i];
-  r.bias_deg = mean(e);
-  const auto x0 = centred(x, mean(x));
-  const auto y0 = centred(y, mean(y));
+  const Moments e = differenceMoments(x, y);
+  r.bias_deg = e.mean;
+  const double meanX = mean(x), meanY = mean(y);
 
   r.maxLag = resolveMaxLag(x.size(), fs, o);
   r.maxLag_s = static_cast<double>(r.maxLag) / fs;
+  // Welch's cross spectra on the other core while this one correlates: independent inputs and
+  // outputs, so the result does not depend on the scheduling. Each segment's own mean is
+  // removed, so the records need no centring for it.
+  const std::size_t segment = welchSegmentFor(x.size(), r.maxLag);
+  auto welch = std::async(std::launch::async, [x, y, fs, segment] {
+    return welchCrossSpectra(x, y, fs, segment);
+  });
   Correlator correlator(x.size(), r.maxLag);
-  const CorrelationSet c = correlator.correlate(x0, y0);
+  const CorrelationSet c = correlator.correlate(x, y, meanX, meanY);
   r.errorCorrelation = c.errorCorrelation();
 
   r.psd = blackmanTukeyPsd(r.errorCorrelation, fs, o.window);
   r.errorVariance_deg2 = totalArea(r.psd);
-  if (r.errorVariance_deg2 <= roundingLevel(c, mean(x), mean(y))) r.errorVariance_deg2 = 0.0;
+  if (r.errorVariance_deg2 <= roundingLevel(c, meanX, meanY)) r.errorVariance_deg2 = 0.0;
   r.errorRms_deg = std::sqrt(r.errorVariance_deg2);
-  r.sampleRms_deg = std::sqrt(variance(e));
+  r.sampleRms_deg = std::sqrt(e.variance);
   r.degreesOfFreedom = equivalentDegreesOfFreedom(r.errorCorrelation, x.size());
   setConfidenceInterval(r, o.confidence);
   setBand(r, o);
-  setSpectralCrossChecks(r, x0, y0, c);
+  setSpectralCrossChecks(r, welch.get(), c);
   r.diagnostics = diagnose(r.psd, r.errorVariance_deg2, o);
   return r;
 }

@@ -31,6 +31,15 @@ std::size_t fastFftLength(std::size_t n) {
   return n;
 }
 
+void SpectrumBuffer::Free::operator()(Complex* p) const { fftw_free(p); }
+
+void SpectrumBuffer::resize(std::size_t bins) {
+  if (bins == size_) return;
+  data_.reset(reinterpret_cast<Complex*>(fftw_alloc_complex(bins)));
+  if (!data_) throw Error("SpectrumBuffer: out of memory");
+  size_ = bins;
+}
+
 struct RealFft::Plans {
   double* real = nullptr;
   fftw_complex* spectrum = nullptr;
@@ -68,6 +77,16 @@ void RealFft::forward(std::span<const double> in, std::vector<Complex>& out) {
   fftw_execute(plans_->forward);
   out.resize(spectrumSize());
   std::memcpy(static_cast<void*>(out.data()), plans_->spectrum, sizeof(Complex) * out.size());
+}
+
+void RealFft::forward(std::span<const double> in, SpectrumBuffer& out, double offset) {
+  if (in.size() > n_) throw Error("RealFft::forward(): input longer than the transform");
+  double* real = plans_->real;
+  for (std::size_t i = 0; i < in.size(); ++i) real[i] = in[i] - offset;
+  std::fill(real + in.size(), real + n_, 0.0);
+  out.resize(spectrumSize());
+  // FFTW's new-array execute: `out` comes from fftw_alloc_complex, aligned as the plan's own.
+  fftw_execute_dft_r2c(plans_->forward, real, reinterpret_cast<fftw_complex*>(out.span().data()));
 }
 
 void RealFft::inverse(std::span<const Complex> in, std::vector<double>& out) {

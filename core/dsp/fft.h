@@ -15,6 +15,24 @@ using Complex = std::complex<double>;
 // Smallest n' >= n whose prime factors are 2, 3, 5 and 7 (fast for FFTW).
 std::size_t fastFftLength(std::size_t n);
 
+// n/2+1 bins from FFTW's allocator: aligned as the plans need, and never zero-filled (a
+// spectrum of a million points is written once, by the transform, instead of three times).
+class SpectrumBuffer {
+ public:
+  SpectrumBuffer() = default;
+  std::span<Complex> span() { return {data_.get(), size_}; }
+  std::span<const Complex> span() const { return {data_.get(), size_}; }
+  std::size_t size() const { return size_; }
+  void resize(std::size_t bins);  // contents are unspecified afterwards
+
+ private:
+  struct Free {
+    void operator()(Complex* p) const;
+  };
+  std::unique_ptr<Complex, Free> data_;
+  std::size_t size_ = 0;
+};
+
 class RealFft {
  public:
   // n : transform length, n >= 2
@@ -28,6 +46,9 @@ class RealFft {
 
   // in.size() <= n; the rest is zero-padded. out gets n/2+1 bins.
   void forward(std::span<const double> in, std::vector<Complex>& out);
+  // The same straight into `out` (resized to n/2+1), with `offset` subtracted from every
+  // sample on the way in (a mean, for covariances): no copies of the input or the spectrum.
+  void forward(std::span<const double> in, SpectrumBuffer& out, double offset = 0.0);
   // in.size() == n/2+1. out gets n samples, unnormalised (scaled by n).
   void inverse(std::span<const Complex> in, std::vector<double>& out);
 

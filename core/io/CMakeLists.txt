@@ -1,6 +1,7 @@
-# rollbench_io: import of records from text files. Plain C++20; no Qt.
+# rollbench_io: import of records from text files. Plain C++20 and POSIX (mmap); no Qt.
 add_library(rollbench_io STATIC
   csv_reader.cpp
+  file_text.cpp
   iso_time.cpp
 )
 target_link_libraries(rollbench_io PUBLIC rollbench_dsp)

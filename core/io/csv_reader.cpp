@@ -5,10 +5,11 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
-#include <fstream>
+#include <functional>
 #include <optional>
 #include <sstream>
 
+#include "io/file_text.h"
 #include "io/iso_time.h"
 
 namespace rb::io {
@@ -59,7 +60,7 @@ std::optional<double> parseNumber(std::string_view s, bool decimalComma) {
     s.remove_prefix(1);
     if (!s.empty() && (s.front() == '+' || s.front() == '-')) return std::nullopt;  // "+-5"
   }
-  std::array<char, 64> buffer{};
+  std::array<char, 64> buffer;  // filled only for a decimal comma
   if (decimalComma && s.find(',') != std::string_view::npos) {
     if (s.size() >= buffer.size()) return std::nullopt;
     std::copy(s.begin(), s.end(), buffer.begin());
@@ -72,18 +73,25 @@ std::optional<double> parseNumber(std::string_view s, bool decimalComma) {
   return value;
 }
 
+// Called with the count of leading bytes the parser has passed and will not read again.
+using ConsumedFn = std::function<void(std::size_t)>;
+
 class Parser {
  public:
-  Parser(std::string_view text, const std::string& source, const CsvOptions& options)
-      : text_(text), source_(source), options_(options) {}
+  Parser(std::string_view text, const std::string& source, const CsvOptions& options,
+         ConsumedFn consumed = {})
+      : text_(text), source_(source), options_(options), consumed_(std::move(consumed)) {}
 
   AngleRecord run() {
     checkNotBinary();
     readHeader();
     if (!nextDataLine()) fail(lineNo_ + 1, "no data rows after the header");
     chooseColumns(splitFields(line_, record_.delimiter));
-    do parseRow();
-    while (nextDataLine());
+    reserveRows();
+    do {
+      parseRow();
+      if (consumed_ && pos_ - reported_ >= kReportEvery) consumed_(reported_ = lineStart_);
+    } while (nextDataLine());
     return std::move(record_);
   }
 
@@ -106,8 +114,21 @@ class Parser {
     if (text_.starts_with("\xEF\xBB\xBF")) pos_ = 3;  // UTF-8 byte-order mark
   }
 
+  static constexpr std::size_t kReportEvery = 4 << 20;
+
+  // Room for every row the rest of the text can hold at the first row's length (most files
+  // have rows of near-equal length): no reallocation and copying while the vectors grow.
+  // Capacity never written stays virtual, so a generous estimate costs no memory.
+  void reserveRows() {
+    const std::size_t rest = text_.size() - lineStart_;
+    const std::size_t rows = std::min(rest / 2 + 1, rest / (line_.size() + 1) * 5 / 4 + 16);
+    record_.series.time_s.reserve(rows);
+    record_.series.value.reserve(rows);
+  }
+
   bool nextLine() {
     if (pos_ >= text_.size()) return false;
+    lineStart_ = pos_;
     const std::size_t end = text_.find('\n', pos_);
     const std::size_t stop = end == std::string_view::npos ? text_.size() : end;
     line_ = text_.substr(pos_, stop - pos_);
@@ -184,24 +205,32 @@ class Parser {
 
   double parseFinite(std::string_view field, std::size_t column) const {
     const auto v = parseNumber(field, record_.decimalComma);
-    const std::string where = "column '" + header_[column] + "': ";
-    if (!v) fail(lineNo_, where + "'" + std::string(field.substr(0, 40)) + "' is not a number");
-    if (!std::isfinite(*v)) fail(lineNo_, where + "'" + std::string(field) + "' is not a finite number");
+    if (!v || !std::isfinite(*v)) numberError(field, column, v.has_value());
     return *v;
   }
 
+  [[noreturn]] void numberError(std::string_view field, std::size_t column, bool parsed) const {
+    const std::string where = "column '" + header_[column] + "': ";
+    if (!parsed) fail(lineNo_, where + "'" + std::string(field.substr(0, 40)) + "' is not a number");
+    fail(lineNo_, where + "'" + std::string(field) + "' is not a finite number");
+  }
+
+  // Splits in place: only the time and angle fields are kept, the others only counted.
   void parseRow() {
-    fields_.clear();
-    std::size_t start = 0;
+    std::string_view timeField, valueField;
+    std::size_t count = 0, start = 0;
     while (true) {
       const std::size_t end = line_.find(record_.delimiter, start);
-      fields_.push_back(line_.substr(start, end == std::string_view::npos ? end : end - start));
+      const auto field = line_.substr(start, end == std::string_view::npos ? end : end - start);
+      if (count == timeIndex_) timeField = field;
+      if (count == valueIndex_) valueField = field;
+      ++count;
       if (end == std::string_view::npos) break;
       start = end + 1;
     }
-    if (fields_.size() != header_.size()) fieldCountError(fields_.size());
-    const double t = parseTime(trim(fields_[timeIndex_]));
-    const double v = parseFinite(trim(fields_[valueIndex_]), valueIndex_);
+    if (count != header_.size()) fieldCountError(count);
+    const double t = parseTime(trim(timeField));
+    const double v = parseFinite(trim(valueField), valueIndex_);
     auto& s = record_.series;
     if (!s.time_s.empty() && !(t > s.time_s.back())) {
       std::ostringstream msg;
@@ -223,28 +252,17 @@ class Parser {
   std::string_view text_;
   const std::string& source_;
   const CsvOptions& options_;
+  ConsumedFn consumed_;
   std::size_t pos_ = 0;
+  std::size_t lineStart_ = 0;  // where line_ begins in text_
+  std::size_t reported_ = 0;   // bytes handed to consumed_
   std::size_t lineNo_ = 0;
   std::size_t headerLine_ = 0;
   std::string_view line_;
   std::vector<std::string> header_;
-  std::vector<std::string_view> fields_;
   std::size_t timeIndex_ = 0, valueIndex_ = 1;
   AngleRecord record_;
 };
-
-std::string readWholeFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw CsvError(path + ": cannot open the file (" + std::strerror(errno) + ")");
-  in.seekg(0, std::ios::end);
-  const auto size = in.tellg();
-  if (size < 0) throw CsvError(path + ": cannot read the file");
-  std::string text(static_cast<std::size_t>(size), '\0');
-  in.seekg(0);
-  in.read(text.data(), size);
-  if (!in) throw CsvError(path + ": cannot read the file");
-  return text;
-}
 
 }  // namespace
 
@@ -256,8 +274,11 @@ AngleRecord parseAngleRecord(std::string_view text, const std::string& source,
 }
 
 AngleRecord readAngleRecord(const std::string& path, const CsvOptions& options) {
-  const std::string text = readWholeFile(path);
-  return parseAngleRecord(text, path, options);
+  FileText file(path);
+  AngleRecord record =
+      Parser(file.text(), path, options, [&file](std::size_t bytes) { file.release(bytes); }).run();
+  record.source = path;
+  return record;
 }
 
 }  // namespace rb::io

@@ -2,6 +2,7 @@
 add_library(rollbench_json STATIC
   analysis_json.cpp
   json_fields.cpp
+  json_text.cpp
   linearity_json.cpp
   program_json.cpp
 )

@@ -31,7 +31,7 @@ QJsonArray bandToJson(const dsp::Band& b) { return {b.low_hz, b.high_hz}; }
 
 }  // namespace
 
-QJsonObject analysisToJson(const dsp::AnalysisResult& r, bool withDetail) {
+QJsonObject analysisScalarsToJson(const dsp::AnalysisResult& r) {
   QJsonObject o{
       {"samples", static_cast<qint64>(r.samples)},
       {"sample_rate_hz", r.sampleRate_hz},
@@ -51,7 +51,6 @@ QJsonObject analysisToJson(const dsp::AnalysisResult& r, bool withDetail) {
       {"max_lag_samples", static_cast<qint64>(r.maxLag)},
       {"window", QString::fromStdString(dsp::lagWindowName(r.window))},
       {"diagnostics", diagnosticsToJson(r.diagnostics)},
-      {"psd", spectrumToJson(r.psd)},
   };
   if (r.band) {
     o["band_hz"] = bandToJson(*r.band);
@@ -60,12 +59,38 @@ QJsonObject analysisToJson(const dsp::AnalysisResult& r, bool withDetail) {
     o["share_below_band"] = r.shareBelowBand;
     o["share_above_band"] = r.shareAboveBand;
   }
+  return o;
+}
+
+QJsonObject analysisToJson(const dsp::AnalysisResult& r, bool withDetail) {
+  QJsonObject o = analysisScalarsToJson(r);
+  o["psd"] = spectrumToJson(r.psd);
   if (withDetail) {
     o["welch_psd"] = spectrumToJson(r.welchPsd);
     o["transfer"] = transferToJson(r.transfer);
     o["error_correlation_deg2"] = toArray(r.errorCorrelation);
   }
   return o;
+}
+
+std::vector<RawMember> analysisArraysText(const dsp::AnalysisResult& r, bool withPsd,
+                                          bool withDetail) {
+  const auto spectrum = [](const dsp::Spectrum& s) {
+    return numberColumnsText({{"frequency_hz", s.frequency_hz}, {"density_deg2_per_hz", s.density}});
+  };
+  std::vector<RawMember> members;
+  if (withPsd) members.emplace_back("psd", spectrum(r.psd));
+  if (!withDetail) return members;
+  members.emplace_back("welch_psd", spectrum(r.welchPsd));
+  const auto& t = r.transfer;
+  members.emplace_back("transfer", numberColumnsText({{"frequency_hz", t.frequency_hz},
+                                                      {"gain", t.gain},
+                                                      {"phase_rad", t.phase_rad},
+                                                      {"coherence", t.coherence}}));
+  std::string correlation;
+  appendNumberArray(correlation, r.errorCorrelation);
+  members.emplace_back("error_correlation_deg2", std::move(correlation));
+  return members;
 }
 
 QJsonObject optionsToJson(const dsp::AnalysisOptions& o) {

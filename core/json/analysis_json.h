@@ -6,6 +6,7 @@
 #include <span>
 
 #include "dsp/dynamic_error.h"
+#include "json/json_text.h"
 
 namespace rb::json {
 
@@ -14,6 +15,13 @@ QJsonObject spectrumToJson(const dsp::Spectrum& spectrum);
 
 // All result keys; the PSD under "psd"; optionally the correlation and transfer detail.
 QJsonObject analysisToJson(const dsp::AnalysisResult& result, bool withDetail = false);
+// The same in two parts for fast writers (rollbench-cli analyze --json): the object without its
+// arrays, and the arrays as compact JSON text (json_text.h), "psd" only when withPsd.
+// compactTextWith(analysisScalarsToJson(r), analysisArraysText(r, true, d)) reads back as
+// analysisToJson(r, d).
+QJsonObject analysisScalarsToJson(const dsp::AnalysisResult& result);
+std::vector<RawMember> analysisArraysText(const dsp::AnalysisResult& result, bool withPsd,
+                                          bool withDetail);
 QJsonObject optionsToJson(const dsp::AnalysisOptions& options);
 dsp::AnalysisOptions optionsFromJson(const QJsonObject& json);
 

@@ -1,0 +1,54 @@
+#include "json/json_text.h"
+
+#include <QJsonDocument>
+#include <array>
+#include <charconv>
+#include <cmath>
+
+namespace rb::json {
+
+void appendNumber(std::string& out, double value) {
+  if (!std::isfinite(value)) {
+    out += "null";
+    return;
+  }
+  std::array<char, 32> buffer;  // the shortest round-trip form needs at most 24
+  const auto end = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value).ptr;
+  out.append(buffer.data(), end);
+}
+
+void appendNumberArray(std::string& out, std::span<const double> values) {
+  out.reserve(out.size() + 24 * values.size() + 2);
+  out += '[';
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i) out += ',';
+    appendNumber(out, values[i]);
+  }
+  out += ']';
+}
+
+std::string numberColumnsText(
+    std::initializer_list<std::pair<const char*, std::span<const double>>> columns) {
+  std::string out = "{";
+  for (const auto& [name, values] : columns) {
+    if (out.size() > 1) out += ',';
+    out.append("\"").append(name).append("\":");
+    appendNumberArray(out, values);
+  }
+  out += '}';
+  return out;
+}
+
+std::string compactTextWith(const QJsonObject& object, const std::vector<RawMember>& members) {
+  const QByteArray own = QJsonDocument(object).toJson(QJsonDocument::Compact);
+  std::string out(own.constData(), static_cast<std::size_t>(own.size()) - 1);  // without '}'
+  bool first = object.isEmpty();
+  for (const auto& [key, text] : members) {
+    out.append(first ? "\"" : ",\"").append(key).append("\":").append(text);
+    first = false;
+  }
+  out += '}';
+  return out;
+}
+
+}  // namespace rb::json
