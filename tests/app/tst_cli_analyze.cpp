@@ -67,6 +67,20 @@ class TestCliAnalyze : public QObject {
     QCOMPARE(rows, f.size());
   }
 
+  // --no-psd leaves only the PSD out; the numbers are those of the full object.
+  void noPsdLeavesOnlyThePsdOut() {
+    const QStringList args{"analyze", "--reference", seapath("seapath330"), "--device",
+                           seapath("seapath200"), "--column", "roll_deg", "--json"};
+    const auto full = cli(args);
+    const auto lean = cli(args + QStringList{"--no-psd"});
+    QCOMPARE(full.exitCode, 0);
+    QCOMPARE(lean.exitCode, 0);
+    QJsonObject expected = QJsonDocument::fromJson(full.out).object();
+    QVERIFY(expected.contains("psd"));
+    expected.remove("psd");
+    QCOMPARE(QJsonDocument::fromJson(lean.out).object(), expected);
+  }
+
   void summaryIsReadable() {
     const auto r = cli({"analyze", "--reference", seapath("seapath330"), "--device", seapath("seapath200"),
                         "--window", "parzen", "--max-lag", "40"});

@@ -1,9 +1,22 @@
 // CSV import: the variants labs produce, and every kind of bad input the issue names.
 #include <QtTest>
+#include <sys/stat.h>
+
+#include <thread>
 
 #include "io/csv_reader.h"
 
 using namespace rb;
+
+namespace {
+
+void writeFile(const QString& path, const QByteArray& text) {
+  QFile f(path);
+  QVERIFY(f.open(QIODevice::WriteOnly));
+  QCOMPARE(f.write(text), text.size());
+}
+
+}  // namespace
 
 class TestCsvReader : public QObject {
   Q_OBJECT
@@ -75,6 +88,58 @@ class TestCsvReader : public QObject {
       QFAIL("no exception");
     } catch (const io::CsvError& e) {
       QVERIFY2(QString(e.what()).startsWith("/nonexistent/dir/missing.csv: cannot open"), e.what());
+    }
+  }
+
+  // A file larger than the parser's release step (4 MB) is mapped and handed back as it is read:
+  // every row still arrives, and an error near the end names its line.
+  void readsALargeFileAndNamesALateLine() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("large.csv");
+    constexpr int rows = 400000;  // about 7 MB
+    QByteArray text = "time_s,roll_deg,pitch_deg\n";
+    for (int i = 0; i < rows; ++i)
+      text += QByteArray::number(i * 0.001, 'f', 3) + "," + QByteArray::number(i % 1000 * 0.01, 'f', 6) + ",0.5\n";
+    writeFile(path, text);
+    const auto r = io::readAngleRecord(path.toStdString());
+    QCOMPARE(r.series.size(), std::size_t(rows));
+    QCOMPARE(r.valueColumn, std::string("roll_deg"));
+    QCOMPARE(r.series.value[rows - 1], 9.99);  // the last row: 399.999,9.990000,0.5
+    QCOMPARE(r.series.time_s[rows - 1], 399.999);
+    writeFile(path, text + "400.000,abc,0.5\n");
+    try {
+      io::readAngleRecord(path.toStdString());
+      QFAIL("no exception");
+    } catch (const io::CsvError& e) {
+      const std::string expected = path.toStdString() + ":" + std::to_string(rows + 2) +
+                                   ": column 'roll_deg': 'abc' is not a number";
+      QCOMPARE(std::string(e.what()), expected);
+    }
+  }
+
+  // A pipe cannot be mapped: it is read to its end, with the same result as the file.
+  void readsFromAPipe() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("fifo.csv");
+    QVERIFY(::mkfifo(path.toLocal8Bit().constData(), 0600) == 0);
+    const QByteArray text = "t;roll\n0,0;1,5\n0,1;-2,25\n";
+    std::thread writer([&] { writeFile(path, text); });
+    const auto r = io::readAngleRecord(path.toStdString());
+    writer.join();
+    QCOMPARE(r.series.size(), std::size_t(2));
+    QCOMPARE(r.series.value[1], -2.25);
+    QVERIFY(r.decimalComma);
+  }
+
+  void emptyFileIsRefused() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("empty.csv");
+    writeFile(path, {});
+    try {
+      io::readAngleRecord(path.toStdString());
+      QFAIL("no exception");
+    } catch (const io::CsvError& e) {
+      QCOMPARE(std::string(e.what()), path.toStdString() + ": the file is empty");
     }
   }
 
