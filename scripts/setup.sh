@@ -18,6 +18,8 @@ packages=(
   fonts-dejavu-core
   # benchmarks and the scipy comparison
   libbenchmark-dev python3-numpy python3-scipy
+  # whole-process timings of bench/compare.sh (medians of repeated CLI runs); peak RSS by GNU time
+  hyperfine time
   # the lab's archive (docs/archive.md): QtSql's PostgreSQL driver, libpq to parse connection
   # URIs, and the server the archive tests start a throwaway cluster of
   libqt6sql6-psql libpq-dev postgresql

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <limits>
 #include <sstream>
 
@@ -46,6 +47,28 @@ double validMean(std::span<const double> v, std::span<const std::uint8_t> valid)
   for (std::size_t i = 0; i < v.size(); ++i)
     if (valid[i]) sum += v[i], ++n;
   return n ? sum / static_cast<double>(n) : 0.0;
+}
+
+// y_calibrated = (y - offset) / scale, after checking the calibration.
+std::vector<double> calibrated(std::span<const double> y, const StaticCalibration& c) {
+  if (!(c.scale != 0) || !std::isfinite(c.scale))
+    throw Error("analyzeDynamicError(): calibration scale must be finite and non-zero");
+  if (!std::isfinite(c.offset_deg))
+    throw Error("analyzeDynamicError(): calibration offset must be finite");
+  std::vector<double> out(y.begin(), y.end());
+  for (double& v : out) v = (v - c.offset_deg) / c.scale;
+  return out;
+}
+
+// Sum over valid samples of e^2, e = (y - meanY) - (x - meanX), without storing e.
+double centredErrorSquares(std::span<const double> x, std::span<const double> y, double meanX,
+                           double meanY, std::span<const std::uint8_t> valid) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double e = (y[i] - meanY) - (x[i] - meanX);
+    if (isValid(valid, i)) sum += e * e;
+  }
+  return sum;
 }
 
 // v - m at valid samples, 0 in gaps: a gap then adds nothing to any lag's sum.
@@ -160,11 +183,11 @@ double summedArea(const Spectrum& s) {
 
 // Halving the segment until one fits between the gaps: a cross-check at coarser resolution
 // rather than none.
-CrossSpectra gapFreeSpectra(std::span<const double> x0, std::span<const double> y0, double fs,
+CrossSpectra gapFreeSpectra(std::span<const double> x, std::span<const double> y, double fs,
                             std::size_t segment, std::span<const std::uint8_t> valid) {
   for (;;) {
     try {
-      return welchCrossSpectra(x0, y0, fs, segment, valid);
+      return welchCrossSpectra(x, y, fs, segment, valid);
     } catch (const Error&) {
       if (segment < 128) throw Error("analyzeDynamicError(): no stretch of 64 samples between the gaps");
       segment /= 2;
@@ -172,11 +195,8 @@ CrossSpectra gapFreeSpectra(std::span<const double> x0, std::span<const double> 
   }
 }
 
-void setSpectralCrossChecks(AnalysisResult& r, std::span<const double> x0, std::span<const double> y0,
-                            const CorrelationSet& c, std::span<const std::uint8_t> valid) {
-  const std::size_t n = r.samples;
-  const std::size_t segment = welchSegmentFor(n, r.maxLag);
-  const CrossSpectra spectra = gapFreeSpectra(x0, y0, r.sampleRate_hz, segment, valid);
+void setSpectralCrossChecks(AnalysisResult& r, const CrossSpectra& spectra,
+                            const CorrelationSet& c) {
   r.welchPsd = errorWelchPsd(spectra);
   r.welchRms_deg = std::sqrt(summedArea(r.welchPsd));
   r.transfer = transferFromSpectra(spectra);
@@ -214,14 +234,10 @@ AnalysisResult analyzeDynamicError(std::span<const double> x, std::span<const do
   if (nValid == x.size()) valid = {};
   if (!(o.confidence > 0 && o.confidence < 1))
     throw Error("analyzeDynamicError(): confidence must be in (0, 1)");
-  std::vector<double> y(yRaw.begin(), yRaw.end());
-  if (o.calibration) {
-    if (!(o.calibration->scale != 0) || !std::isfinite(o.calibration->scale))
-      throw Error("analyzeDynamicError(): calibration scale must be finite and non-zero");
-    if (!std::isfinite(o.calibration->offset_deg))
-      throw Error("analyzeDynamicError(): calibration offset must be finite");
-    for (double& v : y) v = (v - o.calibration->offset_deg) / o.calibration->scale;
-  }
+  // No copy of the device record unless a calibration changes it.
+  const std::vector<double> yCalibrated =
+      o.calibration ? calibrated(yRaw, *o.calibration) : std::vector<double>{};
+  const std::span<const double> y = o.calibration ? std::span<const double>(yCalibrated) : yRaw;
 
   AnalysisResult r;
   r.samples = nValid;
@@ -232,29 +248,36 @@ AnalysisResult analyzeDynamicError(std::span<const double> x, std::span<const do
 
   const double meanX = validMean(x, valid), meanY = validMean(y, valid);
   r.bias_deg = meanY - meanX;
-  const auto x0 = centred(x, meanX, valid);
-  const auto y0 = centred(y, meanY, valid);
-  std::vector<double> e(x.size());
-  for (std::size_t i = 0; i < e.size(); ++i) e[i] = y0[i] - x0[i];
 
   r.maxLag = resolveMaxLag(nValid, fs, o);
   r.maxLag_s = static_cast<double>(r.maxLag) / fs;
+  // Welch's cross spectra on the other core while this one correlates: independent inputs and
+  // outputs, so the result does not depend on the scheduling. Each segment's own mean is
+  // removed and segments with a gap are left out, so the records need no centring for it.
+  const std::size_t segment = welchSegmentFor(nValid, r.maxLag);
+  auto welch = std::async(std::launch::async, [x, y, fs, segment, valid] {
+    return gapFreeSpectra(x, y, fs, segment, valid);
+  });
   Correlator correlator(x.size(), r.maxLag);
-  CorrelationSet c = correlator.correlate(x0, y0);
-  correctForGaps(c, correlator, valid);
+  CorrelationSet c;
+  if (valid.empty()) {
+    c = correlator.correlate(x, y, meanX, meanY);  // centred on the way into the FFT: no copies
+  } else {
+    c = correlator.correlate(centred(x, meanX, valid), centred(y, meanY, valid));
+    correctForGaps(c, correlator, valid);
+  }
   r.errorCorrelation = c.errorCorrelation();
 
   r.psd = blackmanTukeyPsd(r.errorCorrelation, fs, o.window);
   r.errorVariance_deg2 = totalArea(r.psd);
   if (r.errorVariance_deg2 <= roundingLevel(c, meanX, meanY)) r.errorVariance_deg2 = 0.0;
   r.errorRms_deg = std::sqrt(r.errorVariance_deg2);
-  double sumSquares = 0.0;
-  for (double v : e) sumSquares += v * v;  // e is centred and 0 in the gaps
+  const double sumSquares = centredErrorSquares(x, y, meanX, meanY, valid);
   r.sampleRms_deg = std::sqrt(sumSquares / static_cast<double>(nValid));
   r.degreesOfFreedom = equivalentDegreesOfFreedom(r.errorCorrelation, nValid);
   setConfidenceInterval(r, o.confidence);
   setBand(r, o);
-  setSpectralCrossChecks(r, x0, y0, c, valid);
+  setSpectralCrossChecks(r, welch.get(), c);
   r.diagnostics = diagnose(r.psd, r.errorVariance_deg2, o);
   return r;
 }
