@@ -1,6 +1,7 @@
 # rollbench_hardware: stand and sensor drivers, simulators, emulator, recorder.
 # QtCore + QtSerialPort only -- never QtWidgets or QtGui. See README.md.
 add_library(rollbench_hardware STATIC
+  drivers/angle_sensor.cpp
   drivers/driver_factory.cpp
   drivers/sensor_settings.cpp
   drivers/serial_link.cpp
@@ -23,6 +24,7 @@ add_library(rollbench_hardware STATIC
   recorder/recorder.cpp
   recorder/session_sink.cpp
   recorder/recorder_health.cpp
+  recorder/recorder_stop.cpp
   recorder/recorder_worker.cpp
   sim/motion_history.cpp
   sim/sensor_model.cpp
@@ -31,7 +33,6 @@ add_library(rollbench_hardware STATIC
   stand/stand_wire.cpp
   timing/envelope_fit.cpp
   # headers with Q_OBJECT and no .cpp of their own, for AUTOMOC
-  drivers/angle_sensor.h
   recorder/recorder_worker.h
 )
 target_include_directories(rollbench_hardware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

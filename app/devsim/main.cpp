@@ -39,6 +39,11 @@ void declare(QCommandLineParser& p) {
       {"disconnect-sensor-at", "run time at which the sensor link closes", "S", "-1"},
       {"disconnect-stand-at", "run time at which the stand link closes", "S", "-1"},
       {"fault-at", "run time of a drive fault", "S", "-1"},
+      {"ignore-stop", "answer STOP with OK and keep moving (ESTOP is obeyed)"},
+      {"reply-delay-at", "run time from which every reply comes late", "S", "-1"},
+      {"reply-delay", "how late the replies come", "MS", "0"},
+      {"feedback-silent-at", "run time at which the #F feedback stops (replies go on)", "S", "-1"},
+      {"command-log", "write every command received: REAL_S DEVICE_S COMMAND per line", "FILE"},
       {"seed", "random seed of the faults", "N", "7"},
       {"duration", "exit after this many real seconds (default: run until killed)", "S", "0"},
   };
@@ -73,6 +78,11 @@ EmulatorOptions optionsFrom(const QCommandLineParser& p) {
   f.feedbackDropRate = number(p, "feedback-drop"), f.stallAt_s = number(p, "stall-at"), f.stall_s = number(p, "stall");
   f.disconnectSensorAt_s = number(p, "disconnect-sensor-at"), f.disconnectStandAt_s = number(p, "disconnect-stand-at");
   f.driveFaultAt_s = number(p, "fault-at");
+  f.ignoreStop = p.isSet("ignore-stop");
+  f.replyDelayAt_s = number(p, "reply-delay-at"), f.replyDelay_ms = number(p, "reply-delay");
+  f.feedbackSilentAt_s = number(p, "feedback-silent-at");
+  if (f.replyDelay_ms < 0) throw rb::Error("--reply-delay must not be negative");
+  o.commandLogPath = p.value("command-log");
   f.seed = static_cast<std::uint32_t>(number(p, "seed"));
   return o;
 }

@@ -6,6 +6,8 @@
 #include <QObject>
 #include <QString>
 #include <QVariantMap>
+#include <map>
+#include <string>
 
 #include "drivers/samples.h"
 #include "drivers/settings.h"
@@ -27,10 +29,17 @@ class AngleSensor : public QObject {
   SensorCounters counters() const { return counters_; }
   LinkState linkState() const { return state_; }
   virtual QString description() const = 0;  // "TSS1 on /dev/ttyUSB0 at 115200"
+  // For a fault's reason: what the sensor should send ("$PSXN,23") and what arrived since
+  // open() ("120 $PHTRO sentences, 4 bad frames", or "nothing").
+  QString expectedFrames() const;
+  QString arrivals() const;
 
  public slots:
   virtual void open() = 0;  // emits opened(); then samplesReady() blocks as frames arrive
   virtual void close() = 0;
+  // Takes in at once what has already arrived (before a silence is judged: on a busy host the
+  // data may be waiting unread, behind the timer that checks for it).
+  virtual void readPending() {}
 
  signals:
   void opened(bool ok, const QString& message);
@@ -41,6 +50,7 @@ class AngleSensor : public QObject {
  protected:
   void setLinkState(LinkState s) { state_ = s; }
   SensorCounters counters_;
+  std::map<std::string, std::uint64_t> ignoredTypes_;  // the ignored lines by type
   QVariantMap settings_;
 
  private:

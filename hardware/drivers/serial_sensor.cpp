@@ -33,6 +33,7 @@ void SerialSensor::open() {
   reader_ = std::make_unique<FrameReader>(parserOptionsFrom(s));
   dejitter_ = std::make_unique<GridDejitter>(s.value("rate").toDouble());
   counters_ = {};
+  ignoredTypes_.clear();
   QString why;
   port_ = openSerialPort(s, this, &why);
   if (!port_) return emit opened(false, why);
@@ -51,6 +52,10 @@ void SerialSensor::close() {
   if (linkState() == LinkState::Open) setLinkState(LinkState::Closed);
 }
 
+void SerialSensor::readPending() {
+  if (port_) port_->waitForReadyRead(0);  // reads what the kernel holds; emits readyRead
+}
+
 void SerialSensor::onReadyRead() {
   const QByteArray bytes = port_->readAll();
   const double arrival = hostNow_s();
@@ -67,6 +72,7 @@ void SerialSensor::onReadyRead() {
   });
   const auto& c = reader_->counters();
   counters_ = {c.good, c.bad, dejitter_->missing(), c.ignored};
+  ignoredTypes_ = reader_->ignoredTypes();
   const bool any = !block->samples.empty();
   if (any) emit samplesReady(std::move(block));
   if (any || counters_.bad != badBefore) emit countersChanged();

@@ -25,6 +25,7 @@ class SerialSensor : public AngleSensor {
  public slots:
   void open() override;
   void close() override;
+  void readPending() override;
 
  private:
   void onReadyRead();

@@ -1,8 +1,10 @@
 // The driver side of docs/stand-protocol.md.
 #include "drivers/serial_stand.h"
 
-#include "stand/stand_wire.h"
+#include <algorithm>
+
 #include "drivers/serial_link.h"
+#include "stand/stand_wire.h"
 #include "timing/host_clock.h"
 
 namespace rb::hw {
@@ -12,18 +14,14 @@ QString text(std::string_view s) { return QString::fromUtf8(s.data(), static_cas
 
 bool isError(const QString& reply) { return reply.startsWith("ERR"); }
 
+constexpr int kDrain_ms = 500;                // the last commands leave before the port closes
+constexpr std::size_t kRememberedTimeouts = 64;  // to name the command a late reply belonged to
+
 }  // namespace
 
 SerialStand::SerialStand(QObject* parent) : Stand(parent) {
-  keepAlive_.setInterval(250);  // well inside the stand's 1 s watchdog
-  connect(&keepAlive_, &QTimer::timeout, this, &SerialStand::requestStatus);
   timeoutTimer_.setInterval(50);
   connect(&timeoutTimer_, &QTimer::timeout, this, &SerialStand::checkTimeouts);
-  connect(this, &Stand::stateChanged, this, [this](StandState s) {
-    const bool moving = s == StandState::Running || s == StandState::Stopping;
-    if (moving && !keepAlive_.isActive()) keepAlive_.start();
-    if (!moving) keepAlive_.stop();
-  });
 }
 
 SerialStand::~SerialStand() { close(); }
@@ -33,7 +31,8 @@ SettingsSchema SerialStand::settingsSchema() const {
   return {
       {"port", "Serial port", T::SerialPort, "", availablePorts(), "", 0, 0, ""},
       {"baud", "Baud rate", T::Choice, "115200", {"9600", "19200", "38400", "57600", "115200", "230400", "460800", "921600"}, "bit/s", 0, 0, ""},
-      {"command_timeout_ms", "Reply timeout", T::Integer, 1000, {}, "ms", 10, 60000, ""},
+      // Below the stand's 1 s watchdog: one unanswered command cannot starve the keep-alive.
+      {"command_timeout_ms", "Reply timeout", T::Integer, 500, {}, "ms", 10, 60000, ""},
   };
 }
 
@@ -68,25 +67,63 @@ void SerialStand::open() {
 }
 
 void SerialStand::close() {
-  keepAlive_.stop();
   timeoutTimer_.stop();
-  inFlight_.clear();
+  queue_.clear();
   framer_.reset();
-  if (!port_) return;
-  port_->disconnect(this);
-  port_->close();
-  port_->deleteLater();
-  port_ = nullptr;
+  if (port_) {
+    port_->disconnect(this);  // draining may read: nothing may re-enter the driver now
+    // A stand left moving is held: the close is a fault whatever caused it.
+    if (mayBeMoving()) port_->write(QByteArray::fromStdString(wire::withTag(nextTag_++, "ESTOP")) + "\n");
+    drainPort(port_, kDrain_ms);
+    port_->close();
+    port_->deleteLater();
+    port_ = nullptr;
+  }
+  inFlight_.clear();
   if (!lost_) setState(StandState::Disconnected);
+}
+
+bool SerialStand::mayBeMoving() const {
+  if (state() == StandState::Running || state() == StandState::Stopping) return true;
+  return std::any_of(inFlight_.begin(), inFlight_.end(), [](const Command& c) { return c.line == "RUN"; });
 }
 
 void SerialStand::send(const QByteArray& line, Reply reply) {
   if (!port_) {
+    emit commandFailed(QString::fromLatin1(line) + ": not connected");
     if (reply) reply(false, "not connected");
     return;
   }
-  port_->write(line + "\n");
-  inFlight_.push_back({line, std::move(reply), hostNow_s()});
+  queue_.push_back({line, std::move(reply)});
+  pump();
+}
+
+void SerialStand::sendUrgent(const QByteArray& line, Reply reply) {
+  if (!port_) {
+    emit commandFailed(QString::fromLatin1(line) + ": not connected");
+    if (reply) reply(false, "not connected");
+    return;
+  }
+  std::deque<Command> cancelled;
+  cancelled.swap(queue_);  // a RUN or a program line queued before a STOP must never follow it
+  transmit({line, std::move(reply), true});
+  for (auto& c : cancelled)
+    if (c.reply) c.reply(false, "cancelled by " + QString::fromLatin1(line));
+}
+
+void SerialStand::transmit(Command c) {
+  c.tag = nextTag_++;
+  c.sent_s = hostNow_s();
+  port_->write(QByteArray::fromStdString(wire::withTag(c.tag, c.line.toStdString())) + "\n");
+  inFlight_.push_back(std::move(c));
+}
+
+void SerialStand::pump() {
+  const bool busy = std::any_of(inFlight_.begin(), inFlight_.end(), [](const Command& c) { return !c.urgent; });
+  if (busy || queue_.empty() || !port_) return;
+  Command next = std::move(queue_.front());
+  queue_.pop_front();
+  transmit(std::move(next));
 }
 
 void SerialStand::uploadProgram(const program::StandProgram& p) {
@@ -109,29 +146,51 @@ void SerialStand::uploadProgram(const program::StandProgram& p) {
 void SerialStand::simpleCommand(const QByteArray& line, StandState onSuccess) {
   send(line, [this, line, onSuccess](bool ok, const QString& r) {
     if (ok && !isError(r)) return setState(onSuccess);
-    emit commandFailed(QString::fromLatin1(line) + ": " + r);
+    if (ok) emit commandFailed(QString::fromLatin1(line) + ": " + r);  // else reported already
   });
 }
 
 void SerialStand::run() { simpleCommand("RUN", StandState::Running); }
-void SerialStand::stop() { simpleCommand("STOP", StandState::Stopping); }
-void SerialStand::emergencyStop() { simpleCommand("ESTOP", StandState::Fault); }
+
+// OK only says the line arrived: the state comes from STAT? and the events (a stand may
+// acknowledge STOP and go on moving).
+void SerialStand::stop() {
+  sendUrgent("STOP", [this](bool ok, const QString& r) {
+    if (ok && isError(r)) emit commandFailed("STOP: " + r);
+  });
+}
+
+void SerialStand::emergencyStop() {
+  sendUrgent("ESTOP", [this](bool ok, const QString& r) {
+    if (ok && !isError(r)) return setState(StandState::Fault);
+    if (ok) emit commandFailed("ESTOP: " + r);
+  });
+}
 
 void SerialStand::setFeedbackRate(double hz) {
   send("FEED " + QByteArray::fromStdString(wire::number(hz)), [this](bool ok, const QString& r) {
-    if (!ok || isError(r)) emit commandFailed("FEED: " + r);
+    if (ok && isError(r)) emit commandFailed("FEED: " + r);
   });
 }
 
 void SerialStand::requestStatus() {
+  const auto isStat = [](const Command& c) { return c.line == "STAT?"; };
+  if (std::any_of(queue_.begin(), queue_.end(), isStat) || std::any_of(inFlight_.begin(), inFlight_.end(), isStat))
+    return;  // one poll at a time: a stand that does not answer is not flooded
   send("STAT?", [this](bool ok, const QString& r) {
     const auto s = ok ? wire::parseStatus(r.toStdString()) : std::nullopt;
     if (!s) return;
     static const QMap<QString, StandState> kStates{{"IDLE", StandState::Idle}, {"READY", StandState::Ready},
                                                    {"RUNNING", StandState::Running}, {"STOPPING", StandState::Stopping},
                                                    {"FAULT", StandState::Fault}};
-    emit statusReceived({kStates.value(QString::fromStdString(s->state), StandState::Fault), s->t_s, s->angle_deg, s->errors});
+    const StandState state = kStates.value(QString::fromStdString(s->state), StandState::Fault);
+    setState(state);
+    emit statusReceived({state, s->t_s, s->angle_deg, s->errors});
   });
+}
+
+void SerialStand::readPending() {
+  if (port_) port_->waitForReadyRead(0);  // reads what the kernel holds; emits readyRead
 }
 
 void SerialStand::onReadyRead() {
@@ -176,21 +235,40 @@ void SerialStand::onEvent(std::string_view line) {
 }
 
 void SerialStand::onReply(std::string_view line) {
-  if (inFlight_.empty()) return;  // a late reply to a command that timed out
-  InFlight head = std::move(inFlight_.front());
-  inFlight_.pop_front();
-  if (head.reply) head.reply(true, text(line));
+  const auto tagged = wire::splitTag(line);
+  const auto it = std::find_if(inFlight_.begin(), inFlight_.end(),
+                               [&](const Command& c) { return tagged.tag && c.tag == *tagged.tag; });
+  if (it == inFlight_.end()) {
+    const auto late = tagged.tag ? timedOut_.find(*tagged.tag) : timedOut_.end();
+    const QString command = late != timedOut_.end() ? QString::fromLatin1(late->second) : QString("?");
+    if (late != timedOut_.end()) timedOut_.erase(late);
+    return emit lateReply(command, text(tagged.body));
+  }
+  Command done = std::move(*it);
+  inFlight_.erase(it);
+  emit commandAnswered(QString::fromLatin1(done.line), text(tagged.body));
+  if (done.reply) done.reply(true, text(tagged.body));
+  pump();
 }
 
 void SerialStand::checkTimeouts() {
   const double timeout = settings().value("command_timeout_ms").toDouble() / 1000.0;
   const double now = hostNow_s();
-  while (!inFlight_.empty() && now - inFlight_.front().sent_s > timeout) {
-    InFlight head = std::move(inFlight_.front());
-    inFlight_.pop_front();
-    emit commandFailed("no reply to " + QString::fromLatin1(head.line));
-    if (head.reply) head.reply(false, "no reply");
+  // Taken out first and reported after: a handler may send at once (the recorder's STOP).
+  const auto split = std::stable_partition(inFlight_.begin(), inFlight_.end(),
+                                           [&](const Command& c) { return now - c.sent_s <= timeout; });
+  std::vector<Command> expired(std::make_move_iterator(split), std::make_move_iterator(inFlight_.end()));
+  inFlight_.erase(split, inFlight_.end());
+  for (auto& late : expired) {
+    timedOut_[late.tag] = late.line;
+    if (timedOut_.size() > kRememberedTimeouts) timedOut_.erase(timedOut_.begin());
   }
+  for (auto& late : expired) {
+    emit commandFailed("no reply to " + QString::fromLatin1(late.line));
+    if (late.reply) late.reply(false, "no reply");
+    if (!port_) return;  // a handler closed the link
+  }
+  pump();
 }
 
 void SerialStand::onError(QSerialPort::SerialPortError error) {
@@ -200,7 +278,7 @@ void SerialStand::onError(QSerialPort::SerialPortError error) {
 void SerialStand::loseLink(const QString& reason) {
   if (lost_ || !port_) return;
   lost_ = true;
-  close();
+  close();  // tries ESTOP first, in case the line only failed one way
   setState(StandState::Disconnected);
   emit linkLost(reason);
 }

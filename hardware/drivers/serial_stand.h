@@ -1,12 +1,17 @@
 #pragma once
-// The stand over a serial port, speaking docs/stand-protocol.md. Commands are queued and sent
-// one at a time; each gets one reply line (OK, ERR,... or the query's answer); '#' lines are
-// feedback and events. During a run the driver sends STAT? every 250 ms, which feeds the stand's
-// 1 s watchdog. Settings: port, baud, command_timeout_ms.
+// The stand over a serial port, speaking docs/stand-protocol.md (version 2). Commands are queued
+// and sent one at a time, each with a tag its reply carries, so a late reply to a command that
+// timed out is recognised and dropped (lateReply) instead of answering the next command. STOP and
+// ESTOP go out at once, ahead of the queue, which they empty. '#' lines are feedback and events.
+// The driver has no keep-alive of its own: the recorder polls STAT? while the run is healthy, so
+// the stand's watchdog acts when the host is alive but broken. Closing the port of a stand that
+// may be moving sends ESTOP first, and every byte is drained before the port closes.
+// Settings: port, baud, command_timeout_ms.
 #include <QSerialPort>
 #include <QTimer>
 #include <deque>
 #include <functional>
+#include <map>
 
 #include "drivers/stand.h"
 #include "frames/frame_reader.h"
@@ -26,6 +31,7 @@ class SerialStand : public Stand {
  public slots:
   void open() override;
   void close() override;
+  void readPending() override;
   void uploadProgram(const rb::program::StandProgram& p) override;
   void run() override;
   void stop() override;
@@ -35,13 +41,20 @@ class SerialStand : public Stand {
 
  private:
   using Reply = std::function<void(bool ok, const QString& line)>;
-  struct InFlight {
+  struct Command {
     QByteArray line;
     Reply reply;
+    bool urgent = false;  // STOP, ESTOP
+    std::uint32_t tag = 0;
     double sent_s = 0.0;
   };
-  // Writes at once; replies come back in order, one line per command.
+  // Queued; goes out when no other ordinary command waits for its reply.
   void send(const QByteArray& line, Reply reply = {});
+  // STOP and ESTOP: out at once, and nothing queued before them goes out after them.
+  void sendUrgent(const QByteArray& line, Reply reply = {});
+  void transmit(Command c);
+  void pump();
+  bool mayBeMoving() const;
   void onReadyRead();
   void onLine(std::string_view line, double arrival);
   void onFeedback(std::string_view line, double arrival);
@@ -54,8 +67,11 @@ class SerialStand : public Stand {
 
   QSerialPort* port_ = nullptr;
   LineFramer framer_{65536};
-  std::deque<InFlight> inFlight_;
-  QTimer timeoutTimer_{this}, keepAlive_{this};  // children: they move with the driver
+  std::deque<Command> queue_;
+  std::vector<Command> inFlight_;  // at most one ordinary command, and any STOP/ESTOP
+  std::map<std::uint32_t, QByteArray> timedOut_;  // recent commands that got no reply in time
+  std::uint32_t nextTag_ = 1;
+  QTimer timeoutTimer_{this};  // a child: it moves with the driver
   EnvelopeFit clockFit_{2048, 32};
   std::optional<std::uint32_t> lastSeq_;
   std::shared_ptr<FeedbackBlock> pending_;

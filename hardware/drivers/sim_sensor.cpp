@@ -67,6 +67,7 @@ void SimSensor::open() {
   simTime_ = nextSample_ = 0.0;
   index_ = 0;
   counters_ = {};
+  ignoredTypes_.clear();
   timer_.start();
   setLinkState(LinkState::Open);
   emit opened(true, description());
@@ -100,6 +101,7 @@ void SimSensor::tick() {
   }
   const auto& c = reader_->counters();
   counters_ = {c.good, c.bad, 0, c.ignored};
+  ignoredTypes_ = reader_->ignoredTypes();
   if (!block->samples.empty()) {
     emit samplesReady(std::move(block));
     emit countersChanged();

@@ -54,6 +54,8 @@ class Stand : public QObject {
   virtual void emergencyStop() = 0;
   virtual void setFeedbackRate(double hz) = 0;  // 0: off
   virtual void requestStatus() = 0;
+  // Takes in at once what has already arrived (see AngleSensor::readPending).
+  virtual void readPending() {}
 
  signals:
   void opened(bool ok, const QString& message);
@@ -63,6 +65,9 @@ class Stand : public QObject {
   void eventReceived(int code, const QString& text);  // the protocol's #E events
   void statusReceived(const rb::hw::StandStatus& status);
   void commandFailed(const QString& message);
+  void commandAnswered(const QString& command, const QString& reply);
+  // A reply whose command had already timed out: dropped, never taken for another's.
+  void lateReply(const QString& command, const QString& reply);
   void linkLost(const QString& reason);  // emitted once; the port is already closed
 
  protected:

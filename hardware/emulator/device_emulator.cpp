@@ -58,6 +58,11 @@ void DeviceEmulator::openLink(Link& link, const QString& port) {
 
 void DeviceEmulator::start() {
   model_ = std::make_unique<StandModel>(options_.limits, options_.servo);
+  if (!options_.commandLogPath.isEmpty()) {
+    commandLog_ = std::fopen(options_.commandLogPath.toLocal8Bit().constData(), "w");
+    if (!commandLog_)
+      throw Error("DeviceEmulator: cannot write " + options_.commandLogPath.toStdString() + ": " + std::strerror(errno));
+  }
   if (options_.stand) {
     openLink(stand_, options_.standPort);
     stand_.notifier = std::make_unique<QSocketNotifier>(stand_.fd, QSocketNotifier::Read);
@@ -80,6 +85,8 @@ void DeviceEmulator::start() {
 
 void DeviceEmulator::stopEmulation() {
   timer_.stop();
+  if (commandLog_) std::fclose(commandLog_);
+  commandLog_ = nullptr;
   closeLink(stand_, {});
   closeLink(sensor_, {});
 }
@@ -122,6 +129,7 @@ void DeviceEmulator::tick() {
   for (int n = 0; simTime_ + kStep_s <= target && n < 100000; ++n) stepDevices(kStep_s);
   write(sensor_, pendingSensor_);
   pendingSensor_.clear();
+  writeDueReplies();
   flush(sensor_);
   flush(stand_);
   stats_.lastState = standModeName(model_->mode());
@@ -150,6 +158,8 @@ void DeviceEmulator::stepDevices(double dt) {
 }
 
 void DeviceEmulator::emitFeedback() {
+  const double silentAt = options_.faults.feedbackSilentAt_s;
+  if (silentAt >= 0 && runTime() >= silentAt) return;  // the feedback stream dies, nothing else
   const std::uint32_t seq = seq_++;
   std::bernoulli_distribution drop(options_.faults.feedbackDropRate);
   if (options_.faults.feedbackDropRate > 0 && drop(rng_)) {
@@ -228,10 +238,46 @@ void DeviceEmulator::onStandReadable() {
     if (line.empty()) continue;
     ++stats_.commands;
     lastCommand_ = simTime_;
-    emit commandReceived(QString::fromStdString(line));
-    write(stand_, reply(line) + "\n");
+    answer(line);
   }
   if (stand_.input.size() > 65536) stand_.input.clear();
+}
+
+}  // namespace rb::hw
+
+namespace rb::hw {
+
+// One command line: logged, answered (with its tag, if it came with one), maybe late.
+void DeviceEmulator::answer(const std::string& line) {
+  const auto tagged = wire::splitTag(line);
+  const std::string body(tagged.body);
+  logCommand(body);
+  emit commandReceived(QString::fromStdString(body));
+  std::string out = reply(body);
+  if (tagged.tag) out = wire::withTag(*tagged.tag, out);
+  const auto& f = options_.faults;
+  const bool late = f.replyDelayAt_s >= 0 && runTime() >= f.replyDelayAt_s;
+  // Replies keep their order: once one waits, the ones after it wait behind it.
+  if (late || !lateReplies_.empty()) {
+    lateReplies_.emplace_back(hostNow_s() + (late ? f.replyDelay_ms / 1000.0 : 0.0), out + "\n");
+    return;
+  }
+  write(stand_, out + "\n");
+}
+
+void DeviceEmulator::writeDueReplies() {
+  const double now = hostNow_s();
+  while (!lateReplies_.empty() && lateReplies_.front().first <= now) {
+    write(stand_, lateReplies_.front().second);
+    lateReplies_.pop_front();
+  }
+}
+
+// REAL_S: monotonic seconds since start(); DEVICE_S: the emulated devices' clock (as t_us).
+void DeviceEmulator::logCommand(const std::string& line) {
+  if (!commandLog_) return;
+  std::fprintf(commandLog_, "%.6f %.6f %s\n", hostNow_s() - hostStart_, simTime_, line.c_str());
+  std::fflush(commandLog_);
 }
 
 }  // namespace rb::hw

@@ -7,6 +7,8 @@
 #include <QSocketNotifier>
 #include <QString>
 #include <QTimer>
+#include <cstdio>
+#include <deque>
 #include <memory>
 #include <optional>
 #include <random>
@@ -27,6 +29,9 @@ struct FaultPlan {
   double disconnectSensorAt_s = -1.0;      // close the sensor link
   double disconnectStandAt_s = -1.0;       // close the stand link
   double driveFaultAt_s = -1.0;            // the stand reports a drive fault and stops
+  bool ignoreStop = false;                 // STOP answered OK, the motion goes on (ESTOP obeyed)
+  double replyDelayAt_s = -1.0, replyDelay_ms = 0.0;  // from then on every reply comes late
+  double feedbackSilentAt_s = -1.0;        // no #F lines from then on (replies and events go on)
   std::uint32_t seed = 7;
 };
 
@@ -40,6 +45,7 @@ struct EmulatorOptions {
   program::StandLimits limits;
   ServoParams servo;
   FaultPlan faults;
+  QString commandLogPath;  // every command received: "REAL_S DEVICE_S COMMAND" per line
   bool keepSent = false;  // keep every sensor roll value sent (tests: nothing lost, in order)
   // Sensor without a stand link: the emulated stand runs this program by itself at start.
   std::optional<program::StandProgram> autorun;
@@ -93,6 +99,9 @@ class DeviceEmulator : public QObject {
   std::string reply(const std::string& line);
   std::string programCommand(const std::string& verb, const std::vector<double>& args);
   void writeEvents(const StandEvents& e);
+  void answer(const std::string& line);
+  void writeDueReplies();
+  void logCommand(const std::string& line);
   double runTime() const;
 
   EmulatorOptions options_;
@@ -108,6 +117,8 @@ class DeviceEmulator : public QObject {
   std::vector<int> errors_;  // SYST:ERR? queue
   program::StandProgram upload_;
   bool runSeen_ = false;
+  std::deque<std::pair<double, std::string>> lateReplies_;  // host time due, reply line
+  std::FILE* commandLog_ = nullptr;
 };
 
 }  // namespace rb::hw

@@ -66,6 +66,7 @@ std::string DeviceEmulator::reply(const std::string& line) {
     if (stats_.sensorDisconnectAt_s && !stats_.stopAfterDisconnect_s)
       stats_.stopAfterDisconnect_s = runTime() - *stats_.sensorDisconnectAt_s;
     if (!stats_.standStopAt_s) stats_.standStopAt_s = runTime();
+    if (c.verb == "STOP" && options_.faults.ignoreStop) return "OK";  // acknowledged, not obeyed
     if (c.verb == "STOP") return model_->stop(), "OK";
     model_->emergencyStop();
     write(stand_, wire::formatEvent({wire::kEmergencyStop, "emergency stop"}) + "\n");

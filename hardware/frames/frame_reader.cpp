@@ -48,13 +48,50 @@ void FrameReader::feed(std::string_view bytes, const FrameHandler& onFrame) {
       ++counters_.bad;
     } else {
       ++counters_.ignored;
+      tallyIgnored(line);
     }
   });
+}
+
+void FrameReader::tallyIgnored(std::string_view line) {
+  std::string type = lineType(line);
+  if (ignoredTypes_.size() >= kMaxTypes && !ignoredTypes_.count(type)) type = "other lines";
+  ++ignoredTypes_[type];
 }
 
 void FrameReader::reset() {
   framer_.reset();
   counters_ = {};
+  ignoredTypes_.clear();
+}
+
+std::string lineType(std::string_view line) {
+  if (const auto stamp = line.find(' '); !line.empty() && line[0] != '$' && stamp != std::string_view::npos &&
+                                         stamp + 1 < line.size() && line[stamp + 1] == '$')
+    line.remove_prefix(stamp + 1);  // a logger's timestamp before the sentence
+  if (line.empty()) return "empty lines";
+  if (line[0] == '#') return "lines starting with #";
+  if (line[0] != '$' && line[0] != '!') return "other lines";
+  auto end = line.find_first_of(",*");
+  if (end != std::string_view::npos && line.substr(0, end) == "$PSXN") {
+    const auto next = line.find_first_of(",*", end + 1);
+    end = next == std::string_view::npos ? line.size() : next;
+  }
+  return std::string(line.substr(0, std::min<std::size_t>(std::min(end, line.size()), 16)));
+}
+
+std::string expectedSentence(SensorFormat format) {
+  switch (format) {
+    case SensorFormat::Tss1: return "TSS1 frames";
+    case SensorFormat::Phtro: return "$PHTRO";
+    case SensorFormat::Ptnthpr: return "$PTNTHPR";
+    case SensorFormat::Prdid: return "$PRDID";
+    case SensorFormat::Pashr: return "$PASHR";
+    case SensorFormat::Psxn23: return "$PSXN,23";
+    case SensorFormat::Xdr: return "$--XDR with a roll or pitch transducer";
+    case SensorFormat::Ascii: return "ASCII lines with the configured columns";
+  }
+  return "frames";
 }
 
 }  // namespace rb::hw

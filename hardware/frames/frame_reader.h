@@ -4,6 +4,7 @@
 // bad frames are counted and skipped.
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <string>
 #include <string_view>
 
@@ -40,13 +41,24 @@ class FrameReader {
   explicit FrameReader(ParserOptions options) : options_(std::move(options)) {}
   void feed(std::string_view bytes, const FrameHandler& onFrame);
   const FrameCounters& counters() const { return counters_; }
+  // The ignored lines by their type ("$PHTRO", "$PSXN,22", "comment lines", ...): what a sensor
+  // sends instead of the expected sentence. At most kMaxTypes types; the rest count as "other".
+  const std::map<std::string, std::uint64_t>& ignoredTypes() const { return ignoredTypes_; }
   const ParserOptions& options() const { return options_; }
   void reset();
 
  private:
+  static constexpr std::size_t kMaxTypes = 8;
+  void tallyIgnored(std::string_view line);
   ParserOptions options_;
   LineFramer framer_;
   FrameCounters counters_;
+  std::map<std::string, std::uint64_t> ignoredTypes_;
 };
+
+// "$PHTRO", "$PSXN,22", "lines starting with #", "empty lines" or "other lines".
+std::string lineType(std::string_view line);
+// What a format's frames look like: "$PSXN,23", "TSS1 frames", ...
+std::string expectedSentence(SensorFormat format);
 
 }  // namespace rb::hw

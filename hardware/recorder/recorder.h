@@ -1,8 +1,11 @@
 #pragma once
 // The recorder runs a test end to end: opens the stand and the sensor, checks and uploads the
-// program, starts the feedback and the sensor streams, runs the program and journals both streams
-// into a RecordSink. It watches health (rates, gaps, bad frames, link loss, limit events); any
-// fault makes the stand do a controlled stop and the data stays recorded (outcome Interrupted).
+// program, starts the feedback and the sensor streams, and sends RUN only once both have delivered
+// (a silent or wrong-format sensor never sets the stand moving). It journals both streams into a
+// RecordSink and watches health (rates, silence, gaps, bad frames, link loss, limit events). Any
+// fault stops the stand, escalating (DESIGN.md 4): STOP; ESTOP when the stand does not report
+// STOPPING within stoppingTimeout_s or rest within the stop ramp + restMargin_s. The data stays
+// recorded (outcome Interrupted). The STAT? keep-alive goes out only while the run is healthy.
 // Everything happens on the recorder's own worker thread; the owner's thread only gets signals:
 // progress and immutable live-data blocks at most 25 times a second.
 #include <QObject>
@@ -21,13 +24,20 @@ struct RecorderConfig {
   double speed = 1.0;            // device time runs this much faster than the host (emulator, sims)
   double feedbackRate_hz = 100.0;
   double preRoll_s = 0.5;        // recording before RUN, device time
-  double sensorTimeout_s = 0.15; // no frame for this long (device time, >= 3 periods used): fault
-  double stopTimeout_s = 5.0;    // wait for the stand to reach rest after a stop, device time
+  double sensorTimeout_s = 0.15; // a stream silent this long (device time, >= 3 periods used): fault
+  // Host seconds (at least 5 periods) for the first sample of each stream; none: Interrupted.
+  double startupTimeout_s = 2.0;
+  double stopRamp_s = 2.0;         // the stand's controlled stop ramp, device time
+  double stoppingTimeout_s = 0.5;  // host s from STOP to the state STOPPING, else ESTOP
+  double restMargin_s = 1.0;       // host s beyond the ramp to reach rest, else ESTOP
+  double keepAlive_s = 0.25;       // STAT? while healthy, host s (the stand's watchdog: 1 s)
   double maxBadFrameShare = 0.05;  // more bad frames than this (after 100 frames): fault
 };
 
 struct RecorderProgress {
-  QString phase;  // "opening", "uploading", "pre-roll", "running", "stopping", "done"
+  // "opening", "uploading", "starting", "pre-roll", "running", "finishing", "stopping",
+  // "emergency stop", "done"
+  QString phase;
   double runTime_s = 0.0, duration_s = 0.0;
   std::uint64_t deviceSamples = 0, referenceSamples = 0;
   SensorCounters sensor;

@@ -1,8 +1,7 @@
-// The recorder's clock: run sequencing, health checks, live blocks, faults and the end.
-#include "recorder/recorder_worker.h"
-
+// The recorder's clock: run sequencing, health checks, the keep-alive, live blocks.
 #include <algorithm>
 
+#include "recorder/recorder_worker.h"
 #include "timing/host_clock.h"
 
 namespace rb::hw {
@@ -11,35 +10,69 @@ namespace {
 constexpr double kCheckpoint_s = 0.25;  // host seconds between sink checkpoints
 constexpr double kLiveSpacing_s = 0.040;  // live blocks at most 25 Hz
 // In compressed time a few device periods last only milliseconds of host time, less than the
-// host's scheduling jitter: a sensor counts as silent only after this much host time as well.
+// host's scheduling jitter: a stream counts as silent only after this much host time as well.
 constexpr double kMinSilentHost_s = 0.1;
+constexpr double kStartupPeriods = 5.0;  // the start-up timeout is at least this many periods
 
 }  // namespace
 
 void RecorderWorker::onHealthTick() {
   const double now = deviceNow();
+  if (phase_ == Phase::Starting) checkStartup();
   if (phase_ == Phase::PreRoll && now >= runStartRecord_) {
     phase_ = Phase::Running;
     stand_->run();
   }
   if (phase_ == Phase::Finishing && now >= phaseDeadline_) return finish(RunOutcome::Completed, {});
-  if (phase_ == Phase::Stopping && now >= phaseDeadline_)
-    return finish(RunOutcome::Interrupted, faultReason_ + " (the stand did not report rest in time)");
-  if (phase_ == Phase::Running || phase_ == Phase::PreRoll) {
-    const double timeout = std::max({config_.sensorTimeout_s, 3.0 / sensor_->nominalRate_hz(),
-                                     kMinSilentHost_s * config_.speed});
-    const double silent = now - std::max(lastSensorSample_, 0.0);
-    if (lastSensorSample_ > 0 && silent > timeout) fault("health", QString("no sensor frame for %1 s").arg(silent, 0, 'f', 3));
-    const auto c = sensor_->counters();
-    if (c.good + c.bad >= 100 && c.bad > config_.maxBadFrameShare * (c.good + c.bad))
-      fault("health", QString("%1 bad frames of %2").arg(c.bad).arg(c.good + c.bad));
-  }
+  if (phase_ == Phase::Running || phase_ == Phase::PreRoll) checkStreams();
+  if (phase_ == Phase::Stopping || phase_ == Phase::EmergencyStop) checkStop();
+  if (phase_ >= Phase::Starting && phase_ <= Phase::Finishing) keepAlive();
   if (phase_ == Phase::Done) return;
   flushLive();
   if (phase_ >= Phase::PreRoll && hostNow_s() - lastCheckpoint_ >= kCheckpoint_s) {
     sink_->checkpoint();
     lastCheckpoint_ = hostNow_s();
   }
+}
+
+// Only a healthy run feeds the stand's watchdog: once this stops (a fault, a stuck thread),
+// the stand ramps down by itself within its 1 s.
+void RecorderWorker::keepAlive() {
+  if (hostNow_s() - lastPoll_ < config_.keepAlive_s) return;
+  lastPoll_ = hostNow_s();
+  stand_->requestStatus();
+}
+
+// No accepted frame, or no feedback line, within the start-up timeout: the stand never moves.
+void RecorderWorker::checkStartup() {
+  const double waited = hostNow_s() - startingSince_;
+  const double sensorLimit = std::max(config_.startupTimeout_s, kStartupPeriods / sensor_->nominalRate_hz());
+  const double feedbackLimit =
+      std::max(config_.startupTimeout_s, kStartupPeriods / (config_.feedbackRate_hz * config_.speed));
+  if (!sensorStarted_ && waited > sensorLimit)
+    return fault("health", tr("no accepted sensor frame within %1 s: expected %2; received %3")
+                               .arg(sensorLimit, 0, 'f', 1)
+                               .arg(sensor_->expectedFrames(), sensor_->arrivals()));
+  if (!feedbackStarted_ && waited > feedbackLimit)
+    fault("health", tr("no stand feedback within %1 s of FEED").arg(feedbackLimit, 0, 'f', 1));
+}
+
+// A stream that falls silent, or too many bad frames.
+void RecorderWorker::checkStreams() {
+  const double now = deviceNow();
+  const double minSilence = std::max(config_.sensorTimeout_s, kMinSilentHost_s * config_.speed);
+  const double sensorLimit = std::max(minSilence, 3.0 / sensor_->nominalRate_hz());
+  const double feedbackLimit = std::max(minSilence, 3.0 / config_.feedbackRate_hz);
+  if (now - lastSensorSample_ > sensorLimit) sensor_->readPending();
+  if (now - lastFeedback_ > feedbackLimit) stand_->readPending();
+  if (phase_ != Phase::Running && phase_ != Phase::PreRoll) return;  // what was read ended the run
+  if (now - lastSensorSample_ > sensorLimit)
+    return fault("health", tr("no sensor frame for %1 s").arg(now - lastSensorSample_, 0, 'f', 3));
+  if (now - lastFeedback_ > feedbackLimit)
+    return fault("health", tr("no stand feedback for %1 s").arg(now - lastFeedback_, 0, 'f', 3));
+  const auto c = sensor_->counters();
+  if (c.good + c.bad >= 100 && c.bad > config_.maxBadFrameShare * (c.good + c.bad))
+    fault("health", tr("%1 bad frames of %2").arg(c.bad).arg(c.good + c.bad));
 }
 
 void RecorderWorker::flushLive() {
@@ -67,37 +100,8 @@ void RecorderWorker::flushLive() {
 
 void RecorderWorker::note(const QString& kind, const QString& text) {
   const RunEvent e{phase_ >= Phase::PreRoll ? deviceNow() : 0.0, kind, text};
-  if (phase_ >= Phase::PreRoll && phase_ != Phase::Done) sink_->appendEvent(e);
+  if (phase_ >= Phase::Starting && phase_ != Phase::Done) sink_->appendEvent(e);
   emit healthEvent(e);
-}
-
-// Any fault: a controlled stop, keep recording until the stand is at rest, then Interrupted.
-void RecorderWorker::fault(const QString& kind, const QString& reason) {
-  if (phase_ == Phase::Idle || phase_ == Phase::Done || phase_ == Phase::Stopping) return;
-  note(kind, reason);
-  if (phase_ < Phase::PreRoll) return finish(RunOutcome::Failed, reason);
-  faultReason_ = reason;
-  if (stand_->state() == StandState::Disconnected) return finish(RunOutcome::Interrupted, reason);
-  if (phase_ == Phase::Finishing) return finish(RunOutcome::Completed, {});  // the program had ended
-  if (phase_ == Phase::PreRoll) return finish(RunOutcome::Interrupted, reason);  // not moving yet
-  stand_->stop();
-  phase_ = Phase::Stopping;
-  phaseDeadline_ = deviceNow() + config_.stopTimeout_s;
-}
-
-void RecorderWorker::finish(RunOutcome outcome, const QString& reason) {
-  if (phase_ == Phase::Done) return;
-  const bool recording = phase_ >= Phase::PreRoll;
-  phase_ = Phase::Done;
-  healthTimer_.stop();
-  if (stand_->state() != StandState::Disconnected) stand_->setFeedbackRate(0);
-  sensor_->close();
-  if (recording) {
-    sink_->finish(outcome, reason);
-  }
-  progress_.phase = "done";
-  flushLive();
-  emit finished({outcome, reason, progress_, sink_->location()});
 }
 
 }  // namespace rb::hw

@@ -22,8 +22,10 @@ RecorderWorker::~RecorderWorker() = default;
 
 void RecorderWorker::shutdown() {
   if (phase_ != Phase::Idle && phase_ != Phase::Done) {
-    if (stand_->state() == StandState::Running) stand_->stop();
-    finish(RunOutcome::Interrupted, "the recorder was closed during the test");
+    // The stand's close() holds a stand that may be moving (ESTOP) before the port closes.
+    const bool moving = phase_ >= Phase::Running;
+    finish(RunOutcome::Interrupted, moving ? tr("the recorder was closed during the test: emergency stop")
+                                           : tr("the recorder was closed during the test"));
   }
   sensor_->close();
   stand_->close();
@@ -32,7 +34,8 @@ void RecorderWorker::shutdown() {
 double RecorderWorker::deviceNow() const { return recordTime(hostNow_s()); }
 
 QString RecorderWorker::phaseName() const {
-  static const char* names[] = {"idle", "opening", "uploading", "pre-roll", "running", "finishing", "stopping", "done"};
+  static const char* names[] = {"idle",     "opening",  "uploading", "starting",       "pre-roll",
+                                "running",  "finishing", "stopping", "emergency stop", "done"};
   return names[static_cast<int>(phase_)];
 }
 
@@ -40,6 +43,7 @@ void RecorderWorker::start(const RecorderConfig& config) {
   if (phase_ != Phase::Idle) return;
   config_ = config;
   progress_ = {};
+  sensorStarted_ = feedbackStarted_ = stoppingSeen_ = false;
   progress_.duration_s = config.program.duration_s;
   live_ = std::make_shared<LiveBlock>();
   connectDrivers();
@@ -59,9 +63,13 @@ void RecorderWorker::connectDrivers() {
   connect(sensor_.get(), &AngleSensor::samplesReady, this, &RecorderWorker::onSamples);
   connect(stand_.get(), &Stand::linkLost, this, [this](const QString& why) { fault("link", "stand link lost: " + why); });
   connect(sensor_.get(), &AngleSensor::linkLost, this, [this](const QString& why) { fault("link", "sensor link lost: " + why); });
+  connect(stand_.get(), &Stand::statusReceived, this, &RecorderWorker::onStandStatus);
   connect(stand_.get(), &Stand::commandFailed, this, [this](const QString& why) {
-    if (phase_ == Phase::Running || phase_ == Phase::PreRoll) fault("stand", why);
+    if (phase_ >= Phase::Starting && phase_ <= Phase::Running) fault("stand", why);
     else note("stand", why);
+  });
+  connect(stand_.get(), &Stand::lateReply, this, [this](const QString& command, const QString& reply) {
+    note("stand", tr("a late reply to %1 was ignored: %2").arg(command, reply));
   });
 }
 
@@ -95,28 +103,54 @@ void RecorderWorker::beginRecording() {
   h.runStart_s = config_.preRoll_s;
   h.standSettings = stand_->settings();
   h.sensorSettings = sensor_->settings();
-  recordStart_ = hostNow_s();
+  recordStart_ = startingSince_ = hostNow_s();
   runStartRecord_ = config_.preRoll_s;
-  lastSensorSample_ = 0;
   sink_->begin(h);
   stand_->setFeedbackRate(config_.feedbackRate_hz);
+  phase_ = Phase::Starting;
+}
+
+// Both streams are live: the recording's clock starts, RUN follows after the pre-roll.
+void RecorderWorker::onStreamStarted() {
+  if (phase_ != Phase::Starting || !sensorStarted_ || !feedbackStarted_) return;
+  recordStart_ = hostNow_s();
+  lastSensorSample_ = lastFeedback_ = 0;
   phase_ = Phase::PreRoll;
+  note("health", tr("both streams are live after %1 s").arg(recordStart_ - startingSince_, 0, 'f', 3));
 }
 
 void RecorderWorker::onStandEvent(int code, const QString& text) {
   note("stand", QString("#E,%1,%2").arg(code).arg(text));
+  const bool stopping = phase_ == Phase::Stopping || phase_ == Phase::EmergencyStop;
   if (code == wire::kRunFinished && phase_ == Phase::Running) {
     phase_ = Phase::Finishing;
     phaseDeadline_ = deviceNow() + kSettle_s;
-  } else if (code == wire::kStopped && phase_ == Phase::Stopping) {
+  } else if (stopping && (code == wire::kStopped || code == wire::kEmergencyStop)) {
     finish(RunOutcome::Interrupted, faultReason_);
   } else if (code == wire::kLimitHit || code == wire::kFault || code == wire::kWatchdog || code == wire::kEmergencyStop) {
     fault("stand", text);
   }
 }
 
+// During a stop, what the stand says it is doing decides the escalation.
+void RecorderWorker::onStandStatus(const StandStatus& status) {
+  const bool atRest = status.state == StandState::Ready || status.state == StandState::Idle ||
+                      status.state == StandState::Fault;
+  if (phase_ == Phase::Stopping) {
+    if (status.state == StandState::Stopping) stoppingSeen_ = true;
+    if (atRest) finish(RunOutcome::Interrupted, faultReason_);
+  } else if (phase_ == Phase::EmergencyStop && status.state == StandState::Fault) {
+    finish(RunOutcome::Interrupted, faultReason_);
+  }
+}
+
 void RecorderWorker::onFeedback(const FeedbackBlockPtr& block) {
+  if (phase_ == Phase::Starting && !block->samples.empty()) {
+    feedbackStarted_ = true;
+    return onStreamStarted();  // before the recording's clock starts: not recorded
+  }
   if (phase_ < Phase::PreRoll || phase_ == Phase::Done) return;
+  lastFeedback_ = deviceNow();
   std::vector<FeedbackSample> samples = block->samples;
   for (auto& s : samples) s.t_s = recordTime(s.t_s), s.arrival_s = recordTime(s.arrival_s);
   progress_.referenceSamples += samples.size();
@@ -128,6 +162,10 @@ void RecorderWorker::onFeedback(const FeedbackBlockPtr& block) {
 }
 
 void RecorderWorker::onSamples(const SensorBlockPtr& block) {
+  if (phase_ == Phase::Starting && !block->samples.empty()) {
+    sensorStarted_ = true;
+    return onStreamStarted();
+  }
   if (phase_ < Phase::PreRoll || phase_ == Phase::Done) return;
   std::vector<SensorSample> samples = block->samples;
   for (auto& s : samples) s.t_s = recordTime(s.t_s), s.arrival_s = recordTime(s.arrival_s);

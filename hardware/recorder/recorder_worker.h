@@ -24,16 +24,25 @@ class RecorderWorker : public QObject {
   void finished(const rb::hw::RecorderResult& result);
 
  private:
-  enum class Phase { Idle, Opening, Uploading, PreRoll, Running, Finishing, Stopping, Done };
+  // Starting: the sink is open, FEED sent, waiting for the first sample of both streams.
+  enum class Phase { Idle, Opening, Uploading, Starting, PreRoll, Running, Finishing, Stopping, EmergencyStop, Done };
   void connectDrivers();
   void onOpened(bool ok, const QString& message);
   void onUploaded(bool ok, const QString& message);
   void beginRecording();
   void onStandEvent(int code, const QString& text);
+  void onStandStatus(const StandStatus& status);
   void onFeedback(const FeedbackBlockPtr& block);
   void onSamples(const SensorBlockPtr& block);
+  void onStreamStarted();
   void onHealthTick();
+  void checkStartup();
+  void checkStreams();
+  void keepAlive();
   void fault(const QString& kind, const QString& reason);
+  void beginStop();
+  void checkStop();
+  void escalate(const QString& why);
   void finish(RunOutcome outcome, const QString& reason);
   void note(const QString& kind, const QString& text);
   double recordTime(double host_s) const { return (host_s - recordStart_) * config_.speed; }
@@ -48,7 +57,10 @@ class RecorderWorker : public QObject {
   Phase phase_ = Phase::Idle;
   int openedCount_ = 0;
   double recordStart_ = 0, runStartRecord_ = 0, phaseDeadline_ = 0, lastSensorSample_ = 0;
+  double lastFeedback_ = 0;  // record time of the last feedback block
   double lastCheckpoint_ = 0, rateWindowStart_ = 0, lastLive_ = 0;
+  double startingSince_ = 0, stopSent_ = 0, estopSent_ = 0, lastPoll_ = 0;  // host clock
+  bool sensorStarted_ = false, feedbackStarted_ = false, stoppingSeen_ = false;
   std::uint64_t rateDevice0_ = 0, rateReference0_ = 0;
   RecorderProgress progress_;
   QString faultReason_;

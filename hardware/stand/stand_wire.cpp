@@ -103,6 +103,22 @@ std::vector<std::string> programCommands(const program::StandProgram& p) {
   return lines;
 }
 
+Tagged splitTag(std::string_view line) {
+  if (line.size() < 3 || line[0] != '@') return {std::nullopt, line};
+  const auto space = line.find(' ');
+  if (space == std::string_view::npos || space > 10) return {std::nullopt, line};
+  const auto tag = toInteger(line.substr(1, space - 1));
+  if (!tag || *tag < 0 || *tag > 0xFFFFFFFFll) return {std::nullopt, line};
+  return {static_cast<std::uint32_t>(*tag), line.substr(space + 1)};
+}
+
+std::string withTag(std::uint32_t tag, std::string_view body) {
+  std::string out(1, '@');
+  out.append(std::to_string(tag)).push_back(' ');
+  out.append(body);
+  return out;
+}
+
 Command parseCommand(std::string_view line) {
   Command c;
   while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back()))) line.remove_suffix(1);

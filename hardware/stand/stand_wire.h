@@ -64,6 +64,16 @@ struct Command {
 };
 Command parseCommand(std::string_view line);
 
+// Reply tags (protocol version 2): a command "@17 STOP" is answered "@17 OK", so a late reply to
+// a command that timed out is recognised and never taken for another command's reply. A line
+// without a tag is answered without one (version 1).
+struct Tagged {
+  std::optional<std::uint32_t> tag;
+  std::string_view body;  // the line without its tag
+};
+Tagged splitTag(std::string_view line);
+std::string withTag(std::uint32_t tag, std::string_view body);
+
 // Numbers the way the protocol writes them: shortest round-trip text.
 std::string number(double v);
 

@@ -1,5 +1,6 @@
 #pragma once
 // Helpers of the pseudo-terminal tests: programs, waiting, sequence checks.
+#include <QFile>
 #include <QTest>
 #include <algorithm>
 #include <cmath>
@@ -23,6 +24,25 @@ inline bool contiguousIn(const std::vector<double>& sent, const std::vector<doub
   for (std::size_t k = 0; k + received.size() <= sent.size(); ++k)
     if (std::equal(received.begin(), received.end(), sent.begin() + static_cast<long>(k))) return true;
   return false;
+}
+
+// A line of the emulator's command log: "REAL_S DEVICE_S COMMAND".
+struct LoggedCommand {
+  double real_s = 0.0, device_s = 0.0;
+  QString command;
+};
+
+inline std::vector<LoggedCommand> readCommandLog(const QString& path) {
+  std::vector<LoggedCommand> out;
+  QFile f(path);
+  if (!f.open(QIODevice::ReadOnly)) return out;
+  while (!f.atEnd()) {
+    const QString line = QString::fromUtf8(f.readLine()).trimmed();
+    const auto parts = line.split(' ');
+    if (parts.size() < 3) continue;
+    out.push_back({parts[0].toDouble(), parts[1].toDouble(), line.section(' ', 2)});
+  }
+  return out;
 }
 
 }  // namespace rb::hw::test

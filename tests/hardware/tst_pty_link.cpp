@@ -83,6 +83,9 @@ void TestPtyLink::compressedRunLosesNothing() {
   QVERIFY2(uploaded.first().first().toBool(), qPrintable(uploaded.first().last().toString()));
   rig.stand.setFeedbackRate(500);
   rig.stand.run();
+  QTimer keepAlive;  // the driver has none of its own: its owner feeds the stand's watchdog
+  connect(&keepAlive, &QTimer::timeout, &rig.stand, &SerialStand::requestStatus);
+  keepAlive.start(250);
   QTRY_VERIFY_WITH_TIMEOUT(std::any_of(events.begin(), events.end(), [](const auto& e) { return e.first().toInt() == wire::kRunFinished; }), 20000);
   rig.stopFeedback();
   const auto& stats = rig.emulator.stats();
