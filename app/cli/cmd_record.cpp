@@ -36,6 +36,8 @@ void declareOptions(CommandLine& cl) {
 }
 
 // A journal (.rbj) is its own sink; a session is created by the test's owner, on its thread.
+// Both create their file exclusively here, before anything runs: of two recordings started
+// onto one path, the second stops with exit 2 and the message, never mid-run.
 std::unique_ptr<hw::RecordSink> openOutput(hw::TestLifecycle& test, const QString& path) {
   if (QFileInfo::exists(path)) throw CliError(path.toStdString() + ": exists; a recording never overwrites");
   if (path.endsWith(".rbj")) return std::make_unique<hw::JournalSink>(path);
