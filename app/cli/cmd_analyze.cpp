@@ -30,7 +30,8 @@ void declareOptions(CommandLine& cl) {
   cl.addValue("max-lag", "SECONDS", "correlation interval M, overriding the rule");
   cl.addValue("window", "NAME", "lag window: tukey (default), parzen, bartlett, none");
   cl.addValue("rate", "HZ", "rate of the common grid (default: the lower record rate)");
-  cl.addValue("lowest-frequency", "HZ", "slowest motion of interest for the rule of M (default 1/30)");
+  cl.addValue("lowest-frequency", "HZ",
+              "slowest motion of interest for the rule of M (default 1/30)");
   cl.addValue("cal-offset", "DEG", "static calibration: offset removed from the device");
   cl.addValue("cal-scale", "K", "static calibration: scale removed from the device");
   cl.addFlag("json", "print one JSON object");
@@ -43,8 +44,9 @@ dsp::AnalysisOptions analysisOptions(const CommandLine& cl) {
   dsp::AnalysisOptions o;
   if (cl.isSet("window")) {
     const auto w = dsp::parseLagWindow(cl.value("window").toStdString());
-    if (!w) throw CliError("--window '" + cl.value("window").toStdString() +
-                           "': expected tukey, parzen, bartlett or none");
+    if (!w)
+      throw CliError("--window '" + cl.value("window").toStdString() +
+                     "': expected tukey, parzen, bartlett or none");
     o.window = *w;
   }
   if (cl.isSet("band")) {
@@ -79,24 +81,30 @@ QJsonArray gapsJson(const std::vector<dsp::Gap>& gaps) {
 void printSummary(const dsp::RecordAnalysis& a, const dsp::AnalysisOptions& o,
                   const io::AngleRecord& ref, const io::AngleRecord& dev) {
   const auto& r = a.result;
-  std::printf("Reference  %s  (column %s, %zu rows)\n", ref.source.c_str(), ref.valueColumn.c_str(), ref.series.size());
-  std::printf("Device     %s  (column %s, %zu rows)\n", dev.source.c_str(), dev.valueColumn.c_str(), dev.series.size());
-  std::printf("Grid       %zu samples at %.6g Hz over %.1f s\n", r.samples, r.sampleRate_hz, r.duration_s);
+  std::printf("Reference  %s  (column %s, %zu rows)\n", ref.source.c_str(), ref.valueColumn.c_str(),
+              ref.series.size());
+  std::printf("Device     %s  (column %s, %zu rows)\n", dev.source.c_str(), dev.valueColumn.c_str(),
+              dev.series.size());
+  std::printf("Grid       %zu samples at %.6g Hz over %.1f s\n", r.samples, r.sampleRate_hz,
+              r.duration_s);
   for (const auto& g : a.aligned.gaps)
-    std::printf("Gap        %s record: %.3f s before sample %zu\n", g.record.c_str(), g.length_s, g.index);
+    std::printf("Gap        %s record: %.3f s before sample %zu\n", g.record.c_str(), g.length_s,
+                g.index);
   std::printf("Bias       %+.4f deg (removed)\n", r.bias_deg);
   std::printf("Error RMS  %.4f deg   95%% CI [%.4f, %.4f] deg   (nu = %.0f)\n", r.errorRms_deg,
               r.ciLow_deg, r.ciHigh_deg, r.degreesOfFreedom);
-  std::printf("Checks     sample RMS %.4f deg, Welch RMS %.4f deg\n", r.sampleRms_deg, r.welchRms_deg);
+  std::printf("Checks     sample RMS %.4f deg, Welch RMS %.4f deg\n", r.sampleRms_deg,
+              r.welchRms_deg);
   if (r.band)
-    std::printf("Band       %.4g-%.4g Hz: RMS %.4f deg; below %.1f %%, above %.1f %%\n", r.band->low_hz,
-                r.band->high_hz, r.bandRms_deg, 100 * r.shareBelowBand, 100 * r.shareAboveBand);
+    std::printf("Band       %.4g-%.4g Hz: RMS %.4f deg; below %.1f %%, above %.1f %%\n",
+                r.band->low_hz, r.band->high_hz, r.bandRms_deg, 100 * r.shareBelowBand,
+                100 * r.shareAboveBand);
   std::printf("Motion     %.1f %% of the variance explained by the motion; latency %.4f s\n",
               100 * r.motionShare, r.latency_s);
   std::printf("Lag        M = %zu samples (%.1f s), %s window\n", r.maxLag, r.maxLag_s,
               dsp::lagWindowName(r.window).c_str());
-  std::printf("Drift      %.1f %% below %.3g Hz;  HF noise %.1f %%\n", 100 * r.diagnostics.driftShare,
-              o.driftCutoff_hz, 100 * r.diagnostics.hfNoiseShare);
+  std::printf("Drift      %.1f %% below %.3g Hz;  HF noise %.1f %%\n",
+              100 * r.diagnostics.driftShare, o.driftCutoff_hz, 100 * r.diagnostics.hfNoiseShare);
   for (const auto& p : r.diagnostics.peaks)
     std::printf("Peak       %.4f Hz (T = %.2f s): %.1f %% of the variance\n", p.frequency_hz,
                 1.0 / p.frequency_hz, 100 * p.share);
@@ -104,11 +112,13 @@ void printSummary(const dsp::RecordAnalysis& a, const dsp::AnalysisOptions& o,
 }
 
 dsp::RecordAnalysis analyzeNamingFiles(const io::AngleRecord& ref, const io::AngleRecord& dev,
-                                      const dsp::AlignOptions& align, const dsp::AnalysisOptions& o) {
+                                       const dsp::AlignOptions& align,
+                                       const dsp::AnalysisOptions& o) {
   try {
     return dsp::analyzeRecords(ref.series, dev.series, align, o);
   } catch (const rb::Error& e) {
-    throw CliError(std::string(e.what()) + " (reference " + ref.source + ", device " + dev.source + ")");
+    throw CliError(std::string(e.what()) + " (reference " + ref.source + ", device " + dev.source +
+                   ")");
   }
 }
 

@@ -13,18 +13,25 @@ namespace rb::cli {
 namespace {
 
 const char* kSynopsis =
-    "rollbench-cli decode --format tss1|phtro|ptnthpr|prdid|pashr|psxn23|xdr|ascii --input LOG --out FILE.csv "
-    "[--json] [--rate HZ] [--no-checksum] [--ascii-separator C] [--ascii-roll-column N] [--ascii-pitch-column N] "
+    "rollbench-cli decode --format tss1|phtro|ptnthpr|prdid|pashr|psxn23|xdr|ascii --input LOG "
+    "--out FILE.csv "
+    "[--json] [--rate HZ] [--no-checksum] [--ascii-separator C] [--ascii-roll-column N] "
+    "[--ascii-pitch-column N] "
     "[--ascii-scale K] [--xdr-roll NAMES] [--xdr-pitch NAMES]";
 
 hw::ParserOptions parserOptions(const CommandLine& cl) {
   QVariantMap s{{"format", cl.required("format")}};
   const auto format = hw::parseFormatName(s["format"].toString().toStdString());
-  if (!format) throw CliError("--format '" + s["format"].toString().toStdString() + "': expected " + hw::formatChoices().join("|").toStdString());
+  if (!format)
+    throw CliError("--format '" + s["format"].toString().toStdString() + "': expected " +
+                   hw::formatChoices().join("|").toStdString());
   s["require_checksum"] = !cl.isSet("no-checksum");
-  const std::pair<const char*, const char*> map[] = {{"ascii-separator", "ascii_separator"}, {"ascii-roll-column", "ascii_roll_column"},
-                                                     {"ascii-pitch-column", "ascii_pitch_column"}, {"ascii-scale", "ascii_scale"},
-                                                     {"xdr-roll", "xdr_roll_name"}, {"xdr-pitch", "xdr_pitch_name"}};
+  const std::pair<const char*, const char*> map[] = {{"ascii-separator", "ascii_separator"},
+                                                     {"ascii-roll-column", "ascii_roll_column"},
+                                                     {"ascii-pitch-column", "ascii_pitch_column"},
+                                                     {"ascii-scale", "ascii_scale"},
+                                                     {"xdr-roll", "xdr_roll_name"},
+                                                     {"xdr-pitch", "xdr_pitch_name"}};
   for (const auto& [option, key] : map)
     if (cl.isSet(option)) s[key] = cl.value(option);
   return hw::parserOptionsFrom(hw::resolveSettings(hw::formatSettings("tss1"), s));
@@ -41,28 +48,37 @@ bool hasHeave(hw::SensorFormat f) {
 }
 
 // Logger stamps when every frame has one, else the sentence's own time of day, else frame order.
-QString assignTimes(const std::vector<hw::SensorFrame>& frames, double rate, std::vector<double>& t) {
-  const bool logger = std::all_of(frames.begin(), frames.end(), [](const auto& f) { return f.loggerTime_s.has_value(); });
-  const bool device = std::all_of(frames.begin(), frames.end(), [](const auto& f) { return f.deviceTime_s.has_value(); });
+QString assignTimes(const std::vector<hw::SensorFrame>& frames, double rate,
+                    std::vector<double>& t) {
+  const bool logger = std::all_of(frames.begin(), frames.end(),
+                                  [](const auto& f) { return f.loggerTime_s.has_value(); });
+  const bool device = std::all_of(frames.begin(), frames.end(),
+                                  [](const auto& f) { return f.deviceTime_s.has_value(); });
   double dayOffset = 0.0;
   for (std::size_t i = 0; i < frames.size(); ++i) {
-    if (logger) t.push_back(*frames[i].loggerTime_s - *frames[0].loggerTime_s);
+    if (logger)
+      t.push_back(*frames[i].loggerTime_s - *frames[0].loggerTime_s);
     else if (device) {
-      if (i && *frames[i].deviceTime_s + dayOffset < *frames[i - 1].deviceTime_s + dayOffset - 43200) dayOffset += 86400;  // midnight
+      if (i &&
+          *frames[i].deviceTime_s + dayOffset < *frames[i - 1].deviceTime_s + dayOffset - 43200)
+        dayOffset += 86400;  // midnight
       t.push_back(*frames[i].deviceTime_s + dayOffset - *frames[0].deviceTime_s);
-    } else t.push_back(static_cast<double>(i) / rate);
+    } else
+      t.push_back(static_cast<double>(i) / rate);
   }
   return logger ? "logger" : device ? "sentence" : "frame order";
 }
 
-void writeCsv(const QString& path, hw::SensorFormat format, const std::vector<hw::SensorFrame>& frames,
-              const std::vector<double>& t) {
+void writeCsv(const QString& path, hw::SensorFormat format,
+              const std::vector<hw::SensorFrame>& frames, const std::vector<double>& t) {
   QFile file(path);
   if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text))
-    throw CliError(path.toStdString() + ": cannot write (" + file.errorString().toStdString() + ")");
+    throw CliError(path.toStdString() + ": cannot write (" + file.errorString().toStdString() +
+                   ")");
   QTextStream out(&file);
   out.setRealNumberPrecision(10);
-  out << "time_s,roll_deg,pitch_deg" << (hasHeading(format) ? ",heading_deg" : "") << (hasHeave(format) ? ",heave_m" : "") << '\n';
+  out << "time_s,roll_deg,pitch_deg" << (hasHeading(format) ? ",heading_deg" : "")
+      << (hasHeave(format) ? ",heave_m" : "") << '\n';
   auto value = [](double v) { return std::isnan(v) ? QString() : QString::number(v, 'g', 10); };
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const auto& f = frames[i];
@@ -96,25 +112,34 @@ int runDecode(const QStringList& args) {
   const double rate = cl.number("rate").value_or(1.0);
   if (!(rate > 0)) throw CliError("--rate must be positive");
   QFile input(cl.required("input"));
-  if (!input.open(QIODevice::ReadOnly)) throw CliError(input.fileName().toStdString() + ": cannot open (" + input.errorString().toStdString() + ")");
+  if (!input.open(QIODevice::ReadOnly))
+    throw CliError(input.fileName().toStdString() + ": cannot open (" +
+                   input.errorString().toStdString() + ")");
   const QByteArray bytes = input.readAll();
   hw::FrameReader reader(options);
   std::vector<hw::SensorFrame> frames;
-  reader.feed(std::string_view(bytes.constData(), bytes.size()), [&](const hw::SensorFrame& f, std::size_t) { frames.push_back(f); });
-  reader.feed("\n", [&](const hw::SensorFrame& f, std::size_t) { frames.push_back(f); });  // a last line without LF
+  reader.feed(std::string_view(bytes.constData(), bytes.size()),
+              [&](const hw::SensorFrame& f, std::size_t) { frames.push_back(f); });
+  reader.feed("\n", [&](const hw::SensorFrame& f, std::size_t) {
+    frames.push_back(f);
+  });  // a last line without LF
   std::vector<double> t;
   const QString timeSource = assignTimes(frames, rate, t);
   writeCsv(cl.required("out"), options.format, frames, t);
   const double duration = t.empty() ? 0.0 : t.back() - t.front();
   const auto& c = reader.counters();
   if (cl.isSet("json"))
-    printJson({{"frames", static_cast<qint64>(frames.size())}, {"bad_frames", static_cast<qint64>(c.bad)},
-               {"duration_s", duration}, {"ignored_lines", static_cast<qint64>(c.ignored)},
-               {"format", QString::fromStdString(hw::formatName(options.format))}, {"time_source", timeSource}});
+    printJson({{"frames", static_cast<qint64>(frames.size())},
+               {"bad_frames", static_cast<qint64>(c.bad)},
+               {"duration_s", duration},
+               {"ignored_lines", static_cast<qint64>(c.ignored)},
+               {"format", QString::fromStdString(hw::formatName(options.format))},
+               {"time_source", timeSource}});
   else
-    std::printf("%zu frames, %llu bad, %llu other lines, %.3f s (times from %s) -> %s\n", frames.size(),
-                static_cast<unsigned long long>(c.bad), static_cast<unsigned long long>(c.ignored), duration,
-                qPrintable(timeSource), qPrintable(cl.value("out")));
+    std::printf("%zu frames, %llu bad, %llu other lines, %.3f s (times from %s) -> %s\n",
+                frames.size(), static_cast<unsigned long long>(c.bad),
+                static_cast<unsigned long long>(c.ignored), duration, qPrintable(timeSource),
+                qPrintable(cl.value("out")));
   return frames.empty() ? kFailed : kOk;
 }
 

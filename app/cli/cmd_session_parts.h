@@ -1,5 +1,6 @@
 #pragma once
-// The parts of `rollbench-cli session` (cmd_session.cpp, cmd_session_edit.cpp, cmd_session_info.cpp).
+// The parts of `rollbench-cli session` (cmd_session.cpp, cmd_session_edit.cpp,
+// cmd_session_info.cpp).
 #include <QJsonObject>
 
 #include "command_line.h"
@@ -9,7 +10,8 @@ namespace rb::cli {
 
 void declareSessionOptions(CommandLine& cl);
 // With a report that found damage, the stream counts are those of the chunks that can be read.
-QJsonObject sessionInfoJson(const session::SessionReader& reader, const session::IntegrityReport& report);
+QJsonObject sessionInfoJson(const session::SessionReader& reader,
+                            const session::IntegrityReport& report);
 void printSessionInfo(const QJsonObject& info);
 int runExport(const CommandLine& cl, const QString& path);
 int runReanalyze(const CommandLine& cl, const QString& path);

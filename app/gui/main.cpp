@@ -66,16 +66,18 @@ class Gui {
     window_->setDemo(demoRecord(), demo_);
     // A new language rebuilds the window, so every string is translated again; an open wizard
     // (and its test) moves to the new window with its state.
-    QObject::connect(window_.get(), &rb::ui::MainWindow::languageChangeRequested, window_.get(),
-                     [this](const QString& code) {
-                       QTimer::singleShot(0, [this, code] {
-                         rb::ui::TestWizard* wizard = window_->takeWizard();
-                         window_.reset();
-                         translation_.install(code);
-                         build();
-                         window_->adoptWizard(wizard);
-                       });
-                     }, Qt::QueuedConnection);
+    QObject::connect(
+        window_.get(), &rb::ui::MainWindow::languageChangeRequested, window_.get(),
+        [this](const QString& code) {
+          QTimer::singleShot(0, [this, code] {
+            rb::ui::TestWizard* wizard = window_->takeWizard();
+            window_.reset();
+            translation_.install(code);
+            build();
+            window_->adoptWizard(wizard);
+          });
+        },
+        Qt::QueuedConnection);
     window_->show();
     if (openDemo_) window_->newTest();
     openDemo_ = false;

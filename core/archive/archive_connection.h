@@ -39,8 +39,10 @@ class ArchiveConnection {
   const QString& display() const { return spec_.display; }
 
   // Runs sql with positional bindings (?); throws ArchiveError naming the statement's purpose.
-  QSqlQuery run(const QString& what, const QString& sql, std::initializer_list<QVariant> values = {});
-  QVariant scalar(const QString& what, const QString& sql, std::initializer_list<QVariant> values = {});
+  QSqlQuery run(const QString& what, const QString& sql,
+                std::initializer_list<QVariant> values = {});
+  QVariant scalar(const QString& what, const QString& sql,
+                  std::initializer_list<QVariant> values = {});
   // Runs a script of several statements without bindings (the schema).
   void script(const QString& what, const QString& sql);
   void begin();

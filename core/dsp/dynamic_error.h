@@ -40,8 +40,8 @@ struct ErrorPeak {
 };
 
 struct Diagnostics {
-  double driftShare = 0.0;    // variance below driftCutoff_hz
-  double hfNoiseShare = 0.0;  // variance above the working band (or noiseCutoff_hz)
+  double driftShare = 0.0;         // variance below driftCutoff_hz
+  double hfNoiseShare = 0.0;       // variance above the working band (or noiseCutoff_hz)
   std::vector<std::string> flags;  // "low-frequency drift", "high-frequency noise"
   std::vector<ErrorPeak> peaks;
 };
@@ -79,8 +79,8 @@ struct AnalysisResult {
   double motionShare = 0.0;
 
   Diagnostics diagnostics;
-  Spectrum psd;        // G(f), deg^2/Hz
-  Spectrum welchPsd;   // Welch cross-check of e
+  Spectrum psd;       // G(f), deg^2/Hz
+  Spectrum welchPsd;  // Welch cross-check of e
   TransferEstimate transfer;
   std::vector<double> errorCorrelation;  // R_e(k), k = 0..M, deg^2
 };

@@ -7,8 +7,7 @@ RecordAnalysis analyzeRecords(const TimedSeries& reference, const TimedSeries& d
   RecordAnalysis out;
   out.aligned = alignRecords(reference, device, align);
   out.result = analyzeDynamicError(out.aligned.reference.value, out.aligned.device.value,
-                                   out.aligned.reference.rate_hz, analysis,
-                                   out.aligned.valid);
+                                   out.aligned.reference.rate_hz, analysis, out.aligned.valid);
   return out;
 }
 

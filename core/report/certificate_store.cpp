@@ -1,3 +1,4 @@
+#include <poppler-form.h>
 #include <QDir>
 #include <QFile>
 #include <QProcess>
@@ -7,7 +8,6 @@
 #include <QTemporaryDir>
 #include <cstring>
 #include <memory>
-#include <poppler-form.h>
 
 #include "dsp/error.h"
 #include "report/signing.h"
@@ -19,14 +19,15 @@ QString run(const QString& program, const QStringList& args, const QByteArray& i
   QProcess p;
   p.start(program, args);
   if (!p.waitForStarted(10000))
-    throw rb::Error("CertificateStore: cannot run " + program.toStdString() + " (is it installed?)");
+    throw rb::Error("CertificateStore: cannot run " + program.toStdString() +
+                    " (is it installed?)");
   if (!input.isEmpty()) p.write(input);
   p.closeWriteChannel();
   p.waitForFinished(60000);
   const QString out = QString::fromLocal8Bit(p.readAllStandardOutput() + p.readAllStandardError());
   if (p.exitStatus() != QProcess::NormalExit || p.exitCode() != 0)
-    throw rb::Error("CertificateStore: " + program.toStdString() + " " + args.join(' ').toStdString() +
-                    " failed: " + out.trimmed().toStdString());
+    throw rb::Error("CertificateStore: " + program.toStdString() + " " +
+                    args.join(' ').toStdString() + " failed: " + out.trimmed().toStdString());
   return out;
 }
 
@@ -67,7 +68,8 @@ QStringList passwordFileArgs(const Password& password, const QString& option,
 CertificateSummary summarize(const Poppler::CertificateInfo& c) {
   const QString subject = c.subjectInfo(Poppler::CertificateInfo::DistinguishedName);
   const QString issuer = c.issuerInfo(Poppler::CertificateInfo::DistinguishedName);
-  return {c.nickName(), subject, issuer, c.validityStart(), c.validityEnd(), c.isSelfSigned() || subject == issuer};
+  return {c.nickName(),      subject,         issuer,
+          c.validityStart(), c.validityEnd(), c.isSelfSigned() || subject == issuer};
 }
 
 }  // namespace
@@ -80,7 +82,9 @@ QString defaultNssDirectory() {
 
 CertificateStore::CertificateStore(QString directory) : directory_(std::move(directory)) {}
 
-bool CertificateStore::exists() const { return QFile::exists(directory_ + "/cert9.db"); }
+bool CertificateStore::exists() const {
+  return QFile::exists(directory_ + "/cert9.db");
+}
 
 Password Password::fromText(const QString& text) {
   Password p;
@@ -91,7 +95,8 @@ Password Password::fromText(const QString& text) {
 Password Password::fromFile(const QString& path) {
   QFile file(path);
   if (!file.open(QIODevice::ReadOnly))
-    throw rb::Error(path.toStdString() + ": cannot read the password file (" + file.errorString().toStdString() + ")");
+    throw rb::Error(path.toStdString() + ": cannot read the password file (" +
+                    file.errorString().toStdString() + ")");
   Password p;
   p.utf8_ = file.readLine();
   while (p.utf8_.endsWith('\n') || p.utf8_.endsWith('\r')) p.utf8_.chop(1);
@@ -103,17 +108,20 @@ void CertificateStore::create() const {
     throw rb::Error("CertificateStore: cannot create " + directory_.toStdString());
   std::unique_ptr<SecretFile> secret;
   const QStringList password = passwordFileArgs(password_, "-f", secret);
-  run(QStringLiteral("certutil"), QStringList{"-N", "-d", "sql:" + directory_} +
-                                      (password.isEmpty() ? QStringList{"--empty-password"} : password));
+  run(QStringLiteral("certutil"),
+      QStringList{"-N", "-d", "sql:" + directory_} +
+          (password.isEmpty() ? QStringList{"--empty-password"} : password));
 }
 
 QString CertificateStore::importPkcs12(const QString& p12Path, const Password& p12Password) const {
   if (!exists()) create();
   // A PKCS#12 file without a password: -W "" (an empty argument, no secret in it).
   std::unique_ptr<SecretFile> p12Secret, dbSecret;
-  const QStringList p12Args = p12Password.isEmpty() ? QStringList{"-W", ""} : passwordFileArgs(p12Password, "-w", p12Secret);
-  run(QStringLiteral("pk12util"),
-      QStringList{"-i", p12Path, "-d", "sql:" + directory_} + p12Args + passwordFileArgs(password_, "-k", dbSecret));
+  const QStringList p12Args = p12Password.isEmpty()
+                                  ? QStringList{"-W", ""}
+                                  : passwordFileArgs(p12Password, "-w", p12Secret);
+  run(QStringLiteral("pk12util"), QStringList{"-i", p12Path, "-d", "sql:" + directory_} + p12Args +
+                                      passwordFileArgs(password_, "-k", dbSecret));
   const QString listing = run(QStringLiteral("pk12util"), QStringList{"-l", p12Path} + p12Args);
   const auto match = QRegularExpression(QStringLiteral("Friendly Name: (.+)")).match(listing);
   return match.hasMatch() ? match.captured(1).trimmed() : QString();
@@ -128,24 +136,29 @@ QString importPkcs12(const QString& p12Path, const Password& p12Password, const 
 
 CertificateSummary CertificateStore::createTestCertificate(const QString& labName) const {
   QTemporaryDir work;
-  const QString key = work.filePath("key.pem"), cert = work.filePath("cert.pem"), p12 = work.filePath("cert.p12");
+  const QString key = work.filePath("key.pem"), cert = work.filePath("cert.pem"),
+                p12 = work.filePath("cert.p12");
   // X.509 limits CN and O to 64 characters each (RFC 5280 ub-common-name, ub-organization-name).
-  const QString lab = safeSubjectText(labName.isEmpty() ? QStringLiteral("RollBench lab") : labName).left(64);
+  const QString lab =
+      safeSubjectText(labName.isEmpty() ? QStringLiteral("RollBench lab") : labName).left(64);
   run(QStringLiteral("openssl"),
-      {"req", "-x509", "-newkey", "rsa:2048", "-nodes", "-sha256", "-days", "825", "-keyout", key, "-out", cert,
-       "-subj", "/CN=RollBench TEST certificate (self-signed)/O=" + lab,
+      {"req", "-x509", "-newkey", "rsa:2048", "-nodes", "-sha256", "-days", "825", "-keyout", key,
+       "-out", cert, "-subj", "/CN=RollBench TEST certificate (self-signed)/O=" + lab,
        // Its own trust anchor: NSS trusts a self-signed signer only as a CA that may sign itself.
-       "-addext", "keyUsage=critical,digitalSignature,nonRepudiation,keyCertSign",
-       "-addext", "basicConstraints=critical,CA:TRUE"});
-  const auto password = Password::fromText(QString::number(QRandomGenerator::system()->generate64(), 36));
+       "-addext", "keyUsage=critical,digitalSignature,nonRepudiation,keyCertSign", "-addext",
+       "basicConstraints=critical,CA:TRUE"});
+  const auto password =
+      Password::fromText(QString::number(QRandomGenerator::system()->generate64(), 36));
   const SecretFile p12Secret(password);
-  run(QStringLiteral("openssl"), {"pkcs12", "-export", "-inkey", key, "-in", cert, "-name",
-                                  kTestCertificateNickname, "-out", p12, "-passout", "file:" + p12Secret.path()});
+  run(QStringLiteral("openssl"),
+      {"pkcs12", "-export", "-inkey", key, "-in", cert, "-name", kTestCertificateNickname, "-out",
+       p12, "-passout", "file:" + p12Secret.path()});
   importPkcs12(p12, password);
   // Trusted in this database only, so that this lab's own protocols verify here.
   std::unique_ptr<SecretFile> dbSecret;
-  run(QStringLiteral("certutil"), QStringList{"-M", "-n", kTestCertificateNickname, "-t", "CT,C,C", "-d",
-                                              "sql:" + directory_} + passwordFileArgs(password_, "-f", dbSecret));
+  run(QStringLiteral("certutil"),
+      QStringList{"-M", "-n", kTestCertificateNickname, "-t", "CT,C,C", "-d", "sql:" + directory_} +
+          passwordFileArgs(password_, "-f", dbSecret));
   return find(kTestCertificateNickname);
 }
 
@@ -165,8 +178,8 @@ void CertificateStore::activate() const {
   static QString active;
   if (active == directory_) return;
   if (!active.isEmpty())
-    throw rb::Error("CertificateStore: NSS already uses " + active.toStdString() + "; cannot switch to " +
-                    directory_.toStdString() + " in the same process");
+    throw rb::Error("CertificateStore: NSS already uses " + active.toStdString() +
+                    "; cannot switch to " + directory_.toStdString() + " in the same process");
   Poppler::setNSSDir("sql:" + directory_);
   active = directory_;
 }
@@ -183,8 +196,9 @@ CertificateSummary CertificateStore::find(const QString& nickname) const {
   for (const auto& c : all)
     if (nickname.isEmpty() || c.nickname == nickname) return c;
   throw rb::Error("CertificateStore: no signing certificate" +
-                  (nickname.isEmpty() ? std::string() : " '" + nickname.toStdString() + "'") + " in " +
-                  directory_.toStdString() + " (import the lab's PKCS#12, or create a test certificate)");
+                  (nickname.isEmpty() ? std::string() : " '" + nickname.toStdString() + "'") +
+                  " in " + directory_.toStdString() +
+                  " (import the lab's PKCS#12, or create a test certificate)");
 }
 
 }  // namespace rb::report

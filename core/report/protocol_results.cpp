@@ -12,7 +12,9 @@
 namespace rb::report {
 namespace {
 
-QString deg(double v, int decimals = 4) { return QString::number(v, 'f', decimals) + QString::fromUtf8("\u00b0"); }
+QString deg(double v, int decimals = 4) {
+  return QString::number(v, 'f', decimals) + QString::fromUtf8("\u00b0");
+}
 
 std::vector<double> numbers(const QJsonArray& a) {
   std::vector<double> out;
@@ -20,10 +22,12 @@ std::vector<double> numbers(const QJsonArray& a) {
   return out;
 }
 
-std::optional<session::AnalysisRecord> latestOfKind(const session::SessionReader& s, const QString& kind) {
+std::optional<session::AnalysisRecord> latestOfKind(const session::SessionReader& s,
+                                                    const QString& kind) {
   std::optional<session::AnalysisRecord> best;
   for (auto& a : s.analyses())
-    if (a.kind == kind && (!best || a.runId > best->runId || (a.runId == best->runId && a.revision > best->revision)))
+    if (a.kind == kind &&
+        (!best || a.runId > best->runId || (a.runId == best->runId && a.revision > best->revision)))
       best = a;
   return best;
 }
@@ -32,23 +36,29 @@ Block linearityTable(const QJsonObject& lin, const ProtocolTexts& t) {
   Block b{Block::Kind::Table, {}, {}, {t.linearityHeaders.split('|'), {}}, {}};
   for (const auto& v : lin["points"].toArray()) {
     const QJsonObject p = v.toObject();
-    b.table.rows.push_back({QString::number(p["period_s"].toDouble(), 'g', 4), QString::number(p["amplitude_deg"].toDouble(), 'g', 4),
-                            QString::number(p["gain"].toDouble(), 'f', 4), QString::number(p["phase_deg"].toDouble(), 'f', 2),
-                            QString::number(p["residual_deg"].toDouble(), 'f', 4), QString::number(p["thd"].toDouble(), 'f', 4),
+    b.table.rows.push_back({QString::number(p["period_s"].toDouble(), 'g', 4),
+                            QString::number(p["amplitude_deg"].toDouble(), 'g', 4),
+                            QString::number(p["gain"].toDouble(), 'f', 4),
+                            QString::number(p["phase_deg"].toDouble(), 'f', 2),
+                            QString::number(p["residual_deg"].toDouble(), 'f', 4),
+                            QString::number(p["thd"].toDouble(), 'f', 4),
                             p["pass"].toBool() ? t.yes : t.no});
   }
   return b;
 }
 
 // The amplitude spectrum of the stand's reference angle over the run: 2 |X_k| / N.
-PlotSeries reproducedSpectrum(const session::SessionReader& s, const session::RunInfo& run, const QString& name) {
+PlotSeries reproducedSpectrum(const session::SessionReader& s, const session::RunInfo& run,
+                              const QString& name) {
   PlotSeries out{name, {}, {}, false};
   const auto ref = s.streamByRole(session::StreamRole::Reference);
   if (!ref) return out;
-  const auto record = s.readStream(ref->id, {run.start_s, std::isfinite(run.end_s) ? run.end_s : INFINITY});
+  const auto record =
+      s.readStream(ref->id, {run.start_s, std::isfinite(run.end_s) ? run.end_s : INFINITY});
   if (record.size() < 16) return out;
   const double rate = dsp::medianRate(record);
-  const auto n = static_cast<std::size_t>((record.time_s.back() - record.time_s.front()) * rate) + 1;
+  const auto n =
+      static_cast<std::size_t>((record.time_s.back() - record.time_s.front()) * rate) + 1;
   auto x = dsp::interpolateLinear(record, record.time_s.front(), rate, n);
   const double mean = std::accumulate(x.begin(), x.end(), 0.0) / x.size();
   for (double& v : x) v -= mean;
@@ -71,12 +81,14 @@ PlotSeries targetSpectrum(const QJsonObject& program, const QString& name) {
   return out;
 }
 
-Block amplitudePlot(const session::SessionReader& s, const session::RunInfo& run, const ProtocolTexts& t,
-                    std::optional<dsp::Band> band, QStringList& deviations) {
+Block amplitudePlot(const session::SessionReader& s, const session::RunInfo& run,
+                    const ProtocolTexts& t, std::optional<dsp::Band> band,
+                    QStringList& deviations) {
   PlotSpec p{t.amplitudeTitle, t.frequency, t.amplitudeUnit, false, {}, band};
   PlotSeries target = targetSpectrum(run.program, t.target);
   if (target.x.empty()) deviations << t.noProgram;
-  const double maxTarget = target.x.empty() ? 0.5 : *std::max_element(target.x.begin(), target.x.end());
+  const double maxTarget =
+      target.x.empty() ? 0.5 : *std::max_element(target.x.begin(), target.x.end());
   PlotSeries reproduced = reproducedSpectrum(s, run, t.reproduced);
   std::size_t keep = 0;  // up to twice the highest program frequency
   while (keep < reproduced.x.size() && reproduced.x[keep] <= std::max(2 * maxTarget, 0.5)) ++keep;
@@ -87,12 +99,19 @@ Block amplitudePlot(const session::SessionReader& s, const session::RunInfo& run
 
 Block psdPlot(const QJsonObject& r, const ProtocolTexts& t, std::optional<dsp::Band> band) {
   const QJsonObject psd = r["psd"].toObject();
-  PlotSpec p{t.psdTitle, t.frequency, t.psdUnit, true,
-             {{"G(f)", numbers(psd["frequency_hz"].toArray()), numbers(psd["density_deg2_per_hz"].toArray()), false}}, band};
+  PlotSpec p{t.psdTitle,
+             t.frequency,
+             t.psdUnit,
+             true,
+             {{"G(f)", numbers(psd["frequency_hz"].toArray()),
+               numbers(psd["density_deg2_per_hz"].toArray()), false}},
+             band};
   return {Block::Kind::Plot, {}, {}, {}, p};
 }
 
-std::vector<std::pair<QString, QString>> resultFields(const QJsonObject& r, const session::SessionMetadata& m, const ProtocolTexts& t) {
+std::vector<std::pair<QString, QString>> resultFields(const QJsonObject& r,
+                                                      const session::SessionMetadata& m,
+                                                      const ProtocolTexts& t) {
   const QJsonArray ci = r["error_rms_ci95_deg"].toArray();
   const double sigma = r["error_rms_deg"].toDouble(), nu = r["degrees_of_freedom"].toDouble();
   const double u = m.stand.encoderUncertainty_deg;
@@ -101,18 +120,28 @@ std::vector<std::pair<QString, QString>> resultFields(const QJsonObject& r, cons
       {t.sigma, deg(sigma)},
       {t.ci, QStringLiteral("[%1, %2]").arg(deg(ci[0].toDouble()), deg(ci[1].toDouble()))},
       {t.dof, QString::number(nu, 'f', 0)},
-      {t.bias, QStringLiteral("%1; %2 = %3").arg(deg(r["bias_deg"].toDouble()), t.biasUncertainty, deg(biasU))}};
+      {t.bias, QStringLiteral("%1; %2 = %3")
+                   .arg(deg(r["bias_deg"].toDouble()), t.biasUncertainty, deg(biasU))}};
   if (r.contains("band_rms_deg")) {
     const QJsonArray b = r["band_hz"].toArray();
-    f.push_back({t.bandRms, QStringLiteral("%1 (%2\u2013%3 Hz)").arg(deg(r["band_rms_deg"].toDouble())).arg(b[0].toDouble()).arg(b[1].toDouble())});
+    f.push_back({t.bandRms, QStringLiteral("%1 (%2\u2013%3 Hz)")
+                                .arg(deg(r["band_rms_deg"].toDouble()))
+                                .arg(b[0].toDouble())
+                                .arg(b[1].toDouble())});
   }
-  f.push_back({t.record, QStringLiteral("%1 samples, %2 Hz, %3 s").arg(r["samples"].toInteger())
-                             .arg(r["sample_rate_hz"].toDouble(), 0, 'g', 6).arg(r["duration_s"].toDouble(), 0, 'f', 1)});
-  f.push_back({t.lag, QStringLiteral("%1 s (%2), %3").arg(r["max_lag_s"].toDouble(), 0, 'g', 4)
-                          .arg(r["max_lag_samples"].toInteger()).arg(r["window"].toString())});
+  f.push_back({t.record, QStringLiteral("%1 samples, %2 Hz, %3 s")
+                             .arg(r["samples"].toInteger())
+                             .arg(r["sample_rate_hz"].toDouble(), 0, 'g', 6)
+                             .arg(r["duration_s"].toDouble(), 0, 'f', 1)});
+  f.push_back({t.lag, QStringLiteral("%1 s (%2), %3")
+                          .arg(r["max_lag_s"].toDouble(), 0, 'g', 4)
+                          .arg(r["max_lag_samples"].toInteger())
+                          .arg(r["window"].toString())});
   f.push_back({t.latency, QStringLiteral("%1 s").arg(r["latency_s"].toDouble(), 0, 'f', 4)});
-  f.push_back({t.motionShare, QStringLiteral("%1 %").arg(100 * r["motion_correlated_share"].toDouble(), 0, 'f', 1)});
-  f.push_back({t.checks, QStringLiteral("%1, %2").arg(deg(r["sample_rms_deg"].toDouble()), deg(r["welch_rms_deg"].toDouble()))});
+  f.push_back({t.motionShare, QStringLiteral("%1 %").arg(
+                                  100 * r["motion_correlated_share"].toDouble(), 0, 'f', 1)});
+  f.push_back({t.checks, QStringLiteral("%1, %2").arg(deg(r["sample_rms_deg"].toDouble()),
+                                                      deg(r["welch_rms_deg"].toDouble()))});
   return f;
 }
 
@@ -121,16 +150,18 @@ Block diagnosticsFields(const QJsonObject& r, const ProtocolTexts& t) {
   QStringList flags, peaks;
   for (const auto& f : d["flags"].toArray()) flags << f.toString();
   for (const auto& p : d["peaks"].toArray())
-    peaks << QStringLiteral("%1 Hz (%2 %)").arg(p.toObject()["frequency_hz"].toDouble(), 0, 'f', 4)
+    peaks << QStringLiteral("%1 Hz (%2 %)")
+                 .arg(p.toObject()["frequency_hz"].toDouble(), 0, 'f', 4)
                  .arg(100 * p.toObject()["share"].toDouble(), 0, 'f', 1);
-  return fields({{t.drift, QStringLiteral("%1 %").arg(100 * d["drift_share"].toDouble(), 0, 'f', 1)},
-                 {t.hfNoise, QStringLiteral("%1 %").arg(100 * d["hf_noise_share"].toDouble(), 0, 'f', 1)},
-                 {t.flags, flags.isEmpty() ? t.none : flags.join(", ")},
-                 {t.peaks, peaks.isEmpty() ? t.none : peaks.join(", ")}});
+  return fields(
+      {{t.drift, QStringLiteral("%1 %").arg(100 * d["drift_share"].toDouble(), 0, 'f', 1)},
+       {t.hfNoise, QStringLiteral("%1 %").arg(100 * d["hf_noise_share"].toDouble(), 0, 'f', 1)},
+       {t.flags, flags.isEmpty() ? t.none : flags.join(", ")},
+       {t.peaks, peaks.isEmpty() ? t.none : peaks.join(", ")}});
 }
 
-void decide(const QJsonObject& r, const session::SessionMetadata& m, bool linearityFailed, const ProtocolTexts& t,
-            QString& conformity, QString& text) {
+void decide(const QJsonObject& r, const session::SessionMetadata& m, bool linearityFailed,
+            const ProtocolTexts& t, QString& conformity, QString& text) {
   const QJsonArray ci = r["error_rms_ci95_deg"].toArray();
   const double sigma = r["error_rms_deg"].toDouble(), lo = ci[0].toDouble(), hi = ci[1].toDouble();
   if (linearityFailed) {
@@ -148,8 +179,8 @@ void decide(const QJsonObject& r, const session::SessionMetadata& m, bool linear
 
 }  // namespace
 
-Section buildResults(const session::SessionReader& s, const ProtocolTexts& t, QStringList& deviations,
-                     QString& conformity, QString& conformityText) {
+Section buildResults(const session::SessionReader& s, const ProtocolTexts& t,
+                     QStringList& deviations, QString& conformity, QString& conformityText) {
   Section sec{t.secResults + "  (7.8.2.1 m; 7.8.3.1 c)", {}};
   const auto m = s.metadata();
   if (!s.openReport().ok()) deviations << t.integrity.arg(s.openReport().issues.front().what);
@@ -158,9 +189,11 @@ Section buildResults(const session::SessionReader& s, const ProtocolTexts& t, QS
     sec.blocks.push_back(emphasis(t.linearity));
     sec.blocks.push_back(linearityTable(lin->result, t));
     linearityFailed = !lin->result["pass"].toBool();
-    sec.blocks.push_back(paragraph(t.linearitySummary.arg(lin->result["gain_mean"].toDouble(), 0, 'f', 4)
-                                       .arg(lin->result["gain_std"].toDouble(), 0, 'f', 4)
-                                       .arg(lin->result["tolerance"].toDouble()).arg(linearityFailed ? t.no : t.yes)));
+    sec.blocks.push_back(
+        paragraph(t.linearitySummary.arg(lin->result["gain_mean"].toDouble(), 0, 'f', 4)
+                      .arg(lin->result["gain_std"].toDouble(), 0, 'f', 4)
+                      .arg(lin->result["tolerance"].toDouble())
+                      .arg(linearityFailed ? t.no : t.yes)));
   } else {
     deviations << t.noLinearity;
   }

@@ -22,60 +22,109 @@ ProtocolTexts english() {
   t.secDeviations = "7. Deviations from the method";
   t.secConformity = "8. Decision rule and statement of conformity";
   t.secAuthorisation = "9. Authorisation";
-  t.name = "Name"; t.address = "Address"; t.contact = "Contact";
-  t.location = "Location of the work"; t.notStated = "not stated";
-  t.deviceType = "Type"; t.model = "Model"; t.manufacturer = "Manufacturer"; t.serial = "Serial number";
-  t.firmware = "Firmware"; t.description = "Description"; t.condition = "Condition on receipt";
-  t.received = "Date received"; t.tested = "Date(s) tested"; t.issued = "Date of issue";
+  t.name = "Name";
+  t.address = "Address";
+  t.contact = "Contact";
+  t.location = "Location of the work";
+  t.notStated = "not stated";
+  t.deviceType = "Type";
+  t.model = "Model";
+  t.manufacturer = "Manufacturer";
+  t.serial = "Serial number";
+  t.firmware = "Firmware";
+  t.description = "Description";
+  t.condition = "Condition on receipt";
+  t.received = "Date received";
+  t.tested = "Date(s) tested";
+  t.issued = "Date of issue";
   t.sampling = "Sampling";
-  t.samplingText = "Not applicable: the item was submitted by the customer; the laboratory did no sampling.";
+  t.samplingText =
+      "Not applicable: the item was submitted by the customer; the laboratory did no sampling.";
   t.method = "Method";
   t.methodText = QString::fromUtf8(
       "Dynamic error by the correlation and spectral method of D. G. Gryazin and O. O. Belova, "
-      "\"Experimental method for estimating the dynamic error of devices and sensors under their operating "
+      "\"Experimental method for estimating the dynamic error of devices and sensors under their "
+      "operating "
       "conditions\", Sci. Tech. J. Inf. Technol. Mech. Opt. 23(3), 2023, 652\u2013658, "
       "doi:10.17586/2226-1494-2023-23-3-652-658.");
-  t.software = "Software"; t.parameters = "Analysis parameters"; t.stand = "Motion stand";
-  t.calibration = "Stand calibration"; t.encoderUncertainty = "Reference angle standard uncertainty";
-  t.environment = "Environment"; t.profile = "Test profile"; t.operatorName = "Operator";
+  t.software = "Software";
+  t.parameters = "Analysis parameters";
+  t.stand = "Motion stand";
+  t.calibration = "Stand calibration";
+  t.encoderUncertainty = "Reference angle standard uncertainty";
+  t.environment = "Environment";
+  t.profile = "Test profile";
+  t.operatorName = "Operator";
   t.results = "Dynamic error (stage 2)";
-  t.sigma = QString::fromUtf8("Dynamic error RMS \u03c3"); t.ci = "95 % confidence interval of \u03c3";
-  t.dof = "Equivalent degrees of freedom"; t.bias = "Bias (static error, removed)";
-  t.biasUncertainty = "expanded uncertainty U (k = 2)"; t.bandRms = "RMS in the working band";
-  t.record = "Record"; t.lag = "Correlation interval M, lag window"; t.latency = "Apparent latency";
-  t.motionShare = "Share of the variance explained by the motion"; t.checks = "Cross-checks (sample RMS, Welch RMS)";
-  t.drift = "Low-frequency drift share"; t.hfNoise = "High-frequency noise share"; t.flags = "Flags";
-  t.peaks = "Error peaks"; t.linearity = "Linearity (stage 1): gain K(T, A)";
+  t.sigma = QString::fromUtf8("Dynamic error RMS \u03c3");
+  t.ci = "95 % confidence interval of \u03c3";
+  t.dof = "Equivalent degrees of freedom";
+  t.bias = "Bias (static error, removed)";
+  t.biasUncertainty = "expanded uncertainty U (k = 2)";
+  t.bandRms = "RMS in the working band";
+  t.record = "Record";
+  t.lag = "Correlation interval M, lag window";
+  t.latency = "Apparent latency";
+  t.motionShare = "Share of the variance explained by the motion";
+  t.checks = "Cross-checks (sample RMS, Welch RMS)";
+  t.drift = "Low-frequency drift share";
+  t.hfNoise = "High-frequency noise share";
+  t.flags = "Flags";
+  t.peaks = "Error peaks";
+  t.linearity = "Linearity (stage 1): gain K(T, A)";
   t.linearityHeaders = "T, s|A, deg|K|phase, deg|residual, deg|THD|pass";
   t.linearitySummary = "Mean K = %1 \u00b1 %2 (tolerance \u00b1%3): %4";
-  t.yes = "yes"; t.no = "no"; t.diagnostics = "Diagnostics";
+  t.yes = "yes";
+  t.no = "no";
+  t.diagnostics = "Diagnostics";
   t.relateOnly = "The results relate only to the item tested.";
   t.external = "No results in this protocol come from external providers.";
-  t.externalImported = "The records analysed were supplied as files and not recorded on this laboratory's stand: %1.";
+  t.externalImported =
+      "The records analysed were supplied as files and not recorded on this laboratory's stand: "
+      "%1.";
   t.decisionRule = QString::fromUtf8(
-      "Decision rule (guarded acceptance, ILAC-G8:09/2019): the item conforms when the upper limit of the 95 % "
-      "confidence interval of \u03c3 does not exceed the specified tolerance T; it does not conform when the "
+      "Decision rule (guarded acceptance, ILAC-G8:09/2019): the item conforms when the upper limit "
+      "of the 95 % "
+      "confidence interval of \u03c3 does not exceed the specified tolerance T; it does not "
+      "conform when the "
       "lower limit exceeds T; otherwise no statement of conformity is possible.");
-  t.conforms = "CONFORMS: \u03c3 = %1\u00b0 with 95 % CI [%2, %3]\u00b0; the upper limit does not exceed T = %4\u00b0.";
-  t.notConforms = "DOES NOT CONFORM: the lower 95 % limit of \u03c3 (%2\u00b0; \u03c3 = %1\u00b0) exceeds T = %4\u00b0.";
-  t.inconclusive = "NO STATEMENT OF CONFORMITY: the 95 % CI [%2, %3]\u00b0 of \u03c3 = %1\u00b0 contains T = %4\u00b0.";
+  t.conforms =
+      "CONFORMS: \u03c3 = %1\u00b0 with 95 % CI [%2, %3]\u00b0; the upper limit does not exceed T "
+      "= %4\u00b0.";
+  t.notConforms =
+      "DOES NOT CONFORM: the lower 95 % limit of \u03c3 (%2\u00b0; \u03c3 = %1\u00b0) exceeds T = "
+      "%4\u00b0.";
+  t.inconclusive =
+      "NO STATEMENT OF CONFORMITY: the 95 % CI [%2, %3]\u00b0 of \u03c3 = %1\u00b0 contains T = "
+      "%4\u00b0.";
   t.noTolerance = "No tolerance is specified for the item: no statement of conformity is made.";
   t.linearityFailed = "DOES NOT CONFORM: the linearity stage failed, so the channel is not linear.";
   t.noLinearity = "No linearity stage (stage 1 of the method) is recorded in the session.";
   t.runStatus = "The dynamic run ended as %1: %2.";
   t.noProgram = "No stand program with harmonics is recorded: the target spectrum cannot be shown.";
-  t.revision = "The results are from analysis revision %1 (%2); the original revision is kept in the session.";
+  t.revision =
+      "The results are from analysis revision %1 (%2); the original revision is kept in the "
+      "session.";
   t.integrity = "The session file reports integrity issues: %1.";
   t.noDynamic = "No dynamic-error result is recorded in the session.";
   t.none = "None.";
   t.authorisedBy = "Authorised by";
-  t.signedWith = "This protocol is signed electronically (embedded PDF signature, CMS, SHA-256) with the certificate: %1.";
-  t.testCertificate = "WARNING: signed with a SELF-SIGNED TEST CERTIFICATE that no certification authority issued to the "
-                      "laboratory. The signature shows that the document is unchanged, not who issued it.";
+  t.signedWith =
+      "This protocol is signed electronically (embedded PDF signature, CMS, SHA-256) with the "
+      "certificate: %1.";
+  t.testCertificate =
+      "WARNING: signed with a SELF-SIGNED TEST CERTIFICATE that no certification authority issued "
+      "to the "
+      "laboratory. The signature shows that the document is unchanged, not who issued it.";
   t.notSigned = "This protocol is not signed electronically.";
-  t.psdTitle = "Error power spectral density G(f)"; t.frequency = "Frequency, Hz";
-  t.psdUnit = "G, deg\u00b2/Hz"; t.amplitudeTitle = "Amplitude spectra: target (program) and reproduced (stand)";
-  t.amplitudeUnit = "Amplitude, deg"; t.target = "target"; t.reproduced = "reproduced"; t.band = "working band";
+  t.psdTitle = "Error power spectral density G(f)";
+  t.frequency = "Frequency, Hz";
+  t.psdUnit = "G, deg\u00b2/Hz";
+  t.amplitudeTitle = "Amplitude spectra: target (program) and reproduced (stand)";
+  t.amplitudeUnit = "Amplitude, deg";
+  t.target = "target";
+  t.reproduced = "reproduced";
+  t.band = "working band";
   return t;
 }
 
@@ -96,58 +145,100 @@ ProtocolTexts russian() {
   t.secDeviations = "7. Отступления от методики";
   t.secConformity = "8. Правило принятия решения и заключение о соответствии";
   t.secAuthorisation = "9. Утверждение";
-  t.name = "Наименование"; t.address = "Адрес"; t.contact = "Контакты";
-  t.location = "Место проведения работ"; t.notStated = "не указано";
-  t.deviceType = "Тип"; t.model = "Модель"; t.manufacturer = "Изготовитель"; t.serial = "Заводской номер";
-  t.firmware = "Версия ПО прибора"; t.description = "Описание"; t.condition = "Состояние при поступлении";
-  t.received = "Дата поступления"; t.tested = "Дата(ы) испытаний"; t.issued = "Дата выпуска";
+  t.name = "Наименование";
+  t.address = "Адрес";
+  t.contact = "Контакты";
+  t.location = "Место проведения работ";
+  t.notStated = "не указано";
+  t.deviceType = "Тип";
+  t.model = "Модель";
+  t.manufacturer = "Изготовитель";
+  t.serial = "Заводской номер";
+  t.firmware = "Версия ПО прибора";
+  t.description = "Описание";
+  t.condition = "Состояние при поступлении";
+  t.received = "Дата поступления";
+  t.tested = "Дата(ы) испытаний";
+  t.issued = "Дата выпуска";
   t.sampling = "Отбор образцов";
-  t.samplingText = "Не применимо: объект представлен заказчиком; лаборатория отбор образцов не проводила.";
+  t.samplingText =
+      "Не применимо: объект представлен заказчиком; лаборатория отбор образцов не проводила.";
   t.method = "Методика";
-  t.methodText = "Динамическая погрешность определена корреляционно-спектральным методом Д. Г. Грязина и "
-                 "О. О. Беловой: «Экспериментальный метод оценки динамической погрешности приборов и датчиков в "
-                 "условиях их эксплуатации», Научно-технический вестник информационных технологий, механики и "
-                 "оптики, 23(3), 2023, с. 652–658, doi:10.17586/2226-1494-2023-23-3-652-658.";
-  t.software = "Программное обеспечение"; t.parameters = "Параметры обработки"; t.stand = "Стенд";
-  t.calibration = "Калибровка стенда"; t.encoderUncertainty = "Стандартная неопределённость опорного угла";
-  t.environment = "Условия окружающей среды"; t.profile = "Программа испытаний"; t.operatorName = "Оператор";
+  t.methodText =
+      "Динамическая погрешность определена корреляционно-спектральным методом Д. Г. Грязина и "
+      "О. О. Беловой: «Экспериментальный метод оценки динамической погрешности приборов и датчиков "
+      "в "
+      "условиях их эксплуатации», Научно-технический вестник информационных технологий, механики и "
+      "оптики, 23(3), 2023, с. 652–658, doi:10.17586/2226-1494-2023-23-3-652-658.";
+  t.software = "Программное обеспечение";
+  t.parameters = "Параметры обработки";
+  t.stand = "Стенд";
+  t.calibration = "Калибровка стенда";
+  t.encoderUncertainty = "Стандартная неопределённость опорного угла";
+  t.environment = "Условия окружающей среды";
+  t.profile = "Программа испытаний";
+  t.operatorName = "Оператор";
   t.results = "Динамическая погрешность (этап 2)";
-  t.sigma = "СКО динамической погрешности σ"; t.ci = "95 % доверительный интервал σ";
-  t.dof = "Эквивалентное число степеней свободы"; t.bias = "Систематическая составляющая (исключена)";
-  t.biasUncertainty = "расширенная неопределённость U (k = 2)"; t.bandRms = "СКО в рабочей полосе";
-  t.record = "Запись"; t.lag = "Интервал корреляции M, корреляционное окно"; t.latency = "Кажущееся запаздывание";
-  t.motionShare = "Доля дисперсии, объяснённая движением"; t.checks = "Контроль (СКО выборки, СКО по Уэлчу)";
-  t.drift = "Доля низкочастотного дрейфа"; t.hfNoise = "Доля высокочастотного шума"; t.flags = "Признаки";
-  t.peaks = "Пики погрешности"; t.linearity = "Линейность (этап 1): коэффициент передачи K(T, A)";
+  t.sigma = "СКО динамической погрешности σ";
+  t.ci = "95 % доверительный интервал σ";
+  t.dof = "Эквивалентное число степеней свободы";
+  t.bias = "Систематическая составляющая (исключена)";
+  t.biasUncertainty = "расширенная неопределённость U (k = 2)";
+  t.bandRms = "СКО в рабочей полосе";
+  t.record = "Запись";
+  t.lag = "Интервал корреляции M, корреляционное окно";
+  t.latency = "Кажущееся запаздывание";
+  t.motionShare = "Доля дисперсии, объяснённая движением";
+  t.checks = "Контроль (СКО выборки, СКО по Уэлчу)";
+  t.drift = "Доля низкочастотного дрейфа";
+  t.hfNoise = "Доля высокочастотного шума";
+  t.flags = "Признаки";
+  t.peaks = "Пики погрешности";
+  t.linearity = "Линейность (этап 1): коэффициент передачи K(T, A)";
   t.linearityHeaders = "T, с|A, град|K|фаза, град|остаток, град|КНИ|годен";
   t.linearitySummary = "Среднее K = %1 ± %2 (допуск ±%3): %4";
-  t.yes = "да"; t.no = "нет"; t.diagnostics = "Диагностика";
+  t.yes = "да";
+  t.no = "нет";
+  t.diagnostics = "Диагностика";
   t.relateOnly = "Результаты относятся только к испытанному объекту.";
   t.external = "Результаты внешних поставщиков в протоколе не использованы.";
-  t.externalImported = "Обработаны записи, представленные в виде файлов, а не записанные на стенде лаборатории: %1.";
-  t.decisionRule = "Правило принятия решения (защищённая приёмка, ILAC-G8:09/2019): объект соответствует, если "
-                   "верхняя граница 95 % доверительного интервала σ не превышает установленный допуск T; не "
-                   "соответствует, если нижняя граница превышает T; иначе заключение о соответствии невозможно.";
-  t.conforms = "СООТВЕТСТВУЕТ: σ = %1° при 95 % ДИ [%2, %3]°; верхняя граница не превышает T = %4°.";
+  t.externalImported =
+      "Обработаны записи, представленные в виде файлов, а не записанные на стенде лаборатории: %1.";
+  t.decisionRule =
+      "Правило принятия решения (защищённая приёмка, ILAC-G8:09/2019): объект соответствует, если "
+      "верхняя граница 95 % доверительного интервала σ не превышает установленный допуск T; не "
+      "соответствует, если нижняя граница превышает T; иначе заключение о соответствии невозможно.";
+  t.conforms =
+      "СООТВЕТСТВУЕТ: σ = %1° при 95 % ДИ [%2, %3]°; верхняя граница не превышает T = %4°.";
   t.notConforms = "НЕ СООТВЕТСТВУЕТ: нижняя 95 % граница σ (%2°; σ = %1°) превышает T = %4°.";
-  t.inconclusive = "ЗАКЛЮЧЕНИЕ О СООТВЕТСТВИИ НЕВОЗМОЖНО: 95 % ДИ [%2, %3]° для σ = %1° содержит T = %4°.";
+  t.inconclusive =
+      "ЗАКЛЮЧЕНИЕ О СООТВЕТСТВИИ НЕВОЗМОЖНО: 95 % ДИ [%2, %3]° для σ = %1° содержит T = %4°.";
   t.noTolerance = "Допуск для объекта не установлен: заключение о соответствии не делается.";
   t.linearityFailed = "НЕ СООТВЕТСТВУЕТ: этап линейности не пройден, канал нелинеен.";
   t.noLinearity = "Этап линейности (этап 1 методики) в сеансе не записан.";
   t.runStatus = "Динамический прогон завершён со статусом %1: %2.";
   t.noProgram = "Программа стенда с гармониками не записана: целевой спектр показать нельзя.";
-  t.revision = "Результаты взяты из редакции обработки %1 (%2); исходная редакция сохранена в сеансе.";
+  t.revision =
+      "Результаты взяты из редакции обработки %1 (%2); исходная редакция сохранена в сеансе.";
   t.integrity = "Файл сеанса сообщает о нарушениях целостности: %1.";
   t.noDynamic = "Результат определения динамической погрешности в сеансе отсутствует.";
   t.none = "Нет.";
   t.authorisedBy = "Утвердил";
-  t.signedWith = "Протокол подписан электронной подписью (встроенная подпись PDF, CMS, SHA-256) сертификатом: %1.";
-  t.testCertificate = "ВНИМАНИЕ: подписано САМОПОДПИСАННЫМ ТЕСТОВЫМ СЕРТИФИКАТОМ, который не выдан лаборатории "
-                      "удостоверяющим центром. Подпись подтверждает неизменность документа, но не его издателя.";
+  t.signedWith =
+      "Протокол подписан электронной подписью (встроенная подпись PDF, CMS, SHA-256) сертификатом: "
+      "%1.";
+  t.testCertificate =
+      "ВНИМАНИЕ: подписано САМОПОДПИСАННЫМ ТЕСТОВЫМ СЕРТИФИКАТОМ, который не выдан лаборатории "
+      "удостоверяющим центром. Подпись подтверждает неизменность документа, но не его издателя.";
   t.notSigned = "Протокол не подписан электронной подписью.";
-  t.psdTitle = "Спектральная плотность мощности погрешности G(f)"; t.frequency = "Частота, Гц";
-  t.psdUnit = "G, град²/Гц"; t.amplitudeTitle = "Амплитудные спектры: целевой (программа) и воспроизведённый (стенд)";
-  t.amplitudeUnit = "Амплитуда, град"; t.target = "целевой"; t.reproduced = "воспроизведённый"; t.band = "рабочая полоса";
+  t.psdTitle = "Спектральная плотность мощности погрешности G(f)";
+  t.frequency = "Частота, Гц";
+  t.psdUnit = "G, град²/Гц";
+  t.amplitudeTitle = "Амплитудные спектры: целевой (программа) и воспроизведённый (стенд)";
+  t.amplitudeUnit = "Амплитуда, град";
+  t.target = "целевой";
+  t.reproduced = "воспроизведённый";
+  t.band = "рабочая полоса";
   return t;
 }
 

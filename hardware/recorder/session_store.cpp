@@ -19,7 +19,8 @@ SessionStore::SessionStore(QObject* parent) : QObject(parent) {
 
 SessionStore::~SessionStore() {
   SessionStoreWorker* worker = worker_;
-  QMetaObject::invokeMethod(worker, [worker] { worker->close(); }, Qt::BlockingQueuedConnection);
+  QMetaObject::invokeMethod(
+      worker, [worker] { worker->close(); }, Qt::BlockingQueuedConnection);
   thread_.quit();
   thread_.wait();
 }
@@ -71,6 +72,8 @@ std::unique_ptr<RecordSink> SessionStore::makeSink(session::RunKind kind, const 
   return std::make_unique<SessionSink>(worker_, kind, runName, path_);
 }
 
-std::optional<qint64> SessionStore::lastRunId() const { return worker_->lastRunId(); }
+std::optional<qint64> SessionStore::lastRunId() const {
+  return worker_->lastRunId();
+}
 
 }  // namespace rb::hw

@@ -15,9 +15,12 @@ constexpr double kPreRollRoom_s = 5.0;
 
 session::RunStatus statusOf(RunOutcome outcome) {
   switch (outcome) {
-    case RunOutcome::Completed: return session::RunStatus::Completed;
-    case RunOutcome::Interrupted: return session::RunStatus::Interrupted;
-    case RunOutcome::Failed: break;
+    case RunOutcome::Completed:
+      return session::RunStatus::Completed;
+    case RunOutcome::Interrupted:
+      return session::RunStatus::Interrupted;
+    case RunOutcome::Failed:
+      break;
   }
   return session::RunStatus::Failed;
 }
@@ -74,10 +77,10 @@ void SessionStoreWorker::updateMetadata(const session::SessionMetadata& metadata
 // the metadata's stand when the operator left it empty.
 void SessionStoreWorker::ensureStreams(const RunHeader& h) {
   if (reference_ != 0) return;
-  reference_ = writer_->addStream({"stand", session::StreamRole::Reference, "deg",
-                                   h.standDescription, h.feedbackRate_hz});
-  device_ = writer_->addStream({"sensor", session::StreamRole::Device, "deg",
-                                h.sensorDescription, h.sensorRate_hz});
+  reference_ = writer_->addStream(
+      {"stand", session::StreamRole::Reference, "deg", h.standDescription, h.feedbackRate_hz});
+  device_ = writer_->addStream(
+      {"sensor", session::StreamRole::Device, "deg", h.sensorDescription, h.sensorRate_hz});
   session::SessionMetadata m = metadata_;
   const QString model = (h.standIdentity.vendor + " " + h.standIdentity.model).trimmed();
   const bool fillModel = m.stand.model.isEmpty() && !model.isEmpty();
@@ -149,12 +152,15 @@ void SessionStoreWorker::endRun(RunOutcome outcome, const QString& reason) {
   if (!writer_ || !run_) return;
   const qint64 run = *run_;
   run_.reset();
-  const bool stored = guarded("end run", [&] {
-    double end = std::max(cursor_s_, runStart_s_);
-    if (outcome == RunOutcome::Completed) end = std::min(end, runStart_s_ + runDuration_s_);
-    writer_->endRun(run, statusOf(outcome), end, reason);
-    writer_->flush();
-  }, true);  // after a failed call the run is still closed with its reason, if the file allows
+  const bool stored = guarded(
+      "end run",
+      [&] {
+        double end = std::max(cursor_s_, runStart_s_);
+        if (outcome == RunOutcome::Completed) end = std::min(end, runStart_s_ + runDuration_s_);
+        writer_->endRun(run, statusOf(outcome), end, reason);
+        writer_->flush();
+      },
+      true);  // after a failed call the run is still closed with its reason, if the file allows
   if (stored) lastRun_ = run;
 }
 

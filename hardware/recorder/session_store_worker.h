@@ -45,10 +45,10 @@ class SessionStoreWorker : public QObject {
   session::StreamId reference_ = 0, device_ = 0;
   std::optional<qint64> run_;
   std::atomic<qint64> lastRun_{0};
-  double base_s_ = 0.0;        // session time of run time 0
-  double runStart_s_ = 0.0;    // session time of the run's RUN
+  double base_s_ = 0.0;         // session time of run time 0
+  double runStart_s_ = 0.0;     // session time of the run's RUN
   double runDuration_s_ = 0.0;  // the run's program
-  double cursor_s_ = 0.0;      // latest session time written
+  double cursor_s_ = 0.0;       // latest session time written
   double lastReference_ = -1e300, lastDevice_ = -1e300;
   bool anyRun_ = false, failed_ = false;
 };

@@ -20,7 +20,10 @@ class MotionHistory {
   explicit MotionHistory(std::size_t capacity = 20000) : capacity_(capacity) {}
   void push(double t, double angle);
   double at(double t) const;
-  void clear() { points_.clear(); head_ = 0; }
+  void clear() {
+    points_.clear();
+    head_ = 0;
+  }
 
  private:
   std::size_t capacity_;

@@ -3,8 +3,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 
-#include "dsp/record_analysis.h"
 #include "drivers/driver_factory.h"
+#include "dsp/record_analysis.h"
 #include "emulator/device_emulator.h"
 #include "pty_support.h"
 #include "recorder/journal_sink.h"
@@ -16,8 +16,8 @@ using namespace rb::hw;
 
 namespace {
 
-RecorderResult record(std::unique_ptr<Stand> stand, std::unique_ptr<AngleSensor> sensor, const QString& path,
-                      const RecorderConfig& config, int timeout_ms) {
+RecorderResult record(std::unique_ptr<Stand> stand, std::unique_ptr<AngleSensor> sensor,
+                      const QString& path, const RecorderConfig& config, int timeout_ms) {
   Recorder recorder(std::move(stand), std::move(sensor), std::make_unique<JournalSink>(path));
   QSignalSpy finished(&recorder, &Recorder::finished);
   QSignalSpy live(&recorder, &Recorder::liveData);
@@ -25,8 +25,10 @@ RecorderResult record(std::unique_ptr<Stand> stand, std::unique_ptr<AngleSensor>
   if (!finished.wait(timeout_ms)) return {RunOutcome::Failed, "timeout", {}, {}};
   // Live blocks: immutable snapshots at <= 25 Hz (>= 40 ms apart on the host clock).
   for (qsizetype i = 1; i < live.size(); ++i) {
-    const auto a = live[i - 1].first().value<LiveBlockPtr>(), b = live[i].first().value<LiveBlockPtr>();
-    if (b->progress.phase != "done" && b->created_s - a->created_s < 0.040) return {RunOutcome::Failed, "live too fast", {}, {}};
+    const auto a = live[i - 1].first().value<LiveBlockPtr>(),
+               b = live[i].first().value<LiveBlockPtr>();
+    if (b->progress.phase != "done" && b->created_s - a->created_s < 0.040)
+      return {RunOutcome::Failed, "live too fast", {}, {}};
   }
   return finished.first().first().value<RecorderResult>();
 }
@@ -55,8 +57,9 @@ void TestRecorder::sensorLinkLossStopsTheStand() {
   RecorderConfig config;
   config.program = test::rollProgram(8, 1);
   config.preRoll_s = 0.3;
-  const auto result = record(makeStand(emulator.standPath()), makeSensor(emulator.sensorPath(), "psxn23", {{"rate", 100}}),
-                             path, config, 20000);
+  const auto result =
+      record(makeStand(emulator.standPath()),
+             makeSensor(emulator.sensorPath(), "psxn23", {{"rate", 100}}), path, config, 20000);
   QVERIFY2(result.outcome == RunOutcome::Interrupted, qPrintable(result.reason));
   QVERIFY2(result.reason.contains("sensor link lost"), qPrintable(result.reason));
   const auto& s = emulator.stats();
@@ -65,8 +68,8 @@ void TestRecorder::sensorLinkLossStopsTheStand() {
   const auto journal = readJournal(path);
   QVERIFY(journal.damage.isEmpty());
   QCOMPARE(int(journal.outcome.value_or(RunOutcome::Completed)), int(RunOutcome::Interrupted));
-  QVERIFY(journal.device.size() >= 200);      // 2.3 s at 100 Hz before the loss
-  QVERIFY(journal.reference.size() >= 230);   // feedback goes on until the stand is at rest
+  QVERIFY(journal.device.size() >= 200);     // 2.3 s at 100 Hz before the loss
+  QVERIFY(journal.reference.size() >= 230);  // feedback goes on until the stand is at rest
   QVERIFY(journal.reference.back().t_s > journal.device.back().t_s);
   QCOMPARE(journal.header["program"].toObject()["duration_s"].toDouble(), 8.0);
 }
@@ -89,11 +92,13 @@ void TestRecorder::simulatedInclinometerTest() {
   QVERIFY2(result.outcome == RunOutcome::Completed, qPrintable(result.reason));
   const auto journal = readJournal(path);
   rb::dsp::TimedSeries ref, dev;
-  for (const auto& r : journal.reference) ref.time_s.push_back(r.t_s), ref.value.push_back(r.angle_deg);
+  for (const auto& r : journal.reference)
+    ref.time_s.push_back(r.t_s), ref.value.push_back(r.angle_deg);
   for (const auto& d : journal.device) dev.time_s.push_back(d.t_s), dev.value.push_back(d.roll_deg);
   QVERIFY(dev.size() > 11000);  // 120.5 s at 100 Hz
   const auto a = rb::dsp::analyzeRecords(ref, dev, {}, {});
-  QVERIFY2(a.result.errorRms_deg > 0.15 && a.result.errorRms_deg < 0.6, qPrintable(QString::number(a.result.errorRms_deg)));
+  QVERIFY2(a.result.errorRms_deg > 0.15 && a.result.errorRms_deg < 0.6,
+           qPrintable(QString::number(a.result.errorRms_deg)));
 }
 
 // Into a .rbsession: stopped by the operator 3 s into the run, the session keeps both streams
@@ -122,7 +127,8 @@ void TestRecorder::abortedRunIsAnInterruptedSession() {
     run.sensor = std::move(sensor);
     QVERIFY(test.startRun(std::move(run)));
     QVERIFY(finished.wait(20000));
-    QCOMPARE(int(finished.first().first().value<RecorderResult>().outcome), int(RunOutcome::Interrupted));
+    QCOMPARE(int(finished.first().first().value<RecorderResult>().outcome),
+             int(RunOutcome::Interrupted));
     QVERIFY(test.lastRun().runId.has_value());
     QSignalSpy closed(&test.session(), &SessionStore::closed);
     test.session().close();

@@ -29,7 +29,8 @@ double expectedGain(const hw::SensorModelParams& p, double period_s) {
   const double r = (1.0 / period_s) / p.bandwidth_hz;
   double lag = 1.0;
   if (p.lagOrder == 1) lag = 1.0 / std::sqrt(1.0 + r * r);
-  if (p.lagOrder == 2) lag = 1.0 / std::sqrt(std::pow(1 - r * r, 2) + std::pow(2 * p.damping * r, 2));
+  if (p.lagOrder == 2)
+    lag = 1.0 / std::sqrt(std::pow(1 - r * r, 2) + std::pow(2 * p.damping * r, 2));
   return p.gain * lag;
 }
 
@@ -94,7 +95,10 @@ void TestWizardEndToEnd::wholeWizardOnSimulators() {
     // + up to 2e-3 that the in-process simulators add at 40x compressed time (seen at T = 5 s,
     // A = 10 deg: 4.0e-3 in CI); the cause is their time stamping under compression.
     QVERIFY2(std::abs(point.gain - expectedGain(preset, point.period_s)) < 6e-3,
-             qPrintable(QString("T %1 A %2 K %3").arg(point.period_s).arg(point.amplitude_deg).arg(point.gain)));
+             qPrintable(QString("T %1 A %2 K %3")
+                            .arg(point.period_s)
+                            .arg(point.amplitude_deg)
+                            .arg(point.gain)));
   }
   QVERIFY(wizard.linearityPage()->isComplete());
   wizard.next();
@@ -141,8 +145,8 @@ void TestWizardEndToEnd::wholeWizardOnSimulators() {
   QVERIFY(QFileInfo::exists(wizard.context().protocolPath));
   QVERIFY(protocol->signatureValid());
   QVERIFY(protocol->previewPages() >= 1);
-  const auto check = report::verifyPdf(wizard.context().protocolPath,
-                                       report::CertificateStore(lab.nssDirectory));
+  const auto check =
+      report::verifyPdf(wizard.context().protocolPath, report::CertificateStore(lab.nssDirectory));
   QVERIFY2(check.ok(), qPrintable(check.problems.join("; ")));
   QFile pdf(wizard.context().protocolPath);
   QVERIFY(pdf.open(QIODevice::ReadOnly));

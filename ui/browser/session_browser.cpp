@@ -2,8 +2,8 @@
 
 #include <QFileDialog>
 #include <QHBoxLayout>
-#include <QLabel>
 #include <QHeaderView>
+#include <QLabel>
 #include <QPushButton>
 #include <QSplitter>
 #include <QVBoxLayout>
@@ -35,7 +35,8 @@ SessionBrowser::SessionBrowser(QWidget* parent) : QWidget(parent) {
   connect(folder_, &QLineEdit::returnPressed, this, [this] { setFolder(folder_->text()); });
   auto* browse = new QPushButton(tr("Folder…"));
   connect(browse, &QPushButton::clicked, this, [this] {
-    const QString dir = QFileDialog::getExistingDirectory(this, tr("Session folder"), folder_->text());
+    const QString dir =
+        QFileDialog::getExistingDirectory(this, tr("Session folder"), folder_->text());
     if (!dir.isEmpty()) setFolder(dir);
   });
   filter_ = new QLineEdit;
@@ -100,7 +101,8 @@ void SessionBrowser::updateChart() {
   for (int i = 0; i < proxy_->rowCount(); ++i) {
     const SessionRow& r = model_->row(proxy_->mapToSource(proxy_->index(i, 0)).row());
     if (!r.summary.errorRms_deg) continue;
-    entries.append({r.summary.serial + "\n" + r.summary.testedUtc.left(10), *r.summary.errorRms_deg});
+    entries.append(
+        {r.summary.serial + "\n" + r.summary.testedUtc.left(10), *r.summary.errorRms_deg});
     if (r.tolerance_deg) tolerance = r.tolerance_deg;
   }
   chart_->setEntries(entries, tolerance);

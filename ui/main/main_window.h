@@ -10,9 +10,7 @@
 
 #include "common/app_settings.h"
 
-namespace rb::ui {
-
-}  // namespace rb::ui
+namespace rb::ui {}  // namespace rb::ui
 namespace rb::hw {
 class TestLifecycle;
 }

@@ -4,11 +4,11 @@
 #include <QMessageBox>
 
 #include "common/language.h"
-#include "wizard/test_wizard.h"
 #include "main/device_settings_dialog.h"
 #include "main/lab_settings_dialog.h"
 #include "main/main_window.h"
 #include "version/version.h"
+#include "wizard/test_wizard.h"
 
 namespace rb::ui {
 
@@ -54,8 +54,10 @@ void MainWindow::chooseLanguage(const QString& code) {
     settings_.setLanguage(code);
     emit languageChangeRequested(resolveLanguage(code));
   };
-  if (wizard_) wizard_->stopRunThen(tr("switch the language"), apply);
-  else apply();
+  if (wizard_)
+    wizard_->stopRunThen(tr("switch the language"), apply);
+  else
+    apply();
 }
 
 void MainWindow::editLabSettings() {

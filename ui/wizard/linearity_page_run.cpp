@@ -2,11 +2,11 @@
 // fitted when it ends; the table and the chart fill point by point.
 #include <QJsonDocument>
 
+#include "common/background.h"
 #include "json/linearity_json.h"
+#include "recorder/test_lifecycle.h"
 #include "wizard/linearity_page.h"
 #include "wizard/run_controller.h"
-#include "common/background.h"
-#include "recorder/test_lifecycle.h"
 
 namespace rb::ui {
 
@@ -53,7 +53,8 @@ void LinearityPage::runNext() {
     return;
   }
   const GridPoint point = pending_.front();
-  const QString name = tr("linearity T = %1 s, A = %2°").arg(point.period_s).arg(point.amplitude_deg);
+  const QString name =
+      tr("linearity T = %1 s, A = %2°").arg(point.period_s).arg(point.amplitude_deg);
   summary_->setText(tr("Running %1…").arg(name));
   live_->clearChannels();
   QString refused;
@@ -64,8 +65,10 @@ void LinearityPage::runNext() {
                                                 point.period_s, limits);
     controller_->start(context_.connections, p, session::RunKind::Linearity, name, &refused);
   });
-  if (!started) stopGrid({});
-  else if (!controller_->running()) stopGrid(tr("The linearity run cannot start: %1.").arg(refused));
+  if (!started)
+    stopGrid({});
+  else if (!controller_->running())
+    stopGrid(tr("The linearity run cannot start: %1.").arg(refused));
 }
 
 // The sine fit of a point runs on a pool thread; the next point starts when it is back.
@@ -133,8 +136,10 @@ void LinearityPage::showTable() {
   auto addUnique = [](std::vector<double>& v, double x) {
     if (std::find(v.begin(), v.end(), x) == v.end()) v.push_back(x);
   };
-  for (const auto& p : points_) addUnique(periods, p.period_s), addUnique(amplitudes, p.amplitude_deg);
-  for (const auto& p : pending_) addUnique(periods, p.period_s), addUnique(amplitudes, p.amplitude_deg);
+  for (const auto& p : points_)
+    addUnique(periods, p.period_s), addUnique(amplitudes, p.amplitude_deg);
+  for (const auto& p : pending_)
+    addUnique(periods, p.period_s), addUnique(amplitudes, p.amplitude_deg);
   std::sort(periods.begin(), periods.end());
   std::sort(amplitudes.begin(), amplitudes.end());
   grid_->clear();
@@ -147,7 +152,8 @@ void LinearityPage::showTable() {
   grid_->setHorizontalHeaderLabels(columns);
   for (const auto& p : points_) {
     const auto row = std::find(periods.begin(), periods.end(), p.period_s) - periods.begin();
-    const auto col = std::find(amplitudes.begin(), amplitudes.end(), p.amplitude_deg) - amplitudes.begin();
+    const auto col =
+        std::find(amplitudes.begin(), amplitudes.end(), p.amplitude_deg) - amplitudes.begin();
     auto* item = new QTableWidgetItem(QString::number(p.gain, 'f', 4));
     item->setToolTip(tr("phase %1°, residual %2°, THD %3 %")
                          .arg(p.phase_deg, 0, 'f', 2)
@@ -160,7 +166,8 @@ void LinearityPage::showTable() {
     chart_->setTable({});
     return;
   }
-  chart_->setTable(json::linearityTableToJson(program::makeLinearityTable(points_, tolerance_->value())));
+  chart_->setTable(
+      json::linearityTableToJson(program::makeLinearityTable(points_, tolerance_->value())));
 }
 
 }  // namespace rb::ui

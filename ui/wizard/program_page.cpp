@@ -28,9 +28,10 @@ ProgramPage::ProgramPage(TestContext& context, hw::TestLifecycle& test, QWidget*
     : WizardPage(context, parent), trialRun_(std::make_unique<RunController>(test)) {
   connect(trialRun_.get(), &RunController::finished, this, &ProgramPage::onTrialFinished);
   setTitle(tr("Stand program"));
-  setSubTitle(tr("A multisine whose spectrum matches the target in every band, on whole cycles, "
-                 "within the stand's limits. Edit the harmonics if needed; a trial run "
-                 "equalises the program to what the stand really does."));
+  setSubTitle(
+      tr("A multisine whose spectrum matches the target in every band, on whole cycles, "
+         "within the stand's limits. Edit the harmonics if needed; a trial run "
+         "equalises the program to what the stand really does."));
   table_ = new QTableWidget(0, 3);
   table_->setObjectName("harmonics");
   table_->setHorizontalHeaderLabels({tr("frequency, Hz"), tr("amplitude, °"), tr("phase, rad")});
@@ -70,7 +71,8 @@ QWidget* ProgramPage::buildOptions() {
   duration_->setObjectName("duration");
   ramp_ = makeSpin(0, 120, 10, 1, tr(" s"));
   phases_ = new QComboBox;
-  phases_->addItem(tr("minimum crest factor"), static_cast<int>(program::PhaseMethod::MinimumCrest));
+  phases_->addItem(tr("minimum crest factor"),
+                   static_cast<int>(program::PhaseMethod::MinimumCrest));
   phases_->addItem(tr("random"), static_cast<int>(program::PhaseMethod::Random));
   seed_ = new QSpinBox;
   seed_->setRange(1, 1'000'000);
@@ -128,7 +130,9 @@ void ProgramPage::initializePage() {
   if (!context_.program && !busy_) synthesise();
 }
 
-bool ProgramPage::isComplete() const { return !busy_ && context_.program.has_value(); }
+bool ProgramPage::isComplete() const {
+  return !busy_ && context_.program.has_value();
+}
 
 bool ProgramPage::validatePage() {
   if (!context_.program) {
@@ -175,7 +179,8 @@ void ProgramPage::synthesise() {
           w.ramp_s = options.ramp_s;
           s.program = program::makeWaveformProgram(*conditions.record, l, w);
         } else {
-          program::SynthesisResult r = program::synthesizeProgram(conditions.spectrum.psd, l, options);
+          program::SynthesisResult r =
+              program::synthesizeProgram(conditions.spectrum.psd, l, options);
           s.program = std::move(r.program);
           s.prediction = std::move(r.prediction);
           s.edges = std::move(r.bandEdges_hz);

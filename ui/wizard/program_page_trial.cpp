@@ -10,7 +10,9 @@ namespace rb::ui {
 
 ProgramPage::~ProgramPage() = default;
 
-bool ProgramPage::trialRunning() const { return trialRun_->running(); }
+bool ProgramPage::trialRunning() const {
+  return trialRun_->running();
+}
 
 void ProgramPage::abortTrial(const QString& reason) {
   if (!trialRunning()) return;
@@ -86,7 +88,8 @@ void ProgramPage::onTrialAnalysed(const program::EqualisationStep& step) {
   if (equaliser_->converged()) {
     checks_->addItem(tr("✔ equalised: the stand reproduces every harmonic within ±1 dB"));
   } else if (equaliser_->exhausted()) {
-    checks_->addItem(tr("✘ not within ±1 dB after %1 trial runs").arg(equaliser_->history().size()));
+    checks_->addItem(
+        tr("✘ not within ±1 dB after %1 trial runs").arg(equaliser_->history().size()));
   } else if (!stopRequested_) {
     runTrialIteration();
     return;

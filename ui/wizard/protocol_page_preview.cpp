@@ -4,8 +4,8 @@
 #include <QFileInfo>
 #include <QPixmap>
 
-#include "report/protocol.h"
 #include "common/background.h"
+#include "report/protocol.h"
 #include "wizard/protocol_page.h"
 
 namespace rb::ui {

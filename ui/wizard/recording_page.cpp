@@ -6,8 +6,8 @@
 #include <QHBoxLayout>
 #include <QVBoxLayout>
 
-#include "wizard/run_controller.h"
 #include "recorder/test_lifecycle.h"
+#include "wizard/run_controller.h"
 
 namespace rb::ui {
 
@@ -21,8 +21,9 @@ constexpr int kAnalysisInterval_ms = 1000;
 RecordingPage::RecordingPage(TestContext& context, hw::TestLifecycle& test, QWidget* parent)
     : WizardPage(context, parent), test_(test), controller_(std::make_unique<RunController>(test)) {
   setTitle(tr("Recording"));
-  setSubTitle(tr("Stage 2: the stand reproduces the program while the sensor records on the same "
-                 "clock. The error PSD and σ are estimated live as the record grows."));
+  setSubTitle(
+      tr("Stage 2: the stand reproduces the program while the sensor records on the same "
+         "clock. The error PSD and σ are estimated live as the record grows."));
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(buildControls());
   layout->addWidget(buildPlots(), 1);
@@ -125,8 +126,12 @@ QWidget* RecordingPage::buildPlots() {
   return widget;
 }
 
-bool RecordingPage::running() const { return controller_ && controller_->running(); }
-int RecordingPage::liveAnalyses() const { return analyzer_ ? analyzer_->completed() : 0; }
+bool RecordingPage::running() const {
+  return controller_ && controller_->running();
+}
+int RecordingPage::liveAnalyses() const {
+  return analyzer_ ? analyzer_->completed() : 0;
+}
 
 bool RecordingPage::isComplete() const {
   return finished_ && !running() && context_.dynamicRunId.has_value();
@@ -159,7 +164,9 @@ void RecordingPage::setPaused(bool paused) {
   pause_->setText(paused ? tr("&Resume view") : tr("&Pause view"));
 }
 
-void RecordingPage::abort() { abort(tr("aborted by the operator")); }
+void RecordingPage::abort() {
+  abort(tr("aborted by the operator"));
+}
 
 void RecordingPage::abort(const QString& reason) {
   if (!running()) return;

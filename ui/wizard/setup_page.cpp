@@ -3,26 +3,28 @@
 #include <QDate>
 #include <QDir>
 #include <QFileInfo>
-#include <QRegularExpression>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QScrollArea>
 #include <QVBoxLayout>
 
 #include "common/widgets.h"
 #include "drivers/settings.h"
 #include "frames/sensor_frame.h"
+#include "recorder/test_lifecycle.h"
 #include "sim/sensor_model.h"
 #include "wizard/connection_check.h"
-#include "recorder/test_lifecycle.h"
 
 namespace rb::ui {
 
 namespace {
 
-QLabel* label(const QString& text) { return new QLabel(text); }
+QLabel* label(const QString& text) {
+  return new QLabel(text);
+}
 
 QLineEdit* line(const QString& name) {
   auto* edit = new QLineEdit;
@@ -37,8 +39,9 @@ SetupPage::SetupPage(TestContext& context, hw::TestLifecycle& test, QWidget* par
   connect(&test_.session(), &hw::SessionStore::created, this, &SetupPage::onSessionCreated);
   connect(&test_.session(), &hw::SessionStore::failed, this, &SetupPage::onSessionFailed);
   setTitle(tr("Test setup"));
-  setSubTitle(tr("The device under test, who tests it for whom, the conditions, and where the "
-                 "stand and the sensor are connected. Fields marked * are required."));
+  setSubTitle(
+      tr("The device under test, who tests it for whom, the conditions, and where the "
+         "stand and the sensor are connected. Fields marked * are required."));
   auto* columns = new QHBoxLayout;
   auto* left = new QVBoxLayout;
   left->addWidget(buildItem());
@@ -135,7 +138,8 @@ QWidget* SetupPage::buildConnections() {
   sensorFormat_->addItems({"tss1", "phtro", "ptnthpr", "prdid", "pashr", "psxn23", "xdr", "ascii"});
   sensorPreset_ = new QComboBox;
   sensorPreset_->setObjectName("sensorPreset");
-  for (const auto& name : hw::sensorPresetNames()) sensorPreset_->addItem(QString::fromStdString(name));
+  for (const auto& name : hw::sensorPresetNames())
+    sensorPreset_->addItem(QString::fromStdString(name));
   sensorPreset_->setCurrentText("inclinometer");
   sensorRate_ = makeSpin(1, 2000, 100, 0, tr(" Hz"));
   sensorRate_->setObjectName("sensorRate");
@@ -243,7 +247,8 @@ QString SetupPage::sessionFilePath() const {
   QString path = folder.filePath(serial + "-" + stamp + session::kFileSuffix);
   // Two tests of one item within a second get distinct files.
   for (int n = 2; QFileInfo::exists(path); ++n) {
-    path = folder.filePath(QString("%1-%2-%3%4").arg(serial, stamp).arg(n).arg(session::kFileSuffix));
+    path =
+        folder.filePath(QString("%1-%2-%3%4").arg(serial, stamp).arg(n).arg(session::kFileSuffix));
   }
   return path;
 }
@@ -275,7 +280,8 @@ bool SetupPage::validatePage() {
   }
   attempt(tr("Session file"), [this] {
     const QString folder = folder_->text().trimmed();
-    if (!QDir().mkpath(folder)) throw std::runtime_error(tr("Cannot create the folder %1.").arg(folder).toStdString());
+    if (!QDir().mkpath(folder))
+      throw std::runtime_error(tr("Cannot create the folder %1.").arg(folder).toStdString());
     context_.sessionPath = sessionFilePath();
     creating_ = true;
     showProblem(tr("Creating the session file…"));

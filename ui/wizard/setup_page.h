@@ -11,9 +11,7 @@
 
 #include "wizard/wizard_page.h"
 
-namespace rb::ui {
-
-}  // namespace rb::ui
+namespace rb::ui {}  // namespace rb::ui
 namespace rb::hw {
 class TestLifecycle;
 }

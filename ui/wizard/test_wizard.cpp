@@ -85,7 +85,9 @@ void TestWizard::prefillDemo(const QString& fieldRecord) {
   if (!fieldRecord.isEmpty()) conditions_->setFieldRecord(fieldRecord, "roll_deg");
 }
 
-bool TestWizard::runLive() const { return test_.runLive(); }
+bool TestWizard::runLive() const {
+  return test_.runLive();
+}
 
 void TestWizard::updateBackButton() {
   if (runLive()) button(BackButton)->setEnabled(false);
@@ -104,10 +106,14 @@ bool TestWizard::stopRunThen(const QString& action, std::function<void()> then) 
   afterStop_ = std::move(then);
   const QString reason = tr("stopped by the operator (%1)").arg(action);
   // Each page stops its own run (the linearity grid and the trial loop drop what follows).
-  if (linearity_->running()) linearity_->abort(reason);
-  else if (program_->trialRunning()) program_->abortTrial(reason);
-  else if (recording_->running()) recording_->abort(reason);
-  else test_.stopRun(reason);
+  if (linearity_->running())
+    linearity_->abort(reason);
+  else if (program_->trialRunning())
+    program_->abortTrial(reason);
+  else if (recording_->running())
+    recording_->abort(reason);
+  else
+    test_.stopRun(reason);
   return true;
 }
 

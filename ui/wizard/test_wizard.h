@@ -13,9 +13,7 @@
 #include "common/app_settings.h"
 #include "wizard/test_context.h"
 
-namespace rb::ui {
-
-}  // namespace rb::ui
+namespace rb::ui {}  // namespace rb::ui
 namespace rb::hw {
 class TestLifecycle;
 }

@@ -27,7 +27,8 @@ RecordedRun recordOnEmulator(hw::TestLifecycle& test, const hw::DeviceEmulator& 
   QEventLoop loop;
   QObject::connect(&test, &hw::TestLifecycle::runFinished, &loop, &QEventLoop::quit);
   QString refused;
-  if (!test.startRun(std::move(request), &refused)) throw rb::Error("demo: " + refused.toStdString());
+  if (!test.startRun(std::move(request), &refused))
+    throw rb::Error("demo: " + refused.toStdString());
   loop.exec();
   // Let the emulator answer what the closing drivers sent last, before the next run opens.
   QEventLoop settle;
@@ -37,9 +38,11 @@ RecordedRun recordOnEmulator(hw::TestLifecycle& test, const hw::DeviceEmulator& 
   const hw::RecorderResult& result = run.result;
   if (result.outcome != hw::RunOutcome::Completed) {
     QString detail = result.reason;
-    for (const auto& e : run.events) detail += QString("; %1 at %2 s: %3").arg(e.kind).arg(e.t_s).arg(e.text);
+    for (const auto& e : run.events)
+      detail += QString("; %1 at %2 s: %3").arg(e.kind).arg(e.t_s).arg(e.text);
     throw rb::Error("demo: the run '" + program.description + "' did not complete (" +
-                    hw::runOutcomeName(result.outcome).toStdString() + "): " + detail.toStdString());
+                    hw::runOutcomeName(result.outcome).toStdString() +
+                    "): " + detail.toStdString());
   }
   return run;
 }

@@ -23,8 +23,8 @@ using RecordedRun = hw::RunRecord;
 
 // A recorded stream as columns: times and the angle `angle(sample)` picks.
 template <typename Sample, typename Angle>
-std::pair<std::vector<double>, std::vector<double>> sampleColumns(const std::vector<Sample>& samples,
-                                                                  Angle angle) {
+std::pair<std::vector<double>, std::vector<double>> sampleColumns(
+    const std::vector<Sample>& samples, Angle angle) {
   std::vector<double> t, v;
   t.reserve(samples.size());
   v.reserve(samples.size());

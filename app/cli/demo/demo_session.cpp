@@ -21,7 +21,8 @@ session::SessionMetadata demoMetadata(double tolerance_deg, double linearityTole
   m.customer = {"Demo customer", "Example Street 1, Example City", ""};
   m.lab = {"RollBench demonstration laboratory", "Simulated lab, no address", ""};
   m.testSite = "rollbench-devsim pseudo-terminals on this computer";
-  m.stand = {"RollBench emulated roll stand", "EMU-STAND-1", "none (emulated stand)", "", "", "", 0.005};
+  m.stand = {
+      "RollBench emulated roll stand", "EMU-STAND-1", "none (emulated stand)", "", "", "", 0.005};
   m.environment.notes = "simulation; no physical environment";
   m.profile = "demo: LMG1903 roll spectrum, paper linearity grid, 15 min dynamic run";
   return m;

@@ -31,7 +31,8 @@ class TestRealData : public QObject {
     QCOMPARE(r.samples, std::size_t(596));
     QVERIFY2(std::fabs(r.bias_deg - 0.228) < 0.005, qPrintable(QString::number(r.bias_deg)));
     // Roll std is 0.58 deg and the correlation 0.998: the error is a few hundredths of a degree.
-    QVERIFY2(r.errorRms_deg > 0.02 && r.errorRms_deg < 0.06, qPrintable(QString::number(r.errorRms_deg)));
+    QVERIFY2(r.errorRms_deg > 0.02 && r.errorRms_deg < 0.06,
+             qPrintable(QString::number(r.errorRms_deg)));
     QVERIFY(r.ciLow_deg < r.errorRms_deg && r.errorRms_deg < r.ciHigh_deg);
     QVERIFY(std::fabs(r.errorRms_deg / r.sampleRms_deg - 1.0) < 1e-9);
     // The cross-correlation is best at -0.1 s: unit 200's stamps are about 0.1 s early.
