@@ -5,6 +5,8 @@ add_executable(rollbench-cli
   command_line.cpp
   cli_records.cpp
   cmd_analyze.cpp
+  cmd_archive.cpp
+  cmd_archive_query.cpp
   cmd_decode.cpp
   cmd_demo.cpp
   cmd_devices.cpp
@@ -27,7 +29,7 @@ target_include_directories(rollbench-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(rollbench-cli PRIVATE
   ROLLBENCH_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/resources/data")
 target_link_libraries(rollbench-cli PRIVATE
-  rollbench_report rollbench_session rollbench_hardware rollbench_program rollbench_io
+  rollbench_archive rollbench_report rollbench_session rollbench_hardware rollbench_program rollbench_io
   rollbench_json rollbench_version Qt6::Core Qt6::Gui)
 rollbench_apply_warnings(rollbench-cli)
 install(TARGETS rollbench-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -6,6 +6,7 @@
 namespace rb::cli {
 
 int runAnalyze(const QStringList& args);
+int runArchive(const QStringList& args);
 int runDemo(const QStringList& args);
 int runDevices(const QStringList& args);
 int runDecode(const QStringList& args);

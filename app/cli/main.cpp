@@ -23,6 +23,7 @@ struct Command {
 
 const Command kCommands[] = {
     {"analyze", "dynamic error of a device record against a reference record", rb::cli::runAnalyze, false},
+    {"archive", "the lab's archive on PostgreSQL: init, push, list, pull, trend, approve", rb::cli::runArchive, false},
     {"demo", "a complete simulated test: session and signed protocol", rb::cli::runDemo, true},
     {"devices", "list the serial ports", rb::cli::runDevices, false},
     {"decode", "decode a sensor log (TSS1, NMEA, ASCII) to CSV", rb::cli::runDecode, false},

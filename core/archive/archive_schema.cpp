@@ -119,6 +119,10 @@ int checkSchema(ArchiveConnection& c) {
   return v;
 }
 
+LabPolicy readPolicyOrDefault(ArchiveConnection& c) {
+  return installedVersion(c) == 0 ? LabPolicy{} : readPolicy(c);
+}
+
 LabPolicy readPolicy(ArchiveConnection& c) {
   LabPolicy p;
   QSqlQuery q = c.run("read the lab's policy", "SELECT key, value FROM rollbench.settings");

@@ -36,5 +36,6 @@ InitResult initArchive(ArchiveConnection& c, const LabPolicy* policy = nullptr);
 // newer one than this RollBench knows.
 int checkSchema(ArchiveConnection& c);
 LabPolicy readPolicy(ArchiveConnection& c);
+LabPolicy readPolicyOrDefault(ArchiveConnection& c);  // the defaults when there is no archive yet
 
 }  // namespace rb::archive

@@ -6,3 +6,8 @@ add_dependencies(tst_cli_analyze rollbench-cli)
 rollbench_add_test(demo SOURCES tst_demo.cpp LIBS Qt6::Core TIMEOUT 900)
 target_compile_definitions(tst_demo PRIVATE ROLLBENCH_CLI="$<TARGET_FILE:rollbench-cli>")
 add_dependencies(tst_demo rollbench-cli)
+
+# The archive's CLI against a real PostgreSQL server the test starts (tests/support/pg_cluster.h).
+rollbench_add_test(cli_archive SOURCES tst_cli_archive.cpp LIBS rollbench_archive rollbench_session TIMEOUT 600)
+target_compile_definitions(tst_cli_archive PRIVATE ROLLBENCH_CLI="$<TARGET_FILE:rollbench-cli>")
+add_dependencies(tst_cli_archive rollbench-cli)
