@@ -3,7 +3,6 @@
 #include <QCryptographicHash>
 #include <QFileInfo>
 #include <QJsonArray>
-#include <QJsonDocument>
 
 #include "session/session_reader.h"
 
@@ -12,15 +11,18 @@ namespace {
 
 using session::IntegrityIssue;
 
-// STAND-IN until SessionReader::contentDigest() (issue 16) is on main: the digest the writer
-// recorded in the "session.close" audit entry; a session never closed has none, and the file's
-// own SHA-256 keys it instead.
-QString contentDigestOf(const session::SessionReader& reader, const QString& fileSha256) {
-  const auto audit = reader.audit();
-  for (auto it = audit.rbegin(); it != audit.rend(); ++it)
-    if (it->action == QLatin1String("session.close"))
-      return QJsonDocument::fromJson(it->detail.toUtf8()).object().value("sha256").toString();
-  return fileSha256;
+// The idempotency key: the content digest the last close stored (issue 16). A session never
+// closed has none, and a damaged one may no longer hold what it states: both are keyed by the
+// digest of what the file holds now, so a damaged copy never stands in for the intact session;
+// one too damaged to recompute it is keyed by the file's own SHA-256.
+QString contentDigestOf(const session::SessionReader& reader, bool intact, const QString& fileSha256) {
+  const QString stored = reader.contentDigest();
+  if (intact && !stored.isEmpty()) return stored;
+  try {
+    return reader.recomputeContentDigest();
+  } catch (const std::exception&) {
+    return fileSha256;
+  }
 }
 
 std::optional<double> number(const QJsonObject& o, const char* key) {
@@ -92,8 +94,8 @@ SessionFacts readSessionFacts(const QString& path, const QByteArray& bytes) {
   f.analyses = reader.analyses();
   f.protocols = reader.protocols();
   f.audit = reader.audit();
-  f.contentSha256 = contentDigestOf(reader, f.fileSha256);
   readState(reader, path, f);
+  f.contentSha256 = contentDigestOf(reader, f.intact, f.fileSha256);
   readResult(reader, f);
   return f;
 }
