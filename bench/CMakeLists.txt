@@ -20,3 +20,8 @@ rollbench_add_bench(synthesis SOURCES bench_synthesis.cpp LIBS rollbench_program
 
 # Hardware ingest: 2 x 1 kHz over pseudo-terminals (CPU share, highest rate without loss).
 rollbench_add_bench(ingest SOURCES bench_ingest.cpp LIBS rollbench_hardware)
+
+# The lab's archive on PostgreSQL (issue 18): push/pull throughput, list latency among 10^5
+# sessions, database size per session; starts its own throwaway cluster.
+rollbench_add_bench(archive SOURCES bench_archive.cpp LIBS rollbench_archive rollbench_session)
+target_include_directories(bench_archive PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

@@ -4,6 +4,7 @@
 
 #include <QAtomicInteger>
 #include <QMap>
+#include <QSqlDriver>
 #include <QSqlError>
 
 namespace rb::archive {
@@ -30,6 +31,21 @@ QMap<QString, QString> parseWithLibpq(const QString& url) {
   PQconninfoFree(options);
   return found;
 }
+
+// The libpq connection under QPSQL (QSqlDriver::handle() holds a PGconn*).
+PGconn* pgConnection(QSqlDatabase& db) {
+  const QVariant handle = db.driver()->handle();
+  if (!handle.isValid()) return nullptr;
+  // Qt names the type after the struct (pg_conn*) or after libpq's typedef (PGconn*).
+  const char* name = handle.typeName();
+  if (qstrcmp(name, "PGconn*") != 0 && qstrcmp(name, "pg_conn*") != 0) return nullptr;
+  return *static_cast<PGconn* const*>(handle.constData());
+}
+
+struct ResultGuard {
+  PGresult* r;
+  ~ResultGuard() { PQclear(r); }
+};
 
 QString describe(const QMap<QString, QString>& o) {
   QString where = o.value("service").isEmpty() ? QString() : "service " + o.value("service") + ", ";
@@ -106,6 +122,38 @@ QVariant ArchiveConnection::scalar(const QString& what, const QString& sql,
                                    std::initializer_list<QVariant> values) {
   QSqlQuery q = run(what, sql, values);
   return q.next() ? q.value(0) : QVariant();
+}
+
+void ArchiveConnection::fail(const QString& what, const QString& why, bool lost) const {
+  throw ArchiveError("archive " + spec_.display.toStdString() + ": " + what.toStdString() + ": " +
+                         why.trimmed().toStdString(),
+                     lost);
+}
+
+void ArchiveConnection::insertBytes(const QString& what, const QByteArray& sql, qint64 key,
+                                    const QByteArray& bytes) {
+  PGconn* pg = pgConnection(db_);
+  if (!pg) fail(what, QStringLiteral("the QPSQL driver gives no libpq connection"));
+  const QByteArray keyText = QByteArray::number(key);
+  const char* values[] = {keyText.constData(), bytes.constData()};
+  const int lengths[] = {0, static_cast<int>(bytes.size())};
+  const int formats[] = {0, 1};
+  const ResultGuard r{PQexecParams(pg, sql.constData(), 2, nullptr, values, lengths, formats, 1)};
+  if (PQresultStatus(r.r) != PGRES_COMMAND_OK)
+    fail(what, QString::fromUtf8(PQresultErrorMessage(r.r)), PQstatus(pg) != CONNECTION_OK);
+}
+
+std::optional<QByteArray> ArchiveConnection::selectBytes(const QString& what, const QByteArray& sql,
+                                                         qint64 key) {
+  PGconn* pg = pgConnection(db_);
+  if (!pg) fail(what, QStringLiteral("the QPSQL driver gives no libpq connection"));
+  const QByteArray keyText = QByteArray::number(key);
+  const char* values[] = {keyText.constData()};
+  const ResultGuard r{PQexecParams(pg, sql.constData(), 1, nullptr, values, nullptr, nullptr, 1)};
+  if (PQresultStatus(r.r) != PGRES_TUPLES_OK)
+    fail(what, QString::fromUtf8(PQresultErrorMessage(r.r)), PQstatus(pg) != CONNECTION_OK);
+  if (PQntuples(r.r) == 0) return std::nullopt;
+  return QByteArray(PQgetvalue(r.r, 0, 0), PQgetlength(r.r, 0, 0));
 }
 
 void ArchiveConnection::script(const QString& what, const QString& sql) {

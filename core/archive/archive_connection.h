@@ -12,6 +12,7 @@
 #include <QString>
 #include <QVariant>
 #include <initializer_list>
+#include <optional>
 
 #include "archive/archive_error.h"
 
@@ -41,6 +42,13 @@ class ArchiveConnection {
   // Runs sql with positional bindings (?); throws ArchiveError naming the statement's purpose.
   QSqlQuery run(const QString& what, const QString& sql, std::initializer_list<QVariant> values = {});
   QVariant scalar(const QString& what, const QString& sql, std::initializer_list<QVariant> values = {});
+  // The file's bytes go over libpq's binary protocol, not as QtSql's hex literals (three times
+  // fewer bytes and no text conversion: the push and pull throughput). sql has $1 = key (text)
+  // and $2 = bytes (insertBytes), or $1 = key and returns one bytea column (selectBytes; nullopt
+  // when there is no row).
+  void insertBytes(const QString& what, const QByteArray& sql, qint64 key, const QByteArray& bytes);
+  std::optional<QByteArray> selectBytes(const QString& what, const QByteArray& sql, qint64 key);
+
   // Runs a script of several statements without bindings (the schema).
   void script(const QString& what, const QString& sql);
   void begin();
@@ -48,6 +56,7 @@ class ArchiveConnection {
   void rollback() noexcept;
 
  private:
+  [[noreturn]] void fail(const QString& what, const QString& why, bool lost = false) const;
   ConnectionSpec spec_;
   QString name_;
   QSqlDatabase db_;

@@ -138,8 +138,9 @@ PushResult pushSession(ArchiveConnection& c, const QString& path) {
     c.begin();
     try {
       if (const auto id = insertSession(c, f, r.marks)) {
-        c.run("store the file", "INSERT INTO rollbench.evidence (session_pk, file) VALUES (?, ?)",
-              {*id, bytes});
+        c.insertBytes("store the file",
+                      "INSERT INTO rollbench.evidence (session_pk, file) VALUES ($1::bigint, $2)", *id,
+                      bytes);
         insertRecords(c, *id, f);
         c.commit();
         r.outcome = Outcome::Stored;

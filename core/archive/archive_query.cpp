@@ -89,18 +89,19 @@ QString pullSession(ArchiveConnection& c, qint64 id, const QString& out) {
   checkSchema(c);
   if (QFileInfo::exists(out))
     throw ArchiveError(out.toStdString() + ": exists; pull never overwrites a file");
-  QSqlQuery q = c.run("pull", "SELECT e.file, s.file_sha256 FROM rollbench.evidence e"
-                              " JOIN rollbench.sessions s ON s.id = e.session_pk WHERE s.id = ?", {id});
-  if (!q.next()) throw ArchiveError("archive " + c.display().toStdString() + ": no session with id " +
-                                    std::to_string(id));
-  const QByteArray bytes = q.value(0).toByteArray();
-  const QString recorded = q.value(1).toString();
-  const QString sha = QString::fromLatin1(QCryptographicHash::hash(bytes, QCryptographicHash::Sha256).toHex());
+  const QString recorded =
+      c.scalar("pull", "SELECT file_sha256 FROM rollbench.sessions WHERE id = ?", {id}).toString();
+  const auto bytes = c.selectBytes(
+      "pull", "SELECT file FROM rollbench.evidence WHERE session_pk = $1::bigint", id);
+  if (recorded.isEmpty() || !bytes)
+    throw ArchiveError("archive " + c.display().toStdString() + ": no session with id " +
+                       std::to_string(id));
+  const QString sha = QString::fromLatin1(QCryptographicHash::hash(*bytes, QCryptographicHash::Sha256).toHex());
   if (sha != recorded)
     throw ArchiveError(QStringLiteral("archive session %1: the stored file's SHA-256 %2 differs from the"
                                       " one recorded at push %3").arg(id).arg(sha, recorded).toStdString());
   QSaveFile file(out);
-  if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit())
+  if (!file.open(QIODevice::WriteOnly) || file.write(*bytes) != bytes->size() || !file.commit())
     throw ArchiveError(out.toStdString() + ": cannot write: " + file.errorString().toStdString());
   return sha;
 }
