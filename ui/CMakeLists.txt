@@ -39,6 +39,12 @@ add_library(rollbench_ui STATIC
   browser/session_view_actions.cpp
   browser/session_browser.cpp
   browser/session_browser_actions.cpp
+  browser/session_browser_archive.cpp
+  browser/archive_panel.cpp
+  browser/archive_settings.cpp
+  browser/archive_source.cpp
+  browser/archive_table_model.cpp
+  browser/archive_trend_chart.cpp
   main/lab_settings_dialog.cpp
   main/device_settings_dialog.cpp
   main/main_window.cpp
@@ -46,7 +52,7 @@ add_library(rollbench_ui STATIC
 )
 target_include_directories(rollbench_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rollbench_ui PUBLIC
-  rollbench_report rollbench_hardware rollbench_session rollbench_program
+  rollbench_archive rollbench_report rollbench_hardware rollbench_session rollbench_program
   rollbench_dsp rollbench_io rollbench_json rollbench_version
   Qt6::Widgets Qt6::Charts Qt6::PrintSupport Qt6::Svg Qt6::Concurrent
   QCustomPlotQt6::QCustomPlotQt6)

@@ -20,3 +20,8 @@ add_executable(rollbench_ui_measure ui_measure.cpp ui_test_support.h)
 target_link_libraries(rollbench_ui_measure PRIVATE rollbench_ui Qt6::Test)
 target_compile_definitions(rollbench_ui_measure PRIVATE ROLLBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 rollbench_apply_warnings(rollbench_ui_measure)
+
+# The browser's archive source against a real PostgreSQL server the test starts.
+rollbench_add_test(ui_archive_browser SOURCES tst_archive_browser.cpp ui_test_support.h
+  LIBS rollbench_ui rollbench_archive TIMEOUT 600)
+target_include_directories(tst_ui_archive_browser PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

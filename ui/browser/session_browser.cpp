@@ -8,6 +8,7 @@
 #include <QSplitter>
 #include <QVBoxLayout>
 
+#include "browser/archive_settings.h"
 #include "report/signing.h"
 
 namespace rb::ui {
@@ -44,6 +45,19 @@ SessionBrowser::SessionBrowser(QWidget* parent) : QWidget(parent) {
   filter_->setClearButtonEnabled(true);
   connect(filter_, &QLineEdit::textChanged, proxy_, &QSortFilterProxyModel::setFilterFixedString);
   connect(filter_, &QLineEdit::textChanged, this, &SessionBrowser::updateChart);
+  source_ = new QComboBox;
+  source_->setObjectName("browserSource");
+  source_->addItems({tr("Local folder"), tr("Archive")});
+  archive_ = new ArchivePanel(new ArchiveSource({}, this), this);
+  archive_->source()->setUrl(ArchiveSettings::load().url);
+  archive_->hide();
+  connect(source_, &QComboBox::currentIndexChanged, this, [this](int i) { setArchiveMode(i == 1); });
+  connect(archive_->source(), &ArchiveSource::pulled, this, &SessionBrowser::onPulled);
+  connect(archive_->source(), &ArchiveSource::failed, this, &SessionBrowser::failed);
+  connect(archive_->model(), &ArchiveTableModel::loaded, table_, &QTableView::resizeColumnsToContents);
+  auto* push = new QPushButton(tr("&Push to archive"));
+  push->setObjectName("browserPush");
+  connect(push, &QPushButton::clicked, this, &SessionBrowser::pushSelected);
   auto* open = new QPushButton(tr("&Open"));
   auto* compare = new QPushButton(tr("&Compare two"));
   auto* verify = new QPushButton(tr("&Verify"));
@@ -53,7 +67,9 @@ SessionBrowser::SessionBrowser(QWidget* parent) : QWidget(parent) {
   chart_ = new QaSummaryChart;
   connect(model_, &SessionTableModel::loaded, this, &SessionBrowser::updateChart);
   connect(model_, &SessionTableModel::loaded, table_, &QTableView::resizeColumnsToContents);
-  auto* top = new QHBoxLayout;
+  folderRow_ = new QWidget;
+  auto* top = new QHBoxLayout(folderRow_);
+  top->setContentsMargins(0, 0, 0, 0);
   top->addWidget(new QLabel(tr("Folder")));
   top->addWidget(folder_, 2);
   top->addWidget(browse);
@@ -62,12 +78,18 @@ SessionBrowser::SessionBrowser(QWidget* parent) : QWidget(parent) {
   buttons->addWidget(open);
   buttons->addWidget(compare);
   buttons->addWidget(verify);
+  buttons->addWidget(push);
   buttons->addStretch();
   auto* split = new QSplitter(Qt::Vertical);
   split->addWidget(table_);
   split->addWidget(chart_);
   auto* layout = new QVBoxLayout(this);
-  layout->addLayout(top);
+  auto* sourceRow = new QHBoxLayout;
+  sourceRow->addWidget(new QLabel(tr("Source")));
+  sourceRow->addWidget(source_);
+  sourceRow->addWidget(folderRow_, 1);
+  sourceRow->addWidget(archive_, 1);
+  layout->addLayout(sourceRow);
   layout->addWidget(split, 1);
   layout->addLayout(buttons);
 }
@@ -79,6 +101,7 @@ void SessionBrowser::setFolder(const QString& folder) {
 
 QStringList SessionBrowser::selectedPaths() const {
   QStringList paths;
+  if (archiveMode()) return paths;
   for (const QModelIndex& index : table_->selectionModel()->selectedRows()) {
     paths << model_->row(proxy_->mapToSource(index).row()).summary.path;
   }
@@ -86,6 +109,13 @@ QStringList SessionBrowser::selectedPaths() const {
 }
 
 void SessionBrowser::openSelected() {
+  if (archiveMode()) {
+    const auto ids = selectedArchiveIds();
+    if (ids.empty()) return emit failed(tr("Open session"), tr("Select a session in the table first."));
+    pendingOpen_ = ids.front();
+    archive()->pull(pendingOpen_);
+    return;
+  }
   const QStringList paths = selectedPaths();
   if (paths.isEmpty()) {
     emit failed(tr("Open session"), tr("Select a session in the table first."));
@@ -95,6 +125,7 @@ void SessionBrowser::openSelected() {
 }
 
 void SessionBrowser::updateChart() {
+  if (archiveMode()) return;
   QList<SigmaEntry> entries;
   std::optional<double> tolerance;
   for (int i = 0; i < proxy_->rowCount(); ++i) {

@@ -35,11 +35,19 @@ StoredPsd readStoredPsd(const QString& path) {
 }  // namespace
 
 void SessionBrowser::compareSelected() {
+  const auto ids = selectedArchiveIds();
   const QStringList paths = selectedPaths();
-  if (paths.size() != 2) {
+  if (paths.size() != 2 && ids.size() != 2) {
     emit failed(tr("Compare"), tr("Select exactly two sessions to compare."));
     return;
   }
+  if (ids.empty()) return compare(paths);
+  pendingCompare_ = ids;  // compared once both copies are pulled
+  pulledForCompare_.clear();
+  for (qint64 id : ids) archive()->pull(id);
+}
+
+void SessionBrowser::compare(const QStringList& paths) {
   runInBackground(
       this, [paths] { return std::make_pair(readStoredPsd(paths[0]), readStoredPsd(paths[1])); },
       [this](std::pair<StoredPsd, StoredPsd> pair) {

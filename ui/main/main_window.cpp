@@ -11,6 +11,7 @@
 #include <QStatusBar>
 #include <QVBoxLayout>
 
+#include "browser/archive_settings.h"
 #include "browser/session_browser.h"
 #include "browser/session_view.h"
 #include "common/language.h"
@@ -118,6 +119,7 @@ TestWizard* MainWindow::newTest() {
   if (demo_) wizard->prefillDemo(demoRecord_);
   else if (!demoRecord_.isEmpty()) wizard->conditionsPage()->setFieldRecord(demoRecord_);
   connect(wizard, &TestWizard::sessionSaved, this, [this](const QString& path) {
+    browser_->archive()->sessionFinished(path, ArchiveSettings::load().pushOnClose);
     settings_.addRecentSession(path);
     refreshRecent();
   });
