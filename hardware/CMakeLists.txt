@@ -16,6 +16,7 @@ add_library(rollbench_hardware STATIC
   frames/frame_encoder.cpp
   frames/frame_parser.cpp
   frames/frame_reader.cpp
+  frames/hrm.cpp
   frames/nmea.cpp
   frames/sensor_format.cpp
   recorder/journal_codec.cpp

@@ -8,12 +8,13 @@
 #include "commands.h"
 #include "drivers/sensor_settings.h"
 #include "frames/frame_reader.h"
+#include "frames/hrm.h"
 
 namespace rb::cli {
 namespace {
 
 const char* kSynopsis =
-    "rollbench-cli decode --format tss1|phtro|ptnthpr|prdid|pashr|psxn23|xdr|ascii --input LOG --out FILE.csv "
+    "rollbench-cli decode --format tss1|phtro|ptnthpr|prdid|pashr|psxn23|xdr|ascii|hrm --input LOG --out FILE.csv "
     "[--json] [--rate HZ] [--no-checksum] [--ascii-separator C] [--ascii-roll-column N] [--ascii-pitch-column N] "
     "[--ascii-scale K] [--xdr-roll NAMES] [--xdr-pitch NAMES]";
 
@@ -75,6 +76,57 @@ void writeCsv(const QString& path, hw::SensorFormat format, const std::vector<hw
   if (file.error() != QFileDevice::NoError) throw CliError(path.toStdString() + ": write failed");
 }
 
+// HRM: heel, roll period and amplitudes (IEC 61162-1), one row per sentence, status V kept
+// (counted as invalid) so that a reviewer sees when the instrument said it could not tell.
+int decodeHrm(const CommandLine& cl, double rate) {
+  QFile input(cl.required("input"));
+  if (!input.open(QIODevice::ReadOnly))
+    throw CliError(input.fileName().toStdString() + ": cannot open (" + input.errorString().toStdString() + ")");
+  std::vector<hw::HrmFrame> frames;
+  std::uint64_t bad = 0, ignored = 0, invalid = 0;
+  QString firstBad;
+  for (long number = 1; !input.atEnd(); ++number) {
+    const QByteArray line = input.readLine().trimmed();
+    if (line.isEmpty()) continue;
+    const auto r = hw::parseHrmLine(std::string_view(line.constData(), line.size()), !cl.isSet("no-checksum"));
+    if (r.status == hw::ParseStatus::Ignored) ++ignored;
+    else if (r.status == hw::ParseStatus::Bad) {
+      if (!bad++) firstBad = QStringLiteral("%1:%2: %3").arg(input.fileName()).arg(number).arg(QString::fromStdString(r.reason));
+    } else {
+      invalid += r.frame.status != 'A';
+      frames.push_back(r.frame);
+    }
+  }
+  const bool logger = !frames.empty() && std::all_of(frames.begin(), frames.end(), [](const auto& f) { return f.loggerTime_s.has_value(); });
+  QFile out(cl.required("out"));
+  if (!out.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text))
+    throw CliError(out.fileName().toStdString() + ": cannot write (" + out.errorString().toStdString() + ")");
+  QTextStream text(&out);
+  text << "time_s,heel_deg,roll_period_s,roll_amp_port_deg,roll_amp_stbd_deg,status\n";
+  auto value = [](double v) { return std::isnan(v) ? QString() : QString::number(v, 'g', 10); };
+  std::vector<double> t;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const auto& f = frames[i];
+    t.push_back(logger ? *f.loggerTime_s - *frames[0].loggerTime_s : static_cast<double>(i) / rate);
+    text << QString::number(t.back(), 'f', 6) << ',' << value(f.heel_deg) << ',' << value(f.rollPeriod_s) << ','
+         << value(f.rollAmplitudePort_deg) << ',' << value(f.rollAmplitudeStarboard_deg) << ',' << f.status << '\n';
+  }
+  text.flush();
+  if (out.error() != QFileDevice::NoError) throw CliError(out.fileName().toStdString() + ": write failed");
+  const double duration = t.empty() ? 0.0 : t.back() - t.front();
+  if (bad) std::fprintf(stderr, "decode: %llu bad sentences, the first at %s\n", static_cast<unsigned long long>(bad), qPrintable(firstBad));
+  if (cl.isSet("json"))
+    printJson({{"frames", static_cast<qint64>(frames.size())}, {"bad_frames", static_cast<qint64>(bad)},
+               {"invalid_frames", static_cast<qint64>(invalid)}, {"duration_s", duration},
+               {"ignored_lines", static_cast<qint64>(ignored)}, {"format", "hrm"},
+               {"time_source", logger ? "logger" : "frame order"}});
+  else
+    std::printf("%zu HRM sentences (%llu with status V), %llu bad, %llu other lines, %.3f s -> %s\n", frames.size(),
+                static_cast<unsigned long long>(invalid), static_cast<unsigned long long>(bad),
+                static_cast<unsigned long long>(ignored), duration, qPrintable(out.fileName()));
+  return frames.empty() ? kFailed : kOk;
+}
+
 }  // namespace
 
 int runDecode(const QStringList& args) {
@@ -92,9 +144,10 @@ int runDecode(const QStringList& args) {
   cl.addValue("xdr-roll", "NAMES", "xdr: roll transducer names (default ROLL|HEEL)");
   cl.addValue("xdr-pitch", "NAMES", "xdr: pitch transducer names (default PITCH|TRIM)");
   if (!cl.parse(args)) return kOk;
-  const auto options = parserOptions(cl);
   const double rate = cl.number("rate").value_or(1.0);
   if (!(rate > 0)) throw CliError("--rate must be positive");
+  if (cl.required("format") == "hrm") return decodeHrm(cl, rate);
+  const auto options = parserOptions(cl);
   QFile input(cl.required("input"));
   if (!input.open(QIODevice::ReadOnly)) throw CliError(input.fileName().toStdString() + ": cannot open (" + input.errorString().toStdString() + ")");
   const QByteArray bytes = input.readAll();

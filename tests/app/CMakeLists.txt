@@ -15,3 +15,7 @@ rollbench_add_test(cli_session SOURCES tst_cli_session.cpp LIBS Qt6::Core TIMEOU
 target_compile_definitions(tst_cli_session PRIVATE ROLLBENCH_CLI="$<TARGET_FILE:rollbench-cli>"
   SESSION_WRITER="$<TARGET_FILE:session_crash_child>")
 add_dependencies(tst_cli_session rollbench-cli session_crash_child)
+
+rollbench_add_test(cli_decode_hrm SOURCES tst_cli_decode_hrm.cpp LIBS Qt6::Core)
+target_compile_definitions(tst_cli_decode_hrm PRIVATE ROLLBENCH_CLI="$<TARGET_FILE:rollbench-cli>")
+add_dependencies(tst_cli_decode_hrm rollbench-cli)
