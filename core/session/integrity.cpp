@@ -1,5 +1,6 @@
 #include "session/integrity.h"
 
+#include <QCoreApplication>
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <QSqlError>
@@ -9,6 +10,7 @@
 #include "session/chunk_scan.h"
 #include "session/content_digest.h"
 #include "session/file_seal.h"
+#include "session/live_lock.h"
 
 namespace rb::session {
 namespace {
@@ -67,8 +69,16 @@ void checkCloseDigest(sql::Connection& c, const std::vector<AuditEntry>& audit, 
     const auto recorded = QJsonDocument::fromJson(it->detail.toUtf8()).object();
     const bool legacy = !recorded.contains("content_sha256");
     const ContentDigest then = ContentDigest::fromJson(recorded);
-    const ContentDigest now = computeContentDigest(c, legacy ? std::nullopt : std::optional(then.analysesThrough));
-    if (legacy ? recorded.value("sha256").toString() != legacyCloseDigest(c) : then.sha256 != now.sha256)
+    ContentDigest now;
+    bool differs = false;
+    try {
+      now = computeContentDigest(c, legacy ? std::nullopt : std::optional(then.analysesThrough));
+      differs = legacy ? recorded.value("sha256").toString() != legacyCloseDigest(c) : then.sha256 != now.sha256;
+    } catch (const SessionError& e) {  // chunks unreadable (truncated, damaged pages)
+      report.add(Severity::Error, "chunks", QString::fromUtf8(e.what()));
+      return;
+    }
+    if (differs)
       report.add(Severity::Error, QStringLiteral("audit entry %1").arg(it->id),
                  QStringLiteral("the samples, runs, analyses or metadata differ from those recorded when"
                                 " the session was closed (%1 chunks then, %2 now)")
@@ -83,14 +93,20 @@ void checkCloseDigest(sql::Connection& c, const std::vector<AuditEntry>& audit, 
 void checkFileLevel(const QString& path, IntegrityReport& report) {
   report.path = path;
   if (!QFileInfo(path).isFile()) throw SessionError(path.toStdString() + ": no such session file");
+  report.live = LiveLock::isHeld(path);
   QString error;
   const auto header = readFileHeader(path, &error);
+  if (!header && report.live)
+    throw SessionError(QCoreApplication::translate("rb::session::Integrity",
+                                                   "%1: recording in progress: nothing committed yet")
+                           .arg(path).toStdString());
   if (!header) throw SessionError(path.toStdString() + ": " + error.toStdString());
   // With a write-ahead log, the newest pages (the header's page 1 too) may live in the log.
   if (QFileInfo(path + "-wal").size() > 0) {
-    report.add(Severity::Warning, "file",
-               QStringLiteral("has a write-ahead log: the file was not closed; its last commits are"
-                              " read from the log"));
+    if (!report.live)
+      report.add(Severity::Warning, "file",
+                 QStringLiteral("has a write-ahead log: the file was not closed; its last commits are"
+                                " read from the log"));
     return;
   }
   if (header->applicationId != kApplicationId)
@@ -136,7 +152,16 @@ void checkSqlite(sql::Connection& c, bool full, IntegrityReport& report) {
 }
 
 void checkSealState(const QString& state, IntegrityReport& report) {
-  if (state == QLatin1String("recording"))
+  if (report.live && state == QLatin1String("recording"))
+    report.add(Severity::Warning, "session",
+               QCoreApplication::translate("rb::session::Integrity",
+                                           "recording in progress: this is a snapshot of what the"
+                                           " writer has committed so far"));
+  else if (report.live)
+    report.add(Severity::Warning, "session",
+               QCoreApplication::translate("rb::session::Integrity",
+                                           "a review is in progress: the session is open for append"));
+  else if (state == QLatin1String("recording"))
     report.add(Severity::Warning, "session",
                QStringLiteral("recording was interrupted (kill, crash or power loss): runs left"
                               " running read as interrupted"));
