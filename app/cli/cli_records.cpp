@@ -1,6 +1,6 @@
 #include "cli_records.h"
 
-#include <QFile>
+#include <QSaveFile>
 #include <QTextStream>
 
 namespace rb::cli {
@@ -16,8 +16,8 @@ io::AngleRecord loadRecord(const CommandLine& cl, const QString& fileOption,
 
 void writeColumns(const QString& path, const QStringList& header,
                   const std::vector<std::vector<double>>& columns) {
-  QFile file(path);
-  if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text))
+  QSaveFile file(path);  // the file appears complete or not at all
+  if (!file.open(QIODevice::WriteOnly | QIODevice::Text))
     throw CliError(path.toStdString() + ": cannot write (" + file.errorString().toStdString() +
                    ")");
   QTextStream out(&file);
@@ -29,7 +29,7 @@ void writeColumns(const QString& path, const QStringList& header,
     out << '\n';
   }
   out.flush();
-  if (file.error() != QFileDevice::NoError)
+  if (file.error() != QFileDevice::NoError || !file.commit())
     throw CliError(path.toStdString() + ": write failed (" + file.errorString().toStdString() +
                    ")");
 }

@@ -1,5 +1,6 @@
 // rollbench-cli decode: a sensor log (any format of docs/sensor-formats.md) to CSV.
 #include <QFile>
+#include <QSaveFile>
 #include <QTextStream>
 #include <cmath>
 #include <cstdio>
@@ -57,8 +58,8 @@ QString assignTimes(const std::vector<hw::SensorFrame>& frames, double rate, std
 
 void writeCsv(const QString& path, hw::SensorFormat format, const std::vector<hw::SensorFrame>& frames,
               const std::vector<double>& t) {
-  QFile file(path);
-  if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text))
+  QSaveFile file(path);  // the file appears complete or not at all
+  if (!file.open(QIODevice::WriteOnly | QIODevice::Text))
     throw CliError(path.toStdString() + ": cannot write (" + file.errorString().toStdString() + ")");
   QTextStream out(&file);
   out.setRealNumberPrecision(10);
@@ -72,7 +73,7 @@ void writeCsv(const QString& path, hw::SensorFormat format, const std::vector<hw
     out << '\n';
   }
   out.flush();
-  if (file.error() != QFileDevice::NoError) throw CliError(path.toStdString() + ": write failed");
+  if (file.error() != QFileDevice::NoError || !file.commit()) throw CliError(path.toStdString() + ": write failed");
 }
 
 }  // namespace

@@ -67,12 +67,14 @@ void declareSessionOptions(CommandLine& cl) {
   cl.addValue("tolerance", "DEG", "import: specified limit of the dynamic-error RMS");
 }
 
+// Everything is read before the first file is written: a session that cannot be read whole
+// (damage) leaves no partial export; each file is replaced atomically (QSaveFile).
 int runExport(const CommandLine& cl, const QString& path) {
   const session::SessionReader reader(path);
   const QString dir = cl.required("out");
-  if (!QDir().mkpath(dir)) throw CliError(dir.toStdString() + ": cannot create");
-  save(dir + "/session.json", QJsonDocument(sessionInfoJson(reader, reader.openReport())).toJson());
-  for (const auto& s : reader.streams()) save(dir + "/" + s.spec.name + ".csv", streamCsv(reader.readStream(s.id)));
+  std::vector<std::pair<QString, QByteArray>> files;
+  files.emplace_back("session.json", QJsonDocument(sessionInfoJson(reader, reader.openReport())).toJson());
+  for (const auto& s : reader.streams()) files.emplace_back(s.spec.name + ".csv", streamCsv(reader.readStream(s.id)));
   QJsonArray analyses, audit;
   for (const auto& a : reader.analyses())
     analyses.append(QJsonObject{{"id", a.id}, {"run", a.runId}, {"kind", a.kind}, {"revision", a.revision},
@@ -80,8 +82,10 @@ int runExport(const CommandLine& cl, const QString& path) {
   for (const auto& e : reader.audit())
     audit.append(QJsonObject{{"id", e.id}, {"time_utc", e.timeUtc}, {"actor", e.actor}, {"action", e.action},
                              {"detail", e.detail}, {"hash", QString::fromLatin1(e.hash)}});
-  save(dir + "/analyses.json", QJsonDocument(analyses).toJson());
-  save(dir + "/audit.json", QJsonDocument(audit).toJson());
+  files.emplace_back("analyses.json", QJsonDocument(analyses).toJson());
+  files.emplace_back("audit.json", QJsonDocument(audit).toJson());
+  if (!QDir().mkpath(dir)) throw CliError(dir.toStdString() + ": cannot create");
+  for (const auto& [name, bytes] : files) save(dir + "/" + name, bytes);
   if (cl.isSet("json")) printJson({{"out", dir}, {"streams", static_cast<qint64>(reader.streams().size())}});
   else std::printf("exported %s to %s\n", qPrintable(path), qPrintable(dir));
   return kOk;

@@ -3,6 +3,7 @@
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
+#include <QSaveFile>
 #include <cmath>
 
 #include "dsp/error.h"
@@ -138,11 +139,11 @@ program::StandProgram programFromJson(const QJsonObject& json, const std::string
 }
 
 void saveProgramFile(const program::StandProgram& p, const QString& path) {
-  QFile file(path);
-  if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate))
+  QSaveFile file(path);  // the file appears complete or not at all
+  if (!file.open(QIODevice::WriteOnly))
     throw Error(path.toStdString() + ": cannot write (" + file.errorString().toStdString() + ")");
   const QByteArray text = QJsonDocument(programToJson(p)).toJson(QJsonDocument::Indented);
-  if (file.write(text) != text.size() || !file.flush())
+  if (file.write(text) != text.size() || !file.commit())
     throw Error(path.toStdString() + ": write failed (" + file.errorString().toStdString() + ")");
 }
 
