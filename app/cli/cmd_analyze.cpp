@@ -63,7 +63,7 @@ QJsonObject recordJson(const io::AngleRecord& r) {
   return {{"file", QString::fromStdString(r.source)},
           {"time_column", QString::fromStdString(r.timeColumn)},
           {"angle_column", QString::fromStdString(r.valueColumn)},
-          {"rows", static_cast<qint64>(r.series.size())},
+          {"rows", static_cast<qint64>(r.rows)},
           {"iso_time", r.isoTime}};
 }
 
@@ -79,8 +79,8 @@ QJsonArray gapsJson(const std::vector<dsp::Gap>& gaps) {
 void printSummary(const dsp::RecordAnalysis& a, const dsp::AnalysisOptions& o,
                   const io::AngleRecord& ref, const io::AngleRecord& dev) {
   const auto& r = a.result;
-  std::printf("Reference  %s  (column %s, %zu rows)\n", ref.source.c_str(), ref.valueColumn.c_str(), ref.series.size());
-  std::printf("Device     %s  (column %s, %zu rows)\n", dev.source.c_str(), dev.valueColumn.c_str(), dev.series.size());
+  std::printf("Reference  %s  (column %s, %zu rows)\n", ref.source.c_str(), ref.valueColumn.c_str(), ref.rows);
+  std::printf("Device     %s  (column %s, %zu rows)\n", dev.source.c_str(), dev.valueColumn.c_str(), dev.rows);
   std::printf("Grid       %zu samples at %.6g Hz over %.1f s\n", r.samples, r.sampleRate_hz, r.duration_s);
   for (const auto& g : a.aligned.gaps)
     std::printf("Gap        %s record: %.3f s before sample %zu\n", g.record.c_str(), g.length_s, g.index);
@@ -103,10 +103,11 @@ void printSummary(const dsp::RecordAnalysis& a, const dsp::AnalysisOptions& o,
   for (const auto& f : r.diagnostics.flags) std::printf("Flag       %s\n", f.c_str());
 }
 
-dsp::RecordAnalysis analyzeNamingFiles(const io::AngleRecord& ref, const io::AngleRecord& dev,
+// Takes the records' samples over: they are freed once aligned (see analyzeRecords).
+dsp::RecordAnalysis analyzeNamingFiles(io::AngleRecord& ref, io::AngleRecord& dev,
                                       const dsp::AlignOptions& align, const dsp::AnalysisOptions& o) {
   try {
-    return dsp::analyzeRecords(ref.series, dev.series, align, o);
+    return dsp::analyzeRecords(std::move(ref.series), std::move(dev.series), align, o);
   } catch (const rb::Error& e) {
     throw CliError(std::string(e.what()) + " (reference " + ref.source + ", device " + dev.source + ")");
   }
@@ -121,7 +122,7 @@ int runAnalyze(const QStringList& args) {
   cl.required("reference");
   cl.required("device");
   const dsp::AnalysisOptions options = analysisOptions(cl);
-  const auto [ref, dev] = loadRecordPair(recordRequest(cl, "reference", "reference-column"),
+  auto [ref, dev] = loadRecordPair(recordRequest(cl, "reference", "reference-column"),
                                          recordRequest(cl, "device", "device-column"));
   if (ref.isoTime != dev.isoTime)
     throw CliError("cannot align " + ref.source + " and " + dev.source +

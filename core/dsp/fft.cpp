@@ -1,8 +1,10 @@
 #include "dsp/fft.h"
 
 #include <fftw3.h>
+#include <sys/mman.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 #include <mutex>
 
@@ -14,6 +16,24 @@ namespace {
 std::mutex& plannerMutex() {
   static std::mutex m;  // FFTW's planner is process-global and not thread-safe
   return m;
+}
+
+constexpr std::size_t kHugePage = std::size_t{2} << 20;
+
+std::size_t roundUp(std::size_t n, std::size_t step) { return (n + step - 1) / step * step; }
+
+// Buffers for FFTW, SIMD-aligned, from malloc's heap (so free() releases them). Those of a few
+// MB start on a 2 MB boundary and are offered transparent huge pages: a million-point
+// transform's buffers then fault in as a few 2 MB pages instead of thousands of 4 kB ones
+// (page faults on fresh buffers were the largest single cost of a whole `analyze` run).
+template <typename T>
+T* allocateBuffer(std::size_t count) {
+  const std::size_t bytes = count * sizeof(T);
+  if (bytes < 2 * kHugePage) return static_cast<T*>(std::aligned_alloc(64, roundUp(bytes, 64)));
+  const std::size_t size = roundUp(bytes, kHugePage);
+  void* p = std::aligned_alloc(kHugePage, size);
+  if (p) ::madvise(p, size, MADV_HUGEPAGE);  // advice only: without THP, 4 kB pages as before
+  return static_cast<T*>(p);
 }
 
 bool hasOnlySmallFactors(std::size_t n) {
@@ -31,11 +51,11 @@ std::size_t fastFftLength(std::size_t n) {
   return n;
 }
 
-void SpectrumBuffer::Free::operator()(Complex* p) const { fftw_free(p); }
+void SpectrumBuffer::Free::operator()(Complex* p) const { std::free(p); }
 
 void SpectrumBuffer::resize(std::size_t bins) {
   if (bins == size_) return;
-  data_.reset(reinterpret_cast<Complex*>(fftw_alloc_complex(bins)));
+  data_.reset(allocateBuffer<Complex>(bins));
   if (!data_) throw Error("SpectrumBuffer: out of memory");
   size_ = bins;
 }
@@ -49,15 +69,15 @@ struct RealFft::Plans {
     std::lock_guard lock(plannerMutex());
     if (forward) fftw_destroy_plan(forward);
     if (inverse) fftw_destroy_plan(inverse);
-    fftw_free(real);
-    fftw_free(spectrum);
+    std::free(real);
+    std::free(spectrum);
   }
 };
 
 RealFft::RealFft(std::size_t n) : n_(n), plans_(std::make_unique<Plans>()) {
   if (n < 2) throw Error("RealFft(): transform length must be at least 2");
-  plans_->real = fftw_alloc_real(n);
-  plans_->spectrum = fftw_alloc_complex(n / 2 + 1);
+  plans_->real = allocateBuffer<double>(n);
+  plans_->spectrum = allocateBuffer<fftw_complex>(n / 2 + 1);
   if (!plans_->real || !plans_->spectrum) throw Error("RealFft(): out of memory");
   const int len = static_cast<int>(n);
   std::lock_guard lock(plannerMutex());
@@ -85,7 +105,7 @@ void RealFft::forward(std::span<const double> in, SpectrumBuffer& out, double of
   for (std::size_t i = 0; i < in.size(); ++i) real[i] = in[i] - offset;
   std::fill(real + in.size(), real + n_, 0.0);
   out.resize(spectrumSize());
-  // FFTW's new-array execute: `out` comes from fftw_alloc_complex, aligned as the plan's own.
+  // FFTW's new-array execute: `out` comes from allocateBuffer, aligned as the plan's own.
   fftw_execute_dft_r2c(plans_->forward, real, reinterpret_cast<fftw_complex*>(out.span().data()));
 }
 
@@ -111,16 +131,16 @@ struct CosineTransform::Plan {
   ~Plan() {
     std::lock_guard lock(plannerMutex());
     if (plan) fftw_destroy_plan(plan);
-    fftw_free(in);
-    fftw_free(out);
+    std::free(in);
+    std::free(out);
   }
 };
 
 CosineTransform::CosineTransform(std::size_t pointCount)
     : points_(pointCount), plan_(std::make_unique<Plan>()) {
   if (pointCount < 2) throw Error("CosineTransform(): needs at least 2 points");
-  plan_->in = fftw_alloc_real(pointCount);
-  plan_->out = fftw_alloc_real(pointCount);
+  plan_->in = allocateBuffer<double>(pointCount);
+  plan_->out = allocateBuffer<double>(pointCount);
   if (!plan_->in || !plan_->out) throw Error("CosineTransform(): out of memory");
   std::lock_guard lock(plannerMutex());
   plan_->plan = fftw_plan_r2r_1d(static_cast<int>(pointCount), plan_->in, plan_->out,

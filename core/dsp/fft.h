@@ -15,7 +15,7 @@ using Complex = std::complex<double>;
 // Smallest n' >= n whose prime factors are 2, 3, 5 and 7 (fast for FFTW).
 std::size_t fastFftLength(std::size_t n);
 
-// n/2+1 bins from FFTW's allocator: aligned as the plans need, and never zero-filled (a
+// n/2+1 bins, aligned as the plans need (as their own buffers are), and never zero-filled (a
 // spectrum of a million points is written once, by the transform, instead of three times).
 class SpectrumBuffer {
  public:

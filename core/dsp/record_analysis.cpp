@@ -2,13 +2,31 @@
 
 namespace rb::dsp {
 
+namespace {
+
+void analyzeAligned(RecordAnalysis& out, const AnalysisOptions& analysis) {
+  out.result = analyzeDynamicError(out.aligned.reference.value, out.aligned.device.value,
+                                   out.aligned.reference.rate_hz, analysis,
+                                   out.aligned.valid);
+}
+
+}  // namespace
+
 RecordAnalysis analyzeRecords(const TimedSeries& reference, const TimedSeries& device,
                               const AlignOptions& align, const AnalysisOptions& analysis) {
   RecordAnalysis out;
   out.aligned = alignRecords(reference, device, align);
-  out.result = analyzeDynamicError(out.aligned.reference.value, out.aligned.device.value,
-                                   out.aligned.reference.rate_hz, analysis,
-                                   out.aligned.valid);
+  analyzeAligned(out, analysis);
+  return out;
+}
+
+RecordAnalysis analyzeRecords(TimedSeries&& reference, TimedSeries&& device,
+                              const AlignOptions& align, const AnalysisOptions& analysis) {
+  RecordAnalysis out;
+  out.aligned = alignRecords(reference, device, align);
+  reference = {};
+  device = {};
+  analyzeAligned(out, analysis);
   return out;
 }
 

@@ -14,5 +14,9 @@ struct RecordAnalysis {
 
 RecordAnalysis analyzeRecords(const TimedSeries& reference, const TimedSeries& device,
                               const AlignOptions& align = {}, const AnalysisOptions& analysis = {});
+// The same, taking the records over: they are freed once aligned, before the analysis allocates
+// its buffers (a 15-min pair at 1 kHz: 29 MB less at the peak, and that memory reused).
+RecordAnalysis analyzeRecords(TimedSeries&& reference, TimedSeries&& device,
+                              const AlignOptions& align = {}, const AnalysisOptions& analysis = {});
 
 }  // namespace rb::dsp

@@ -92,6 +92,7 @@ class Parser {
       parseRow();
       if (consumed_ && pos_ - reported_ >= kReportEvery) consumed_(reported_ = lineStart_);
     } while (nextDataLine());
+    record_.rows = record_.series.size();
     return std::move(record_);
   }
 

@@ -30,6 +30,7 @@ struct CsvOptions {
 
 struct AngleRecord {
   dsp::TimedSeries series;   // time in seconds (since 1970 for ISO-8601 time)
+  std::size_t rows = 0;      // data rows read: series.size(), also once the samples moved on
   std::string source;        // the file
   std::string timeColumn, valueColumn;
   bool isoTime = false;

@@ -38,6 +38,18 @@ class TestRealData : public QObject {
     QVERIFY2(r.latency_s > -0.2 && r.latency_s < 0.0, qPrintable(QString::number(r.latency_s)));
   }
 
+  // Taking the records over (the CLI's way, to free them once aligned) changes no number.
+  void takingTheRecordsOverGivesTheSameResult() {
+    auto ref = load("seapath330"), dev = load("seapath200");
+    const auto kept = dsp::analyzeRecords(ref, dev).result;
+    const auto taken = dsp::analyzeRecords(std::move(ref), std::move(dev)).result;
+    QVERIFY(ref.value.empty() && dev.value.empty() && ref.time_s.empty());
+    QCOMPARE(taken.samples, kept.samples);
+    QCOMPARE(taken.errorRms_deg, kept.errorRms_deg);
+    QCOMPARE(taken.bias_deg, kept.bias_deg);
+    QCOMPARE(taken.psd.density, kept.psd.density);
+  }
+
   void resultsAreStableAcrossSettings_data() {
     QTest::addColumn<int>("window");
     QTest::addColumn<double>("maxLag");
