@@ -16,7 +16,8 @@ namespace {
 const char* kSynopsis =
     "rollbench-cli analyze --reference REF.csv --device DEV.csv [--column NAME] "
     "[--reference-column NAME] [--device-column NAME] [--time-column NAME] [--band LO:HI] "
-    "[--max-lag SECONDS] [--window tukey|parzen|bartlett|none] [--json] [--psd-out FILE.csv]";
+    "[--max-lag SECONDS] [--window tukey|parzen|bartlett|none] [--json [--detail] [--no-psd]] "
+    "[--psd-out FILE.csv]";
 
 void declareOptions(CommandLine& cl) {
   cl.addValue("reference", "REF.csv", "reference record: the stand's angle (CSV with time)");
@@ -34,6 +35,7 @@ void declareOptions(CommandLine& cl) {
   cl.addValue("cal-scale", "K", "static calibration: scale removed from the device");
   cl.addFlag("json", "print one JSON object");
   cl.addFlag("detail", "with --json: also the Welch PSD, transfer function and R_e");
+  cl.addFlag("no-psd", "with --json: leave the error PSD out (--psd-out writes it)");
   cl.addValue("psd-out", "FILE.csv", "write the error PSD as CSV");
 }
 
@@ -61,7 +63,7 @@ QJsonObject recordJson(const io::AngleRecord& r) {
   return {{"file", QString::fromStdString(r.source)},
           {"time_column", QString::fromStdString(r.timeColumn)},
           {"angle_column", QString::fromStdString(r.valueColumn)},
-          {"rows", static_cast<qint64>(r.series.size())},
+          {"rows", static_cast<qint64>(r.rows)},
           {"iso_time", r.isoTime}};
 }
 
@@ -77,8 +79,8 @@ QJsonArray gapsJson(const std::vector<dsp::Gap>& gaps) {
 void printSummary(const dsp::RecordAnalysis& a, const dsp::AnalysisOptions& o,
                   const io::AngleRecord& ref, const io::AngleRecord& dev) {
   const auto& r = a.result;
-  std::printf("Reference  %s  (column %s, %zu rows)\n", ref.source.c_str(), ref.valueColumn.c_str(), ref.series.size());
-  std::printf("Device     %s  (column %s, %zu rows)\n", dev.source.c_str(), dev.valueColumn.c_str(), dev.series.size());
+  std::printf("Reference  %s  (column %s, %zu rows)\n", ref.source.c_str(), ref.valueColumn.c_str(), ref.rows);
+  std::printf("Device     %s  (column %s, %zu rows)\n", dev.source.c_str(), dev.valueColumn.c_str(), dev.rows);
   std::printf("Grid       %zu samples at %.6g Hz over %.1f s\n", r.samples, r.sampleRate_hz, r.duration_s);
   for (const auto& g : a.aligned.gaps)
     std::printf("Gap        %s record: %.3f s before sample %zu\n", g.record.c_str(), g.length_s, g.index);
@@ -101,10 +103,11 @@ void printSummary(const dsp::RecordAnalysis& a, const dsp::AnalysisOptions& o,
   for (const auto& f : r.diagnostics.flags) std::printf("Flag       %s\n", f.c_str());
 }
 
-dsp::RecordAnalysis analyzeNamingFiles(const io::AngleRecord& ref, const io::AngleRecord& dev,
+// Takes the records' samples over: they are freed once aligned (see analyzeRecords).
+dsp::RecordAnalysis analyzeNamingFiles(io::AngleRecord& ref, io::AngleRecord& dev,
                                       const dsp::AlignOptions& align, const dsp::AnalysisOptions& o) {
   try {
-    return dsp::analyzeRecords(ref.series, dev.series, align, o);
+    return dsp::analyzeRecords(std::move(ref.series), std::move(dev.series), align, o);
   } catch (const rb::Error& e) {
     throw CliError(std::string(e.what()) + " (reference " + ref.source + ", device " + dev.source + ")");
   }
@@ -119,8 +122,8 @@ int runAnalyze(const QStringList& args) {
   cl.required("reference");
   cl.required("device");
   const dsp::AnalysisOptions options = analysisOptions(cl);
-  const auto ref = loadRecord(cl, "reference", "reference-column");
-  const auto dev = loadRecord(cl, "device", "device-column");
+  auto [ref, dev] = loadRecordPair(recordRequest(cl, "reference", "reference-column"),
+                                         recordRequest(cl, "device", "device-column"));
   if (ref.isoTime != dev.isoTime)
     throw CliError("cannot align " + ref.source + " and " + dev.source +
                    ": one has ISO-8601 timestamps, the other seconds; name a common --time-column");
@@ -131,11 +134,13 @@ int runAnalyze(const QStringList& args) {
     writeColumns(cl.value("psd-out"), {"frequency_hz", "density_deg2_per_hz"},
                  {analysis.result.psd.frequency_hz, analysis.result.psd.density});
   if (cl.isSet("json")) {
-    QJsonObject o = json::analysisToJson(analysis.result, cl.isSet("detail"));
+    // The arrays are written as text directly: through QJsonArray they cost more than the analysis.
+    QJsonObject o = json::analysisScalarsToJson(analysis.result);
     o["reference"] = recordJson(ref);
     o["device"] = recordJson(dev);
     o["gaps"] = gapsJson(analysis.aligned.gaps);
-    printJson(o);
+    printJsonText(json::compactTextWith(
+        o, json::analysisArraysText(analysis.result, !cl.isSet("no-psd"), cl.isSet("detail"))));
   } else {
     printSummary(analysis, options, ref, dev);
   }
