@@ -6,7 +6,9 @@
 #include "cli_records.h"
 #include "command_line.h"
 #include "commands.h"
+#include "dsp/clock_skew.h"
 #include "dsp/record_analysis.h"
+#include "dsp/uncertainty.h"
 #include "io/csv_reader.h"
 #include "json/analysis_json.h"
 
@@ -16,7 +18,9 @@ namespace {
 const char* kSynopsis =
     "rollbench-cli analyze --reference REF.csv --device DEV.csv [--column NAME] "
     "[--reference-column NAME] [--device-column NAME] [--time-column NAME] [--band LO:HI] "
-    "[--max-lag SECONDS] [--window tukey|parzen|bartlett|none] [--json] [--psd-out FILE.csv]";
+    "[--max-lag SECONDS] [--window tukey|parzen|bartlett|none] [--json] [--psd-out FILE.csv] "
+    "[--reference-uncertainty DEG] [--time-uncertainty S] [--skew] [--tolerance DEG] "
+    "[--decision-rule guarded|simple]";
 
 void declareOptions(CommandLine& cl) {
   cl.addValue("reference", "REF.csv", "reference record: the stand's angle (CSV with time)");
@@ -35,6 +39,20 @@ void declareOptions(CommandLine& cl) {
   cl.addFlag("json", "print one JSON object");
   cl.addFlag("detail", "with --json: also the Welch PSD, transfer function and R_e");
   cl.addValue("psd-out", "FILE.csv", "write the error PSD as CSV");
+  cl.addValue("reference-uncertainty", "DEG",
+              "standard uncertainty of the reference angle (Type B, default 0)");
+  cl.addValue("time-uncertainty", "S",
+              "standard uncertainty of the timing between the records (Type B, default 0)");
+  cl.addFlag("skew", "correct the estimated linear clock skew of the device record");
+  cl.addValue("tolerance", "DEG", "limit on sigma: state pass / fail / no statement (exit 1 on fail)");
+  cl.addValue("decision-rule", "NAME", "guarded (default, guard band w = U) or simple (w = 0)");
+}
+
+double nonNegative(const CommandLine& cl, const QString& name) {
+  const double v = cl.number(name).value_or(0.0);
+  if (!(v >= 0.0) || !std::isfinite(v))
+    throw CliError("--" + name.toStdString() + " must be a non-negative number");
+  return v;
 }
 
 dsp::AnalysisOptions analysisOptions(const CommandLine& cl) {
@@ -54,7 +72,37 @@ dsp::AnalysisOptions analysisOptions(const CommandLine& cl) {
   if (cl.isSet("cal-offset") || cl.isSet("cal-scale"))
     o.calibration = dsp::StaticCalibration{cl.number("cal-offset").value_or(0.0),
                                            cl.number("cal-scale").value_or(1.0)};
+  o.referenceUncertainty_deg = nonNegative(cl, "reference-uncertainty");
+  o.timeUncertainty_s = nonNegative(cl, "time-uncertainty");
   return o;
+}
+
+// The decision on sigma when a tolerance is given (ILAC-G8:09/2019).
+struct Verdict {
+  double tolerance_deg = 0.0;
+  dsp::DecisionRule rule = dsp::DecisionRule::Guarded;
+  dsp::Decision decision = dsp::Decision::NoStatement;
+};
+
+std::optional<Verdict> verdictOf(const CommandLine& cl, const dsp::AnalysisResult& r) {
+  if (!cl.isSet("tolerance")) return std::nullopt;
+  Verdict v;
+  v.tolerance_deg = *cl.number("tolerance");
+  if (!(v.tolerance_deg > 0.0)) throw CliError("--tolerance must be positive");
+  if (cl.isSet("decision-rule")) {
+    const auto rule = dsp::parseDecisionRule(cl.value("decision-rule").toStdString());
+    if (!rule) throw CliError("--decision-rule '" + cl.value("decision-rule").toStdString() +
+                              "': expected guarded or simple");
+    v.rule = *rule;
+  }
+  v.decision = dsp::decide(r.errorRms_deg, r.uncertainty.expanded_deg, v.tolerance_deg, v.rule);
+  return v;
+}
+
+QJsonObject skewJson(const std::optional<dsp::ClockSkew>& s, bool corrected) {
+  if (!s) return {{"estimated", false}};
+  return {{"estimated", true}, {"skew_ppm", 1e6 * s->skew},
+          {"standard_error_ppm", 1e6 * s->standardError}, {"corrected", corrected}};
 }
 
 QJsonObject recordJson(const io::AngleRecord& r) {
@@ -85,6 +133,11 @@ void printSummary(const dsp::RecordAnalysis& a, const dsp::AnalysisOptions& o,
   std::printf("Bias       %+.4f deg (removed)\n", r.bias_deg);
   std::printf("Error RMS  %.4f deg   95%% CI [%.4f, %.4f] deg   (nu = %.0f)\n", r.errorRms_deg,
               r.ciLow_deg, r.ciHigh_deg, r.degreesOfFreedom);
+  const auto& u = r.uncertainty;
+  std::printf("Uncertainty u_c %.5f deg, nu_eff %.0f, k %.3f, U(95 %%) %.5f deg\n", u.combined_deg,
+              u.effectiveDof, u.coverageFactor, u.expanded_deg);
+  for (const auto& c : u.budget)
+    std::printf("  %-26s %c  u %.5f deg  (nu %.0f)\n", c.source.c_str(), c.type, c.u_deg, c.dof);
   std::printf("Checks     sample RMS %.4f deg, Welch RMS %.4f deg\n", r.sampleRms_deg, r.welchRms_deg);
   if (r.band)
     std::printf("Band       %.4g-%.4g Hz: RMS %.4f deg; below %.1f %%, above %.1f %%\n", r.band->low_hz,
@@ -126,7 +179,18 @@ int runAnalyze(const QStringList& args) {
                    ": one has ISO-8601 timestamps, the other seconds; name a common --time-column");
   dsp::AlignOptions align;
   align.rateHz = cl.number("rate");
-  const auto analysis = analyzeNamingFiles(ref, dev, align, options);
+  auto analysis = analyzeNamingFiles(ref, dev, align, options);
+  // Two loggers' clocks: the skew is estimated always, corrected on request.
+  std::optional<dsp::ClockSkew> skew;
+  try {
+    skew = dsp::estimateClockSkew(analysis.aligned);
+  } catch (const rb::Error&) {  // too little motion to tell: nothing to report
+  }
+  if (cl.isSet("skew") && skew) {
+    align.deviceClockSkew = skew->skew;
+    analysis = analyzeNamingFiles(ref, dev, align, options);
+  }
+  const auto verdict = verdictOf(cl, analysis.result);
   if (cl.isSet("psd-out"))
     writeColumns(cl.value("psd-out"), {"frequency_hz", "density_deg2_per_hz"},
                  {analysis.result.psd.frequency_hz, analysis.result.psd.density});
@@ -135,11 +199,28 @@ int runAnalyze(const QStringList& args) {
     o["reference"] = recordJson(ref);
     o["device"] = recordJson(dev);
     o["gaps"] = gapsJson(analysis.aligned.gaps);
+    o["clock_skew"] = skewJson(skew, cl.isSet("skew"));
+    o["alignment"] = QJsonObject{{"grid_record", QString::fromStdString(analysis.aligned.gridRecord)},
+                                 {"interpolation_passband_hz", analysis.aligned.interpolationPassbandHz}};
+    if (verdict)
+      o["decision"] = QJsonObject{{"tolerance_deg", verdict->tolerance_deg},
+                                  {"rule", QString::fromStdString(dsp::decisionRuleName(verdict->rule))},
+                                  {"guard_band_deg", verdict->rule == dsp::DecisionRule::Guarded
+                                                         ? analysis.result.uncertainty.expanded_deg : 0.0},
+                                  {"verdict", QString::fromStdString(dsp::decisionName(verdict->decision))}};
     printJson(o);
   } else {
     printSummary(analysis, options, ref, dev);
+    if (skew)
+      std::printf("Clock skew %+.1f ppm +- %.1f ppm of the device against the reference%s\n",
+                  1e6 * skew->skew, 1e6 * skew->standardError, cl.isSet("skew") ? " (corrected)" : "");
+    if (verdict)
+      std::printf("Verdict    %s (sigma %.4f deg, U %.4f deg, k %.2f, tolerance %.4g deg, %s acceptance)\n",
+                  dsp::decisionName(verdict->decision).c_str(), analysis.result.errorRms_deg,
+                  analysis.result.uncertainty.expanded_deg, analysis.result.uncertainty.coverageFactor,
+                  verdict->tolerance_deg, dsp::decisionRuleName(verdict->rule).c_str());
   }
-  return kOk;
+  return verdict && verdict->decision == dsp::Decision::Fail ? kFailed : kOk;
 }
 
 }  // namespace rb::cli

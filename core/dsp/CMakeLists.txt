@@ -1,8 +1,10 @@
 # rollbench_dsp: the numerical engine. Plain C++20 + FFTW + Eigen; no Qt.
 add_library(rollbench_dsp STATIC
+  clock_skew.cpp
   correlation.cpp
   diagnostics.cpp
   dynamic_error.cpp
+  error_split.cpp
   fft.cpp
   lag_window.cpp
   record_analysis.cpp
@@ -11,6 +13,7 @@ add_library(rollbench_dsp STATIC
   spectrum.cpp
   statistics.cpp
   transfer.cpp
+  uncertainty.cpp
   welch.cpp
 )
 target_include_directories(rollbench_dsp PUBLIC ${PROJECT_SOURCE_DIR}/core)

@@ -8,8 +8,10 @@
 #include "dsp/correlation.h"
 #include "dsp/diagnostics.h"
 #include "dsp/error.h"
+#include "dsp/error_split.h"
 #include "dsp/statistics.h"
 #include "dsp/transfer.h"
+#include "dsp/uncertainty.h"
 #include "dsp/welch.h"
 
 namespace rb::dsp {
@@ -87,15 +89,6 @@ std::size_t resolveMaxLag(std::size_t n, double fs, const AnalysisOptions& o) {
   return static_cast<std::size_t>(m);
 }
 
-// nu = N R(0)^2 / sum_{|k|<=M} R(k)^2: Bartlett's variance of the sample variance of a
-// Gaussian process, var(D) = (2/N) sum_k R(k)^2, matched to a scaled chi-square.
-double equivalentDegreesOfFreedom(const std::vector<double>& re, std::size_t n) {
-  double sum = re[0] * re[0];
-  for (std::size_t k = 1; k < re.size(); ++k) sum += 2.0 * re[k] * re[k];
-  if (!(sum > 0)) return static_cast<double>(n);
-  return std::clamp(static_cast<double>(n) * re[0] * re[0] / sum, 1.0, static_cast<double>(n));
-}
-
 // Eq. (2) cancels correlations of size R_x(0) + R_y(0), and centring leaves rounding of the
 // means' size: a remainder below a few hundred ulps of these is rounding, not error (a pure-bias
 // device), and taken as zero so that it gives no NaN interval and no spurious shares or flags.
@@ -107,10 +100,18 @@ double roundingLevel(const CorrelationSet& c, double meanX, double meanY) {
 
 double shareOf(double area, double total) { return std::clamp(area / total, 0.0, 1.0); }
 
-void setConfidenceInterval(AnalysisResult& r, double confidence) {
+void setConfidenceInterval(AnalysisResult& r, const ErrorSplit& split, double confidence) {
+  r.coherentVariance_deg2 = split.coherentVariance_deg2;
+  r.residualVariance_deg2 = split.residualVariance_deg2;
+  r.residualDof = split.residualDof;
+  r.varianceOfVariance_deg4 = split.residualVarianceOfD + split.crossVarianceOfD;
+  r.biasUncertainty_deg = std::sqrt(split.residualDensityAtZero / (2.0 * r.duration_s));
+  const double d = r.errorVariance_deg2;
+  const double n = static_cast<double>(r.samples);
+  r.degreesOfFreedom =
+      r.varianceOfVariance_deg4 > 0 ? std::clamp(2.0 * d * d / r.varianceOfVariance_deg4, 1.0, 1e12) : n;
   const double alpha = 1.0 - confidence;
   const double nu = r.degreesOfFreedom;
-  const double d = r.errorVariance_deg2;
   r.ciLow_deg = std::sqrt(nu * d / chiSquareQuantile(nu, 1.0 - alpha / 2.0));
   r.ciHigh_deg = std::sqrt(nu * d / chiSquareQuantile(nu, alpha / 2.0));
 }
@@ -172,11 +173,14 @@ CrossSpectra gapFreeSpectra(std::span<const double> x0, std::span<const double> 
   }
 }
 
-void setSpectralCrossChecks(AnalysisResult& r, std::span<const double> x0, std::span<const double> y0,
-                            const CorrelationSet& c, std::span<const std::uint8_t> valid) {
+CrossSpectra setSpectralCrossChecks(AnalysisResult& r, std::span<const double> x0,
+                                    std::span<const double> y0, const CorrelationSet& c,
+                                    std::span<const std::uint8_t> valid) {
   const std::size_t n = r.samples;
   const std::size_t segment = welchSegmentFor(n, r.maxLag);
-  const CrossSpectra spectra = gapFreeSpectra(x0, y0, r.sampleRate_hz, segment, valid);
+  CrossSpectra spectra = gapFreeSpectra(x0, y0, r.sampleRate_hz, segment, valid);
+  r.referencePsd.frequency_hz = spectra.frequency_hz;
+  r.referencePsd.density = spectra.gxx;
   r.welchPsd = errorWelchPsd(spectra);
   r.welchRms_deg = std::sqrt(summedArea(r.welchPsd));
   r.transfer = transferFromSpectra(spectra);
@@ -185,6 +189,7 @@ void setSpectralCrossChecks(AnalysisResult& r, std::span<const double> x0, std::
   r.noiseVariance_deg2 = r.errorVariance_deg2 - r.motionVariance_deg2;
   r.motionShare = r.errorVariance_deg2 > 0 ? r.motionVariance_deg2 / r.errorVariance_deg2 : 0.0;
   r.latency_s = apparentLatency(c.rxy, c.ryx, spectra, r.sampleRate_hz);
+  return spectra;
 }
 
 }  // namespace
@@ -251,11 +256,15 @@ AnalysisResult analyzeDynamicError(std::span<const double> x, std::span<const do
   double sumSquares = 0.0;
   for (double v : e) sumSquares += v * v;  // e is centred and 0 in the gaps
   r.sampleRms_deg = std::sqrt(sumSquares / static_cast<double>(nValid));
-  r.degreesOfFreedom = equivalentDegreesOfFreedom(r.errorCorrelation, nValid);
-  setConfidenceInterval(r, o.confidence);
   setBand(r, o);
-  setSpectralCrossChecks(r, x0, y0, c, valid);
+  const CrossSpectra spectra = setSpectralCrossChecks(r, x0, y0, c, valid);
+  setConfidenceInterval(r, splitError(x0, e, valid, fs), o.confidence);
   r.diagnostics = diagnose(r.psd, r.errorVariance_deg2, o);
+  UncertaintyInputs inputs{o.referenceUncertainty_deg, o.timeUncertainty_s, 0.0,
+                           quantisationStep(std::vector<double>(x.begin(), x.end())),
+                           quantisationStep(std::vector<double>(yRaw.begin(), yRaw.end())),
+                           o.targetReproduction};
+  r.uncertainty = makeBudget(r, inputs, o.confidence);
   return r;
 }
 

@@ -13,6 +13,7 @@
 #include "dsp/lag_window.h"
 #include "dsp/series.h"
 #include "dsp/spectrum.h"
+#include "dsp/uncertainty_budget.h"
 
 namespace rb::dsp {
 
@@ -32,6 +33,10 @@ struct AnalysisOptions {
   double flagShare = 0.2;                  // a share above this raises a flag
   std::optional<StaticCalibration> calibration;
   double confidence = 0.95;
+  // Type B inputs of the uncertainty budget (uncertainty.h).
+  double referenceUncertainty_deg = 0.0;  // standard uncertainty of the reference angle
+  double timeUncertainty_s = 0.0;         // standard uncertainty of the timing between streams
+  std::optional<double> targetReproduction;  // relative RMS error of the reproduced spectrum
 };
 
 struct ErrorPeak {
@@ -64,8 +69,15 @@ struct AnalysisResult {
 
   double errorVariance_deg2 = 0.0;  // area under G(f), equals R_e(0)
   double errorRms_deg = 0.0;
+  // The interval of sigma from the sampling variability of D (error_split.h): nu = 2 D^2 / var D.
   double ciLow_deg = 0.0, ciHigh_deg = 0.0;
   double degreesOfFreedom = 0.0;
+  double varianceOfVariance_deg4 = 0.0;  // var D^ = residual + cross terms
+  double coherentVariance_deg2 = 0.0;    // D_c: the part of e coherent with the motion
+  double residualVariance_deg2 = 0.0;    // D_r: the rest
+  double residualDof = 0.0;              // nu_r = 2 T (int G_r)^2 / int G_r^2
+  double biasUncertainty_deg = 0.0;      // sqrt(G_r(0) / 2T): a mean's, not a variance's
+  UncertaintyBudget uncertainty;         // GUM budget of sigma (uncertainty.h)
   double sampleRms_deg = 0.0;  // direct, from e itself
   double welchRms_deg = 0.0;   // area under the Welch PSD of e
 
@@ -81,6 +93,7 @@ struct AnalysisResult {
   Diagnostics diagnostics;
   Spectrum psd;        // G(f), deg^2/Hz
   Spectrum welchPsd;   // Welch cross-check of e
+  Spectrum referencePsd;  // Welch G_xx of the reference (the motion's and its rate's RMS)
   TransferEstimate transfer;
   std::vector<double> errorCorrelation;  // R_e(k), k = 0..M, deg^2
 };

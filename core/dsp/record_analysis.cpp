@@ -1,5 +1,7 @@
 #include "dsp/record_analysis.h"
 
+#include "dsp/uncertainty.h"
+
 namespace rb::dsp {
 
 RecordAnalysis analyzeRecords(const TimedSeries& reference, const TimedSeries& device,
@@ -9,6 +11,13 @@ RecordAnalysis analyzeRecords(const TimedSeries& reference, const TimedSeries& d
   out.result = analyzeDynamicError(out.aligned.reference.value, out.aligned.device.value,
                                    out.aligned.reference.rate_hz, analysis,
                                    out.aligned.valid);
+  // The budget again with what only the records know: their own resolution and the
+  // interpolator's passband.
+  const UncertaintyInputs inputs{analysis.referenceUncertainty_deg, analysis.timeUncertainty_s,
+                                 out.aligned.interpolationPassbandHz,
+                                 quantisationStep(reference.value), quantisationStep(device.value),
+                                 analysis.targetReproduction};
+  out.result.uncertainty = makeBudget(out.result, inputs, analysis.confidence);
   return out;
 }
 

@@ -4,6 +4,7 @@ add_library(rollbench_json STATIC
   json_fields.cpp
   linearity_json.cpp
   program_json.cpp
+  uncertainty_json.cpp
 )
 target_link_libraries(rollbench_json PUBLIC rollbench_dsp Qt6::Core)
 target_link_libraries(rollbench_json PUBLIC rollbench_program)

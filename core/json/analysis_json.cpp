@@ -1,5 +1,7 @@
 #include "json/analysis_json.h"
 
+#include "json/uncertainty_json.h"
+
 namespace rb::json {
 
 QJsonArray toArray(std::span<const double> values) {
@@ -41,6 +43,13 @@ QJsonObject analysisToJson(const dsp::AnalysisResult& r, bool withDetail) {
       {"error_rms_deg", r.errorRms_deg},
       {"error_rms_ci95_deg", QJsonArray{r.ciLow_deg, r.ciHigh_deg}},
       {"degrees_of_freedom", r.degreesOfFreedom},
+      {"variance_of_variance_deg4", r.varianceOfVariance_deg4},
+      {"coherent_variance_deg2", r.coherentVariance_deg2},
+      {"residual_variance_deg2", r.residualVariance_deg2},
+      {"residual_dof", r.residualDof},
+      {"bias_uncertainty_deg", r.biasUncertainty_deg},
+      {"grid_samples", static_cast<qint64>(r.gridSamples)},
+      {"uncertainty", budgetToJson(r.uncertainty)},
       {"sample_rms_deg", r.sampleRms_deg},
       {"welch_rms_deg", r.welchRms_deg},
       {"latency_s", r.latency_s},
@@ -74,7 +83,10 @@ QJsonObject optionsToJson(const dsp::AnalysisOptions& o) {
                 {"drift_cutoff_hz", o.driftCutoff_hz},
                 {"noise_cutoff_hz", o.noiseCutoff_hz},
                 {"flag_share", o.flagShare},
-                {"confidence", o.confidence}};
+                {"confidence", o.confidence},
+                {"reference_uncertainty_deg", o.referenceUncertainty_deg},
+                {"time_uncertainty_s", o.timeUncertainty_s}};
+  if (o.targetReproduction) j["target_reproduction"] = *o.targetReproduction;
   if (o.maxLag_s) j["max_lag_s"] = *o.maxLag_s;
   if (o.workingBand) j["band_hz"] = bandToJson(*o.workingBand);
   if (o.calibration)
@@ -90,6 +102,9 @@ dsp::AnalysisOptions optionsFromJson(const QJsonObject& j) {
   o.noiseCutoff_hz = j["noise_cutoff_hz"].toDouble(o.noiseCutoff_hz);
   o.flagShare = j["flag_share"].toDouble(o.flagShare);
   o.confidence = j["confidence"].toDouble(o.confidence);
+  o.referenceUncertainty_deg = j["reference_uncertainty_deg"].toDouble(0.0);
+  o.timeUncertainty_s = j["time_uncertainty_s"].toDouble(0.0);
+  if (j.contains("target_reproduction")) o.targetReproduction = j["target_reproduction"].toDouble();
   if (j.contains("max_lag_s")) o.maxLag_s = j["max_lag_s"].toDouble();
   if (j.contains("band_hz")) {
     const auto b = j["band_hz"].toArray();

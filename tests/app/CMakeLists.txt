@@ -6,3 +6,7 @@ add_dependencies(tst_cli_analyze rollbench-cli)
 rollbench_add_test(demo SOURCES tst_demo.cpp LIBS Qt6::Core TIMEOUT 900)
 target_compile_definitions(tst_demo PRIVATE ROLLBENCH_CLI="$<TARGET_FILE:rollbench-cli>")
 add_dependencies(tst_demo rollbench-cli)
+
+rollbench_add_test(cli_uncertainty SOURCES tst_cli_uncertainty.cpp LIBS Qt6::Core)
+target_compile_definitions(tst_cli_uncertainty PRIVATE ROLLBENCH_CLI="$<TARGET_FILE:rollbench-cli>")
+add_dependencies(tst_cli_uncertainty rollbench-cli)

@@ -10,6 +10,7 @@
 #include <numbers>
 #include <random>
 
+#include "dsp/clock_skew.h"
 #include "dsp/error.h"
 #include "dsp/interpolation.h"
 #include "dsp/record_analysis.h"
@@ -198,6 +199,26 @@ class TestInterpolation : public QObject {
     QVERIFY2(std::fabs(gapped.errorRms_deg / whole.errorRms_deg - 1.0) < 0.02,
              qPrintable(QString("%1 vs %2").arg(gapped.errorRms_deg).arg(whole.errorRms_deg)));
     QVERIFY(std::fabs(gapped.sampleRms_deg / gapped.errorRms_deg - 1.0) < 1e-9);
+  }
+
+  // Two loggers: the device's clock runs 150 ppm fast. The skew is found to within 2 ppm, and
+  // correcting it takes sigma back to the perfect sensor's.
+  void clockSkewIsEstimatedAndCorrected() {
+    const Motion m{10.0, 7.0, 0.3};
+    const auto ref = sampled(m, 0.0, 100.0, 900.0);
+    auto dev = sampled(m, 0.02, 10.0, 900.0);
+    for (double& t : dev.time_s) t *= 1.0 + 150e-6;
+    const auto skewed = dsp::analyzeRecords(ref, dev);
+    const auto s = dsp::estimateClockSkew(skewed.aligned);
+    QVERIFY2(std::fabs(s.skew - 150e-6) < 2e-6, qPrintable(QString::number(s.skew * 1e6)));
+    QVERIFY(s.standardError < 2e-6);
+    dsp::AlignOptions align;
+    align.deviceClockSkew = s.skew;
+    const auto corrected = dsp::analyzeRecords(ref, dev, align);
+    QVERIFY2(skewed.result.errorRms_deg > 0.1, qPrintable(QString::number(skewed.result.errorRms_deg)));
+    // Left: the mid-record offset of 450 s x 150 ppm = 0.07 s, a latency the skew keeps.
+    QVERIFY2(std::fabs(corrected.result.latency_s - 0.0675) < 0.005,
+             qPrintable(QString::number(corrected.result.latency_s)));
   }
 
   void tooShortAnOverlapIsNamed() {

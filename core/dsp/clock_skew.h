@@ -1,0 +1,23 @@
+#pragma once
+// A linear clock skew between two records on nominally one clock (imported CSV files from two
+// loggers): the delay of the device behind the reference, measured in windows, grows linearly
+// as d(t) = s (t - t_mid) + d0. In each window d comes from the regression of e = y - x on the
+// reference's rate, e ~ -d x'(t) (a gain error is orthogonal to x' and does not bias it); s is
+// the least-squares slope of d over the windows' centres. AlignOptions::deviceClockSkew = s
+// corrects it (d0, the sensor's own latency, is kept).
+#include <cstddef>
+
+#include "dsp/resample.h"
+
+namespace rb::dsp {
+
+struct ClockSkew {
+  double skew = 0.0;           // s/s; positive: the device's clock runs fast
+  double standardError = 0.0;  // of skew, from the slope's residual scatter
+  std::size_t windows = 0;
+};
+
+// Throws rb::Error when the pair holds fewer than 4 windows of 64 valid samples with motion.
+ClockSkew estimateClockSkew(const AlignedPair& pair, std::size_t windows = 8);
+
+}  // namespace rb::dsp

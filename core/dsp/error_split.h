@@ -1,0 +1,34 @@
+#pragma once
+// The sampling variability of the error variance D = R_e(0) (docs/method.md, "The interval").
+//
+// e = e_c + e_r: e_c = (H - 1) * x is the part coherent with the motion (H from smoothed
+// periodograms at 4/T resolution, at the bins whose coherence is significant), deterministic for
+// a given program; the residual e_r (noise, drift) is random. Over the record
+//   D^ = D_c^ + D_r^ + 2 <e_c e_r>,
+//   var(D^) = (1/T) int G_r^2 df + (2/T) int G_c G_r df            (Bendat & Piersol, 4th ed.,
+// sec. 8.2), and the residual alone has nu_r = 2 T (int G_r)^2 / int G_r^2. The first term is
+// estimated in the lag domain over |k| <= N/4 (a resolution of 4/T, finer than any correlation
+// time the record can resolve), corrected for the estimate's own noise floor; the second from
+// the periodogram of e_c and a smoothed periodogram of e_r. Neither depends on M.
+#include <cstddef>
+#include <cstdint>
+#include <span>
+
+
+namespace rb::dsp {
+
+struct ErrorSplit {
+  double coherentVariance_deg2 = 0.0;  // D_c, of e_c
+  double residualVariance_deg2 = 0.0;  // D_r, of e_r
+  double residualDof = 0.0;            // nu_r
+  double residualVarianceOfD = 0.0;    // (1/T) int G_r^2, deg^4
+  double crossVarianceOfD = 0.0;       // (2/T) int G_c G_r, deg^4
+  double residualDensityAtZero = 0.0;  // G_r(0), deg^2/Hz: the bias's variance is G_r(0) / 2T
+  std::size_t lags = 0;                // L
+};
+
+// x0, e : the centred reference and error (0 in gaps), valid : empty or the gap mask.
+ErrorSplit splitError(std::span<const double> x0, std::span<const double> e,
+                      std::span<const std::uint8_t> valid, double sampleRateHz);
+
+}  // namespace rb::dsp
