@@ -66,9 +66,15 @@ std::vector<Complex> errorResponse(const std::vector<Complex>& x, const std::vec
 
 }  // namespace
 
-ErrorSplit splitError(std::span<const double> x0, std::span<const double> e,
-                      std::span<const std::uint8_t> valid, double fs) {
-  const std::size_t n = e.size();
+ErrorSplit splitError(std::span<const double> x, std::span<const double> y, double meanX,
+                      double meanY, std::span<const std::uint8_t> valid, double fs) {
+  const std::size_t n = x.size();
+  std::vector<double> x0(n), e(n);  // centred, 0 in the gaps
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!isValid(valid, i)) continue;
+    x0[i] = x[i] - meanX;
+    e[i] = (y[i] - meanY) - x0[i];
+  }
   const std::size_t nv = valid.empty()
                              ? n
                              : static_cast<std::size_t>(std::count(valid.begin(), valid.end(), 1));

@@ -27,8 +27,9 @@ struct ErrorSplit {
   std::size_t lags = 0;                // L
 };
 
-// x0, e : the centred reference and error (0 in gaps), valid : empty or the gap mask.
-ErrorSplit splitError(std::span<const double> x0, std::span<const double> e,
-                      std::span<const std::uint8_t> valid, double sampleRateHz);
+// x, y : reference and (calibrated) device, meanX, meanY their means over the valid samples,
+// valid : empty or the gap mask.
+ErrorSplit splitError(std::span<const double> x, std::span<const double> y, double meanX,
+                      double meanY, std::span<const std::uint8_t> valid, double sampleRateHz);
 
 }  // namespace rb::dsp

@@ -102,7 +102,7 @@ double studentCoverageFactor(double nu, double confidence) {
   return 0.5 * (lo + hi);
 }
 
-double quantisationStep(const std::vector<double>& values) {
+double quantisationStep(std::span<const double> values) {
   double step = 0.0;
   for (std::size_t i = 1; i < values.size(); ++i) {
     const double d = std::fabs(values[i] - values[i - 1]);

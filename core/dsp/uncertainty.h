@@ -15,6 +15,7 @@
 // Welch-Satterthwaite (GUM G.4.1); k the Student t quantile for 95 % at nu_eff; U = k u_c.
 // Type B components carry nu = 50 (GUM G.4.2: their u is reliable to about 10 %).
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -37,7 +38,7 @@ UncertaintyBudget makeBudget(const AnalysisResult& result, const UncertaintyInpu
 
 // The resolution of quantised values (the smallest step between neighbours of which nearly all
 // steps are whole multiples), 0 when the values are not visibly quantised.
-double quantisationStep(const std::vector<double>& values);
+double quantisationStep(std::span<const double> values);
 
 // Two-sided Student t quantile: P(|t| <= k) = confidence at nu degrees of freedom (nu >= 1).
 double studentCoverageFactor(double nu, double confidence = 0.95);

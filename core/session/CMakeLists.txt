@@ -6,6 +6,7 @@ add_library(rollbench_session STATIC
   content_digest.cpp
   file_seal.cpp
   integrity.cpp
+  live_lock.cpp
   metadata_store.cpp
   schema.cpp
   session_import.cpp
