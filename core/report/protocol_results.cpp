@@ -8,6 +8,7 @@
 #include "dsp/fft.h"
 #include "dsp/resample.h"
 #include "report/protocol_content.h"
+#include "session/session_verdict.h"
 
 namespace rb::report {
 namespace {
@@ -96,11 +97,20 @@ std::vector<std::pair<QString, QString>> resultFields(const QJsonObject& r, cons
   const QJsonArray ci = r["error_rms_ci95_deg"].toArray();
   const double sigma = r["error_rms_deg"].toDouble(), nu = r["degrees_of_freedom"].toDouble();
   const double u = m.stand.encoderUncertainty_deg;
-  const double biasU = 2.0 * std::sqrt(u * u + sigma * sigma / std::max(1.0, nu / 2.0));
+  // A mean's uncertainty, sqrt(G_r(0) / 2T) (older results: from the variance's dof).
+  const double uMean = r.contains("bias_uncertainty_deg") ? r["bias_uncertainty_deg"].toDouble()
+                                                          : sigma / std::sqrt(std::max(1.0, nu / 2.0));
+  const double biasU = 2.0 * std::sqrt(u * u + uMean * uMean);
+  const QJsonObject unc = r["uncertainty"].toObject();
   std::vector<std::pair<QString, QString>> f{
       {t.sigma, deg(sigma)},
       {t.ci, QStringLiteral("[%1, %2]").arg(deg(ci[0].toDouble()), deg(ci[1].toDouble()))},
       {t.dof, QString::number(nu, 'f', 0)},
+      {t.expanded, unc.isEmpty() ? t.none
+                                 : t.expandedValue.arg(deg(unc["expanded_deg"].toDouble()))
+                                       .arg(unc["coverage_factor"].toDouble(), 0, 'f', 2)
+                                       .arg(unc["effective_dof"].toDouble(), 0, 'f', 0)
+                                       .arg(deg(unc["combined_deg"].toDouble(), 5))},
       {t.bias, QStringLiteral("%1; %2 = %3").arg(deg(r["bias_deg"].toDouble()), t.biasUncertainty, deg(biasU))}};
   if (r.contains("band_rms_deg")) {
     const QJsonArray b = r["band_hz"].toArray();
@@ -129,20 +139,23 @@ Block diagnosticsFields(const QJsonObject& r, const ProtocolTexts& t) {
                  {t.peaks, peaks.isEmpty() ? t.none : peaks.join(", ")}});
 }
 
-void decide(const QJsonObject& r, const session::SessionMetadata& m, bool linearityFailed, const ProtocolTexts& t,
-            QString& conformity, QString& text) {
-  const QJsonArray ci = r["error_rms_ci95_deg"].toArray();
-  const double sigma = r["error_rms_deg"].toDouble(), lo = ci[0].toDouble(), hi = ci[1].toDouble();
-  if (linearityFailed) {
-    conformity = "does not conform", text = t.linearityFailed;
-  } else if (!m.device.tolerance_deg) {
-    conformity = "no statement", text = t.noTolerance;
+// The session's one verdict (session_verdict.h), stated with U, k and T.
+void decide(const session::SessionReader& s, const ProtocolTexts& t, QString& conformity, QString& text) {
+  const session::VerdictInputs in = session::verdictInputs(s);
+  const session::Verdict v = session::decideVerdict(in);
+  conformity = v.conformity;
+  auto fixed = [](double x) { return QString::number(x, 'f', 4); };
+  if (!in.integrityOk) {
+    text = t.integrity.arg(s.openReport().issues.empty() ? QString() : s.openReport().issues.front().what);
+  } else if (conformity == "no statement") {
+    text = !in.sigma_deg ? t.noDynamic : !in.runCompleted ? t.runIncomplete : t.noTolerance;
+  } else if (in.linearityPass && !*in.linearityPass) {
+    text = t.linearityFailed;
   } else {
-    const double tol = *m.device.tolerance_deg;
-    const QString* rule = hi <= tol ? &t.conforms : lo > tol ? &t.notConforms : &t.inconclusive;
-    conformity = hi <= tol ? "conforms" : lo > tol ? "does not conform" : "inconclusive";
-    auto fixed = [](double v) { return QString::number(v, 'f', 4); };
-    text = rule->arg(fixed(sigma), fixed(lo), fixed(hi), QString::number(tol, 'g', 6));
+    const QString* rule = conformity == "conforms" ? &t.conforms
+                          : conformity == "does not conform" ? &t.notConforms : &t.inconclusive;
+    text = rule->arg(fixed(*in.sigma_deg), fixed(v.expanded_deg), QString::number(v.coverageFactor, 'f', 2),
+                     QString::number(*in.tolerance_deg, 'g', 6));
   }
 }
 
@@ -153,11 +166,10 @@ Section buildResults(const session::SessionReader& s, const ProtocolTexts& t, QS
   Section sec{t.secResults + "  (7.8.2.1 m; 7.8.3.1 c)", {}};
   const auto m = s.metadata();
   if (!s.openReport().ok()) deviations << t.integrity.arg(s.openReport().issues.front().what);
-  bool linearityFailed = false;
   if (const auto lin = latestOfKind(s, QStringLiteral("linearity"))) {
     sec.blocks.push_back(emphasis(t.linearity));
     sec.blocks.push_back(linearityTable(lin->result, t));
-    linearityFailed = !lin->result["pass"].toBool();
+    const bool linearityFailed = !lin->result["pass"].toBool();
     sec.blocks.push_back(paragraph(t.linearitySummary.arg(lin->result["gain_mean"].toDouble(), 0, 'f', 4)
                                        .arg(lin->result["gain_std"].toDouble(), 0, 'f', 4)
                                        .arg(lin->result["tolerance"].toDouble()).arg(linearityFailed ? t.no : t.yes)));
@@ -181,7 +193,7 @@ Section buildResults(const session::SessionReader& s, const ProtocolTexts& t, QS
   sec.blocks.push_back(psdPlot(a->result, t, band));
   sec.blocks.push_back(emphasis(t.diagnostics));
   sec.blocks.push_back(diagnosticsFields(a->result, t));
-  decide(a->result, m, linearityFailed, t, conformity, conformityText);
+  decide(s, t, conformity, conformityText);
   return sec;
 }
 

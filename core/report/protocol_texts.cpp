@@ -53,12 +53,16 @@ ProtocolTexts english() {
   t.external = "No results in this protocol come from external providers.";
   t.externalImported = "The records analysed were supplied as files and not recorded on this laboratory's stand: %1.";
   t.decisionRule = QString::fromUtf8(
-      "Decision rule (guarded acceptance, ILAC-G8:09/2019): the item conforms when the upper limit of the 95 % "
-      "confidence interval of \u03c3 does not exceed the specified tolerance T; it does not conform when the "
-      "lower limit exceeds T; otherwise no statement of conformity is possible.");
-  t.conforms = "CONFORMS: \u03c3 = %1\u00b0 with 95 % CI [%2, %3]\u00b0; the upper limit does not exceed T = %4\u00b0.";
-  t.notConforms = "DOES NOT CONFORM: the lower 95 % limit of \u03c3 (%2\u00b0; \u03c3 = %1\u00b0) exceeds T = %4\u00b0.";
-  t.inconclusive = "NO STATEMENT OF CONFORMITY: the 95 % CI [%2, %3]\u00b0 of \u03c3 = %1\u00b0 contains T = %4\u00b0.";
+      "Decision rule (ISO/IEC 17025:2017 7.8.6; ILAC-G8:09/2019, guarded acceptance with guard band w = U): "
+      "the item conforms when \u03c3 + U does not exceed the specified tolerance T, U being the expanded "
+      "uncertainty of \u03c3 (JCGM 100:2008) with coverage factor k for about 95 %; it does not conform when "
+      "\u03c3 \u2212 U exceeds T; otherwise no statement of conformity is possible.");
+  t.conforms = "CONFORMS: \u03c3 = %1\u00b0 with U = %2\u00b0 (k = %3); \u03c3 + U does not exceed T = %4\u00b0.";
+  t.notConforms = "DOES NOT CONFORM: \u03c3 = %1\u00b0 exceeds T = %4\u00b0 by more than U = %2\u00b0 (k = %3).";
+  t.inconclusive = "NO STATEMENT OF CONFORMITY: T = %4\u00b0 lies within \u03c3 \u00b1 U = %1\u00b0 \u00b1 %2\u00b0 (k = %3).";
+  t.expanded = "Expanded uncertainty of \u03c3 (JCGM 100:2008)";
+  t.expandedValue = QString::fromUtf8("U = %1, k = %2 (\u03bd_eff = %3), u_c = %4");
+  t.runIncomplete = "The dynamic run did not complete: no statement of conformity is made.";
   t.noTolerance = "No tolerance is specified for the item: no statement of conformity is made.";
   t.linearityFailed = "DOES NOT CONFORM: the linearity stage failed, so the channel is not linear.";
   t.noLinearity = "No linearity stage (stage 1 of the method) is recorded in the session.";
@@ -125,12 +129,17 @@ ProtocolTexts russian() {
   t.relateOnly = "Результаты относятся только к испытанному объекту.";
   t.external = "Результаты внешних поставщиков в протоколе не использованы.";
   t.externalImported = "Обработаны записи, представленные в виде файлов, а не записанные на стенде лаборатории: %1.";
-  t.decisionRule = "Правило принятия решения (защищённая приёмка, ILAC-G8:09/2019): объект соответствует, если "
-                   "верхняя граница 95 % доверительного интервала σ не превышает установленный допуск T; не "
-                   "соответствует, если нижняя граница превышает T; иначе заключение о соответствии невозможно.";
-  t.conforms = "СООТВЕТСТВУЕТ: σ = %1° при 95 % ДИ [%2, %3]°; верхняя граница не превышает T = %4°.";
-  t.notConforms = "НЕ СООТВЕТСТВУЕТ: нижняя 95 % граница σ (%2°; σ = %1°) превышает T = %4°.";
-  t.inconclusive = "ЗАКЛЮЧЕНИЕ О СООТВЕТСТВИИ НЕВОЗМОЖНО: 95 % ДИ [%2, %3]° для σ = %1° содержит T = %4°.";
+  t.decisionRule = "Правило принятия решения (ISO/IEC 17025:2017 7.8.6; ILAC-G8:09/2019, защищённая приёмка с "
+                   "защитной полосой w = U): объект соответствует, если σ + U не превышает установленный допуск T, "
+                   "где U — расширенная неопределённость σ (JCGM 100:2008) с коэффициентом охвата k для "
+                   "вероятности около 95 %; не соответствует, если σ − U превышает T; иначе заключение о "
+                   "соответствии невозможно.";
+  t.conforms = "СООТВЕТСТВУЕТ: σ = %1° при U = %2° (k = %3); σ + U не превышает T = %4°.";
+  t.notConforms = "НЕ СООТВЕТСТВУЕТ: σ = %1° превышает T = %4° более чем на U = %2° (k = %3).";
+  t.inconclusive = "ЗАКЛЮЧЕНИЕ О СООТВЕТСТВИИ НЕВОЗМОЖНО: T = %4° лежит в пределах σ ± U = %1° ± %2° (k = %3).";
+  t.expanded = "Расширенная неопределённость σ (JCGM 100:2008)";
+  t.expandedValue = "U = %1, k = %2 (ν_eff = %3), u_c = %4";
+  t.runIncomplete = "Динамический прогон не завершён: заключение о соответствии не делается.";
   t.noTolerance = "Допуск для объекта не установлен: заключение о соответствии не делается.";
   t.linearityFailed = "НЕ СООТВЕТСТВУЕТ: этап линейности не пройден, канал нелинеен.";
   t.noLinearity = "Этап линейности (этап 1 методики) в сеансе не записан.";

@@ -20,6 +20,7 @@ struct ProtocolTexts {
       linearitySummary, yes, no, diagnostics;
   QString relateOnly, external, externalImported;
   QString decisionRule, conforms, notConforms, inconclusive, noTolerance, linearityFailed;
+  QString expanded, expandedValue, runIncomplete;
   QString noLinearity, runStatus, noProgram, revision, integrity, noDynamic, none;
   QString authorisedBy, signedWith, testCertificate, notSigned;
   QString psdTitle, frequency, psdUnit, amplitudeTitle, amplitudeUnit, target, reproduced, band;

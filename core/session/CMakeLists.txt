@@ -16,6 +16,7 @@ add_library(rollbench_session STATIC
   session_reader.cpp
   session_review.cpp
   session_types.cpp
+  session_verdict.cpp
   session_writer.cpp
   sql_util.cpp
   writer_close.cpp

@@ -17,8 +17,12 @@ StreamInfo pickStream(const SessionReader& reader, const QString& name, StreamRo
   return *s;
 }
 
-NewAnalysis makeAnalysis(const SessionReader& reader, qint64 runId, const DynamicParameters& p,
+NewAnalysis makeAnalysis(const SessionReader& reader, qint64 runId, DynamicParameters p,
                          const QString& reason, RunStreams streams) {
+  // The budget's reference standard is the stand's calibration unless the reviewer set one; it
+  // is stored with the parameters so that the result reproduces.
+  if (p.analysis.referenceUncertainty_deg == 0.0)
+    p.analysis.referenceUncertainty_deg = reader.metadata().stand.encoderUncertainty_deg;
   const dsp::RecordAnalysis analysis = analyzeRun(reader, runId, p, &streams);
   NewAnalysis a;
   a.runId = runId;

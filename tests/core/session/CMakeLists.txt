@@ -13,3 +13,4 @@ rollbench_add_test(session_live SOURCES tst_session_live.cpp LIBS rollbench_sess
 target_compile_definitions(tst_session_live PRIVATE SESSION_CRASH_CHILD="$<TARGET_FILE:session_crash_child>")
 add_dependencies(tst_session_live session_crash_child)
 rollbench_add_test(session_evidence SOURCES tst_session_evidence.cpp LIBS rollbench_session)
+rollbench_add_test(session_verdict SOURCES tst_session_verdict.cpp LIBS rollbench_session)

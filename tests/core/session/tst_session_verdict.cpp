@@ -1,0 +1,78 @@
+// The one verdict (session_verdict.h): the decision rule on sigma and U, and the reasons that
+// override it (issue 11; issue 13 item 2: a failed linearity stage is a fail everywhere).
+#include <QtTest>
+
+#include "session/session_verdict.h"
+
+using namespace rb;
+
+namespace {
+
+session::VerdictInputs measured(double sigma, double expanded, double tolerance) {
+  session::VerdictInputs in;
+  in.sigma_deg = sigma;
+  dsp::UncertaintyBudget b;
+  b.expanded_deg = expanded;
+  b.coverageFactor = 2.0;
+  in.uncertainty = b;
+  in.tolerance_deg = tolerance;
+  in.linearityPass = true;
+  return in;
+}
+
+}  // namespace
+
+class TestSessionVerdict : public QObject {
+  Q_OBJECT
+ private slots:
+  void guardedAcceptanceUsesU() {
+    QCOMPARE(session::decideVerdict(measured(0.30, 0.05, 0.36)).code(), QString("pass"));
+    QCOMPARE(session::decideVerdict(measured(0.30, 0.05, 0.36)).conformity, QString("conforms"));
+    QCOMPARE(session::decideVerdict(measured(0.34, 0.05, 0.36)).code(), QString("no statement"));
+    QCOMPARE(session::decideVerdict(measured(0.34, 0.05, 0.36)).conformity, QString("inconclusive"));
+    QCOMPARE(session::decideVerdict(measured(0.42, 0.05, 0.36)).code(), QString("fail"));
+  }
+
+  void simpleAcceptanceDecidesAtT() {
+    auto in = measured(0.34, 0.05, 0.36);
+    in.rule = dsp::DecisionRule::Simple;
+    QCOMPARE(session::decideVerdict(in).code(), QString("pass"));
+    in.sigma_deg = 0.37;
+    QCOMPARE(session::decideVerdict(in).code(), QString("fail"));
+  }
+
+  void overridingReasons() {
+    auto in = measured(0.10, 0.01, 0.36);
+    in.linearityPass = false;  // within the limit, but the channel is not linear
+    const auto v = session::decideVerdict(in);
+    QCOMPARE(v.code(), QString("fail"));
+    QVERIFY(v.reasons.front().contains("linearity"));
+    in = measured(0.10, 0.01, 0.36);
+    in.tolerance_deg.reset();
+    QCOMPARE(session::decideVerdict(in).conformity, QString("no statement"));
+    in = measured(0.10, 0.01, 0.36);
+    in.integrityOk = false;
+    QCOMPARE(session::decideVerdict(in).code(), QString("no statement"));
+    in = measured(0.10, 0.01, 0.36);
+    in.runCompleted = false;
+    QCOMPARE(session::decideVerdict(in).code(), QString("no statement"));
+    in = measured(0.10, 0.01, 0.36);
+    in.linearityPass.reset();
+    const auto noStage1 = session::decideVerdict(in);
+    QCOMPARE(noStage1.code(), QString("pass"));
+    QVERIFY(noStage1.reasons.last().contains("no linearity stage"));
+  }
+
+  // A result stored before the budget existed: U from the interval's upper half.
+  void olderResultsUseTheInterval() {
+    session::VerdictInputs in;
+    in.sigma_deg = 0.30;
+    in.ciHigh_deg = 0.33;
+    in.tolerance_deg = 0.32;
+    QCOMPARE(session::decideVerdict(in).code(), QString("no statement"));
+    QVERIFY(std::fabs(session::decideVerdict(in).expanded_deg - 0.03) < 1e-12);
+  }
+};
+
+QTEST_APPLESS_MAIN(TestSessionVerdict)
+#include "tst_session_verdict.moc"
