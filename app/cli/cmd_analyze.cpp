@@ -155,10 +155,13 @@ void printSummary(const dsp::RecordAnalysis& a, const dsp::AnalysisOptions& o,
   for (const auto& f : r.diagnostics.flags) std::printf("Flag       %s\n", f.c_str());
 }
 
-// Takes the records' samples over: they are freed once aligned (see analyzeRecords).
+// Takes the records' samples over: they are freed once aligned (see analyzeRecords), unless
+// `keep` (a second alignment, with the clock skew corrected, follows).
 dsp::RecordAnalysis analyzeNamingFiles(io::AngleRecord& ref, io::AngleRecord& dev,
-                                      const dsp::AlignOptions& align, const dsp::AnalysisOptions& o) {
+                                      const dsp::AlignOptions& align, const dsp::AnalysisOptions& o,
+                                      bool keep = false) {
   try {
+    if (keep) return dsp::analyzeRecords(ref.series, dev.series, align, o);
     return dsp::analyzeRecords(std::move(ref.series), std::move(dev.series), align, o);
   } catch (const rb::Error& e) {
     throw CliError(std::string(e.what()) + " (reference " + ref.source + ", device " + dev.source + ")");
@@ -181,7 +184,7 @@ int runAnalyze(const QStringList& args) {
                    ": one has ISO-8601 timestamps, the other seconds; name a common --time-column");
   dsp::AlignOptions align;
   align.rateHz = cl.number("rate");
-  auto analysis = analyzeNamingFiles(ref, dev, align, options);
+  auto analysis = analyzeNamingFiles(ref, dev, align, options, cl.isSet("skew"));
   // Two loggers' clocks: the skew is estimated always, corrected on request.
   std::optional<dsp::ClockSkew> skew;
   try {
