@@ -4,6 +4,7 @@ add_library(rollbench_dsp STATIC
   diagnostics.cpp
   dynamic_error.cpp
   fft.cpp
+  huge_pages.cpp
   lag_window.cpp
   record_analysis.cpp
   interpolation.cpp

@@ -1,7 +1,6 @@
 #include "dsp/fft.h"
 
 #include <fftw3.h>
-#include <sys/mman.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -9,6 +8,7 @@
 #include <mutex>
 
 #include "dsp/error.h"
+#include "dsp/huge_pages.h"
 
 namespace rb::dsp {
 namespace {
@@ -18,21 +18,18 @@ std::mutex& plannerMutex() {
   return m;
 }
 
-constexpr std::size_t kHugePage = std::size_t{2} << 20;
-
 std::size_t roundUp(std::size_t n, std::size_t step) { return (n + step - 1) / step * step; }
 
 // Buffers for FFTW, SIMD-aligned, from malloc's heap (so free() releases them). Those of a few
-// MB start on a 2 MB boundary and are offered transparent huge pages: a million-point
-// transform's buffers then fault in as a few 2 MB pages instead of thousands of 4 kB ones
-// (page faults on fresh buffers were the largest single cost of a whole `analyze` run).
+// MB start on a 2 MB boundary and are offered huge pages (huge_pages.h).
 template <typename T>
 T* allocateBuffer(std::size_t count) {
   const std::size_t bytes = count * sizeof(T);
-  if (bytes < 2 * kHugePage) return static_cast<T*>(std::aligned_alloc(64, roundUp(bytes, 64)));
-  const std::size_t size = roundUp(bytes, kHugePage);
-  void* p = std::aligned_alloc(kHugePage, size);
-  if (p) ::madvise(p, size, MADV_HUGEPAGE);  // advice only: without THP, 4 kB pages as before
+  if (bytes < 2 * kHugePageBytes)
+    return static_cast<T*>(std::aligned_alloc(64, roundUp(bytes, 64)));
+  const std::size_t size = roundUp(bytes, kHugePageBytes);
+  void* p = std::aligned_alloc(kHugePageBytes, size);
+  if (p) adviseHugePages(p, size);
   return static_cast<T*>(p);
 }
 

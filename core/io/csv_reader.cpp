@@ -9,6 +9,7 @@
 #include <optional>
 #include <sstream>
 
+#include "dsp/huge_pages.h"
 #include "io/file_text.h"
 #include "io/iso_time.h"
 
@@ -115,7 +116,7 @@ class Parser {
     if (text_.starts_with("\xEF\xBB\xBF")) pos_ = 3;  // UTF-8 byte-order mark
   }
 
-  static constexpr std::size_t kReportEvery = 4 << 20;
+  static constexpr std::size_t kReportEvery = 2 << 20;
 
   // Room for every row the rest of the text can hold at the first row's length (most files
   // have rows of near-equal length): no reallocation and copying while the vectors grow.
@@ -123,8 +124,10 @@ class Parser {
   void reserveRows() {
     const std::size_t rest = text_.size() - lineStart_;
     const std::size_t rows = std::min(rest / 2 + 1, rest / (line_.size() + 1) * 5 / 4 + 16);
-    record_.series.time_s.reserve(rows);
-    record_.series.value.reserve(rows);
+    for (auto* column : {&record_.series.time_s, &record_.series.value}) {
+      column->reserve(rows);
+      dsp::adviseHugePages(column->data(), column->capacity() * sizeof(double));
+    }
   }
 
   bool nextLine() {
@@ -277,7 +280,7 @@ AngleRecord parseAngleRecord(std::string_view text, const std::string& source,
 AngleRecord readAngleRecord(const std::string& path, const CsvOptions& options) {
   FileText file(path);
   AngleRecord record =
-      Parser(file.text(), path, options, [&file](std::size_t bytes) { file.release(bytes); }).run();
+      Parser(file.text(), path, options, [&file](std::size_t bytes) { file.consumed(bytes); }).run();
   record.source = path;
   return record;
 }

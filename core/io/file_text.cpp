@@ -63,6 +63,7 @@ FileText::FileText(const std::string& path) {
       ::madvise(map, size, MADV_SEQUENTIAL);  // read-ahead, and pages dropped behind the reader
       map_ = map;
       text_ = std::string_view(static_cast<const char*>(map), size);
+      consumed(0);
       return;
     }
   }
@@ -74,12 +75,22 @@ FileText::~FileText() {
   if (map_) ::munmap(map_, text_.size());
 }
 
-void FileText::release(std::size_t bytes) {
+void FileText::consumed(std::size_t bytes) {
   if (!map_) return;
+  auto* base = static_cast<char*>(map_);
   const std::size_t whole = std::min(bytes, text_.size()) / pageSize() * pageSize();
-  if (whole <= released_) return;
-  ::madvise(static_cast<char*>(map_) + released_, whole - released_, MADV_DONTNEED);
-  released_ = whole;
+  if (whole > released_) {
+    ::madvise(base + released_, whole - released_, MADV_DONTNEED);
+    released_ = whole;
+  }
+  // One call maps the next window (from the page cache, reading ahead if need be); advice only:
+  // kernels before 5.14 refuse it, and the pages then fault in one by one as before.
+  const std::size_t ahead = std::min(text_.size(), bytes + kWindow);
+  if (ahead > mapped_) {
+    const std::size_t from = mapped_ / pageSize() * pageSize();
+    ::madvise(base + from, ahead - from, MADV_POPULATE_READ);
+    mapped_ = ahead;
+  }
 }
 
 }  // namespace rb::io

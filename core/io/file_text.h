@@ -1,8 +1,8 @@
 #pragma once
 // The whole text of a file, read without copying: a regular file is memory-mapped read-only
 // (no zero-filled buffer, no copy); anything else (a pipe, a special file) is read into memory.
-// A parser that reads front to back hands back what it has passed with release(), so that a
-// large file never stays resident as a whole.
+// A parser that reads front to back says how far it has come with consumed(): what it has passed
+// leaves memory, and the next stretch is mapped in one call instead of a page fault per page.
 #include <cstddef>
 #include <string>
 #include <string_view>
@@ -19,13 +19,16 @@ class FileText {
 
   std::string_view text() const { return text_; }
   // The first `bytes` of text() will not be read again (they stay readable, from the page
-  // cache, if they are): their pages leave this process's resident memory.
-  void release(std::size_t bytes);
+  // cache, if they are): their pages leave this process's resident memory, and the next
+  // kWindow bytes are mapped ahead.
+  void consumed(std::size_t bytes);
+  static constexpr std::size_t kWindow = 4 << 20;
 
  private:
   std::string_view text_;
   void* map_ = nullptr;      // the mapping, when the file was mapped
   std::size_t released_ = 0;  // bytes of the mapping given back so far (whole pages)
+  std::size_t mapped_ = 0;    // bytes of the mapping populated so far
   std::string copy_;          // the text, when the file could not be mapped
 };
 
