@@ -4,7 +4,9 @@
     scipy_analyze.py REFERENCE.csv DEVICE.csv > result.json
 
 Reads both "time,angle" CSV files (header row, seconds) with numpy.loadtxt, puts both on the
-engine's grid (the overlap at the lower median rate, numpy.interp), and does the same
+grid of the overlap at the lower median rate (numpy.interp; the engine's band-limited
+alignment also leaves out its 15 ms half-width at each end, so sigma agrees to about 3e-6
+relative, not to rounding), and does the same
 correlations and PSD as the engine (scipy_reference.py: biased R_x, R_y, R_xy, R_yx by rfft
 of the padded length, R_e, the Tukey-Hanning Blackman-Tukey PSD by one DCT-I and its area). Prints one JSON object with
 samples, max_lag_samples, error_variance_deg2, error_rms_deg and the PSD under "psd"

@@ -55,6 +55,9 @@ int main(int argc, char** argv) {
   // instead of returning them to the kernel avoids re-faulting them on every analysis.
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  // One heap for all threads: a record parsed on a helper thread (analyze reads its two files at
+  // once) is freed into the heap the analysis then allocates from, not into a separate arena.
+  mallopt(M_ARENA_MAX, 1);
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
     printUsage();
     return argc < 2 ? rb::cli::kBadInput : rb::cli::kOk;
