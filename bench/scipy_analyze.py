@@ -6,9 +6,9 @@
 Reads both "time,angle" CSV files (header row, seconds) with numpy.loadtxt, puts both on the
 grid of the overlap at the lower median rate (numpy.interp; the engine's band-limited
 alignment also leaves out its 15 ms half-width at each end, so sigma agrees to about 3e-6
-relative, not to rounding), and does the same
-correlations and PSD as the engine (scipy_reference.py: biased R_x, R_y, R_xy, R_yx by rfft
-of the padded length, R_e, the Tukey-Hanning Blackman-Tukey PSD by one DCT-I and its area). Prints one JSON object with
+relative, not to rounding), and does the same correlations and PSD as the engine
+(scipy_reference.py: biased R_x, R_y, R_xy, R_yx by rfft of the padded length, R_e, the
+Tukey-Hanning Blackman-Tukey PSD by one DCT-I and its area). Prints one JSON object with
 samples, max_lag_samples, error_variance_deg2, error_rms_deg and the PSD under "psd"
 (frequency_hz, density_deg2_per_hz), as `analyze --json` does. bench/compare.sh times it
 against the CLI on the same files.
