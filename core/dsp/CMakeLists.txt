@@ -6,6 +6,7 @@ add_library(rollbench_dsp STATIC
   dynamic_error.cpp
   error_split.cpp
   fft.cpp
+  huge_pages.cpp
   lag_window.cpp
   record_analysis.cpp
   interpolation.cpp
