@@ -12,6 +12,10 @@ rollbench_add_test(cli_archive SOURCES tst_cli_archive.cpp LIBS rollbench_archiv
 target_compile_definitions(tst_cli_archive PRIVATE ROLLBENCH_CLI="$<TARGET_FILE:rollbench-cli>")
 add_dependencies(tst_cli_archive rollbench-cli)
 
+rollbench_add_test(cli_uncertainty SOURCES tst_cli_uncertainty.cpp LIBS Qt6::Core)
+target_compile_definitions(tst_cli_uncertainty PRIVATE ROLLBENCH_CLI="$<TARGET_FILE:rollbench-cli>")
+add_dependencies(tst_cli_uncertainty rollbench-cli)
+
 rollbench_add_test(cli_allan SOURCES tst_cli_allan.cpp LIBS Qt6::Core)
 target_compile_definitions(tst_cli_allan PRIVATE ROLLBENCH_CLI="$<TARGET_FILE:rollbench-cli>")
 add_dependencies(tst_cli_allan rollbench-cli)
