@@ -261,6 +261,10 @@ AnalysisResult analyzeDynamicError(std::span<const double> x, std::span<const do
   auto welch = std::async(std::launch::async, [x, y, fs, segment, valid] {
     return gapFreeSpectra(x, y, fs, segment, valid);
   });
+  // The split of e for the interval (error_split.h) is independent of both: a third task.
+  auto split = std::async(std::launch::async, [x, y, meanX, meanY, valid, fs] {
+    return splitError(x, y, meanX, meanY, valid, fs);
+  });
   Correlator correlator(x.size(), r.maxLag);
   CorrelationSet c;
   if (valid.empty()) {
@@ -278,7 +282,7 @@ AnalysisResult analyzeDynamicError(std::span<const double> x, std::span<const do
   const double sumSquares = centredErrorSquares(x, y, meanX, meanY, valid);
   r.sampleRms_deg = std::sqrt(sumSquares / static_cast<double>(nValid));
   setBand(r, o);
-  setConfidenceInterval(r, splitError(x, y, meanX, meanY, valid, fs), o.confidence);
+  setConfidenceInterval(r, split.get(), o.confidence);
   setSpectralCrossChecks(r, welch.get(), c);
   r.diagnostics = diagnose(r.psd, r.errorVariance_deg2, o);
   const UncertaintyInputs inputs{o.referenceUncertainty_deg, o.timeUncertainty_s, 0.0,
