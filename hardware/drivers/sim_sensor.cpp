@@ -1,5 +1,6 @@
 #include "drivers/sim_sensor.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "drivers/sensor_settings.h"
@@ -78,9 +79,12 @@ void SimSensor::close() {
 }
 
 // The model steps on device time; each output instant is encoded in the chosen format and
-// parsed back, as a serial sensor's frame would be.
+// parsed back, as a serial sensor's frame would be. It never steps past the newest motion the
+// stand has simulated (both tick on timers; after a stall either may run first), so its output
+// is the same whatever the scheduling: a function of the motion, the settings and the seed.
 void SimSensor::tick() {
-  const double target = (hostNow_s() - hostStart_) * speed_;
+  const double known = source_ ? source_->simulatedUntil_s() : hostNow_s();
+  const double target = (std::min(hostNow_s(), known) - hostStart_) * speed_;
   const double step = model_->internalStep_s(), period = 1.0 / model_->params().rate_hz;
   const EncodeOptions encode{reader_->options().format, reader_->options().ascii, false};
   auto block = std::make_shared<SensorBlock>();

@@ -2,6 +2,7 @@
 // SimSensor: an in-process sensor over SensorModel (gain, lag, latency, noise, drift, random walk,
 // quantisation, output rate), sitting on a MotionSource (a SimStand) or at rest. Samples go
 // through the chosen output format's encoder and parser, so their resolution is the format's.
+// It samples no later than the source has simulated (MotionSource::simulatedUntil_s()).
 // Settings: preset, rate, gain, lag_order, bandwidth, latency, noise, drift, random_walk,
 // resolution, format, speed, seed.
 #include <QTimer>

@@ -67,6 +67,8 @@ void SimStand::open() {
   {
     std::lock_guard lock(historyMutex_);
     history_.clear();
+    historyStart_ = hostStart_;
+    simulating_ = true;
   }
   timer_.start();
   setState(StandState::Idle);
@@ -75,6 +77,10 @@ void SimStand::open() {
 
 void SimStand::close() {
   timer_.stop();
+  {
+    std::lock_guard lock(historyMutex_);
+    simulating_ = false;  // closed: the stand holds its last angle for ever
+  }
   model_.reset();
   setState(StandState::Disconnected);
 }
@@ -124,6 +130,12 @@ void SimStand::injectFault() {
 double SimStand::angleAt(double host_s) const {
   std::lock_guard lock(historyMutex_);
   return history_.at(host_s);
+}
+
+double SimStand::simulatedUntil_s() const {
+  std::lock_guard lock(historyMutex_);
+  if (!simulating_) return MotionSource::simulatedUntil_s();
+  return history_.empty() ? historyStart_ : history_.newestTime();
 }
 
 void SimStand::tick() {

@@ -24,6 +24,7 @@ class SimStand : public Stand, public MotionSource {
   SettingsSchema settingsSchema() const override;
   QString description() const override;
   double angleAt(double host_s) const override;  // MotionSource: the true servo angle
+  double simulatedUntil_s() const override;      // MotionSource: the newest simulated host time
   void injectFault();
 
  public slots:
@@ -44,8 +45,10 @@ class SimStand : public Stand, public MotionSource {
   double speed_ = 1.0, feedbackHz_ = 0.0, hostStart_ = 0.0, nextFeedback_ = 0.0;
   double faultAt_ = -1.0;
   std::uint32_t seq_ = 0;
-  mutable std::mutex historyMutex_;
+  mutable std::mutex historyMutex_;  // guards the three below: a sensor may read from its thread
   MotionHistory history_;
+  double historyStart_ = 0.0;  // host time of device time 0: the stand is at rest before it
+  bool simulating_ = false;    // open: time advances only as far as tick() has simulated
 };
 
 }  // namespace rb::hw

@@ -13,6 +13,11 @@ void MotionHistory::push(double t, double angle) {
   head_ = (head_ + 1) % capacity_;
 }
 
+double MotionHistory::newestTime() const {
+  const std::size_t n = points_.size();
+  return points_[(head_ + n - 1) % n].first;
+}
+
 double MotionHistory::at(double t) const {
   if (points_.empty()) return 0.0;
   const std::size_t n = points_.size();

@@ -5,18 +5,23 @@
 
 #include "dsp/record_analysis.h"
 #include "io/csv_reader.h"
+#include "test_data.h"
 
 using namespace rb;
 
 namespace {
 
+// Throws io::CsvError naming the file when it is missing or bad: call it through RB_LOAD.
 dsp::TimedSeries load(const char* unit) {
-  const std::string path = std::string(ROLLBENCH_TEST_DATA) + "/field/openrvdas_NBP1406_" + unit +
-                           "/psxn23_roll_pitch_heading_heave.csv";
+  const QString path = test::dataPath(
+      QStringLiteral("field/openrvdas_NBP1406_%1/psxn23_roll_pitch_heading_heave.csv").arg(unit));
   io::CsvOptions o;
   o.valueColumn = "roll_deg";
-  return io::readAngleRecord(path, o).series;
+  return io::readAngleRecord(path.toStdString(), o).series;
 }
+
+// Rounding of sums over ~600 samples and ~100 bins of values ~1e-3 deg^2.
+constexpr double kAreaTolerance = 1e-9;
 
 }  // namespace
 
@@ -24,13 +29,20 @@ class TestRealData : public QObject {
   Q_OBJECT
  private slots:
   void seapathPairGivesTheMountingOffset() {
-    const auto a = dsp::analyzeRecords(load("seapath330"), load("seapath200"));
+    RB_LOAD(reference, load("seapath330"));
+    RB_LOAD(device, load("seapath200"));
+    const auto a = dsp::analyzeRecords(reference, device);
     const auto& r = a.result;
     QCOMPARE(r.samples, std::size_t(624));  // the 624 s overlap at 1 Hz
     QVERIFY2(std::fabs(r.bias_deg - 0.228) < 0.005, qPrintable(QString::number(r.bias_deg)));
-    // Roll std is 0.58 deg and the correlation 0.998: the error is a few hundredths of a degree.
-    QVERIFY2(r.errorRms_deg > 0.02 && r.errorRms_deg < 0.06, qPrintable(QString::number(r.errorRms_deg)));
-    QVERIFY(r.ciLow_deg < r.errorRms_deg && r.errorRms_deg < r.ciHigh_deg);
+    // Independent of the engine, from PROVENANCE.txt's statistics: var(y - x) = sx^2 + sy^2 -
+    // 2 rho sx sy with sx = 0.5838, sy = 0.5730 deg and rho = 0.998 as printed (so 0.9975 ..
+    // 0.9985): sigma 0.0333 .. 0.0422 deg, 0.0381 at rho = 0.998.
+    const QString sigma = QString::number(r.errorRms_deg);
+    QVERIFY2(r.errorRms_deg > 0.0333 && r.errorRms_deg < 0.0422, qPrintable(sigma));
+    // The 95 % interval holds that central value (too narrow or off-centre an interval would not).
+    QVERIFY2(r.ciLow_deg < 0.0381 && 0.0381 < r.ciHigh_deg,
+             qPrintable(QString("%1 .. %2").arg(r.ciLow_deg).arg(r.ciHigh_deg)));
     QVERIFY(std::fabs(r.errorRms_deg / r.sampleRms_deg - 1.0) < 1e-9);
     // The cross-correlation is best at -0.1 s: unit 200's stamps are about 0.1 s early.
     QVERIFY2(r.latency_s > -0.2 && r.latency_s < 0.0, qPrintable(QString::number(r.latency_s)));
@@ -46,21 +58,30 @@ class TestRealData : public QObject {
   void resultsAreStableAcrossSettings() {
     QFETCH(int, window);
     QFETCH(double, maxLag);
-    const auto ref = load("seapath330"), dev = load("seapath200");
+    RB_LOAD(ref, load("seapath330"));
+    RB_LOAD(dev, load("seapath200"));
     const auto base = dsp::analyzeRecords(ref, dev).result;
     dsp::AnalysisOptions o;
     o.window = static_cast<dsp::LagWindow>(window);
     o.maxLag_s = maxLag;
     const auto r = dsp::analyzeRecords(ref, dev, {}, o).result;
-    QVERIFY(std::fabs(r.errorRms_deg / base.errorRms_deg - 1.0) < 1e-9);  // the area is R_e(0)
-    QCOMPARE(r.bias_deg, base.bias_deg);
+    // Each window's G(f), summed here over its own grid, has the area of the error's mean
+    // square taken directly in the time domain (sampleRms, R_e(0)): a window with a wrong
+    // normalisation or a badly sampled spectrum would miss it. Tolerance: rounding of the sums.
+    double area = 0.0;
+    const std::size_t bins = r.psd.density.size();
+    for (std::size_t k = 0; k < bins; ++k)
+      area += r.psd.density[k] * r.psd.step_hz() * (k == 0 || k + 1 == bins ? 0.5 : 1.0);
+    const double direct = r.sampleRms_deg * r.sampleRms_deg;
+    QVERIFY2(std::fabs(area / direct - 1.0) < kAreaTolerance,
+             qPrintable(QString("area %1, mean square %2").arg(area).arg(direct)));
     QVERIFY(std::fabs(r.latency_s - base.latency_s) < 0.03);
   }
 
   void halvesAgree() {
     // The same pair split in two halves: bias within 0.02 deg, sigma within a factor 1.5.
-    auto ref = load("seapath330");
-    auto dev = load("seapath200");
+    RB_LOAD(ref, load("seapath330"));
+    RB_LOAD(dev, load("seapath200"));
     const double mid = ref.time_s[ref.size() / 2];
     auto cut = [](const dsp::TimedSeries& s, double from, double to) {
       dsp::TimedSeries o;
