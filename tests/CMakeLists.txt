@@ -15,12 +15,21 @@ function(rollbench_add_test name)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT ${T_TIMEOUT})
+  # The label is the layer folder (core, hardware, app, ui): CI runs core and hardware under the
+  # sanitizers with `ctest -L`, and builds them alone through the target tests-core-hardware.
+  file(RELATIVE_PATH folder "${PROJECT_SOURCE_DIR}/tests" "${CMAKE_CURRENT_SOURCE_DIR}")
+  string(REGEX REPLACE "/.*" "" layer "${folder}")
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT ${T_TIMEOUT}
+                       LABELS ${layer})
+  set_property(GLOBAL APPEND PROPERTY ROLLBENCH_TESTS_${layer} tst_${name})
 endfunction()
 
 add_subdirectory(core)
 add_subdirectory(hardware)
 add_subdirectory(app)
+get_property(core_tests GLOBAL PROPERTY ROLLBENCH_TESTS_core)
+get_property(hardware_tests GLOBAL PROPERTY ROLLBENCH_TESTS_hardware)
+add_custom_target(tests-core-hardware DEPENDS ${core_tests} ${hardware_tests})
 if(ROLLBENCH_BUILD_GUI)
   add_subdirectory(ui)
   add_subdirectory(packaging)

@@ -39,7 +39,8 @@ Connection::Connection(const QString& path, bool readOnly)
     : path_(path), name_(QStringLiteral("rbsession-") + QUuid::createUuid().toString(QUuid::WithoutBraces)) {
   db_ = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name_);
   db_.setDatabaseName(path);
-  // No busy wait while recording: a locked file is an error to report, not to wait for.
+  // A file locked by another connection is waited for at most 2 s (SQLite's busy timeout), then
+  // reported as an error: a recording never blocks longer on someone else's lock.
   db_.setConnectOptions(readOnly ? QStringLiteral("QSQLITE_OPEN_READONLY;QSQLITE_BUSY_TIMEOUT=2000")
                                  : QStringLiteral("QSQLITE_BUSY_TIMEOUT=2000"));
   if (!db_.open()) {

@@ -1,6 +1,7 @@
 #pragma once
-// The stand over a serial port, speaking docs/stand-protocol.md. Commands are queued and sent
-// one at a time; each gets one reply line (OK, ERR,... or the query's answer); '#' lines are
+// The stand over a serial port, speaking docs/stand-protocol.md. Commands are written as they
+// come (pipelined, several may be in flight); each gets one reply line (OK, ERR,... or the
+// query's answer), matched to the oldest command in flight; '#' lines are
 // feedback and events. During a run the driver sends STAT? every 250 ms, which feeds the stand's
 // 1 s watchdog. Settings: port, baud, command_timeout_ms.
 #include <QSerialPort>

@@ -1,8 +1,10 @@
 #pragma once
 // The recorder runs a test end to end: opens the stand and the sensor, checks and uploads the
 // program, starts the feedback and the sensor streams, runs the program and journals both streams
-// into a RecordSink. It watches health (rates, gaps, bad frames, link loss, limit events); any
-// fault makes the stand do a controlled stop and the data stays recorded (outcome Interrupted).
+// into a RecordSink. It watches health: a silent sensor, too many bad frames, a lost link or the
+// stand's limit and fault events are faults; lost feedback lines are noted; both streams' rates
+// are only measured, for the progress display. A fault makes the stand do a controlled stop and
+// the data stays recorded (outcome Interrupted).
 // Everything happens on the recorder's own worker thread; the owner's thread only gets signals:
 // progress and immutable live-data blocks at most 25 times a second.
 #include <QObject>

@@ -7,6 +7,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "test_data.h"
+
 namespace {
 
 struct Run {
@@ -23,8 +25,8 @@ Run cli(const QStringList& args) {
 }
 
 QString seapath(const char* unit) {
-  return QString(ROLLBENCH_TEST_DATA) + "/field/openrvdas_NBP1406_" + unit +
-         "/psxn23_roll_pitch_heading_heave.csv";
+  return rb::test::dataPath(QStringLiteral("field/openrvdas_NBP1406_%1/psxn23_roll_pitch_heading_heave.csv")
+                                .arg(QLatin1String(unit)));
 }
 
 QString writeFile(const QTemporaryDir& dir, const QString& name, const QByteArray& content) {
@@ -43,6 +45,8 @@ class TestCliAnalyze : public QObject {
   void jsonHasEveryContractKey() {
     QTemporaryDir dir;
     const QString psd = dir.filePath("psd.csv");
+    RB_REQUIRE_DATA(seapath("seapath330"));
+    RB_REQUIRE_DATA(seapath("seapath200"));
     const auto r = cli({"analyze", "--reference", seapath("seapath330"), "--device", seapath("seapath200"),
                         "--column", "roll_deg", "--band", "0.05:0.3", "--json", "--psd-out", psd});
     QCOMPARE(r.exitCode, 0);
@@ -68,6 +72,8 @@ class TestCliAnalyze : public QObject {
   }
 
   void summaryIsReadable() {
+    RB_REQUIRE_DATA(seapath("seapath330"));
+    RB_REQUIRE_DATA(seapath("seapath200"));
     const auto r = cli({"analyze", "--reference", seapath("seapath330"), "--device", seapath("seapath200"),
                         "--window", "parzen", "--max-lag", "40"});
     QCOMPARE(r.exitCode, 0);

@@ -8,6 +8,7 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <cmath>
 
 namespace {
 
@@ -44,19 +45,35 @@ class TestDemo : public QObject {
     const double sigma = o["error_rms_deg"].toDouble();
     const auto ci = o["error_rms_ci95_deg"].toArray();
     QVERIFY2(ci.at(0).toDouble() < sigma && sigma < ci.at(1).toDouble(), demo.out.constData());
-    // The paper-like inclinometer preset: a dynamic error of a few tenths of a degree.
-    QVERIFY2(sigma > 0.05 && sigma < 1.0, demo.out.constData());
+    // The "paper-inclinometer" preset (hardware/sim/sensor_model.cpp): y = K lag(x(t - d)) +
+    // noise with K = 0.996, a 10 Hz first-order lag, d = 0.2 s and 0.05 deg white noise. The
+    // noise alone is a floor of 0.05 deg; the delay adds (2 pi f d)^2 x^2 at every frequency, for
+    // the LMG1903 roll (significant amplitude ~2.2 deg, 2 sigma_x; peak period ~15 s) all at its
+    // peak (2 pi 0.2 / 15 s)^2 (1.09 deg)^2: sigma = sqrt(0.05^2 + 0.091^2) = 0.104; the part of
+    // the spectrum below the peak can lower that by a few per cent, hence 0.95 of it.
+    // The ceiling: the whole motion delayed by d + tau (0.216 s) at the roll band's upper edge
+    // (0.2 Hz, above which the record holds < 5 % of its variance): sqrt(0.05^2 + 0.30^2) = 0.30.
+    QVERIFY2(sigma > 0.104 * 0.95 && sigma < 0.30, demo.out.constData());
 
     const auto points = o["linearity"].toArray();
     QCOMPARE(points.size(), 12);
     QSet<QString> grid;
+    double gainSum = 0.0;
     for (const auto& p : points) {
       const auto q = p.toObject();
       grid.insert(QString("%1/%2").arg(q["period_s"].toDouble()).arg(q["amplitude_deg"].toDouble()));
-      QVERIFY(q["gain"].toDouble() > 0.5 && q["gain"].toDouble() < 1.1);
+      gainSum += q["gain"].toDouble();
     }
     QCOMPARE(grid.size(), 12);  // 3, 5, 7, 10 s x 2, 5, 10 deg
-    QVERIFY(QStringList({"pass", "fail", "inconclusive"}).contains(o["verdict"].toString()));
+    // K = 0.996 / sqrt(1 + (f / 10 Hz)^2): 0.9955 .. 0.9960 over the grid's periods. Over the 12
+    // runs the white noise (0.05 deg per sample at 50 Hz, 8 cycles) leaves the mean within
+    // ~4e-4 (1 sigma): 2e-3 is 5 sigma.
+    QVERIFY2(std::abs(gainSum / 12.0 - 0.9958) < 2e-3, qPrintable(QString::number(gainSum / 12.0)));
+    QVERIFY(std::abs(o["gain_mean"].toDouble() - gainSum / 12.0) < 1e-12);
+    // Only "pass" and "fail" can come out of a complete run; a failed linearity fails it.
+    const QString verdict = o["verdict"].toString();
+    QVERIFY2(verdict == "pass" || verdict == "fail", qPrintable(verdict));
+    if (!o["linearity_pass"].toBool()) QCOMPARE(verdict, QString("fail"));
 
     const QString session = o["session"].toString(), protocol = o["protocol"].toString();
     QVERIFY(session.endsWith(".rbsession") && QFileInfo::exists(session));
@@ -64,11 +81,11 @@ class TestDemo : public QObject {
     QCOMPARE(run(ROLLBENCH_CLI, {"session", "verify", session}, nss, 60000).exitCode, 0);
     const auto verify = run(ROLLBENCH_CLI, {"verify", protocol}, nss, 60000);
     QVERIFY2(verify.exitCode == 0, verify.out + verify.err);
+    // poppler-utils is in scripts/setup.sh: a missing pdfsig is a broken setup, not a skip.
     const QString pdfsig = QStandardPaths::findExecutable("pdfsig");
-    if (!pdfsig.isEmpty()) {
-      const auto sig = run(pdfsig, {"-nocert", protocol}, nss, 60000);
-      QVERIFY2(sig.out.contains("Signature is Valid"), sig.out.constData());
-    }
+    QVERIFY2(!pdfsig.isEmpty(), "pdfsig not found (poppler-utils, scripts/setup.sh)");
+    const auto sig = run(pdfsig, {"-nocert", protocol}, nss, 60000);
+    QVERIFY2(sig.out.contains("Signature is Valid"), sig.out.constData());
   }
 };
 

@@ -4,3 +4,6 @@ rollbench_add_test(hw_frames SOURCES tst_frames.cpp LIBS rollbench_hardware)
 rollbench_add_test(hw_pty_link SOURCES tst_pty_link.cpp pty_support.h LIBS rollbench_hardware TIMEOUT 120)
 rollbench_add_test(hw_recorder SOURCES tst_recorder.cpp pty_support.h LIBS rollbench_hardware TIMEOUT 120)
 rollbench_add_test(hw_sim_timing SOURCES tst_sim_timing.cpp pty_support.h LIBS rollbench_hardware TIMEOUT 120)
+# Their assertions time the drivers on the host clock (STOP within 200 ms of a link loss, live
+# blocks >= 40 ms apart, the clock fit): never beside another test of this ctest run.
+set_tests_properties(hw_pty_link hw_recorder PROPERTIES RUN_SERIAL TRUE)

@@ -9,17 +9,18 @@
 #include "frames/frame_parser.h"
 #include "frames/frame_reader.h"
 #include "frames/nmea.h"
+#include "test_data.h"
 
 using namespace rb::hw;
 
 namespace {
 
-QString data(const char* path) { return QString(ROLLBENCH_TEST_DATA) + "/" + path; }
+QString data(const char* path) { return rb::test::dataPath(QString::fromUtf8(path)); }
 
+// Empty when the file cannot be read: each test checks its files first with RB_REQUIRE_DATA.
 QByteArray readAll(const QString& path) {
   QFile f(path);
-  if (!f.open(QIODevice::ReadOnly)) qFatal("cannot open %s", qPrintable(path));
-  return f.readAll();
+  return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
 }
 
 std::vector<SensorFrame> decode(const QByteArray& bytes, SensorFormat format, FrameCounters* counters = nullptr,
@@ -36,9 +37,10 @@ std::vector<SensorFrame> decode(const QByteArray& bytes, SensorFormat format, Fr
   return frames;
 }
 
-// The CSV column `name` of a shared-data file, as numbers (rows of the extraction scripts).
+// The CSV column `name` of a tests/data file, as numbers (rows of the extraction scripts).
 std::vector<double> csvColumn(const QString& path, const QString& name) {
   const auto lines = QString::fromUtf8(readAll(path)).split('\n', Qt::SkipEmptyParts);
+  if (lines.isEmpty()) return {};
   const int column = lines.first().split(',').indexOf(name);
   std::vector<double> values;
   for (qsizetype i = 1; i < lines.size(); ++i) values.push_back(lines[i].split(',').value(column).toDouble());
@@ -134,6 +136,8 @@ void TestFrames::realSeapathLogs() {
   QFETCH(QString, raw);
   QFETCH(QString, csv);
   QFETCH(int, rows);
+  RB_REQUIRE_DATA(raw);
+  RB_REQUIRE_DATA(csv);
   FrameCounters c;
   const auto frames = decode(readAll(raw), SensorFormat::Psxn23, &c);
   QCOMPARE(int(frames.size()), rows);
@@ -141,6 +145,7 @@ void TestFrames::realSeapathLogs() {
   QVERIFY(c.ignored > 0);
   const auto roll = csvColumn(csv, "roll_deg"), pitch = csvColumn(csv, "pitch_deg"),
              heave = csvColumn(csv, "heave_m"), t = csvColumn(csv, "t_rel_s");
+  QCOMPARE(int(roll.size()), rows);
   for (int i = 0; i < rows; ++i) {
     QCOMPARE(frames[i].roll_deg, roll[i]);
     QCOMPARE(frames[i].pitch_deg, pitch[i]);
@@ -152,12 +157,16 @@ void TestFrames::realSeapathLogs() {
 }
 
 void TestFrames::pashrCapture() {
-  FrameCounters c;
-  const auto frames = decode(readAll(data("formats/gpsd_oxts_PASHR_rst39/rst39.log")), SensorFormat::Pashr, &c);
+  const QString log = data("formats/gpsd_oxts_PASHR_rst39/rst39.log");
   const QString csv = data("formats/gpsd_oxts_PASHR_rst39/pashr_parsed.csv");
+  RB_REQUIRE_DATA(log);
+  RB_REQUIRE_DATA(csv);
+  FrameCounters c;
+  const auto frames = decode(readAll(log), SensorFormat::Pashr, &c);
   const auto roll = csvColumn(csv, "roll_deg"), pitch = csvColumn(csv, "pitch_deg"),
              heading = csvColumn(csv, "heading_true_deg"), heave = csvColumn(csv, "heave_m");
   QCOMPARE(frames.size(), std::size_t(100));
+  QCOMPARE(roll.size(), frames.size());
   QCOMPARE(c.bad, 0u);
   for (std::size_t i = 0; i < frames.size(); ++i) {
     QCOMPARE(frames[i].roll_deg, roll[i]);
@@ -170,11 +179,15 @@ void TestFrames::pashrCapture() {
 }
 
 void TestFrames::xdrHeelTrim() {
-  FrameCounters c;
-  const auto frames = decode(readAll(data("formats/gpsd_bandg_zeus9_XDR_heel_trim/bundg_zeus_9.log")), SensorFormat::Xdr, &c);
+  const QString log = data("formats/gpsd_bandg_zeus9_XDR_heel_trim/bundg_zeus_9.log");
   const QString csv = data("formats/gpsd_bandg_zeus9_XDR_heel_trim/xdr_heel_trim_parsed.csv");
+  RB_REQUIRE_DATA(log);
+  RB_REQUIRE_DATA(csv);
+  FrameCounters c;
+  const auto frames = decode(readAll(log), SensorFormat::Xdr, &c);
   const auto heel = csvColumn(csv, "heel_deg"), trim = csvColumn(csv, "trim_deg");
   QCOMPARE(frames.size(), std::size_t(148));
+  QCOMPARE(heel.size(), frames.size());
   QCOMPARE(c.bad, 0u);  // all 5007 lines have valid checksums
   for (std::size_t i = 0; i < frames.size(); ++i) {
     QCOMPARE(frames[i].roll_deg, heel[i]);
@@ -183,7 +196,9 @@ void TestFrames::xdrHeelTrim() {
 }
 
 void TestFrames::tntXdrPitchRoll() {
-  const QByteArray log = readAll(data("formats/gpsd_tnt_revolution_PTNTHTM_XDR/tnt-revolution.log"));
+  const QString path = data("formats/gpsd_tnt_revolution_PTNTHTM_XDR/tnt-revolution.log");
+  RB_REQUIRE_DATA(path);
+  const QByteArray log = readAll(path);
   const auto frames = decode(log, SensorFormat::Xdr);
   QCOMPARE(frames.size(), std::size_t(10));
   QCOMPARE(frames[0].pitch_deg, 171.0);  // raw units, see PROVENANCE.txt
@@ -204,6 +219,7 @@ void TestFrames::bytewiseEqualsOneWrite_data() {
 void TestFrames::bytewiseEqualsOneWrite() {
   QFETCH(QString, path);
   QFETCH(int, format);
+  RB_REQUIRE_DATA(path);
   const QByteArray bytes = readAll(path);
   FrameCounters whole, single, odd;
   const auto a = decode(bytes, SensorFormat(format), &whole);

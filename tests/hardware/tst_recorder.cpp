@@ -2,6 +2,9 @@
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
+#include <cmath>
+#include <complex>
+#include <numbers>
 
 #include "dsp/record_analysis.h"
 #include "drivers/driver_factory.h"
@@ -11,6 +14,7 @@
 #include "recorder/recorder.h"
 #include "recorder/session_sink.h"
 #include "session/session_reader.h"
+#include "sim/sensor_model.h"
 
 using namespace rb::hw;
 
@@ -72,9 +76,12 @@ void TestRecorder::sensorLinkLossStopsTheStand() {
 }
 
 // SimStand + SimSensor ("inclinometer" preset) through the recorder at 20x; the journal's two
-// streams analysed: the error RMS is a few tenths of a degree, as for the paper's inclinometer
-// (sigma = 0.36 deg). Expected for this program from the preset's lag + latency: the motion's
-// rate RMS (2 pi f A / sqrt 2 summed) times (tau + latency) ~ 0.3 deg; accepted 0.15 .. 0.6.
+// streams analysed. The sensor sees the stand's true angle, the reference is its encoder, so the
+// error is the preset's own: e = (H - 1) x + noise with H = K exp(-i w d) / (1 + i w tau),
+// K = 0.995, tau = 1 / (2 pi 1.2 Hz), d = 20 ms, white noise 0.05 deg and 0.01 deg steps.
+// Over the program's three harmonics sigma^2 = sum A^2/2 |H - 1|^2 w2 + 0.05^2 + 0.01^2/12,
+// where w2 is the mean square of the ramp envelope over the record (measured from the reference
+// itself: var(x) / sum A^2/2). sigma ~ 0.49 deg.
 void TestRecorder::simulatedInclinometerTest() {
   QTemporaryDir dir;
   const QString path = dir.filePath("sim.rbj");
@@ -93,7 +100,27 @@ void TestRecorder::simulatedInclinometerTest() {
   for (const auto& d : journal.device) dev.time_s.push_back(d.t_s), dev.value.push_back(d.roll_deg);
   QVERIFY(dev.size() > 11000);  // 120.5 s at 100 Hz
   const auto a = rb::dsp::analyzeRecords(ref, dev, {}, {});
-  QVERIFY2(a.result.errorRms_deg > 0.15 && a.result.errorRms_deg < 0.6, qPrintable(QString::number(a.result.errorRms_deg)));
+  const auto preset = sensorPreset("inclinometer");
+  const double tau = 1.0 / (2.0 * std::numbers::pi * preset.bandwidth_hz);
+  double power = 0.0, errorPower = 0.0;
+  for (const auto& h : config.program.harmonics) {
+    const double w = 2.0 * std::numbers::pi * h.frequency_hz;
+    const auto response = preset.gain * std::exp(std::complex<double>(0.0, -w * preset.latency_s)) /
+                          std::complex<double>(1.0, w * tau);
+    power += h.amplitude_deg * h.amplitude_deg / 2.0;
+    errorPower += h.amplitude_deg * h.amplitude_deg / 2.0 * std::norm(response - 1.0);
+  }
+  double mean = 0.0, square = 0.0;
+  for (double x : ref.value) mean += x / static_cast<double>(ref.size());
+  for (double x : ref.value) square += (x - mean) * (x - mean) / static_cast<double>(ref.size());
+  const double noise2 = preset.noise_deg * preset.noise_deg + preset.resolution_deg * preset.resolution_deg / 12.0;
+  const double expected = std::sqrt(errorPower * square / power + noise2);
+  // 3 %: the estimate's own scatter (its 95 % interval is about +-2 % here), the bias random
+  // walk (0.002 deg/sqrt(s) over 120 s: < 0.1 % of sigma^2) and the servo's 8 Hz loop, which
+  // the encoder and the sensor share.
+  QVERIFY2(std::fabs(a.result.errorRms_deg / expected - 1.0) < 0.03,
+           qPrintable(QString("sigma %1, expected %2, 95 % CI %3 .. %4").arg(a.result.errorRms_deg)
+                          .arg(expected).arg(a.result.ciLow_deg).arg(a.result.ciHigh_deg)));
 }
 
 // Into a .rbsession: stopped by the operator 3 s into the run, the session keeps both streams

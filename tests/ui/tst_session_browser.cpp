@@ -9,16 +9,19 @@
 #include "browser/session_view.h"
 #include "io/csv_reader.h"
 #include "session/session_import.h"
+#include "test_data.h"
 #include "ui_test_support.h"
 
 using namespace rb;
 
 namespace {
 
-const QString kPair = QStringLiteral(ROLLBENCH_TEST_DATA "/field/openrvdas_NBP1406_seapath");
+QString pairFile(const QString& which) {
+  return test::dataPath("field/openrvdas_NBP1406_seapath" + which + "/psxn23_roll_pitch_heading_heave.csv");
+}
 
 session::ImportedRecord record(const QString& which, const QString& name) {
-  const QString path = kPair + which + "/psxn23_roll_pitch_heading_heave.csv";
+  const QString path = pairFile(which);
   io::CsvOptions options;
   options.valueColumn = "roll_deg";
   return {io::readAngleRecord(path.toStdString(), options).series, name, path};
@@ -42,6 +45,8 @@ class TestSessionBrowser : public QObject {
 void TestSessionBrowser::initTestCase() {
   QVERIFY(dir_.isValid());
   test::isolateSettings(dir_);
+  RB_REQUIRE_DATA(pairFile("330"));
+  RB_REQUIRE_DATA(pairFile("200"));
   // Two sessions of the same real pair, one each way round, with different serial numbers.
   for (const auto& [serial, reference, device] :
        {std::tuple{"SP-330", "330", "200"}, std::tuple{"SP-200", "200", "330"}}) {
@@ -50,8 +55,12 @@ void TestSessionBrowser::initTestCase() {
     meta.device.serial = serial;
     meta.device.tolerance_deg = 1.0;
     meta.operatorName = "QA test";
-    session::importRecords(dir_.filePath(QString(serial) + ".rbsession"), meta,
-                           record(reference, "stand"), record(device, "sensor"));
+    try {
+      session::importRecords(dir_.filePath(QString(serial) + ".rbsession"), meta,
+                             record(reference, "stand"), record(device, "sensor"));
+    } catch (const std::exception& e) {
+      QFAIL(e.what());  // the reader's message names the file and line
+    }
   }
   sigmaA_ = *session::summarizeSession(dir_.filePath("SP-330.rbsession")).errorRms_deg;
   sigmaB_ = *session::summarizeSession(dir_.filePath("SP-200.rbsession")).errorRms_deg;

@@ -89,10 +89,10 @@ void TestWizardEndToEnd::wholeWizardOnSimulators() {
   const auto preset = hw::sensorPreset("inclinometer");  // chosen in passSetup
   for (const auto& point : table.points) {
     // 4e-3: the sensor's white noise (0.05° per sample) over 8 cycles at 50 Hz gives a gain
-    // error of ~1e-3 at ±2° (1 σ), plus its bias random walk and 0.01° quantisation
-    // + up to 2e-3 that the in-process simulators add at 40x compressed time (seen at T = 5 s,
-    // A = 10 deg: 4.0e-3 in CI); the cause is their time stamping under compression.
-    QVERIFY2(std::abs(point.gain - expectedGain(preset, point.period_s)) < 6e-3,
+    // error of ~1e-3 at ±2° (1 σ), plus its bias random walk and 0.01° quantisation. The
+    // simulators add nothing under load: the sensor never samples past the stand's simulated
+    // motion (hw_sim_timing); before, a stall read as a flat stretch and cost up to 4e-3.
+    QVERIFY2(std::abs(point.gain - expectedGain(preset, point.period_s)) < 4e-3,
              qPrintable(QString("T %1 A %2 K %3").arg(point.period_s).arg(point.amplitude_deg).arg(point.gain)));
   }
   QVERIFY(wizard.linearityPage()->isComplete());

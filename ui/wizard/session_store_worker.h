@@ -1,6 +1,6 @@
 #pragma once
 // The SessionStore's worker object: owns the SessionWriter on the store's thread. Internal to
-// session_store.cpp and store_sink.cpp.
+// session_store.cpp and session_store_worker.cpp.
 #include <QObject>
 #include <optional>
 

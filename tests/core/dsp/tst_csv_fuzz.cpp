@@ -12,17 +12,19 @@
 #include "dsp/error.h"
 #include "dsp/record_analysis.h"
 #include "io/csv_reader.h"
+#include "test_data.h"
 
 using namespace rb;
 
 namespace {
 
-const std::string kField = std::string(ROLLBENCH_TEST_DATA) + "/field/openrvdas_NBP1406_seapath";
-const std::string kReference = kField + "330/psxn23_roll_pitch_heading_heave.csv";
-const std::string kDevice = kField + "200/psxn23_roll_pitch_heading_heave.csv";
+const QString kReference =
+    test::dataPath("field/openrvdas_NBP1406_seapath330/psxn23_roll_pitch_heading_heave.csv");
+const QString kDevice =
+    test::dataPath("field/openrvdas_NBP1406_seapath200/psxn23_roll_pitch_heading_heave.csv");
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
+std::string readText(const QString& path) {
+  std::ifstream in(path.toStdString(), std::ios::binary);
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
@@ -139,8 +141,9 @@ class TestCsvFuzz : public QObject {
   Q_OBJECT
  private slots:
   void mutantsParseOrFailCleanly() {
+    RB_REQUIRE_DATA(kReference);
     const std::string original = readText(kReference);
-    const auto device = io::readAngleRecord(kDevice).series;
+    RB_LOAD(device, io::readAngleRecord(kDevice.toStdString()).series);
     QVERIFY2(original.size() > 10000, "the real NBP1406 record is present");
     QVERIFY(recordProblem(io::parseAngleRecord(original, "original.csv")).empty());
 
@@ -179,6 +182,7 @@ class TestCsvFuzz : public QObject {
 
   // Truncation at every offset of the first lines, where header and first row are decided.
   void everyEarlyTruncationParsesOrFailsCleanly() {
+    RB_REQUIRE_DATA(kReference);
     const std::string original = readText(kReference);
     for (std::size_t cut = 0; cut <= 2048 && cut <= original.size(); ++cut) {
       const std::string source = "cut-" + std::to_string(cut) + ".csv";

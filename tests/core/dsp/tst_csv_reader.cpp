@@ -2,6 +2,7 @@
 #include <QtTest>
 
 #include "io/csv_reader.h"
+#include "test_data.h"
 
 using namespace rb;
 
@@ -79,9 +80,10 @@ class TestCsvReader : public QObject {
   }
 
   void readsTheRealLoggerCsv() {
-    const std::string path = std::string(ROLLBENCH_TEST_DATA) +
-                             "/field/openrvdas_LMG1903_seapath/psxn23_roll_pitch_heading_heave.csv";
-    const auto r = io::readAngleRecord(path);
+    const QString path =
+        test::dataPath("field/openrvdas_LMG1903_seapath/psxn23_roll_pitch_heading_heave.csv");
+    RB_REQUIRE_DATA(path);
+    RB_LOAD(r, io::readAngleRecord(path.toStdString()));
     QCOMPARE(r.timeColumn, std::string("utc_iso"));
     QCOMPARE(r.valueColumn, std::string("roll_deg"));
     QCOMPARE(r.series.size(), std::size_t(2000));  // PROVENANCE.txt: 2000 sentences

@@ -54,7 +54,8 @@ class TestEngineEdgeCases : public QObject {
     const auto r = dsp::analyzeDynamicError(x, y, kFs);
     QVERIFY2(isFiniteResult(r), "every figure of a pure-bias device is finite");
     QVERIFY(std::fabs(r.bias_deg - offset) < 1e-12);  // rounding of a mean of 6000 values
-    QVERIFY(r.errorVariance_deg2 >= 0.0);
+    // Independently of the spectrum: e - mean(e) itself is rounding, ~1e-15 deg for 5 deg.
+    QVERIFY2(r.sampleRms_deg < 1e-12, qPrintable(QString::number(r.sampleRms_deg)));
     QVERIFY(r.errorRms_deg < 1e-6);  // 5 deg motion: rounding of eq. (2) is ~1e-15 deg^2
     QVERIFY(r.ciLow_deg <= r.errorRms_deg && r.errorRms_deg <= r.ciHigh_deg);
     QVERIFY(r.ciHigh_deg < 1e-6);

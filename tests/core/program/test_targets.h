@@ -6,6 +6,7 @@
 #include "io/csv_reader.h"
 #include "program/record_spectrum.h"
 #include "program/roll_response.h"
+#include "test_data.h"
 
 namespace rb::program::testing {
 
@@ -16,10 +17,10 @@ inline dsp::Spectrum jonswapRoll() {
 }
 
 inline QString lmg1903Path() {
-  return QStringLiteral(ROLLBENCH_TEST_DATA
-                        "/field/openrvdas_LMG1903_seapath/psxn23_roll_pitch_heading_heave.csv");
+  return test::dataPath("field/openrvdas_LMG1903_seapath/psxn23_roll_pitch_heading_heave.csv");
 }
 
+// Throws io::CsvError naming the file when it is missing or bad: call it through RB_LOAD.
 inline io::AngleRecord lmg1903Roll() {
   io::CsvOptions csv;
   csv.valueColumn = "roll_deg";

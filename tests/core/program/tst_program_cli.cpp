@@ -51,6 +51,7 @@ class TestProgramCli : public QObject {
   Q_OBJECT
  private slots:
   void spectrumOfTheLmg1903Record() {
+    RB_REQUIRE_DATA(rb::program::testing::lmg1903Path());
     const auto r = cli({"spectrum", "--input", rb::program::testing::lmg1903Path(), "--column",
                         "roll_deg", "--json"});
     QCOMPARE(r.code, 0);
@@ -95,6 +96,7 @@ class TestProgramCli : public QObject {
   }
 
   void synthesizeFromTheRecord() {
+    RB_REQUIRE_DATA(rb::program::testing::lmg1903Path());
     const QTemporaryDir dir;
     const auto r = cli({"synthesize", "--target", rb::program::testing::lmg1903Path(), "--column",
                         "roll_deg", "--out", dir.filePath("p.json"), "--json"});

@@ -54,7 +54,7 @@ class TestRecordSpectrum : public QObject {
   }
 
   void lmg1903RollPeaksAtItsPeriod() {
-    const auto record = testing::lmg1903Roll();
+    RB_LOAD(record, testing::lmg1903Roll());
     const auto r = analyzeRecordSpectrum(record.series);
     QCOMPARE(r.sampleRate_hz, 1.0);
     QVERIFY(std::abs(r.duration_s - 2000.0) < 2.0);

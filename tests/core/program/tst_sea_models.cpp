@@ -1,5 +1,6 @@
 // Sea spectra and the roll response against their analytic moments and limits.
 #include <QTest>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -82,6 +83,12 @@ class TestSeaModels : public QObject {
     // With the exact factor m0 = Hs^2/16 (independent integration grid, tail < 1e-6).
     const double m0 = integrate([&](double f) { return j.density(f); }, 0.0, 30.0 / tp);
     QVERIFY(std::abs(m0 / (hs * hs / 16.0) - 1.0) < 1e-5);
+    // DNV-RP-C205 3.5.5.4: Tz / Tp = 0.6673 + 0.05037 g - 0.006230 g^2 + 0.0003341 g^3, a fit
+    // good to ~0.2 % for 1 <= g <= 7; m2's slow tail (~f^-3) cut at 40 fp adds ~0.1 %: 5e-3.
+    const double m2 = integrate([&](double f) { return j.density(f); }, 0.0, 40.0 / tp, 2);
+    const double dnv = 0.6673 + 0.05037 * gamma - 0.006230 * gamma * gamma + 0.0003341 * std::pow(gamma, 3);
+    QVERIFY2(std::abs(std::sqrt(m0 / m2) / tp / dnv - 1.0) < 5e-3,
+             qPrintable(QString::number(std::sqrt(m0 / m2) / tp)));
     // The peak enhancement raises the peak by gamma over PM times the normalisation.
     const SeaSpectrum pm({SeaModel::PiersonMoskowitz, hs, tp, 1.0});
     QVERIFY(std::abs(j.density(1.0 / tp) / pm.density(1.0 / tp) - gamma * j.normalisation()) <
@@ -105,16 +112,36 @@ class TestSeaModels : public QObject {
     QVERIFY2(std::abs(area / exact - 1.0) < 1e-5, qPrintable(QString::number(area / exact)));
   }
 
-  void rollSpectrumIsRaoTimesSlope() {
-    const SeaSpectrum sea({SeaModel::Jonswap, 3.0, 9.0, 3.3});
-    const RollModel m{11.0, 0.08, 0.9};
-    const auto s = rollSpectrum(sea, m, 0.5, 0.001);
+  void slopeFollowingRollHasTheAnalyticVariance() {
+    // A ship with a very short natural period (0.05 s) rolls with the wave slope, RAO ~ 1 below
+    // 0.5 Hz. The slope of a deep-water wave is k zeta with k = (2 pi f)^2 / g, so the roll
+    // variance is (180/pi mu (2 pi)^2 / g)^2 m4, and for PM (m0 = Hs^2/16) the fourth moment up
+    // to F has the closed form m4 = 5/64 Hs^2 fp^4 E1(5/4 (fp/F)^4).
+    const double hs = 3.0, tp = 9.0, mu = 0.9, top = 0.5, fp = 1.0 / tp;
+    const SeaSpectrum sea({SeaModel::PiersonMoskowitz, hs, tp, 1.0});
+    const auto s = rollSpectrum(sea, {0.05, 0.1, mu}, top, 0.001);
     QCOMPARE(s.frequency_hz.size(), std::size_t(501));
-    const double f = s.frequency_hz[100];
-    const double k = std::pow(2.0 * std::numbers::pi * f, 2) / kGravity;  // wave number, deep water
-    const double expected =
-        std::pow(rollRao(m, f) * 0.9 * k * 180.0 / std::numbers::pi, 2) * sea.density(f);
-    QVERIFY(std::abs(s.density[100] / expected - 1.0) < 1e-12);
+    double variance = 0.0;  // trapezoid over the returned grid
+    for (std::size_t i = 0; i + 1 < s.density.size(); ++i)
+      variance += 0.5 * (s.density[i] + s.density[i + 1]) * (s.frequency_hz[i + 1] - s.frequency_hz[i]);
+    const double e1 = -std::expint(-1.25 * std::pow(fp / top, 4));  // E1(x) = -Ei(-x)
+    const double m4 = 5.0 / 64.0 * hs * hs * std::pow(fp, 4) * e1;
+    const double scale = 180.0 / std::numbers::pi * mu * std::pow(2.0 * std::numbers::pi, 2) / kGravity;
+    // 2e-3: the RAO's rise to 1.0013 (squared) at 0.5 Hz, weighted by the high-frequency tail,
+    // plus the trapezoid's error at 0.001 Hz steps (~1e-6).
+    QVERIFY2(std::abs(variance / (scale * scale * m4) - 1.0) < 2e-3,
+             qPrintable(QString::number(variance / (scale * scale * m4))));
+  }
+
+  void rollPeaksAtResonanceOnASwell() {
+    // A lightly damped roll (zeta 0.05) on a long swell whose peak is at the natural period:
+    // the roll spectrum peaks at f_n (RAO 1 / (2 zeta) = 10 there, half-power width 2 zeta f_n =
+    // 0.008 Hz, which the slope spectrum cannot shift by more than a grid step or two: 0.001 Hz).
+    const SeaSpectrum sea({SeaModel::Jonswap, 2.0, 12.0, 5.0});
+    const auto s = rollSpectrum(sea, {12.0, 0.05, 1.0}, 0.5, 0.0005);
+    const auto peak = std::max_element(s.density.begin(), s.density.end()) - s.density.begin();
+    QVERIFY2(std::abs(s.frequency_hz[std::size_t(peak)] - 1.0 / 12.0) <= 0.001,
+             qPrintable(QString::number(s.frequency_hz[std::size_t(peak)])));
   }
 
   void badInputIsRefused() {

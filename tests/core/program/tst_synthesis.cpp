@@ -1,6 +1,8 @@
 // Multisine synthesis: band variances, whole cycles, phases, limits and refusals.
 #include <QTest>
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "dsp/error.h"
 #include "program/synthesis.h"
@@ -14,6 +16,34 @@ namespace {
 dsp::Spectrum targetNamed(const QString& name) {
   if (name == "jonswap") return testing::jonswapRoll();
   return analyzeRecordSpectrum(testing::lmg1903Roll().series).psd;
+}
+
+// The program's angle from its documented formula (program_eval.h: w(t) times the multisine),
+// computed here and not by program::evaluate, so the limits are checked on an independent path.
+double angleAt(const StandProgram& p, double t) {
+  double s = 0.0;
+  for (const auto& h : p.harmonics)
+    s += h.amplitude_deg * std::sin(2.0 * std::numbers::pi * h.frequency_hz * t + h.phase_rad);
+  const double edge = std::min(t, p.duration_s - t);
+  const bool ramp = p.ramp_s > 0 && edge < p.ramp_s;
+  return (ramp ? 0.5 * (1.0 - std::cos(std::numbers::pi * edge / p.ramp_s)) : 1.0) * s;
+}
+
+struct Extremes {
+  double angle = 0.0, rate = 0.0, acc = 0.0;
+};
+
+// Largest |angle|, |rate| and |acceleration| by central differences at step h, on a grid
+// offset from the program's own sampling instants.
+Extremes sampledExtremes(const StandProgram& p, double h) {
+  Extremes e;
+  for (double t = h * 1.37; t + h < p.duration_s; t += h) {
+    const double a0 = angleAt(p, t - h), a1 = angleAt(p, t), a2 = angleAt(p, t + h);
+    e.angle = std::max(e.angle, std::abs(a1));
+    e.rate = std::max(e.rate, std::abs(a2 - a0) / (2.0 * h));
+    e.acc = std::max(e.acc, std::abs(a2 - 2.0 * a1 + a0) / (h * h));
+  }
+  return e;
 }
 
 double totalVariance(const Prediction& p, bool predicted) {
@@ -47,7 +77,7 @@ class TestSynthesis : public QObject {
     SynthesisOptions o;
     o.harmonics = static_cast<std::size_t>(harmonics);
     o.phases = static_cast<PhaseMethod>(phases);
-    const auto spectrum = targetNamed(target);
+    RB_LOAD(spectrum, targetNamed(target));
     const auto r = synthesizeProgram(spectrum, StandLimits{}, o);
     QCOMPARE(r.program.harmonics.size(), o.harmonics);
     QVERIFY(!r.program.fidelity.scaled);
@@ -113,6 +143,14 @@ class TestSynthesis : public QObject {
     QVERIFY(!r.program.fidelity.warnings.empty());
     QVERIFY(QString::fromStdString(r.program.fidelity.warnings.back()).contains("rate"));
     QVERIFY(r.program.fidelity.peakRate_dps <= 2.0);
+    // On an independently sampled trajectory (1 kHz, central differences: error h^2/6 times the
+    // third derivative, < 1e-5 deg/s here): the rate within the limit, and the scaling no
+    // more than 2 % below it (the whole program is scaled until the rate limit binds).
+    const auto e = sampledExtremes(r.program, 1e-3);
+    QVERIFY2(e.rate <= 2.0 + 1e-5, qPrintable(QString::number(e.rate)));
+    QVERIFY2(e.rate > 0.98 * 2.0, qPrintable(QString::number(e.rate)));
+    QVERIFY2(e.angle <= tight.maxAngle_deg && e.acc <= tight.maxAcc_dps2,
+             qPrintable(QString("%1 deg, %2 deg/s^2").arg(e.angle).arg(e.acc)));
     // All bands lose the same level: the scaling, reported as the band error.
     QVERIFY(r.program.fidelity.bandErrorDbMax > 0.5);
   }

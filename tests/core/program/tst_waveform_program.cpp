@@ -14,7 +14,7 @@ class TestWaveformProgram : public QObject {
   Q_OBJECT
  private slots:
   void replaysTheRecord() {
-    const auto record = testing::lmg1903Roll();
+    RB_LOAD(record, testing::lmg1903Roll());
     const StandProgram p = makeWaveformProgram(record.series, {}, {});
     QVERIFY(p.waveform.has_value());
     QVERIFY(p.harmonics.empty());
@@ -29,7 +29,7 @@ class TestWaveformProgram : public QObject {
   }
 
   void bandLimitedAndScaledToTheStand() {
-    const auto record = testing::lmg1903Roll();
+    RB_LOAD(record, testing::lmg1903Roll());
     StandLimits limits;
     limits.maxFrequency_hz = 0.1;
     limits.maxAngle_deg = 2.0;
@@ -53,7 +53,8 @@ class TestWaveformProgram : public QObject {
     QVERIFY_THROWS_EXCEPTION(Error, makeWaveformProgram(tiny, {}, {}));
     WaveformOptions slow;
     slow.rate_hz = 1.0;  // below twice the stand's 2 Hz band
-    QVERIFY_THROWS_EXCEPTION(Error, makeWaveformProgram(testing::lmg1903Roll().series, {}, slow));
+    RB_LOAD(record, testing::lmg1903Roll());  // loaded first: a missing file is no refusal
+    QVERIFY_THROWS_EXCEPTION(Error, makeWaveformProgram(record.series, {}, slow));
   }
 };
 

@@ -10,6 +10,7 @@
 #include "session/session_reader.h"
 #include "session/session_review.h"
 #include "session_fixture.h"
+#include "test_data.h"
 
 using namespace rb::session;
 
@@ -157,12 +158,12 @@ void SessionStoreTest::comparesSerialNumbers() {
 }
 
 void SessionStoreTest::importsRealSeapathPair() {
-  const QString base = QStringLiteral(ROLLBENCH_TEST_DATA "/field/openrvdas_NBP1406_seapath");
+  const QString base = rb::test::dataPath("field/openrvdas_NBP1406_seapath");
   rb::io::CsvOptions csv;
   csv.valueColumn = "roll_deg";
   csv.timeColumn = "utc_iso";
-  const auto a = rb::io::readAngleRecord((base + "200/psxn23_roll_pitch_heading_heave.csv").toStdString(), csv);
-  const auto b = rb::io::readAngleRecord((base + "330/psxn23_roll_pitch_heading_heave.csv").toStdString(), csv);
+  RB_LOAD(a, rb::io::readAngleRecord((base + "200/psxn23_roll_pitch_heading_heave.csv").toStdString(), csv));
+  RB_LOAD(b, rb::io::readAngleRecord((base + "330/psxn23_roll_pitch_heading_heave.csv").toStdString(), csv));
   const QString path = dir_.filePath("nbp1406.rbsession");
   const qint64 run = importRecords(path, testing::exampleMetadata(), {a.series, "seapath200", "seapath200.csv"},
                                    {b.series, "seapath330", "seapath330.csv"});
