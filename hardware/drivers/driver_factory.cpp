@@ -38,6 +38,10 @@ void attachSimSensor(AngleSensor& sensor, Stand& stand) {
   auto* sim = dynamic_cast<SimSensor*>(&sensor);
   auto* source = dynamic_cast<const MotionSource*>(&stand);
   if (sim && source) sim->setMotionSource(source);
+  // The sensor steps right after each stand tick (directly, on one thread), so its stream is as
+  // fresh as the stand's: a recorder that ends the run cannot cut the device stream short.
+  if (auto* simStand = dynamic_cast<SimStand*>(&stand); sim && simStand)
+    QObject::connect(simStand, &SimStand::motionAdvanced, sim, &SimSensor::catchUp);
 }
 
 }  // namespace rb::hw

@@ -82,6 +82,10 @@ void SimSensor::close() {
 // parsed back, as a serial sensor's frame would be. It never steps past the newest motion the
 // stand has simulated (both tick on timers; after a stall either may run first), so its output
 // is the same whatever the scheduling: a function of the motion, the settings and the seed.
+void SimSensor::catchUp() {
+  if (model_ && timer_.isActive()) tick();
+}
+
 void SimSensor::tick() {
   const double known = source_ ? source_->simulatedUntil_s() : hostNow_s();
   const double target = (std::min(hostNow_s(), known) - hostStart_) * speed_;

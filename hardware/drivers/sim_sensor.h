@@ -30,6 +30,7 @@ class SimSensor : public AngleSensor {
  public slots:
   void open() override;
   void close() override;
+  void catchUp();  // steps up to the source's newest motion now (attachSimSensor connects it)
 
  private:
   void tick();

@@ -160,6 +160,7 @@ void SimStand::tick() {
     }
   }
   if (!block->samples.empty()) emit feedbackReady(std::move(block));
+  emit motionAdvanced();
 }
 
 void SimStand::emitEvents(const StandEvents& e) {

@@ -27,6 +27,9 @@ class SimStand : public Stand, public MotionSource {
   double simulatedUntil_s() const override;      // MotionSource: the newest simulated host time
   void injectFault();
 
+ signals:
+  void motionAdvanced();  // after each tick that simulated new motion
+
  public slots:
   void open() override;
   void close() override;

@@ -47,8 +47,8 @@ void TestSimTiming::stallsBetweenTicksLeaveTheSensorOnTheMotion() {
   std::vector<SensorSample> samples;
   int stalls = 0;
   double lastStall = hostNow_s();
-  // The stall: the thread sleeps right after the stand's tick, so the sensor's overdue timer
-  // is the next to fire, before the stand has simulated the stalled time.
+  // The stall: the thread sleeps inside the stand's tick, so the sensor steps next (caught up
+  // at the tick's end, or by its overdue timer) before the stand has simulated the stalled time.
   connect(stand.get(), &Stand::feedbackReady, this, [&](const FeedbackBlockPtr& b) {
     feedback.insert(feedback.end(), b->samples.begin(), b->samples.end());
     if (hostNow_s() - lastStall < 0.2) return;

@@ -88,6 +88,7 @@ void TestWizardEndToEnd::wholeWizardOnSimulators() {
   QCOMPARE(int(table.points.size()), 6);
   const auto preset = hw::sensorPreset("inclinometer");  // chosen in passSetup
   for (const auto& point : table.points) {
+    qInfo("POINT T %g A %g K %.5f exp %.5f dK %+.5f", point.period_s, point.amplitude_deg, point.gain, expectedGain(preset, point.period_s), point.gain - expectedGain(preset, point.period_s));
     // 4e-3: the sensor's white noise (0.05° per sample) over 8 cycles at 50 Hz gives a gain
     // error of ~1e-3 at ±2° (1 σ), plus its bias random walk and 0.01° quantisation. The
     // simulators add nothing under load: the sensor never samples past the stand's simulated
