@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <limits>
 #include <sstream>
 
@@ -35,10 +36,69 @@ void checkInputs(std::span<const double> x, std::span<const double> y, double fs
   }
 }
 
-std::vector<double> centred(std::span<const double> v, double m) {
-  std::vector<double> out(v.size());
-  for (std::size_t i = 0; i < v.size(); ++i) out[i] = v[i] - m;
+bool isValid(std::span<const std::uint8_t> valid, std::size_t i) {
+  return valid.empty() || valid[i] != 0;
+}
+
+double validMean(std::span<const double> v, std::span<const std::uint8_t> valid) {
+  if (valid.empty()) return mean(v);
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (valid[i]) sum += v[i], ++n;
+  return n ? sum / static_cast<double>(n) : 0.0;
+}
+
+// y_calibrated = (y - offset) / scale, after checking the calibration.
+std::vector<double> calibrated(std::span<const double> y, const StaticCalibration& c) {
+  if (!(c.scale != 0) || !std::isfinite(c.scale))
+    throw Error("analyzeDynamicError(): calibration scale must be finite and non-zero");
+  if (!std::isfinite(c.offset_deg))
+    throw Error("analyzeDynamicError(): calibration offset must be finite");
+  std::vector<double> out(y.begin(), y.end());
+  for (double& v : out) v = (v - c.offset_deg) / c.scale;
   return out;
+}
+
+// Sum over valid samples of e^2, e = (y - meanY) - (x - meanX), without storing e.
+double centredErrorSquares(std::span<const double> x, std::span<const double> y, double meanX,
+                           double meanY, std::span<const std::uint8_t> valid) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double e = (y[i] - meanY) - (x[i] - meanX);
+    if (isValid(valid, i)) sum += e * e;
+  }
+  return sum;
+}
+
+// v - m at valid samples, 0 in gaps: a gap then adds nothing to any lag's sum.
+std::vector<double> centred(std::span<const double> v, double m, std::span<const std::uint8_t> valid) {
+  std::vector<double> out(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) out[i] = isValid(valid, i) ? v[i] - m : 0.0;
+  return out;
+}
+
+// With gaps, lag k has P(k) valid pairs instead of N - k: rescaling each lag's sum by
+// (N - k) / P(k) gives the biased estimate the gap-free record would have had (Bendat & Piersol,
+// Random Data, 4th ed., sec. 11.4.2, correlations of records with missing data).
+void correctForGaps(CorrelationSet& c, Correlator& correlator, std::span<const std::uint8_t> valid) {
+  if (valid.empty()) return;
+  std::vector<double> mask(valid.begin(), valid.end());
+  const auto pairs = correlator.autocorrelate(mask);  // P(k) / N
+  const double n = static_cast<double>(valid.size());
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const double f = pairs[k] > 0.5 / n ? (1.0 - static_cast<double>(k) / n) / pairs[k] : 0.0;
+    c.rx[k] *= f;
+    c.ry[k] *= f;
+    c.rxy[k] *= f;
+    c.ryx[k] *= f;
+  }
+}
+
+std::size_t countValid(std::span<const std::uint8_t> valid, std::size_t n) {
+  if (valid.empty()) return n;
+  if (valid.size() != n) throw Error("analyzeDynamicError(): the validity mask differs in length");
+  return static_cast<std::size_t>(std::count(valid.begin(), valid.end(), std::uint8_t{1}));
 }
 
 std::size_t resolveMaxLag(std::size_t n, double fs, const AnalysisOptions& o) {
@@ -121,11 +181,22 @@ double summedArea(const Spectrum& s) {
   return sum * s.step_hz();
 }
 
-void setSpectralCrossChecks(AnalysisResult& r, std::span<const double> x0, std::span<const double> y0,
+// Halving the segment until one fits between the gaps: a cross-check at coarser resolution
+// rather than none.
+CrossSpectra gapFreeSpectra(std::span<const double> x, std::span<const double> y, double fs,
+                            std::size_t segment, std::span<const std::uint8_t> valid) {
+  for (;;) {
+    try {
+      return welchCrossSpectra(x, y, fs, segment, valid);
+    } catch (const Error&) {
+      if (segment < 128) throw Error("analyzeDynamicError(): no stretch of 64 samples between the gaps");
+      segment /= 2;
+    }
+  }
+}
+
+void setSpectralCrossChecks(AnalysisResult& r, const CrossSpectra& spectra,
                             const CorrelationSet& c) {
-  const std::size_t n = x0.size();
-  const std::size_t segment = welchSegmentFor(n, r.maxLag);
-  const CrossSpectra spectra = welchCrossSpectra(x0, y0, r.sampleRate_hz, segment);
   r.welchPsd = errorWelchPsd(spectra);
   r.welchRms_deg = std::sqrt(summedArea(r.welchPsd));
   r.transfer = transferFromSpectra(spectra);
@@ -150,46 +221,63 @@ std::size_t chooseMaxLag(std::size_t samples, double sampleRateHz, double lowest
 }
 
 AnalysisResult analyzeDynamicError(std::span<const double> x, std::span<const double> yRaw,
-                                   double fs, const AnalysisOptions& o) {
+                                   double fs, const AnalysisOptions& o,
+                                   std::span<const std::uint8_t> valid) {
   checkInputs(x, yRaw, fs);
+  const std::size_t nValid = countValid(valid, x.size());
+  if (nValid < kMinimumSamples) {
+    std::ostringstream msg;
+    msg << "analyzeDynamicError(): " << nValid << " valid samples between the gaps; at least "
+        << kMinimumSamples << " are needed";
+    throw Error(msg.str());
+  }
+  if (nValid == x.size()) valid = {};
   if (!(o.confidence > 0 && o.confidence < 1))
     throw Error("analyzeDynamicError(): confidence must be in (0, 1)");
-  std::vector<double> y(yRaw.begin(), yRaw.end());
-  if (o.calibration) {
-    if (!(o.calibration->scale != 0) || !std::isfinite(o.calibration->scale))
-      throw Error("analyzeDynamicError(): calibration scale must be finite and non-zero");
-    if (!std::isfinite(o.calibration->offset_deg))
-      throw Error("analyzeDynamicError(): calibration offset must be finite");
-    for (double& v : y) v = (v - o.calibration->offset_deg) / o.calibration->scale;
-  }
+  // No copy of the device record unless a calibration changes it.
+  const std::vector<double> yCalibrated =
+      o.calibration ? calibrated(yRaw, *o.calibration) : std::vector<double>{};
+  const std::span<const double> y = o.calibration ? std::span<const double>(yCalibrated) : yRaw;
 
   AnalysisResult r;
-  r.samples = x.size();
+  r.samples = nValid;
+  r.gridSamples = x.size();
   r.sampleRate_hz = fs;
-  r.duration_s = static_cast<double>(x.size()) / fs;
+  r.duration_s = static_cast<double>(nValid) / fs;
   r.window = o.window;
 
-  std::vector<double> e(x.size());
-  for (std::size_t i = 0; i < e.size(); ++i) e[i] = y[i] - x[i];
-  r.bias_deg = mean(e);
-  const auto x0 = centred(x, mean(x));
-  const auto y0 = centred(y, mean(y));
+  const double meanX = validMean(x, valid), meanY = validMean(y, valid);
+  r.bias_deg = meanY - meanX;
 
-  r.maxLag = resolveMaxLag(x.size(), fs, o);
+  r.maxLag = resolveMaxLag(nValid, fs, o);
   r.maxLag_s = static_cast<double>(r.maxLag) / fs;
+  // Welch's cross spectra on the other core while this one correlates: independent inputs and
+  // outputs, so the result does not depend on the scheduling. Each segment's own mean is
+  // removed and segments with a gap are left out, so the records need no centring for it.
+  const std::size_t segment = welchSegmentFor(nValid, r.maxLag);
+  auto welch = std::async(std::launch::async, [x, y, fs, segment, valid] {
+    return gapFreeSpectra(x, y, fs, segment, valid);
+  });
   Correlator correlator(x.size(), r.maxLag);
-  const CorrelationSet c = correlator.correlate(x0, y0);
+  CorrelationSet c;
+  if (valid.empty()) {
+    c = correlator.correlate(x, y, meanX, meanY);  // centred on the way into the FFT: no copies
+  } else {
+    c = correlator.correlate(centred(x, meanX, valid), centred(y, meanY, valid));
+    correctForGaps(c, correlator, valid);
+  }
   r.errorCorrelation = c.errorCorrelation();
 
   r.psd = blackmanTukeyPsd(r.errorCorrelation, fs, o.window);
   r.errorVariance_deg2 = totalArea(r.psd);
-  if (r.errorVariance_deg2 <= roundingLevel(c, mean(x), mean(y))) r.errorVariance_deg2 = 0.0;
+  if (r.errorVariance_deg2 <= roundingLevel(c, meanX, meanY)) r.errorVariance_deg2 = 0.0;
   r.errorRms_deg = std::sqrt(r.errorVariance_deg2);
-  r.sampleRms_deg = std::sqrt(variance(e));
-  r.degreesOfFreedom = equivalentDegreesOfFreedom(r.errorCorrelation, x.size());
+  const double sumSquares = centredErrorSquares(x, y, meanX, meanY, valid);
+  r.sampleRms_deg = std::sqrt(sumSquares / static_cast<double>(nValid));
+  r.degreesOfFreedom = equivalentDegreesOfFreedom(r.errorCorrelation, nValid);
   setConfidenceInterval(r, o.confidence);
   setBand(r, o);
-  setSpectralCrossChecks(r, x0, y0, c);
+  setSpectralCrossChecks(r, welch.get(), c);
   r.diagnostics = diagnose(r.psd, r.errorVariance_deg2, o);
   return r;
 }

@@ -6,6 +6,10 @@
 // chunks whose CRC matches (in order) and skips the others; the report says what was skipped.
 // A session interrupted while recording (kill -9, power cut) opens too: its last committed
 // samples are read from the WAL, and runs left "running" read as interrupted.
+// A live session (a writer holds its LiveLock: still recording, or open for review) opens as a
+// snapshot: read-only like any other, its runs still running read as running, and the report
+// says "recording in progress" instead of an interruption. The reader never checkpoints the
+// WAL, never recovers anything into the file and never waits for the writer.
 // Use a reader on one thread (its SQLite connection is created on the constructing thread).
 #include <QString>
 #include <memory>
@@ -38,6 +42,7 @@ class SessionReader {
   const QString& path() const;
   int schemaVersion() const;
   bool closedCleanly() const;  // false: recording was interrupted (or the file is damaged)
+  bool live() const;           // a writer held the session open when it was opened
   const IntegrityReport& openReport() const;
   IntegrityReport verify() const;
 
@@ -57,6 +62,16 @@ class SessionReader {
   std::vector<AnalysisRecord> analyses() const;  // all revisions, by id
   std::optional<AnalysisRecord> latestAnalysis(qint64 runId, const QString& kind) const;
   std::optional<AnalysisRecord> analysis(qint64 id) const;
+
+  // The content digest of the evidence (content_digest.h; docs/session-format.md defines it byte
+  // for byte): as the last close stored it (64 lowercase hex; empty when the file was never
+  // closed or predates schema version 2), and recomputed from the file's bytes now over every
+  // analysis in it or through analysis id `throughAnalysis` (what a protocol states). After a
+  // clean close, recomputeContentDigest() == contentDigest(). Throws SessionError if unreadable.
+  QString contentDigest() const;
+  qint64 contentDigestAnalysesThrough() const;  // the newest analysis id the stored one covers
+  QString recomputeContentDigest() const;
+  QString recomputeContentDigest(qint64 throughAnalysis) const;
 
   std::vector<AuditEntry> audit() const;
   std::vector<ProtocolRecord> protocols() const;

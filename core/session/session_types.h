@@ -16,7 +16,7 @@
 
 namespace rb::session {
 
-inline constexpr int kSchemaVersion = 1;
+inline constexpr int kSchemaVersion = 2;  // 2: the content digest of the evidence (content_digest.h)
 inline constexpr const char* kFileSuffix = ".rbsession";
 
 // Misuse of the API or a file that cannot be used; the message names the file and the reason.
@@ -164,6 +164,7 @@ struct IntegrityIssue {
 struct IntegrityReport {
   QString path;
   bool opened = false;   // SQLite could open it and read its schema
+  bool live = false;     // a writer holds it open (LiveLock): a recording or review in progress
   bool sealed = false;   // closed cleanly and carries a whole-file CRC
   bool sealMatches = false;
   bool sqliteOk = false;  // PRAGMA integrity_check said "ok"

@@ -33,7 +33,9 @@ class TestRealData : public QObject {
     RB_LOAD(device, load("seapath200"));
     const auto a = dsp::analyzeRecords(reference, device);
     const auto& r = a.result;
-    QCOMPARE(r.samples, std::size_t(624));  // the 624 s overlap at 1 Hz
+    // The 624 s overlap at 1 Hz, less the band-limited interpolator's 14.3 s half-width at each
+    // end (the units' clocks are 0.43 s apart, so unit 330 is interpolated onto unit 200's).
+    QCOMPARE(r.samples, std::size_t(596));
     QVERIFY2(std::fabs(r.bias_deg - 0.228) < 0.005, qPrintable(QString::number(r.bias_deg)));
     // Independent of the engine, from PROVENANCE.txt's statistics: var(y - x) = sx^2 + sy^2 -
     // 2 rho sx sy with sx = 0.5838, sy = 0.5730 deg and rho = 0.998 as printed (so 0.9975 ..
