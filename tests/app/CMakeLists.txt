@@ -7,7 +7,19 @@ rollbench_add_test(demo SOURCES tst_demo.cpp LIBS Qt6::Core TIMEOUT 900)
 target_compile_definitions(tst_demo PRIVATE ROLLBENCH_CLI="$<TARGET_FILE:rollbench-cli>")
 add_dependencies(tst_demo rollbench-cli)
 
+rollbench_add_test(cli_uncertainty SOURCES tst_cli_uncertainty.cpp LIBS Qt6::Core)
+target_compile_definitions(tst_cli_uncertainty PRIVATE ROLLBENCH_CLI="$<TARGET_FILE:rollbench-cli>")
+add_dependencies(tst_cli_uncertainty rollbench-cli)
+
+rollbench_add_test(cli_allan SOURCES tst_cli_allan.cpp LIBS Qt6::Core)
+target_compile_definitions(tst_cli_allan PRIVATE ROLLBENCH_CLI="$<TARGET_FILE:rollbench-cli>")
+add_dependencies(tst_cli_allan rollbench-cli)
+
 rollbench_add_test(cli_session SOURCES tst_cli_session.cpp LIBS Qt6::Core TIMEOUT 600)
 target_compile_definitions(tst_cli_session PRIVATE ROLLBENCH_CLI="$<TARGET_FILE:rollbench-cli>"
   SESSION_WRITER="$<TARGET_FILE:session_crash_child>")
 add_dependencies(tst_cli_session rollbench-cli session_crash_child)
+
+rollbench_add_test(cli_decode_hrm SOURCES tst_cli_decode_hrm.cpp LIBS Qt6::Core)
+target_compile_definitions(tst_cli_decode_hrm PRIVATE ROLLBENCH_CLI="$<TARGET_FILE:rollbench-cli>")
+add_dependencies(tst_cli_decode_hrm rollbench-cli)
