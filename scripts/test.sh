@@ -13,5 +13,5 @@ ctest --preset ci -j2
 start=$(date +%s)
 cmake --preset debug
 cmake --build --preset debug --target tests-core-hardware
-ctest --preset debug -j2 -L '^(core|hardware)$'
+ctest --preset debug -j2 -L 'core|hardware'
 echo "test.sh: sanitizer part took $(( $(date +%s) - start )) s"

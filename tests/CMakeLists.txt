@@ -16,7 +16,7 @@ function(rollbench_add_test name)
     set(T_TIMEOUT 300)
   endif()
   # The label is the layer folder (core, hardware, app, ui): CI runs core and hardware under the
-  # sanitizers with `ctest -L`, and builds them alone through the target tests-core-hardware.
+  # sanitizers with `ctest -L "core|hardware"`, built alone by the target tests-core-hardware.
   file(RELATIVE_PATH folder "${PROJECT_SOURCE_DIR}/tests" "${CMAKE_CURRENT_SOURCE_DIR}")
   string(REGEX REPLACE "/.*" "" layer "${folder}")
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT ${T_TIMEOUT}
