@@ -2,7 +2,8 @@
 // The recorder runs a test end to end: opens the stand and the sensor, checks and uploads the
 // program, starts the feedback and the sensor streams, and sends RUN only once both have delivered
 // (a silent or wrong-format sensor never sets the stand moving). It journals both streams into a
-// RecordSink and watches health (rates, silence, gaps, bad frames, link loss, limit events). Any
+// RecordSink and watches health (silence, gaps, bad frames, link loss, limit events); the streams'
+// rates are only measured, for the progress display, never acted on. Any
 // fault stops the stand, escalating (DESIGN.md 4): STOP; ESTOP when the stand does not report
 // STOPPING within stoppingTimeout_s or rest within the stop ramp + restMargin_s. The data stays
 // recorded (outcome Interrupted). The STAT? keep-alive goes out only while the run is healthy.
