@@ -15,6 +15,7 @@ add_executable(rollbench-cli
   cmd_session.cpp
   cmd_session_edit.cpp
   cmd_session_info.cpp
+  cmd_session_sign.cpp
   cmd_spectrum.cpp
   cmd_synthesize.cpp
   cmd_verify.cpp

@@ -12,7 +12,7 @@ namespace rb::cli {
 namespace {
 
 const char* kSynopsis =
-    "rollbench-cli session info|verify|export|reanalyze SESSION.rbsession [--json] [...]\n"
+    "rollbench-cli session info|verify|export|reanalyze|sign SESSION.rbsession [--json] [...]\n"
     "       rollbench-cli session import --reference REF.csv --device DEV.csv --out SESSION.rbsession\n"
     "       rollbench-cli session compare A.rbsession B.rbsession ... [--json]";
 
@@ -49,7 +49,8 @@ int runSessionVerify(const CommandLine& cl, const QString& path) {
   }
   QJsonObject o = issuesJson(report);
   o["reproduction"] = reproduced;
-  const bool ok = report.ok() && allReproduce;
+  bool ok = report.ok() && allReproduce;
+  o["signatures"] = verifySignatures(cl, reader, ok);
   o["ok"] = ok;
   if (cl.isSet("json")) {
     printJson(o);
@@ -66,6 +67,7 @@ int runSessionVerify(const CommandLine& cl, const QString& path) {
                   static_cast<long long>(x["analysis"].toInteger()), x["revision"].toInt(),
                   x["max_relative_deviation"].toDouble(), x["reproduces"].toBool() ? "" : "  NOT REPRODUCED");
     }
+    printSignatures(o["signatures"].toArray(), cl.isSet("require-signature"));
     std::printf("%s\n", ok ? "session verifies" : "SESSION FAILS VERIFICATION");
   }
   return ok ? kOk : kFailed;
@@ -88,6 +90,7 @@ int runCompare(const CommandLine& cl, const QStringList& paths) {
 int runSession(const QStringList& args) {
   CommandLine cl("session", kSynopsis);
   declareSessionOptions(cl);
+  declareSignOptions(cl);
   if (!cl.parse(args)) return kOk;
   const QStringList words = cl.positional();
   const QString action = words.value(0);
@@ -99,6 +102,7 @@ int runSession(const QStringList& args) {
   if (action == "verify") return runSessionVerify(cl, words[1]);
   if (action == "export") return runExport(cl, words[1]);
   if (action == "reanalyze") return runReanalyze(cl, words[1]);
+  if (action == "sign") return runSign(cl, words[1]);
   throw CliError("session: unknown action '" + action.toStdString() + "'\nusage: " + std::string(kSynopsis));
 }
 

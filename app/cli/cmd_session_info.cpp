@@ -32,7 +32,8 @@ QJsonObject sessionInfoJson(const session::SessionReader& reader) {
                                  {"replaces", p.replaces}, {"self_signed", p.selfSignedCertificate}});
   return {{"path", reader.path()}, {"schema_version", reader.schemaVersion()}, {"session_id", m.sessionId},
           {"created_utc", m.createdUtc}, {"software_version", m.softwareVersion}, {"git_hash", m.gitHash},
-          {"closed_cleanly", reader.closedCleanly()},
+          {"closed_cleanly", reader.closedCleanly()}, {"content_sha256", reader.contentDigest()},
+          {"content_analyses_through", reader.contentDigestAnalysesThrough()},
           {"device", QJsonObject{{"type", m.device.type}, {"model", m.device.model}, {"serial", m.device.serial},
                                  {"firmware", m.device.firmware}}},
           {"operator", m.operatorName}, {"customer", m.customer.name}, {"lab", m.lab.name},
@@ -45,6 +46,9 @@ void printSessionInfo(const QJsonObject& o) {
               o["closed_cleanly"].toBool() ? "closed" : "NOT closed cleanly");
   std::printf("Software   RollBench %s (git %s), created %s\n", qPrintable(o["software_version"].toString()),
               qPrintable(o["git_hash"].toString()), qPrintable(o["created_utc"].toString()));
+  std::printf("Content    SHA-256 %s (through analysis %lld)\n",
+              o["content_sha256"].toString().isEmpty() ? "none recorded (never closed)" : qPrintable(o["content_sha256"].toString()),
+              static_cast<long long>(o["content_analyses_through"].toInteger()));
   std::printf("Device     %s %s, serial %s\n", qPrintable(d["type"].toString()), qPrintable(d["model"].toString()),
               qPrintable(d["serial"].toString()));
   for (const auto& v : o["streams"].toArray()) {

@@ -64,11 +64,16 @@ int main(int argc, char** argv) {
   }
   for (const auto& command : kCommands) {
     if (std::strcmp(argv[1], command.name) != 0) continue;
-    auto app = makeApplication(argc, argv, command.needsGui);
+    QStringList args;
+    for (int i = 2; i < argc; ++i) args << QString::fromLocal8Bit(argv[i]);
+    // The application sees no option of the command: QGuiApplication would take Qt's own
+    // (`--session NAME` is X11 session management) out of the arguments.
+    int appArgc = 2;
+    auto app = makeApplication(appArgc, argv, command.needsGui);
     QCoreApplication::setApplicationName("rollbench-cli");
     QCoreApplication::setApplicationVersion(rb::kVersion);
     try {
-      return command.run(QCoreApplication::arguments().mid(2));
+      return command.run(args);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "rollbench-cli %s: %s\n", command.name, e.what());
       return rb::cli::kBadInput;

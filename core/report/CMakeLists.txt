@@ -3,14 +3,18 @@
 pkg_check_modules(POPPLER_QT6 REQUIRED IMPORTED_TARGET poppler-qt6)
 add_library(rollbench_report STATIC
   certificate_store.cpp
+  evidence_check.cpp
+  nss_tools.cpp
   pdf_layout.cpp
   plot_painter.cpp
   preview.cpp
   protocol_content.cpp
   protocol_issue.cpp
   protocol_pdf.cpp
+  protocol_records.cpp
   protocol_results.cpp
   protocol_texts.cpp
+  session_signature.cpp
   sign_verify.cpp
 )
 target_link_libraries(rollbench_report PUBLIC rollbench_session Qt6::Gui PRIVATE PkgConfig::POPPLER_QT6 rollbench_version)

@@ -1,6 +1,5 @@
 #include <QDir>
 #include <QFile>
-#include <QProcess>
 #include <QRandomGenerator>
 #include <QRegularExpression>
 #include <QStandardPaths>
@@ -10,58 +9,16 @@
 #include <poppler-form.h>
 
 #include "dsp/error.h"
+#include "report/nss_tools.h"
 #include "report/signing.h"
 
 namespace rb::report {
 namespace {
 
-QString run(const QString& program, const QStringList& args, const QByteArray& input = {}) {
-  QProcess p;
-  p.start(program, args);
-  if (!p.waitForStarted(10000))
-    throw rb::Error("CertificateStore: cannot run " + program.toStdString() + " (is it installed?)");
-  if (!input.isEmpty()) p.write(input);
-  p.closeWriteChannel();
-  p.waitForFinished(60000);
-  const QString out = QString::fromLocal8Bit(p.readAllStandardOutput() + p.readAllStandardError());
-  if (p.exitStatus() != QProcess::NormalExit || p.exitCode() != 0)
-    throw rb::Error("CertificateStore: " + program.toStdString() + " " + args.join(' ').toStdString() +
-                    " failed: " + out.trimmed().toStdString());
-  return out;
-}
-
 QString safeSubjectText(const QString& text) {
   QString s = text;
   s.replace(QRegularExpression(QStringLiteral("[^\\w .\\-]")), QStringLiteral(" "));
   return s.simplified().left(60);
-}
-
-// A password as a file an NSS tool reads (-f/-k/-w FILE): mode 0600 inside a private 0700
-// directory, removed when this goes out of scope.
-class SecretFile {
- public:
-  explicit SecretFile(const Password& password) {
-    QFile file(dir_.filePath(QStringLiteral("secret")));
-    if (!dir_.isValid() || !file.open(QIODevice::WriteOnly) ||
-        !file.setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner) ||
-        file.write(password.utf8()) != password.utf8().size() || !file.flush())
-      throw rb::Error("CertificateStore: cannot hand a password to the NSS tools (" +
-                      file.errorString().toStdString() + ")");
-    path_ = file.fileName();
-  }
-  const QString& path() const { return path_; }
-
- private:
-  QTemporaryDir dir_;
-  QString path_;
-};
-
-// The arguments that give a password to an NSS tool (`option` FILE); none without a password.
-QStringList passwordFileArgs(const Password& password, const QString& option,
-                             std::unique_ptr<SecretFile>& file) {
-  if (password.isEmpty()) return {};
-  file = std::make_unique<SecretFile>(password);
-  return {option, file->path()};
 }
 
 CertificateSummary summarize(const Poppler::CertificateInfo& c) {
@@ -103,7 +60,7 @@ void CertificateStore::create() const {
     throw rb::Error("CertificateStore: cannot create " + directory_.toStdString());
   std::unique_ptr<SecretFile> secret;
   const QStringList password = passwordFileArgs(password_, "-f", secret);
-  run(QStringLiteral("certutil"), QStringList{"-N", "-d", "sql:" + directory_} +
+  runTool(QStringLiteral("certutil"), QStringList{"-N", "-d", "sql:" + directory_} +
                                       (password.isEmpty() ? QStringList{"--empty-password"} : password));
 }
 
@@ -112,9 +69,9 @@ QString CertificateStore::importPkcs12(const QString& p12Path, const Password& p
   // A PKCS#12 file without a password: -W "" (an empty argument, no secret in it).
   std::unique_ptr<SecretFile> p12Secret, dbSecret;
   const QStringList p12Args = p12Password.isEmpty() ? QStringList{"-W", ""} : passwordFileArgs(p12Password, "-w", p12Secret);
-  run(QStringLiteral("pk12util"),
+  runTool(QStringLiteral("pk12util"),
       QStringList{"-i", p12Path, "-d", "sql:" + directory_} + p12Args + passwordFileArgs(password_, "-k", dbSecret));
-  const QString listing = run(QStringLiteral("pk12util"), QStringList{"-l", p12Path} + p12Args);
+  const QString listing = runTool(QStringLiteral("pk12util"), QStringList{"-l", p12Path} + p12Args);
   const auto match = QRegularExpression(QStringLiteral("Friendly Name: (.+)")).match(listing);
   return match.hasMatch() ? match.captured(1).trimmed() : QString();
 }
@@ -131,7 +88,7 @@ CertificateSummary CertificateStore::createTestCertificate(const QString& labNam
   const QString key = work.filePath("key.pem"), cert = work.filePath("cert.pem"), p12 = work.filePath("cert.p12");
   // X.509 limits CN and O to 64 characters each (RFC 5280 ub-common-name, ub-organization-name).
   const QString lab = safeSubjectText(labName.isEmpty() ? QStringLiteral("RollBench lab") : labName).left(64);
-  run(QStringLiteral("openssl"),
+  runTool(QStringLiteral("openssl"),
       {"req", "-x509", "-newkey", "rsa:2048", "-nodes", "-sha256", "-days", "825", "-keyout", key, "-out", cert,
        "-subj", "/CN=RollBench TEST certificate (self-signed)/O=" + lab,
        // Its own trust anchor: NSS trusts a self-signed signer only as a CA that may sign itself.
@@ -139,12 +96,12 @@ CertificateSummary CertificateStore::createTestCertificate(const QString& labNam
        "-addext", "basicConstraints=critical,CA:TRUE"});
   const auto password = Password::fromText(QString::number(QRandomGenerator::system()->generate64(), 36));
   const SecretFile p12Secret(password);
-  run(QStringLiteral("openssl"), {"pkcs12", "-export", "-inkey", key, "-in", cert, "-name",
+  runTool(QStringLiteral("openssl"), {"pkcs12", "-export", "-inkey", key, "-in", cert, "-name",
                                   kTestCertificateNickname, "-out", p12, "-passout", "file:" + p12Secret.path()});
   importPkcs12(p12, password);
   // Trusted in this database only, so that this lab's own protocols verify here.
   std::unique_ptr<SecretFile> dbSecret;
-  run(QStringLiteral("certutil"), QStringList{"-M", "-n", kTestCertificateNickname, "-t", "CT,C,C", "-d",
+  runTool(QStringLiteral("certutil"), QStringList{"-M", "-n", kTestCertificateNickname, "-t", "CT,C,C", "-d",
                                               "sql:" + directory_} + passwordFileArgs(password_, "-f", dbSecret));
   return find(kTestCertificateNickname);
 }

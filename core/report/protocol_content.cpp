@@ -1,4 +1,5 @@
 #include "report/protocol_content.h"
+#include "report/protocol_records.h"
 
 #include <QRegularExpression>
 
@@ -124,6 +125,8 @@ ProtocolContent buildContent(const session::SessionReader& s, const ProtocolOpti
   c.sections.push_back(deviations);
   c.sections.push_back({t.secConformity + "  (7.8.3.1 b; 7.8.6)", {paragraph(t.decisionRule), emphasis(conformityText)}});
   c.sections.push_back(authorisationSection(m, o, t));
+  c.records = technicalRecords(s, o.protocolId);
+  c.sections.push_back(recordsSection(c.records, s, o.language));
   return c;
 }
 

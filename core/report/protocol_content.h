@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dsp/series.h"
+#include "report/evidence.h"
 #include "report/protocol.h"
 #include "report/protocol_texts.h"
 
@@ -47,6 +48,7 @@ struct Section {
 
 struct ProtocolContent {
   QString protocolId, title, labName;
+  ProtocolRecords records;  // technical records (protocol_records.h), also in the PDF's XMP
   std::vector<Section> sections;
   QStringList deviations;
   QString conformity;

@@ -5,6 +5,7 @@
 #include <QSaveFile>
 
 #include "dsp/error.h"
+#include "report/evidence.h"
 #include "report/protocol.h"
 #include "session/session_writer.h"
 
@@ -29,6 +30,14 @@ CertificateSummary prepareCertificate(const CertificateStore& store, const Issue
   return store.find(o.nickname);
 }
 
+// A protocol names the data it was computed from: never data changed since the session was closed.
+void refuseChangedEvidence(const session::SessionReader& reader) {
+  const QString stored = reader.contentDigest();
+  if (!stored.isEmpty() && reader.recomputeContentDigest(reader.contentDigestAnalysesThrough()) != stored)
+    throw rb::Error(reader.path().toStdString() + ": refusing to issue a protocol: the data differs from the data "
+                    "recorded when the session was closed (rollbench-cli session verify says where)");
+}
+
 }  // namespace
 
 IssuedProtocol issueProtocol(const QString& sessionPath, const QString& outputPdf, const IssueOptions& o) {
@@ -38,6 +47,7 @@ IssuedProtocol issueProtocol(const QString& sessionPath, const QString& outputPd
   ProtocolDocument document;
   {
     const session::SessionReader reader(sessionPath);
+    refuseChangedEvidence(reader);
     if (o.sign) protocol.signingCertificate = prepareCertificate(store, o, reader.metadata().lab.name);
     if (!protocol.issued.isValid()) protocol.issued = QDateTime::currentDateTimeUtc();
     document = renderProtocol(reader, protocol);
@@ -75,6 +85,8 @@ IssuedProtocol issueProtocol(const QString& sessionPath, const QString& outputPd
                             issued.signer, issued.selfSigned});
     writer->close();
     if (writer->failed()) throw rb::Error(sessionPath.toStdString() + ": " + writer->failure().toStdString());
+    // The same key signs the session's content digest: the raw data carries the lab's signature.
+    if (o.sign) signSession(sessionPath, store, protocol.signingCertificate->nickname);
   }
   return issued;
 }

@@ -6,6 +6,7 @@
 #include "report/plot_painter.h"
 #include "report/protocol.h"
 #include "report/protocol_content.h"
+#include "report/protocol_records.h"
 
 namespace rb::report {
 namespace {
@@ -115,6 +116,7 @@ ProtocolDocument renderProtocol(const session::SessionReader& session, const Pro
     QPdfWriter writer(&buffer);
     writer.setTitle(QStringLiteral("%1 %2").arg(t.protocolNo, o.protocolId));
     writer.setCreator(QStringLiteral("RollBench"));
+    writer.setDocumentXmpMetadata(recordsXmp(content.records, writer.title()));
     PdfComposer composer(writer);
     addContent(composer, content, t);
     QPainter painter(&writer);

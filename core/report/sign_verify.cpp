@@ -1,3 +1,4 @@
+#include <QCoreApplication>
 #include <QFile>
 #include <memory>
 #include <poppler-form.h>
@@ -64,6 +65,12 @@ void signPdf(const QString& input, const QString& output, const CertificateStore
                     "; poppler 22.12 signs with RSA keys only)");
 }
 
+QString trustText(bool selfSigned, bool trusted, const QString& status) {
+  if (selfSigned) return QCoreApplication::translate("rb::report", "self-signed test certificate: identity not established");
+  if (trusted) return QCoreApplication::translate("rb::report", "trusted by the lab's NSS database");
+  return QCoreApplication::translate("rb::report", "not trusted by the lab's NSS database (%1)").arg(status);
+}
+
 bool VerificationResult::ok() const {
   return loaded && signaturePresent && signatureValid && coversWholeDocument &&
          (!certificateChecked || certificateTrusted);
@@ -103,6 +110,7 @@ VerificationResult verifyPdf(const QString& path, const CertificateStore& store,
   r.selfSigned = certificate.isSelfSigned() ||
                  certificate.subjectInfo(Poppler::CertificateInfo::DistinguishedName) ==
                      certificate.issuerInfo(Poppler::CertificateInfo::DistinguishedName);
+  r.trust = checkCertificate ? trustText(r.selfSigned, r.certificateTrusted, r.certificateStatus) : r.certificateStatus;
   if (!r.signatureValid) r.problems << QStringLiteral("signature: %1").arg(r.signatureStatus);
   if (!r.coversWholeDocument) r.problems << QStringLiteral("the signature does not cover the whole document");
   if (checkCertificate && !r.certificateTrusted) r.problems << QStringLiteral("certificate: %1").arg(r.certificateStatus);

@@ -91,9 +91,17 @@ struct VerificationResult {
   bool certificateChecked = false, certificateTrusted = false;
   bool selfSigned = false;
   QString signatureStatus, certificateStatus, signer, signingTime, reason;
+  QString trust;  // trustText()
   QStringList problems;
   bool ok() const;  // valid, whole document, and (if checked) trusted
 };
+
+// How far a signer's identity is established, the same words for PDFs and sessions:
+// "self-signed test certificate: identity not established" for any self-signed certificate (even
+// one this database marks trusted, as it does its own test certificate), "trusted by the lab's
+// NSS database" only when NSS (as pdfsig) finds a chain to a certificate the lab marked trusted,
+// else "not trusted by the lab's NSS database (<NSS's status>)".
+QString trustText(bool selfSigned, bool trusted, const QString& status);
 
 // Verifies every signature of the file (the report is of the last one); with checkCertificate
 // the signer's certificate must be trusted by the store's database.
