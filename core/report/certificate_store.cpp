@@ -55,6 +55,16 @@ Password Password::fromFile(const QString& path) {
   return p;
 }
 
+bool CertificateStore::needsPassword() const {
+  if (!exists()) return false;
+  try {
+    runTool(QStringLiteral("certutil"), {"-K", "-d", "sql:" + directory_});  // lists the keys if unlocked
+    return false;
+  } catch (const rb::Error& e) {
+    return QString::fromUtf8(e.what()).contains(QLatin1String("authenticate"));
+  }
+}
+
 void CertificateStore::create() const {
   if (!QDir().mkpath(directory_))
     throw rb::Error("CertificateStore: cannot create " + directory_.toStdString());

@@ -2,6 +2,7 @@
 
 #include <QFile>
 #include <QProcess>
+#include <unistd.h>
 
 #include "dsp/error.h"
 
@@ -9,6 +10,9 @@ namespace rb::report {
 
 QString runTool(const QString& program, const QStringList& args) {
   QProcess p;
+  // A session of its own, without a controlling terminal: a tool that would ask for a password
+  // on /dev/tty fails at once instead of waiting for an answer nobody gives.
+  p.setChildProcessModifier([] { setsid(); });
   p.start(program, args);
   if (!p.waitForStarted(10000))
     throw rb::Error("cannot run " + program.toStdString() + " (is it installed?)");

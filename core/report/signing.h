@@ -50,6 +50,8 @@ class CertificateStore {
   // The password that unlocks the database's keys (empty: none); used by every operation.
   void setPassword(const Password& password) { password_ = password; }
   const Password& password() const { return password_; }
+  // True when the database's keys are locked by a password (the GUI then asks for it).
+  bool needsPassword() const;
   // A new database protected by password() (none when empty); throws rb::Error.
   void create() const;
   // The lab's certificate and key from a PKCS#12 file into the database (created first when
