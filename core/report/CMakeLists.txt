@@ -6,6 +6,7 @@ add_library(rollbench_report STATIC
   evidence_check.cpp
   nss_tools.cpp
   pdf_layout.cpp
+  pending_file.cpp
   plot_painter.cpp
   preview.cpp
   protocol_content.cpp
