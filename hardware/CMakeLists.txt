@@ -23,6 +23,7 @@ add_library(rollbench_hardware STATIC
   recorder/journal_sink.cpp
   recorder/recorder.cpp
   recorder/session_sink.cpp
+  recorder/stop_signals.cpp
   recorder/recorder_health.cpp
   recorder/recorder_stop.cpp
   recorder/recorder_worker.cpp

@@ -4,6 +4,8 @@
 
 #include "command_line.h"
 #include "commands.h"
+#include "demo/demo_recording.h"
+#include "recorder/stop_signals.h"
 #include "demo/demo_scenario.h"
 
 namespace rb::cli {
@@ -76,10 +78,16 @@ int runDemo(const QStringList& args) {
   options.language = cl.isSet("language") ? cl.value("language") : "en";
   if (options.language != "en" && options.language != "ru") throw CliError("--language must be en or ru");
   const bool json = cl.isSet("json");
-  const auto outcome = runDemoScenario(options, [&](const QString& line) {
-    std::fprintf(json ? stderr : stdout, "%s\n", qPrintable(line));
-    std::fflush(json ? stderr : stdout);
-  });
+  DemoOutcome outcome;
+  try {
+    outcome = runDemoScenario(options, [&](const QString& line) {
+      std::fprintf(json ? stderr : stdout, "%s\n", qPrintable(line));
+      std::fflush(json ? stderr : stdout);
+    });
+  } catch (const DemoStopped& stopped) {
+    std::fprintf(stderr, "rollbench-cli demo: %s\n", stopped.what());
+    return hw::StopSignals::exitCode(stopped.signo);
+  }
   if (json) printJson(outcomeJson(outcome));
   else printOutcome(outcome);
   return kOk;  // a failing item is a result, not an error of the tool

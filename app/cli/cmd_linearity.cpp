@@ -53,6 +53,9 @@ int runLinearity(const QStringList& args) {
   if (!(period > 0.0)) throw CliError("linearity: --period must be positive");
   const double tolerance = cl.number("tolerance").value_or(0.01);
   if (!(tolerance > 0.0)) throw CliError("linearity: --tolerance must be positive");
+  const auto until = cl.number("until");
+  if (until && !(*until > 0.0))
+    throw CliError("linearity: --until " + cl.value("until").toStdString() + ": must be a time after the start (> 0 s)");
   const auto ref = loadRecord(cl, "reference", "reference-column");
   const auto dev = loadRecord(cl, "device", "device-column");
   if (ref.isoTime != dev.isoTime)
@@ -68,7 +71,7 @@ int runLinearity(const QStringList& args) {
   }
   program::SineFitOptions fit;
   fit.settling_s = cl.number("settling").value_or(period);
-  fit.until_s = cl.number("until").value_or(0.0);
+  fit.until_s = until.value_or(0.0);  // 0: the whole common span
   fit.fitDrift = cl.isSet("drift");
   auto point =
       program::measureLinearity(aligned.reference, aligned.device, period, 0.0, fit, tolerance);

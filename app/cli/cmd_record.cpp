@@ -12,6 +12,7 @@
 #include "recorder/journal_sink.h"
 #include "recorder/recorder.h"
 #include "recorder/session_sink.h"
+#include "recorder/stop_signals.h"
 
 namespace rb::cli {
 namespace {
@@ -92,12 +93,18 @@ int runRecord(const QStringList& args) {
     result = r;
     QCoreApplication::quit();
   });
+  // Ctrl-C, SIGTERM, SIGHUP: the operator's stop (escalating to ESTOP), the session closed
+  // interrupted with the signal as the reason, then exit 128 + the signal.
+  hw::StopSignals stopSignals;
+  QObject::connect(&stopSignals, &hw::StopSignals::stopRequested, &recorder,
+                   [&](int, const QString& reason) { recorder.abort(reason); });
   recorder.start(config);
   QCoreApplication::exec();
   std::fprintf(stderr, "\n");
   if (cl.isSet("json")) printJson(resultJson(result));
   else std::printf("%s: %s%s\n", qPrintable(hw::runOutcomeName(result.outcome)), qPrintable(result.location),
                    result.reason.isEmpty() ? "" : qPrintable(" (" + result.reason + ")"));
+  if (stopSignals.received()) return hw::StopSignals::exitCode(stopSignals.received());
   return result.outcome == hw::RunOutcome::Completed ? kOk : kFailed;
 }
 

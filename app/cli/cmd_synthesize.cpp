@@ -96,10 +96,21 @@ std::size_t wholeNumber(const CommandLine& cl, const QString& name, std::size_t 
   return static_cast<std::size_t>(*v);
 }
 
+// A stand program of more than a day is a typing error, and its grids would not fit in memory.
+constexpr double kMaxDuration_s = 86400.0;
+
+std::optional<double> durationOption(const CommandLine& cl) {
+  const auto d = cl.number("duration");
+  if (d && !(*d > 0.0 && *d <= kMaxDuration_s))
+    throw CliError("--duration " + cl.value("duration").toStdString() +
+                   ": a program lasts more than 0 and at most 86400 s (24 h)");
+  return d;
+}
+
 program::SynthesisOptions synthesisOptions(const CommandLine& cl) {
   program::SynthesisOptions o;
   o.harmonics = wholeNumber(cl, "harmonics", o.harmonics);
-  o.duration_s = cl.number("duration").value_or(o.duration_s);
+  o.duration_s = durationOption(cl).value_or(o.duration_s);
   o.ramp_s = cl.number("ramp").value_or(o.ramp_s);
   if (cl.isSet("seed")) {
     o.phases = program::PhaseMethod::Random;
@@ -161,7 +172,7 @@ int runSynthesize(const QStringList& args) {
   try {
     if (cl.isSet("replay")) {
       program::WaveformOptions w;
-      w.duration_s = cl.number("duration");
+      w.duration_s = durationOption(cl);
       w.ramp_s = cl.number("ramp").value_or(w.ramp_s);
       w.rate_hz = std::max(w.rate_hz, 5.0 * limits.maxFrequency_hz);
       programMade = program::makeWaveformProgram(loadRecord(cl, "target").series, limits, w);

@@ -56,6 +56,7 @@ FileText::FileText(const std::string& path) {
   if (fd.get() < 0) throw CsvError(path + ": cannot open the file (" + std::strerror(errno) + ")");
   struct stat info {};
   if (::fstat(fd.get(), &info) != 0) throw CsvError(path + ": cannot read the file");
+  if (S_ISDIR(info.st_mode)) throw CsvError(path + ": is a directory, not a file");
   if (S_ISREG(info.st_mode) && info.st_size > 0) {
     const auto size = static_cast<std::size_t>(info.st_size);
     void* map = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd.get(), 0);

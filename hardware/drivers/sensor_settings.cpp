@@ -1,5 +1,7 @@
 #include "drivers/sensor_settings.h"
 
+#include <cmath>
+
 #include "dsp/error.h"
 
 namespace rb::hw {
@@ -49,7 +51,8 @@ ParserOptions parserOptionsFrom(const QVariantMap& s) {
   o.ascii.rollColumn = s.value("ascii_roll_column", 0).toInt();
   o.ascii.pitchColumn = s.value("ascii_pitch_column", 1).toInt();
   o.ascii.scale = s.value("ascii_scale", 1.0).toDouble();
-  if (o.ascii.scale == 0) throw Error("setting 'ascii_scale': must not be zero");
+  if (o.ascii.scale == 0 || !std::isfinite(o.ascii.scale))
+    throw Error("setting 'ascii_scale' (--ascii-scale): must be a finite number other than zero");
   o.xdrRollName = s.value("xdr_roll_name", "ROLL|HEEL").toString().toStdString();
   o.xdrPitchName = s.value("xdr_pitch_name", "PITCH|TRIM").toString().toStdString();
   return o;

@@ -11,3 +11,12 @@ rollbench_add_test(cli_session SOURCES tst_cli_session.cpp LIBS Qt6::Core TIMEOU
 target_compile_definitions(tst_cli_session PRIVATE ROLLBENCH_CLI="$<TARGET_FILE:rollbench-cli>"
   SESSION_WRITER="$<TARGET_FILE:session_crash_child>")
 add_dependencies(tst_cli_session rollbench-cli session_crash_child)
+
+rollbench_add_test(cli_record SOURCES tst_cli_record.cpp LIBS Qt6::Core TIMEOUT 300)
+target_compile_definitions(tst_cli_record PRIVATE ROLLBENCH_CLI="$<TARGET_FILE:rollbench-cli>"
+  ROLLBENCH_DEVSIM="$<TARGET_FILE:rollbench-devsim>")
+add_dependencies(tst_cli_record rollbench-cli rollbench-devsim)
+
+rollbench_add_test(cli_bad_input SOURCES tst_cli_bad_input.cpp LIBS Qt6::Core)
+target_compile_definitions(tst_cli_bad_input PRIVATE ROLLBENCH_CLI="$<TARGET_FILE:rollbench-cli>")
+add_dependencies(tst_cli_bad_input rollbench-cli)

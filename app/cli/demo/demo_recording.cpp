@@ -7,6 +7,7 @@
 #include "dsp/error.h"
 #include "emulator/device_emulator.h"
 #include "recorder/recorder.h"
+#include "recorder/stop_signals.h"
 
 namespace rb::cli {
 
@@ -42,8 +43,12 @@ RecordedRun recordOnEmulator(const hw::DeviceEmulator& emulator, const program::
   config.feedbackRate_hz = kFeedbackRate_hz;
   // Record well before RUN: the sensor's dejitter settles on its grid before the motion starts.
   config.preRoll_s = kPreRoll_s;
+  hw::StopSignals stopSignals;  // Ctrl-C: the stand stops under control, as in record
+  QObject::connect(&stopSignals, &hw::StopSignals::stopRequested, &recorder,
+                   [&](int, const QString& reason) { recorder.abort(reason); });
   recorder.start(config);
   loop.exec();
+  if (stopSignals.received()) throw DemoStopped(stopSignals.received(), result.reason);
   // Let the emulator answer what the closing drivers sent last, before the next run opens.
   QEventLoop settle;
   QTimer::singleShot(200, &settle, &QEventLoop::quit);

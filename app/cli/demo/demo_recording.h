@@ -3,6 +3,7 @@
 // serial drivers on the emulator's pseudo-terminals, recorded by the Recorder into memory.
 #include <QString>
 #include <memory>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -68,7 +69,14 @@ inline Columns deviceColumns(const RecordedRun& run, double offset_s = 0.0) {
   return sampleColumns(run.device, [](const hw::SensorSample& s) { return s.roll_deg; }, offset_s);
 }
 
-// Blocks (running an event loop) until the run ends; throws rb::Error if it does not complete.
+// A run stopped by SIGINT, SIGTERM or SIGHUP (under control, escalating to ESTOP).
+struct DemoStopped : std::runtime_error {
+  DemoStopped(int signo, const QString& reason) : std::runtime_error(reason.toStdString()), signo(signo) {}
+  int signo;
+};
+
+// Blocks (running an event loop) until the run ends; throws rb::Error if it does not complete,
+// DemoStopped when a signal stopped it.
 RecordedRun recordOnEmulator(const hw::DeviceEmulator& emulator, const program::StandProgram& program,
                              double speed, const QString& sensorFormat);
 
