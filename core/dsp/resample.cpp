@@ -72,7 +72,13 @@ class Evaluator {
       while (near_ + 1 < r_.size() && r_.time_s[near_] < t - tol) ++near_;
       if (std::fabs(r_.time_s[near_] - t) <= tol) return r_.value[near_];
     }
-    return interp_.at(r_, t, hint_);
+    // No sample within the kernel's reach (a hole shorter than the gap limit but longer than
+    // the kernel, or a time step the gap search did not flag): an invalid sample, never a fault.
+    try {
+      return interp_.at(r_, t, hint_);
+    } catch (const Error&) {
+      return kNaN;
+    }
   }
 
  private:
