@@ -26,24 +26,27 @@ double third(std::span<const double> x, std::size_t i, std::size_t m) {
   return x[i + 3 * m] - 3.0 * x[i + 2 * m] + 3.0 * x[i + m] - x[i];
 }
 
-DeviationValue allan(std::span<const double> x, double tau, std::size_t m, std::size_t stride) {
+// The mean square of a difference of order `order` (2: Allan, 3: Hadamard) over starts i = 0,
+// stride, 2 stride, ..., divided by `scale` tau^2 (2 for AVAR, 6 for HVAR).
+template <class Difference>
+DeviationValue differenceDeviation(std::span<const double> x, double tau, std::size_t m,
+                                   std::size_t stride, std::size_t order, long double scale,
+                                   Difference difference) {
   long double sum = 0;
   long n = 0;
-  for (std::size_t i = 0; i + 2 * m < x.size(); i += stride, ++n) {
-    const double d = second(x, i, m);
+  for (std::size_t i = 0; i + order * m < x.size(); i += stride, ++n) {
+    const double d = difference(x, i, m);
     sum += static_cast<long double>(d) * d;
   }
-  return {std::sqrt(static_cast<double>(sum / (2.0L * tau * tau * n))), n};
+  return {std::sqrt(static_cast<double>(sum / (scale * tau * tau * n))), n};
+}
+
+DeviationValue allan(std::span<const double> x, double tau, std::size_t m, std::size_t stride) {
+  return differenceDeviation(x, tau, m, stride, 2, 2.0L, second);
 }
 
 DeviationValue hadamard(std::span<const double> x, double tau, std::size_t m, std::size_t stride) {
-  long double sum = 0;
-  long n = 0;
-  for (std::size_t i = 0; i + 3 * m < x.size(); i += stride, ++n) {
-    const double d = third(x, i, m);
-    sum += static_cast<long double>(d) * d;
-  }
-  return {std::sqrt(static_cast<double>(sum / (6.0L * tau * tau * n))), n};
+  return differenceDeviation(x, tau, m, stride, 3, 6.0L, third);
 }
 
 // MVAR: the second differences averaged over m consecutive starts, as a running sum.
