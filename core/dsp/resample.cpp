@@ -176,6 +176,13 @@ std::size_t AlignedPair::validCount() const {
 
 double medianRate(const TimedSeries& record) { return 1.0 / medianStep(record); }
 
+TimedSeries timeWindow(const TimedSeries& r, double from_s, double to_s) {
+  const auto first = std::lower_bound(r.time_s.begin(), r.time_s.end(), from_s);
+  const auto last = std::upper_bound(first, r.time_s.end(), to_s);
+  const auto i = first - r.time_s.begin(), j = last - r.time_s.begin();
+  return {{first, last}, {r.value.begin() + i, r.value.begin() + j}};
+}
+
 std::vector<double> interpolateLinear(const TimedSeries& r, double t0, double rateHz,
                                       std::size_t count) {
   std::vector<double> out(count);

@@ -63,6 +63,9 @@ struct AlignedPair {
 AlignedPair alignRecords(const TimedSeries& reference, const TimedSeries& device,
                          const AlignOptions& options = {});
 
+// The samples of a record with from_s <= t <= to_s (a run's steady part, say).
+TimedSeries timeWindow(const TimedSeries& record, double from_s, double to_s);
+
 // Median sample rate of a record, in Hz.
 double medianRate(const TimedSeries& record);
 

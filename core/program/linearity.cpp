@@ -85,6 +85,18 @@ std::vector<LinearityPoint> measureMultisineLinearity(const dsp::UniformSeries& 
   return points;
 }
 
+TimeSpan steadySpan(const StandProgram& p, double runStart_s, double period_s, double settle_s) {
+  if (!(period_s > 0.0) || !(settle_s >= 0.0))
+    throw Error("steadySpan(): need period > 0 and settling >= 0");
+  const double from = runStart_s + p.ramp_s + settle_s;
+  const double steady = p.duration_s - 2.0 * p.ramp_s - settle_s;
+  const double periods = std::floor(steady / period_s + 1e-9);
+  if (periods < 1.0)
+    throw Error("steadySpan(): the run's steady part after settling is shorter than one period (" +
+                std::to_string(period_s) + " s)");
+  return {from, from + periods * period_s};
+}
+
 LinearityTable makeLinearityTable(std::vector<LinearityPoint> points, double tolerance) {
   if (!(tolerance > 0.0)) throw Error("makeLinearityTable(): tolerance must be positive");
   LinearityTable t;

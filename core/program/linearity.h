@@ -58,6 +58,16 @@ std::vector<LinearityPoint> measureMultisineLinearity(const dsp::UniformSeries& 
                                                       const SineFitOptions& options = {},
                                                       double tolerance = 0.01);
 
+// The steady part of a harmonic run whose RUN went at runStart_s (recording time): after the
+// ramp in and settle_s more, whole periods up to the start of the ramp out. A fit over the ramps
+// would weigh a lagging sensor's late envelope and bias K upwards. Throws rb::Error when not
+// one whole period is left.
+struct TimeSpan {
+  double from_s = 0.0, to_s = 0.0;
+};
+TimeSpan steadySpan(const StandProgram& program, double runStart_s, double period_s,
+                    double settle_s);
+
 // Pass/fail of each point and of the table; mean and std of K.
 LinearityTable makeLinearityTable(std::vector<LinearityPoint> points, double tolerance = 0.01);
 

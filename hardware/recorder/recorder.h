@@ -61,6 +61,9 @@ struct RecorderResult {
   QString reason;  // empty when completed
   RecorderProgress progress;
   QString location;
+  // Recording time at which RUN was sent: the health tick sends it, so it comes up to one tick
+  // (40 ms host, times the compression) after the pre-roll. A fit of the steady part starts here.
+  double runStart_s = 0.0;
 };
 
 class RecorderWorker;

@@ -21,7 +21,9 @@ void RecorderWorker::onHealthTick() {
   if (phase_ == Phase::Starting) checkStartup();
   if (phase_ == Phase::PreRoll && now >= runStartRecord_) {
     phase_ = Phase::Running;
+    runStartRecord_ = now;  // the pre-roll was the earliest; this is when RUN actually went
     stand_->run();
+    note("stand", tr("RUN sent at %1 s of the recording").arg(now, 0, 'f', 3));
   }
   if (phase_ == Phase::Finishing && now >= phaseDeadline_) return finish(RunOutcome::Completed, {});
   if (phase_ == Phase::Running || phase_ == Phase::PreRoll) checkStreams();

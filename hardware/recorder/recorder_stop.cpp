@@ -78,7 +78,7 @@ void RecorderWorker::finish(RunOutcome outcome, const QString& reason) {
   if (recording) sink_->finish(outcome, why);
   progress_.phase = "done";
   flushLive();
-  emit finished({outcome, why, progress_, sink_->location()});
+  emit finished({outcome, why, progress_, sink_->location(), runStartRecord_});
 }
 
 }  // namespace rb::hw

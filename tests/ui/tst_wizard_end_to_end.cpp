@@ -92,15 +92,13 @@ void TestWizardEndToEnd::wholeWizardOnSimulators() {
     const double expected = expectedGain(preset, point.period_s);
     qInfo("linearity T %g s A %g deg: K %.5f, model %.5f, off by %+.5f", point.period_s,
           point.amplitude_deg, point.gain, expected, point.gain - expected);
-    // 4e-3 would be the model's bound: the sensor's white noise (0.05° per sample) over 8 cycles
-    // at 50 Hz gives a gain error of ~1e-3 at ±2° (1 σ), plus its bias random walk and 0.01°
-    // quantisation. The simulators no longer add to it (hw_sim_timing: the sensor never samples
-    // past the stand's motion and steps right after each stand tick). What remains is most
-    // likely this page's fit, which runs from 2 periods after the record's start to its end, ramp
-    // out included, so where the recording starts and ends moves K: up to +5e-3 seen at T = 5 s,
-    // A = 2° on the shared 2-core machine at load 20.
-    // Until the fit is cut to the steady part (as the CLI's demo does), 6e-3.
-    QVERIFY2(std::abs(point.gain - expected) < 6e-3,
+    // The model's bound: the sensor's white noise (0.05° per sample) over the 7 fitted cycles at
+    // 50 Hz gives a gain error of ~1e-3 at ±2° (1 σ), plus its bias random walk and 0.01°
+    // quantisation. The page fits the steady part only (program::steadySpan, from when RUN
+    // went): its fit over the ramp out and from the pre-roll's nominal end read up to +6.3e-3
+    // at T = 5 s, A = 10°, the lagging sensor's late envelope. The simulators add nothing
+    // (hw_sim_timing).
+    QVERIFY2(std::abs(point.gain - expected) < 4e-3,
              qPrintable(QString("T %1 A %2 K %3").arg(point.period_s).arg(point.amplitude_deg).arg(point.gain)));
   }
   QVERIFY(wizard.linearityPage()->isComplete());

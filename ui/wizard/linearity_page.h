@@ -57,6 +57,7 @@ class LinearityPage : public WizardPage {
   QLabel* summary_;
   std::unique_ptr<RunController> controller_;
   std::vector<GridPoint> pending_;
+  program::StandProgram pointProgram_;  // of the point running
   std::vector<program::LinearityPoint> points_;
   program::LinearityTable table_;
   std::optional<qint64> lastRun_;

@@ -9,18 +9,6 @@
 
 namespace rb::ui {
 
-namespace {
-
-// Ramps of one period at each end let the servo settle gently; one more period is skipped
-// before the fit.
-program::SineFitOptions fitOptions(double period_s) {
-  program::SineFitOptions options;
-  options.settling_s = 2.0 * period_s;
-  return options;
-}
-
-}  // namespace
-
 void LinearityPage::runNext() {
   if (pending_.empty()) {
     finish();
@@ -39,10 +27,11 @@ void LinearityPage::runNext() {
   connect(controller_.get(), &RunController::finished, this, &LinearityPage::onPointFinished);
   const bool started = attempt(tr("Linearity"), [&] {
     const auto limits = context_.program ? context_.program->limits : program::StandLimits{};
-    const auto p = program::makeHarmonicProgram(point.period_s, point.amplitude_deg,
-                                                static_cast<std::size_t>(cycles_->value()),
-                                                point.period_s, limits);
-    controller_->start(context_.connections, p,
+    // Ramps of one period at each end let the servo settle gently.
+    pointProgram_ = program::makeHarmonicProgram(point.period_s, point.amplitude_deg,
+                                                 static_cast<std::size_t>(cycles_->value()),
+                                                 point.period_s, limits);
+    controller_->start(context_.connections, pointProgram_,
                        store_.makeSink(session::RunKind::Linearity, name));
   });
   if (!started) {
@@ -57,11 +46,17 @@ void LinearityPage::onPointFinished(const hw::RecorderResult& result) {
   pending_.erase(pending_.begin());
   const bool fitted = result.outcome == hw::RunOutcome::Completed &&
                       attempt(tr("Linearity fit"), [&] {
-                        const auto aligned = dsp::alignRecords(joinChunks(controller_->reference()),
-                                                               joinChunks(controller_->device()));
+                        // One more period is skipped after the ramp in; the ramp out is left out.
+                        const auto span = program::steadySpan(pointProgram_, result.runStart_s,
+                                                              point.period_s, point.period_s);
+                        const auto steady = [&](const std::vector<ChunkPtr>& chunks) {
+                          return dsp::timeWindow(joinChunks(chunks), span.from_s, span.to_s);
+                        };
+                        const auto aligned = dsp::alignRecords(steady(controller_->reference()),
+                                                               steady(controller_->device()));
                         points_.push_back(program::measureLinearity(
                             aligned.reference, aligned.device, point.period_s, point.amplitude_deg,
-                            fitOptions(point.period_s), tolerance_->value()));
+                            {}, tolerance_->value()));
                       });
   if (!fitted) {
     if (result.outcome != hw::RunOutcome::Completed) {

@@ -48,6 +48,8 @@ RecordedRun recordOnEmulator(const hw::DeviceEmulator& emulator, const program::
                    [&](int, const QString& reason) { recorder.abort(reason); });
   recorder.start(config);
   loop.exec();
+  // The header said when RUN was due; the recorder says when it went.
+  run->header.runStart_s = result.runStart_s;
   if (stopSignals.received()) throw DemoStopped(stopSignals.received(), result.reason);
   // Let the emulator answer what the closing drivers sent last, before the next run opens.
   QEventLoop settle;

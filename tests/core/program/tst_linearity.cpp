@@ -8,6 +8,7 @@
 #include "dsp/error.h"
 #include "program/linearity.h"
 #include "program/program_eval.h"
+#include "dsp/resample.h"
 #include "program/servo_model.h"
 
 using namespace rb;
@@ -80,6 +81,40 @@ class TestLinearity : public QObject {
     QVERIFY(std::abs(p.residual_deg / noise - 1.0) < 0.05);  // the residual is the noise
     QVERIFY(std::abs(p.amplitudeReference_deg - amplitude) < 1e-9);
     QVERIFY(p.pass);
+  }
+
+  void steadySpanLeavesTheRampsOut() {
+    // A harmonic run with one-period ramps, RUN 1.3 s into the recording and 3 s of rest after
+    // it, through a lagging sensor (0.5 Hz, damping 0.7: |H| = 0.99048 at T = 5 s). The steady
+    // span gives |H|; a fit from 2 periods in to the record's end (the wizard's old fit) weighs
+    // the ramp out, where the lagging output's envelope is late, and reads K too high.
+    const double period = 5.0, rate = 100.0, runStart = 1.3;
+    const ServoModel sensor({0.5, 0.7, 0.0, 1.0});
+    const StandProgram p = makeHarmonicProgram(period, 10.0, 8, period, StandLimits{});
+    std::vector<double> x(static_cast<std::size_t>(runStart * rate), 0.0);
+    const auto motion = sampleAngle(p, rate);
+    x.insert(x.end(), motion.begin(), motion.end());
+    x.resize(x.size() + static_cast<std::size_t>(3.0 * rate), 0.0);
+    const auto y = sensor.simulate(x, rate);
+    dsp::TimedSeries reference, device;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const double t = static_cast<double>(i) / rate;
+      reference.time_s.push_back(t), reference.value.push_back(x[i]);
+      device.time_s.push_back(t), device.value.push_back(y[i]);
+    }
+    const double truth = std::abs(sensor.response(1.0 / period));
+    const TimeSpan span = steadySpan(p, runStart, period, period);
+    QCOMPARE(span.from_s, runStart + 2.0 * period);
+    QCOMPARE(span.to_s, runStart + 9.0 * period);  // 8 cycles, one settling: 7 whole ones
+    const auto steady = dsp::alignRecords(dsp::timeWindow(reference, span.from_s, span.to_s),
+                                          dsp::timeWindow(device, span.from_s, span.to_s));
+    const auto k = measureLinearity(steady.reference, steady.device, period, 10.0).gain;
+    QVERIFY2(std::abs(k - truth) < 2e-4, qPrintable(QString("K %1, |H| %2").arg(k).arg(truth)));
+    const auto whole = dsp::alignRecords(reference, device);
+    const auto biased = measureLinearity(whole.reference, whole.device, period, 10.0,
+                                         {2.0 * period, false, 5, 0.0}).gain;
+    QVERIFY2(biased - truth > 1e-3, qPrintable(QString("K %1, |H| %2").arg(biased).arg(truth)));
+    QVERIFY_THROWS_EXCEPTION(Error, steadySpan(p, runStart, 50.0, 0.0));
   }
 
   void driftIsFittedOut() {
