@@ -36,13 +36,14 @@ World* world = nullptr;
 
 void prepare(World& w) {
   const QString why = w.pg.start();
-  if (!why.isEmpty()) throw std::runtime_error("the PostgreSQL server did not start: " + why.toStdString());
+  if (!why.isEmpty())
+    throw std::runtime_error("the PostgreSQL server did not start: " + why.toStdString());
   ArchiveConnection c(w.url());
   initArchive(c);
   for (int i = 0; i < kPushes; ++i) {
     const QString path = w.dir.filePath(QStringLiteral("s%1.rbsession").arg(i));
-    rb::test::writeSampleSession(path, {QStringLiteral("B-%1").arg(i), "BENCH-1", 0.05, 0.5, 900, 1000,
-                                        static_cast<unsigned>(100 + i), true});
+    rb::test::writeSampleSession(path, {QStringLiteral("B-%1").arg(i), "BENCH-1", 0.05, 0.5, 900,
+                                        1000, static_cast<unsigned>(100 + i), true});
     w.sessions.push_back(path);
     w.fileBytes = QFileInfo(path).size();
   }
@@ -85,29 +86,40 @@ void addSyntheticSessions(ArchiveConnection& c) {
   static bool done = false;
   if (done) return;
   done = true;
-  c.script("synthetic sessions", QStringLiteral(
-      "INSERT INTO rollbench.sessions (content_sha256, file_sha256, file_bytes, file_name, session_id,"
-      " created_utc, tested_utc, lab, model, serial, stand, operator, verdict, error_rms_deg, u_deg,"
-      " tolerance_deg, sealed, intact, signed, metadata, pushed_by, pushed_utc)"
-      " SELECT encode(sha256(('c' || i)::bytea), 'hex'), encode(sha256(('f' || i)::bytea), 'hex'),"
-      " 15000000, 's' || i || '.rbsession', md5(i::text)::uuid::text,"
-      " timestamptz '2024-01-01' + i * interval '1 minute', timestamptz '2024-01-01' + i * interval '1 minute',"
-      " 'Motion Test Lab', 'M-' || (i % 50), 'SN-' || (i % 20000), 'RS-2 ST-' || (i % 20), 'operator',"
-      " CASE WHEN i % 10 = 0 THEN 'fail' ELSE 'pass' END, 0.1 + (i % 7) * 0.01, 0.004, 0.5,"
-      " true, true, true, '{}'::jsonb, '', now() FROM generate_series(1, %1) AS i;"
-      " ANALYZE rollbench.sessions;").arg(kSynthetic));
+  c.script(
+      "synthetic sessions",
+      QStringLiteral(
+          "INSERT INTO rollbench.sessions (content_sha256, file_sha256, file_bytes, file_name, "
+          "session_id,"
+          " created_utc, tested_utc, lab, model, serial, stand, operator, verdict, error_rms_deg, "
+          "u_deg,"
+          " tolerance_deg, sealed, intact, signed, metadata, pushed_by, pushed_utc)"
+          " SELECT encode(sha256(('c' || i)::bytea), 'hex'), encode(sha256(('f' || i)::bytea), "
+          "'hex'),"
+          " 15000000, 's' || i || '.rbsession', md5(i::text)::uuid::text,"
+          " timestamptz '2024-01-01' + i * interval '1 minute', timestamptz '2024-01-01' + i * "
+          "interval '1 minute',"
+          " 'Motion Test Lab', 'M-' || (i % 50), 'SN-' || (i % 20000), 'RS-2 ST-' || (i % 20), "
+          "'operator',"
+          " CASE WHEN i % 10 = 0 THEN 'fail' ELSE 'pass' END, 0.1 + (i % 7) * 0.01, 0.004, 0.5,"
+          " true, true, true, '{}'::jsonb, '', now() FROM generate_series(1, %1) AS i;"
+          " ANALYZE rollbench.sessions;")
+          .arg(kSynthetic));
 }
 
 void BM_List(benchmark::State& state) {
   ArchiveConnection c(world->url());
   addSyntheticSessions(c);
   ListFilter f;
-  if (state.range(0) == 0) f.serial = "SN-4242";
-  else f.model = "M-17";
+  if (state.range(0) == 0)
+    f.serial = "SN-4242";
+  else
+    f.model = "M-17";
   std::size_t rows = 0;
   for (auto _ : state) rows = listSessions(c, f).size();
   state.counters["rows"] = static_cast<double>(rows);
-  state.counters["archived"] = c.scalar("count", "SELECT count(*) FROM rollbench.sessions").toDouble();
+  state.counters["archived"] =
+      c.scalar("count", "SELECT count(*) FROM rollbench.sessions").toDouble();
   state.SetLabel(state.range(0) == 0 ? "by serial" : "by model");
 }
 BENCHMARK(BM_List)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -116,18 +128,24 @@ void BM_DatabaseSize(benchmark::State& state) {
   ArchiveConnection c(world->url());
   for (auto _ : state) benchmark::DoNotOptimize(c.scalar("size", "SELECT 1"));
   const double files = c.scalar("n", "SELECT count(*) FROM rollbench.evidence").toDouble();
-  const double evidence = c.scalar("size", "SELECT pg_total_relation_size('rollbench.evidence')").toDouble();
-  const double fileBytes = c.scalar("bytes", "SELECT sum(length(file)) FROM rollbench.evidence").toDouble();
+  const double evidence =
+      c.scalar("size", "SELECT pg_total_relation_size('rollbench.evidence')").toDouble();
+  const double fileBytes =
+      c.scalar("bytes", "SELECT sum(length(file)) FROM rollbench.evidence").toDouble();
   double records = 0;
   for (const char* t : {"runs", "analyses", "protocols", "audit"})
-    records += c.scalar("size", QStringLiteral("SELECT pg_total_relation_size('rollbench.%1')").arg(t)).toDouble();
-  const double index = c.scalar("size", "SELECT pg_total_relation_size('rollbench.sessions')").toDouble();
+    records +=
+        c.scalar("size", QStringLiteral("SELECT pg_total_relation_size('rollbench.%1')").arg(t))
+            .toDouble();
+  const double index =
+      c.scalar("size", "SELECT pg_total_relation_size('rollbench.sessions')").toDouble();
   const double rows = c.scalar("n", "SELECT count(*) FROM rollbench.sessions").toDouble();
   state.counters["file_MB"] = fileBytes / files / 1e6;
   state.counters["evidence_MB_per_session"] = evidence / files / 1e6;
   state.counters["records_kB_per_session"] = records / files / 1e3;
   state.counters["index_B_per_session"] = index / rows;
-  state.counters["database_MB"] = c.scalar("size", "SELECT pg_database_size(current_database())").toDouble() / 1e6;
+  state.counters["database_MB"] =
+      c.scalar("size", "SELECT pg_database_size(current_database())").toDouble() / 1e6;
 }
 BENCHMARK(BM_DatabaseSize)->Iterations(1);
 

@@ -36,7 +36,8 @@ void BM_ParseCsv(benchmark::State& state) {
 void BM_ReadCsvFile(benchmark::State& state) {
   const auto path = std::filesystem::temp_directory_path() / "rollbench_bench_seconds.csv";
   const std::string text = makeCsvText(CsvDialect::Seconds, kRows);
-  std::ofstream(path, std::ios::binary).write(text.data(), static_cast<std::streamsize>(text.size()));
+  std::ofstream(path, std::ios::binary)
+      .write(text.data(), static_cast<std::streamsize>(text.size()));
   std::size_t rows = 0;
   for (auto _ : state) {
     const auto record = io::readAngleRecord(path.string());

@@ -42,8 +42,12 @@ void parseFormat(benchmark::State& state, SensorFormat format) {
   state.SetItemsProcessed(static_cast<int64_t>(frames));
 }
 
-void BM_ParseTss1(benchmark::State& s) { parseFormat(s, SensorFormat::Tss1); }
-void BM_ParsePsxn23(benchmark::State& s) { parseFormat(s, SensorFormat::Psxn23); }
+void BM_ParseTss1(benchmark::State& s) {
+  parseFormat(s, SensorFormat::Tss1);
+}
+void BM_ParsePsxn23(benchmark::State& s) {
+  parseFormat(s, SensorFormat::Psxn23);
+}
 BENCHMARK(BM_ParseTss1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ParsePsxn23)->Unit(benchmark::kMicrosecond);
 
@@ -67,7 +71,8 @@ void BM_PtyIngest(benchmark::State& state) {
     QThread thread;
     auto* sensor = new SerialSensor;
     auto* stand = new SerialStand;
-    sensor->setSettings({{"port", emulator.sensorPath()}, {"rate", 1000 * speed}, {"baud", "921600"}});
+    sensor->setSettings(
+        {{"port", emulator.sensorPath()}, {"rate", 1000 * speed}, {"baud", "921600"}});
     stand->setSettings({{"port", emulator.standPath()}, {"baud", "921600"}});
     sensor->moveToThread(&thread);
     stand->moveToThread(&thread);
@@ -82,13 +87,31 @@ void BM_PtyIngest(benchmark::State& state) {
     });
     double cpu0 = 0, cpu1 = 0;
     thread.start();
-    QMetaObject::invokeMethod(stand, [&] { cpu0 = threadCpu_s(); stand->open(); sensor->open(); stand->setFeedbackRate(1000); }, Qt::BlockingQueuedConnection);
+    QMetaObject::invokeMethod(
+        stand,
+        [&] {
+          cpu0 = threadCpu_s();
+          stand->open();
+          sensor->open();
+          stand->setFeedbackRate(1000);
+        },
+        Qt::BlockingQueuedConnection);
     QTimer::singleShot(3000, qApp, [&] {
-      QMetaObject::invokeMethod(stand, [&] { stand->setFeedbackRate(0); }, Qt::BlockingQueuedConnection);
+      QMetaObject::invokeMethod(
+          stand, [&] { stand->setFeedbackRate(0); }, Qt::BlockingQueuedConnection);
       QTimer::singleShot(300, qApp, &QCoreApplication::quit);
     });
     QCoreApplication::exec();
-    QMetaObject::invokeMethod(stand, [&] { cpu1 = threadCpu_s(); sensor->close(); stand->close(); delete sensor; delete stand; }, Qt::BlockingQueuedConnection);
+    QMetaObject::invokeMethod(
+        stand,
+        [&] {
+          cpu1 = threadCpu_s();
+          sensor->close();
+          stand->close();
+          delete sensor;
+          delete stand;
+        },
+        Qt::BlockingQueuedConnection);
     thread.quit();
     thread.wait();
     const auto& st = emulator.stats();
@@ -99,7 +122,15 @@ void BM_PtyIngest(benchmark::State& state) {
     state.counters["overruns"] = static_cast<double>(st.overruns);
   }
 }
-BENCHMARK(BM_PtyIngest)->Arg(1)->Arg(4)->Arg(8)->Arg(16)->Arg(32)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_PtyIngest)
+    ->Arg(1)
+    ->Arg(4)
+    ->Arg(8)
+    ->Arg(16)
+    ->Arg(32)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
 
 }  // namespace
 

@@ -18,8 +18,10 @@ std::string takeExportDirectory(int& argc, char** argv) {
   int kept = 1;
   for (int i = 1; i < argc; ++i) {
     const std::string_view arg = argv[i];
-    if (arg.starts_with(flag)) directory = arg.substr(flag.size());
-    else argv[kept++] = argv[i];
+    if (arg.starts_with(flag))
+      directory = arg.substr(flag.size());
+    else
+      argv[kept++] = argv[i];
   }
   argc = kept;
   return directory;

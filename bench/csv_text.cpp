@@ -16,17 +16,20 @@ struct Dialect {
 
 Dialect dialectOf(CsvDialect d) {
   switch (d) {
-    case CsvDialect::Seconds: return {',', '.', false};
-    case CsvDialect::IsoTime: return {',', '.', true};
-    case CsvDialect::DecimalComma: return {';', ',', false};
+    case CsvDialect::Seconds:
+      return {',', '.', false};
+    case CsvDialect::IsoTime:
+      return {',', '.', true};
+    case CsvDialect::DecimalComma:
+      return {';', ',', false};
   }
   return {',', '.', false};
 }
 
 void appendFixed(std::string& out, double value, int decimals, char decimal) {
   std::array<char, 32> buffer{};
-  const auto res =
-      std::to_chars(buffer.data(), buffer.data() + buffer.size(), value, std::chars_format::fixed, decimals);
+  const auto res = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value,
+                                 std::chars_format::fixed, decimals);
   for (char* c = buffer.data(); c != res.ptr; ++c) out.push_back(*c == '.' ? decimal : *c);
 }
 
@@ -50,8 +53,10 @@ std::string makeCsvText(CsvDialect dialect, std::size_t rows) {
   for (std::size_t i = 0; i < rows; ++i) {
     const double t = static_cast<double>(i) / 1000.0;
     const double roll = 10.0 * std::sin(0.4274 * t) + 4.0 * std::sin(0.6614 * t + 1.9);
-    if (d.iso) appendIsoTime(out, i);
-    else appendFixed(out, t, 3, d.decimal);
+    if (d.iso)
+      appendIsoTime(out, i);
+    else
+      appendFixed(out, t, 3, d.decimal);
     const double columns[] = {roll + 0.1, 2.5 * std::sin(0.9 * t), 183.0 + 0.5 * std::sin(0.05 * t),
                               1.2 * std::sin(0.7 * t), roll};
     for (double v : columns) {

@@ -23,11 +23,8 @@ struct RollComponent {
 
 // Roll spectrum of a mid-size ship: the natural period (~14.7 s, as in the Gould record of
 // tests/data) dominates; wave-encounter and slow yaw-coupled components ride on it.
-constexpr std::array<RollComponent, 5> kRoll = {{{14.7, 10.0, 0.3},
-                                                  {9.5, 4.0, 1.9},
-                                                  {6.2, 2.0, 4.1},
-                                                  {21.0, 3.0, 2.6},
-                                                  {3.1, 0.5, 5.5}}};
+constexpr std::array<RollComponent, 5> kRoll = {
+    {{14.7, 10.0, 0.3}, {9.5, 4.0, 1.9}, {6.2, 2.0, 4.1}, {21.0, 3.0, 2.6}, {3.1, 0.5, 5.5}}};
 
 std::vector<double> multisine(std::size_t n, double fs) {
   std::vector<double> x(n, 0.0);

@@ -8,8 +8,8 @@
 namespace rb::bench {
 
 inline constexpr double kSampleRate_hz = 1000.0;
-inline constexpr std::size_t kShortRecord = 90'000;   // 90 s at 1 kHz
-inline constexpr std::size_t kLongRecord = 900'000;   // 15 min at 1 kHz
+inline constexpr std::size_t kShortRecord = 90'000;  // 90 s at 1 kHz
+inline constexpr std::size_t kLongRecord = 900'000;  // 15 min at 1 kHz
 
 struct RollPair {
   std::vector<double> reference;  // x(t): the stand's roll angle, deg

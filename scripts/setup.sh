@@ -6,6 +6,8 @@ set -euo pipefail
 packages=(
   # toolchain
   build-essential cmake ninja-build ccache pkg-config git file desktop-file-utils
+  # the formatter that scripts/check_format.sh runs (.clang-format)
+  clang-format
   # Qt 6: Widgets, Sql (SQLite driver), SerialPort, Charts, PrintSupport, Test, Linguist tools
   qt6-base-dev qt6-base-dev-tools libqt6sql6-sqlite qt6-serialport-dev qt6-charts-dev libqt6opengl6-dev
   qt6-svg-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools qt6-translations-l10n libxkbcommon-dev

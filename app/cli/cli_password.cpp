@@ -1,9 +1,9 @@
 #include "cli_password.h"
 
-#include <QFile>
-#include <cstdio>
 #include <termios.h>
 #include <unistd.h>
+#include <QFile>
+#include <cstdio>
 
 #include "dsp/error.h"
 
@@ -32,8 +32,9 @@ QString readFromTerminal(const char* prompt) {
 }  // namespace
 
 void declarePasswordOptions(CommandLine& cl) {
-  cl.addValue("password-file", "FILE",
-              "the NSS database's password: the first line of FILE (a file or a pipe, e.g. /dev/fd/3)");
+  cl.addValue(
+      "password-file", "FILE",
+      "the NSS database's password: the first line of FILE (a file or a pipe, e.g. /dev/fd/3)");
   cl.addFlag("ask-password", "type the NSS database's password at the terminal");
 }
 

@@ -1,8 +1,8 @@
 // rollbench-cli allan: a sensor's noise at rest — Allan and related deviations with Stable32's
 // noise identification and 68.3 % intervals, and the IEEE Std 952 noise model.
 #include <QFile>
-#include <QRegularExpression>
 #include <QJsonArray>
+#include <QRegularExpression>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -24,8 +24,9 @@ const char* kSynopsis =
 void declareOptions(CommandLine& cl) {
   cl.addValue("input", "FILE",
               "one value a line with '#' comments (Stable32, AllanTools), or a CSV with a header");
-  cl.addValue("column", "NAME", "the CSV's value column (a CSV is read when this is given or "
-                                "the file has a header row)");
+  cl.addValue("column", "NAME",
+              "the CSV's value column (a CSV is read when this is given or "
+              "the file has a header row)");
   cl.addValue("time-column", "NAME", "the CSV's time column (default: detected)");
   cl.addValue("rate", "HZ", "sample rate (default: from the CSV's time column, else 1 Hz)");
   cl.addValue("data", "KIND", "frequency (default: an angle at rest is frequency-like) or phase");
@@ -109,10 +110,14 @@ noise::StabilityOptions parseOptions(const CommandLine& cl, double rate_hz) {
     throw CliError(std::string("allan: --deviation: ") + e.what());
   }
   const QString taus = cl.isSet("taus") ? cl.value("taus") : "octave";
-  if (taus == "octave") o.taus = noise::TauSet::Octave;
-  else if (taus == "decade") o.taus = noise::TauSet::Decade;
-  else if (taus == "all") o.taus = noise::TauSet::All;
-  else throw CliError("allan: --taus must be octave, decade or all, not '" + taus.toStdString() + "'");
+  if (taus == "octave")
+    o.taus = noise::TauSet::Octave;
+  else if (taus == "decade")
+    o.taus = noise::TauSet::Decade;
+  else if (taus == "all")
+    o.taus = noise::TauSet::All;
+  else
+    throw CliError("allan: --taus must be octave, decade or all, not '" + taus.toStdString() + "'");
   if (auto a = cl.number("alpha")) {
     if (*a != std::floor(*a) || *a > 2 || *a < -4)
       throw CliError("allan: --alpha must be a whole number from +2 to -4");
@@ -121,7 +126,9 @@ noise::StabilityOptions parseOptions(const CommandLine& cl, double rate_hz) {
   return o;
 }
 
-QJsonValue number(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(); }
+QJsonValue number(double v) {
+  return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
+}
 
 QJsonValue term(const std::optional<double>& v, const QString& unit, const QString& meaning) {
   if (!v) return QJsonValue();
@@ -131,17 +138,20 @@ QJsonValue term(const std::optional<double>& v, const QString& unit, const QStri
 QJsonObject noiseJson(const noise::NoiseModel& m, const QString& unit) {
   QJsonObject bias;
   if (m.biasInstability)
-    bias = {{"value", *m.biasInstability}, {"unit", unit}, {"tau_s", m.biasInstabilityTau_s},
+    bias = {{"value", *m.biasInstability},
+            {"unit", unit},
+            {"tau_s", m.biasInstabilityTau_s},
             {"meaning", "flicker floor: sigma_min = 0.664 B"}};
-  return {{"model", "IEEE Std 952-1997 annex C / IEEE Std 1554-2005: "
-                    "sigma^2 = N^2/tau + (2 ln2/pi) B^2 + K^2 tau/3"},
+  return {{"model",
+           "IEEE Std 952-1997 annex C / IEEE Std 1554-2005: "
+           "sigma^2 = N^2/tau + (2 ln2/pi) B^2 + K^2 tau/3"},
           {"white_noise", term(m.white, unit + "*s^0.5",
                                "white angle noise (angle random walk for rate data): N")},
           {"bias_instability", m.biasInstability ? QJsonValue(bias) : QJsonValue()},
           {"random_walk", term(m.randomWalk, unit + "/s^0.5",
                                "random walk of the angle (rate random walk for rate data): K")},
-          {"minimum_deviation", QJsonObject{{"sigma", m.minimumSigma},
-                                            {"tau_s", m.biasInstabilityTau_s}}},
+          {"minimum_deviation",
+           QJsonObject{{"sigma", m.minimumSigma}, {"tau_s", m.biasInstabilityTau_s}}},
           {"points_fitted", static_cast<qint64>(m.pointsFitted)}};
 }
 
@@ -175,8 +185,8 @@ QJsonObject resultJson(const noise::StabilityResult& r, const noise::StabilityOp
           {"noise", noiseJson(r.model, unit)}};
 }
 
-void printTable(const noise::StabilityResult& r, const noise::StabilityOptions& o,
-                const Input& in, const QString& unit) {
+void printTable(const noise::StabilityResult& r, const noise::StabilityOptions& o, const Input& in,
+                const QString& unit) {
   std::printf("Record     %s (%zu samples at %.6g Hz, %s data)\n", in.source.c_str(), r.samples,
               in.rate_hz, o.data == noise::DataKind::Phase ? "phase" : "frequency-like");
   std::printf("%10s %12s %8s %6s %8s %12s %12s\n", "tau [s]", noise::deviationName(o.deviation),
@@ -190,7 +200,8 @@ void printTable(const noise::StabilityResult& r, const noise::StabilityOptions& 
   if (m.biasInstability)
     std::printf("Bias instability  B = %.4g %s (lowest deviation at tau = %.4g s)\n",
                 *m.biasInstability, u.constData(), m.biasInstabilityTau_s);
-  if (m.randomWalk) std::printf("Random walk       K = %.4g %s/s^0.5\n", *m.randomWalk, u.constData());
+  if (m.randomWalk)
+    std::printf("Random walk       K = %.4g %s/s^0.5\n", *m.randomWalk, u.constData());
 }
 
 }  // namespace
@@ -208,8 +219,10 @@ int runAllan(const QStringList& args) {
   } catch (const rb::Error& e) {
     throw CliError(in.source + ": " + e.what());
   }
-  if (cl.isSet("json")) printJson(resultJson(r, options, in, unit));
-  else printTable(r, options, in, unit);
+  if (cl.isSet("json"))
+    printJson(resultJson(r, options, in, unit));
+  else
+    printTable(r, options, in, unit);
   return kOk;
 }
 

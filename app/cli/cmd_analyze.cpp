@@ -33,7 +33,8 @@ void declareOptions(CommandLine& cl) {
   cl.addValue("max-lag", "SECONDS", "correlation interval M, overriding the rule");
   cl.addValue("window", "NAME", "lag window: tukey (default), parzen, bartlett, none");
   cl.addValue("rate", "HZ", "rate of the common grid (default: the lower record rate)");
-  cl.addValue("lowest-frequency", "HZ", "slowest motion of interest for the rule of M (default 1/30)");
+  cl.addValue("lowest-frequency", "HZ",
+              "slowest motion of interest for the rule of M (default 1/30)");
   cl.addValue("cal-offset", "DEG", "static calibration: offset removed from the device");
   cl.addValue("cal-scale", "K", "static calibration: scale removed from the device");
   cl.addFlag("json", "print one JSON object");
@@ -45,7 +46,8 @@ void declareOptions(CommandLine& cl) {
   cl.addValue("time-uncertainty", "S",
               "standard uncertainty of the timing between the records (Type B, default 0)");
   cl.addFlag("skew", "correct the estimated linear clock skew of the device record");
-  cl.addValue("tolerance", "DEG", "limit on sigma: state pass / fail / no statement (exit 1 on fail)");
+  cl.addValue("tolerance", "DEG",
+              "limit on sigma: state pass / fail / no statement (exit 1 on fail)");
   cl.addValue("decision-rule", "NAME", "guarded (default, guard band w = U) or simple (w = 0)");
 }
 
@@ -60,8 +62,9 @@ dsp::AnalysisOptions analysisOptions(const CommandLine& cl) {
   dsp::AnalysisOptions o;
   if (cl.isSet("window")) {
     const auto w = dsp::parseLagWindow(cl.value("window").toStdString());
-    if (!w) throw CliError("--window '" + cl.value("window").toStdString() +
-                           "': expected tukey, parzen, bartlett or none");
+    if (!w)
+      throw CliError("--window '" + cl.value("window").toStdString() +
+                     "': expected tukey, parzen, bartlett or none");
     o.window = *w;
   }
   if (cl.isSet("band")) {
@@ -92,8 +95,9 @@ std::optional<Verdict> verdictOf(const CommandLine& cl, const dsp::AnalysisResul
   if (!(v.tolerance_deg > 0.0)) throw CliError("--tolerance must be positive");
   if (cl.isSet("decision-rule")) {
     const auto rule = dsp::parseDecisionRule(cl.value("decision-rule").toStdString());
-    if (!rule) throw CliError("--decision-rule '" + cl.value("decision-rule").toStdString() +
-                              "': expected guarded or simple");
+    if (!rule)
+      throw CliError("--decision-rule '" + cl.value("decision-rule").toStdString() +
+                     "': expected guarded or simple");
     v.rule = *rule;
   }
   v.decision = dsp::decide(r.errorRms_deg, r.uncertainty.expanded_deg, v.tolerance_deg, v.rule);
@@ -102,8 +106,10 @@ std::optional<Verdict> verdictOf(const CommandLine& cl, const dsp::AnalysisResul
 
 QJsonObject skewJson(const std::optional<dsp::ClockSkew>& s, bool corrected) {
   if (!s) return {{"estimated", false}};
-  return {{"estimated", true}, {"skew_ppm", 1e6 * s->skew},
-          {"standard_error_ppm", 1e6 * s->standardError}, {"corrected", corrected}};
+  return {{"estimated", true},
+          {"skew_ppm", 1e6 * s->skew},
+          {"standard_error_ppm", 1e6 * s->standardError},
+          {"corrected", corrected}};
 }
 
 QJsonObject recordJson(const io::AngleRecord& r) {
@@ -126,11 +132,15 @@ QJsonArray gapsJson(const std::vector<dsp::Gap>& gaps) {
 void printSummary(const dsp::RecordAnalysis& a, const dsp::AnalysisOptions& o,
                   const io::AngleRecord& ref, const io::AngleRecord& dev) {
   const auto& r = a.result;
-  std::printf("Reference  %s  (column %s, %zu rows)\n", ref.source.c_str(), ref.valueColumn.c_str(), ref.rows);
-  std::printf("Device     %s  (column %s, %zu rows)\n", dev.source.c_str(), dev.valueColumn.c_str(), dev.rows);
-  std::printf("Grid       %zu samples at %.6g Hz over %.1f s\n", r.samples, r.sampleRate_hz, r.duration_s);
+  std::printf("Reference  %s  (column %s, %zu rows)\n", ref.source.c_str(), ref.valueColumn.c_str(),
+              ref.rows);
+  std::printf("Device     %s  (column %s, %zu rows)\n", dev.source.c_str(), dev.valueColumn.c_str(),
+              dev.rows);
+  std::printf("Grid       %zu samples at %.6g Hz over %.1f s\n", r.samples, r.sampleRate_hz,
+              r.duration_s);
   for (const auto& g : a.aligned.gaps)
-    std::printf("Gap        %s record: %.3f s before sample %zu\n", g.record.c_str(), g.length_s, g.index);
+    std::printf("Gap        %s record: %.3f s before sample %zu\n", g.record.c_str(), g.length_s,
+                g.index);
   std::printf("Bias       %+.4f deg (removed)\n", r.bias_deg);
   std::printf("Error RMS  %.4f deg   95%% CI [%.4f, %.4f] deg   (nu = %.0f)\n", r.errorRms_deg,
               r.ciLow_deg, r.ciHigh_deg, r.degreesOfFreedom);
@@ -139,16 +149,18 @@ void printSummary(const dsp::RecordAnalysis& a, const dsp::AnalysisOptions& o,
               u.effectiveDof, u.coverageFactor, u.expanded_deg);
   for (const auto& c : u.budget)
     std::printf("  %-26s %c  u %.5f deg  (nu %.0f)\n", c.source.c_str(), c.type, c.u_deg, c.dof);
-  std::printf("Checks     sample RMS %.4f deg, Welch RMS %.4f deg\n", r.sampleRms_deg, r.welchRms_deg);
+  std::printf("Checks     sample RMS %.4f deg, Welch RMS %.4f deg\n", r.sampleRms_deg,
+              r.welchRms_deg);
   if (r.band)
-    std::printf("Band       %.4g-%.4g Hz: RMS %.4f deg; below %.1f %%, above %.1f %%\n", r.band->low_hz,
-                r.band->high_hz, r.bandRms_deg, 100 * r.shareBelowBand, 100 * r.shareAboveBand);
+    std::printf("Band       %.4g-%.4g Hz: RMS %.4f deg; below %.1f %%, above %.1f %%\n",
+                r.band->low_hz, r.band->high_hz, r.bandRms_deg, 100 * r.shareBelowBand,
+                100 * r.shareAboveBand);
   std::printf("Motion     %.1f %% of the variance explained by the motion; latency %.4f s\n",
               100 * r.motionShare, r.latency_s);
   std::printf("Lag        M = %zu samples (%.1f s), %s window\n", r.maxLag, r.maxLag_s,
               dsp::lagWindowName(r.window).c_str());
-  std::printf("Drift      %.1f %% below %.3g Hz;  HF noise %.1f %%\n", 100 * r.diagnostics.driftShare,
-              o.driftCutoff_hz, 100 * r.diagnostics.hfNoiseShare);
+  std::printf("Drift      %.1f %% below %.3g Hz;  HF noise %.1f %%\n",
+              100 * r.diagnostics.driftShare, o.driftCutoff_hz, 100 * r.diagnostics.hfNoiseShare);
   for (const auto& p : r.diagnostics.peaks)
     std::printf("Peak       %.4f Hz (T = %.2f s): %.1f %% of the variance\n", p.frequency_hz,
                 1.0 / p.frequency_hz, 100 * p.share);
@@ -158,13 +170,14 @@ void printSummary(const dsp::RecordAnalysis& a, const dsp::AnalysisOptions& o,
 // Takes the records' samples over: they are freed once aligned (see analyzeRecords), unless
 // `keep` (a second alignment, with the clock skew corrected, follows).
 dsp::RecordAnalysis analyzeNamingFiles(io::AngleRecord& ref, io::AngleRecord& dev,
-                                      const dsp::AlignOptions& align, const dsp::AnalysisOptions& o,
-                                      bool keep = false) {
+                                       const dsp::AlignOptions& align,
+                                       const dsp::AnalysisOptions& o, bool keep = false) {
   try {
     if (keep) return dsp::analyzeRecords(ref.series, dev.series, align, o);
     return dsp::analyzeRecords(std::move(ref.series), std::move(dev.series), align, o);
   } catch (const rb::Error& e) {
-    throw CliError(std::string(e.what()) + " (reference " + ref.source + ", device " + dev.source + ")");
+    throw CliError(std::string(e.what()) + " (reference " + ref.source + ", device " + dev.source +
+                   ")");
   }
 }
 
@@ -178,7 +191,7 @@ int runAnalyze(const QStringList& args) {
   cl.required("device");
   const dsp::AnalysisOptions options = analysisOptions(cl);
   auto [ref, dev] = loadRecordPair(recordRequest(cl, "reference", "reference-column"),
-                                         recordRequest(cl, "device", "device-column"));
+                                   recordRequest(cl, "device", "device-column"));
   if (ref.isoTime != dev.isoTime)
     throw CliError("cannot align " + ref.source + " and " + dev.source +
                    ": one has ISO-8601 timestamps, the other seconds; name a common --time-column");
@@ -206,26 +219,31 @@ int runAnalyze(const QStringList& args) {
     o["device"] = recordJson(dev);
     o["gaps"] = gapsJson(analysis.aligned.gaps);
     o["clock_skew"] = skewJson(skew, cl.isSet("skew"));
-    o["alignment"] = QJsonObject{{"grid_record", QString::fromStdString(analysis.aligned.gridRecord)},
-                                 {"interpolation_passband_hz", analysis.aligned.interpolationPassbandHz}};
+    o["alignment"] =
+        QJsonObject{{"grid_record", QString::fromStdString(analysis.aligned.gridRecord)},
+                    {"interpolation_passband_hz", analysis.aligned.interpolationPassbandHz}};
     if (verdict)
-      o["decision"] = QJsonObject{{"tolerance_deg", verdict->tolerance_deg},
-                                  {"rule", QString::fromStdString(dsp::decisionRuleName(verdict->rule))},
-                                  {"guard_band_deg", verdict->rule == dsp::DecisionRule::Guarded
-                                                         ? analysis.result.uncertainty.expanded_deg : 0.0},
-                                  {"verdict", QString::fromStdString(dsp::decisionName(verdict->decision))}};
+      o["decision"] =
+          QJsonObject{{"tolerance_deg", verdict->tolerance_deg},
+                      {"rule", QString::fromStdString(dsp::decisionRuleName(verdict->rule))},
+                      {"guard_band_deg", verdict->rule == dsp::DecisionRule::Guarded
+                                             ? analysis.result.uncertainty.expanded_deg
+                                             : 0.0},
+                      {"verdict", QString::fromStdString(dsp::decisionName(verdict->decision))}};
     printJsonText(json::compactTextWith(
         o, json::analysisArraysText(analysis.result, !cl.isSet("no-psd"), cl.isSet("detail"))));
   } else {
     printSummary(analysis, options, ref, dev);
     if (skew)
       std::printf("Clock skew %+.1f ppm +- %.1f ppm of the device against the reference%s\n",
-                  1e6 * skew->skew, 1e6 * skew->standardError, cl.isSet("skew") ? " (corrected)" : "");
+                  1e6 * skew->skew, 1e6 * skew->standardError,
+                  cl.isSet("skew") ? " (corrected)" : "");
     if (verdict)
-      std::printf("Verdict    %s (sigma %.4f deg, U %.4f deg, k %.2f, tolerance %.4g deg, %s acceptance)\n",
-                  dsp::decisionName(verdict->decision).c_str(), analysis.result.errorRms_deg,
-                  analysis.result.uncertainty.expanded_deg, analysis.result.uncertainty.coverageFactor,
-                  verdict->tolerance_deg, dsp::decisionRuleName(verdict->rule).c_str());
+      std::printf(
+          "Verdict    %s (sigma %.4f deg, U %.4f deg, k %.2f, tolerance %.4g deg, %s acceptance)\n",
+          dsp::decisionName(verdict->decision).c_str(), analysis.result.errorRms_deg,
+          analysis.result.uncertainty.expanded_deg, analysis.result.uncertainty.coverageFactor,
+          verdict->tolerance_deg, dsp::decisionRuleName(verdict->rule).c_str());
   }
   return verdict && verdict->decision == dsp::Decision::Fail ? kFailed : kOk;
 }

@@ -41,7 +41,8 @@ void declareOptions(CommandLine& cl) {
   for (const char* what : {"unsealed", "damaged", "unsigned"})
     cl.addValue(what, "refuse|mark",
                 QStringLiteral("init: the lab's policy for %1 sessions (refuse them, or accept and "
-                               "mark them)").arg(what));
+                               "mark them)")
+                    .arg(what));
 }
 
 // The policy options given, checked before anything connects.
@@ -70,16 +71,21 @@ int runInit(const CommandLine& cl) {
                                {"damaged", archive::acceptanceName(r.policy.damaged)},
                                {"unsigned", archive::acceptanceName(r.policy.unsigned_)}};
   if (cl.isSet("json"))
-    return printJson({{"from_version", r.fromVersion}, {"schema_version", r.toVersion}, {"policy", policyJson}}), kOk;
+    return printJson({{"from_version", r.fromVersion},
+                      {"schema_version", r.toVersion},
+                      {"policy", policyJson}}),
+           kOk;
   if (r.fromVersion == r.toVersion)
-    std::printf("archive %s: schema version %d, up to date\n", qPrintable(c->display()), r.toVersion);
+    std::printf("archive %s: schema version %d, up to date\n", qPrintable(c->display()),
+                r.toVersion);
   else if (r.fromVersion == 0)
     std::printf("archive %s: created, schema version %d\n", qPrintable(c->display()), r.toVersion);
   else
     std::printf("archive %s: migrated from schema version %d to %d\n", qPrintable(c->display()),
                 r.fromVersion, r.toVersion);
   std::printf("policy: unsealed sessions %s, damaged %s, unsigned %s\n",
-              qPrintable(policyJson["unsealed"].toString()), qPrintable(policyJson["damaged"].toString()),
+              qPrintable(policyJson["unsealed"].toString()),
+              qPrintable(policyJson["damaged"].toString()),
               qPrintable(policyJson["unsigned"].toString()));
   return kOk;
 }
@@ -91,25 +97,29 @@ void printPush(const QString& path, const archive::PushResult& r) {
     return;
   }
   std::printf("%s: %s as archive id %lld (content %s, %.1f MB)%s\n", qPrintable(path),
-              r.outcome == Outcome::Stored ? "stored" : "already archived", static_cast<long long>(r.id),
-              qPrintable(r.contentSha256.left(16)), r.fileBytes / 1e6,
+              r.outcome == Outcome::Stored ? "stored" : "already archived",
+              static_cast<long long>(r.id), qPrintable(r.contentSha256.left(16)), r.fileBytes / 1e6,
               r.marks.isEmpty() ? "" : qPrintable("; marked " + r.marks.join(", ")));
   if (!r.sameFile)
-    std::printf("  note: the archived file has another SHA-256 (same evidence, e.g. a protocol "
-                "record added since)\n");
+    std::printf(
+        "  note: the archived file has another SHA-256 (same evidence, e.g. a protocol "
+        "record added since)\n");
 }
 
 int runPush(const CommandLine& cl) {
   const QStringList paths = cl.positional().mid(1);
-  if (paths.isEmpty()) throw CliError(std::string("archive push: name a session\nusage: ") + kArchiveSynopsis);
+  if (paths.isEmpty())
+    throw CliError(std::string("archive push: name a session\nusage: ") + kArchiveSynopsis);
   auto c = connectArchive(cl);
   bool allArchived = true;
   QJsonArray results;
   for (const QString& path : paths) {
     const archive::PushResult r = archive::pushSession(*c, path);
     allArchived = allArchived && r.outcome != archive::PushResult::Outcome::Refused;
-    if (cl.isSet("json")) results.append(archive::pushResultToJson(r));
-    else printPush(path, r);
+    if (cl.isSet("json"))
+      results.append(archive::pushResultToJson(r));
+    else
+      printPush(path, r);
   }
   if (cl.isSet("json"))
     printJson(results.size() == 1 ? results.first().toObject() : QJsonObject{{"results", results}});
@@ -118,30 +128,37 @@ int runPush(const CommandLine& cl) {
 
 int runPull(const CommandLine& cl) {
   const QStringList args = cl.positional();
-  if (args.size() != 2) throw CliError(std::string("archive pull: name one ID\nusage: ") + kArchiveSynopsis);
+  if (args.size() != 2)
+    throw CliError(std::string("archive pull: name one ID\nusage: ") + kArchiveSynopsis);
   const qint64 id = archiveId(args[1]);
   const QString out = cl.required("out");
   auto c = connectArchive(cl);
   const QString sha = archive::pullSession(*c, id, out);
   if (cl.isSet("json")) return printJson({{"id", id}, {"out", out}, {"sha256", sha}}), kOk;
-  std::printf("%s: archive id %lld, SHA-256 %s (as pushed)\n", qPrintable(out), static_cast<long long>(id),
-              qPrintable(sha));
+  std::printf("%s: archive id %lld, SHA-256 %s (as pushed)\n", qPrintable(out),
+              static_cast<long long>(id), qPrintable(sha));
   return kOk;
 }
 
 int runApprove(const CommandLine& cl) {
   const QStringList args = cl.positional();
-  if (args.size() != 2) throw CliError(std::string("archive approve: name one ID\nusage: ") + kArchiveSynopsis);
+  if (args.size() != 2)
+    throw CliError(std::string("archive approve: name one ID\nusage: ") + kArchiveSynopsis);
   const qint64 id = archiveId(args[1]);
   const QString reason = cl.required("reason");
   auto c = connectArchive(cl);
   const archive::Approval a = archive::approveSession(*c, id, !cl.isSet("reject"), reason);
   if (cl.isSet("json"))
-    return printJson({{"approval_id", a.id}, {"id", id}, {"decision", a.decision}, {"reason", a.reason},
-                      {"approved_by", a.approvedBy}, {"approved_utc", a.approvedUtc}}),
+    return printJson({{"approval_id", a.id},
+                      {"id", id},
+                      {"decision", a.decision},
+                      {"reason", a.reason},
+                      {"approved_by", a.approvedBy},
+                      {"approved_utc", a.approvedUtc}}),
            kOk;
-  std::printf("archive id %lld: %s by %s at %s: %s\n", static_cast<long long>(id), qPrintable(a.decision),
-              qPrintable(a.approvedBy), qPrintable(a.approvedUtc), qPrintable(a.reason));
+  std::printf("archive id %lld: %s by %s at %s: %s\n", static_cast<long long>(id),
+              qPrintable(a.decision), qPrintable(a.approvedBy), qPrintable(a.approvedUtc),
+              qPrintable(a.reason));
   return kOk;
 }
 
@@ -160,7 +177,8 @@ std::unique_ptr<archive::ArchiveConnection> connectArchive(const CommandLine& cl
 qint64 archiveId(const QString& text) {
   bool ok = false;
   const qint64 id = text.toLongLong(&ok);
-  if (!ok || id <= 0) throw CliError("archive: '" + text.toStdString() + "' is no archive id (see archive list)");
+  if (!ok || id <= 0)
+    throw CliError("archive: '" + text.toStdString() + "' is no archive id (see archive list)");
   return id;
 }
 
@@ -180,7 +198,8 @@ int runArchive(const QStringList& args) {
     std::fprintf(stderr, "rollbench-cli archive %s: %s\n", qPrintable(action), e.what());
     return kFailed;
   }
-  throw CliError("archive: unknown action '" + action.toStdString() + "'\nusage: " + kArchiveSynopsis);
+  throw CliError("archive: unknown action '" + action.toStdString() +
+                 "'\nusage: " + kArchiveSynopsis);
 }
 
 }  // namespace rb::cli

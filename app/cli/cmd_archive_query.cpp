@@ -18,8 +18,9 @@ void printLimits(const char* what, const archive::ControlLimits& l) {
     std::printf("%-6s control limits: need two accepted results, have %d\n", what, l.accepted);
     return;
   }
-  std::printf("%-6s mean %.4f deg, sd %.4f deg, limits [%.4f, %.4f] deg (mean +- 3 sd of %d accepted)\n",
-              what, l.mean, l.sd, l.lower, l.upper, l.accepted);
+  std::printf(
+      "%-6s mean %.4f deg, sd %.4f deg, limits [%.4f, %.4f] deg (mean +- 3 sd of %d accepted)\n",
+      what, l.mean, l.sd, l.lower, l.upper, l.accepted);
 }
 
 }  // namespace
@@ -29,7 +30,8 @@ int runArchiveList(const CommandLine& cl) {
   f.serial = cl.value("serial"), f.model = cl.value("model"), f.since = cl.value("since");
   f.verdict = cl.value("verdict");
   if (!f.verdict.isEmpty() && f.verdict != "pass" && f.verdict != "fail" && f.verdict != "none")
-    throw CliError("archive list: --verdict '" + f.verdict.toStdString() + "' is not pass, fail or none");
+    throw CliError("archive list: --verdict '" + f.verdict.toStdString() +
+                   "' is not pass, fail or none");
   if (cl.isSet("limit")) {
     const auto limit = cl.number("limit");
     if (!limit || *limit < 1 || *limit != std::floor(*limit))
@@ -43,15 +45,16 @@ int runArchiveList(const CommandLine& cl) {
     for (const auto& s : rows) sessions.append(archive::sessionToJson(s));
     return printJson({{"sessions", sessions}}), kOk;
   }
-  std::printf("%6s  %-16s  %-14s  %-12s  %8s  %8s  %-7s  %-14s  %s\n", "id", "created (UTC)", "serial", "model",
-              "sigma,deg", "U,deg", "verdict", "stand", "notes");
+  std::printf("%6s  %-16s  %-14s  %-12s  %8s  %8s  %-7s  %-14s  %s\n", "id", "created (UTC)",
+              "serial", "model", "sigma,deg", "U,deg", "verdict", "stand", "notes");
   for (const auto& s : rows) {
     QStringList notes = s.marks;
     if (!s.approval.isEmpty()) notes << s.approval;
-    std::printf("%6lld  %-16s  %-14s  %-12s  %8s  %8s  %-7s  %-14s  %s\n", static_cast<long long>(s.id),
-                qPrintable(s.createdUtc.left(16).replace('T', ' ')), qPrintable(s.serial), qPrintable(s.model),
-                qPrintable(number(s.errorRms_deg)), qPrintable(number(s.u_deg)), qPrintable(s.verdict),
-                qPrintable(s.stand), qPrintable(notes.join(", ")));
+    std::printf("%6lld  %-16s  %-14s  %-12s  %8s  %8s  %-7s  %-14s  %s\n",
+                static_cast<long long>(s.id), qPrintable(s.createdUtc.left(16).replace('T', ' ')),
+                qPrintable(s.serial), qPrintable(s.model), qPrintable(number(s.errorRms_deg)),
+                qPrintable(number(s.u_deg)), qPrintable(s.verdict), qPrintable(s.stand),
+                qPrintable(notes.join(", ")));
   }
   std::printf("%zu session(s)\n", rows.size());
   return kOk;
@@ -68,8 +71,9 @@ int runArchiveTrend(const CommandLine& cl) {
   for (const auto& p : t.points)
     std::printf("%6lld  %-16s  %-14s  sigma %s  U %s  %-7s %s%s\n", static_cast<long long>(p.id),
                 qPrintable(p.testedUtc.left(16).replace('T', ' ')), qPrintable(p.serial),
-                qPrintable(number(p.errorRms_deg)), qPrintable(number(p.u_deg)), qPrintable(p.verdict),
-                p.accepted ? "accepted" : "", p.outsideLimits ? "  OUTSIDE THE LIMITS" : "");
+                qPrintable(number(p.errorRms_deg)), qPrintable(number(p.u_deg)),
+                qPrintable(p.verdict), p.accepted ? "accepted" : "",
+                p.outsideLimits ? "  OUTSIDE THE LIMITS" : "");
   return kOk;
 }
 

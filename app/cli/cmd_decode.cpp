@@ -15,18 +15,25 @@ namespace rb::cli {
 namespace {
 
 const char* kSynopsis =
-    "rollbench-cli decode --format tss1|phtro|ptnthpr|prdid|pashr|psxn23|xdr|ascii|hrm --input LOG --out FILE.csv "
-    "[--json] [--rate HZ] [--no-checksum] [--ascii-separator C] [--ascii-roll-column N] [--ascii-pitch-column N] "
+    "rollbench-cli decode --format tss1|phtro|ptnthpr|prdid|pashr|psxn23|xdr|ascii|hrm --input LOG "
+    "--out FILE.csv "
+    "[--json] [--rate HZ] [--no-checksum] [--ascii-separator C] [--ascii-roll-column N] "
+    "[--ascii-pitch-column N] "
     "[--ascii-scale K] [--xdr-roll NAMES] [--xdr-pitch NAMES]";
 
 hw::ParserOptions parserOptions(const CommandLine& cl) {
   QVariantMap s{{"format", cl.required("format")}};
   const auto format = hw::parseFormatName(s["format"].toString().toStdString());
-  if (!format) throw CliError("--format '" + s["format"].toString().toStdString() + "': expected " + hw::formatChoices().join("|").toStdString());
+  if (!format)
+    throw CliError("--format '" + s["format"].toString().toStdString() + "': expected " +
+                   hw::formatChoices().join("|").toStdString());
   s["require_checksum"] = !cl.isSet("no-checksum");
-  const std::pair<const char*, const char*> map[] = {{"ascii-separator", "ascii_separator"}, {"ascii-roll-column", "ascii_roll_column"},
-                                                     {"ascii-pitch-column", "ascii_pitch_column"}, {"ascii-scale", "ascii_scale"},
-                                                     {"xdr-roll", "xdr_roll_name"}, {"xdr-pitch", "xdr_pitch_name"}};
+  const std::pair<const char*, const char*> map[] = {{"ascii-separator", "ascii_separator"},
+                                                     {"ascii-roll-column", "ascii_roll_column"},
+                                                     {"ascii-pitch-column", "ascii_pitch_column"},
+                                                     {"ascii-scale", "ascii_scale"},
+                                                     {"xdr-roll", "xdr_roll_name"},
+                                                     {"xdr-pitch", "xdr_pitch_name"}};
   for (const auto& [option, key] : map)
     if (cl.isSet(option)) s[key] = cl.value(option);
   return hw::parserOptionsFrom(hw::resolveSettings(hw::formatSettings("tss1"), s));
@@ -43,28 +50,37 @@ bool hasHeave(hw::SensorFormat f) {
 }
 
 // Logger stamps when every frame has one, else the sentence's own time of day, else frame order.
-QString assignTimes(const std::vector<hw::SensorFrame>& frames, double rate, std::vector<double>& t) {
-  const bool logger = std::all_of(frames.begin(), frames.end(), [](const auto& f) { return f.loggerTime_s.has_value(); });
-  const bool device = std::all_of(frames.begin(), frames.end(), [](const auto& f) { return f.deviceTime_s.has_value(); });
+QString assignTimes(const std::vector<hw::SensorFrame>& frames, double rate,
+                    std::vector<double>& t) {
+  const bool logger = std::all_of(frames.begin(), frames.end(),
+                                  [](const auto& f) { return f.loggerTime_s.has_value(); });
+  const bool device = std::all_of(frames.begin(), frames.end(),
+                                  [](const auto& f) { return f.deviceTime_s.has_value(); });
   double dayOffset = 0.0;
   for (std::size_t i = 0; i < frames.size(); ++i) {
-    if (logger) t.push_back(*frames[i].loggerTime_s - *frames[0].loggerTime_s);
+    if (logger)
+      t.push_back(*frames[i].loggerTime_s - *frames[0].loggerTime_s);
     else if (device) {
-      if (i && *frames[i].deviceTime_s + dayOffset < *frames[i - 1].deviceTime_s + dayOffset - 43200) dayOffset += 86400;  // midnight
+      if (i &&
+          *frames[i].deviceTime_s + dayOffset < *frames[i - 1].deviceTime_s + dayOffset - 43200)
+        dayOffset += 86400;  // midnight
       t.push_back(*frames[i].deviceTime_s + dayOffset - *frames[0].deviceTime_s);
-    } else t.push_back(static_cast<double>(i) / rate);
+    } else
+      t.push_back(static_cast<double>(i) / rate);
   }
   return logger ? "logger" : device ? "sentence" : "frame order";
 }
 
-void writeCsv(const QString& path, hw::SensorFormat format, const std::vector<hw::SensorFrame>& frames,
-              const std::vector<double>& t) {
+void writeCsv(const QString& path, hw::SensorFormat format,
+              const std::vector<hw::SensorFrame>& frames, const std::vector<double>& t) {
   QSaveFile file(path);  // the file appears complete or not at all
   if (!file.open(QIODevice::WriteOnly | QIODevice::Text))
-    throw CliError(path.toStdString() + ": cannot write (" + file.errorString().toStdString() + ")");
+    throw CliError(path.toStdString() + ": cannot write (" + file.errorString().toStdString() +
+                   ")");
   QTextStream out(&file);
   out.setRealNumberPrecision(10);
-  out << "time_s,roll_deg,pitch_deg" << (hasHeading(format) ? ",heading_deg" : "") << (hasHeave(format) ? ",heave_m" : "") << '\n';
+  out << "time_s,roll_deg,pitch_deg" << (hasHeading(format) ? ",heading_deg" : "")
+      << (hasHeave(format) ? ",heave_m" : "") << '\n';
   auto value = [](double v) { return std::isnan(v) ? QString() : QString::number(v, 'g', 10); };
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const auto& f = frames[i];
@@ -74,7 +90,8 @@ void writeCsv(const QString& path, hw::SensorFormat format, const std::vector<hw
     out << '\n';
   }
   out.flush();
-  if (file.error() != QFileDevice::NoError || !file.commit()) throw CliError(path.toStdString() + ": write failed");
+  if (file.error() != QFileDevice::NoError || !file.commit())
+    throw CliError(path.toStdString() + ": write failed");
 }
 
 // HRM: heel, roll period and amplitudes (IEC 61162-1), one row per sentence, status V kept
@@ -82,26 +99,36 @@ void writeCsv(const QString& path, hw::SensorFormat format, const std::vector<hw
 int decodeHrm(const CommandLine& cl, double rate) {
   QFile input(cl.required("input"));
   if (!input.open(QIODevice::ReadOnly))
-    throw CliError(input.fileName().toStdString() + ": cannot open (" + input.errorString().toStdString() + ")");
+    throw CliError(input.fileName().toStdString() + ": cannot open (" +
+                   input.errorString().toStdString() + ")");
   std::vector<hw::HrmFrame> frames;
   std::uint64_t bad = 0, ignored = 0, invalid = 0;
   QString firstBad;
   for (long number = 1; !input.atEnd(); ++number) {
     const QByteArray line = input.readLine().trimmed();
     if (line.isEmpty()) continue;
-    const auto r = hw::parseHrmLine(std::string_view(line.constData(), line.size()), !cl.isSet("no-checksum"));
-    if (r.status == hw::ParseStatus::Ignored) ++ignored;
+    const auto r =
+        hw::parseHrmLine(std::string_view(line.constData(), line.size()), !cl.isSet("no-checksum"));
+    if (r.status == hw::ParseStatus::Ignored)
+      ++ignored;
     else if (r.status == hw::ParseStatus::Bad) {
-      if (!bad++) firstBad = QStringLiteral("%1:%2: %3").arg(input.fileName()).arg(number).arg(QString::fromStdString(r.reason));
+      if (!bad++)
+        firstBad = QStringLiteral("%1:%2: %3")
+                       .arg(input.fileName())
+                       .arg(number)
+                       .arg(QString::fromStdString(r.reason));
     } else {
       invalid += r.frame.status != 'A';
       frames.push_back(r.frame);
     }
   }
-  const bool logger = !frames.empty() && std::all_of(frames.begin(), frames.end(), [](const auto& f) { return f.loggerTime_s.has_value(); });
+  const bool logger =
+      !frames.empty() && std::all_of(frames.begin(), frames.end(),
+                                     [](const auto& f) { return f.loggerTime_s.has_value(); });
   QFile out(cl.required("out"));
   if (!out.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text))
-    throw CliError(out.fileName().toStdString() + ": cannot write (" + out.errorString().toStdString() + ")");
+    throw CliError(out.fileName().toStdString() + ": cannot write (" +
+                   out.errorString().toStdString() + ")");
   QTextStream text(&out);
   text << "time_s,heel_deg,roll_period_s,roll_amp_port_deg,roll_amp_stbd_deg,status\n";
   auto value = [](double v) { return std::isnan(v) ? QString() : QString::number(v, 'g', 10); };
@@ -109,22 +136,31 @@ int decodeHrm(const CommandLine& cl, double rate) {
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const auto& f = frames[i];
     t.push_back(logger ? *f.loggerTime_s - *frames[0].loggerTime_s : static_cast<double>(i) / rate);
-    text << QString::number(t.back(), 'f', 6) << ',' << value(f.heel_deg) << ',' << value(f.rollPeriod_s) << ','
-         << value(f.rollAmplitudePort_deg) << ',' << value(f.rollAmplitudeStarboard_deg) << ',' << f.status << '\n';
+    text << QString::number(t.back(), 'f', 6) << ',' << value(f.heel_deg) << ','
+         << value(f.rollPeriod_s) << ',' << value(f.rollAmplitudePort_deg) << ','
+         << value(f.rollAmplitudeStarboard_deg) << ',' << f.status << '\n';
   }
   text.flush();
-  if (out.error() != QFileDevice::NoError) throw CliError(out.fileName().toStdString() + ": write failed");
+  if (out.error() != QFileDevice::NoError)
+    throw CliError(out.fileName().toStdString() + ": write failed");
   const double duration = t.empty() ? 0.0 : t.back() - t.front();
-  if (bad) std::fprintf(stderr, "decode: %llu bad sentences, the first at %s\n", static_cast<unsigned long long>(bad), qPrintable(firstBad));
+  if (bad)
+    std::fprintf(stderr, "decode: %llu bad sentences, the first at %s\n",
+                 static_cast<unsigned long long>(bad), qPrintable(firstBad));
   if (cl.isSet("json"))
-    printJson({{"frames", static_cast<qint64>(frames.size())}, {"bad_frames", static_cast<qint64>(bad)},
-               {"invalid_frames", static_cast<qint64>(invalid)}, {"duration_s", duration},
-               {"ignored_lines", static_cast<qint64>(ignored)}, {"format", "hrm"},
+    printJson({{"frames", static_cast<qint64>(frames.size())},
+               {"bad_frames", static_cast<qint64>(bad)},
+               {"invalid_frames", static_cast<qint64>(invalid)},
+               {"duration_s", duration},
+               {"ignored_lines", static_cast<qint64>(ignored)},
+               {"format", "hrm"},
                {"time_source", logger ? "logger" : "frame order"}});
   else
-    std::printf("%zu HRM sentences (%llu with status V), %llu bad, %llu other lines, %.3f s -> %s\n", frames.size(),
-                static_cast<unsigned long long>(invalid), static_cast<unsigned long long>(bad),
-                static_cast<unsigned long long>(ignored), duration, qPrintable(out.fileName()));
+    std::printf(
+        "%zu HRM sentences (%llu with status V), %llu bad, %llu other lines, %.3f s -> %s\n",
+        frames.size(), static_cast<unsigned long long>(invalid),
+        static_cast<unsigned long long>(bad), static_cast<unsigned long long>(ignored), duration,
+        qPrintable(out.fileName()));
   return frames.empty() ? kFailed : kOk;
 }
 
@@ -150,25 +186,34 @@ int runDecode(const QStringList& args) {
   if (cl.required("format") == "hrm") return decodeHrm(cl, rate);
   const auto options = parserOptions(cl);
   QFile input(cl.required("input"));
-  if (!input.open(QIODevice::ReadOnly)) throw CliError(input.fileName().toStdString() + ": cannot open (" + input.errorString().toStdString() + ")");
+  if (!input.open(QIODevice::ReadOnly))
+    throw CliError(input.fileName().toStdString() + ": cannot open (" +
+                   input.errorString().toStdString() + ")");
   const QByteArray bytes = input.readAll();
   hw::FrameReader reader(options);
   std::vector<hw::SensorFrame> frames;
-  reader.feed(std::string_view(bytes.constData(), bytes.size()), [&](const hw::SensorFrame& f, std::size_t) { frames.push_back(f); });
-  reader.feed("\n", [&](const hw::SensorFrame& f, std::size_t) { frames.push_back(f); });  // a last line without LF
+  reader.feed(std::string_view(bytes.constData(), bytes.size()),
+              [&](const hw::SensorFrame& f, std::size_t) { frames.push_back(f); });
+  reader.feed("\n", [&](const hw::SensorFrame& f, std::size_t) {
+    frames.push_back(f);
+  });  // a last line without LF
   std::vector<double> t;
   const QString timeSource = assignTimes(frames, rate, t);
   writeCsv(cl.required("out"), options.format, frames, t);
   const double duration = t.empty() ? 0.0 : t.back() - t.front();
   const auto& c = reader.counters();
   if (cl.isSet("json"))
-    printJson({{"frames", static_cast<qint64>(frames.size())}, {"bad_frames", static_cast<qint64>(c.bad)},
-               {"duration_s", duration}, {"ignored_lines", static_cast<qint64>(c.ignored)},
-               {"format", QString::fromStdString(hw::formatName(options.format))}, {"time_source", timeSource}});
+    printJson({{"frames", static_cast<qint64>(frames.size())},
+               {"bad_frames", static_cast<qint64>(c.bad)},
+               {"duration_s", duration},
+               {"ignored_lines", static_cast<qint64>(c.ignored)},
+               {"format", QString::fromStdString(hw::formatName(options.format))},
+               {"time_source", timeSource}});
   else
-    std::printf("%zu frames, %llu bad, %llu other lines, %.3f s (times from %s) -> %s\n", frames.size(),
-                static_cast<unsigned long long>(c.bad), static_cast<unsigned long long>(c.ignored), duration,
-                qPrintable(timeSource), qPrintable(cl.value("out")));
+    std::printf("%zu frames, %llu bad, %llu other lines, %.3f s (times from %s) -> %s\n",
+                frames.size(), static_cast<unsigned long long>(c.bad),
+                static_cast<unsigned long long>(c.ignored), duration, qPrintable(timeSource),
+                qPrintable(cl.value("out")));
   return frames.empty() ? kFailed : kOk;
 }
 

@@ -5,8 +5,8 @@
 #include "command_line.h"
 #include "commands.h"
 #include "demo/demo_recording.h"
-#include "recorder/stop_signals.h"
 #include "demo/demo_scenario.h"
+#include "recorder/stop_signals.h"
 
 namespace rb::cli {
 namespace {
@@ -16,8 +16,11 @@ const char* kSynopsis = "rollbench-cli demo --out DIR [--speed X] [--json] [--la
 QJsonArray linearityJson(const program::LinearityTable& table) {
   QJsonArray points;
   for (const auto& p : table.points)
-    points.append(QJsonObject{{"period_s", p.period_s}, {"amplitude_deg", p.amplitude_deg},
-                              {"gain", p.gain}, {"phase_deg", p.phase_deg}, {"pass", p.pass}});
+    points.append(QJsonObject{{"period_s", p.period_s},
+                              {"amplitude_deg", p.amplitude_deg},
+                              {"gain", p.gain},
+                              {"phase_deg", p.phase_deg},
+                              {"pass", p.pass}});
   return points;
 }
 
@@ -47,8 +50,8 @@ QJsonObject outcomeJson(const DemoOutcome& o) {
 void printOutcome(const DemoOutcome& o) {
   const auto& d = o.dynamic;
   const auto ci = d["error_rms_ci95_deg"].toArray();
-  std::printf("\nDynamic error RMS  %.4f deg   95%% CI [%.4f, %.4f] deg\n", d["error_rms_deg"].toDouble(),
-              ci.at(0).toDouble(), ci.at(1).toDouble());
+  std::printf("\nDynamic error RMS  %.4f deg   95%% CI [%.4f, %.4f] deg\n",
+              d["error_rms_deg"].toDouble(), ci.at(0).toDouble(), ci.at(1).toDouble());
   std::printf("Bias               %+.4f deg   latency %.4f s   motion-correlated %.0f %%\n",
               d["bias_deg"].toDouble(), d["latency_s"].toDouble(),
               100 * d["motion_correlated_share"].toDouble());
@@ -76,7 +79,8 @@ int runDemo(const QStringList& args) {
   if (!(options.speed >= 1.0 && options.speed <= 200.0))
     throw CliError("--speed must be between 1 (real time) and 200");
   options.language = cl.isSet("language") ? cl.value("language") : "en";
-  if (options.language != "en" && options.language != "ru") throw CliError("--language must be en or ru");
+  if (options.language != "en" && options.language != "ru")
+    throw CliError("--language must be en or ru");
   const bool json = cl.isSet("json");
   DemoOutcome outcome;
   try {
@@ -88,8 +92,10 @@ int runDemo(const QStringList& args) {
     std::fprintf(stderr, "rollbench-cli demo: %s\n", stopped.what());
     return hw::StopSignals::exitCode(stopped.signo);
   }
-  if (json) printJson(outcomeJson(outcome));
-  else printOutcome(outcome);
+  if (json)
+    printJson(outcomeJson(outcome));
+  else
+    printOutcome(outcome);
   return kOk;  // a failing item is a result, not an error of the tool
 }
 

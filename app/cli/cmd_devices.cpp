@@ -16,14 +16,17 @@ int runDevices(const QStringList& args) {
   if (cl.isSet("json")) {
     QJsonArray list;
     for (const auto& p : ports)
-      list.append(QJsonObject{{"port", p.systemLocation()}, {"description", p.description()},
-                              {"manufacturer", p.manufacturer()}, {"serial", p.serialNumber()}});
+      list.append(QJsonObject{{"port", p.systemLocation()},
+                              {"description", p.description()},
+                              {"manufacturer", p.manufacturer()},
+                              {"serial", p.serialNumber()}});
     printJson({{"ports", list}});
     return kOk;
   }
   if (ports.isEmpty()) std::printf("no serial ports (rollbench-devsim makes emulated ones)\n");
   for (const auto& p : ports)
-    std::printf("%-20s %s %s\n", qPrintable(p.systemLocation()), qPrintable(p.description()), qPrintable(p.manufacturer()));
+    std::printf("%-20s %s %s\n", qPrintable(p.systemLocation()), qPrintable(p.description()),
+                qPrintable(p.manufacturer()));
   return kOk;
 }
 

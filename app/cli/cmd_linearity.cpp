@@ -55,7 +55,8 @@ int runLinearity(const QStringList& args) {
   if (!(tolerance > 0.0)) throw CliError("linearity: --tolerance must be positive");
   const auto until = cl.number("until");
   if (until && !(*until > 0.0))
-    throw CliError("linearity: --until " + cl.value("until").toStdString() + ": must be a time after the start (> 0 s)");
+    throw CliError("linearity: --until " + cl.value("until").toStdString() +
+                   ": must be a time after the start (> 0 s)");
   const auto ref = loadRecord(cl, "reference", "reference-column");
   const auto dev = loadRecord(cl, "device", "device-column");
   if (ref.isoTime != dev.isoTime)

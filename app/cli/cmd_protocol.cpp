@@ -12,22 +12,28 @@ namespace {
 
 const char* kSynopsis =
     "rollbench-cli protocol SESSION.rbsession --out FILE.pdf [--sign] [--language en|ru] "
-    "[--authorised-by NAME] [--title TEXT] [--replaces ID --reason TEXT] [--nss DIR] [--nickname NAME] "
-    "[--password-file FILE | --ask-password] [--import-p12 FILE.p12 [--p12-password-file FILE]] [--no-record] [--json]";
+    "[--authorised-by NAME] [--title TEXT] [--replaces ID --reason TEXT] [--nss DIR] [--nickname "
+    "NAME] "
+    "[--password-file FILE | --ask-password] [--import-p12 FILE.p12 [--p12-password-file FILE]] "
+    "[--no-record] [--json]";
 
 void declareOptions(CommandLine& cl) {
   cl.addValue("out", "FILE.pdf", "the protocol to write");
-  cl.addFlag("sign", "sign it with the lab's certificate (first run: a self-signed test certificate)");
+  cl.addFlag("sign",
+             "sign it with the lab's certificate (first run: a self-signed test certificate)");
   cl.addValue("language", "en|ru", "language of the protocol (default en)");
   cl.addValue("authorised-by", "NAME", "the person authorising the protocol");
   cl.addValue("title", "TEXT", "their title, e.g. 'Head of laboratory'");
   cl.addValue("replaces", "ID", "an amended protocol: the id of the protocol it replaces");
   cl.addValue("reason", "TEXT", "with --replaces: why it is amended");
-  cl.addValue("nss", "DIR", "the lab's NSS certificate database (default: $ROLLBENCH_NSS_DIR or the user data dir)");
+  cl.addValue(
+      "nss", "DIR",
+      "the lab's NSS certificate database (default: $ROLLBENCH_NSS_DIR or the user data dir)");
   cl.addValue("nickname", "NAME", "the certificate to sign with (default: the first)");
   declarePasswordOptions(cl);
   cl.addValue("import-p12", "FILE.p12", "import the lab's certificate from PKCS#12 first");
-  cl.addValue("p12-password-file", "FILE", "the PKCS#12 file's password: the first line of FILE (else asked)");
+  cl.addValue("p12-password-file", "FILE",
+              "the PKCS#12 file's password: the first line of FILE (else asked)");
   cl.addFlag("no-record", "do not record the protocol in the session");
   cl.addFlag("json", "print one JSON object");
 }
@@ -38,9 +44,11 @@ int runProtocol(const QStringList& args) {
   CommandLine cl("protocol", kSynopsis);
   declareOptions(cl);
   if (!cl.parse(args)) return kOk;
-  if (cl.positional().size() != 1) throw CliError("protocol: name one SESSION.rbsession\nusage: " + std::string(kSynopsis));
+  if (cl.positional().size() != 1)
+    throw CliError("protocol: name one SESSION.rbsession\nusage: " + std::string(kSynopsis));
   report::IssueOptions o;
-  const auto language = report::parseLanguage(cl.isSet("language") ? cl.value("language") : QStringLiteral("en"));
+  const auto language =
+      report::parseLanguage(cl.isSet("language") ? cl.value("language") : QStringLiteral("en"));
   if (!language) throw CliError("protocol: --language must be en or ru");
   o.protocol.language = *language;
   o.protocol.authorisedBy = cl.value("authorised-by");
@@ -57,21 +65,29 @@ int runProtocol(const QStringList& args) {
   if (cl.isSet("import-p12")) {
     const auto p12Password = readPassword(cl, "p12-password-file", !cl.isSet("p12-password-file"),
                                           "Password of the PKCS#12 file: ");
-    o.nickname = report::importPkcs12(cl.value("import-p12"), p12Password, o.nssDirectory, o.password);
+    o.nickname =
+        report::importPkcs12(cl.value("import-p12"), p12Password, o.nssDirectory, o.password);
   }
   const auto issued = report::issueProtocol(cl.positional()[0], cl.required("out"), o);
   if (cl.isSet("json")) {
-    printJson({{"protocol_id", issued.protocolId}, {"out", issued.path}, {"pages", issued.pages},
-               {"signed", issued.isSigned}, {"self_signed_certificate", issued.selfSigned}, {"signer", issued.signer},
-               {"conformity", issued.conformity}, {"deviations", QJsonArray::fromStringList(issued.deviations)}});
+    printJson({{"protocol_id", issued.protocolId},
+               {"out", issued.path},
+               {"pages", issued.pages},
+               {"signed", issued.isSigned},
+               {"self_signed_certificate", issued.selfSigned},
+               {"signer", issued.signer},
+               {"conformity", issued.conformity},
+               {"deviations", QJsonArray::fromStringList(issued.deviations)}});
     return kOk;
   }
-  std::printf("Protocol   %s: %s (%d pages)\n", qPrintable(issued.protocolId), qPrintable(issued.path), issued.pages);
+  std::printf("Protocol   %s: %s (%d pages)\n", qPrintable(issued.protocolId),
+              qPrintable(issued.path), issued.pages);
   std::printf("Conformity %s\n", qPrintable(issued.conformity));
   for (const auto& d : issued.deviations) std::printf("Deviation  %s\n", qPrintable(d));
   if (issued.isSigned)
-    std::printf("Signed     by %s%s\n", qPrintable(issued.signer),
-                issued.selfSigned ? "  -- SELF-SIGNED TEST CERTIFICATE, not a lab certificate" : "");
+    std::printf(
+        "Signed     by %s%s\n", qPrintable(issued.signer),
+        issued.selfSigned ? "  -- SELF-SIGNED TEST CERTIFICATE, not a lab certificate" : "");
   return kOk;
 }
 

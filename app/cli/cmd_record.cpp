@@ -18,8 +18,10 @@ namespace rb::cli {
 namespace {
 
 const char* kSynopsis =
-    "rollbench-cli record --stand PORT|sim --sensor PORT|sim --sensor-format FMT --program PROGRAM.json "
-    "--out SESSION [--speed X] [--sensor-rate HZ] [--feedback HZ] [--preset NAME] [--baud N] [--json]";
+    "rollbench-cli record --stand PORT|sim --sensor PORT|sim --sensor-format FMT --program "
+    "PROGRAM.json "
+    "--out SESSION [--speed X] [--sensor-rate HZ] [--feedback HZ] [--preset NAME] [--baud N] "
+    "[--json]";
 
 void declareOptions(CommandLine& cl) {
   cl.addValue("stand", "PORT|sim", "the stand's serial port, or sim for the simulated stand");
@@ -27,7 +29,8 @@ void declareOptions(CommandLine& cl) {
   cl.addValue("sensor-format", "FMT", "tss1|phtro|ptnthpr|prdid|pashr|psxn23|xdr|ascii");
   cl.addValue("program", "PROGRAM.json", "the stand program (docs/program-format.md)");
   cl.addValue("out", "SESSION", "the session to create (.rbsession), or a journal (.rbj)");
-  cl.addValue("speed", "X", "device time per real time: simulators and rollbench-devsim --speed (default 1)");
+  cl.addValue("speed", "X",
+              "device time per real time: simulators and rollbench-devsim --speed (default 1)");
   cl.addValue("sensor-rate", "HZ", "the sensor's output rate (default 100)");
   cl.addValue("feedback", "HZ", "stand feedback rate (default 100)");
   cl.addValue("preset", "NAME", "simulated sensor: ideal, inclinometer (default), mems-vg, mru");
@@ -39,23 +42,31 @@ void declareOptions(CommandLine& cl) {
 // started onto one path, the second stops with exit 2 and the message, never mid-run.
 std::unique_ptr<hw::RecordSink> makeSink(const QString& path) {
   if (!path.endsWith(".rbj")) return std::make_unique<hw::SessionSink>(path);
-  if (QFileInfo::exists(path)) throw CliError(path.toStdString() + ": exists; a recording never overwrites");
+  if (QFileInfo::exists(path))
+    throw CliError(path.toStdString() + ": exists; a recording never overwrites");
   return std::make_unique<hw::JournalSink>(path);
 }
 
 void printProgress(const hw::RecorderProgress& p) {
-  std::fprintf(stderr, "\r%-9s %7.1f / %.1f s  ref %llu  dev %llu  bad %llu  gaps %llu   ", qPrintable(p.phase), p.runTime_s,
-               p.duration_s, static_cast<unsigned long long>(p.referenceSamples),
-               static_cast<unsigned long long>(p.deviceSamples), static_cast<unsigned long long>(p.sensor.bad),
+  std::fprintf(stderr, "\r%-9s %7.1f / %.1f s  ref %llu  dev %llu  bad %llu  gaps %llu   ",
+               qPrintable(p.phase), p.runTime_s, p.duration_s,
+               static_cast<unsigned long long>(p.referenceSamples),
+               static_cast<unsigned long long>(p.deviceSamples),
+               static_cast<unsigned long long>(p.sensor.bad),
                static_cast<unsigned long long>(p.feedbackGaps));
 }
 
 QJsonObject resultJson(const hw::RecorderResult& r) {
   const auto& p = r.progress;
-  return {{"outcome", hw::runOutcomeName(r.outcome)}, {"reason", r.reason}, {"out", r.location},
-          {"reference_samples", static_cast<qint64>(p.referenceSamples)}, {"device_samples", static_cast<qint64>(p.deviceSamples)},
-          {"bad_frames", static_cast<qint64>(p.sensor.bad)}, {"missing_frames", static_cast<qint64>(p.sensor.missing)},
-          {"feedback_gaps", static_cast<qint64>(p.feedbackGaps)}, {"run_time_s", p.runTime_s}};
+  return {{"outcome", hw::runOutcomeName(r.outcome)},
+          {"reason", r.reason},
+          {"out", r.location},
+          {"reference_samples", static_cast<qint64>(p.referenceSamples)},
+          {"device_samples", static_cast<qint64>(p.deviceSamples)},
+          {"bad_frames", static_cast<qint64>(p.sensor.bad)},
+          {"missing_frames", static_cast<qint64>(p.sensor.missing)},
+          {"feedback_gaps", static_cast<qint64>(p.feedbackGaps)},
+          {"run_time_s", p.runTime_s}};
 }
 
 }  // namespace
@@ -65,29 +76,40 @@ int runRecord(const QStringList& args) {
   declareOptions(cl);
   if (!cl.parse(args)) return kOk;
   const QString format = cl.required("sensor-format");
-  if (!hw::formatChoices().contains(format)) throw CliError("--sensor-format '" + format.toStdString() + "': unknown");
+  if (!hw::formatChoices().contains(format))
+    throw CliError("--sensor-format '" + format.toStdString() + "': unknown");
   hw::RecorderConfig config;
   config.program = json::loadProgramFile(cl.required("program"));
   config.speed = cl.number("speed").value_or(1.0);
   config.feedbackRate_hz = cl.number("feedback").value_or(100.0);
-  if (!(config.speed > 0) || !(config.feedbackRate_hz > 0)) throw CliError("--speed and --feedback must be positive");
+  if (!(config.speed > 0) || !(config.feedbackRate_hz > 0))
+    throw CliError("--speed and --feedback must be positive");
   const QString standAt = cl.required("stand"), sensorAt = cl.required("sensor");
   const QString baud = cl.isSet("baud") ? cl.value("baud") : "115200";
   QVariantMap standSettings, sensorSettings{{"rate", cl.number("sensor-rate").value_or(100.0)}};
-  if (standAt == "sim") standSettings["speed"] = config.speed;
-  else standSettings["baud"] = baud;
-  if (sensorAt == "sim") sensorSettings["speed"] = config.speed, sensorSettings["preset"] = cl.isSet("preset") ? cl.value("preset") : "inclinometer";
-  else sensorSettings["baud"] = baud, sensorSettings["rate"] = sensorSettings["rate"].toDouble() * config.speed;
+  if (standAt == "sim")
+    standSettings["speed"] = config.speed;
+  else
+    standSettings["baud"] = baud;
+  if (sensorAt == "sim")
+    sensorSettings["speed"] = config.speed,
+    sensorSettings["preset"] = cl.isSet("preset") ? cl.value("preset") : "inclinometer";
+  else
+    sensorSettings["baud"] = baud,
+    sensorSettings["rate"] = sensorSettings["rate"].toDouble() * config.speed;
   auto stand = hw::makeStand(standAt, standSettings);
   auto sensor = hw::makeSensor(sensorAt, format, sensorSettings);
   hw::attachSimSensor(*sensor, *stand);
   hw::Recorder recorder(std::move(stand), std::move(sensor), makeSink(cl.required("out")));
   hw::RecorderResult result;
-  QObject::connect(&recorder, &hw::Recorder::progress, [&, last = 0.0](const hw::RecorderProgress& p) mutable {
-    if (p.runTime_s - last >= 1.0 || p.phase == "done") printProgress(p), last = p.runTime_s;
-  });
+  QObject::connect(&recorder, &hw::Recorder::progress,
+                   [&, last = 0.0](const hw::RecorderProgress& p) mutable {
+                     if (p.runTime_s - last >= 1.0 || p.phase == "done")
+                       printProgress(p), last = p.runTime_s;
+                   });
   QObject::connect(&recorder, &hw::Recorder::healthEvent, [](const hw::RunEvent& e) {
-    if (e.kind != "open") std::fprintf(stderr, "\n%8.3f s  %s: %s\n", e.t_s, qPrintable(e.kind), qPrintable(e.text));
+    if (e.kind != "open")
+      std::fprintf(stderr, "\n%8.3f s  %s: %s\n", e.t_s, qPrintable(e.kind), qPrintable(e.text));
   });
   QObject::connect(&recorder, &hw::Recorder::finished, [&](const hw::RecorderResult& r) {
     result = r;
@@ -101,9 +123,12 @@ int runRecord(const QStringList& args) {
   recorder.start(config);
   QCoreApplication::exec();
   std::fprintf(stderr, "\n");
-  if (cl.isSet("json")) printJson(resultJson(result));
-  else std::printf("%s: %s%s\n", qPrintable(hw::runOutcomeName(result.outcome)), qPrintable(result.location),
-                   result.reason.isEmpty() ? "" : qPrintable(" (" + result.reason + ")"));
+  if (cl.isSet("json"))
+    printJson(resultJson(result));
+  else
+    std::printf("%s: %s%s\n", qPrintable(hw::runOutcomeName(result.outcome)),
+                qPrintable(result.location),
+                result.reason.isEmpty() ? "" : qPrintable(" (" + result.reason + ")"));
   if (stopSignals.received()) return hw::StopSignals::exitCode(stopSignals.received());
   return result.outcome == hw::RunOutcome::Completed ? kOk : kFailed;
 }

@@ -13,27 +13,39 @@ namespace {
 
 const char* kSynopsis =
     "rollbench-cli session info|verify|export|reanalyze|sign SESSION.rbsession [--json] [...]\n"
-    "       rollbench-cli session import --reference REF.csv --device DEV.csv --out SESSION.rbsession\n"
+    "       rollbench-cli session import --reference REF.csv --device DEV.csv --out "
+    "SESSION.rbsession\n"
     "       rollbench-cli session compare A.rbsession B.rbsession ... [--json]";
 
 QJsonObject issuesJson(const session::IntegrityReport& r) {
   QJsonArray issues;
   for (const auto& i : r.issues)
-    issues.append(QJsonObject{{"severity", i.severity == session::IntegrityIssue::Severity::Error ? "error"
-                                           : i.severity == session::IntegrityIssue::Severity::Warning ? "warning" : "info"},
-                              {"where", i.where}, {"what", i.what}});
-  return {{"ok", r.ok()}, {"sealed", r.sealed}, {"seal_matches", r.sealMatches}, {"sqlite_ok", r.sqliteOk},
-          {"audit_chain_ok", r.auditChainOk}, {"chunks_total", r.chunksTotal}, {"chunks_valid", r.chunksValid},
+    issues.append(QJsonObject{
+        {"severity", i.severity == session::IntegrityIssue::Severity::Error     ? "error"
+                     : i.severity == session::IntegrityIssue::Severity::Warning ? "warning"
+                                                                                : "info"},
+        {"where", i.where},
+        {"what", i.what}});
+  return {{"ok", r.ok()},
+          {"sealed", r.sealed},
+          {"seal_matches", r.sealMatches},
+          {"sqlite_ok", r.sqliteOk},
+          {"audit_chain_ok", r.auditChainOk},
+          {"chunks_total", r.chunksTotal},
+          {"chunks_valid", r.chunksValid},
           {"issues", issues}};
 }
 
 // The issues and the chunk/seal/audit summary, as `session verify` and `session info` print them.
 void printIntegrity(const session::IntegrityReport& report) {
   for (const auto& i : report.issues)
-    std::printf("%-8s %s: %s\n", i.severity == session::IntegrityIssue::Severity::Error ? "ERROR" : "warning",
+    std::printf("%-8s %s: %s\n",
+                i.severity == session::IntegrityIssue::Severity::Error ? "ERROR" : "warning",
                 qPrintable(i.where), qPrintable(i.what));
-  std::printf("chunks   %lld of %lld valid; seal %s; audit chain %s\n", static_cast<long long>(report.chunksValid),
-              static_cast<long long>(report.chunksTotal), report.sealed ? (report.sealMatches ? "ok" : "BROKEN") : "absent",
+  std::printf("chunks   %lld of %lld valid; seal %s; audit chain %s\n",
+              static_cast<long long>(report.chunksValid),
+              static_cast<long long>(report.chunksTotal),
+              report.sealed ? (report.sealMatches ? "ok" : "BROKEN") : "absent",
               report.auditChainOk ? "ok" : "BROKEN");
 }
 
@@ -59,8 +71,11 @@ int runSessionVerify(const CommandLine& cl, const QString& path) {
     if (a.kind != QLatin1String("dynamic") || !report.ok()) continue;
     const auto check = session::checkReproduction(reader, a);
     allReproduce = allReproduce && check.reproduces();
-    reproduced.append(QJsonObject{{"analysis", a.id}, {"revision", a.revision}, {"reproduces", check.reproduces()},
-                                  {"max_relative_deviation", check.maxRelativeDeviation}, {"worst_key", check.worstKey}});
+    reproduced.append(QJsonObject{{"analysis", a.id},
+                                  {"revision", a.revision},
+                                  {"reproduces", check.reproduces()},
+                                  {"max_relative_deviation", check.maxRelativeDeviation},
+                                  {"worst_key", check.worstKey}});
   }
   QJsonObject o = issuesJson(report);
   o["live"] = report.live;
@@ -76,25 +91,29 @@ int runSessionVerify(const CommandLine& cl, const QString& path) {
       const QJsonObject x = r.toObject();
       std::printf("analysis %lld rev %d: recomputed, max relative deviation %.3g%s\n",
                   static_cast<long long>(x["analysis"].toInteger()), x["revision"].toInt(),
-                  x["max_relative_deviation"].toDouble(), x["reproduces"].toBool() ? "" : "  NOT REPRODUCED");
+                  x["max_relative_deviation"].toDouble(),
+                  x["reproduces"].toBool() ? "" : "  NOT REPRODUCED");
     }
     printSignatures(o["signatures"].toArray(), cl.isSet("require-signature"));
-    std::printf("%s\n", !ok ? "SESSION FAILS VERIFICATION"
-                       : report.live ? "recording in progress: what is committed so far verifies"
-                                     : "session verifies");
+    std::printf("%s\n", !ok           ? "SESSION FAILS VERIFICATION"
+                        : report.live ? "recording in progress: what is committed so far verifies"
+                                      : "session verifies");
   }
   return ok ? kOk : kFailed;
 }
 
 int runCompare(const CommandLine& cl, const QStringList& paths) {
-  if (paths.isEmpty()) throw CliError("session compare: name at least one session\nusage: " + std::string(kSynopsis));
+  if (paths.isEmpty())
+    throw CliError("session compare: name at least one session\nusage: " + std::string(kSynopsis));
   const auto c = session::compareSessions(paths);
   if (cl.isSet("json")) return printJson(session::comparisonToJson(c)), kOk;
   for (const auto& s : c.sessions)
-    std::printf("%-16s %-12s sigma %s deg  (rev %d)  %s\n", qPrintable(s.serial), qPrintable(s.model),
-                s.errorRms_deg ? qPrintable(QString::number(*s.errorRms_deg, 'f', 4)) : "-", s.revision, qPrintable(s.path));
-  std::printf("sigma across %d sessions: mean %.4f deg, std %.4f deg, range %.4f-%.4f deg\n", c.withResult,
-              c.meanRms_deg, c.stdRms_deg, c.minRms_deg, c.maxRms_deg);
+    std::printf("%-16s %-12s sigma %s deg  (rev %d)  %s\n", qPrintable(s.serial),
+                qPrintable(s.model),
+                s.errorRms_deg ? qPrintable(QString::number(*s.errorRms_deg, 'f', 4)) : "-",
+                s.revision, qPrintable(s.path));
+  std::printf("sigma across %d sessions: mean %.4f deg, std %.4f deg, range %.4f-%.4f deg\n",
+              c.withResult, c.meanRms_deg, c.stdRms_deg, c.minRms_deg, c.maxRms_deg);
   return kOk;
 }
 
@@ -110,13 +129,15 @@ int runSession(const QStringList& args) {
   if (action == "import") return runImport(cl);
   if (action == "compare") return runCompare(cl, words.mid(1));
   if (words.size() != 2)
-    throw CliError("session: expected an action and one SESSION.rbsession\nusage: " + std::string(kSynopsis));
+    throw CliError("session: expected an action and one SESSION.rbsession\nusage: " +
+                   std::string(kSynopsis));
   if (action == "info") return runInfo(cl, words[1]);
   if (action == "verify") return runSessionVerify(cl, words[1]);
   if (action == "export") return runExport(cl, words[1]);
   if (action == "reanalyze") return runReanalyze(cl, words[1]);
   if (action == "sign") return runSign(cl, words[1]);
-  throw CliError("session: unknown action '" + action.toStdString() + "'\nusage: " + std::string(kSynopsis));
+  throw CliError("session: unknown action '" + action.toStdString() +
+                 "'\nusage: " + std::string(kSynopsis));
 }
 
 }  // namespace rb::cli

@@ -24,7 +24,8 @@ void save(const QString& path, const QByteArray& bytes) {
 QByteArray streamCsv(const dsp::TimedSeries& s) {
   QByteArray out = "time_s,value\n";
   for (std::size_t i = 0; i < s.size(); ++i)
-    out += QByteArray::number(s.time_s[i], 'g', 17) + ',' + QByteArray::number(s.value[i], 'g', 17) + '\n';
+    out += QByteArray::number(s.time_s[i], 'g', 17) + ',' +
+           QByteArray::number(s.value[i], 'g', 17) + '\n';
   return out;
 }
 
@@ -73,21 +74,34 @@ int runExport(const CommandLine& cl, const QString& path) {
   const session::SessionReader reader(path);
   const QString dir = cl.required("out");
   std::vector<std::pair<QString, QByteArray>> files;
-  files.emplace_back("session.json", QJsonDocument(sessionInfoJson(reader, reader.openReport())).toJson());
-  for (const auto& s : reader.streams()) files.emplace_back(s.spec.name + ".csv", streamCsv(reader.readStream(s.id)));
+  files.emplace_back("session.json",
+                     QJsonDocument(sessionInfoJson(reader, reader.openReport())).toJson());
+  for (const auto& s : reader.streams())
+    files.emplace_back(s.spec.name + ".csv", streamCsv(reader.readStream(s.id)));
   QJsonArray analyses, audit;
   for (const auto& a : reader.analyses())
-    analyses.append(QJsonObject{{"id", a.id}, {"run", a.runId}, {"kind", a.kind}, {"revision", a.revision},
-                                {"parameters", a.parameters}, {"result", a.result}, {"reason", a.reason}});
+    analyses.append(QJsonObject{{"id", a.id},
+                                {"run", a.runId},
+                                {"kind", a.kind},
+                                {"revision", a.revision},
+                                {"parameters", a.parameters},
+                                {"result", a.result},
+                                {"reason", a.reason}});
   for (const auto& e : reader.audit())
-    audit.append(QJsonObject{{"id", e.id}, {"time_utc", e.timeUtc}, {"actor", e.actor}, {"action", e.action},
-                             {"detail", e.detail}, {"hash", QString::fromLatin1(e.hash)}});
+    audit.append(QJsonObject{{"id", e.id},
+                             {"time_utc", e.timeUtc},
+                             {"actor", e.actor},
+                             {"action", e.action},
+                             {"detail", e.detail},
+                             {"hash", QString::fromLatin1(e.hash)}});
   files.emplace_back("analyses.json", QJsonDocument(analyses).toJson());
   files.emplace_back("audit.json", QJsonDocument(audit).toJson());
   if (!QDir().mkpath(dir)) throw CliError(dir.toStdString() + ": cannot create");
   for (const auto& [name, bytes] : files) save(dir + "/" + name, bytes);
-  if (cl.isSet("json")) printJson({{"out", dir}, {"streams", static_cast<qint64>(reader.streams().size())}});
-  else std::printf("exported %s to %s\n", qPrintable(path), qPrintable(dir));
+  if (cl.isSet("json"))
+    printJson({{"out", dir}, {"streams", static_cast<qint64>(reader.streams().size())}});
+  else
+    std::printf("exported %s to %s\n", qPrintable(path), qPrintable(dir));
   return kOk;
 }
 
@@ -98,16 +112,22 @@ int runReanalyze(const CommandLine& cl, const QString& path) {
     const session::SessionReader reader(path);
     const auto last = reader.lastRun(session::RunKind::Dynamic);
     run = cl.isSet("run") ? static_cast<qint64>(*cl.number("run")) : last ? last->id : 0;
-    if (const auto a = reader.latestAnalysis(run, "dynamic")) base = session::parametersFromJson(a->parameters);
+    if (const auto a = reader.latestAnalysis(run, "dynamic"))
+      base = session::parametersFromJson(a->parameters);
   }
-  const auto a = session::reanalyze(path, run, parameters(cl, base), cl.value("actor"),
-                                    cl.isSet("reason") ? cl.value("reason") : QStringLiteral("re-analysis"));
+  const auto a =
+      session::reanalyze(path, run, parameters(cl, base), cl.value("actor"),
+                         cl.isSet("reason") ? cl.value("reason") : QStringLiteral("re-analysis"));
   if (cl.isSet("json")) {
-    printJson({{"analysis", a.id}, {"run", a.runId}, {"revision", a.revision}, {"result", a.result}});
+    printJson(
+        {{"analysis", a.id}, {"run", a.runId}, {"revision", a.revision}, {"result", a.result}});
   } else {
-    std::printf("run %lld: revision %d stored (analysis %lld); sigma %.4f deg, 95%% CI [%.4f, %.4f] deg\n",
-                static_cast<long long>(a.runId), a.revision, static_cast<long long>(a.id), a.result["error_rms_deg"].toDouble(),
-                a.result["error_rms_ci95_deg"].toArray()[0].toDouble(), a.result["error_rms_ci95_deg"].toArray()[1].toDouble());
+    std::printf(
+        "run %lld: revision %d stored (analysis %lld); sigma %.4f deg, 95%% CI [%.4f, %.4f] deg\n",
+        static_cast<long long>(a.runId), a.revision, static_cast<long long>(a.id),
+        a.result["error_rms_deg"].toDouble(),
+        a.result["error_rms_ci95_deg"].toArray()[0].toDouble(),
+        a.result["error_rms_ci95_deg"].toArray()[1].toDouble());
   }
   return kOk;
 }
@@ -125,10 +145,14 @@ int runImport(const CommandLine& cl) {
   m.operatorName = cl.value("actor");
   if (auto t = cl.number("tolerance")) m.device.tolerance_deg = *t;
   const QString out = cl.required("out");
-  const qint64 run = session::importRecords(out, m, {ref.series, "reference", QString::fromStdString(ref.source)},
-                                            {dev.series, "device", QString::fromStdString(dev.source)});
-  if (cl.isSet("json")) printJson({{"session", out}, {"run", run}});
-  else std::printf("session %s: run %lld imported and analysed\n", qPrintable(out), static_cast<long long>(run));
+  const qint64 run =
+      session::importRecords(out, m, {ref.series, "reference", QString::fromStdString(ref.source)},
+                             {dev.series, "device", QString::fromStdString(dev.source)});
+  if (cl.isSet("json"))
+    printJson({{"session", out}, {"run", run}});
+  else
+    std::printf("session %s: run %lld imported and analysed\n", qPrintable(out),
+                static_cast<long long>(run));
   return kOk;
 }
 

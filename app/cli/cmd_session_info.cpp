@@ -7,7 +7,9 @@
 namespace rb::cli {
 namespace {
 
-QJsonValue finite(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(); }
+QJsonValue finite(double v) {
+  return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
+}
 
 // The counts of what can be read: on a damaged file the table's totals may be unreadable or
 // count chunks that fail their CRC.
@@ -27,50 +29,85 @@ void readPart(const char* part, QJsonArray& unreadable, Read&& read) {
   try {
     read();
   } catch (const rb::Error& e) {
-    unreadable.append(QStringLiteral("%1: %2").arg(QLatin1String(part), QString::fromUtf8(e.what())));
+    unreadable.append(
+        QStringLiteral("%1: %2").arg(QLatin1String(part), QString::fromUtf8(e.what())));
   }
 }
 
 }  // namespace
 
-QJsonObject sessionInfoJson(const session::SessionReader& reader, const session::IntegrityReport& report) {
+QJsonObject sessionInfoJson(const session::SessionReader& reader,
+                            const session::IntegrityReport& report) {
   const auto m = reader.metadata();
   QJsonArray streams, runs, analyses, protocols, unreadable;
   readPart("streams", unreadable, [&] {
     for (auto s : reader.streams()) {
       if (!report.ok()) countReadable(reader, s);
-      streams.append(QJsonObject{{"id", s.id}, {"name", s.spec.name}, {"role", session::roleName(s.spec.role)},
-                                 {"unit", s.spec.unit}, {"source", s.spec.source}, {"chunks", s.chunks},
-                                 {"samples", s.samples}, {"first_s", finite(s.first_s)}, {"last_s", finite(s.last_s)}});
+      streams.append(QJsonObject{{"id", s.id},
+                                 {"name", s.spec.name},
+                                 {"role", session::roleName(s.spec.role)},
+                                 {"unit", s.spec.unit},
+                                 {"source", s.spec.source},
+                                 {"chunks", s.chunks},
+                                 {"samples", s.samples},
+                                 {"first_s", finite(s.first_s)},
+                                 {"last_s", finite(s.last_s)}});
     }
   });
   readPart("runs", unreadable, [&] {
     for (const auto& r : reader.runs())
-      runs.append(QJsonObject{{"id", r.id}, {"kind", session::kindName(r.kind)}, {"name", r.name},
-                              {"status", session::statusName(r.status)}, {"detail", r.statusDetail},
-                              {"start_s", r.start_s}, {"end_s", finite(r.end_s)}, {"started_utc", r.startedUtc}});
+      runs.append(QJsonObject{{"id", r.id},
+                              {"kind", session::kindName(r.kind)},
+                              {"name", r.name},
+                              {"status", session::statusName(r.status)},
+                              {"detail", r.statusDetail},
+                              {"start_s", r.start_s},
+                              {"end_s", finite(r.end_s)},
+                              {"started_utc", r.startedUtc}});
   });
   readPart("analyses", unreadable, [&] {
     for (const auto& a : reader.analyses())
-      analyses.append(QJsonObject{{"id", a.id}, {"run", a.runId}, {"kind", a.kind}, {"revision", a.revision},
-                                  {"reason", a.reason}, {"actor", a.actor}, {"created_utc", a.createdUtc},
+      analyses.append(QJsonObject{{"id", a.id},
+                                  {"run", a.runId},
+                                  {"kind", a.kind},
+                                  {"revision", a.revision},
+                                  {"reason", a.reason},
+                                  {"actor", a.actor},
+                                  {"created_utc", a.createdUtc},
                                   {"error_rms_deg", a.result.value("error_rms_deg")},
-                                  {"gain_mean", a.result.value("gain_mean")}, {"pass", a.result.value("pass")}});
+                                  {"gain_mean", a.result.value("gain_mean")},
+                                  {"pass", a.result.value("pass")}});
   });
   readPart("protocols", unreadable, [&] {
     for (const auto& p : reader.protocols())
-      protocols.append(QJsonObject{{"id", p.protocolId}, {"issued_utc", p.issuedUtc}, {"signed", p.isSigned},
-                                   {"replaces", p.replaces}, {"self_signed", p.selfSignedCertificate}});
+      protocols.append(QJsonObject{{"id", p.protocolId},
+                                   {"issued_utc", p.issuedUtc},
+                                   {"signed", p.isSigned},
+                                   {"replaces", p.replaces},
+                                   {"self_signed", p.selfSignedCertificate}});
   });
-  return {{"path", reader.path()}, {"schema_version", reader.schemaVersion()}, {"session_id", m.sessionId},
-          {"created_utc", m.createdUtc}, {"software_version", m.softwareVersion}, {"git_hash", m.gitHash},
-          {"closed_cleanly", reader.closedCleanly()}, {"live", report.live}, {"damaged", !report.ok()},
+  return {{"path", reader.path()},
+          {"schema_version", reader.schemaVersion()},
+          {"session_id", m.sessionId},
+          {"created_utc", m.createdUtc},
+          {"software_version", m.softwareVersion},
+          {"git_hash", m.gitHash},
+          {"closed_cleanly", reader.closedCleanly()},
+          {"live", report.live},
+          {"damaged", !report.ok()},
           {"content_sha256", reader.contentDigest()},
           {"content_analyses_through", reader.contentDigestAnalysesThrough()},
-          {"device", QJsonObject{{"type", m.device.type}, {"model", m.device.model}, {"serial", m.device.serial},
+          {"device", QJsonObject{{"type", m.device.type},
+                                 {"model", m.device.model},
+                                 {"serial", m.device.serial},
                                  {"firmware", m.device.firmware}}},
-          {"operator", m.operatorName}, {"customer", m.customer.name}, {"lab", m.lab.name},
-          {"streams", streams}, {"runs", runs}, {"analyses", analyses}, {"protocols", protocols},
+          {"operator", m.operatorName},
+          {"customer", m.customer.name},
+          {"lab", m.lab.name},
+          {"streams", streams},
+          {"runs", runs},
+          {"analyses", analyses},
+          {"protocols", protocols},
           {"unreadable", unreadable}};
 }
 
@@ -80,43 +117,52 @@ void printSessionInfo(const QJsonObject& o) {
                       : o["damaged"].toBool()        ? "DAMAGED"
                       : o["closed_cleanly"].toBool() ? "closed"
                                                      : "NOT closed cleanly";
-  std::printf("Session    %s (schema %d, %s)\n", qPrintable(o["session_id"].toString()), o["schema_version"].toInt(),
-              state);
-  std::printf("Software   RollBench %s (git %s), created %s\n", qPrintable(o["software_version"].toString()),
-              qPrintable(o["git_hash"].toString()), qPrintable(o["created_utc"].toString()));
+  std::printf("Session    %s (schema %d, %s)\n", qPrintable(o["session_id"].toString()),
+              o["schema_version"].toInt(), state);
+  std::printf("Software   RollBench %s (git %s), created %s\n",
+              qPrintable(o["software_version"].toString()), qPrintable(o["git_hash"].toString()),
+              qPrintable(o["created_utc"].toString()));
   std::printf("Content    SHA-256 %s (through analysis %lld)\n",
-              o["content_sha256"].toString().isEmpty() ? "none recorded (never closed)" : qPrintable(o["content_sha256"].toString()),
+              o["content_sha256"].toString().isEmpty() ? "none recorded (never closed)"
+                                                       : qPrintable(o["content_sha256"].toString()),
               static_cast<long long>(o["content_analyses_through"].toInteger()));
-  std::printf("Device     %s %s, serial %s\n", qPrintable(d["type"].toString()), qPrintable(d["model"].toString()),
-              qPrintable(d["serial"].toString()));
+  std::printf("Device     %s %s, serial %s\n", qPrintable(d["type"].toString()),
+              qPrintable(d["model"].toString()), qPrintable(d["serial"].toString()));
   for (const auto& v : o["streams"].toArray()) {
     const QJsonObject s = v.toObject();
-    std::printf("Stream     %-10s %-9s %lld samples in %lld chunks (%s)\n", qPrintable(s["name"].toString()),
-                qPrintable(s["role"].toString()), static_cast<long long>(s["samples"].toInteger()),
-                static_cast<long long>(s["chunks"].toInteger()), qPrintable(s["source"].toString()));
+    std::printf("Stream     %-10s %-9s %lld samples in %lld chunks (%s)\n",
+                qPrintable(s["name"].toString()), qPrintable(s["role"].toString()),
+                static_cast<long long>(s["samples"].toInteger()),
+                static_cast<long long>(s["chunks"].toInteger()),
+                qPrintable(s["source"].toString()));
   }
   for (const auto& v : o["runs"].toArray()) {
     const QJsonObject r = v.toObject();
-    std::printf("Run %-6lld %-9s %-12s %s %s\n", static_cast<long long>(r["id"].toInteger()), qPrintable(r["kind"].toString()),
-                qPrintable(r["status"].toString()), qPrintable(r["name"].toString()), qPrintable(r["detail"].toString()));
+    std::printf("Run %-6lld %-9s %-12s %s %s\n", static_cast<long long>(r["id"].toInteger()),
+                qPrintable(r["kind"].toString()), qPrintable(r["status"].toString()),
+                qPrintable(r["name"].toString()), qPrintable(r["detail"].toString()));
   }
   for (const auto& v : o["analyses"].toArray()) {
     const QJsonObject a = v.toObject();
     // A dynamic analysis is summed up by sigma, a linearity table by its mean gain.
-    const QString figure = a["kind"].toString() == "linearity"
-                               ? QString("K mean %1, %2").arg(a["gain_mean"].toDouble(), 0, 'f', 4)
-                                     .arg(a["pass"].toBool() ? "pass" : "fail")
-                           : a["error_rms_deg"].isDouble()
-                               ? QString("sigma %1 deg").arg(a["error_rms_deg"].toDouble(), 0, 'f', 4)
-                               : QString("sigma unreadable");
-    std::printf("Analysis %lld run %lld %s rev %d: %s (%s)\n", static_cast<long long>(a["id"].toInteger()),
-                static_cast<long long>(a["run"].toInteger()), qPrintable(a["kind"].toString()), a["revision"].toInt(),
-                qPrintable(figure), qPrintable(a["reason"].toString()));
+    const QString figure =
+        a["kind"].toString() == "linearity" ? QString("K mean %1, %2")
+                                                  .arg(a["gain_mean"].toDouble(), 0, 'f', 4)
+                                                  .arg(a["pass"].toBool() ? "pass" : "fail")
+        : a["error_rms_deg"].isDouble()
+            ? QString("sigma %1 deg").arg(a["error_rms_deg"].toDouble(), 0, 'f', 4)
+            : QString("sigma unreadable");
+    std::printf("Analysis %lld run %lld %s rev %d: %s (%s)\n",
+                static_cast<long long>(a["id"].toInteger()),
+                static_cast<long long>(a["run"].toInteger()), qPrintable(a["kind"].toString()),
+                a["revision"].toInt(), qPrintable(figure), qPrintable(a["reason"].toString()));
   }
   for (const auto& v : o["protocols"].toArray())
     std::printf("Protocol   %s issued %s%s\n", qPrintable(v.toObject()["id"].toString()),
-                qPrintable(v.toObject()["issued_utc"].toString()), v.toObject()["signed"].toBool() ? ", signed" : "");
-  for (const auto& v : o["unreadable"].toArray()) std::printf("Unreadable %s\n", qPrintable(v.toString()));
+                qPrintable(v.toObject()["issued_utc"].toString()),
+                v.toObject()["signed"].toBool() ? ", signed" : "");
+  for (const auto& v : o["unreadable"].toArray())
+    std::printf("Unreadable %s\n", qPrintable(v.toString()));
 }
 
 }  // namespace rb::cli

@@ -1,6 +1,6 @@
 #pragma once
-// The parts of `rollbench-cli session` (cmd_session.cpp, cmd_session_edit.cpp, cmd_session_info.cpp,
-// cmd_session_sign.cpp).
+// The parts of `rollbench-cli session` (cmd_session.cpp, cmd_session_edit.cpp,
+// cmd_session_info.cpp, cmd_session_sign.cpp).
 #include <QJsonArray>
 #include <QJsonObject>
 
@@ -11,7 +11,8 @@ namespace rb::cli {
 
 void declareSessionOptions(CommandLine& cl);
 // With a report that found damage, the stream counts are those of the chunks that can be read.
-QJsonObject sessionInfoJson(const session::SessionReader& reader, const session::IntegrityReport& report);
+QJsonObject sessionInfoJson(const session::SessionReader& reader,
+                            const session::IntegrityReport& report);
 void printSessionInfo(const QJsonObject& info);
 int runExport(const CommandLine& cl, const QString& path);
 int runReanalyze(const CommandLine& cl, const QString& path);

@@ -17,17 +17,26 @@ report::CertificateStore storeOf(const CommandLine& cl) {
 }
 
 QJsonObject signatureJson(const report::SessionSignature& s) {
-  return {{"ok", s.ok()}, {"audit_entry", s.auditId}, {"time_utc", s.timeUtc}, {"signer", s.signer},
-          {"content_sha256", s.contentSha256}, {"analyses_through", s.analysesThrough},
-          {"digest_matches", s.digestMatches}, {"signature_valid", s.signatureValid}, {"nss_status", s.status},
-          {"self_signed", s.selfSigned}, {"trust", report::trustText(s.selfSigned, s.certificateTrusted, s.status)},
+  return {{"ok", s.ok()},
+          {"audit_entry", s.auditId},
+          {"time_utc", s.timeUtc},
+          {"signer", s.signer},
+          {"content_sha256", s.contentSha256},
+          {"analyses_through", s.analysesThrough},
+          {"digest_matches", s.digestMatches},
+          {"signature_valid", s.signatureValid},
+          {"nss_status", s.status},
+          {"self_signed", s.selfSigned},
+          {"trust", report::trustText(s.selfSigned, s.certificateTrusted, s.status)},
           {"problems", QJsonArray::fromStringList(s.problems)}};
 }
 
 }  // namespace
 
 void declareSignOptions(CommandLine& cl) {
-  cl.addValue("nss", "DIR", "sign, verify: the lab's NSS database (default: $ROLLBENCH_NSS_DIR or the user data dir)");
+  cl.addValue(
+      "nss", "DIR",
+      "sign, verify: the lab's NSS database (default: $ROLLBENCH_NSS_DIR or the user data dir)");
   cl.addValue("nickname", "NAME", "sign: the certificate to sign with (default: the first)");
   cl.addFlag("require-signature", "verify: fail when the session carries no signature");
   declarePasswordOptions(cl);
@@ -35,12 +44,13 @@ void declareSignOptions(CommandLine& cl) {
 
 int runSign(const CommandLine& cl, const QString& path) {
   const auto store = storeOf(cl);
-  if (!store.exists()) throw CliError("session sign: no NSS database at " + store.directory().toStdString() +
-                                      " (import the lab's certificate: rollbench-cli protocol --import-p12)");
+  if (!store.exists())
+    throw CliError("session sign: no NSS database at " + store.directory().toStdString() +
+                   " (import the lab's certificate: rollbench-cli protocol --import-p12)");
   const auto s = report::signSession(path, store, cl.value("nickname"));
   if (cl.isSet("json")) return printJson(signatureJson(s)), s.ok() ? kOk : kFailed;
-  std::printf("Signed     %s: content digest %s through analysis %lld\n", qPrintable(path), qPrintable(s.contentSha256),
-              static_cast<long long>(s.analysesThrough));
+  std::printf("Signed     %s: content digest %s through analysis %lld\n", qPrintable(path),
+              qPrintable(s.contentSha256), static_cast<long long>(s.analysesThrough));
   std::printf("Signer     %s\nCertificate %s\n", qPrintable(s.signer),
               qPrintable(report::trustText(s.selfSigned, s.certificateTrusted, s.status)));
   return s.ok() ? kOk : kFailed;
@@ -63,9 +73,11 @@ void printSignatures(const QJsonArray& signatures, bool required) {
                 required ? " (--require-signature)" : ": only keyless checks were possible");
   for (const auto& v : signatures) {
     const QJsonObject s = v.toObject();
-    std::printf("signed   %s by %s: %s; %s\n", qPrintable(s["time_utc"].toString()), qPrintable(s["signer"].toString()),
-                s["ok"].toBool() ? "holds" : "DOES NOT HOLD", qPrintable(s["trust"].toString()));
-    for (const auto& p : s["problems"].toArray()) std::printf("ERROR    signature: %s\n", qPrintable(p.toString()));
+    std::printf("signed   %s by %s: %s; %s\n", qPrintable(s["time_utc"].toString()),
+                qPrintable(s["signer"].toString()), s["ok"].toBool() ? "holds" : "DOES NOT HOLD",
+                qPrintable(s["trust"].toString()));
+    for (const auto& p : s["problems"].toArray())
+      std::printf("ERROR    signature: %s\n", qPrintable(p.toString()));
   }
 }
 

@@ -22,7 +22,8 @@ void CommandLine::addFlag(const QString& name, const QString& help) {
 
 bool CommandLine::parse(const QStringList& args) {
   if (!parser_.parse(QStringList{"rollbench-cli " + command_} + args))
-    throw CliError(QString("%1: %2\nusage: %3").arg(command_, parser_.errorText(), synopsis_).toStdString());
+    throw CliError(
+        QString("%1: %2\nusage: %3").arg(command_, parser_.errorText(), synopsis_).toStdString());
   if (parser_.isSet("help")) {
     std::fputs(qPrintable(usage()), stdout);
     return false;
@@ -32,7 +33,8 @@ bool CommandLine::parse(const QStringList& args) {
 
 QString CommandLine::required(const QString& name) const {
   if (!parser_.isSet(name))
-    throw CliError(QString("%1: --%2 is required\nusage: %3").arg(command_, name, synopsis_).toStdString());
+    throw CliError(
+        QString("%1: --%2 is required\nusage: %3").arg(command_, name, synopsis_).toStdString());
   return parser_.value(name);
 }
 
@@ -41,7 +43,9 @@ std::optional<double> CommandLine::number(const QString& name) const {
   bool ok = false;
   const double v = parser_.value(name).toDouble(&ok);
   if (!ok || !qIsFinite(v))
-    throw CliError(QString("%1: --%2 '%3' is not a number").arg(command_, name, parser_.value(name)).toStdString());
+    throw CliError(QString("%1: --%2 '%3' is not a number")
+                       .arg(command_, name, parser_.value(name))
+                       .toStdString());
   return v;
 }
 
@@ -67,7 +71,8 @@ std::pair<double, double> parseRange(const QString& option, const QString& text)
   bool okLo = false, okHi = false;
   const double lo = parts.value(0).toDouble(&okLo), hi = parts.value(1).toDouble(&okHi);
   if (parts.size() != 2 || !okLo || !okHi || !(hi > lo) || lo < 0)
-    throw CliError(QString("--%1 '%2': expected LO:HI with 0 <= LO < HI").arg(option, text).toStdString());
+    throw CliError(
+        QString("--%1 '%2': expected LO:HI with 0 <= LO < HI").arg(option, text).toStdString());
   return {lo, hi};
 }
 

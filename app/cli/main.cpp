@@ -1,7 +1,7 @@
 // rollbench-cli: the headless front end. Scripts and QA depend on its forms and JSON keys.
+#include <malloc.h>
 #include <QCoreApplication>
 #include <QGuiApplication>
-#include <malloc.h>
 
 #include <cstdio>
 #include <cstring>
@@ -22,23 +22,34 @@ struct Command {
 };
 
 const Command kCommands[] = {
-    {"allan", "noise of a sensor at rest: Allan deviations, noise types, IEEE 952 model", rb::cli::runAllan, false},
-    {"analyze", "dynamic error of a device record against a reference record", rb::cli::runAnalyze, false},
-    {"archive", "the lab's archive on PostgreSQL: init, push, list, pull, trend, approve", rb::cli::runArchive, false},
+    {"allan", "noise of a sensor at rest: Allan deviations, noise types, IEEE 952 model",
+     rb::cli::runAllan, false},
+    {"analyze", "dynamic error of a device record against a reference record", rb::cli::runAnalyze,
+     false},
+    {"archive", "the lab's archive on PostgreSQL: init, push, list, pull, trend, approve",
+     rb::cli::runArchive, false},
     {"demo", "a complete simulated test: session and signed protocol", rb::cli::runDemo, true},
     {"devices", "list the serial ports", rb::cli::runDevices, false},
     {"decode", "decode a sensor log (TSS1, NMEA, ASCII) to CSV", rb::cli::runDecode, false},
-    {"record", "run a test: the stand's program and the sensor, into a session", rb::cli::runRecord, false},
-    {"spectrum", "roll spectrum of a field record: PSD, amplitude spectrum, periods", rb::cli::runSpectrum, false},
-    {"synthesize", "a stand program from a record or a sea model, within the stand's limits", rb::cli::runSynthesize, false},
-    {"linearity", "gain and phase of a harmonic run, reference vs device (stage 1)", rb::cli::runLinearity, false},
-    {"session", "QA review of a session: info, verify, export, reanalyze, import, compare", rb::cli::runSession, false},
-    {"protocol", "the test protocol PDF of a session (ISO/IEC 17025), optionally signed", rb::cli::runProtocol, true},
+    {"record", "run a test: the stand's program and the sensor, into a session", rb::cli::runRecord,
+     false},
+    {"spectrum", "roll spectrum of a field record: PSD, amplitude spectrum, periods",
+     rb::cli::runSpectrum, false},
+    {"synthesize", "a stand program from a record or a sea model, within the stand's limits",
+     rb::cli::runSynthesize, false},
+    {"linearity", "gain and phase of a harmonic run, reference vs device (stage 1)",
+     rb::cli::runLinearity, false},
+    {"session", "QA review of a session: info, verify, export, reanalyze, import, compare",
+     rb::cli::runSession, false},
+    {"protocol", "the test protocol PDF of a session (ISO/IEC 17025), optionally signed",
+     rb::cli::runProtocol, true},
     {"verify", "verify the embedded signature of a protocol PDF", rb::cli::runVerify, true},
 };
 
 void printUsage() {
-  std::printf("usage: rollbench-cli COMMAND [OPTIONS]   (rollbench-cli COMMAND --help for its options)\n\n");
+  std::printf(
+      "usage: rollbench-cli COMMAND [OPTIONS]   (rollbench-cli COMMAND --help for its "
+      "options)\n\n");
   for (const auto& c : kCommands) std::printf("  %-12s %s\n", c.name, c.summary);
   std::printf("\n  --version    print the version\n");
 }

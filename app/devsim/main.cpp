@@ -15,12 +15,14 @@ namespace {
 using rb::hw::EmulatorOptions;
 
 void declare(QCommandLineParser& p) {
-  p.setApplicationDescription("RollBench device emulator: stand protocol and sensor formats on pseudo-terminals");
+  p.setApplicationDescription(
+      "RollBench device emulator: stand protocol and sensor formats on pseudo-terminals");
   p.addHelpOption();
   p.addVersionOption();
   const QList<QCommandLineOption> options{
       {"no-stand", "no stand link"},
-      {"sensor", "sensor format (tss1 phtro ptnthpr prdid pashr psxn23 xdr ascii) or none", "FMT", "tss1"},
+      {"sensor", "sensor format (tss1 phtro ptnthpr prdid pashr psxn23 xdr ascii) or none", "FMT",
+       "tss1"},
       {"stand-port", "serial port for the stand instead of a pty", "PATH"},
       {"sensor-port", "serial port for the sensor instead of a pty", "PATH"},
       {"speed", "device seconds per real second", "X", "1"},
@@ -53,7 +55,9 @@ void declare(QCommandLineParser& p) {
 double number(const QCommandLineParser& p, const QString& name) {
   bool ok = false;
   const double v = p.value(name).toDouble(&ok);
-  if (!ok) throw rb::Error("--" + name.toStdString() + ": '" + p.value(name).toStdString() + "' is not a number");
+  if (!ok)
+    throw rb::Error("--" + name.toStdString() + ": '" + p.value(name).toStdString() +
+                    "' is not a number");
   return v;
 }
 
@@ -64,19 +68,25 @@ EmulatorOptions optionsFrom(const QCommandLineParser& p) {
     o.sensorFormat.reset();
   } else {
     o.sensorFormat = rb::hw::parseFormatName(p.value("sensor").toStdString());
-    if (!o.sensorFormat) throw rb::Error("--sensor: unknown format '" + p.value("sensor").toStdString() + "'");
+    if (!o.sensorFormat)
+      throw rb::Error("--sensor: unknown format '" + p.value("sensor").toStdString() + "'");
   }
   o.standPort = p.value("stand-port");
   o.sensorPort = p.value("sensor-port");
   o.speed = number(p, "speed");
   o.sensorRate_hz = number(p, "rate");
-  if (!(o.speed > 0) || !(o.sensorRate_hz > 0)) throw rb::Error("--speed and --rate must be positive");
+  if (!(o.speed > 0) || !(o.sensorRate_hz > 0))
+    throw rb::Error("--speed and --rate must be positive");
   o.sensorPreset = p.value("preset").toStdString();
-  o.limits = {number(p, "max-angle"), number(p, "max-rate"), number(p, "max-acc"), 0.0, number(p, "max-frequency")};
+  o.limits = {number(p, "max-angle"), number(p, "max-rate"), number(p, "max-acc"), 0.0,
+              number(p, "max-frequency")};
   auto& f = o.faults;
-  f.garbageRate = number(p, "garbage"), f.dropRate = number(p, "drop"), f.checksumErrorRate = number(p, "checksum-errors");
-  f.feedbackDropRate = number(p, "feedback-drop"), f.stallAt_s = number(p, "stall-at"), f.stall_s = number(p, "stall");
-  f.disconnectSensorAt_s = number(p, "disconnect-sensor-at"), f.disconnectStandAt_s = number(p, "disconnect-stand-at");
+  f.garbageRate = number(p, "garbage"), f.dropRate = number(p, "drop"),
+  f.checksumErrorRate = number(p, "checksum-errors");
+  f.feedbackDropRate = number(p, "feedback-drop"), f.stallAt_s = number(p, "stall-at"),
+  f.stall_s = number(p, "stall");
+  f.disconnectSensorAt_s = number(p, "disconnect-sensor-at"),
+  f.disconnectStandAt_s = number(p, "disconnect-stand-at");
   f.driveFaultAt_s = number(p, "fault-at");
   f.ignoreStop = p.isSet("ignore-stop");
   f.replyDelayAt_s = number(p, "reply-delay-at"), f.replyDelay_ms = number(p, "reply-delay");
@@ -99,10 +109,13 @@ int main(int argc, char** argv) {
   try {
     rb::hw::DeviceEmulator emulator(optionsFrom(parser));
     emulator.start();
-    if (!emulator.standPath().isEmpty()) std::printf("stand: %s\n", qPrintable(emulator.standPath()));
-    if (!emulator.sensorPath().isEmpty()) std::printf("sensor: %s\n", qPrintable(emulator.sensorPath()));
+    if (!emulator.standPath().isEmpty())
+      std::printf("stand: %s\n", qPrintable(emulator.standPath()));
+    if (!emulator.sensorPath().isEmpty())
+      std::printf("sensor: %s\n", qPrintable(emulator.sensorPath()));
     std::fflush(stdout);
-    if (const double d = number(parser, "duration"); d > 0) QTimer::singleShot(static_cast<int>(d * 1000), &app, &QCoreApplication::quit);
+    if (const double d = number(parser, "duration"); d > 0)
+      QTimer::singleShot(static_cast<int>(d * 1000), &app, &QCoreApplication::quit);
     return app.exec();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "rollbench-devsim: %s\n", e.what());

@@ -62,14 +62,16 @@ class Gui {
     window_ = std::make_unique<rb::ui::MainWindow>(settings_);
     window_->setDemo(demoRecord(), demo_);
     // A new language rebuilds the window, so every string is translated again.
-    QObject::connect(window_.get(), &rb::ui::MainWindow::languageChangeRequested, window_.get(),
-                     [this](const QString& code) {
-                       QTimer::singleShot(0, [this, code] {
-                         window_.reset();
-                         translation_.install(code);
-                         build();
-                       });
-                     }, Qt::QueuedConnection);
+    QObject::connect(
+        window_.get(), &rb::ui::MainWindow::languageChangeRequested, window_.get(),
+        [this](const QString& code) {
+          QTimer::singleShot(0, [this, code] {
+            window_.reset();
+            translation_.install(code);
+            build();
+          });
+        },
+        Qt::QueuedConnection);
     window_->show();
     if (openDemo_) window_->newTest();
     openDemo_ = false;

@@ -20,7 +20,8 @@ QMap<QString, QString> parseWithLibpq(const QString& url) {
   char* error = nullptr;
   PQconninfoOption* options = PQconninfoParse(url.toUtf8().constData(), &error);
   if (!options) {
-    const QString why = error ? QString::fromUtf8(error).trimmed() : QStringLiteral("out of memory");
+    const QString why =
+        error ? QString::fromUtf8(error).trimmed() : QStringLiteral("out of memory");
     PQfreemem(error);
     throw ArchiveError("archive URL: " + why.toStdString() +
                        " (a libpq URI postgresql://user@host:port/db or keyword=value pairs)");
@@ -59,11 +60,13 @@ QString describe(const QMap<QString, QString>& o) {
 }  // namespace
 
 ConnectionSpec parseConnectionUrl(const QString& url) {
-  if (url.trimmed().isEmpty()) throw ArchiveError("archive URL: empty (name the server with --db URL)");
+  if (url.trimmed().isEmpty())
+    throw ArchiveError("archive URL: empty (name the server with --db URL)");
   QMap<QString, QString> o = parseWithLibpq(url);
   if (o.contains("password"))
-    throw ArchiveError("archive URL: it holds a password; passwords come only from ~/.pgpass, "
-                       "PGPASSFILE or a service file (docs/archive.md), never from an argument");
+    throw ArchiveError(
+        "archive URL: it holds a password; passwords come only from ~/.pgpass, "
+        "PGPASSFILE or a service file (docs/archive.md), never from an argument");
   if (!o.contains("connect_timeout")) o.insert("connect_timeout", "5");
   if (!o.contains("application_name")) o.insert("application_name", "rollbench");
   ConnectionSpec spec;
@@ -71,7 +74,8 @@ ConnectionSpec parseConnectionUrl(const QString& url) {
     if (it.value().contains(';'))
       throw ArchiveError("archive URL: the value of '" + it.key().toStdString() +
                          "' holds ';', which QtSql's PostgreSQL driver cannot pass on");
-    spec.connectOptions += (spec.connectOptions.isEmpty() ? "" : " ") + it.key() + '=' + quoted(it.value());
+    spec.connectOptions +=
+        (spec.connectOptions.isEmpty() ? "" : " ") + it.key() + '=' + quoted(it.value());
   }
   spec.display = describe(o);
   return spec;
@@ -81,16 +85,16 @@ ArchiveConnection::ArchiveConnection(const QString& url) : spec_(parseConnection
   static QAtomicInteger<quint64> counter;
   name_ = QStringLiteral("rollbench-archive-%1").arg(++counter);
   if (!QSqlDatabase::isDriverAvailable("QPSQL"))
-    throw ArchiveError("the archive needs QtSql's PostgreSQL driver (Debian package libqt6sql6-psql)");
+    throw ArchiveError(
+        "the archive needs QtSql's PostgreSQL driver (Debian package libqt6sql6-psql)");
   db_ = QSqlDatabase::addDatabase("QPSQL", name_);
   db_.setConnectOptions(spec_.connectOptions);
   if (!db_.open()) {
     const QString why = db_.lastError().text();
     db_ = QSqlDatabase();
     QSqlDatabase::removeDatabase(name_);
-    throw ArchiveError("archive " + spec_.display.toStdString() + ": cannot connect: " +
-                           why.toStdString(),
-                       true);
+    throw ArchiveError(
+        "archive " + spec_.display.toStdString() + ": cannot connect: " + why.toStdString(), true);
   }
 }
 
@@ -111,8 +115,8 @@ QSqlQuery ArchiveConnection::run(const QString& what, const QString& sql,
   if (!ok) {
     const QSqlError e = q.lastError();
     const bool lost = !db_.isOpen() || e.type() == QSqlError::ConnectionError;
-    throw ArchiveError("archive " + spec_.display.toStdString() + ": " + what.toStdString() +
-                           ": " + e.databaseText().trimmed().toStdString(),
+    throw ArchiveError("archive " + spec_.display.toStdString() + ": " + what.toStdString() + ": " +
+                           e.databaseText().trimmed().toStdString(),
                        lost);
   }
   return q;
@@ -163,8 +167,12 @@ void ArchiveConnection::script(const QString& what, const QString& sql) {
                        q.lastError().databaseText().trimmed().toStdString());
 }
 
-void ArchiveConnection::begin() { script(QStringLiteral("begin"), QStringLiteral("BEGIN")); }
-void ArchiveConnection::commit() { script(QStringLiteral("commit"), QStringLiteral("COMMIT")); }
+void ArchiveConnection::begin() {
+  script(QStringLiteral("begin"), QStringLiteral("BEGIN"));
+}
+void ArchiveConnection::commit() {
+  script(QStringLiteral("commit"), QStringLiteral("COMMIT"));
+}
 void ArchiveConnection::rollback() noexcept {
   QSqlQuery q(db_);
   q.exec(QStringLiteral("ROLLBACK"));

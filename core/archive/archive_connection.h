@@ -40,8 +40,10 @@ class ArchiveConnection {
   const QString& display() const { return spec_.display; }
 
   // Runs sql with positional bindings (?); throws ArchiveError naming the statement's purpose.
-  QSqlQuery run(const QString& what, const QString& sql, std::initializer_list<QVariant> values = {});
-  QVariant scalar(const QString& what, const QString& sql, std::initializer_list<QVariant> values = {});
+  QSqlQuery run(const QString& what, const QString& sql,
+                std::initializer_list<QVariant> values = {});
+  QVariant scalar(const QString& what, const QString& sql,
+                  std::initializer_list<QVariant> values = {});
   // The file's bytes go over libpq's binary protocol, not as QtSql's hex literals (three times
   // fewer bytes and no text conversion: the push and pull throughput). sql has $1 = key (text)
   // and $2 = bytes (insertBytes), or $1 = key and returns one bytea column (selectBytes; nullopt

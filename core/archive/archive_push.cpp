@@ -17,14 +17,20 @@ using Outcome = PushResult::Outcome;
 QByteArray readFile(const QString& path) {
   QFile file(path);
   if (!file.open(QIODevice::ReadOnly))
-    throw session::SessionError(path.toStdString() + ": cannot read: " +
-                                file.errorString().toStdString());
+    throw session::SessionError(path.toStdString() +
+                                ": cannot read: " + file.errorString().toStdString());
   return file.readAll();
 }
 
-QVariant orNull(std::optional<double> v) { return v ? QVariant(*v) : QVariant(QMetaType::fromType<double>()); }
-QVariant orNull(std::optional<int> v) { return v ? QVariant(*v) : QVariant(QMetaType::fromType<int>()); }
-QString compact(const QJsonArray& a) { return QString::fromUtf8(QJsonDocument(a).toJson(QJsonDocument::Compact)); }
+QVariant orNull(std::optional<double> v) {
+  return v ? QVariant(*v) : QVariant(QMetaType::fromType<double>());
+}
+QVariant orNull(std::optional<int> v) {
+  return v ? QVariant(*v) : QVariant(QMetaType::fromType<int>());
+}
+QString compact(const QJsonArray& a) {
+  return QString::fromUtf8(QJsonDocument(a).toJson(QJsonDocument::Compact));
+}
 
 // Applies the lab's policy; returns false (with r.reason) when the session is refused.
 bool applyPolicy(const SessionFacts& f, const LabPolicy& policy, PushResult& r) {
@@ -42,7 +48,8 @@ bool applyPolicy(const SessionFacts& f, const LabPolicy& policy, PushResult& r) 
     if (!rule.holds) continue;
     if (rule.acceptance == Acceptance::Refuse) {
       r.reason = rule.why + QStringLiteral(" and the lab's archive refuses such sessions");
-      if (!problems.isEmpty() && rule.mark != QLatin1String("unsigned")) r.reason += " (" + problems + ")";
+      if (!problems.isEmpty() && rule.mark != QLatin1String("unsigned"))
+        r.reason += " (" + problems + ")";
       return false;
     }
     r.marks << rule.mark;
@@ -50,18 +57,22 @@ bool applyPolicy(const SessionFacts& f, const LabPolicy& policy, PushResult& r) 
   return true;
 }
 
-std::optional<std::pair<qint64, QString>> findByDigest(ArchiveConnection& c, const QString& digest) {
-  QSqlQuery q = c.run("look the digest up",
-                      "SELECT id, file_sha256 FROM rollbench.sessions WHERE content_sha256 = ?", {digest});
+std::optional<std::pair<qint64, QString>> findByDigest(ArchiveConnection& c,
+                                                       const QString& digest) {
+  QSqlQuery q =
+      c.run("look the digest up",
+            "SELECT id, file_sha256 FROM rollbench.sessions WHERE content_sha256 = ?", {digest});
   if (!q.next()) return std::nullopt;
   return std::make_pair(q.value(0).toLongLong(), q.value(1).toString());
 }
 
-std::optional<qint64> insertSession(ArchiveConnection& c, const SessionFacts& f, const QStringList& marks) {
+std::optional<qint64> insertSession(ArchiveConnection& c, const SessionFacts& f,
+                                    const QStringList& marks) {
   const auto& m = f.metadata;
   QSqlQuery q = c.run(
       "store the session's index",
-      "INSERT INTO rollbench.sessions (content_sha256, file_sha256, file_bytes, file_name, session_id,"
+      "INSERT INTO rollbench.sessions (content_sha256, file_sha256, file_bytes, file_name, "
+      "session_id,"
       " created_utc, tested_utc, lab, customer, device_type, manufacturer, model, serial, firmware,"
       " stand, stand_model, stand_serial, operator, software_version, git_hash, verdict,"
       " error_rms_deg, u_deg, ci95_low_deg, ci95_high_deg, tolerance_deg, analysis_revision,"
@@ -71,12 +82,36 @@ std::optional<qint64> insertSession(ArchiveConnection& c, const SessionFacts& f,
       " coalesce(string_to_array(?, E'\\n'), '{}'),"
       " ?::jsonb)"
       " ON CONFLICT (content_sha256) DO NOTHING RETURNING id",
-      {f.contentSha256, f.fileSha256, f.fileBytes, f.fileName, m.sessionId, m.createdUtc, f.testedUtc,
-       m.lab.name, m.customer.name, m.device.type, m.device.manufacturer, m.device.model,
-       m.device.serial, m.device.firmware, (m.stand.model + ' ' + m.stand.serial).trimmed(),
-       m.stand.model, m.stand.serial, m.operatorName, m.softwareVersion, m.gitHash, f.verdict,
-       orNull(f.errorRms_deg), orNull(f.u_deg), orNull(f.ciLow_deg), orNull(f.ciHigh_deg),
-       orNull(m.device.tolerance_deg), orNull(f.analysisRevision), f.sealed, f.intact, f.isSigned,
+      {f.contentSha256,
+       f.fileSha256,
+       f.fileBytes,
+       f.fileName,
+       m.sessionId,
+       m.createdUtc,
+       f.testedUtc,
+       m.lab.name,
+       m.customer.name,
+       m.device.type,
+       m.device.manufacturer,
+       m.device.model,
+       m.device.serial,
+       m.device.firmware,
+       (m.stand.model + ' ' + m.stand.serial).trimmed(),
+       m.stand.model,
+       m.stand.serial,
+       m.operatorName,
+       m.softwareVersion,
+       m.gitHash,
+       f.verdict,
+       orNull(f.errorRms_deg),
+       orNull(f.u_deg),
+       orNull(f.ciLow_deg),
+       orNull(f.ciHigh_deg),
+       orNull(m.device.tolerance_deg),
+       orNull(f.analysisRevision),
+       f.sealed,
+       f.intact,
+       f.isSigned,
        marks.join('\n'),
        QString::fromUtf8(QJsonDocument(metadataJson(m)).toJson(QJsonDocument::Compact))});
   if (!q.next()) return std::nullopt;  // a concurrent push of the same digest won
@@ -84,11 +119,12 @@ std::optional<qint64> insertSession(ArchiveConnection& c, const SessionFacts& f,
 }
 
 void insertRecords(ArchiveConnection& c, qint64 id, const SessionFacts& f) {
-  c.run("store the runs",
-        "INSERT INTO rollbench.runs SELECT ?, * FROM jsonb_to_recordset(?::jsonb) AS x(run_id bigint,"
-        " kind text, name text, status text, status_detail text, started_utc text, ended_utc text,"
-        " program jsonb)",
-        {id, compact(runRows(f))});
+  c.run(
+      "store the runs",
+      "INSERT INTO rollbench.runs SELECT ?, * FROM jsonb_to_recordset(?::jsonb) AS x(run_id bigint,"
+      " kind text, name text, status text, status_detail text, started_utc text, ended_utc text,"
+      " program jsonb)",
+      {id, compact(runRows(f))});
   c.run("store the analyses",
         "INSERT INTO rollbench.analyses SELECT ?, * FROM jsonb_to_recordset(?::jsonb) AS"
         " x(analysis_id bigint, run_id bigint, kind text, revision integer, parent_id bigint,"
@@ -111,9 +147,12 @@ void insertRecords(ArchiveConnection& c, qint64 id, const SessionFacts& f) {
 
 QString outcomeName(Outcome o) {
   switch (o) {
-    case Outcome::Stored: return QStringLiteral("stored");
-    case Outcome::AlreadyArchived: return QStringLiteral("already_archived");
-    case Outcome::Refused: return QStringLiteral("refused");
+    case Outcome::Stored:
+      return QStringLiteral("stored");
+    case Outcome::AlreadyArchived:
+      return QStringLiteral("already_archived");
+    case Outcome::Refused:
+      return QStringLiteral("refused");
   }
   return {};
 }
@@ -128,8 +167,10 @@ PushResult pushSession(ArchiveConnection& c, const QString& path) {
   r.fileSha256 = f.fileSha256;
   r.fileBytes = f.fileBytes;
   if (QFileInfo(path + "-wal").size() > 0) {
-    r.reason = QStringLiteral("its write-ahead log %1-wal holds data the file does not; open the"
-                              " session once in RollBench to close it, then push").arg(path);
+    r.reason = QStringLiteral(
+                   "its write-ahead log %1-wal holds data the file does not; open the"
+                   " session once in RollBench to close it, then push")
+                   .arg(path);
     return r;
   }
   if (!applyPolicy(f, readPolicy(c), r)) return r;
@@ -139,8 +180,8 @@ PushResult pushSession(ArchiveConnection& c, const QString& path) {
     try {
       if (const auto id = insertSession(c, f, r.marks)) {
         c.insertBytes("store the file",
-                      "INSERT INTO rollbench.evidence (session_pk, file) VALUES ($1::bigint, $2)", *id,
-                      bytes);
+                      "INSERT INTO rollbench.evidence (session_pk, file) VALUES ($1::bigint, $2)",
+                      *id, bytes);
         insertRecords(c, *id, f);
         c.commit();
         r.outcome = Outcome::Stored;
@@ -154,8 +195,9 @@ PushResult pushSession(ArchiveConnection& c, const QString& path) {
     }
   }
   const auto existing = found ? found : findByDigest(c, f.contentSha256);
-  if (!existing) throw ArchiveError("archive " + c.display().toStdString() + ": the push of " +
-                                    path.toStdString() + " neither stored nor found its digest");
+  if (!existing)
+    throw ArchiveError("archive " + c.display().toStdString() + ": the push of " +
+                       path.toStdString() + " neither stored nor found its digest");
   r.outcome = Outcome::AlreadyArchived;
   r.id = existing->first;
   r.sameFile = existing->second == f.fileSha256;
@@ -163,9 +205,10 @@ PushResult pushSession(ArchiveConnection& c, const QString& path) {
 }
 
 QJsonObject pushResultToJson(const PushResult& r) {
-  QJsonObject o{{"outcome", outcomeName(r.outcome)}, {"session_id", r.sessionId},
-                {"content_sha256", r.contentSha256}, {"file_sha256", r.fileSha256},
-                {"file_bytes", r.fileBytes}, {"marks", QJsonArray::fromStringList(r.marks)}};
+  QJsonObject o{
+      {"outcome", outcomeName(r.outcome)}, {"session_id", r.sessionId},
+      {"content_sha256", r.contentSha256}, {"file_sha256", r.fileSha256},
+      {"file_bytes", r.fileBytes},         {"marks", QJsonArray::fromStringList(r.marks)}};
   if (r.outcome != Outcome::Refused) o["id"] = r.id;
   if (r.outcome == Outcome::AlreadyArchived) o["same_file"] = r.sameFile;
   if (!r.reason.isEmpty()) o["reason"] = r.reason;

@@ -18,7 +18,9 @@ std::optional<double> optionalDouble(const QVariant& v) {
   return v.isNull() ? std::nullopt : std::optional<double>(v.toDouble());
 }
 
-QJsonValue json(std::optional<double> v) { return v ? QJsonValue(*v) : QJsonValue(); }
+QJsonValue json(std::optional<double> v) {
+  return v ? QJsonValue(*v) : QJsonValue();
+}
 
 QStringList arrayText(const QVariant& v) {
   QString text = v.toString();  // PostgreSQL's text form: {a,b}
@@ -42,7 +44,8 @@ std::vector<ArchivedSession> listSessions(ArchiveConnection& c, const ListFilter
   const QString sql =
       QStringLiteral(
           "SELECT s.id, s.session_id, s.serial, s.model, s.device_type,"
-          " to_char(s.created_utc AT TIME ZONE 'UTC', %1), to_char(s.tested_utc AT TIME ZONE 'UTC', %1),"
+          " to_char(s.created_utc AT TIME ZONE 'UTC', %1), to_char(s.tested_utc AT TIME ZONE "
+          "'UTC', %1),"
           " s.verdict, s.content_sha256, s.stand, s.lab, s.operator, s.file_name, s.error_rms_deg,"
           " s.u_deg, s.tolerance_deg, s.marks,"
           " (SELECT a.decision FROM rollbench.approvals a WHERE a.session_pk = s.id"
@@ -53,8 +56,9 @@ std::vector<ArchivedSession> listSessions(ArchiveConnection& c, const ListFilter
   q.setForwardOnly(true);
   q.prepare(sql);
   for (const QVariant& v : values) q.addBindValue(v);
-  if (!q.exec()) throw ArchiveError("archive " + c.display().toStdString() + ": list: " +
-                                    q.lastError().databaseText().toStdString());
+  if (!q.exec())
+    throw ArchiveError("archive " + c.display().toStdString() +
+                       ": list: " + q.lastError().databaseText().toStdString());
   std::vector<ArchivedSession> rows;
   while (q.next()) {
     ArchivedSession s;
@@ -75,13 +79,24 @@ std::vector<ArchivedSession> listSessions(ArchiveConnection& c, const ListFilter
 }
 
 QJsonObject sessionToJson(const ArchivedSession& s) {
-  return {{"id", s.id}, {"session_id", s.sessionId}, {"serial", s.serial}, {"model", s.model},
-          {"created_utc", s.createdUtc}, {"verdict", s.verdict}, {"error_rms_deg", json(s.errorRms_deg)},
-          {"content_sha256", s.contentSha256}, {"stand", s.stand},
+  return {{"id", s.id},
+          {"session_id", s.sessionId},
+          {"serial", s.serial},
+          {"model", s.model},
+          {"created_utc", s.createdUtc},
+          {"verdict", s.verdict},
+          {"error_rms_deg", json(s.errorRms_deg)},
+          {"content_sha256", s.contentSha256},
+          {"stand", s.stand},
           // beyond the contract:
-          {"device_type", s.deviceType}, {"tested_utc", s.testedUtc}, {"u_deg", json(s.u_deg)},
-          {"tolerance_deg", json(s.tolerance_deg)}, {"lab", s.lab}, {"operator", s.operatorName},
-          {"file_name", s.fileName}, {"marks", QJsonArray::fromStringList(s.marks)},
+          {"device_type", s.deviceType},
+          {"tested_utc", s.testedUtc},
+          {"u_deg", json(s.u_deg)},
+          {"tolerance_deg", json(s.tolerance_deg)},
+          {"lab", s.lab},
+          {"operator", s.operatorName},
+          {"file_name", s.fileName},
+          {"marks", QJsonArray::fromStringList(s.marks)},
           {"approval", s.approval.isEmpty() ? QJsonValue() : QJsonValue(s.approval)}};
 }
 
@@ -96,10 +111,15 @@ QString pullSession(ArchiveConnection& c, qint64 id, const QString& out) {
   if (recorded.isEmpty() || !bytes)
     throw ArchiveError("archive " + c.display().toStdString() + ": no session with id " +
                        std::to_string(id));
-  const QString sha = QString::fromLatin1(QCryptographicHash::hash(*bytes, QCryptographicHash::Sha256).toHex());
+  const QString sha =
+      QString::fromLatin1(QCryptographicHash::hash(*bytes, QCryptographicHash::Sha256).toHex());
   if (sha != recorded)
-    throw ArchiveError(QStringLiteral("archive session %1: the stored file's SHA-256 %2 differs from the"
-                                      " one recorded at push %3").arg(id).arg(sha, recorded).toStdString());
+    throw ArchiveError(
+        QStringLiteral("archive session %1: the stored file's SHA-256 %2 differs from the"
+                       " one recorded at push %3")
+            .arg(id)
+            .arg(sha, recorded)
+            .toStdString());
   QSaveFile file(out);
   if (!file.open(QIODevice::WriteOnly) || file.write(*bytes) != bytes->size() || !file.commit())
     throw ArchiveError(out.toStdString() + ": cannot write: " + file.errorString().toStdString());
@@ -113,19 +133,26 @@ Approval approveSession(ArchiveConnection& c, qint64 id, bool approved, const QS
       "record the approval",
       QStringLiteral("INSERT INTO rollbench.approvals (session_pk, decision, reason, approved_by,"
                      " approved_utc) VALUES (?, ?, ?, '', now()) RETURNING id, approved_by,"
-                     " to_char(approved_utc AT TIME ZONE 'UTC', %1)").arg(kUtc),
+                     " to_char(approved_utc AT TIME ZONE 'UTC', %1)")
+          .arg(kUtc),
       {id, approved ? QStringLiteral("approved") : QStringLiteral("rejected"), reason});
   q.next();
-  return {q.value(0).toLongLong(), id, approved ? "approved" : "rejected", reason, q.value(1).toString(),
+  return {q.value(0).toLongLong(),
+          id,
+          approved ? "approved" : "rejected",
+          reason,
+          q.value(1).toString(),
           q.value(2).toString()};
 }
 
 std::vector<Approval> approvals(ArchiveConnection& c, qint64 id) {
-  QSqlQuery q = c.run("read approvals",
-                      QStringLiteral("SELECT id, decision, reason, approved_by, to_char(approved_utc"
-                                     " AT TIME ZONE 'UTC', %1) FROM rollbench.approvals WHERE"
-                                     " session_pk = ? ORDER BY id").arg(kUtc),
-                      {id});
+  QSqlQuery q =
+      c.run("read approvals",
+            QStringLiteral("SELECT id, decision, reason, approved_by, to_char(approved_utc"
+                           " AT TIME ZONE 'UTC', %1) FROM rollbench.approvals WHERE"
+                           " session_pk = ? ORDER BY id")
+                .arg(kUtc),
+            {id});
   std::vector<Approval> out;
   while (q.next())
     out.push_back({q.value(0).toLongLong(), id, q.value(1).toString(), q.value(2).toString(),

@@ -20,19 +20,29 @@ QJsonObject metadataJson(const session::SessionMetadata& m) {
   QJsonObject extra;
   for (auto it = m.extra.cbegin(); it != m.extra.cend(); ++it) extra[it.key()] = it.value();
   QJsonObject band;
-  if (d.workingBand) band = {{"low_hz", d.workingBand->low_hz}, {"high_hz", d.workingBand->high_hz}};
-  return {{"session_id", m.sessionId}, {"created_utc", m.createdUtc},
-          {"software_version", m.softwareVersion}, {"git_hash", m.gitHash},
-          {"device", QJsonObject{{"type", d.type}, {"model", d.model}, {"serial", d.serial},
-                                 {"firmware", d.firmware}, {"manufacturer", d.manufacturer},
-                                 {"description", d.description}, {"condition", d.condition},
+  if (d.workingBand)
+    band = {{"low_hz", d.workingBand->low_hz}, {"high_hz", d.workingBand->high_hz}};
+  return {{"session_id", m.sessionId},
+          {"created_utc", m.createdUtc},
+          {"software_version", m.softwareVersion},
+          {"git_hash", m.gitHash},
+          {"device", QJsonObject{{"type", d.type},
+                                 {"model", d.model},
+                                 {"serial", d.serial},
+                                 {"firmware", d.firmware},
+                                 {"manufacturer", d.manufacturer},
+                                 {"description", d.description},
+                                 {"condition", d.condition},
                                  {"received_date", d.receivedDate},
                                  {"tolerance_deg", optional(d.tolerance_deg)},
                                  {"working_band", band},
                                  {"linearity_tolerance", optional(d.linearityTolerance)}}},
-          {"operator", m.operatorName}, {"customer", party(m.customer)}, {"lab", party(m.lab)},
+          {"operator", m.operatorName},
+          {"customer", party(m.customer)},
+          {"lab", party(m.lab)},
           {"test_site", m.testSite},
-          {"stand", QJsonObject{{"model", m.stand.model}, {"serial", m.stand.serial},
+          {"stand", QJsonObject{{"model", m.stand.model},
+                                {"serial", m.stand.serial},
                                 {"calibration_certificate", m.stand.calibrationCertificate},
                                 {"calibration_date", m.stand.calibrationDate},
                                 {"calibration_due", m.stand.calibrationDue},
@@ -41,15 +51,21 @@ QJsonObject metadataJson(const session::SessionMetadata& m) {
                                       {"humidity_pct", optional(m.environment.humidity_pct)},
                                       {"pressure_hpa", optional(m.environment.pressure_hpa)},
                                       {"notes", m.environment.notes}}},
-          {"profile", m.profile}, {"profile_parameters", m.profileJson}, {"extra", extra}};
+          {"profile", m.profile},
+          {"profile_parameters", m.profileJson},
+          {"extra", extra}};
 }
 
 QJsonArray runRows(const SessionFacts& f) {
   QJsonArray rows;
   for (const auto& r : f.runs)
-    rows.append(QJsonObject{{"run_id", r.id}, {"kind", session::kindName(r.kind)}, {"name", r.name},
-                            {"status", session::statusName(r.status)}, {"status_detail", r.statusDetail},
-                            {"started_utc", r.startedUtc}, {"ended_utc", r.endedUtc},
+    rows.append(QJsonObject{{"run_id", r.id},
+                            {"kind", session::kindName(r.kind)},
+                            {"name", r.name},
+                            {"status", session::statusName(r.status)},
+                            {"status_detail", r.statusDetail},
+                            {"started_utc", r.startedUtc},
+                            {"ended_utc", r.endedUtc},
                             {"program", r.program}});
   return rows;
 }
@@ -59,13 +75,20 @@ QJsonArray analysisRows(const SessionFacts& f) {
   for (const auto& a : f.analyses) {
     const QJsonValue rms = a.result.value("error_rms_deg");
     rows.append(QJsonObject{
-        {"analysis_id", a.id}, {"run_id", a.runId}, {"kind", a.kind}, {"revision", a.revision},
+        {"analysis_id", a.id},
+        {"run_id", a.runId},
+        {"kind", a.kind},
+        {"revision", a.revision},
         {"parent_id", a.parentId ? QJsonValue(*a.parentId) : QJsonValue()},
-        {"created_utc", a.createdUtc}, {"actor", a.actor}, {"reason", a.reason},
+        {"created_utc", a.createdUtc},
+        {"actor", a.actor},
+        {"reason", a.reason},
         {"error_rms_deg", rms.isDouble() ? rms : QJsonValue()},
         {"u_deg", a.kind == QLatin1String("dynamic") ? optional(expandedUncertainty(a.result))
                                                      : QJsonValue()},
-        {"parameters", a.parameters}, {"result", a.result}, {"software_version", a.softwareVersion}});
+        {"parameters", a.parameters},
+        {"result", a.result},
+        {"software_version", a.softwareVersion}});
   }
   return rows;
 }
@@ -73,11 +96,15 @@ QJsonArray analysisRows(const SessionFacts& f) {
 QJsonArray protocolRows(const SessionFacts& f) {
   QJsonArray rows;
   for (const auto& p : f.protocols)
-    rows.append(QJsonObject{{"protocol_id", p.protocolId}, {"issued_utc", p.issuedUtc},
-                            {"language", p.language}, {"authorised_by", p.authorisedBy},
-                            {"replaces", p.replaces}, {"amendment_reason", p.amendmentReason},
+    rows.append(QJsonObject{{"protocol_id", p.protocolId},
+                            {"issued_utc", p.issuedUtc},
+                            {"language", p.language},
+                            {"authorised_by", p.authorisedBy},
+                            {"replaces", p.replaces},
+                            {"amendment_reason", p.amendmentReason},
                             {"document_sha256", QString::fromLatin1(p.documentSha256)},
-                            {"signed", p.isSigned}, {"signer", p.signer},
+                            {"signed", p.isSigned},
+                            {"signer", p.signer},
                             {"self_signed", p.selfSignedCertificate}});
   return rows;
 }
@@ -85,8 +112,11 @@ QJsonArray protocolRows(const SessionFacts& f) {
 QJsonArray auditRows(const SessionFacts& f) {
   QJsonArray rows;
   for (const auto& e : f.audit)
-    rows.append(QJsonObject{{"entry_id", e.id}, {"time_utc", e.timeUtc}, {"actor", e.actor},
-                            {"action", e.action}, {"detail", e.detail},
+    rows.append(QJsonObject{{"entry_id", e.id},
+                            {"time_utc", e.timeUtc},
+                            {"actor", e.actor},
+                            {"action", e.action},
+                            {"detail", e.detail},
                             {"hash", QString::fromLatin1(e.hash)}});
   return rows;
 }

@@ -54,8 +54,9 @@ void migrate(ArchiveConnection& c, int from) {
 }
 
 void writePolicy(ArchiveConnection& c, const LabPolicy& p) {
-  const std::pair<const char*, Acceptance> rows[] = {
-      {"accept.unsealed", p.unsealed}, {"accept.damaged", p.damaged}, {"accept.unsigned", p.unsigned_}};
+  const std::pair<const char*, Acceptance> rows[] = {{"accept.unsealed", p.unsealed},
+                                                     {"accept.damaged", p.damaged},
+                                                     {"accept.unsigned", p.unsigned_}};
   for (const auto& [key, value] : rows)
     c.run("store the lab's policy",
           "INSERT INTO rollbench.settings (key, value) VALUES (?, ?) "
@@ -86,13 +87,18 @@ InitResult initArchive(ArchiveConnection& c, const LabPolicy* policy) {
     if (result.fromVersion > kArchiveSchemaVersion)
       throw ArchiveError(QStringLiteral("the archive's schema is version %1, newer than this "
                                         "RollBench knows (%2): update RollBench")
-                             .arg(result.fromVersion).arg(kArchiveSchemaVersion).toStdString());
-    c.run("act as the schema's owner (the caller must be a superuser or a member of "
-          "rollbench_admin)",
-          "SET LOCAL ROLE rollbench_admin");
+                             .arg(result.fromVersion)
+                             .arg(kArchiveSchemaVersion)
+                             .toStdString());
+    c.run(
+        "act as the schema's owner (the caller must be a superuser or a member of "
+        "rollbench_admin)",
+        "SET LOCAL ROLE rollbench_admin");
     migrate(c, result.fromVersion);
-    if (policy) writePolicy(c, *policy);
-    else if (result.fromVersion == 0) writePolicy(c, LabPolicy{});
+    if (policy)
+      writePolicy(c, *policy);
+    else if (result.fromVersion == 0)
+      writePolicy(c, LabPolicy{});
     c.commit();
   } catch (...) {
     c.rollback();
@@ -111,11 +117,15 @@ int checkSchema(ArchiveConnection& c) {
   if (v > kArchiveSchemaVersion)
     throw ArchiveError(QStringLiteral("the archive's schema is version %1, newer than this "
                                       "RollBench knows (%2): update RollBench")
-                           .arg(v).arg(kArchiveSchemaVersion).toStdString());
+                           .arg(v)
+                           .arg(kArchiveSchemaVersion)
+                           .toStdString());
   if (v < kArchiveSchemaVersion)
     throw ArchiveError(QStringLiteral("the archive's schema is version %1; this RollBench needs "
                                       "%2: run rollbench-cli archive init to migrate it")
-                           .arg(v).arg(kArchiveSchemaVersion).toStdString());
+                           .arg(v)
+                           .arg(kArchiveSchemaVersion)
+                           .toStdString());
   return v;
 }
 
@@ -129,9 +139,12 @@ LabPolicy readPolicy(ArchiveConnection& c) {
   while (q.next()) {
     const QString key = q.value(0).toString();
     const Acceptance a = parseAcceptance(key, q.value(1).toString());
-    if (key == QLatin1String("accept.unsealed")) p.unsealed = a;
-    else if (key == QLatin1String("accept.damaged")) p.damaged = a;
-    else if (key == QLatin1String("accept.unsigned")) p.unsigned_ = a;
+    if (key == QLatin1String("accept.unsealed"))
+      p.unsealed = a;
+    else if (key == QLatin1String("accept.damaged"))
+      p.damaged = a;
+    else if (key == QLatin1String("accept.unsigned"))
+      p.unsigned_ = a;
   }
   return p;
 }

@@ -18,7 +18,7 @@ struct LabPolicy {
   Acceptance damaged = Acceptance::Refuse;
   Acceptance unsigned_ = Acceptance::Mark;
 };
-QString acceptanceName(Acceptance a);  // "refuse", "mark"
+QString acceptanceName(Acceptance a);                                    // "refuse", "mark"
 Acceptance parseAcceptance(const QString& option, const QString& text);  // throws ArchiveError
 
 struct InitResult {

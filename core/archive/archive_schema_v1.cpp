@@ -3,8 +3,8 @@
 
 namespace rb::archive {
 
-const char* const kEvidenceTables[] = {"sessions", "evidence", "runs", "analyses",
-                                       "protocols", "audit", "approvals"};
+const char* const kEvidenceTables[] = {"sessions",  "evidence", "runs",     "analyses",
+                                       "protocols", "audit",    "approvals"};
 
 const char* schemaV1() {
   return R"SQL(

@@ -16,12 +16,12 @@ namespace rb::archive {
 struct PushResult {
   enum class Outcome { Stored, AlreadyArchived, Refused };
   Outcome outcome = Outcome::Refused;
-  qint64 id = 0;             // the archive's id (stored or already archived)
+  qint64 id = 0;  // the archive's id (stored or already archived)
   QString sessionId, contentSha256, fileSha256;
   qint64 fileBytes = 0;
-  QStringList marks;         // accepted despite these (the lab's policy says mark)
-  QString reason;            // why refused
-  bool sameFile = true;      // already archived: the archived file has the same SHA-256
+  QStringList marks;     // accepted despite these (the lab's policy says mark)
+  QString reason;        // why refused
+  bool sameFile = true;  // already archived: the archived file has the same SHA-256
 };
 QString outcomeName(PushResult::Outcome o);  // "stored", "already_archived", "refused"
 

@@ -9,12 +9,19 @@
 namespace rb::archive {
 namespace {
 
-QJsonValue json(std::optional<double> v) { return v ? QJsonValue(*v) : QJsonValue(); }
-QJsonValue json(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(); }
+QJsonValue json(std::optional<double> v) {
+  return v ? QJsonValue(*v) : QJsonValue();
+}
+QJsonValue json(double v) {
+  return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
+}
 
 QJsonObject limitsJson(const ControlLimits& l) {
-  return {{"accepted", l.accepted}, {"mean", json(l.mean)}, {"sd", json(l.sd)},
-          {"lower", json(l.lower)}, {"upper", json(l.upper)}};
+  return {{"accepted", l.accepted},
+          {"mean", json(l.mean)},
+          {"sd", json(l.sd)},
+          {"lower", json(l.lower)},
+          {"upper", json(l.upper)}};
 }
 
 bool outside(std::optional<double> v, const ControlLimits& l) {
@@ -42,17 +49,18 @@ Trend modelTrend(ArchiveConnection& c, const QString& model) {
   checkSchema(c);
   if (model.isEmpty()) throw ArchiveError("trend: name the model (--model M)");
   // The latest archived result of each session (a re-analysis is archived as a new row).
-  QSqlQuery q = c.run(
-      "trend",
-      "SELECT id, session_id, serial, to_char(t AT TIME ZONE 'UTC', 'YYYY-MM-DD\"T\"HH24:MI:SS.MS\"Z\"'),"
-      " verdict, error_rms_deg, u_deg, accepted FROM ("
-      " SELECT DISTINCT ON (s.session_id) s.id, s.session_id, s.serial,"
-      "  coalesce(s.tested_utc, s.created_utc) AS t, s.verdict, s.error_rms_deg, s.u_deg,"
-      "  coalesce((SELECT a.decision = 'approved' FROM rollbench.approvals a"
-      "   WHERE a.session_pk = s.id ORDER BY a.id DESC LIMIT 1), false) AS accepted"
-      " FROM rollbench.sessions s WHERE s.model = ? AND s.error_rms_deg IS NOT NULL"
-      " ORDER BY s.session_id, s.id DESC) latest ORDER BY t, id",
-      {model});
+  QSqlQuery q =
+      c.run("trend",
+            "SELECT id, session_id, serial, to_char(t AT TIME ZONE 'UTC', "
+            "'YYYY-MM-DD\"T\"HH24:MI:SS.MS\"Z\"'),"
+            " verdict, error_rms_deg, u_deg, accepted FROM ("
+            " SELECT DISTINCT ON (s.session_id) s.id, s.session_id, s.serial,"
+            "  coalesce(s.tested_utc, s.created_utc) AS t, s.verdict, s.error_rms_deg, s.u_deg,"
+            "  coalesce((SELECT a.decision = 'approved' FROM rollbench.approvals a"
+            "   WHERE a.session_pk = s.id ORDER BY a.id DESC LIMIT 1), false) AS accepted"
+            " FROM rollbench.sessions s WHERE s.model = ? AND s.error_rms_deg IS NOT NULL"
+            " ORDER BY s.session_id, s.id DESC) latest ORDER BY t, id",
+            {model});
   Trend t;
   t.model = model;
   std::vector<double> sigmas, us;
@@ -72,19 +80,27 @@ Trend modelTrend(ArchiveConnection& c, const QString& model) {
   }
   t.sigma = controlLimits(sigmas);
   t.u = controlLimits(us);
-  for (auto& p : t.points) p.outsideLimits = outside(p.errorRms_deg, t.sigma) || outside(p.u_deg, t.u);
+  for (auto& p : t.points)
+    p.outsideLimits = outside(p.errorRms_deg, t.sigma) || outside(p.u_deg, t.u);
   return t;
 }
 
 QJsonObject trendToJson(const Trend& t) {
   QJsonArray points;
   for (const auto& p : t.points)
-    points.append(QJsonObject{{"id", p.id}, {"session_id", p.sessionId}, {"serial", p.serial},
-                              {"tested_utc", p.testedUtc}, {"verdict", p.verdict},
-                              {"error_rms_deg", json(p.errorRms_deg)}, {"u_deg", json(p.u_deg)},
-                              {"accepted", p.accepted}, {"outside_limits", p.outsideLimits}});
-  return {{"model", t.model}, {"points", points},
-          {"limits", QJsonObject{{"error_rms_deg", limitsJson(t.sigma)}, {"u_deg", limitsJson(t.u)}}}};
+    points.append(QJsonObject{{"id", p.id},
+                              {"session_id", p.sessionId},
+                              {"serial", p.serial},
+                              {"tested_utc", p.testedUtc},
+                              {"verdict", p.verdict},
+                              {"error_rms_deg", json(p.errorRms_deg)},
+                              {"u_deg", json(p.u_deg)},
+                              {"accepted", p.accepted},
+                              {"outside_limits", p.outsideLimits}});
+  return {
+      {"model", t.model},
+      {"points", points},
+      {"limits", QJsonObject{{"error_rms_deg", limitsJson(t.sigma)}, {"u_deg", limitsJson(t.u)}}}};
 }
 
 }  // namespace rb::archive

@@ -13,7 +13,9 @@
 namespace rb::archive {
 namespace {
 
-QString utcNow() { return QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs); }
+QString utcNow() {
+  return QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs);
+}
 
 QString fileSha256(const QString& path) {
   QFile f(path);
@@ -25,9 +27,10 @@ QString fileSha256(const QString& path) {
 }
 
 QJsonObject toJson(const OfflineQueue::Entry& e) {
-  return {{"source", e.source}, {"sha256", e.sha256}, {"queued_utc", e.queuedUtc},
-          {"last_attempt_utc", e.lastAttemptUtc}, {"last_error", e.lastError},
-          {"attempts", e.attempts}, {"refused", e.refused}};
+  return {{"source", e.source},        {"sha256", e.sha256},
+          {"queued_utc", e.queuedUtc}, {"last_attempt_utc", e.lastAttemptUtc},
+          {"last_error", e.lastError}, {"attempts", e.attempts},
+          {"refused", e.refused}};
 }
 
 OfflineQueue::Entry fromJson(const QString& file, const QJsonObject& o) {
@@ -44,7 +47,8 @@ void copyAtomically(const QString& from, const QString& to) {
   QFile in(from);
   QSaveFile out(to);
   if (!in.open(QIODevice::ReadOnly) || !out.open(QIODevice::WriteOnly))
-    throw ArchiveError("archive queue: cannot copy " + from.toStdString() + " to " + to.toStdString());
+    throw ArchiveError("archive queue: cannot copy " + from.toStdString() + " to " +
+                       to.toStdString());
   QByteArray block;
   while (!(block = in.read(1 << 20)).isEmpty())
     if (out.write(block) != block.size())
@@ -65,7 +69,8 @@ QString OfflineQueue::defaultFolder() {
 
 void OfflineQueue::save(const Entry& e) const {
   QSaveFile f(QDir(folder_).filePath(e.sha256 + ".json"));
-  if (!f.open(QIODevice::WriteOnly) || f.write(QJsonDocument(toJson(e)).toJson()) < 0 || !f.commit())
+  if (!f.open(QIODevice::WriteOnly) || f.write(QJsonDocument(toJson(e)).toJson()) < 0 ||
+      !f.commit())
     throw ArchiveError("archive queue: cannot write " + f.fileName().toStdString() + ": " +
                        f.errorString().toStdString());
 }
@@ -98,13 +103,15 @@ std::vector<OfflineQueue::Entry> OfflineQueue::entries() const {
                        QJsonDocument::fromJson(f.readAll()).object());
     if (QFileInfo::exists(e.file)) out.push_back(std::move(e));
   }
-  std::sort(out.begin(), out.end(), [](const Entry& a, const Entry& b) { return a.queuedUtc < b.queuedUtc; });
+  std::sort(out.begin(), out.end(),
+            [](const Entry& a, const Entry& b) { return a.queuedUtc < b.queuedUtc; });
   return out;
 }
 
 int OfflineQueue::waiting() const {
   const auto all = entries();
-  return static_cast<int>(std::count_if(all.begin(), all.end(), [](const Entry& e) { return !e.refused; }));
+  return static_cast<int>(
+      std::count_if(all.begin(), all.end(), [](const Entry& e) { return !e.refused; }));
 }
 
 OfflineQueue::DrainReport OfflineQueue::drain(const QString& url) {

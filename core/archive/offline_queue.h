@@ -16,16 +16,16 @@ namespace rb::archive {
 class OfflineQueue {
  public:
   struct Entry {
-    QString file;      // the queued copy
-    QString source;    // where it was queued from
-    QString sha256;    // of the file
+    QString file;    // the queued copy
+    QString source;  // where it was queued from
+    QString sha256;  // of the file
     QString queuedUtc, lastAttemptUtc, lastError;
     int attempts = 0;
     bool refused = false;  // the archive's policy refused it: not retried
   };
   struct DrainReport {
     bool reachable = true;
-    QString error;  // why the server could not be reached
+    QString error;                    // why the server could not be reached
     std::vector<PushResult> results;  // of the entries pushed this time
     int stored = 0, alreadyArchived = 0, refused = 0, waiting = 0;
   };

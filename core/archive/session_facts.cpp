@@ -15,7 +15,8 @@ using session::IntegrityIssue;
 // closed has none, and a damaged one may no longer hold what it states: both are keyed by the
 // digest of what the file holds now, so a damaged copy never stands in for the intact session;
 // one too damaged to recompute it is keyed by the file's own SHA-256.
-QString contentDigestOf(const session::SessionReader& reader, bool intact, const QString& fileSha256) {
+QString contentDigestOf(const session::SessionReader& reader, bool intact,
+                        const QString& fileSha256) {
   const QString stored = reader.contentDigest();
   if (intact && !stored.isEmpty()) return stored;
   try {
@@ -55,11 +56,13 @@ void readState(const session::SessionReader& reader, const QString& path, Sessio
   f.sealed = reader.closedCleanly() && opened.sealed;
   if (!f.sealed) f.problems << QStringLiteral("not sealed: the session was not closed cleanly");
   if (QFileInfo(path + "-wal").size() > 0)
-    f.problems << QStringLiteral("its write-ahead log %1-wal holds data the file does not").arg(path);
+    f.problems
+        << QStringLiteral("its write-ahead log %1-wal holds data the file does not").arg(path);
   const session::IntegrityReport full = reader.verify();
   f.intact = full.ok();
   for (const auto& issue : full.issues)
-    if (issue.severity == IntegrityIssue::Severity::Error) f.problems << issue.where + ": " + issue.what;
+    if (issue.severity == IntegrityIssue::Severity::Error)
+      f.problems << issue.where + ": " + issue.what;
   // STAND-IN until the session signature of issue 16: a signed protocol counts as signed.
   for (const auto& p : f.protocols) f.isSigned = f.isSigned || p.isSigned;
 }
@@ -87,7 +90,8 @@ SessionFacts readSessionFacts(const QString& path, const QByteArray& bytes) {
   SessionFacts f;
   f.fileName = QFileInfo(path).fileName();
   f.fileBytes = bytes.size();
-  f.fileSha256 = QString::fromLatin1(QCryptographicHash::hash(bytes, QCryptographicHash::Sha256).toHex());
+  f.fileSha256 =
+      QString::fromLatin1(QCryptographicHash::hash(bytes, QCryptographicHash::Sha256).toHex());
   const session::SessionReader reader(path);
   f.metadata = reader.metadata();
   f.runs = reader.runs();

@@ -14,19 +14,19 @@ namespace rb::archive {
 
 struct SessionFacts {
   QString fileName;
-  QString fileSha256;     // hex, of the bytes archived
+  QString fileSha256;  // hex, of the bytes archived
   qint64 fileBytes = 0;
   QString contentSha256;  // the session's content digest (idempotency key), 64 hex
   bool sealed = false;    // closed cleanly with a matching whole-file seal
   bool intact = false;    // the full verification found no error
   bool isSigned = false;
-  QStringList problems;   // why it is not intact / not sealed, for the refusal or the mark
+  QStringList problems;  // why it is not intact / not sealed, for the refusal or the mark
 
   session::SessionMetadata metadata;
-  QString testedUtc;      // start of the last dynamic run
+  QString testedUtc;  // start of the last dynamic run
   std::optional<double> errorRms_deg, u_deg, ciLow_deg, ciHigh_deg;
   std::optional<int> analysisRevision;
-  QString verdict;        // "pass", "fail" or "none"
+  QString verdict;  // "pass", "fail" or "none"
   std::vector<session::RunInfo> runs;
   std::vector<session::AnalysisRecord> analyses;
   std::vector<session::ProtocolRecord> protocols;

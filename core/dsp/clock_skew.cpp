@@ -8,7 +8,9 @@
 namespace rb::dsp {
 namespace {
 
-bool isValid(const AlignedPair& p, std::size_t i) { return p.valid.empty() || p.valid[i] != 0; }
+bool isValid(const AlignedPair& p, std::size_t i) {
+  return p.valid.empty() || p.valid[i] != 0;
+}
 
 // The delay of y behind x over samples [from, to): d = -sum e x' / sum x'^2, or NaN.
 double windowDelay(const AlignedPair& p, std::size_t from, std::size_t to) {

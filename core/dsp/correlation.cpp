@@ -56,7 +56,9 @@ Correlator::Correlator(std::size_t length, std::size_t maxLag, std::size_t minFf
 
 Correlator::~Correlator() = default;
 
-std::size_t Correlator::fftLength() const { return fft_->size(); }
+std::size_t Correlator::fftLength() const {
+  return fft_->size();
+}
 
 CorrelationSet Correlator::correlate(std::span<const double> x, std::span<const double> y,
                                      double xOffset, double yOffset) {

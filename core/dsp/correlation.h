@@ -4,8 +4,8 @@
 //   R_xy(k) = 1/N sum_n x(n) y(n+k)      (y lags x by k samples)
 //   R_yx(k) = 1/N sum_n y(n) x(n+k) = R_xy(-k)
 // Inputs are used as given: remove the means first for covariances.
-#include <cstddef>
 #include <complex>
+#include <cstddef>
 #include <memory>
 #include <span>
 #include <vector>

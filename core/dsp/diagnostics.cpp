@@ -47,7 +47,8 @@ Diagnostics diagnose(const Spectrum& psd, double totalVariance, const AnalysisOp
   Diagnostics out;
   if (!(totalVariance > 0)) return out;
   const double nyquist = psd.frequency_hz.back();
-  const double noiseFrom = options.workingBand ? options.workingBand->high_hz : options.noiseCutoff_hz;
+  const double noiseFrom =
+      options.workingBand ? options.workingBand->high_hz : options.noiseCutoff_hz;
   // Clamped: the Tukey-Hanning window's negative side lobes can make a band's area negative.
   auto share = [&](Band b) { return std::clamp(bandArea(psd, b) / totalVariance, 0.0, 1.0); };
   out.driftShare = share({0.0, options.driftCutoff_hz});

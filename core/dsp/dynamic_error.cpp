@@ -21,14 +21,16 @@ namespace {
 constexpr std::size_t kMinimumSamples = 32;
 
 void checkInputs(std::span<const double> x, std::span<const double> y, double fs) {
-  if (x.size() != y.size()) throw Error("analyzeDynamicError(): reference and device differ in length");
+  if (x.size() != y.size())
+    throw Error("analyzeDynamicError(): reference and device differ in length");
   if (x.size() < kMinimumSamples) {
     std::ostringstream msg;
     msg << "analyzeDynamicError(): " << x.size() << " samples; at least " << kMinimumSamples
         << " are needed";
     throw Error(msg.str());
   }
-  if (!(fs > 0) || !std::isfinite(fs)) throw Error("analyzeDynamicError(): sample rate must be positive");
+  if (!(fs > 0) || !std::isfinite(fs))
+    throw Error("analyzeDynamicError(): sample rate must be positive");
   for (std::size_t i = 0; i < x.size(); ++i) {
     if (!std::isfinite(x[i]) || !std::isfinite(y[i])) {
       std::ostringstream msg;
@@ -74,7 +76,8 @@ double centredErrorSquares(std::span<const double> x, std::span<const double> y,
 }
 
 // v - m at valid samples, 0 in gaps: a gap then adds nothing to any lag's sum.
-std::vector<double> centred(std::span<const double> v, double m, std::span<const std::uint8_t> valid) {
+std::vector<double> centred(std::span<const double> v, double m,
+                            std::span<const std::uint8_t> valid) {
   std::vector<double> out(v.size());
   for (std::size_t i = 0; i < v.size(); ++i) out[i] = isValid(valid, i) ? v[i] - m : 0.0;
   return out;
@@ -83,7 +86,8 @@ std::vector<double> centred(std::span<const double> v, double m, std::span<const
 // With gaps, lag k has P(k) valid pairs instead of N - k: rescaling each lag's sum by
 // (N - k) / P(k) gives the biased estimate the gap-free record would have had (Bendat & Piersol,
 // Random Data, 4th ed., sec. 11.4.2, correlations of records with missing data).
-void correctForGaps(CorrelationSet& c, Correlator& correlator, std::span<const std::uint8_t> valid) {
+void correctForGaps(CorrelationSet& c, Correlator& correlator,
+                    std::span<const std::uint8_t> valid) {
   if (valid.empty()) return;
   std::vector<double> mask(valid.begin(), valid.end());
   const auto pairs = correlator.autocorrelate(mask);  // P(k) / N
@@ -121,7 +125,9 @@ double roundingLevel(const CorrelationSet& c, double meanX, double meanY) {
   return ulps * (c.rx[0] + c.ry[0]) + centring * centring;
 }
 
-double shareOf(double area, double total) { return std::clamp(area / total, 0.0, 1.0); }
+double shareOf(double area, double total) {
+  return std::clamp(area / total, 0.0, 1.0);
+}
 
 void setConfidenceInterval(AnalysisResult& r, const ErrorSplit& split, double confidence) {
   r.coherentVariance_deg2 = split.coherentVariance_deg2;
@@ -131,8 +137,9 @@ void setConfidenceInterval(AnalysisResult& r, const ErrorSplit& split, double co
   r.biasUncertainty_deg = std::sqrt(split.residualDensityAtZero / (2.0 * r.duration_s));
   const double d = r.errorVariance_deg2;
   const double n = static_cast<double>(r.samples);
-  r.degreesOfFreedom =
-      r.varianceOfVariance_deg4 > 0 ? std::clamp(2.0 * d * d / r.varianceOfVariance_deg4, 1.0, 1e12) : n;
+  r.degreesOfFreedom = r.varianceOfVariance_deg4 > 0
+                           ? std::clamp(2.0 * d * d / r.varianceOfVariance_deg4, 1.0, 1e12)
+                           : n;
   const double alpha = 1.0 - confidence;
   const double nu = r.degreesOfFreedom;
   r.ciLow_deg = std::sqrt(nu * d / chiSquareQuantile(nu, 1.0 - alpha / 2.0));
@@ -190,7 +197,8 @@ CrossSpectra gapFreeSpectra(std::span<const double> x, std::span<const double> y
     try {
       return welchCrossSpectra(x, y, fs, segment, valid);
     } catch (const Error&) {
-      if (segment < 128) throw Error("analyzeDynamicError(): no stretch of 64 samples between the gaps");
+      if (segment < 128)
+        throw Error("analyzeDynamicError(): no stretch of 64 samples between the gaps");
       segment /= 2;
     }
   }
@@ -285,8 +293,9 @@ AnalysisResult analyzeDynamicError(std::span<const double> x, std::span<const do
   setConfidenceInterval(r, split.get(), o.confidence);
   setSpectralCrossChecks(r, welch.get(), c);
   r.diagnostics = diagnose(r.psd, r.errorVariance_deg2, o);
-  const UncertaintyInputs inputs{o.referenceUncertainty_deg, o.timeUncertainty_s, 0.0,
-                                 quantisationStep(x), quantisationStep(yRaw), o.targetReproduction};
+  const UncertaintyInputs inputs{
+      o.referenceUncertainty_deg, o.timeUncertainty_s,    0.0,
+      quantisationStep(x),        quantisationStep(yRaw), o.targetReproduction};
   r.uncertainty = makeBudget(r, inputs, o.confidence);
   return r;
 }

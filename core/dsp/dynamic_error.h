@@ -34,8 +34,8 @@ struct AnalysisOptions {
   std::optional<StaticCalibration> calibration;
   double confidence = 0.95;
   // Type B inputs of the uncertainty budget (uncertainty.h).
-  double referenceUncertainty_deg = 0.0;  // standard uncertainty of the reference angle
-  double timeUncertainty_s = 0.0;         // standard uncertainty of the timing between streams
+  double referenceUncertainty_deg = 0.0;     // standard uncertainty of the reference angle
+  double timeUncertainty_s = 0.0;            // standard uncertainty of the timing between streams
   std::optional<double> targetReproduction;  // relative RMS error of the reproduced spectrum
 };
 
@@ -45,8 +45,8 @@ struct ErrorPeak {
 };
 
 struct Diagnostics {
-  double driftShare = 0.0;    // variance below driftCutoff_hz
-  double hfNoiseShare = 0.0;  // variance above the working band (or noiseCutoff_hz)
+  double driftShare = 0.0;         // variance below driftCutoff_hz
+  double hfNoiseShare = 0.0;       // variance above the working band (or noiseCutoff_hz)
   std::vector<std::string> flags;  // "low-frequency drift", "high-frequency noise"
   std::vector<ErrorPeak> peaks;
 };
@@ -78,8 +78,8 @@ struct AnalysisResult {
   double residualDof = 0.0;              // nu_r = 2 T (int G_r)^2 / int G_r^2
   double biasUncertainty_deg = 0.0;      // sqrt(G_r(0) / 2T): a mean's, not a variance's
   UncertaintyBudget uncertainty;         // GUM budget of sigma (uncertainty.h)
-  double sampleRms_deg = 0.0;  // direct, from e itself
-  double welchRms_deg = 0.0;   // area under the Welch PSD of e
+  double sampleRms_deg = 0.0;            // direct, from e itself
+  double welchRms_deg = 0.0;             // area under the Welch PSD of e
 
   std::optional<Band> band;
   double bandVariance_deg2 = 0.0, bandRms_deg = 0.0;
@@ -91,8 +91,8 @@ struct AnalysisResult {
   double motionShare = 0.0;
 
   Diagnostics diagnostics;
-  Spectrum psd;        // G(f), deg^2/Hz
-  Spectrum welchPsd;   // Welch cross-check of e
+  Spectrum psd;           // G(f), deg^2/Hz
+  Spectrum welchPsd;      // Welch cross-check of e
   Spectrum referencePsd;  // Welch G_xx of the reference (the motion's and its rate's RMS)
   TransferEstimate transfer;
   std::vector<double> errorCorrelation;  // R_e(k), k = 0..M, deg^2

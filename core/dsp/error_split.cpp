@@ -75,9 +75,8 @@ ErrorSplit splitError(std::span<const double> x, std::span<const double> y, doub
     x0[i] = x[i] - meanX;
     e[i] = (y[i] - meanY) - x0[i];
   }
-  const std::size_t nv = valid.empty()
-                             ? n
-                             : static_cast<std::size_t>(std::count(valid.begin(), valid.end(), 1));
+  const std::size_t nv =
+      valid.empty() ? n : static_cast<std::size_t>(std::count(valid.begin(), valid.end(), 1));
   ErrorSplit out;
   out.lags = std::max<std::size_t>(1, n / 4);
   RealFft fft(fastFftLength(n + out.lags + 1));

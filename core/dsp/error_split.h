@@ -14,7 +14,6 @@
 #include <cstdint>
 #include <span>
 
-
 namespace rb::dsp {
 
 struct ErrorSplit {

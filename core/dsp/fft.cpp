@@ -18,7 +18,9 @@ std::mutex& plannerMutex() {
   return m;
 }
 
-std::size_t roundUp(std::size_t n, std::size_t step) { return (n + step - 1) / step * step; }
+std::size_t roundUp(std::size_t n, std::size_t step) {
+  return (n + step - 1) / step * step;
+}
 
 // Buffers for FFTW, SIMD-aligned, from malloc's heap (so free() releases them). Those of a few
 // MB start on a 2 MB boundary and are offered huge pages (huge_pages.h).
@@ -48,7 +50,9 @@ std::size_t fastFftLength(std::size_t n) {
   return n;
 }
 
-void SpectrumBuffer::Free::operator()(Complex* p) const { std::free(p); }
+void SpectrumBuffer::Free::operator()(Complex* p) const {
+  std::free(p);
+}
 
 void SpectrumBuffer::resize(std::size_t bins) {
   if (bins == size_) return;
@@ -78,8 +82,7 @@ RealFft::RealFft(std::size_t n) : n_(n), plans_(std::make_unique<Plans>()) {
   if (!plans_->real || !plans_->spectrum) throw Error("RealFft(): out of memory");
   const int len = static_cast<int>(n);
   std::lock_guard lock(plannerMutex());
-  plans_->forward =
-      fftw_plan_dft_r2c_1d(len, plans_->real, plans_->spectrum, FFTW_ESTIMATE);
+  plans_->forward = fftw_plan_dft_r2c_1d(len, plans_->real, plans_->spectrum, FFTW_ESTIMATE);
   plans_->inverse =
       fftw_plan_dft_c2r_1d(len, plans_->spectrum, plans_->real, FFTW_ESTIMATE | FFTW_DESTROY_INPUT);
   if (!plans_->forward || !plans_->inverse) throw Error("RealFft(): FFTW could not make a plan");
@@ -113,13 +116,17 @@ void RealFft::inverse(std::span<const Complex> in, std::vector<double>& out) {
   out.assign(plans_->real, plans_->real + n_);
 }
 
-std::span<double> RealFft::realBuffer() { return {plans_->real, n_}; }
+std::span<double> RealFft::realBuffer() {
+  return {plans_->real, n_};
+}
 
 std::span<Complex> RealFft::spectrumBuffer() {
   return {reinterpret_cast<Complex*>(plans_->spectrum), spectrumSize()};
 }
 
-void RealFft::executeInverse() { fftw_execute(plans_->inverse); }
+void RealFft::executeInverse() {
+  fftw_execute(plans_->inverse);
+}
 
 struct CosineTransform::Plan {
   double* in = nullptr;
@@ -140,8 +147,8 @@ CosineTransform::CosineTransform(std::size_t pointCount)
   plan_->out = allocateBuffer<double>(pointCount);
   if (!plan_->in || !plan_->out) throw Error("CosineTransform(): out of memory");
   std::lock_guard lock(plannerMutex());
-  plan_->plan = fftw_plan_r2r_1d(static_cast<int>(pointCount), plan_->in, plan_->out,
-                                 FFTW_REDFT00, FFTW_ESTIMATE);
+  plan_->plan = fftw_plan_r2r_1d(static_cast<int>(pointCount), plan_->in, plan_->out, FFTW_REDFT00,
+                                 FFTW_ESTIMATE);
   if (!plan_->plan) throw Error("CosineTransform(): FFTW could not make a plan");
 }
 

@@ -37,7 +37,8 @@ double sinc(double x) {
 BandLimitedInterpolator::BandLimitedInterpolator(double cutoff_hz) : cutoff_(cutoff_hz) {
   if (!(cutoff_hz > 0) || !std::isfinite(cutoff_hz))
     throw Error("BandLimitedInterpolator(): cutoff must be positive and finite");
-  const double span = (kAttenuationDb - 8.0) / (2.285 * 2.0 * std::numbers::pi * kTransition * cutoff_hz);
+  const double span =
+      (kAttenuationDb - 8.0) / (2.285 * 2.0 * std::numbers::pi * kTransition * cutoff_hz);
   halfWidth_ = 0.5 * span;
   table_.resize(kTableSize + 2);
   const double i0Beta = besselI0(kBeta);

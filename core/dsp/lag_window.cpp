@@ -24,16 +24,21 @@ double lagWindowWeight(LagWindow window, std::size_t k, std::size_t maxLag) {
 
 std::string lagWindowName(LagWindow window) {
   switch (window) {
-    case LagWindow::TukeyHanning: return "tukey";
-    case LagWindow::Parzen: return "parzen";
-    case LagWindow::Bartlett: return "bartlett";
-    case LagWindow::None: return "none";
+    case LagWindow::TukeyHanning:
+      return "tukey";
+    case LagWindow::Parzen:
+      return "parzen";
+    case LagWindow::Bartlett:
+      return "bartlett";
+    case LagWindow::None:
+      return "none";
   }
   return "tukey";
 }
 
 std::optional<LagWindow> parseLagWindow(std::string_view name) {
-  if (name == "tukey" || name == "tukey-hanning" || name == "hanning") return LagWindow::TukeyHanning;
+  if (name == "tukey" || name == "tukey-hanning" || name == "hanning")
+    return LagWindow::TukeyHanning;
   if (name == "parzen") return LagWindow::Parzen;
   if (name == "bartlett") return LagWindow::Bartlett;
   if (name == "none") return LagWindow::None;

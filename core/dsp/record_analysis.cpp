@@ -11,12 +11,14 @@ namespace {
 void analyzeAligned(RecordAnalysis& out, const AnalysisOptions& analysis, double referenceStep,
                     double deviceStep) {
   out.result = analyzeDynamicError(out.aligned.reference.value, out.aligned.device.value,
-                                   out.aligned.reference.rate_hz, analysis,
-                                   out.aligned.valid);
+                                   out.aligned.reference.rate_hz, analysis, out.aligned.valid);
   // The budget again with what only the records know: their own resolution and the
   // interpolator's passband.
-  const UncertaintyInputs inputs{analysis.referenceUncertainty_deg, analysis.timeUncertainty_s,
-                                 out.aligned.interpolationPassbandHz, referenceStep, deviceStep,
+  const UncertaintyInputs inputs{analysis.referenceUncertainty_deg,
+                                 analysis.timeUncertainty_s,
+                                 out.aligned.interpolationPassbandHz,
+                                 referenceStep,
+                                 deviceStep,
                                  analysis.targetReproduction};
   out.result.uncertainty = makeBudget(out.result, inputs, analysis.confidence);
 }

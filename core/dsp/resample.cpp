@@ -18,8 +18,10 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 void checkRecord(const TimedSeries& r, const char* name) {
   if (r.time_s.size() != r.value.size())
-    throw Error(std::string("alignRecords(): ") + name + " record has unequal time and value counts");
-  if (r.size() < 2) throw Error(std::string("alignRecords(): ") + name + " record has fewer than 2 samples");
+    throw Error(std::string("alignRecords(): ") + name +
+                " record has unequal time and value counts");
+  if (r.size() < 2)
+    throw Error(std::string("alignRecords(): ") + name + " record has fewer than 2 samples");
   for (std::size_t i = 0; i < r.size(); ++i) {
     if (!std::isfinite(r.time_s[i]) || !std::isfinite(r.value[i])) {
       std::ostringstream msg;
@@ -28,8 +30,8 @@ void checkRecord(const TimedSeries& r, const char* name) {
     }
     if (i > 0 && !(r.time_s[i] > r.time_s[i - 1])) {
       std::ostringstream msg;
-      msg << "alignRecords(): " << name << " time is not increasing at sample " << i << " (t="
-          << r.time_s[i] << " s after " << r.time_s[i - 1] << " s)";
+      msg << "alignRecords(): " << name << " time is not increasing at sample " << i
+          << " (t=" << r.time_s[i] << " s after " << r.time_s[i - 1] << " s)";
       throw Error(msg.str());
     }
   }
@@ -54,8 +56,8 @@ void findGaps(const TimedSeries& r, const char* name, double factor, std::vector
 // A record with its interpolator and the spans around its gaps where it cannot be evaluated.
 class Evaluator {
  public:
-  Evaluator(const TimedSeries& r, const char* name, double cutoffHz,
-            const std::vector<Gap>& gaps, double rateHz)
+  Evaluator(const TimedSeries& r, const char* name, double cutoffHz, const std::vector<Gap>& gaps,
+            double rateHz)
       : r_(r), interp_(cutoffHz), rate_(rateHz) {
     for (const auto& g : gaps)
       if (g.record == name) holes_.push_back({g.start_s, g.start_s + g.length_s});
@@ -94,7 +96,10 @@ void fillInvalid(std::vector<double>& v, std::vector<std::uint8_t>& valid) {
   const std::size_t n = v.size();
   std::size_t i = 0;
   while (i < n) {
-    if (!std::isnan(v[i])) { ++i; continue; }
+    if (!std::isnan(v[i])) {
+      ++i;
+      continue;
+    }
     std::size_t j = i;
     while (j < n && std::isnan(v[j])) valid[j++] = 0;
     const double a = i > 0 ? v[i - 1] : (j < n ? v[j] : 0.0);
@@ -108,7 +113,8 @@ void fillInvalid(std::vector<double>& v, std::vector<std::uint8_t>& valid) {
 void throwNoOverlap(const TimedSeries& ref, const TimedSeries& dev, double margin) {
   std::ostringstream msg;
   msg.precision(15);
-  if (std::max(ref.time_s.front(), dev.time_s.front()) < std::min(ref.time_s.back(), dev.time_s.back()))
+  if (std::max(ref.time_s.front(), dev.time_s.front()) <
+      std::min(ref.time_s.back(), dev.time_s.back()))
     msg << "alignRecords(): the records overlap by less than the interpolator's "
         << std::round(20.0 * margin) / 10.0 << " s";
   else
@@ -147,11 +153,15 @@ void finish(AlignedPair& out, double start, double rate, std::vector<double>& x,
 
 // Both records interpolated onto t0 + k / rate.
 void alignUniform(AlignedPair& out, const TimedSeries& ref, const TimedSeries& dev, double rate) {
-  if (!(rate > 0) || !std::isfinite(rate)) throw Error("alignRecords(): grid rate must be positive");
-  Evaluator er(ref, "reference", 0.5 * std::min(rate, out.referenceRateHz), out.gaps, out.referenceRateHz);
+  if (!(rate > 0) || !std::isfinite(rate))
+    throw Error("alignRecords(): grid rate must be positive");
+  Evaluator er(ref, "reference", 0.5 * std::min(rate, out.referenceRateHz), out.gaps,
+               out.referenceRateHz);
   Evaluator ed(dev, "device", 0.5 * std::min(rate, out.deviceRateHz), out.gaps, out.deviceRateHz);
-  const double start = std::max(ref.time_s.front() + er.halfWidth(), dev.time_s.front() + ed.halfWidth());
-  const double end = std::min(ref.time_s.back() - er.halfWidth(), dev.time_s.back() - ed.halfWidth());
+  const double start =
+      std::max(ref.time_s.front() + er.halfWidth(), dev.time_s.front() + ed.halfWidth());
+  const double end =
+      std::min(ref.time_s.back() - er.halfWidth(), dev.time_s.back() - ed.halfWidth());
   if (!(end > start)) throwNoOverlap(ref, dev, std::max(er.halfWidth(), ed.halfWidth()));
   const double steps = std::floor((end - start) * rate + 1e-9);
   checkGridSize(steps, end - start, rate);
@@ -174,7 +184,9 @@ std::size_t AlignedPair::validCount() const {
   return static_cast<std::size_t>(std::count(valid.begin(), valid.end(), std::uint8_t{1}));
 }
 
-double medianRate(const TimedSeries& record) { return 1.0 / medianStep(record); }
+double medianRate(const TimedSeries& record) {
+  return 1.0 / medianStep(record);
+}
 
 TimedSeries timeWindow(const TimedSeries& r, double from_s, double to_s) {
   const auto first = std::lower_bound(r.time_s.begin(), r.time_s.end(), from_s);

@@ -27,7 +27,7 @@
 namespace rb::dsp {
 
 struct Gap {
-  std::string record;  // "reference" or "device"
+  std::string record;     // "reference" or "device"
   std::size_t index = 0;  // sample after the gap
   double start_s = 0.0;
   double length_s = 0.0;
@@ -52,7 +52,7 @@ struct AlignedPair {
   std::vector<Gap> gaps;
   double referenceRateHz = 0.0;  // median rates of the inputs
   double deviceRateHz = 0.0;
-  std::string gridRecord;        // "device", "reference", or "uniform" (with rateHz)
+  std::string gridRecord;                // "device", "reference", or "uniform" (with rateHz)
   double interpolationPassbandHz = 0.0;  // the faster record is flat to 5e-5 up to here
 
   std::size_t validCount() const;

@@ -28,7 +28,8 @@ Spectrum blackmanTukeyPsd(std::span<const double> r, double sampleRateHz, LagWin
   s.frequency_hz.resize(gridSteps + 1);
   for (std::size_t j = 0; j <= gridSteps; ++j) {
     s.density[j] *= 2.0 * dt;
-    s.frequency_hz[j] = static_cast<double>(j) * sampleRateHz / (2.0 * static_cast<double>(gridSteps));
+    s.frequency_hz[j] =
+        static_cast<double>(j) * sampleRateHz / (2.0 * static_cast<double>(gridSteps));
   }
   return s;
 }

@@ -23,7 +23,9 @@ double gxxFloor(const CrossSpectra& s) {
 // Integer lag of the largest cross-correlation, refined by a parabola through its neighbours.
 double correlationPeakLag(std::span<const double> rxy, std::span<const double> ryx) {
   const auto maxLag = static_cast<long>(rxy.size()) - 1;
-  auto at = [&](long k) { return k >= 0 ? rxy[static_cast<std::size_t>(k)] : ryx[static_cast<std::size_t>(-k)]; };
+  auto at = [&](long k) {
+    return k >= 0 ? rxy[static_cast<std::size_t>(k)] : ryx[static_cast<std::size_t>(-k)];
+  };
   long best = 0;
   for (long k = -maxLag; k <= maxLag; ++k)
     if (at(k) > at(best)) best = k;
@@ -33,7 +35,9 @@ double correlationPeakLag(std::span<const double> rxy, std::span<const double> r
   return static_cast<double>(best) + (curvature < 0 ? 0.5 * (a - c) / curvature : 0.0);
 }
 
-double wrapPhase(double phi) { return std::remainder(phi, 2.0 * std::numbers::pi); }
+double wrapPhase(double phi) {
+  return std::remainder(phi, 2.0 * std::numbers::pi);
+}
 
 }  // namespace
 

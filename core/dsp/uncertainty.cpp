@@ -90,7 +90,8 @@ MotionMoments motionMoments(const Spectrum& s, double above_hz) {
 }  // namespace
 
 double studentCoverageFactor(double nu, double confidence) {
-  if (!(confidence > 0 && confidence < 1)) throw Error("studentCoverageFactor(): confidence in (0, 1)");
+  if (!(confidence > 0 && confidence < 1))
+    throw Error("studentCoverageFactor(): confidence in (0, 1)");
   nu = std::max(1.0, nu);
   if (nu > 1e7) nu = 1e7;  // the normal limit, to 1e-7
   double lo = 0.0, hi = 1.0;
@@ -132,14 +133,17 @@ UncertaintyBudget makeBudget(const AnalysisResult& r, const UncertaintyInputs& i
   const MotionMoments m = motionMoments(r.referencePsd, in.interpolationPassband_hz);
   b.budget.push_back({"timing", 'B', in.timeUncertainty_s * m.rateRms, kTypeBDof});
   // Ripple as a rectangular bound on the motion, plus what the passband leaves out.
-  const double ripple = in.interpolationPassband_hz > 0 ? kPassbandRipple * m.rms / std::sqrt(3.0) : 0.0;
+  const double ripple =
+      in.interpolationPassband_hz > 0 ? kPassbandRipple * m.rms / std::sqrt(3.0) : 0.0;
   b.budget.push_back({"interpolation", 'B', std::hypot(ripple, m.rmsAbove), kTypeBDof});
-  b.budget.push_back({"quantisation (reference)", 'B', in.referenceResolution_deg / std::sqrt(12.0), kTypeBDof});
-  b.budget.push_back({"quantisation (device)", 'B', in.deviceResolution_deg / std::sqrt(12.0), kTypeBDof});
+  b.budget.push_back(
+      {"quantisation (reference)", 'B', in.referenceResolution_deg / std::sqrt(12.0), kTypeBDof});
+  b.budget.push_back(
+      {"quantisation (device)", 'B', in.deviceResolution_deg / std::sqrt(12.0), kTypeBDof});
   if (in.targetReproduction)
-    b.budget.push_back({"target reproduction", 'B',
-                        0.5 * std::fabs(*in.targetReproduction) * std::sqrt(r.coherentVariance_deg2),
-                        kTypeBDof});
+    b.budget.push_back(
+        {"target reproduction", 'B',
+         0.5 * std::fabs(*in.targetReproduction) * std::sqrt(r.coherentVariance_deg2), kTypeBDof});
   b.combined_deg = rootSumOfSquares(b.budget);
   b.effectiveDof = effectiveDof(b.budget, b.combined_deg);
   b.coverageFactor = studentCoverageFactor(b.effectiveDof, confidence);
@@ -156,9 +160,12 @@ Decision decide(double sigma, double expanded, double tolerance, DecisionRule ru
 
 std::string decisionName(Decision d) {
   switch (d) {
-    case Decision::Pass: return "pass";
-    case Decision::Fail: return "fail";
-    case Decision::NoStatement: break;
+    case Decision::Pass:
+      return "pass";
+    case Decision::Fail:
+      return "fail";
+    case Decision::NoStatement:
+      break;
   }
   return "no statement";
 }

@@ -50,8 +50,8 @@ enum class DecisionRule { Guarded, Simple };
 enum class Decision { Pass, Fail, NoStatement };
 
 Decision decide(double sigma_deg, double expanded_deg, double tolerance_deg, DecisionRule rule);
-std::string decisionName(Decision d);           // "pass", "fail", "no statement"
-std::string decisionRuleName(DecisionRule r);   // "guarded", "simple"
+std::string decisionName(Decision d);          // "pass", "fail", "no statement"
+std::string decisionRuleName(DecisionRule r);  // "guarded", "simple"
 std::optional<DecisionRule> parseDecisionRule(const std::string& name);
 
 }  // namespace rb::dsp

@@ -14,16 +14,17 @@ namespace {
 std::vector<double> hann(std::size_t n) {
   std::vector<double> w(n);
   for (std::size_t i = 0; i < n; ++i)
-    w[i] = 0.5 - 0.5 * std::cos(2.0 * std::numbers::pi * static_cast<double>(i) / static_cast<double>(n));
+    w[i] = 0.5 -
+           0.5 * std::cos(2.0 * std::numbers::pi * static_cast<double>(i) / static_cast<double>(n));
   return w;
 }
 
 void taper(std::span<const double> x, std::size_t start, const std::vector<double>& w,
            std::vector<double>& out) {
   const std::size_t n = w.size();
-  const double mean =
-      std::accumulate(x.begin() + static_cast<std::ptrdiff_t>(start),
-                      x.begin() + static_cast<std::ptrdiff_t>(start + n), 0.0) / static_cast<double>(n);
+  const double mean = std::accumulate(x.begin() + static_cast<std::ptrdiff_t>(start),
+                                      x.begin() + static_cast<std::ptrdiff_t>(start + n), 0.0) /
+                      static_cast<double>(n);
   out.resize(n);
   for (std::size_t i = 0; i < n; ++i) out[i] = (x[start + i] - mean) * w[i];
 }
@@ -34,7 +35,8 @@ void checkArguments(std::size_t n, double fs, std::size_t segmentLength) {
   if (segmentLength > n) throw Error("welch(): segment longer than the record");
 }
 
-std::vector<double> oneSidedScale(std::size_t segmentLength, double fs, const std::vector<double>& w) {
+std::vector<double> oneSidedScale(std::size_t segmentLength, double fs,
+                                  const std::vector<double>& w) {
   const double energy = std::inner_product(w.begin(), w.end(), w.begin(), 0.0);
   std::vector<double> scale(segmentLength / 2 + 1, 2.0 / (fs * energy));
   scale.front() *= 0.5;
@@ -44,7 +46,8 @@ std::vector<double> oneSidedScale(std::size_t segmentLength, double fs, const st
 
 std::vector<double> frequencies(std::size_t segmentLength, double fs) {
   std::vector<double> f(segmentLength / 2 + 1);
-  for (std::size_t j = 0; j < f.size(); ++j) f[j] = static_cast<double>(j) * fs / static_cast<double>(segmentLength);
+  for (std::size_t j = 0; j < f.size(); ++j)
+    f[j] = static_cast<double>(j) * fs / static_cast<double>(segmentLength);
   return f;
 }
 

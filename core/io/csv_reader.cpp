@@ -17,22 +17,25 @@ namespace rb::io {
 namespace {
 
 std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r'))
+    s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+    s.remove_suffix(1);
   if (s.size() >= 2 && s.front() == '"' && s.back() == '"') s = s.substr(1, s.size() - 2);
   return s;
 }
 
 std::string lower(std::string_view s) {
   std::string out(s);
-  std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(out.begin(), out.end(), out.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return out;
 }
 
 bool isTimeLikeName(std::string_view name) {
   static const std::array<std::string_view, 14> names = {
-      "time", "t", "time_s", "t_s", "timestamp", "utc", "utc_iso", "datetime", "seconds",
-      "t_rel_s", "elapsed_s", "time_sec", "date_time", "host_time_s"};
+      "time",     "t",       "time_s",  "t_s",       "timestamp", "utc",       "utc_iso",
+      "datetime", "seconds", "t_rel_s", "elapsed_s", "time_sec",  "date_time", "host_time_s"};
   const std::string n = lower(name);
   return std::find(names.begin(), names.end(), n) != names.end() || n.starts_with("time");
 }
@@ -171,9 +174,11 @@ class Parser {
 
   void chooseColumns(const std::vector<std::string_view>& first) {
     if (first.size() != header_.size()) fieldCountError(first.size());
-    timeIndex_ = options_.timeColumn.empty() ? detectTimeColumn(first) : columnNamed(options_.timeColumn);
+    timeIndex_ =
+        options_.timeColumn.empty() ? detectTimeColumn(first) : columnNamed(options_.timeColumn);
     record_.isoTime = parseIsoTimestamp(first[timeIndex_]).has_value();
-    valueIndex_ = options_.valueColumn.empty() ? detectValueColumn(first) : columnNamed(options_.valueColumn);
+    valueIndex_ =
+        options_.valueColumn.empty() ? detectValueColumn(first) : columnNamed(options_.valueColumn);
     record_.timeColumn = header_[timeIndex_];
     record_.valueColumn = header_[valueIndex_];
   }
@@ -193,15 +198,16 @@ class Parser {
   }
 
   [[noreturn]] void fieldCountError(std::size_t count) const {
-    fail(lineNo_, std::to_string(count) + " fields, but the header has " +
-                      std::to_string(header_.size()));
+    fail(lineNo_,
+         std::to_string(count) + " fields, but the header has " + std::to_string(header_.size()));
   }
 
   double parseTime(std::string_view field) const {
     if (record_.isoTime) {
       const auto t = parseIsoTimestamp(field);
-      if (!t) fail(lineNo_, "column '" + header_[timeIndex_] + "': '" + std::string(field) +
-                                "' is not an ISO-8601 timestamp");
+      if (!t)
+        fail(lineNo_, "column '" + header_[timeIndex_] + "': '" + std::string(field) +
+                          "' is not an ISO-8601 timestamp");
       return *t;
     }
     return parseFinite(field, timeIndex_);
@@ -215,7 +221,8 @@ class Parser {
 
   [[noreturn]] void numberError(std::string_view field, std::size_t column, bool parsed) const {
     const std::string where = "column '" + header_[column] + "': ";
-    if (!parsed) fail(lineNo_, where + "'" + std::string(field.substr(0, 40)) + "' is not a number");
+    if (!parsed)
+      fail(lineNo_, where + "'" + std::string(field.substr(0, 40)) + "' is not a number");
     fail(lineNo_, where + "'" + std::string(field) + "' is not a finite number");
   }
 
@@ -279,8 +286,9 @@ AngleRecord parseAngleRecord(std::string_view text, const std::string& source,
 
 AngleRecord readAngleRecord(const std::string& path, const CsvOptions& options) {
   FileText file(path);
-  AngleRecord record =
-      Parser(file.text(), path, options, [&file](std::size_t bytes) { file.consumed(bytes); }).run();
+  AngleRecord record = Parser(file.text(), path, options, [&file](std::size_t bytes) {
+                         file.consumed(bytes);
+                       }).run();
   record.source = path;
   return record;
 }

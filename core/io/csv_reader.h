@@ -23,15 +23,15 @@ class CsvError : public rb::Error {
 };
 
 struct CsvOptions {
-  std::string timeColumn;   // empty: detect
-  std::string valueColumn;  // empty: detect
+  std::string timeColumn;      // empty: detect
+  std::string valueColumn;     // empty: detect
   double maxAbsValue = 360.0;  // larger magnitudes are refused as absurd for an angle
 };
 
 struct AngleRecord {
-  dsp::TimedSeries series;   // time in seconds (since 1970 for ISO-8601 time)
-  std::size_t rows = 0;      // data rows read: series.size(), also once the samples moved on
-  std::string source;        // the file
+  dsp::TimedSeries series;  // time in seconds (since 1970 for ISO-8601 time)
+  std::size_t rows = 0;     // data rows read: series.size(), also once the samples moved on
+  std::string source;       // the file
   std::string timeColumn, valueColumn;
   bool isoTime = false;
   char delimiter = ',';

@@ -38,7 +38,8 @@ std::string readAll(int fd, const std::string& path) {
   std::string text;
   std::size_t used = 0;
   while (true) {
-    if (text.size() - used < 65536) text.resize(text.size() + std::max<std::size_t>(65536, text.size()));
+    if (text.size() - used < 65536)
+      text.resize(text.size() + std::max<std::size_t>(65536, text.size()));
     const ssize_t got = ::read(fd, text.data() + used, text.size() - used);
     if (got < 0 && errno == EINTR) continue;
     if (got < 0) throw CsvError(path + ": cannot read the file");

@@ -26,7 +26,7 @@ class FileText {
 
  private:
   std::string_view text_;
-  void* map_ = nullptr;      // the mapping, when the file was mapped
+  void* map_ = nullptr;       // the mapping, when the file was mapped
   std::size_t released_ = 0;  // bytes of the mapping given back so far (whole pages)
   std::size_t mapped_ = 0;    // bytes of the mapping populated so far
   std::string copy_;          // the text, when the file could not be mapped

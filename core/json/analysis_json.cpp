@@ -19,17 +19,24 @@ namespace {
 QJsonObject diagnosticsToJson(const dsp::Diagnostics& d) {
   QJsonArray flags, peaks;
   for (const auto& f : d.flags) flags.append(QString::fromStdString(f));
-  for (const auto& p : d.peaks) peaks.append(QJsonObject{{"frequency_hz", p.frequency_hz}, {"share", p.share}});
-  return {{"drift_share", d.driftShare}, {"hf_noise_share", d.hfNoiseShare},
-          {"flags", flags}, {"peaks", peaks}};
+  for (const auto& p : d.peaks)
+    peaks.append(QJsonObject{{"frequency_hz", p.frequency_hz}, {"share", p.share}});
+  return {{"drift_share", d.driftShare},
+          {"hf_noise_share", d.hfNoiseShare},
+          {"flags", flags},
+          {"peaks", peaks}};
 }
 
 QJsonObject transferToJson(const dsp::TransferEstimate& t) {
-  return {{"frequency_hz", toArray(t.frequency_hz)}, {"gain", toArray(t.gain)},
-          {"phase_rad", toArray(t.phase_rad)}, {"coherence", toArray(t.coherence)}};
+  return {{"frequency_hz", toArray(t.frequency_hz)},
+          {"gain", toArray(t.gain)},
+          {"phase_rad", toArray(t.phase_rad)},
+          {"coherence", toArray(t.coherence)}};
 }
 
-QJsonArray bandToJson(const dsp::Band& b) { return {b.low_hz, b.high_hz}; }
+QJsonArray bandToJson(const dsp::Band& b) {
+  return {b.low_hz, b.high_hz};
+}
 
 }  // namespace
 
@@ -85,7 +92,8 @@ QJsonObject analysisToJson(const dsp::AnalysisResult& r, bool withDetail) {
 std::vector<RawMember> analysisArraysText(const dsp::AnalysisResult& r, bool withPsd,
                                           bool withDetail) {
   const auto spectrum = [](const dsp::Spectrum& s) {
-    return numberColumnsText({{"frequency_hz", s.frequency_hz}, {"density_deg2_per_hz", s.density}});
+    return numberColumnsText(
+        {{"frequency_hz", s.frequency_hz}, {"density_deg2_per_hz", s.density}});
   };
   std::vector<RawMember> members;
   if (withPsd) members.emplace_back("psd", spectrum(r.psd));
@@ -115,7 +123,8 @@ QJsonObject optionsToJson(const dsp::AnalysisOptions& o) {
   if (o.maxLag_s) j["max_lag_s"] = *o.maxLag_s;
   if (o.workingBand) j["band_hz"] = bandToJson(*o.workingBand);
   if (o.calibration)
-    j["calibration"] = QJsonObject{{"offset_deg", o.calibration->offset_deg}, {"scale", o.calibration->scale}};
+    j["calibration"] =
+        QJsonObject{{"offset_deg", o.calibration->offset_deg}, {"scale", o.calibration->scale}};
   return j;
 }
 

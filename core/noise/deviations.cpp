@@ -12,9 +12,9 @@ struct Name {
   Deviation d;
   const char* text;
 };
-constexpr Name kNames[] = {{Deviation::Adev, "adev"},   {Deviation::Oadev, "oadev"},
-                           {Deviation::Mdev, "mdev"},   {Deviation::Tdev, "tdev"},
-                           {Deviation::Hdev, "hdev"},   {Deviation::Ohdev, "ohdev"},
+constexpr Name kNames[] = {{Deviation::Adev, "adev"},    {Deviation::Oadev, "oadev"},
+                           {Deviation::Mdev, "mdev"},    {Deviation::Tdev, "tdev"},
+                           {Deviation::Hdev, "hdev"},    {Deviation::Ohdev, "ohdev"},
                            {Deviation::Totdev, "totdev"}};
 
 // Second difference x[i+2m] - 2x[i+m] + x[i].
@@ -69,8 +69,8 @@ DeviationValue total(std::span<const double> x, double tau, std::size_t m) {
   const long last = static_cast<long>(x.size()) - 1;
   auto at = [&](long k) {
     if (k < 0) return 2.0 * x[0] - x[static_cast<std::size_t>(-k)];
-    if (k > last) return 2.0 * x[static_cast<std::size_t>(last)] -
-                         x[static_cast<std::size_t>(2 * last - k)];
+    if (k > last)
+      return 2.0 * x[static_cast<std::size_t>(last)] - x[static_cast<std::size_t>(2 * last - k)];
     return x[static_cast<std::size_t>(k)];
   };
   const long lm = static_cast<long>(m);

@@ -17,14 +17,22 @@ constexpr int kJMax = 100;
 double sw(double t, int alpha) {
   const double a = std::fabs(t);
   switch (alpha) {
-    case 2: return -a;
-    case 1: return t == 0 ? 0.0 : t * t * std::log(a);
-    case 0: return a * a * a;
-    case -1: return t == 0 ? 0.0 : std::pow(t, 4) * std::log(a);
-    case -2: return std::pow(a, 5);
-    case -3: return t == 0 ? 0.0 : std::pow(t, 6) * std::log(a);
-    case -4: return std::pow(a, 7);
-    default: throw Error("edf: noise type alpha = " + std::to_string(alpha) + " is outside +2..-4");
+    case 2:
+      return -a;
+    case 1:
+      return t == 0 ? 0.0 : t * t * std::log(a);
+    case 0:
+      return a * a * a;
+    case -1:
+      return t == 0 ? 0.0 : std::pow(t, 4) * std::log(a);
+    case -2:
+      return std::pow(a, 5);
+    case -3:
+      return t == 0 ? 0.0 : std::pow(t, 6) * std::log(a);
+    case -4:
+      return std::pow(a, 7);
+    default:
+      throw Error("edf: noise type alpha = " + std::to_string(alpha) + " is outside +2..-4");
   }
 }
 
@@ -83,7 +91,9 @@ Pair table(const Pair t[7][3], int alpha, int d) {
   return p;
 }
 
-double binomial(int n, int k) { return std::tgamma(n + 1.0) / (std::tgamma(k + 1.0) * std::tgamma(n - k + 1.0)); }
+double binomial(int n, int k) {
+  return std::tgamma(n + 1.0) / (std::tgamma(k + 1.0) * std::tgamma(n - k + 1.0));
+}
 
 // Greenhall & Riley's EDF for a d-th difference variance: F = 1 modified, F = m unmodified;
 // S = m overlapping, S = 1 not.
@@ -110,7 +120,8 @@ double greenhall(int alpha, int d, int m, double n, bool overlapping, bool modif
     return direct(1.0, kJMax, kJMax, kJMax / r);
   }
   if (alpha <= 0) {
-    if (j <= kJMax) return direct(m * (d + 1) <= kJMax ? static_cast<double>(m) : kInf, j, mCount, s);
+    if (j <= kJMax)
+      return direct(m * (d + 1) <= kJMax ? static_cast<double>(m) : kInf, j, mCount, s);
     if (r > d + 1) {
       const Pair p = table(kTable2, alpha, d);
       return r / (p.a0 - p.a1 / r);
@@ -138,12 +149,18 @@ double greenhall(int alpha, int d, int m, double n, bool overlapping, bool modif
 // SP 1065 table 5, for the noises the TOTDEV table does not cover.
 double simpleEdf(int alpha, double n, double m) {
   switch (alpha) {
-    case 2: return (n + 1) * (n - 2 * m) / (2 * (n - m));
-    case 1: return std::exp(std::sqrt(std::log((n - 1) / (2 * m)) * std::log((2 * m + 1) * (n - 1) / 4)));
-    case 0: return (3 * (n - 1) / (2 * m) - 2 * (n - 2) / n) * (4 * m * m / (4 * m * m + 5));
-    case -1: return m == 1 ? 2 * (n - 2) / (2.3 * n - 4.9) : 5 * n * n / (4 * m * (n + 3 * m));
-    case -2: return (n - 2) / (m * (n - 3) * (n - 3)) * ((n - 1) * (n - 1) - 3 * m * (n - 1) + 4 * m * m);
-    default: return n - 1;
+    case 2:
+      return (n + 1) * (n - 2 * m) / (2 * (n - m));
+    case 1:
+      return std::exp(std::sqrt(std::log((n - 1) / (2 * m)) * std::log((2 * m + 1) * (n - 1) / 4)));
+    case 0:
+      return (3 * (n - 1) / (2 * m) - 2 * (n - 2) / n) * (4 * m * m / (4 * m * m + 5));
+    case -1:
+      return m == 1 ? 2 * (n - 2) / (2.3 * n - 4.9) : 5 * n * n / (4 * m * (n + 3 * m));
+    case -2:
+      return (n - 2) / (m * (n - 3) * (n - 3)) * ((n - 1) * (n - 1) - 3 * m * (n - 1) + 4 * m * m);
+    default:
+      return n - 1;
   }
 }
 
@@ -161,13 +178,19 @@ double totdevEdf(int alpha, double n, double m) {
 double equivalentDegreesOfFreedom(Deviation d, int alpha, int m, std::size_t phasePoints) {
   const double n = static_cast<double>(phasePoints);
   switch (d) {
-    case Deviation::Adev: return greenhall(alpha, 2, m, n, false, false);
-    case Deviation::Oadev: return greenhall(alpha, 2, m, n, true, false);
+    case Deviation::Adev:
+      return greenhall(alpha, 2, m, n, false, false);
+    case Deviation::Oadev:
+      return greenhall(alpha, 2, m, n, true, false);
     case Deviation::Mdev:
-    case Deviation::Tdev: return greenhall(alpha, 2, m, n, true, true);
-    case Deviation::Hdev: return greenhall(alpha, 3, m, n, false, false);
-    case Deviation::Ohdev: return greenhall(alpha, 3, m, n, true, false);
-    case Deviation::Totdev: return totdevEdf(alpha, n, m);
+    case Deviation::Tdev:
+      return greenhall(alpha, 2, m, n, true, true);
+    case Deviation::Hdev:
+      return greenhall(alpha, 3, m, n, false, false);
+    case Deviation::Ohdev:
+      return greenhall(alpha, 3, m, n, true, false);
+    case Deviation::Totdev:
+      return totdevEdf(alpha, n, m);
   }
   return 0;
 }

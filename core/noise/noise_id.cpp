@@ -85,7 +85,9 @@ double b1Theory(double n, int mu) {
   return n * (1.0 - std::pow(n, mu)) / (2.0 * (n - 1.0) * (1.0 - std::pow(2.0, mu)));
 }
 
-int muOfAlpha(int alpha) { return alpha >= 1 ? -2 : -alpha - 1; }
+int muOfAlpha(int alpha) {
+  return alpha >= 1 ? -2 : -alpha - 1;
+}
 
 // R(n) = MVAR/AVAR: 1/m for white PM, a constant ratio for flicker PM (f_h = 1/(2 tau0)).
 int whiteOrFlickerPhase(std::span<const double> phase, double tau0, int m) {
@@ -142,9 +144,12 @@ NoiseId identifyNoise(std::span<const double> data, DataKind kind, std::span<con
 
 const char* noiseIdMethodName(NoiseIdMethod m) {
   switch (m) {
-    case NoiseIdMethod::Lag1Acf: return "lag1_acf";
-    case NoiseIdMethod::B1: return "b1";
-    case NoiseIdMethod::Given: return "given";
+    case NoiseIdMethod::Lag1Acf:
+      return "lag1_acf";
+    case NoiseIdMethod::B1:
+      return "b1";
+    case NoiseIdMethod::Given:
+      return "given";
   }
   return "?";
 }

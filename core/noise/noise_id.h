@@ -13,7 +13,7 @@ enum class DataKind { Phase, Frequency };
 enum class NoiseIdMethod { Lag1Acf, B1, Given };
 
 struct NoiseId {
-  int alpha = 0;          // rounded to the nearest integer noise type
+  int alpha = 0;             // rounded to the nearest integer noise type
   double alphaEstimate = 0;  // the unrounded estimate (lag-1 ACF only; NaN for B1)
   NoiseIdMethod method = NoiseIdMethod::Lag1Acf;
 };

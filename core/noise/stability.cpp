@@ -70,7 +70,8 @@ Eigen::Vector3d nonNegativeFit(const Eigen::MatrixXd& a, const Eigen::VectorXd& 
       if (mask & (1 << c)) cols.push_back(c);
     if (static_cast<Eigen::Index>(cols.size()) > y.size()) continue;
     Eigen::MatrixXd sub(a.rows(), static_cast<Eigen::Index>(cols.size()));
-    for (std::size_t k = 0; k < cols.size(); ++k) sub.col(static_cast<Eigen::Index>(k)) = a.col(cols[k]);
+    for (std::size_t k = 0; k < cols.size(); ++k)
+      sub.col(static_cast<Eigen::Index>(k)) = a.col(cols[k]);
     const Eigen::VectorXd sw = w.cwiseSqrt();
     const Eigen::VectorXd c =
         (sw.asDiagonal() * sub).colPivHouseholderQr().solve(sw.asDiagonal() * y);
@@ -112,7 +113,8 @@ NoiseModel fitNoiseModel(const std::vector<StabilityPoint>& points) {
   for (int iteration = 0; iteration < 4; ++iteration) {
     const Eigen::VectorXd fitted = a * c;
     for (Eigen::Index i = 0; i < rows; ++i)
-      if (fitted(i) > 0) w(i) = used[static_cast<std::size_t>(i)]->edf / (2.0 * fitted(i) * fitted(i));
+      if (fitted(i) > 0)
+        w(i) = used[static_cast<std::size_t>(i)]->edf / (2.0 * fitted(i) * fitted(i));
     c = nonNegativeFit(a, y, w);
   }
   const double flickerFactor = 2.0 * std::numbers::ln2 / std::numbers::pi;
@@ -136,8 +138,7 @@ StabilityResult analyzeStability(const std::vector<double>& data, const Stabilit
       o.data == DataKind::Frequency ? frequencyToPhase(data, o.tau0_s) : data;
   for (int m : averagingFactors(o.taus, o.deviation, phase.size()))
     r.points.push_back(pointAt(data, phase, o, m));
-  if (r.points.empty())
-    throw Error("allan: the record is too short for any averaging time");
+  if (r.points.empty()) throw Error("allan: the record is too short for any averaging time");
   r.model = fitNoiseModel(r.points);
   return r;
 }

@@ -97,8 +97,10 @@ RollState rollStateAt(const RollCycles& c, double t) {
     if (p.time_s <= t) s.period_s = p.period_s;
   for (const auto& p : c.peaks) {
     if (p.endTime_s > t) break;
-    if (p.starboard) s.amplitudeStarboard_deg = p.heel_deg;
-    else s.amplitudePort_deg = -p.heel_deg;
+    if (p.starboard)
+      s.amplitudeStarboard_deg = p.heel_deg;
+    else
+      s.amplitudePort_deg = -p.heel_deg;
   }
   return s;
 }

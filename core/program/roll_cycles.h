@@ -25,14 +25,14 @@ struct RollPeak {
 };
 
 struct RollPeriod {
-  double time_s = 0;    // the later of the two maxima: when the period is known
+  double time_s = 0;  // the later of the two maxima: when the period is known
   double period_s = 0;
   bool starboard = false;  // which side's maxima
 };
 
 struct RollCycleOptions {
-  double hysteresis_deg = 0.2;    // floor of h
-  double hysteresisShare = 0.1;   // h is at least this share of the median half-range
+  double hysteresis_deg = 0.2;   // floor of h
+  double hysteresisShare = 0.1;  // h is at least this share of the median half-range
 };
 
 struct RollCycles {

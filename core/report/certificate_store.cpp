@@ -1,3 +1,4 @@
+#include <poppler-form.h>
 #include <QDir>
 #include <QFile>
 #include <QRandomGenerator>
@@ -6,7 +7,6 @@
 #include <QTemporaryDir>
 #include <cstring>
 #include <memory>
-#include <poppler-form.h>
 
 #include "dsp/error.h"
 #include "report/nss_tools.h"
@@ -24,7 +24,8 @@ QString safeSubjectText(const QString& text) {
 CertificateSummary summarize(const Poppler::CertificateInfo& c) {
   const QString subject = c.subjectInfo(Poppler::CertificateInfo::DistinguishedName);
   const QString issuer = c.issuerInfo(Poppler::CertificateInfo::DistinguishedName);
-  return {c.nickName(), subject, issuer, c.validityStart(), c.validityEnd(), c.isSelfSigned() || subject == issuer};
+  return {c.nickName(),      subject,         issuer,
+          c.validityStart(), c.validityEnd(), c.isSelfSigned() || subject == issuer};
 }
 
 }  // namespace
@@ -37,7 +38,9 @@ QString defaultNssDirectory() {
 
 CertificateStore::CertificateStore(QString directory) : directory_(std::move(directory)) {}
 
-bool CertificateStore::exists() const { return QFile::exists(directory_ + "/cert9.db"); }
+bool CertificateStore::exists() const {
+  return QFile::exists(directory_ + "/cert9.db");
+}
 
 Password Password::fromText(const QString& text) {
   Password p;
@@ -48,7 +51,8 @@ Password Password::fromText(const QString& text) {
 Password Password::fromFile(const QString& path) {
   QFile file(path);
   if (!file.open(QIODevice::ReadOnly))
-    throw rb::Error(path.toStdString() + ": cannot read the password file (" + file.errorString().toStdString() + ")");
+    throw rb::Error(path.toStdString() + ": cannot read the password file (" +
+                    file.errorString().toStdString() + ")");
   Password p;
   p.utf8_ = file.readLine();
   while (p.utf8_.endsWith('\n') || p.utf8_.endsWith('\r')) p.utf8_.chop(1);
@@ -58,7 +62,8 @@ Password Password::fromFile(const QString& path) {
 bool CertificateStore::needsPassword() const {
   if (!exists()) return false;
   try {
-    runTool(QStringLiteral("certutil"), {"-K", "-d", "sql:" + directory_});  // lists the keys if unlocked
+    runTool(QStringLiteral("certutil"),
+            {"-K", "-d", "sql:" + directory_});  // lists the keys if unlocked
     return false;
   } catch (const rb::Error& e) {
     return QString::fromUtf8(e.what()).contains(QLatin1String("authenticate"));
@@ -70,17 +75,20 @@ void CertificateStore::create() const {
     throw rb::Error("CertificateStore: cannot create " + directory_.toStdString());
   std::unique_ptr<SecretFile> secret;
   const QStringList password = passwordFileArgs(password_, "-f", secret);
-  runTool(QStringLiteral("certutil"), QStringList{"-N", "-d", "sql:" + directory_} +
-                                      (password.isEmpty() ? QStringList{"--empty-password"} : password));
+  runTool(QStringLiteral("certutil"),
+          QStringList{"-N", "-d", "sql:" + directory_} +
+              (password.isEmpty() ? QStringList{"--empty-password"} : password));
 }
 
 QString CertificateStore::importPkcs12(const QString& p12Path, const Password& p12Password) const {
   if (!exists()) create();
   // A PKCS#12 file without a password: -W "" (an empty argument, no secret in it).
   std::unique_ptr<SecretFile> p12Secret, dbSecret;
-  const QStringList p12Args = p12Password.isEmpty() ? QStringList{"-W", ""} : passwordFileArgs(p12Password, "-w", p12Secret);
-  runTool(QStringLiteral("pk12util"),
-      QStringList{"-i", p12Path, "-d", "sql:" + directory_} + p12Args + passwordFileArgs(password_, "-k", dbSecret));
+  const QStringList p12Args = p12Password.isEmpty()
+                                  ? QStringList{"-W", ""}
+                                  : passwordFileArgs(p12Password, "-w", p12Secret);
+  runTool(QStringLiteral("pk12util"), QStringList{"-i", p12Path, "-d", "sql:" + directory_} +
+                                          p12Args + passwordFileArgs(password_, "-k", dbSecret));
   const QString listing = runTool(QStringLiteral("pk12util"), QStringList{"-l", p12Path} + p12Args);
   const auto match = QRegularExpression(QStringLiteral("Friendly Name: (.+)")).match(listing);
   return match.hasMatch() ? match.captured(1).trimmed() : QString();
@@ -95,24 +103,30 @@ QString importPkcs12(const QString& p12Path, const Password& p12Password, const 
 
 CertificateSummary CertificateStore::createTestCertificate(const QString& labName) const {
   QTemporaryDir work;
-  const QString key = work.filePath("key.pem"), cert = work.filePath("cert.pem"), p12 = work.filePath("cert.p12");
+  const QString key = work.filePath("key.pem"), cert = work.filePath("cert.pem"),
+                p12 = work.filePath("cert.p12");
   // X.509 limits CN and O to 64 characters each (RFC 5280 ub-common-name, ub-organization-name).
-  const QString lab = safeSubjectText(labName.isEmpty() ? QStringLiteral("RollBench lab") : labName).left(64);
-  runTool(QStringLiteral("openssl"),
-      {"req", "-x509", "-newkey", "rsa:2048", "-nodes", "-sha256", "-days", "825", "-keyout", key, "-out", cert,
-       "-subj", "/CN=RollBench TEST certificate (self-signed)/O=" + lab,
+  const QString lab =
+      safeSubjectText(labName.isEmpty() ? QStringLiteral("RollBench lab") : labName).left(64);
+  runTool(
+      QStringLiteral("openssl"),
+      {"req", "-x509", "-newkey", "rsa:2048", "-nodes", "-sha256", "-days", "825", "-keyout", key,
+       "-out", cert, "-subj", "/CN=RollBench TEST certificate (self-signed)/O=" + lab,
        // Its own trust anchor: NSS trusts a self-signed signer only as a CA that may sign itself.
-       "-addext", "keyUsage=critical,digitalSignature,nonRepudiation,keyCertSign",
-       "-addext", "basicConstraints=critical,CA:TRUE"});
-  const auto password = Password::fromText(QString::number(QRandomGenerator::system()->generate64(), 36));
+       "-addext", "keyUsage=critical,digitalSignature,nonRepudiation,keyCertSign", "-addext",
+       "basicConstraints=critical,CA:TRUE"});
+  const auto password =
+      Password::fromText(QString::number(QRandomGenerator::system()->generate64(), 36));
   const SecretFile p12Secret(password);
-  runTool(QStringLiteral("openssl"), {"pkcs12", "-export", "-inkey", key, "-in", cert, "-name",
-                                  kTestCertificateNickname, "-out", p12, "-passout", "file:" + p12Secret.path()});
+  runTool(QStringLiteral("openssl"),
+          {"pkcs12", "-export", "-inkey", key, "-in", cert, "-name", kTestCertificateNickname,
+           "-out", p12, "-passout", "file:" + p12Secret.path()});
   importPkcs12(p12, password);
   // Trusted in this database only, so that this lab's own protocols verify here.
   std::unique_ptr<SecretFile> dbSecret;
-  runTool(QStringLiteral("certutil"), QStringList{"-M", "-n", kTestCertificateNickname, "-t", "CT,C,C", "-d",
-                                              "sql:" + directory_} + passwordFileArgs(password_, "-f", dbSecret));
+  runTool(QStringLiteral("certutil"), QStringList{"-M", "-n", kTestCertificateNickname, "-t",
+                                                  "CT,C,C", "-d", "sql:" + directory_} +
+                                          passwordFileArgs(password_, "-f", dbSecret));
   return find(kTestCertificateNickname);
 }
 
@@ -132,8 +146,8 @@ void CertificateStore::activate() const {
   static QString active;
   if (active == directory_) return;
   if (!active.isEmpty())
-    throw rb::Error("CertificateStore: NSS already uses " + active.toStdString() + "; cannot switch to " +
-                    directory_.toStdString() + " in the same process");
+    throw rb::Error("CertificateStore: NSS already uses " + active.toStdString() +
+                    "; cannot switch to " + directory_.toStdString() + " in the same process");
   Poppler::setNSSDir("sql:" + directory_);
   active = directory_;
 }
@@ -150,8 +164,9 @@ CertificateSummary CertificateStore::find(const QString& nickname) const {
   for (const auto& c : all)
     if (nickname.isEmpty() || c.nickname == nickname) return c;
   throw rb::Error("CertificateStore: no signing certificate" +
-                  (nickname.isEmpty() ? std::string() : " '" + nickname.toStdString() + "'") + " in " +
-                  directory_.toStdString() + " (import the lab's PKCS#12, or create a test certificate)");
+                  (nickname.isEmpty() ? std::string() : " '" + nickname.toStdString() + "'") +
+                  " in " + directory_.toStdString() +
+                  " (import the lab's PKCS#12, or create a test certificate)");
 }
 
 }  // namespace rb::report

@@ -45,8 +45,8 @@ struct SessionSignature {
   qint64 auditId = 0;
   QString timeUtc, signer, contentSha256;
   qint64 analysesThrough = 0;
-  bool digestMatches = false;    // the signed digest equals the one recomputed now
-  bool signatureValid = false;   // the CMS signature of the digest holds (NSS)
+  bool digestMatches = false;       // the signed digest equals the one recomputed now
+  bool signatureValid = false;      // the CMS signature of the digest holds (NSS)
   bool certificateTrusted = false;  // NSS: the signer chains to a certificate the lab trusts
   bool selfSigned = false;
   QString status;  // NSS's verdict ("GoodSignature", "DigestMismatch", ...)

@@ -1,8 +1,8 @@
 // A protocol against a session: the records it states (XMP) and the session's digest now.
+#include <poppler-qt6.h>
 #include <QCoreApplication>
 #include <QXmlStreamReader>
 #include <memory>
-#include <poppler-qt6.h>
 
 #include "report/evidence.h"
 
@@ -15,22 +15,29 @@ std::optional<ProtocolRecords> readProtocolRecords(const QString& pdfPath) {
   ProtocolRecords r;
   bool any = false;
   while (!xml.atEnd()) {
-    if (xml.readNext() != QXmlStreamReader::StartElement || xml.namespaceUri() != QLatin1String(kRecordsNamespace))
+    if (xml.readNext() != QXmlStreamReader::StartElement ||
+        xml.namespaceUri() != QLatin1String(kRecordsNamespace))
       continue;
     const QString name = xml.name().toString(), text = xml.readElementText().trimmed();
     any = true;
-    if (name == "protocolId") r.protocolId = text;
-    else if (name == "sessionId") r.sessionId = text;
-    else if (name == "sessionFile") r.sessionFile = text;
-    else if (name == "contentSha256") r.contentSha256 = text;
-    else if (name == "analysesThrough") r.analysesThrough = text.toLongLong();
+    if (name == "protocolId")
+      r.protocolId = text;
+    else if (name == "sessionId")
+      r.sessionId = text;
+    else if (name == "sessionFile")
+      r.sessionFile = text;
+    else if (name == "contentSha256")
+      r.contentSha256 = text;
+    else if (name == "analysesThrough")
+      r.analysesThrough = text.toLongLong();
   }
   if (!any || r.contentSha256.isEmpty()) return std::nullopt;
   return r;
 }
 
 QString dataDiffersText() {
-  return QCoreApplication::translate("rb::report", "the session's data differs from the data this protocol was computed from");
+  return QCoreApplication::translate(
+      "rb::report", "the session's data differs from the data this protocol was computed from");
 }
 
 SessionMatch matchSession(const ProtocolRecords& stated, const session::SessionReader& session) {
@@ -40,10 +47,13 @@ SessionMatch matchSession(const ProtocolRecords& stated, const session::SessionR
   m.recomputedSha256 = session.recomputeContentDigest(stated.analysesThrough);
   m.sameData = m.sameSession && m.recomputedSha256 == stated.contentSha256;
   if (!m.sameSession)
-    m.reason = dataDiffersText() + QCoreApplication::translate("rb::report", ": it is another session (%1; the protocol names %2)")
-                                       .arg(id, stated.sessionId);
+    m.reason =
+        dataDiffersText() + QCoreApplication::translate(
+                                "rb::report", ": it is another session (%1; the protocol names %2)")
+                                .arg(id, stated.sessionId);
   else if (!m.sameData)
-    m.reason = dataDiffersText() + QCoreApplication::translate("rb::report", " (content digest %1, the protocol states %2)")
+    m.reason = dataDiffersText() + QCoreApplication::translate(
+                                       "rb::report", " (content digest %1, the protocol states %2)")
                                        .arg(m.recomputedSha256, stated.contentSha256);
   return m;
 }

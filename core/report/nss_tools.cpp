@@ -1,8 +1,8 @@
 #include "report/nss_tools.h"
 
+#include <unistd.h>
 #include <QFile>
 #include <QProcess>
-#include <unistd.h>
 
 #include "dsp/error.h"
 
@@ -20,8 +20,8 @@ QString runTool(const QString& program, const QStringList& args) {
   p.waitForFinished(60000);
   const QString out = QString::fromLocal8Bit(p.readAllStandardOutput() + p.readAllStandardError());
   if (p.exitStatus() != QProcess::NormalExit || p.exitCode() != 0)
-    throw rb::Error(program.toStdString() + " " + args.join(' ').toStdString() + " failed: " +
-                    out.trimmed().toStdString());
+    throw rb::Error(program.toStdString() + " " + args.join(' ').toStdString() +
+                    " failed: " + out.trimmed().toStdString());
   return out;
 }
 
@@ -30,7 +30,8 @@ SecretFile::SecretFile(const Password& password) {
   if (!dir_.isValid() || !file.open(QIODevice::WriteOnly) ||
       !file.setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner) ||
       file.write(password.utf8()) != password.utf8().size() || !file.flush())
-    throw rb::Error("cannot hand a password to the NSS tools (" + file.errorString().toStdString() + ")");
+    throw rb::Error("cannot hand a password to the NSS tools (" + file.errorString().toStdString() +
+                    ")");
   path_ = file.fileName();
 }
 

@@ -31,7 +31,8 @@ void PdfComposer::add(double height, Paint paint, bool keepWithNext) {
   items_.push_back({height, std::move(paint), keepWithNext});
 }
 
-std::vector<std::vector<std::pair<double, const PdfComposer::Item*>>> PdfComposer::paginate() const {
+std::vector<std::vector<std::pair<double, const PdfComposer::Item*>>> PdfComposer::paginate()
+    const {
   std::vector<std::vector<std::pair<double, const Item*>>> pages(1);
   double y = content_.top();
   for (std::size_t i = 0; i < items_.size(); ++i) {

@@ -15,7 +15,8 @@ namespace rb::report {
 PendingFile::PendingFile(const QString& target) : target_(target) {
   const QFileInfo info(target);
   // Hidden and named after the target, so that a file left by a power cut explains itself.
-  QTemporaryFile reserve(info.dir().filePath(QStringLiteral(".%1.XXXXXX.part").arg(info.fileName())));
+  QTemporaryFile reserve(
+      info.dir().filePath(QStringLiteral(".%1.XXXXXX.part").arg(info.fileName())));
   reserve.setAutoRemove(false);
   if (!reserve.open())
     throw rb::Error(target.toStdString() + ": cannot write in its folder (" +
@@ -30,7 +31,8 @@ PendingFile::~PendingFile() {
 void PendingFile::commit() {
   if (committed_) return;
   // rename(2) replaces the target atomically; QFile::rename refuses an existing target.
-  if (std::rename(QFile::encodeName(path_).constData(), QFile::encodeName(target_).constData()) != 0)
+  if (std::rename(QFile::encodeName(path_).constData(), QFile::encodeName(target_).constData()) !=
+      0)
     throw rb::Error(target_.toStdString() + ": cannot move the finished file into place (" +
                     std::strerror(errno) + ")");
   committed_ = true;

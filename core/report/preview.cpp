@@ -1,9 +1,9 @@
 #include "report/preview.h"
 
+#include <poppler-qt6.h>
 #include <QFile>
 #include <QStringList>
 #include <memory>
-#include <poppler-qt6.h>
 
 namespace rb::report {
 namespace {
@@ -11,7 +11,9 @@ namespace {
 std::unique_ptr<Poppler::Document> open(const QByteArray& pdf) {
   std::unique_ptr<Poppler::Document> doc(Poppler::Document::loadFromData(pdf));
   if (doc && doc->isLocked()) doc.reset();
-  if (doc) doc->setRenderHint(Poppler::Document::Antialiasing), doc->setRenderHint(Poppler::Document::TextAntialiasing);
+  if (doc)
+    doc->setRenderHint(Poppler::Document::Antialiasing),
+        doc->setRenderHint(Poppler::Document::TextAntialiasing);
   return doc;
 }
 

@@ -7,7 +7,8 @@
 //   o.protocol.authorisedBy = "I. Ivanov";
 //   o.sign = true;                                  // lab certificate from the NSS database
 //   auto issued = rb::report::issueProtocol("test.rbsession", "protocol.pdf", o);
-//   auto check = rb::report::verifyPdf("protocol.pdf", rb::report::CertificateStore(o.nssDirectory));
+//   auto check = rb::report::verifyPdf("protocol.pdf",
+//   rb::report::CertificateStore(o.nssDirectory));
 #include <QByteArray>
 #include <QDateTime>
 #include <QString>
@@ -41,7 +42,8 @@ struct ProtocolDocument {
 };
 
 // Draws the protocol (QtGui: needs a QGuiApplication, e.g. on the offscreen platform).
-ProtocolDocument renderProtocol(const session::SessionReader& session, const ProtocolOptions& options);
+ProtocolDocument renderProtocol(const session::SessionReader& session,
+                                const ProtocolOptions& options);
 QString nextProtocolId(const session::SessionReader& session);
 
 struct IssueOptions {
@@ -64,6 +66,7 @@ struct IssuedProtocol {
 };
 
 // Renders, signs if asked, writes `outputPdf`, and records it in the session; throws rb::Error.
-IssuedProtocol issueProtocol(const QString& sessionPath, const QString& outputPdf, const IssueOptions& options);
+IssuedProtocol issueProtocol(const QString& sessionPath, const QString& outputPdf,
+                             const IssueOptions& options);
 
 }  // namespace rb::report

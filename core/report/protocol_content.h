@@ -61,7 +61,7 @@ Block fields(std::vector<std::pair<QString, QString>> rows);
 ProtocolContent buildContent(const session::SessionReader& session, const ProtocolOptions& options,
                              const ProtocolTexts& texts);
 // The results section (7.8.2.1 m) with its tables and plots; adds deviations it finds.
-Section buildResults(const session::SessionReader& session, const ProtocolTexts& t, QStringList& deviations,
-                     QString& conformity, QString& conformityText);
+Section buildResults(const session::SessionReader& session, const ProtocolTexts& t,
+                     QStringList& deviations, QString& conformity, QString& conformityText);
 
 }  // namespace rb::report

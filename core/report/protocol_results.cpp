@@ -13,7 +13,9 @@
 namespace rb::report {
 namespace {
 
-QString deg(double v, int decimals = 4) { return QString::number(v, 'f', decimals) + QString::fromUtf8("\u00b0"); }
+QString deg(double v, int decimals = 4) {
+  return QString::number(v, 'f', decimals) + QString::fromUtf8("\u00b0");
+}
 
 std::vector<double> numbers(const QJsonArray& a) {
   std::vector<double> out;
@@ -21,10 +23,12 @@ std::vector<double> numbers(const QJsonArray& a) {
   return out;
 }
 
-std::optional<session::AnalysisRecord> latestOfKind(const session::SessionReader& s, const QString& kind) {
+std::optional<session::AnalysisRecord> latestOfKind(const session::SessionReader& s,
+                                                    const QString& kind) {
   std::optional<session::AnalysisRecord> best;
   for (auto& a : s.analyses())
-    if (a.kind == kind && (!best || a.runId > best->runId || (a.runId == best->runId && a.revision > best->revision)))
+    if (a.kind == kind &&
+        (!best || a.runId > best->runId || (a.runId == best->runId && a.revision > best->revision)))
       best = a;
   return best;
 }
@@ -33,23 +37,29 @@ Block linearityTable(const QJsonObject& lin, const ProtocolTexts& t) {
   Block b{Block::Kind::Table, {}, {}, {t.linearityHeaders.split('|'), {}}, {}};
   for (const auto& v : lin["points"].toArray()) {
     const QJsonObject p = v.toObject();
-    b.table.rows.push_back({QString::number(p["period_s"].toDouble(), 'g', 4), QString::number(p["amplitude_deg"].toDouble(), 'g', 4),
-                            QString::number(p["gain"].toDouble(), 'f', 4), QString::number(p["phase_deg"].toDouble(), 'f', 2),
-                            QString::number(p["residual_deg"].toDouble(), 'f', 4), QString::number(p["thd"].toDouble(), 'f', 4),
+    b.table.rows.push_back({QString::number(p["period_s"].toDouble(), 'g', 4),
+                            QString::number(p["amplitude_deg"].toDouble(), 'g', 4),
+                            QString::number(p["gain"].toDouble(), 'f', 4),
+                            QString::number(p["phase_deg"].toDouble(), 'f', 2),
+                            QString::number(p["residual_deg"].toDouble(), 'f', 4),
+                            QString::number(p["thd"].toDouble(), 'f', 4),
                             p["pass"].toBool() ? t.yes : t.no});
   }
   return b;
 }
 
 // The amplitude spectrum of the stand's reference angle over the run: 2 |X_k| / N.
-PlotSeries reproducedSpectrum(const session::SessionReader& s, const session::RunInfo& run, const QString& name) {
+PlotSeries reproducedSpectrum(const session::SessionReader& s, const session::RunInfo& run,
+                              const QString& name) {
   PlotSeries out{name, {}, {}, false};
   const auto ref = s.streamByRole(session::StreamRole::Reference);
   if (!ref) return out;
-  const auto record = s.readStream(ref->id, {run.start_s, std::isfinite(run.end_s) ? run.end_s : INFINITY});
+  const auto record =
+      s.readStream(ref->id, {run.start_s, std::isfinite(run.end_s) ? run.end_s : INFINITY});
   if (record.size() < 16) return out;
   const double rate = dsp::medianRate(record);
-  const auto n = static_cast<std::size_t>((record.time_s.back() - record.time_s.front()) * rate) + 1;
+  const auto n =
+      static_cast<std::size_t>((record.time_s.back() - record.time_s.front()) * rate) + 1;
   auto x = dsp::interpolateLinear(record, record.time_s.front(), rate, n);
   const double mean = std::accumulate(x.begin(), x.end(), 0.0) / x.size();
   for (double& v : x) v -= mean;
@@ -72,12 +82,14 @@ PlotSeries targetSpectrum(const QJsonObject& program, const QString& name) {
   return out;
 }
 
-Block amplitudePlot(const session::SessionReader& s, const session::RunInfo& run, const ProtocolTexts& t,
-                    std::optional<dsp::Band> band, QStringList& deviations) {
+Block amplitudePlot(const session::SessionReader& s, const session::RunInfo& run,
+                    const ProtocolTexts& t, std::optional<dsp::Band> band,
+                    QStringList& deviations) {
   PlotSpec p{t.amplitudeTitle, t.frequency, t.amplitudeUnit, false, {}, band};
   PlotSeries target = targetSpectrum(run.program, t.target);
   if (target.x.empty()) deviations << t.noProgram;
-  const double maxTarget = target.x.empty() ? 0.5 : *std::max_element(target.x.begin(), target.x.end());
+  const double maxTarget =
+      target.x.empty() ? 0.5 : *std::max_element(target.x.begin(), target.x.end());
   PlotSeries reproduced = reproducedSpectrum(s, run, t.reproduced);
   std::size_t keep = 0;  // up to twice the highest program frequency
   while (keep < reproduced.x.size() && reproduced.x[keep] <= std::max(2 * maxTarget, 0.5)) ++keep;
@@ -88,18 +100,26 @@ Block amplitudePlot(const session::SessionReader& s, const session::RunInfo& run
 
 Block psdPlot(const QJsonObject& r, const ProtocolTexts& t, std::optional<dsp::Band> band) {
   const QJsonObject psd = r["psd"].toObject();
-  PlotSpec p{t.psdTitle, t.frequency, t.psdUnit, true,
-             {{"G(f)", numbers(psd["frequency_hz"].toArray()), numbers(psd["density_deg2_per_hz"].toArray()), false}}, band};
+  PlotSpec p{t.psdTitle,
+             t.frequency,
+             t.psdUnit,
+             true,
+             {{"G(f)", numbers(psd["frequency_hz"].toArray()),
+               numbers(psd["density_deg2_per_hz"].toArray()), false}},
+             band};
   return {Block::Kind::Plot, {}, {}, {}, p};
 }
 
-std::vector<std::pair<QString, QString>> resultFields(const QJsonObject& r, const session::SessionMetadata& m, const ProtocolTexts& t) {
+std::vector<std::pair<QString, QString>> resultFields(const QJsonObject& r,
+                                                      const session::SessionMetadata& m,
+                                                      const ProtocolTexts& t) {
   const QJsonArray ci = r["error_rms_ci95_deg"].toArray();
   const double sigma = r["error_rms_deg"].toDouble(), nu = r["degrees_of_freedom"].toDouble();
   const double u = m.stand.encoderUncertainty_deg;
   // A mean's uncertainty, sqrt(G_r(0) / 2T) (older results: from the variance's dof).
-  const double uMean = r.contains("bias_uncertainty_deg") ? r["bias_uncertainty_deg"].toDouble()
-                                                          : sigma / std::sqrt(std::max(1.0, nu / 2.0));
+  const double uMean = r.contains("bias_uncertainty_deg")
+                           ? r["bias_uncertainty_deg"].toDouble()
+                           : sigma / std::sqrt(std::max(1.0, nu / 2.0));
   const double biasU = 2.0 * std::sqrt(u * u + uMean * uMean);
   const QJsonObject unc = r["uncertainty"].toObject();
   std::vector<std::pair<QString, QString>> f{
@@ -111,18 +131,28 @@ std::vector<std::pair<QString, QString>> resultFields(const QJsonObject& r, cons
                                        .arg(unc["coverage_factor"].toDouble(), 0, 'f', 2)
                                        .arg(unc["effective_dof"].toDouble(), 0, 'f', 0)
                                        .arg(deg(unc["combined_deg"].toDouble(), 5))},
-      {t.bias, QStringLiteral("%1; %2 = %3").arg(deg(r["bias_deg"].toDouble()), t.biasUncertainty, deg(biasU))}};
+      {t.bias, QStringLiteral("%1; %2 = %3")
+                   .arg(deg(r["bias_deg"].toDouble()), t.biasUncertainty, deg(biasU))}};
   if (r.contains("band_rms_deg")) {
     const QJsonArray b = r["band_hz"].toArray();
-    f.push_back({t.bandRms, QStringLiteral("%1 (%2\u2013%3 Hz)").arg(deg(r["band_rms_deg"].toDouble())).arg(b[0].toDouble()).arg(b[1].toDouble())});
+    f.push_back({t.bandRms, QStringLiteral("%1 (%2\u2013%3 Hz)")
+                                .arg(deg(r["band_rms_deg"].toDouble()))
+                                .arg(b[0].toDouble())
+                                .arg(b[1].toDouble())});
   }
-  f.push_back({t.record, QStringLiteral("%1 samples, %2 Hz, %3 s").arg(r["samples"].toInteger())
-                             .arg(r["sample_rate_hz"].toDouble(), 0, 'g', 6).arg(r["duration_s"].toDouble(), 0, 'f', 1)});
-  f.push_back({t.lag, QStringLiteral("%1 s (%2), %3").arg(r["max_lag_s"].toDouble(), 0, 'g', 4)
-                          .arg(r["max_lag_samples"].toInteger()).arg(r["window"].toString())});
+  f.push_back({t.record, QStringLiteral("%1 samples, %2 Hz, %3 s")
+                             .arg(r["samples"].toInteger())
+                             .arg(r["sample_rate_hz"].toDouble(), 0, 'g', 6)
+                             .arg(r["duration_s"].toDouble(), 0, 'f', 1)});
+  f.push_back({t.lag, QStringLiteral("%1 s (%2), %3")
+                          .arg(r["max_lag_s"].toDouble(), 0, 'g', 4)
+                          .arg(r["max_lag_samples"].toInteger())
+                          .arg(r["window"].toString())});
   f.push_back({t.latency, QStringLiteral("%1 s").arg(r["latency_s"].toDouble(), 0, 'f', 4)});
-  f.push_back({t.motionShare, QStringLiteral("%1 %").arg(100 * r["motion_correlated_share"].toDouble(), 0, 'f', 1)});
-  f.push_back({t.checks, QStringLiteral("%1, %2").arg(deg(r["sample_rms_deg"].toDouble()), deg(r["welch_rms_deg"].toDouble()))});
+  f.push_back({t.motionShare, QStringLiteral("%1 %").arg(
+                                  100 * r["motion_correlated_share"].toDouble(), 0, 'f', 1)});
+  f.push_back({t.checks, QStringLiteral("%1, %2").arg(deg(r["sample_rms_deg"].toDouble()),
+                                                      deg(r["welch_rms_deg"].toDouble()))});
   return f;
 }
 
@@ -131,38 +161,44 @@ Block diagnosticsFields(const QJsonObject& r, const ProtocolTexts& t) {
   QStringList flags, peaks;
   for (const auto& f : d["flags"].toArray()) flags << f.toString();
   for (const auto& p : d["peaks"].toArray())
-    peaks << QStringLiteral("%1 Hz (%2 %)").arg(p.toObject()["frequency_hz"].toDouble(), 0, 'f', 4)
+    peaks << QStringLiteral("%1 Hz (%2 %)")
+                 .arg(p.toObject()["frequency_hz"].toDouble(), 0, 'f', 4)
                  .arg(100 * p.toObject()["share"].toDouble(), 0, 'f', 1);
-  return fields({{t.drift, QStringLiteral("%1 %").arg(100 * d["drift_share"].toDouble(), 0, 'f', 1)},
-                 {t.hfNoise, QStringLiteral("%1 %").arg(100 * d["hf_noise_share"].toDouble(), 0, 'f', 1)},
-                 {t.flags, flags.isEmpty() ? t.none : flags.join(", ")},
-                 {t.peaks, peaks.isEmpty() ? t.none : peaks.join(", ")}});
+  return fields(
+      {{t.drift, QStringLiteral("%1 %").arg(100 * d["drift_share"].toDouble(), 0, 'f', 1)},
+       {t.hfNoise, QStringLiteral("%1 %").arg(100 * d["hf_noise_share"].toDouble(), 0, 'f', 1)},
+       {t.flags, flags.isEmpty() ? t.none : flags.join(", ")},
+       {t.peaks, peaks.isEmpty() ? t.none : peaks.join(", ")}});
 }
 
 // The session's one verdict (session_verdict.h), stated with U, k and T.
-void decide(const session::SessionReader& s, const ProtocolTexts& t, QString& conformity, QString& text) {
+void decide(const session::SessionReader& s, const ProtocolTexts& t, QString& conformity,
+            QString& text) {
   const session::VerdictInputs in = session::verdictInputs(s);
   const session::Verdict v = session::decideVerdict(in);
   conformity = v.conformity;
   auto fixed = [](double x) { return QString::number(x, 'f', 4); };
   if (!in.integrityOk) {
-    text = t.integrity.arg(s.openReport().issues.empty() ? QString() : s.openReport().issues.front().what);
+    text = t.integrity.arg(s.openReport().issues.empty() ? QString()
+                                                         : s.openReport().issues.front().what);
   } else if (conformity == "no statement") {
     text = !in.sigma_deg ? t.noDynamic : !in.runCompleted ? t.runIncomplete : t.noTolerance;
   } else if (in.linearityPass && !*in.linearityPass) {
     text = t.linearityFailed;
   } else {
-    const QString* rule = conformity == "conforms" ? &t.conforms
-                          : conformity == "does not conform" ? &t.notConforms : &t.inconclusive;
-    text = rule->arg(fixed(*in.sigma_deg), fixed(v.expanded_deg), QString::number(v.coverageFactor, 'f', 2),
+    const QString* rule = conformity == "conforms"           ? &t.conforms
+                          : conformity == "does not conform" ? &t.notConforms
+                                                             : &t.inconclusive;
+    text = rule->arg(fixed(*in.sigma_deg), fixed(v.expanded_deg),
+                     QString::number(v.coverageFactor, 'f', 2),
                      QString::number(*in.tolerance_deg, 'g', 6));
   }
 }
 
 }  // namespace
 
-Section buildResults(const session::SessionReader& s, const ProtocolTexts& t, QStringList& deviations,
-                     QString& conformity, QString& conformityText) {
+Section buildResults(const session::SessionReader& s, const ProtocolTexts& t,
+                     QStringList& deviations, QString& conformity, QString& conformityText) {
   Section sec{t.secResults + "  (7.8.2.1 m; 7.8.3.1 c)", {}};
   const auto m = s.metadata();
   if (!s.openReport().ok()) deviations << t.integrity.arg(s.openReport().issues.front().what);
@@ -170,9 +206,11 @@ Section buildResults(const session::SessionReader& s, const ProtocolTexts& t, QS
     sec.blocks.push_back(emphasis(t.linearity));
     sec.blocks.push_back(linearityTable(lin->result, t));
     const bool linearityFailed = !lin->result["pass"].toBool();
-    sec.blocks.push_back(paragraph(t.linearitySummary.arg(lin->result["gain_mean"].toDouble(), 0, 'f', 4)
-                                       .arg(lin->result["gain_std"].toDouble(), 0, 'f', 4)
-                                       .arg(lin->result["tolerance"].toDouble()).arg(linearityFailed ? t.no : t.yes)));
+    sec.blocks.push_back(
+        paragraph(t.linearitySummary.arg(lin->result["gain_mean"].toDouble(), 0, 'f', 4)
+                      .arg(lin->result["gain_std"].toDouble(), 0, 'f', 4)
+                      .arg(lin->result["tolerance"].toDouble())
+                      .arg(linearityFailed ? t.no : t.yes)));
   } else {
     deviations << t.noLinearity;
   }

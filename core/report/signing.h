@@ -75,10 +75,10 @@ QString importPkcs12(const QString& p12Path, const Password& p12Password, const 
                      const Password& dbPassword);
 
 struct SignOptions {
-  QString nickname;   // empty: the store's first signing certificate
+  QString nickname;  // empty: the store's first signing certificate
   QString reason, location;
-  QString signatureText;  // shown in the visible signature box
-  int page = -1;          // 0-based; -1: the last page
+  QString signatureText;               // shown in the visible signature box
+  int page = -1;                       // 0-based; -1: the last page
   QRectF box{0.55, 0.86, 0.38, 0.08};  // normalised page coordinates
 };
 
@@ -88,7 +88,7 @@ void signPdf(const QString& input, const QString& output, const CertificateStore
 
 struct VerificationResult {
   bool loaded = false, signaturePresent = false;
-  bool signatureValid = false;      // the digest and the CMS signature hold
+  bool signatureValid = false;       // the digest and the CMS signature hold
   bool coversWholeDocument = false;  // nothing added after signing
   bool certificateChecked = false, certificateTrusted = false;
   bool selfSigned = false;
@@ -107,6 +107,7 @@ QString trustText(bool selfSigned, bool trusted, const QString& status);
 
 // Verifies every signature of the file (the report is of the last one); with checkCertificate
 // the signer's certificate must be trusted by the store's database.
-VerificationResult verifyPdf(const QString& path, const CertificateStore& store, bool checkCertificate = true);
+VerificationResult verifyPdf(const QString& path, const CertificateStore& store,
+                             bool checkCertificate = true);
 
 }  // namespace rb::report

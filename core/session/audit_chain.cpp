@@ -8,7 +8,9 @@ QByteArray sha256Hex(const QByteArray& data) {
   return QCryptographicHash::hash(data, QCryptographicHash::Sha256).toHex();
 }
 
-QByteArray genesisHash() { return QByteArray(64, '0'); }
+QByteArray genesisHash() {
+  return QByteArray(64, '0');
+}
 
 QByteArray auditHash(const AuditEntry& e) {
   const QString text = QStringLiteral("%1\n%2\n%3\n%4\n%5\n%6")
@@ -20,7 +22,8 @@ QByteArray auditHash(const AuditEntry& e) {
 void appendAudit(sql::Connection& c, const QString& actor, const QString& action,
                  const QString& detail) {
   AuditEntry e;
-  QSqlQuery last = sql::run(c, QStringLiteral("SELECT id, hash FROM audit ORDER BY id DESC LIMIT 1"));
+  QSqlQuery last =
+      sql::run(c, QStringLiteral("SELECT id, hash FROM audit ORDER BY id DESC LIMIT 1"));
   if (last.next()) {
     e.id = last.value(0).toLongLong() + 1;
     e.prevHash = last.value(1).toString().toLatin1();

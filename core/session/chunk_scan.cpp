@@ -11,12 +11,13 @@ constexpr qint64 kMaxConsecutiveUnreadable = 2000;
 
 const QString kColumns =
     // NOT INDEXED: walk the table's own b-tree by id; the (stream_id, seq) index may be damaged.
-    QStringLiteral("SELECT id, stream_id, seq, sample_count, first_s, last_s, payload, crc32"
-                   " FROM chunks NOT INDEXED");
+    QStringLiteral(
+        "SELECT id, stream_id, seq, sample_count, first_s, last_s, payload, crc32"
+        " FROM chunks NOT INDEXED");
 
 StoredChunk rowToChunk(const QSqlQuery& q) {
-  return {q.value(0).toLongLong(), q.value(1).toLongLong(), q.value(2).toLongLong(),
-          q.value(3).toLongLong(), q.value(4).toDouble(), q.value(5).toDouble(),
+  return {q.value(0).toLongLong(),  q.value(1).toLongLong(), q.value(2).toLongLong(),
+          q.value(3).toLongLong(),  q.value(4).toDouble(),   q.value(5).toDouble(),
           q.value(6).toByteArray(), q.value(7).toLongLong()};
 }
 
@@ -62,15 +63,18 @@ void scanChunks(sql::Connection& c, std::optional<qint64> streamId,
   while (!scanFrom(q, after, visit, &error)) {
     if (!lastId) {
       problems << QStringLiteral("chunks after id %1 cannot be read (%2); recovering row by row")
-                      .arg(after).arg(error);
+                      .arg(after)
+                      .arg(error);
       QSqlQuery last(c.db());
       lastId = last.exec(QStringLiteral("SELECT max(id) FROM chunks")) && last.next()
-                   ? last.value(0).toLongLong() : after + kMaxConsecutiveUnreadable;
+                   ? last.value(0).toLongLong()
+                   : after + kMaxConsecutiveUnreadable;
     }
     consecutive = failedAt == after ? consecutive + 1 : 1;
     failedAt = ++after;  // step over the row (or page) that failed
     if (after >= *lastId || consecutive > kMaxConsecutiveUnreadable) {
-      if (after < *lastId) problems << QStringLiteral("gave up recovering chunks after id %1").arg(after);
+      if (after < *lastId)
+        problems << QStringLiteral("gave up recovering chunks after id %1").arg(after);
       return;
     }
   }
@@ -79,7 +83,8 @@ void scanChunks(sql::Connection& c, std::optional<qint64> streamId,
 bool validateChunk(const StoredChunk& chunk, DecodedChunk& out, QString* why) {
   if (chunk.count < 1 || !decodeChunk(chunk.payload, chunk.count, out)) {
     *why = QStringLiteral("payload of %1 bytes does not hold %2 samples")
-               .arg(chunk.payload.size()).arg(chunk.count);
+               .arg(chunk.payload.size())
+               .arg(chunk.count);
     return false;
   }
   if (chunkCrc(chunk.streamId, chunk.seq, chunk.count, chunk.payload) != chunk.crc) {

@@ -39,28 +39,35 @@ class DigestStream {
 QSqlQuery select(sql::Connection& c, const QString& statement, const QVariantList& values = {}) {
   QSqlQuery q(c.db());
   q.setForwardOnly(true);
-  if (!q.prepare(statement)) throw SessionError(c.path().toStdString() + ": content digest: " + q.lastError().text().toStdString());
+  if (!q.prepare(statement))
+    throw SessionError(c.path().toStdString() +
+                       ": content digest: " + q.lastError().text().toStdString());
   for (const auto& v : values) q.addBindValue(v);
-  if (!q.exec()) throw SessionError(c.path().toStdString() + ": content digest: " + q.lastError().text().toStdString());
+  if (!q.exec())
+    throw SessionError(c.path().toStdString() +
+                       ": content digest: " + q.lastError().text().toStdString());
   return q;
 }
 
 void finished(sql::Connection& c, const QSqlQuery& q) {
   if (q.lastError().isValid())
-    throw SessionError(c.path().toStdString() + ": content digest: " + q.lastError().text().toStdString());
+    throw SessionError(c.path().toStdString() +
+                       ": content digest: " + q.lastError().text().toStdString());
 }
 
 // The test's metadata and the session's identity; not the file state (rb.state and the like).
 void addMetadata(sql::Connection& c, DigestStream& s) {
-  QSqlQuery q = select(c, QStringLiteral("SELECT key, value FROM metadata WHERE substr(key, 1, 3) <> 'rb.'"
-                                         " OR key IN ('rb.session_id', 'rb.created_utc') ORDER BY key"));
+  QSqlQuery q =
+      select(c, QStringLiteral("SELECT key, value FROM metadata WHERE substr(key, 1, 3) <> 'rb.'"
+                               " OR key IN ('rb.session_id', 'rb.created_utc') ORDER BY key"));
   while (q.next()) s.text(QStringLiteral("metadata")), s.text(q.value(0)), s.text(q.value(1));
   finished(c, q);
 }
 
 void addStreams(sql::Connection& c, DigestStream& s) {
-  QSqlQuery q = select(c, QStringLiteral("SELECT id, name, role, unit, source, nominal_rate_hz, created_utc"
-                                         " FROM streams ORDER BY id"));
+  QSqlQuery q =
+      select(c, QStringLiteral("SELECT id, name, role, unit, source, nominal_rate_hz, created_utc"
+                               " FROM streams ORDER BY id"));
   while (q.next()) {
     s.text(QStringLiteral("stream"));
     s.integer(q.value(0).toLongLong());
@@ -72,8 +79,9 @@ void addStreams(sql::Connection& c, DigestStream& s) {
 }
 
 void addRuns(sql::Connection& c, DigestStream& s) {
-  QSqlQuery q = select(c, QStringLiteral("SELECT id, kind, name, program_json, start_s, end_s, started_utc,"
-                                         " ended_utc, status, status_detail FROM runs ORDER BY id"));
+  QSqlQuery q =
+      select(c, QStringLiteral("SELECT id, kind, name, program_json, start_s, end_s, started_utc,"
+                               " ended_utc, status, status_detail FROM runs ORDER BY id"));
   while (q.next()) {
     s.text(QStringLiteral("run"));
     s.integer(q.value(0).toLongLong());
@@ -85,7 +93,9 @@ void addRuns(sql::Connection& c, DigestStream& s) {
 }
 
 void addChunks(sql::Connection& c, DigestStream& s, ContentDigest& d) {
-  QSqlQuery q = select(c, QStringLiteral("SELECT id, stream_id, seq, sample_count, payload FROM chunks ORDER BY id"));
+  QSqlQuery q = select(
+      c,
+      QStringLiteral("SELECT id, stream_id, seq, sample_count, payload FROM chunks ORDER BY id"));
   while (q.next()) {
     s.text(QStringLiteral("chunk"));
     for (int i : {0, 1, 2, 3}) s.integer(q.value(i).toLongLong());
@@ -97,10 +107,13 @@ void addChunks(sql::Connection& c, DigestStream& s, ContentDigest& d) {
 }
 
 void addAnalyses(sql::Connection& c, DigestStream& s, ContentDigest& d, qint64 through) {
-  QSqlQuery q = select(c, QStringLiteral("SELECT id, run_id, kind, revision, coalesce(parent_id, 0), created_utc,"
-                                         " actor, reason, reference_stream, device_stream, parameters_json,"
-                                         " result_json, software_version, git_hash FROM analyses"
-                                         " WHERE id <= ? ORDER BY id"), {through});
+  QSqlQuery q = select(
+      c,
+      QStringLiteral("SELECT id, run_id, kind, revision, coalesce(parent_id, 0), created_utc,"
+                     " actor, reason, reference_stream, device_stream, parameters_json,"
+                     " result_json, software_version, git_hash FROM analyses"
+                     " WHERE id <= ? ORDER BY id"),
+      {through});
   while (q.next()) {
     s.text(QStringLiteral("analysis"));
     for (int i : {0, 1}) s.integer(q.value(i).toLongLong());
@@ -116,8 +129,11 @@ void addAnalyses(sql::Connection& c, DigestStream& s, ContentDigest& d, qint64 t
 }  // namespace
 
 QJsonObject ContentDigest::toJson() const {
-  return {{"chunks", chunks}, {"samples", samples}, {"analyses", analyses},
-          {"analyses_through", analysesThrough}, {"content_sha256", sha256}};
+  return {{"chunks", chunks},
+          {"samples", samples},
+          {"analyses", analyses},
+          {"analyses_through", analysesThrough},
+          {"content_sha256", sha256}};
 }
 
 ContentDigest ContentDigest::fromJson(const QJsonObject& o) {
@@ -147,13 +163,22 @@ ContentDigest computeContentDigest(sql::Connection& c, std::optional<qint64> thr
 
 QString legacyCloseDigest(sql::Connection& c) {
   QCryptographicHash hash(QCryptographicHash::Sha256);
-  QSqlQuery q = select(c, QStringLiteral("SELECT id, stream_id, seq, sample_count, crc32 FROM chunks ORDER BY id"));
+  QSqlQuery q = select(
+      c, QStringLiteral("SELECT id, stream_id, seq, sample_count, crc32 FROM chunks ORDER BY id"));
   while (q.next())
-    hash.addData(QStringLiteral("chunk %1 %2 %3 %4 %5\n").arg(q.value(0).toLongLong()).arg(q.value(1).toLongLong())
-                     .arg(q.value(2).toLongLong()).arg(q.value(3).toLongLong()).arg(q.value(4).toLongLong()).toUtf8());
+    hash.addData(QStringLiteral("chunk %1 %2 %3 %4 %5\n")
+                     .arg(q.value(0).toLongLong())
+                     .arg(q.value(1).toLongLong())
+                     .arg(q.value(2).toLongLong())
+                     .arg(q.value(3).toLongLong())
+                     .arg(q.value(4).toLongLong())
+                     .toUtf8());
   QSqlQuery a = select(c, QStringLiteral("SELECT id, result_sha256 FROM analyses ORDER BY id"));
   while (a.next())
-    hash.addData(QStringLiteral("analysis %1 %2\n").arg(a.value(0).toLongLong()).arg(a.value(1).toString()).toUtf8());
+    hash.addData(QStringLiteral("analysis %1 %2\n")
+                     .arg(a.value(0).toLongLong())
+                     .arg(a.value(1).toString())
+                     .toUtf8());
   return QString::fromLatin1(hash.result().toHex());
 }
 

@@ -23,7 +23,8 @@ struct ContentDigest {
   qint64 chunks = 0, samples = 0, analyses = 0;
   qint64 analysesThrough = 0;  // the highest analysis id covered; 0: none
   QString sha256;              // 64 lowercase hex digits
-  QJsonObject toJson() const;  // {"chunks", "samples", "analyses", "analyses_through", "content_sha256"}
+  QJsonObject toJson()
+      const;  // {"chunks", "samples", "analyses", "analyses_through", "content_sha256"}
   static ContentDigest fromJson(const QJsonObject& o);
 };
 

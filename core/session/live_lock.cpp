@@ -1,20 +1,22 @@
 #include "session/live_lock.h"
 
-#include <QCoreApplication>
-#include <QFile>
-#include <cerrno>
-#include <cstring>
 #include <fcntl.h>
 #include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <QCoreApplication>
+#include <QFile>
+#include <cerrno>
+#include <cstring>
 
 #include "session/session_types.h"
 
 namespace rb::session {
 namespace {
 
-QString systemError(int error) { return QString::fromLocal8Bit(std::strerror(error)); }
+QString systemError(int error) {
+  return QString::fromLocal8Bit(std::strerror(error));
+}
 
 int openFile(const QString& path, int flags) {
   const QByteArray native = QFile::encodeName(path);
@@ -46,7 +48,8 @@ LiveLock LiveLock::claimNew(const QString& path) {
     const int error = errno;
     if (error == EEXIST)
       throw SessionError(path.toStdString() + ": exists already; a session is never overwritten");
-    throw SessionError(path.toStdString() + ": cannot create (" + systemError(error).toStdString() + ")");
+    throw SessionError(path.toStdString() + ": cannot create (" + systemError(error).toStdString() +
+                       ")");
   }
   // Nobody else can hold a lock on a file this call has just created.
   tryLock(fd, LOCK_EX);
@@ -56,14 +59,17 @@ LiveLock LiveLock::claimNew(const QString& path) {
 LiveLock LiveLock::acquire(const QString& path) {
   const int fd = openFile(path, O_RDONLY);
   if (fd < 0)
-    throw SessionError(path.toStdString() + ": cannot open (" + systemError(errno).toStdString() + ")");
+    throw SessionError(path.toStdString() + ": cannot open (" + systemError(errno).toStdString() +
+                       ")");
   if (!tryLock(fd, LOCK_EX)) {
     const int error = errno;
     ::close(fd);
     if (error == EWOULDBLOCK)
-      throw SessionError(liveMessage(path, QCoreApplication::translate("rb::session::LiveLock", "change"))
-                             .toStdString());
-    throw SessionError(path.toStdString() + ": cannot lock (" + systemError(error).toStdString() + ")");
+      throw SessionError(
+          liveMessage(path, QCoreApplication::translate("rb::session::LiveLock", "change"))
+              .toStdString());
+    throw SessionError(path.toStdString() + ": cannot lock (" + systemError(error).toStdString() +
+                       ")");
   }
   return LiveLock(path, fd);
 }
@@ -78,7 +84,9 @@ bool LiveLock::isHeld(const QString& path) {
   return held;
 }
 
-LiveLock::~LiveLock() { release(); }
+LiveLock::~LiveLock() {
+  release();
+}
 
 LiveLock::LiveLock(LiveLock&& other) noexcept : path_(std::move(other.path_)), fd_(other.fd_) {
   other.fd_ = -1;

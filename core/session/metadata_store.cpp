@@ -22,7 +22,8 @@ const std::vector<std::pair<QString, TextField>>& textFields() {
       {"device.manufacturer", [](SessionMetadata& m) -> QString& { return m.device.manufacturer; }},
       {"device.description", [](SessionMetadata& m) -> QString& { return m.device.description; }},
       {"device.condition", [](SessionMetadata& m) -> QString& { return m.device.condition; }},
-      {"device.received_date", [](SessionMetadata& m) -> QString& { return m.device.receivedDate; }},
+      {"device.received_date",
+       [](SessionMetadata& m) -> QString& { return m.device.receivedDate; }},
       {"operator", [](SessionMetadata& m) -> QString& { return m.operatorName; }},
       {"customer.name", [](SessionMetadata& m) -> QString& { return m.customer.name; }},
       {"customer.address", [](SessionMetadata& m) -> QString& { return m.customer.address; }},
@@ -35,8 +36,10 @@ const std::vector<std::pair<QString, TextField>>& textFields() {
       {"stand.serial", [](SessionMetadata& m) -> QString& { return m.stand.serial; }},
       {"stand.calibration_certificate",
        [](SessionMetadata& m) -> QString& { return m.stand.calibrationCertificate; }},
-      {"stand.calibration_date", [](SessionMetadata& m) -> QString& { return m.stand.calibrationDate; }},
-      {"stand.calibration_due", [](SessionMetadata& m) -> QString& { return m.stand.calibrationDue; }},
+      {"stand.calibration_date",
+       [](SessionMetadata& m) -> QString& { return m.stand.calibrationDate; }},
+      {"stand.calibration_due",
+       [](SessionMetadata& m) -> QString& { return m.stand.calibrationDue; }},
       {"stand.calibrated_by", [](SessionMetadata& m) -> QString& { return m.stand.calibratedBy; }},
       {"environment.notes", [](SessionMetadata& m) -> QString& { return m.environment.notes; }},
       {"profile", [](SessionMetadata& m) -> QString& { return m.profile; }},
@@ -64,7 +67,9 @@ const std::vector<std::pair<QString, NumberField>>& numberFields() {
   return fields;
 }
 
-QString number(double v) { return QString::number(v, 'g', 17); }
+QString number(double v) {
+  return QString::number(v, 'g', 17);
+}
 
 }  // namespace
 
@@ -81,7 +86,8 @@ QMap<QString, QString> metadataToKeys(const SessionMetadata& metadata) {
   }
   keys["stand.encoder_uncertainty_deg"] = number(m.stand.encoderUncertainty_deg);
   if (!m.profileJson.isEmpty())
-    keys["profile.json"] = QString::fromUtf8(QJsonDocument(m.profileJson).toJson(QJsonDocument::Compact));
+    keys["profile.json"] =
+        QString::fromUtf8(QJsonDocument(m.profileJson).toJson(QJsonDocument::Compact));
   for (auto it = m.extra.cbegin(); it != m.extra.cend(); ++it) keys["x." + it.key()] = it.value();
   return keys;
 }

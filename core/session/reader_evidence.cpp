@@ -16,13 +16,17 @@ ContentDigest storedDigest(const std::vector<AuditEntry>& audit) {
 
 }  // namespace
 
-QString SessionReader::contentDigest() const { return storedDigest(audit()).sha256; }
+QString SessionReader::contentDigest() const {
+  return storedDigest(audit()).sha256;
+}
 
 qint64 SessionReader::contentDigestAnalysesThrough() const {
   return storedDigest(audit()).analysesThrough;
 }
 
-QString SessionReader::recomputeContentDigest() const { return computeContentDigest(d_->db()).sha256; }
+QString SessionReader::recomputeContentDigest() const {
+  return computeContentDigest(d_->db()).sha256;
+}
 
 QString SessionReader::recomputeContentDigest(qint64 throughAnalysis) const {
   return computeContentDigest(d_->db(), throughAnalysis).sha256;

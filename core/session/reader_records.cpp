@@ -9,15 +9,20 @@
 namespace rb::session {
 namespace {
 
-QJsonObject parseObject(const QVariant& v) { return QJsonDocument::fromJson(v.toString().toUtf8()).object(); }
+QJsonObject parseObject(const QVariant& v) {
+  return QJsonDocument::fromJson(v.toString().toUtf8()).object();
+}
 
-double realOrNan(const QVariant& v) { return v.isNull() ? NAN : v.toDouble(); }
+double realOrNan(const QVariant& v) {
+  return v.isNull() ? NAN : v.toDouble();
+}
 
 StreamInfo rowToStream(const QSqlQuery& q, bool withCounts) {
   StreamInfo s;
   s.id = q.value(0).toLongLong();
-  s.spec = StreamSpec(q.value(1).toString(), parseRole(q.value(2).toString()).value_or(StreamRole::Other),
-            q.value(3).toString(), q.value(4).toString(), q.value(5).toDouble());
+  s.spec = StreamSpec(q.value(1).toString(),
+                      parseRole(q.value(2).toString()).value_or(StreamRole::Other),
+                      q.value(3).toString(), q.value(4).toString(), q.value(5).toDouble());
   if (withCounts) {
     s.chunks = q.value(6).toLongLong();
     s.samples = q.value(7).toLongLong();
@@ -81,9 +86,11 @@ std::optional<StreamInfo> SessionReader::streamByRole(StreamRole role) const {
 
 std::vector<RunInfo> SessionReader::runs() const {
   std::vector<RunInfo> out;
-  QSqlQuery q = sql::run(d_->db(), QStringLiteral(
-      "SELECT id, kind, name, program_json, start_s, end_s, started_utc, ended_utc, status,"
-      " status_detail FROM runs ORDER BY id"));
+  QSqlQuery q = sql::run(
+      d_->db(),
+      QStringLiteral(
+          "SELECT id, kind, name, program_json, start_s, end_s, started_utc, ended_utc, status,"
+          " status_detail FROM runs ORDER BY id"));
   while (q.next()) {
     RunInfo r;
     r.id = q.value(0).toLongLong();
@@ -98,12 +105,15 @@ std::vector<RunInfo> SessionReader::runs() const {
     r.statusDetail = q.value(9).toString();
     out.push_back(r);
   }
-  const bool anyRunning = std::any_of(out.begin(), out.end(), [](const RunInfo& r) { return r.status == RunStatus::Running; });
+  const bool anyRunning = std::any_of(
+      out.begin(), out.end(), [](const RunInfo& r) { return r.status == RunStatus::Running; });
   // The writer never ended them: the recording was interrupted, unless it is still going on.
   if (anyRunning && !d_->openReport.live) {
     QSqlQuery last(d_->db().db());
-    const double lastSample = last.exec(QStringLiteral("SELECT max(last_s) FROM chunks")) && last.next()
-                                  ? realOrNan(last.value(0)) : NAN;
+    const double lastSample =
+        last.exec(QStringLiteral("SELECT max(last_s) FROM chunks")) && last.next()
+            ? realOrNan(last.value(0))
+            : NAN;
     for (auto& r : out)
       if (r.status == RunStatus::Running) {
         r.status = RunStatus::Interrupted;
@@ -134,9 +144,13 @@ std::vector<AnalysisRecord> SessionReader::analyses() const {
   return out;
 }
 
-std::optional<AnalysisRecord> SessionReader::latestAnalysis(qint64 runId, const QString& kind) const {
-  QSqlQuery q = sql::run(d_->db(), kAnalysisColumns + QStringLiteral(
-                             " WHERE run_id = ? AND kind = ? ORDER BY revision DESC LIMIT 1"), {runId, kind});
+std::optional<AnalysisRecord> SessionReader::latestAnalysis(qint64 runId,
+                                                            const QString& kind) const {
+  QSqlQuery q =
+      sql::run(d_->db(),
+               kAnalysisColumns +
+                   QStringLiteral(" WHERE run_id = ? AND kind = ? ORDER BY revision DESC LIMIT 1"),
+               {runId, kind});
   if (!q.next()) return std::nullopt;
   return rowToAnalysis(q);
 }
@@ -147,15 +161,20 @@ std::optional<AnalysisRecord> SessionReader::analysis(qint64 id) const {
   return rowToAnalysis(q);
 }
 
-std::vector<AuditEntry> SessionReader::audit() const { return loadAudit(d_->db()); }
+std::vector<AuditEntry> SessionReader::audit() const {
+  return loadAudit(d_->db());
+}
 
 std::vector<ProtocolRecord> SessionReader::protocols() const {
   std::vector<ProtocolRecord> out;
-  QSqlQuery q = sql::run(d_->db(), QStringLiteral(
-      "SELECT p.protocol_id, p.issued_utc, p.language, p.authorised_by, p.replaces,"
-      " p.amendment_reason, p.document_sha256, s.signer, s.self_signed FROM protocols p"
-      " LEFT JOIN signatures s ON s.id = (SELECT max(id) FROM signatures WHERE protocol_id = p.protocol_id)"
-      " ORDER BY p.issued_utc, p.protocol_id"));
+  QSqlQuery q = sql::run(
+      d_->db(),
+      QStringLiteral(
+          "SELECT p.protocol_id, p.issued_utc, p.language, p.authorised_by, p.replaces,"
+          " p.amendment_reason, p.document_sha256, s.signer, s.self_signed FROM protocols p"
+          " LEFT JOIN signatures s ON s.id = (SELECT max(id) FROM signatures WHERE protocol_id = "
+          "p.protocol_id)"
+          " ORDER BY p.issued_utc, p.protocol_id"));
   while (q.next())
     out.push_back({q.value(0).toString(), q.value(1).toString(), q.value(2).toString(),
                    q.value(3).toString(), q.value(4).toString(), q.value(5).toString(),

@@ -29,7 +29,8 @@ const char* const kTables[] = {
     " protocol_id TEXT NOT NULL REFERENCES protocols(protocol_id), time_utc TEXT NOT NULL,"
     " signer TEXT NOT NULL, self_signed INTEGER NOT NULL, document_sha256 TEXT NOT NULL)",
     // Last, so that VACUUM (on close) lays the samples out after every other table, in order.
-    "CREATE TABLE chunks (id INTEGER PRIMARY KEY, stream_id INTEGER NOT NULL REFERENCES streams(id),"
+    "CREATE TABLE chunks (id INTEGER PRIMARY KEY, stream_id INTEGER NOT NULL REFERENCES "
+    "streams(id),"
     " seq INTEGER NOT NULL, sample_count INTEGER NOT NULL, first_s REAL NOT NULL,"
     " last_s REAL NOT NULL, payload BLOB NOT NULL, crc32 INTEGER NOT NULL,"
     " UNIQUE (stream_id, seq))",
@@ -39,7 +40,8 @@ const char* const kTables[] = {
 
 void create(sql::Connection& c) {
   for (const char* statement : kTables) sql::run(c, QString::fromLatin1(statement));
-  sql::run(c, QStringLiteral("PRAGMA application_id = %1").arg(static_cast<qint32>(kApplicationId)));
+  sql::run(c,
+           QStringLiteral("PRAGMA application_id = %1").arg(static_cast<qint32>(kApplicationId)));
 }
 
 void configureNewFile(sql::Connection& c) {
@@ -61,8 +63,8 @@ void configureWriter(sql::Connection& c) {
 }
 
 QStringList tableNames() {
-  return {QStringLiteral("metadata"), QStringLiteral("streams"), QStringLiteral("chunks"),
-          QStringLiteral("runs"), QStringLiteral("analyses"), QStringLiteral("audit"),
+  return {QStringLiteral("metadata"),  QStringLiteral("streams"),   QStringLiteral("chunks"),
+          QStringLiteral("runs"),      QStringLiteral("analyses"),  QStringLiteral("audit"),
           QStringLiteral("protocols"), QStringLiteral("signatures")};
 }
 

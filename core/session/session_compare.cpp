@@ -8,19 +8,25 @@
 namespace rb::session {
 namespace {
 
-void compareValues(const QJsonValue& a, const QJsonValue& b, const QString& key, ReproductionCheck& check);
+void compareValues(const QJsonValue& a, const QJsonValue& b, const QString& key,
+                   ReproductionCheck& check);
 
-void compareObjects(const QJsonObject& a, const QJsonObject& b, const QString& prefix, ReproductionCheck& check) {
+void compareObjects(const QJsonObject& a, const QJsonObject& b, const QString& prefix,
+                    ReproductionCheck& check) {
   for (auto it = a.begin(); it != a.end(); ++it) {
     const QString key = prefix.isEmpty() ? it.key() : prefix + '.' + it.key();
-    if (!b.contains(it.key())) check.mismatchedKeys << key;
-    else compareValues(it.value(), b.value(it.key()), key, check);
+    if (!b.contains(it.key()))
+      check.mismatchedKeys << key;
+    else
+      compareValues(it.value(), b.value(it.key()), key, check);
   }
   for (auto it = b.begin(); it != b.end(); ++it)
-    if (!a.contains(it.key())) check.mismatchedKeys << (prefix.isEmpty() ? it.key() : prefix + '.' + it.key());
+    if (!a.contains(it.key()))
+      check.mismatchedKeys << (prefix.isEmpty() ? it.key() : prefix + '.' + it.key());
 }
 
-void compareValues(const QJsonValue& a, const QJsonValue& b, const QString& key, ReproductionCheck& check) {
+void compareValues(const QJsonValue& a, const QJsonValue& b, const QString& key,
+                   ReproductionCheck& check) {
   if (a.type() != b.type()) {
     check.mismatchedKeys << key;
   } else if (a.isDouble()) {
@@ -28,7 +34,8 @@ void compareValues(const QJsonValue& a, const QJsonValue& b, const QString& key,
     const double scale = std::max(std::abs(x), std::abs(y));
     const double deviation = x == y ? 0.0 : std::abs(x - y) / scale;
     ++check.numbersCompared;
-    if (deviation > check.maxRelativeDeviation) check.maxRelativeDeviation = deviation, check.worstKey = key;
+    if (deviation > check.maxRelativeDeviation)
+      check.maxRelativeDeviation = deviation, check.worstKey = key;
   } else if (a.isObject()) {
     compareObjects(a.toObject(), b.toObject(), key, check);
   } else if (a.isArray()) {
@@ -53,12 +60,15 @@ bool ReproductionCheck::reproduces(double tolerance) const {
 
 ReproductionCheck checkReproduction(const SessionReader& reader, const AnalysisRecord& stored) {
   if (stored.kind != QLatin1String("dynamic"))
-    throw SessionError("checkReproduction(): analysis " + std::to_string(stored.id) + " is of kind '" +
-                       stored.kind.toStdString() + "'; only dynamic analyses are recomputed here");
+    throw SessionError("checkReproduction(): analysis " + std::to_string(stored.id) +
+                       " is of kind '" + stored.kind.toStdString() +
+                       "'; only dynamic analyses are recomputed here");
   RunStreams streams{stored.referenceStream, stored.deviceStream};
-  const auto analysis = analyzeRun(reader, stored.runId, parametersFromJson(stored.parameters), &streams);
+  const auto analysis =
+      analyzeRun(reader, stored.runId, parametersFromJson(stored.parameters), &streams);
   ReproductionCheck check;
-  compareObjects(stored.result, json::analysisToJson(analysis.result, stored.result.contains("transfer")),
+  compareObjects(stored.result,
+                 json::analysisToJson(analysis.result, stored.result.contains("transfer")),
                  QString(), check);
   return check;
 }
@@ -66,8 +76,9 @@ ReproductionCheck checkReproduction(const SessionReader& reader, const AnalysisR
 SessionSummary summarizeSession(const QString& path) {
   const SessionReader reader(path);
   const SessionMetadata m = reader.metadata();
-  SessionSummary s{path, m.sessionId, m.device.type, m.device.model, m.device.serial, {}, {}, {}, {}, {}, 0,
-                   reader.openReport().ok()};
+  SessionSummary s{
+      path, m.sessionId, m.device.type,           m.device.model, m.device.serial, {}, {}, {}, {},
+      {},   0,           reader.openReport().ok()};
   const auto run = reader.lastRun(RunKind::Dynamic);
   if (!run) return s;
   s.testedUtc = run->startedUtc;
@@ -96,7 +107,8 @@ SessionComparison compareSessions(const QStringList& paths) {
   }
   if (c.withResult > 0) c.meanRms_deg = sum / c.withResult;
   if (c.withResult > 1)
-    c.stdRms_deg = std::sqrt(std::max(0.0, (sumSq - c.withResult * c.meanRms_deg * c.meanRms_deg) / (c.withResult - 1)));
+    c.stdRms_deg = std::sqrt(
+        std::max(0.0, (sumSq - c.withResult * c.meanRms_deg * c.meanRms_deg) / (c.withResult - 1)));
   return c;
 }
 
@@ -105,13 +117,23 @@ QJsonObject comparisonToJson(const SessionComparison& c) {
   auto num = [](double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(); };
   QJsonArray rows;
   for (const auto& s : c.sessions)
-    rows.append(QJsonObject{{"path", s.path}, {"session_id", s.sessionId}, {"device_type", s.deviceType},
-                            {"model", s.model}, {"serial", s.serial}, {"tested_utc", s.testedUtc},
-                            {"error_rms_deg", opt(s.errorRms_deg)}, {"ci_low_deg", opt(s.ciLow_deg)},
-                            {"ci_high_deg", opt(s.ciHigh_deg)}, {"bias_deg", opt(s.bias_deg)},
-                            {"revision", s.revision}, {"integrity_ok", s.integrityOk}});
-  return {{"sessions", rows}, {"with_result", c.withResult}, {"mean_rms_deg", num(c.meanRms_deg)},
-          {"std_rms_deg", num(c.stdRms_deg)}, {"min_rms_deg", num(c.minRms_deg)},
+    rows.append(QJsonObject{{"path", s.path},
+                            {"session_id", s.sessionId},
+                            {"device_type", s.deviceType},
+                            {"model", s.model},
+                            {"serial", s.serial},
+                            {"tested_utc", s.testedUtc},
+                            {"error_rms_deg", opt(s.errorRms_deg)},
+                            {"ci_low_deg", opt(s.ciLow_deg)},
+                            {"ci_high_deg", opt(s.ciHigh_deg)},
+                            {"bias_deg", opt(s.bias_deg)},
+                            {"revision", s.revision},
+                            {"integrity_ok", s.integrityOk}});
+  return {{"sessions", rows},
+          {"with_result", c.withResult},
+          {"mean_rms_deg", num(c.meanRms_deg)},
+          {"std_rms_deg", num(c.stdRms_deg)},
+          {"min_rms_deg", num(c.minRms_deg)},
           {"max_rms_deg", num(c.maxRms_deg)}};
 }
 

@@ -23,22 +23,25 @@ double medianStep(const dsp::TimedSeries& s) {
 
 StreamId addRecord(SessionWriter& writer, const ImportedRecord& r, StreamRole role) {
   const double step = medianStep(r.series);
-  const StreamId id = writer.addStream({r.name, role, QStringLiteral("deg"), r.source, step > 0 ? 1.0 / step : 0.0});
+  const StreamId id = writer.addStream(
+      {r.name, role, QStringLiteral("deg"), r.source, step > 0 ? 1.0 / step : 0.0});
   writer.append(id, r.series.time_s, r.series.value);
   return id;
 }
 
 }  // namespace
 
-qint64 importRecords(const QString& path, const SessionMetadata& metadata, const ImportedRecord& reference,
-                     const ImportedRecord& device, const ImportOptions& options) {
+qint64 importRecords(const QString& path, const SessionMetadata& metadata,
+                     const ImportedRecord& reference, const ImportedRecord& device,
+                     const ImportOptions& options) {
   requireUsable(reference, "reference");
   requireUsable(device, "device");
   // The run spans both records whole, so that the analysis of the stored run sees exactly the
   // samples that analysing the two files directly sees (alignment interpolates across the edges).
   const double start = std::min(reference.series.time_s.front(), device.series.time_s.front());
   const double end = std::max(reference.series.time_s.back(), device.series.time_s.back());
-  const double overlapStart = std::max(reference.series.time_s.front(), device.series.time_s.front());
+  const double overlapStart =
+      std::max(reference.series.time_s.front(), device.series.time_s.front());
   const double overlapEnd = std::min(reference.series.time_s.back(), device.series.time_s.back());
   if (!(overlapEnd > overlapStart))
     throw SessionError("importRecords(): '" + reference.source.toStdString() + "' and '" +
@@ -53,9 +56,12 @@ qint64 importRecords(const QString& path, const SessionMetadata& metadata, const
   addRecord(*writer, device, StreamRole::Device);
   writer->endRun(run, RunStatus::Completed, end, QStringLiteral("imported records"));
   writer->close();
-  if (writer->failed()) throw SessionError(path.toStdString() + ": " + writer->failure().toStdString());
-  reanalyze(path, run, options.parameters, writerOptions.actor.isEmpty() ? metadata.operatorName : options.actor,
-            QStringLiteral("initial analysis of the imported records"), {reference.name, device.name});
+  if (writer->failed())
+    throw SessionError(path.toStdString() + ": " + writer->failure().toStdString());
+  reanalyze(path, run, options.parameters,
+            writerOptions.actor.isEmpty() ? metadata.operatorName : options.actor,
+            QStringLiteral("initial analysis of the imported records"),
+            {reference.name, device.name});
   return run;
 }
 

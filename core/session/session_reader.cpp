@@ -14,7 +14,8 @@ void readSchema(SessionReader::Impl& d) {
   try {
     keys = loadMetadataKeys(d.db());
   } catch (const SessionError& e) {
-    throw SessionError(d.path.toStdString() + ": damaged beyond reading its schema (" + e.what() + ")");
+    throw SessionError(d.path.toStdString() + ": damaged beyond reading its schema (" + e.what() +
+                       ")");
   }
   d.schemaVersion = keys.value(schema::kSchemaVersionKey).toInt();
   if (d.schemaVersion <= 0)
@@ -45,13 +46,21 @@ SessionReader::SessionReader(const QString& path) : d_(std::make_unique<Impl>())
 
 SessionReader::~SessionReader() = default;
 
-const QString& SessionReader::path() const { return d_->path; }
-int SessionReader::schemaVersion() const { return d_->schemaVersion; }
+const QString& SessionReader::path() const {
+  return d_->path;
+}
+int SessionReader::schemaVersion() const {
+  return d_->schemaVersion;
+}
 bool SessionReader::closedCleanly() const {
   return d_->state == QLatin1String("closed") && d_->openReport.ok();
 }
-const IntegrityReport& SessionReader::openReport() const { return d_->openReport; }
-bool SessionReader::live() const { return d_->openReport.live; }
+const IntegrityReport& SessionReader::openReport() const {
+  return d_->openReport;
+}
+bool SessionReader::live() const {
+  return d_->openReport.live;
+}
 
 IntegrityReport SessionReader::verify() const {
   IntegrityReport report;
@@ -76,27 +85,36 @@ dsp::TimedSeries SessionReader::readStream(qint64 streamId, const TimeWindow& wi
   qint64 nextSeq = 0;
   QStringList problems;
   DecodedChunk decoded;
-  scanChunks(d_->db(), streamId, [&](const StoredChunk& chunk) {
-    QString why;
-    if (validateChunk(chunk, decoded, &why) && !(decoded.time_s.front() > last))
-      why = QStringLiteral("overlaps the chunk before it in time");
-    if (!why.isEmpty()) {
-      ++st.chunksSkipped;
-      st.problems.push_back(QStringLiteral("chunk %1 (seq %2) skipped: %3").arg(chunk.id).arg(chunk.seq).arg(why));
-      return;
-    }
-    if (chunk.seq != nextSeq)
-      st.problems.push_back(QStringLiteral("chunks %1..%2 missing before chunk %3").arg(nextSeq).arg(chunk.seq - 1).arg(chunk.id));
-    nextSeq = chunk.seq + 1;
-    ++st.chunksRead;
-    last = decoded.time_s.back();
-    if (chunk.last_s < window.start_s || chunk.first_s > window.end_s) return;
-    for (std::size_t i = 0; i < decoded.time_s.size(); ++i) {
-      if (decoded.time_s[i] < window.start_s || decoded.time_s[i] > window.end_s) continue;
-      out.time_s.push_back(decoded.time_s[i]);
-      out.value.push_back(decoded.value[i]);
-    }
-  }, problems);
+  scanChunks(
+      d_->db(), streamId,
+      [&](const StoredChunk& chunk) {
+        QString why;
+        if (validateChunk(chunk, decoded, &why) && !(decoded.time_s.front() > last))
+          why = QStringLiteral("overlaps the chunk before it in time");
+        if (!why.isEmpty()) {
+          ++st.chunksSkipped;
+          st.problems.push_back(QStringLiteral("chunk %1 (seq %2) skipped: %3")
+                                    .arg(chunk.id)
+                                    .arg(chunk.seq)
+                                    .arg(why));
+          return;
+        }
+        if (chunk.seq != nextSeq)
+          st.problems.push_back(QStringLiteral("chunks %1..%2 missing before chunk %3")
+                                    .arg(nextSeq)
+                                    .arg(chunk.seq - 1)
+                                    .arg(chunk.id));
+        nextSeq = chunk.seq + 1;
+        ++st.chunksRead;
+        last = decoded.time_s.back();
+        if (chunk.last_s < window.start_s || chunk.first_s > window.end_s) return;
+        for (std::size_t i = 0; i < decoded.time_s.size(); ++i) {
+          if (decoded.time_s[i] < window.start_s || decoded.time_s[i] > window.end_s) continue;
+          out.time_s.push_back(decoded.time_s[i]);
+          out.value.push_back(decoded.value[i]);
+        }
+      },
+      problems);
   for (const auto& p : problems) st.problems.push_back(p);
   return out;
 }

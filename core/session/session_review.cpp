@@ -71,7 +71,8 @@ AnalysisRecord reanalyze(const QString& path, qint64 runId, const DynamicParamet
   // Refused before any work; openForAppend refuses a writer that starts in between too.
   if (LiveLock::isHeld(path))
     throw SessionError(LiveLock::liveMessage(
-        path, QCoreApplication::translate("rb::session::LiveLock", "re-analyse")).toStdString());
+                           path, QCoreApplication::translate("rb::session::LiveLock", "re-analyse"))
+                           .toStdString());
   NewAnalysis analysis;
   {
     const SessionReader reader(path);
@@ -84,7 +85,8 @@ AnalysisRecord reanalyze(const QString& path, qint64 runId, const DynamicParamet
     auto writer = SessionWriter::openForAppend(path, options);
     id = writer->storeAnalysis(analysis);
     writer->close();
-    if (writer->failed()) throw SessionError(path.toStdString() + ": " + writer->failure().toStdString());
+    if (writer->failed())
+      throw SessionError(path.toStdString() + ": " + writer->failure().toStdString());
   }
   return *SessionReader(path).analysis(id);
 }

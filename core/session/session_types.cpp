@@ -46,12 +46,24 @@ constexpr std::array<std::pair<RunStatus, const char*>, 4> kStatuses{{
 
 }  // namespace
 
-QString roleName(StreamRole role) { return nameOf(kRoles, role); }
-std::optional<StreamRole> parseRole(const QString& name) { return parseName(kRoles, name); }
-QString kindName(RunKind kind) { return nameOf(kKinds, kind); }
-std::optional<RunKind> parseKind(const QString& name) { return parseName(kKinds, name); }
-QString statusName(RunStatus status) { return nameOf(kStatuses, status); }
-std::optional<RunStatus> parseStatus(const QString& name) { return parseName(kStatuses, name); }
+QString roleName(StreamRole role) {
+  return nameOf(kRoles, role);
+}
+std::optional<StreamRole> parseRole(const QString& name) {
+  return parseName(kRoles, name);
+}
+QString kindName(RunKind kind) {
+  return nameOf(kKinds, kind);
+}
+std::optional<RunKind> parseKind(const QString& name) {
+  return parseName(kKinds, name);
+}
+QString statusName(RunStatus status) {
+  return nameOf(kStatuses, status);
+}
+std::optional<RunStatus> parseStatus(const QString& name) {
+  return parseName(kStatuses, name);
+}
 
 bool IntegrityReport::ok() const {
   return std::none_of(issues.begin(), issues.end(), [](const IntegrityIssue& i) {

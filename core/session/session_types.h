@@ -16,7 +16,8 @@
 
 namespace rb::session {
 
-inline constexpr int kSchemaVersion = 2;  // 2: the content digest of the evidence (content_digest.h)
+inline constexpr int kSchemaVersion =
+    2;  // 2: the content digest of the evidence (content_digest.h)
 inline constexpr const char* kFileSuffix = ".rbsession";
 
 // Misuse of the API or a file that cannot be used; the message names the file and the reason.
@@ -27,13 +28,13 @@ class SessionError : public rb::Error {
 
 // The item tested (ISO/IEC 17025 7.8.2.1 e, i, j).
 struct DeviceUnderTest {
-  QString type;         // "electronic inclinometer", "MEMS gyro vertical", ...
+  QString type;  // "electronic inclinometer", "MEMS gyro vertical", ...
   QString model, serial, firmware, manufacturer;
-  QString description;  // free text for the protocol
-  QString condition;    // condition on receipt: "no visible damage"
-  QString receivedDate;  // ISO-8601 date the item was received
-  std::optional<double> tolerance_deg;  // specified limit of the dynamic-error RMS, deg
-  std::optional<dsp::Band> workingBand;  // specified working band, Hz
+  QString description;                       // free text for the protocol
+  QString condition;                         // condition on receipt: "no visible damage"
+  QString receivedDate;                      // ISO-8601 date the item was received
+  std::optional<double> tolerance_deg;       // specified limit of the dynamic-error RMS, deg
+  std::optional<dsp::Band> workingBand;      // specified working band, Hz
   std::optional<double> linearityTolerance;  // allowed |K - 1|
 };
 
@@ -62,11 +63,11 @@ struct SessionMetadata {
   QString operatorName;
   Party customer;
   Party lab;
-  QString testSite;        // where the work was done, if not at the lab's address
+  QString testSite;  // where the work was done, if not at the lab's address
   Stand stand;
   Environment environment;
-  QString profile;          // name of the test profile
-  QJsonObject profileJson;  // its parameters
+  QString profile;               // name of the test profile
+  QJsonObject profileJson;       // its parameters
   QMap<QString, QString> extra;  // further keys, stored as "x.<key>"
 };
 
@@ -78,13 +79,16 @@ struct StreamSpec {
   StreamSpec() = default;
   StreamSpec(QString name_, StreamRole role_, QString unit_ = QStringLiteral("deg"),
              QString source_ = {}, double nominalRate_hz_ = 0.0)
-      : name(std::move(name_)), role(role_), unit(std::move(unit_)), source(std::move(source_)),
+      : name(std::move(name_)),
+        role(role_),
+        unit(std::move(unit_)),
+        source(std::move(source_)),
         nominalRate_hz(nominalRate_hz_) {}
 
   QString name;  // unique within the session: "stand", "sensor"
   StreamRole role = StreamRole::Other;
   QString unit = QStringLiteral("deg");
-  QString source;  // driver and port, file, ...
+  QString source;               // driver and port, file, ...
   double nominalRate_hz = 0.0;  // 0: unknown
 };
 
@@ -106,7 +110,7 @@ struct RunInfo {
   qint64 id = 0;
   RunKind kind = RunKind::Dynamic;
   QString name;
-  QJsonObject program;  // the stand program (docs/program-format.md), or {}
+  QJsonObject program;                // the stand program (docs/program-format.md), or {}
   double start_s = NAN, end_s = NAN;  // host clock; end NaN while running
   QString startedUtc, endedUtc;
   RunStatus status = RunStatus::Running;  // a "running" run in a closed file reads as interrupted
@@ -140,7 +144,8 @@ struct NewAnalysis {
 struct AuditEntry {
   qint64 id = 0;
   QString timeUtc, actor, action, detail;
-  QByteArray prevHash, hash;  // hex SHA-256; hash = SHA-256(prev | id | time | actor | action | detail)
+  QByteArray prevHash,
+      hash;  // hex SHA-256; hash = SHA-256(prev | id | time | actor | action | detail)
 };
 
 // A protocol issued from the session (and, once signed, its signature).
@@ -150,7 +155,7 @@ struct ProtocolRecord {
   QString replaces, amendmentReason;  // empty unless an amendment
   QByteArray documentSha256;          // hex, of the PDF as written
   bool isSigned = false;
-  QString signer;   // certificate subject
+  QString signer;  // certificate subject
   bool selfSignedCertificate = false;
 };
 
@@ -163,9 +168,9 @@ struct IntegrityIssue {
 
 struct IntegrityReport {
   QString path;
-  bool opened = false;   // SQLite could open it and read its schema
-  bool live = false;     // a writer holds it open (LiveLock): a recording or review in progress
-  bool sealed = false;   // closed cleanly and carries a whole-file CRC
+  bool opened = false;  // SQLite could open it and read its schema
+  bool live = false;    // a writer holds it open (LiveLock): a recording or review in progress
+  bool sealed = false;  // closed cleanly and carries a whole-file CRC
   bool sealMatches = false;
   bool sqliteOk = false;  // PRAGMA integrity_check said "ok"
   bool auditChainOk = false;

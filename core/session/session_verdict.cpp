@@ -26,7 +26,8 @@ std::optional<AnalysisRecord> latestOfKind(const SessionReader& s, const QString
 }  // namespace
 
 Verdict decideVerdict(const VerdictInputs& in) {
-  if (!in.integrityOk) return noStatement(QStringLiteral("the session file failed its integrity check"));
+  if (!in.integrityOk)
+    return noStatement(QStringLiteral("the session file failed its integrity check"));
   if (!in.sigma_deg) return noStatement(QStringLiteral("no dynamic-error result is recorded"));
   Verdict v;
   v.rule = in.rule;

@@ -17,11 +17,11 @@ namespace rb::session {
 
 struct VerdictInputs {
   bool integrityOk = true;
-  std::optional<double> sigma_deg;             // of the latest dynamic analysis
+  std::optional<double> sigma_deg;  // of the latest dynamic analysis
   std::optional<dsp::UncertaintyBudget> uncertainty;
-  std::optional<double> ciHigh_deg;            // for results stored before the budget
-  std::optional<double> tolerance_deg;         // the item's specified limit
-  std::optional<bool> linearityPass;           // nullopt: no linearity stage recorded
+  std::optional<double> ciHigh_deg;     // for results stored before the budget
+  std::optional<double> tolerance_deg;  // the item's specified limit
+  std::optional<bool> linearityPass;    // nullopt: no linearity stage recorded
   bool runCompleted = true;
   dsp::DecisionRule rule = dsp::DecisionRule::Guarded;
 };

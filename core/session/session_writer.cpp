@@ -47,7 +47,9 @@ void applySizeLimit(SessionWriter::Impl& d) {
 
 SessionWriter::SessionWriter(std::unique_ptr<Impl> impl) : d_(std::move(impl)) {}
 
-SessionWriter::~SessionWriter() { close(); }
+SessionWriter::~SessionWriter() {
+  close();
+}
 
 std::unique_ptr<SessionWriter> SessionWriter::create(const QString& path,
                                                      const SessionMetadata& metadata,
@@ -104,7 +106,8 @@ std::unique_ptr<SessionWriter> SessionWriter::openForAppend(const QString& path,
   const int version = keys.value(schema::kSchemaVersionKey).toInt();
   if (version < 1 || version > kSchemaVersion)
     throw SessionError(path.toStdString() + ": schema version " +
-                       keys.value(schema::kSchemaVersionKey).toStdString() + " cannot be appended to");
+                       keys.value(schema::kSchemaVersionKey).toStdString() +
+                       " cannot be appended to");
   d->sessionId = keys.value(schema::kSessionIdKey);
   d->actor = options.actor.isEmpty() ? keys.value("operator") : options.actor;
   d->recovering = keys.value(schema::kStateKey) == QLatin1String("recording");
@@ -119,10 +122,18 @@ std::unique_ptr<SessionWriter> SessionWriter::openForAppend(const QString& path,
   return std::unique_ptr<SessionWriter>(new SessionWriter(std::move(d)));
 }
 
-const QString& SessionWriter::path() const { return d_->path; }
-const QString& SessionWriter::sessionId() const { return d_->sessionId; }
-bool SessionWriter::failed() const { return !d_->failure.isEmpty(); }
-QString SessionWriter::failure() const { return d_->failure; }
+const QString& SessionWriter::path() const {
+  return d_->path;
+}
+const QString& SessionWriter::sessionId() const {
+  return d_->sessionId;
+}
+bool SessionWriter::failed() const {
+  return !d_->failure.isEmpty();
+}
+QString SessionWriter::failure() const {
+  return d_->failure;
+}
 
 void SessionWriter::updateMetadata(const SessionMetadata& metadata) {
   const auto keys = metadataToKeys(metadata);
@@ -142,18 +153,20 @@ StreamId SessionWriter::addStream(const StreamSpec& spec) {
   StreamId id = 0;
   const bool ok = d_->guarded([&] {
     d_->ensureTransaction();
-    QSqlQuery q = sql::run(d_->db(),
-                           QStringLiteral("INSERT INTO streams (name, role, unit, source,"
-                                          " nominal_rate_hz, created_utc) VALUES (?, ?, ?, ?, ?, ?)"),
-                           {spec.name, roleName(spec.role), spec.unit, spec.source,
-                            spec.nominalRate_hz, sql::utcNow()});
+    QSqlQuery q =
+        sql::run(d_->db(),
+                 QStringLiteral("INSERT INTO streams (name, role, unit, source,"
+                                " nominal_rate_hz, created_utc) VALUES (?, ?, ?, ?, ?, ?)"),
+                 {spec.name, roleName(spec.role), spec.unit, spec.source, spec.nominalRate_hz,
+                  sql::utcNow()});
     id = q.lastInsertId().toLongLong();
     appendAudit(d_->db(), d_->actor, QStringLiteral("stream.add"),
                 QStringLiteral("%1 (%2, %3)").arg(spec.name, roleName(spec.role), spec.source));
     d_->commit();
   });
-  if (!ok) throw SessionError(d_->path.toStdString() + ": cannot add a stream: " +
-                              d_->failure.toStdString());
+  if (!ok)
+    throw SessionError(d_->path.toStdString() +
+                       ": cannot add a stream: " + d_->failure.toStdString());
   d_->streams[id].name = spec.name;
   return id;
 }
@@ -164,8 +177,8 @@ bool SessionWriter::append(StreamId stream, std::span<const double> time_s,
   if (it == d_->streams.end())
     throw SessionError("append(): no stream with id " + std::to_string(stream));
   if (time_s.size() != value.size())
-    throw SessionError("append(): stream '" + it->second.name.toStdString() + "': " +
-                       std::to_string(time_s.size()) + " times but " +
+    throw SessionError("append(): stream '" + it->second.name.toStdString() +
+                       "': " + std::to_string(time_s.size()) + " times but " +
                        std::to_string(value.size()) + " values");
   if (!d_->failure.isEmpty() || d_->closed) return false;
   if (time_s.empty()) return true;
@@ -173,7 +186,8 @@ bool SessionWriter::append(StreamId stream, std::span<const double> time_s,
   for (std::size_t i = 0; i < time_s.size(); ++i) {
     if (!std::isfinite(time_s[i]) || !(time_s[i] > previous))
       throw SessionError("append(): stream '" + it->second.name.toStdString() + "': time " +
-                         std::to_string(time_s[i]) + " s is not after " + std::to_string(previous) + " s");
+                         std::to_string(time_s[i]) + " s is not after " + std::to_string(previous) +
+                         " s");
     previous = time_s[i];
   }
   return d_->guarded([&] {
@@ -183,7 +197,8 @@ bool SessionWriter::append(StreamId stream, std::span<const double> time_s,
       const std::size_t n = std::min(maxSamples - s.time_s.size(), time_s.size() - done);
       d_->bufferSamples(s, time_s.subspan(done, n), value.subspan(done, n));
       done += n;
-      if (s.time_s.size() >= maxSamples || s.time_s.back() - s.time_s.front() >= d_->options.chunkSpan_s)
+      if (s.time_s.size() >= maxSamples ||
+          s.time_s.back() - s.time_s.front() >= d_->options.chunkSpan_s)
         d_->writeChunk(stream, s);
     }
     if (d_->commitDue()) d_->flushBuffers(), d_->commit();

@@ -24,11 +24,11 @@
 namespace rb::session {
 
 struct WriterOptions {
-  QString actor;                 // who records (audit trail); default: the operator
-  int commitInterval_ms = 50;    // 1..100
-  double chunkSpan_s = 0.05;     // a chunk closes when it spans this much host time
-  int maxChunkSamples = 4096;    // ... or holds this many samples
-  qint64 maxFileBytes = 0;       // > 0: stop (as on a full disk) before the file grows past this
+  QString actor;               // who records (audit trail); default: the operator
+  int commitInterval_ms = 50;  // 1..100
+  double chunkSpan_s = 0.05;   // a chunk closes when it spans this much host time
+  int maxChunkSamples = 4096;  // ... or holds this many samples
+  qint64 maxFileBytes = 0;     // > 0: stop (as on a full disk) before the file grows past this
   std::function<void(const QString&)> onFailure;  // called once, on the writer's thread
 };
 

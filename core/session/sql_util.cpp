@@ -11,14 +11,16 @@ namespace {
 
 QString describe(const QSqlError& e) {
   QString text = e.databaseText().isEmpty() ? e.text() : e.databaseText();
-  if (!e.nativeErrorCode().isEmpty()) text += QStringLiteral(" (SQLite %1)").arg(e.nativeErrorCode());
+  if (!e.nativeErrorCode().isEmpty())
+    text += QStringLiteral(" (SQLite %1)").arg(e.nativeErrorCode());
   return text;
 }
 
 bool execute(Connection& c, QSqlQuery& q, const QString& sql,
              std::initializer_list<QVariant> values, QString* error) {
   if (!q.prepare(sql)) {
-    *error = QStringLiteral("%1: cannot prepare '%2': %3").arg(c.path(), sql, describe(q.lastError()));
+    *error =
+        QStringLiteral("%1: cannot prepare '%2': %3").arg(c.path(), sql, describe(q.lastError()));
     return false;
   }
   for (const auto& v : values) {
@@ -36,7 +38,8 @@ bool execute(Connection& c, QSqlQuery& q, const QString& sql,
 }  // namespace
 
 Connection::Connection(const QString& path, bool readOnly)
-    : path_(path), name_(QStringLiteral("rbsession-") + QUuid::createUuid().toString(QUuid::WithoutBraces)) {
+    : path_(path),
+      name_(QStringLiteral("rbsession-") + QUuid::createUuid().toString(QUuid::WithoutBraces)) {
   db_ = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name_);
   db_.setDatabaseName(path);
   // A file locked by another connection is waited for at most 2 s (SQLite's busy timeout), then
@@ -50,7 +53,9 @@ Connection::Connection(const QString& path, bool readOnly)
   }
 }
 
-Connection::~Connection() { close(); }
+Connection::~Connection() {
+  close();
+}
 
 void Connection::close() {
   if (name_.isEmpty()) return;

@@ -40,7 +40,8 @@ void liftSizeLimit(SessionWriter::Impl& d) {
 // free space as large as the file; without it the file stays as it is, still valid.
 void leaveWalAndCompact(SessionWriter::Impl& d) {
   sql::run(d.db(), QStringLiteral("PRAGMA wal_checkpoint(TRUNCATE)"));
-  const QString mode = sql::scalar(d.db(), QStringLiteral("PRAGMA journal_mode = DELETE")).toString();
+  const QString mode =
+      sql::scalar(d.db(), QStringLiteral("PRAGMA journal_mode = DELETE")).toString();
   if (mode.compare(QStringLiteral("delete"), Qt::CaseInsensitive) != 0)
     throw SessionError(d.path.toStdString() +
                        ": cannot leave WAL mode (is the file open elsewhere?); left unsealed");

@@ -66,23 +66,32 @@ qint64 SessionWriter::storeAnalysis(const NewAnalysis& a) {
   const QString hash = QString::fromLatin1(sha256Hex(result.toUtf8()));
   d_->guarded([&] {
     d_->ensureTransaction();
-    const int revision = sql::scalar(d_->db(),
-                                     QStringLiteral("SELECT coalesce(max(revision), 0) + 1 FROM analyses"
-                                                    " WHERE run_id = ? AND kind = ?"),
-                                     {a.runId, a.kind}).toInt();
-    QSqlQuery q = sql::run(
-        d_->db(),
-        QStringLiteral("INSERT INTO analyses (run_id, kind, revision, parent_id, created_utc, actor,"
-                       " reason, reference_stream, device_stream, parameters_json, result_json,"
-                       " result_sha256, software_version, git_hash)"
-                       " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
-        {a.runId, a.kind, revision, a.parentId ? QVariant(*a.parentId) : QVariant(QMetaType::fromType<qint64>()),
-         sql::utcNow(), d_->actor, a.reason, a.referenceStream, a.deviceStream, compact(a.parameters),
-         result, hash, QString::fromLatin1(rb::kVersion), QString::fromLatin1(rb::kGitHash)});
+    const int revision =
+        sql::scalar(d_->db(),
+                    QStringLiteral("SELECT coalesce(max(revision), 0) + 1 FROM analyses"
+                                   " WHERE run_id = ? AND kind = ?"),
+                    {a.runId, a.kind})
+            .toInt();
+    QSqlQuery q =
+        sql::run(d_->db(),
+                 QStringLiteral(
+                     "INSERT INTO analyses (run_id, kind, revision, parent_id, created_utc, actor,"
+                     " reason, reference_stream, device_stream, parameters_json, result_json,"
+                     " result_sha256, software_version, git_hash)"
+                     " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
+                 {a.runId, a.kind, revision,
+                  a.parentId ? QVariant(*a.parentId) : QVariant(QMetaType::fromType<qint64>()),
+                  sql::utcNow(), d_->actor, a.reason, a.referenceStream, a.deviceStream,
+                  compact(a.parameters), result, hash, QString::fromLatin1(rb::kVersion),
+                  QString::fromLatin1(rb::kGitHash)});
     id = q.lastInsertId().toLongLong();
     appendAudit(d_->db(), d_->actor, QStringLiteral("analysis.store"),
-                compact({{"id", id}, {"run", a.runId}, {"kind", a.kind}, {"revision", revision},
-                         {"reason", a.reason}, {"result_sha256", hash}}));
+                compact({{"id", id},
+                         {"run", a.runId},
+                         {"kind", a.kind},
+                         {"revision", revision},
+                         {"reason", a.reason},
+                         {"result_sha256", hash}}));
     d_->commit();
   });
   requireUsable(*d_, "storeAnalysis()");
@@ -98,11 +107,14 @@ void SessionWriter::recordProtocol(const ProtocolRecord& p) {
              QStringLiteral("INSERT OR IGNORE INTO protocols (protocol_id, issued_utc, language,"
                             " authorised_by, replaces, amendment_reason, document_sha256)"
                             " VALUES (?, ?, ?, ?, ?, ?, ?)"),
-             {p.protocolId, p.issuedUtc, p.language, p.authorisedBy, p.replaces, p.amendmentReason, sha});
-    sql::run(d_->db(), QStringLiteral("UPDATE protocols SET document_sha256 = ? WHERE protocol_id = ?"),
+             {p.protocolId, p.issuedUtc, p.language, p.authorisedBy, p.replaces, p.amendmentReason,
+              sha});
+    sql::run(d_->db(),
+             QStringLiteral("UPDATE protocols SET document_sha256 = ? WHERE protocol_id = ?"),
              {sha, p.protocolId});
     QString detail = QStringLiteral("%1 sha256 %2").arg(p.protocolId, sha);
-    if (!p.replaces.isEmpty()) detail += QStringLiteral(" replaces %1: %2").arg(p.replaces, p.amendmentReason);
+    if (!p.replaces.isEmpty())
+      detail += QStringLiteral(" replaces %1: %2").arg(p.replaces, p.amendmentReason);
     appendAudit(d_->db(), d_->actor, QStringLiteral("protocol.issue"), detail);
     if (p.isSigned) {
       sql::run(d_->db(),
@@ -110,8 +122,9 @@ void SessionWriter::recordProtocol(const ProtocolRecord& p) {
                               " document_sha256) VALUES (?, ?, ?, ?, ?)"),
                {p.protocolId, sql::utcNow(), p.signer, p.selfSignedCertificate ? 1 : 0, sha});
       appendAudit(d_->db(), d_->actor, QStringLiteral("protocol.sign"),
-                  QStringLiteral("%1 by %2%3").arg(p.protocolId, p.signer,
-                                                   p.selfSignedCertificate ? " (self-signed test certificate)" : ""));
+                  QStringLiteral("%1 by %2%3")
+                      .arg(p.protocolId, p.signer,
+                           p.selfSignedCertificate ? " (self-signed test certificate)" : ""));
     }
     d_->commit();
   });

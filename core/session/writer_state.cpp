@@ -18,8 +18,8 @@ void SessionWriter::Impl::ensureTransaction() {
 void SessionWriter::Impl::commit() {
   if (!inTransaction) return;
   if (!db().db().commit())
-    throw SessionError(path.toStdString() + ": commit failed: " +
-                       db().db().lastError().text().toStdString());
+    throw SessionError(path.toStdString() +
+                       ": commit failed: " + db().db().lastError().text().toStdString());
   inTransaction = false;
   pending = false;
   oldestPending_s = INFINITY;
@@ -80,8 +80,8 @@ void SessionWriter::Impl::writeChunk(StreamId id, StreamBuffer& s) {
   q.bindValue(6, static_cast<qint64>(crc));
   if (!q.exec())
     throw SessionError(path.toStdString() + ": cannot store chunk " + std::to_string(s.nextSeq) +
-                       " of stream '" + s.name.toStdString() + "': " +
-                       q.lastError().text().toStdString());
+                       " of stream '" + s.name.toStdString() +
+                       "': " + q.lastError().text().toStdString());
   ++s.nextSeq;
   s.time_s.clear();
   s.value.clear();

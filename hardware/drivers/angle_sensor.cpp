@@ -13,8 +13,10 @@ QString AngleSensor::arrivals() const {
   QStringList parts;
   for (const auto& [type, n] : ignoredTypes_) {
     const QString name = QString::fromStdString(type);
-    if (name.startsWith('$') || name.startsWith('!')) parts << tr("%1 %2 sentences").arg(n).arg(name);
-    else parts << tr("%1 %2").arg(n).arg(name);
+    if (name.startsWith('$') || name.startsWith('!'))
+      parts << tr("%1 %2 sentences").arg(n).arg(name);
+    else
+      parts << tr("%1 %2").arg(n).arg(name);
   }
   if (counters_.bad > 0) parts << tr("%1 bad frames").arg(counters_.bad);
   if (counters_.good > 0) parts << tr("%1 good frames").arg(counters_.good);

@@ -23,8 +23,12 @@ class AngleSensor : public QObject {
   virtual QString kind() const = 0;  // "serial", "sim"
   virtual SettingsSchema settingsSchema() const = 0;
   // Applies defaults + values (rb::Error on a bad key or value); takes effect at the next open().
-  void setSettings(const QVariantMap& values) { settings_ = resolveSettings(settingsSchema(), values); }
-  QVariantMap settings() const { return settings_.isEmpty() ? resolveSettings(settingsSchema(), {}) : settings_; }
+  void setSettings(const QVariantMap& values) {
+    settings_ = resolveSettings(settingsSchema(), values);
+  }
+  QVariantMap settings() const {
+    return settings_.isEmpty() ? resolveSettings(settingsSchema(), {}) : settings_;
+  }
   virtual double nominalRate_hz() const = 0;  // output rate the sensor is set to
   SensorCounters counters() const { return counters_; }
   LinkState linkState() const { return state_; }

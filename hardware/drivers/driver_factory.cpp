@@ -20,7 +20,8 @@ std::unique_ptr<Stand> makeStand(const QString& where, const QVariantMap& settin
   return stand;
 }
 
-std::unique_ptr<AngleSensor> makeSensor(const QString& where, const QString& format, const QVariantMap& settings) {
+std::unique_ptr<AngleSensor> makeSensor(const QString& where, const QString& format,
+                                        const QVariantMap& settings) {
   QVariantMap s = settings;
   s["format"] = format;
   std::unique_ptr<AngleSensor> sensor;

@@ -20,7 +20,7 @@ struct SensorSample {
 };
 
 struct FeedbackSample {
-  double t_s = 0.0;        // the stand's t_us mapped onto the host clock
+  double t_s = 0.0;  // the stand's t_us mapped onto the host clock
   double arrival_s = 0.0;
   std::uint32_t seq = 0;
   std::int64_t t_us = 0;   // the stand's own clock

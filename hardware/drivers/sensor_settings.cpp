@@ -15,25 +15,67 @@ QStringList formatChoices() {
 SettingsSchema formatSettings(const QString& defaultFormat) {
   using T = SettingType;
   return {
-      {"format", "Output format", T::Choice, defaultFormat, formatChoices(), "", 0, 0, "docs/sensor-formats.md"},
-      {"swap_axes", "Swap roll and pitch", T::Bool, false, {}, "", 0, 0, "sensor mounted turned by 90 deg"},
+      {"format", "Output format", T::Choice, defaultFormat, formatChoices(), "", 0, 0,
+       "docs/sensor-formats.md"},
+      {"swap_axes",
+       "Swap roll and pitch",
+       T::Bool,
+       false,
+       {},
+       "",
+       0,
+       0,
+       "sensor mounted turned by 90 deg"},
       {"invert_roll", "Invert roll", T::Bool, false, {}, "", 0, 0, "sensor mounted facing aft"},
       {"invert_pitch", "Invert pitch", T::Bool, false, {}, "", 0, 0, ""},
-      {"roll_offset", "Roll mounting offset", T::Real, 0.0, {}, "deg", -90, 90, "subtracted from roll"},
-      {"pitch_offset", "Pitch mounting offset", T::Real, 0.0, {}, "deg", -90, 90, "subtracted from pitch"},
+      {"roll_offset",
+       "Roll mounting offset",
+       T::Real,
+       0.0,
+       {},
+       "deg",
+       -90,
+       90,
+       "subtracted from roll"},
+      {"pitch_offset",
+       "Pitch mounting offset",
+       T::Real,
+       0.0,
+       {},
+       "deg",
+       -90,
+       90,
+       "subtracted from pitch"},
       {"require_checksum", "Require NMEA checksums", T::Bool, true, {}, "", 0, 0, ""},
       {"ascii_separator", "ASCII separator", T::Choice, ",", {",", ";", " ", "\t"}, "", 0, 0, ""},
       {"ascii_roll_column", "ASCII roll column", T::Integer, 0, {}, "", 0, 63, "0-based"},
       {"ascii_pitch_column", "ASCII pitch column", T::Integer, 1, {}, "", -1, 63, "-1: none"},
       {"ascii_scale", "ASCII scale to degrees", T::Real, 1.0, {}, "", 0, 0, ""},
-      {"xdr_roll_name", "XDR roll transducer", T::Text, "ROLL|HEEL", {}, "", 0, 0, "names separated by |"},
-      {"xdr_pitch_name", "XDR pitch transducer", T::Text, "PITCH|TRIM", {}, "", 0, 0, "names separated by |"},
+      {"xdr_roll_name",
+       "XDR roll transducer",
+       T::Text,
+       "ROLL|HEEL",
+       {},
+       "",
+       0,
+       0,
+       "names separated by |"},
+      {"xdr_pitch_name",
+       "XDR pitch transducer",
+       T::Text,
+       "PITCH|TRIM",
+       {},
+       "",
+       0,
+       0,
+       "names separated by |"},
   };
 }
 
 SensorFormat formatFrom(const QVariantMap& s) {
   const auto f = parseFormatName(s.value("format").toString().toStdString());
-  if (!f) throw Error("sensor format '" + s.value("format").toString().toStdString() + "' is unknown");
+  if (!f)
+    throw Error("sensor format '" + s.value("format").toString().toStdString() + "' is unknown");
   return *f;
 }
 

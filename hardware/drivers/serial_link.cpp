@@ -25,7 +25,9 @@ QSerialPort* openSerialPort(const QVariantMap& s, QObject* parent, QString* erro
 bool drainPort(QSerialPort* port, int timeout_ms) {
   QElapsedTimer clock;
   clock.start();
-  const auto left = [&] { return static_cast<int>(std::max<qint64>(0, timeout_ms - clock.elapsed())); };
+  const auto left = [&] {
+    return static_cast<int>(std::max<qint64>(0, timeout_ms - clock.elapsed()));
+  };
   while (port->isOpen() && port->bytesToWrite() > 0 && left() > 0)
     if (!port->waitForBytesWritten(left())) break;
   if (!port->isOpen() || port->bytesToWrite() > 0) return false;
@@ -36,8 +38,8 @@ bool drainPort(QSerialPort* port, int timeout_ms) {
 }
 
 bool meansLinkLoss(QSerialPort::SerialPortError error) {
-  return error == QSerialPort::ReadError || error == QSerialPort::ResourceError || error == QSerialPort::WriteError ||
-         error == QSerialPort::PermissionError;
+  return error == QSerialPort::ReadError || error == QSerialPort::ResourceError ||
+         error == QSerialPort::WriteError || error == QSerialPort::PermissionError;
 }
 
 }  // namespace rb::hw

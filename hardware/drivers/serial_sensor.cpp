@@ -8,23 +8,44 @@ namespace rb::hw {
 
 SerialSensor::SerialSensor(QObject* parent) : AngleSensor(parent) {}
 
-SerialSensor::~SerialSensor() { close(); }
+SerialSensor::~SerialSensor() {
+  close();
+}
 
 SettingsSchema SerialSensor::settingsSchema() const {
   using T = SettingType;
   SettingsSchema s{
       {"port", "Serial port", T::SerialPort, "", availablePorts(), "", 0, 0, ""},
-      {"baud", "Baud rate", T::Choice, "115200", {"4800", "9600", "19200", "38400", "57600", "115200", "230400", "460800", "921600"}, "bit/s", 0, 0, ""},
-      {"rate", "Output rate", T::Real, 100.0, {}, "Hz", 0.01, 1e6, "the rate the sensor is set to (dejitter)"},
+      {"baud",
+       "Baud rate",
+       T::Choice,
+       "115200",
+       {"4800", "9600", "19200", "38400", "57600", "115200", "230400", "460800", "921600"},
+       "bit/s",
+       0,
+       0,
+       ""},
+      {"rate",
+       "Output rate",
+       T::Real,
+       100.0,
+       {},
+       "Hz",
+       0.01,
+       1e6,
+       "the rate the sensor is set to (dejitter)"},
   };
   return s + formatSettings("tss1");
 }
 
-double SerialSensor::nominalRate_hz() const { return settings().value("rate").toDouble(); }
+double SerialSensor::nominalRate_hz() const {
+  return settings().value("rate").toDouble();
+}
 
 QString SerialSensor::description() const {
   const auto s = settings();
-  return s.value("format").toString().toUpper() + " on " + s.value("port").toString() + " at " + s.value("baud").toString();
+  return s.value("format").toString().toUpper() + " on " + s.value("port").toString() + " at " +
+         s.value("baud").toString();
 }
 
 void SerialSensor::open() {
@@ -62,14 +83,16 @@ void SerialSensor::onReadyRead() {
   const int baud = port_->baudRate();
   auto block = std::make_shared<SensorBlock>();
   const auto badBefore = counters_.bad;
-  reader_->feed(std::string_view(bytes.constData(), bytes.size()), [&](const SensorFrame& f, std::size_t length) {
-    SensorSample s;
-    s.arrival_s = arrival;
-    s.t_s = dejitter_->push(arrival - transportLatency_s(length, baud));
-    s.index = dejitter_->lastIndex();
-    s.roll_deg = f.roll_deg, s.pitch_deg = f.pitch_deg, s.heading_deg = f.heading_deg, s.heave_m = f.heave_m;
-    block->samples.push_back(s);
-  });
+  reader_->feed(std::string_view(bytes.constData(), bytes.size()),
+                [&](const SensorFrame& f, std::size_t length) {
+                  SensorSample s;
+                  s.arrival_s = arrival;
+                  s.t_s = dejitter_->push(arrival - transportLatency_s(length, baud));
+                  s.index = dejitter_->lastIndex();
+                  s.roll_deg = f.roll_deg, s.pitch_deg = f.pitch_deg, s.heading_deg = f.heading_deg,
+                  s.heave_m = f.heave_m;
+                  block->samples.push_back(s);
+                });
   const auto& c = reader_->counters();
   counters_ = {c.good, c.bad, dejitter_->missing(), c.ignored};
   ignoredTypes_ = reader_->ignoredTypes();

@@ -10,11 +10,15 @@
 namespace rb::hw {
 namespace {
 
-QString text(std::string_view s) { return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size())); }
+QString text(std::string_view s) {
+  return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
+}
 
-bool isError(const QString& reply) { return reply.startsWith("ERR"); }
+bool isError(const QString& reply) {
+  return reply.startsWith("ERR");
+}
 
-constexpr int kDrain_ms = 500;                // the last commands leave before the port closes
+constexpr int kDrain_ms = 500;                   // the last commands leave before the port closes
 constexpr std::size_t kRememberedTimeouts = 64;  // to name the command a late reply belonged to
 
 }  // namespace
@@ -24,20 +28,31 @@ SerialStand::SerialStand(QObject* parent) : Stand(parent) {
   connect(&timeoutTimer_, &QTimer::timeout, this, &SerialStand::checkTimeouts);
 }
 
-SerialStand::~SerialStand() { close(); }
+SerialStand::~SerialStand() {
+  close();
+}
 
 SettingsSchema SerialStand::settingsSchema() const {
   using T = SettingType;
   return {
       {"port", "Serial port", T::SerialPort, "", availablePorts(), "", 0, 0, ""},
-      {"baud", "Baud rate", T::Choice, "115200", {"9600", "19200", "38400", "57600", "115200", "230400", "460800", "921600"}, "bit/s", 0, 0, ""},
+      {"baud",
+       "Baud rate",
+       T::Choice,
+       "115200",
+       {"9600", "19200", "38400", "57600", "115200", "230400", "460800", "921600"},
+       "bit/s",
+       0,
+       0,
+       ""},
       // Below the stand's 1 s watchdog: one unanswered command cannot starve the keep-alive.
       {"command_timeout_ms", "Reply timeout", T::Integer, 500, {}, "ms", 10, 60000, ""},
   };
 }
 
 QString SerialStand::description() const {
-  return "stand on " + settings().value("port").toString() + " at " + settings().value("baud").toString();
+  return "stand on " + settings().value("port").toString() + " at " +
+         settings().value("baud").toString();
 }
 
 void SerialStand::open() {
@@ -73,7 +88,8 @@ void SerialStand::close() {
   if (port_) {
     port_->disconnect(this);  // draining may read: nothing may re-enter the driver now
     // A stand left moving is held: the close is a fault whatever caused it.
-    if (mayBeMoving()) port_->write(QByteArray::fromStdString(wire::withTag(nextTag_++, "ESTOP")) + "\n");
+    if (mayBeMoving())
+      port_->write(QByteArray::fromStdString(wire::withTag(nextTag_++, "ESTOP")) + "\n");
     drainPort(port_, kDrain_ms);
     port_->close();
     port_->deleteLater();
@@ -85,7 +101,8 @@ void SerialStand::close() {
 
 bool SerialStand::mayBeMoving() const {
   if (state() == StandState::Running || state() == StandState::Stopping) return true;
-  return std::any_of(inFlight_.begin(), inFlight_.end(), [](const Command& c) { return c.line == "RUN"; });
+  return std::any_of(inFlight_.begin(), inFlight_.end(),
+                     [](const Command& c) { return c.line == "RUN"; });
 }
 
 void SerialStand::send(const QByteArray& line, Reply reply) {
@@ -119,7 +136,8 @@ void SerialStand::transmit(Command c) {
 }
 
 void SerialStand::pump() {
-  const bool busy = std::any_of(inFlight_.begin(), inFlight_.end(), [](const Command& c) { return !c.urgent; });
+  const bool busy =
+      std::any_of(inFlight_.begin(), inFlight_.end(), [](const Command& c) { return !c.urgent; });
   if (busy || queue_.empty() || !port_) return;
   Command next = std::move(queue_.front());
   queue_.pop_front();
@@ -128,14 +146,16 @@ void SerialStand::pump() {
 
 void SerialStand::uploadProgram(const program::StandProgram& p) {
   const QStringList violations = checkProgram(p);
-  if (!violations.isEmpty()) return emit programUploaded(false, "program refused: " + violations.join("; "));
+  if (!violations.isEmpty())
+    return emit programUploaded(false, "program refused: " + violations.join("; "));
   auto failure = std::make_shared<QString>();
   const auto lines = wire::programCommands(p);
   for (std::size_t i = 0; i < lines.size(); ++i) {
     const bool last = i + 1 == lines.size();
     const QByteArray line = QByteArray::fromStdString(lines[i]);
     send(line, [this, failure, last, line](bool ok, const QString& r) {
-      if ((!ok || isError(r)) && failure->isEmpty()) *failure = QString::fromLatin1(line) + ": " + r;
+      if ((!ok || isError(r)) && failure->isEmpty())
+        *failure = QString::fromLatin1(line) + ": " + r;
       if (!last) return;
       if (failure->isEmpty()) setState(StandState::Ready);
       emit programUploaded(failure->isEmpty(), failure->isEmpty() ? "program uploaded" : *failure);
@@ -150,7 +170,9 @@ void SerialStand::simpleCommand(const QByteArray& line, StandState onSuccess) {
   });
 }
 
-void SerialStand::run() { simpleCommand("RUN", StandState::Running); }
+void SerialStand::run() {
+  simpleCommand("RUN", StandState::Running);
+}
 
 // OK only says the line arrived: the state comes from STAT? and the events (a stand may
 // acknowledge STOP and go on moving).
@@ -175,13 +197,16 @@ void SerialStand::setFeedbackRate(double hz) {
 
 void SerialStand::requestStatus() {
   const auto isStat = [](const Command& c) { return c.line == "STAT?"; };
-  if (std::any_of(queue_.begin(), queue_.end(), isStat) || std::any_of(inFlight_.begin(), inFlight_.end(), isStat))
+  if (std::any_of(queue_.begin(), queue_.end(), isStat) ||
+      std::any_of(inFlight_.begin(), inFlight_.end(), isStat))
     return;  // one poll at a time: a stand that does not answer is not flooded
   send("STAT?", [this](bool ok, const QString& r) {
     const auto s = ok ? wire::parseStatus(r.toStdString()) : std::nullopt;
     if (!s) return;
-    static const QMap<QString, StandState> kStates{{"IDLE", StandState::Idle}, {"READY", StandState::Ready},
-                                                   {"RUNNING", StandState::Running}, {"STOPPING", StandState::Stopping},
+    static const QMap<QString, StandState> kStates{{"IDLE", StandState::Idle},
+                                                   {"READY", StandState::Ready},
+                                                   {"RUNNING", StandState::Running},
+                                                   {"STOPPING", StandState::Stopping},
                                                    {"FAULT", StandState::Fault}};
     const StandState state = kStates.value(QString::fromStdString(s->state), StandState::Fault);
     setState(state);
@@ -197,15 +222,19 @@ void SerialStand::onReadyRead() {
   const QByteArray bytes = port_->readAll();
   const double arrival = hostNow_s();
   pending_ = std::make_shared<FeedbackBlock>();
-  framer_.feed(std::string_view(bytes.constData(), bytes.size()), [&](std::string_view line) { onLine(line, arrival); });
+  framer_.feed(std::string_view(bytes.constData(), bytes.size()),
+               [&](std::string_view line) { onLine(line, arrival); });
   if (pending_ && !pending_->samples.empty()) emit feedbackReady(std::move(pending_));
   pending_.reset();
 }
 
 void SerialStand::onLine(std::string_view line, double arrival) {
-  if (line.substr(0, 2) == "#F") onFeedback(line, arrival);
-  else if (line.substr(0, 2) == "#E") onEvent(line);
-  else if (!line.empty()) onReply(line);
+  if (line.substr(0, 2) == "#F")
+    onFeedback(line, arrival);
+  else if (line.substr(0, 2) == "#E")
+    onEvent(line);
+  else if (!line.empty())
+    onReply(line);
 }
 
 void SerialStand::onFeedback(std::string_view line, double arrival) {
@@ -225,22 +254,31 @@ void SerialStand::onEvent(std::string_view line) {
   if (!e) return;
   switch (e->code) {
     case wire::kRunFinished:
-    case wire::kStopped: setState(state() == StandState::Fault ? StandState::Fault : StandState::Ready); break;
-    case wire::kWatchdog: setState(StandState::Stopping); break;
+    case wire::kStopped:
+      setState(state() == StandState::Fault ? StandState::Fault : StandState::Ready);
+      break;
+    case wire::kWatchdog:
+      setState(StandState::Stopping);
+      break;
     case wire::kEmergencyStop:
-    case wire::kFault: setState(StandState::Fault); break;
-    default: break;
+    case wire::kFault:
+      setState(StandState::Fault);
+      break;
+    default:
+      break;
   }
   emit eventReceived(e->code, QString::fromStdString(e->text));
 }
 
 void SerialStand::onReply(std::string_view line) {
   const auto tagged = wire::splitTag(line);
-  const auto it = std::find_if(inFlight_.begin(), inFlight_.end(),
-                               [&](const Command& c) { return tagged.tag && c.tag == *tagged.tag; });
+  const auto it = std::find_if(inFlight_.begin(), inFlight_.end(), [&](const Command& c) {
+    return tagged.tag && c.tag == *tagged.tag;
+  });
   if (it == inFlight_.end()) {
     const auto late = tagged.tag ? timedOut_.find(*tagged.tag) : timedOut_.end();
-    const QString command = late != timedOut_.end() ? QString::fromLatin1(late->second) : QString("?");
+    const QString command =
+        late != timedOut_.end() ? QString::fromLatin1(late->second) : QString("?");
     if (late != timedOut_.end()) timedOut_.erase(late);
     return emit lateReply(command, text(tagged.body));
   }
@@ -255,9 +293,11 @@ void SerialStand::checkTimeouts() {
   const double timeout = settings().value("command_timeout_ms").toDouble() / 1000.0;
   const double now = hostNow_s();
   // Taken out first and reported after: a handler may send at once (the recorder's STOP).
-  const auto split = std::stable_partition(inFlight_.begin(), inFlight_.end(),
-                                           [&](const Command& c) { return now - c.sent_s <= timeout; });
-  std::vector<Command> expired(std::make_move_iterator(split), std::make_move_iterator(inFlight_.end()));
+  const auto split =
+      std::stable_partition(inFlight_.begin(), inFlight_.end(),
+                            [&](const Command& c) { return now - c.sent_s <= timeout; });
+  std::vector<Command> expired(std::make_move_iterator(split),
+                               std::make_move_iterator(inFlight_.end()));
   inFlight_.erase(split, inFlight_.end());
   for (auto& late : expired) {
     timedOut_[late.tag] = late.line;

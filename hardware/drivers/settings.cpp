@@ -11,24 +11,32 @@ QVariant convert(const SettingDescriptor& d, const QVariant& value) {
   bool ok = true;
   QVariant out;
   switch (d.type) {
-    case SettingType::Integer: out = value.toString().toInt(&ok); break;
-    case SettingType::Real: out = value.toString().toDouble(&ok); break;
+    case SettingType::Integer:
+      out = value.toString().toInt(&ok);
+      break;
+    case SettingType::Real:
+      out = value.toString().toDouble(&ok);
+      break;
     case SettingType::Bool: {
       const QString t = value.toString().toLower();
       ok = t == "true" || t == "false" || t == "1" || t == "0";
       out = t == "true" || t == "1";
       break;
     }
-    default: out = value.toString();
+    default:
+      out = value.toString();
   }
-  if (!ok) throw Error("setting '" + d.key.toStdString() + "': '" + value.toString().toStdString() + "' is not a valid value");
+  if (!ok)
+    throw Error("setting '" + d.key.toStdString() + "': '" + value.toString().toStdString() +
+                "' is not a valid value");
   if ((d.type == SettingType::Integer || d.type == SettingType::Real) && d.maximum > d.minimum &&
       (out.toDouble() < d.minimum || out.toDouble() > d.maximum))
-    throw Error("setting '" + d.key.toStdString() + "': " + out.toString().toStdString() + " is outside [" +
-                QString::number(d.minimum).toStdString() + ", " + QString::number(d.maximum).toStdString() + "]");
+    throw Error("setting '" + d.key.toStdString() + "': " + out.toString().toStdString() +
+                " is outside [" + QString::number(d.minimum).toStdString() + ", " +
+                QString::number(d.maximum).toStdString() + "]");
   if (d.type == SettingType::Choice && !d.choices.contains(out.toString()))
-    throw Error("setting '" + d.key.toStdString() + "': '" + out.toString().toStdString() + "' is not one of " +
-                d.choices.join(", ").toStdString());
+    throw Error("setting '" + d.key.toStdString() + "': '" + out.toString().toStdString() +
+                "' is not one of " + d.choices.join(", ").toStdString());
   return out;
 }
 
@@ -38,8 +46,10 @@ QVariantMap resolveSettings(const SettingsSchema& schema, const QVariantMap& ove
   QVariantMap values;
   for (const auto& d : schema) values[d.key] = d.defaultValue;
   for (auto it = overrides.begin(); it != overrides.end(); ++it) {
-    const auto d = std::find_if(schema.begin(), schema.end(), [&](const auto& s) { return s.key == it.key(); });
-    if (d == schema.end()) throw Error("setting '" + it.key().toStdString() + "': unknown for this driver");
+    const auto d = std::find_if(schema.begin(), schema.end(),
+                                [&](const auto& s) { return s.key == it.key(); });
+    if (d == schema.end())
+      throw Error("setting '" + it.key().toStdString() + "': unknown for this driver");
     values[it.key()] = convert(*d, it.value());
   }
   return values;

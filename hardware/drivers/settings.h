@@ -12,8 +12,8 @@ namespace rb::hw {
 enum class SettingType { Text, Integer, Real, Bool, Choice, SerialPort };
 
 struct SettingDescriptor {
-  QString key;          // "baud", "format", ...
-  QString label;        // for a form: "Baud rate"
+  QString key;    // "baud", "format", ...
+  QString label;  // for a form: "Baud rate"
   SettingType type = SettingType::Text;
   QVariant defaultValue;
   QStringList choices;  // Choice: the allowed values; SerialPort: filled by availablePorts()

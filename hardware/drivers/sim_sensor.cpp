@@ -23,7 +23,8 @@ SettingsSchema SimSensor::settingsSchema() const {
   for (const auto& n : sensorPresetNames()) presets << QString::fromStdString(n);
   const auto p = sensorPreset("inclinometer");
   SettingsSchema s{
-      {"preset", "Preset", T::Choice, "inclinometer", presets, "", 0, 0, "the values below override it when set"},
+      {"preset", "Preset", T::Choice, "inclinometer", presets, "", 0, 0,
+       "the values below override it when set"},
       {"speed", "Time compression", T::Real, 1.0, {}, "x", 0.01, 1000, ""},
       {"rate", "Output rate", T::Real, p.rate_hz, {}, "Hz", 0.1, 10000, ""},
       {"gain", "Gain", T::Real, QVariant(), {}, "", 0, 0, ""},
@@ -45,19 +46,25 @@ SensorModelParams SimSensor::modelParams() const {
   auto take = [&](const char* key, double& out) {
     if (s.value(key).isValid() && !s.value(key).toString().isEmpty()) out = s.value(key).toDouble();
   };
-  take("gain", p.gain), take("bandwidth", p.bandwidth_hz), take("latency", p.latency_s), take("noise", p.noise_deg);
-  take("drift", p.biasDrift_dps), take("random_walk", p.randomWalk_deg_rtHz), take("resolution", p.resolution_deg);
-  if (s.value("lag_order").isValid() && !s.value("lag_order").toString().isEmpty()) p.lagOrder = s["lag_order"].toInt();
+  take("gain", p.gain), take("bandwidth", p.bandwidth_hz), take("latency", p.latency_s),
+      take("noise", p.noise_deg);
+  take("drift", p.biasDrift_dps), take("random_walk", p.randomWalk_deg_rtHz),
+      take("resolution", p.resolution_deg);
+  if (s.value("lag_order").isValid() && !s.value("lag_order").toString().isEmpty())
+    p.lagOrder = s["lag_order"].toInt();
   p.rate_hz = s["rate"].toDouble();
   p.seed = s["seed"].toUInt();
   return p;
 }
 
-double SimSensor::nominalRate_hz() const { return settings().value("rate").toDouble(); }
+double SimSensor::nominalRate_hz() const {
+  return settings().value("rate").toDouble();
+}
 
 QString SimSensor::description() const {
-  return "simulated " + settings().value("preset").toString() + " (" + settings().value("format").toString().toUpper() +
-         ", " + settings().value("rate").toString() + " Hz)";
+  return "simulated " + settings().value("preset").toString() + " (" +
+         settings().value("format").toString().toUpper() + ", " +
+         settings().value("rate").toString() + " Hz)";
 }
 
 void SimSensor::open() {
@@ -102,9 +109,11 @@ void SimSensor::tick() {
     SensorFrame f;
     f.roll_deg = model_->output();
     f.pitch_deg = 0.0;
-    reader_->feed(encodeSensorFrame(f, encode, std::fmod(simTime_, 86400.0)), [&](const SensorFrame& parsed, std::size_t) {
-      block->samples.push_back({host, hostNow_s(), parsed.roll_deg, parsed.pitch_deg, parsed.heading_deg, parsed.heave_m, index_});
-    });
+    reader_->feed(encodeSensorFrame(f, encode, std::fmod(simTime_, 86400.0)),
+                  [&](const SensorFrame& parsed, std::size_t) {
+                    block->samples.push_back({host, hostNow_s(), parsed.roll_deg, parsed.pitch_deg,
+                                              parsed.heading_deg, parsed.heave_m, index_});
+                  });
     ++index_;
   }
   const auto& c = reader_->counters();

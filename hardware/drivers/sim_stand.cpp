@@ -10,11 +10,16 @@ constexpr double kStep_s = 1e-3;  // device time step of the servo
 
 StandState stateOf(StandMode m) {
   switch (m) {
-    case StandMode::Idle: return StandState::Idle;
-    case StandMode::Ready: return StandState::Ready;
-    case StandMode::Running: return StandState::Running;
-    case StandMode::Stopping: return StandState::Stopping;
-    case StandMode::Fault: return StandState::Fault;
+    case StandMode::Idle:
+      return StandState::Idle;
+    case StandMode::Ready:
+      return StandState::Ready;
+    case StandMode::Running:
+      return StandState::Running;
+    case StandMode::Stopping:
+      return StandState::Stopping;
+    case StandMode::Fault:
+      return StandState::Fault;
   }
   return StandState::Fault;
 }
@@ -34,7 +39,15 @@ SettingsSchema SimStand::settingsSchema() const {
   const program::StandLimits l;
   const ServoParams s;
   return {
-      {"speed", "Time compression", T::Real, 1.0, {}, "x", 0.01, 1000, "device seconds per host second"},
+      {"speed",
+       "Time compression",
+       T::Real,
+       1.0,
+       {},
+       "x",
+       0.01,
+       1000,
+       "device seconds per host second"},
       {"servo_hz", "Servo bandwidth", T::Real, s.naturalFrequency_hz, {}, "Hz", 0.1, 100, ""},
       {"servo_damping", "Servo damping", T::Real, s.damping, {}, "", 0.05, 5, ""},
       {"encoder_step", "Encoder step", T::Real, s.encoderStep_deg, {}, "deg", 0, 1, ""},
@@ -44,18 +57,29 @@ SettingsSchema SimStand::settingsSchema() const {
       {"max_acc", "Acceleration limit", T::Real, l.maxAcc_dps2, {}, "deg/s^2", 0.1, 10000, ""},
       {"min_frequency", "Lowest frequency", T::Real, l.minFrequency_hz, {}, "Hz", 0, 100, ""},
       {"max_frequency", "Highest frequency", T::Real, l.maxFrequency_hz, {}, "Hz", 0.01, 100, ""},
-      {"fault_at_s", "Inject a drive fault at", T::Real, -1.0, {}, "s", 0, 0, "run time; < 0: never"},
+      {"fault_at_s",
+       "Inject a drive fault at",
+       T::Real,
+       -1.0,
+       {},
+       "s",
+       0,
+       0,
+       "run time; < 0: never"},
   };
 }
 
-QString SimStand::description() const { return "simulated stand (speed " + settings().value("speed").toString() + ")"; }
+QString SimStand::description() const {
+  return "simulated stand (speed " + settings().value("speed").toString() + ")";
+}
 
 void SimStand::open() {
   const auto s = settings();
-  const program::StandLimits limits{s["max_angle"].toDouble(), s["max_rate"].toDouble(), s["max_acc"].toDouble(),
-                                    s["min_frequency"].toDouble(), s["max_frequency"].toDouble()};
-  const ServoParams servo{s["servo_hz"].toDouble(), s["servo_damping"].toDouble(), s["encoder_step"].toDouble(),
-                          s["stop_ramp"].toDouble()};
+  const program::StandLimits limits{s["max_angle"].toDouble(), s["max_rate"].toDouble(),
+                                    s["max_acc"].toDouble(), s["min_frequency"].toDouble(),
+                                    s["max_frequency"].toDouble()};
+  const ServoParams servo{s["servo_hz"].toDouble(), s["servo_damping"].toDouble(),
+                          s["encoder_step"].toDouble(), s["stop_ramp"].toDouble()};
   model_ = std::make_unique<StandModel>(limits, servo);
   speed_ = s["speed"].toDouble();
   faultAt_ = s["fault_at_s"].toDouble();
@@ -87,7 +111,8 @@ void SimStand::close() {
 
 void SimStand::uploadProgram(const program::StandProgram& p) {
   const QStringList violations = checkProgram(p);
-  if (!violations.isEmpty()) return emit programUploaded(false, "program refused: " + violations.join("; "));
+  if (!violations.isEmpty())
+    return emit programUploaded(false, "program refused: " + violations.join("; "));
   model_->setProgram(p);
   setState(StandState::Ready);
   emit programUploaded(true, "program uploaded");
@@ -95,7 +120,8 @@ void SimStand::uploadProgram(const program::StandProgram& p) {
 
 void SimStand::run() {
   if (!model_) return emit commandFailed("RUN: not connected");
-  if (const auto why = model_->start()) return emit commandFailed("RUN: " + QString::fromStdString(*why));
+  if (const auto why = model_->start())
+    return emit commandFailed("RUN: " + QString::fromStdString(*why));
   setState(StandState::Running);
   emit eventReceived(wire::kRunStarted, "run started");
 }

@@ -6,12 +6,18 @@ namespace rb::hw {
 
 QString standStateName(StandState s) {
   switch (s) {
-    case StandState::Disconnected: return "disconnected";
-    case StandState::Idle: return "idle";
-    case StandState::Ready: return "ready";
-    case StandState::Running: return "running";
-    case StandState::Stopping: return "stopping";
-    case StandState::Fault: return "fault";
+    case StandState::Disconnected:
+      return "disconnected";
+    case StandState::Idle:
+      return "idle";
+    case StandState::Ready:
+      return "ready";
+    case StandState::Running:
+      return "running";
+    case StandState::Stopping:
+      return "stopping";
+    case StandState::Fault:
+      return "fault";
   }
   return "disconnected";
 }

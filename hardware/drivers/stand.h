@@ -34,8 +34,12 @@ class Stand : public QObject {
   using QObject::QObject;
   virtual QString kind() const = 0;  // "serial", "sim"
   virtual SettingsSchema settingsSchema() const = 0;
-  void setSettings(const QVariantMap& values) { settings_ = resolveSettings(settingsSchema(), values); }
-  QVariantMap settings() const { return settings_.isEmpty() ? resolveSettings(settingsSchema(), {}) : settings_; }
+  void setSettings(const QVariantMap& values) {
+    settings_ = resolveSettings(settingsSchema(), values);
+  }
+  QVariantMap settings() const {
+    return settings_.isEmpty() ? resolveSettings(settingsSchema(), {}) : settings_;
+  }
   virtual QString description() const = 0;
 
   StandIdentity identity() const { return identity_; }
@@ -50,7 +54,7 @@ class Stand : public QObject {
   // Refused with programUploaded(false, why) before anything is sent if checkProgram() fails.
   virtual void uploadProgram(const rb::program::StandProgram& p) = 0;
   virtual void run() = 0;
-  virtual void stop() = 0;           // controlled stop: ramp to rest
+  virtual void stop() = 0;  // controlled stop: ramp to rest
   virtual void emergencyStop() = 0;
   virtual void setFeedbackRate(double hz) = 0;  // 0: off
   virtual void requestStatus() = 0;

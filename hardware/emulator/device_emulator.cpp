@@ -17,9 +17,9 @@
 namespace rb::hw {
 namespace {
 
-constexpr double kStep_s = 1e-3;      // device time step
+constexpr double kStep_s = 1e-3;  // device time step
 constexpr std::size_t kBacklogLimit = 1 << 20;
-constexpr double kWatchdog_s = 1.0;   // real seconds without a command during a run: ramp down
+constexpr double kWatchdog_s = 1.0;  // real seconds without a command during a run: ramp down
 
 void makeRaw(int fd) {
   termios t{};
@@ -38,7 +38,9 @@ DeviceEmulator::DeviceEmulator(EmulatorOptions options, QObject* parent)
   connect(&timer_, &QTimer::timeout, this, &DeviceEmulator::tick);
 }
 
-DeviceEmulator::~DeviceEmulator() { stopEmulation(); }
+DeviceEmulator::~DeviceEmulator() {
+  stopEmulation();
+}
 
 void DeviceEmulator::openLink(Link& link, const QString& port) {
   if (port.isEmpty()) {
@@ -49,7 +51,9 @@ void DeviceEmulator::openLink(Link& link, const QString& port) {
     link.path = QString::fromLocal8Bit(name);
   } else {
     link.fd = ::open(port.toLocal8Bit().constData(), O_RDWR | O_NOCTTY);
-    if (link.fd < 0) throw Error("DeviceEmulator: cannot open " + port.toStdString() + ": " + std::strerror(errno));
+    if (link.fd < 0)
+      throw Error("DeviceEmulator: cannot open " + port.toStdString() + ": " +
+                  std::strerror(errno));
     link.path = port;
   }
   makeRaw(link.fd);
@@ -61,12 +65,14 @@ void DeviceEmulator::start() {
   if (!options_.commandLogPath.isEmpty()) {
     commandLog_ = std::fopen(options_.commandLogPath.toLocal8Bit().constData(), "w");
     if (!commandLog_)
-      throw Error("DeviceEmulator: cannot write " + options_.commandLogPath.toStdString() + ": " + std::strerror(errno));
+      throw Error("DeviceEmulator: cannot write " + options_.commandLogPath.toStdString() + ": " +
+                  std::strerror(errno));
   }
   if (options_.stand) {
     openLink(stand_, options_.standPort);
     stand_.notifier = std::make_unique<QSocketNotifier>(stand_.fd, QSocketNotifier::Read);
-    connect(stand_.notifier.get(), &QSocketNotifier::activated, this, &DeviceEmulator::onStandReadable);
+    connect(stand_.notifier.get(), &QSocketNotifier::activated, this,
+            &DeviceEmulator::onStandReadable);
   }
   if (options_.sensorFormat) {
     openLink(sensor_, options_.sensorPort);
@@ -76,7 +82,8 @@ void DeviceEmulator::start() {
   }
   if (options_.autorun) {
     model_->setProgram(*options_.autorun);
-    if (const auto why = model_->start()) throw Error("DeviceEmulator: the program cannot run: " + *why);
+    if (const auto why = model_->start())
+      throw Error("DeviceEmulator: the program cannot run: " + *why);
     runSeen_ = true;
   }
   hostStart_ = hostNow_s();
@@ -116,13 +123,17 @@ void DeviceEmulator::flush(Link& link) {
   std::size_t done = 0;
   while (link.fd >= 0 && done < link.backlog.size()) {
     const ssize_t n = ::write(link.fd, link.backlog.data() + done, link.backlog.size() - done);
-    if (n > 0) done += static_cast<std::size_t>(n);
-    else if (!(n < 0 && errno == EINTR)) break;
+    if (n > 0)
+      done += static_cast<std::size_t>(n);
+    else if (!(n < 0 && errno == EINTR))
+      break;
   }
   link.backlog.erase(0, done);
 }
 
-double DeviceEmulator::runTime() const { return runSeen_ ? model_->runTime_s() : -1.0; }
+double DeviceEmulator::runTime() const {
+  return runSeen_ ? model_->runTime_s() : -1.0;
+}
 
 void DeviceEmulator::tick() {
   const double target = (hostNow_s() - hostStart_) * options_.speed;
@@ -138,7 +149,8 @@ void DeviceEmulator::tick() {
 void DeviceEmulator::stepDevices(double dt) {
   simTime_ += dt;
   writeEvents(model_->step(dt));
-  if (options_.stand && model_->mode() == StandMode::Running && (simTime_ - lastCommand_) / options_.speed > kWatchdog_s) {
+  if (options_.stand && model_->mode() == StandMode::Running &&
+      (simTime_ - lastCommand_) / options_.speed > kWatchdog_s) {
     model_->stop();
     stats_.watchdogTripped = true;
     write(stand_, wire::formatEvent({wire::kWatchdog, "no command for 1 s: ramping down"}) + "\n");
@@ -195,7 +207,8 @@ void DeviceEmulator::emitSensorFrame() {
   SensorFrame frame;
   frame.roll_deg = y;
   frame.pitch_deg = 0.0;
-  pendingSensor_ += encodeSensorFrame(frame, {*options_.sensorFormat, {}, corrupt}, std::fmod(simTime_, 86400.0));
+  pendingSensor_ +=
+      encodeSensorFrame(frame, {*options_.sensorFormat, {}, corrupt}, std::fmod(simTime_, 86400.0));
   ++stats_.sensorFrames;
   if (options_.keepSent && !corrupt) stats_.sensorSent.push_back(std::round(y * 100.0) / 100.0);
 }
@@ -211,7 +224,8 @@ void DeviceEmulator::applyTimedFaults() {
     sensorModel_.reset();
     stats_.sensorDisconnectAt_s = rt;
   }
-  if (f.disconnectStandAt_s >= 0 && rt >= f.disconnectStandAt_s && stand_.fd >= 0) closeLink(stand_, "stand");
+  if (f.disconnectStandAt_s >= 0 && rt >= f.disconnectStandAt_s && stand_.fd >= 0)
+    closeLink(stand_, "stand");
   if (f.driveFaultAt_s >= 0 && rt >= f.driveFaultAt_s) {
     model_->injectFault();
     f.driveFaultAt_s = -1;

@@ -31,14 +31,14 @@ struct FaultPlan {
   double driveFaultAt_s = -1.0;            // the stand reports a drive fault and stops
   bool ignoreStop = false;                 // STOP answered OK, the motion goes on (ESTOP obeyed)
   double replyDelayAt_s = -1.0, replyDelay_ms = 0.0;  // from then on every reply comes late
-  double feedbackSilentAt_s = -1.0;        // no #F lines from then on (replies and events go on)
+  double feedbackSilentAt_s = -1.0;  // no #F lines from then on (replies and events go on)
   std::uint32_t seed = 7;
 };
 
 struct EmulatorOptions {
   bool stand = true;
   std::optional<SensorFormat> sensorFormat = SensorFormat::Tss1;  // nullopt: no sensor
-  QString standPort, sensorPort;  // empty: create a pseudo-terminal
+  QString standPort, sensorPort;                                  // empty: create a pseudo-terminal
   double speed = 1.0;
   double sensorRate_hz = 100.0;
   std::string sensorPreset = "inclinometer";
@@ -46,7 +46,7 @@ struct EmulatorOptions {
   ServoParams servo;
   FaultPlan faults;
   QString commandLogPath;  // every command received: "REAL_S DEVICE_S COMMAND" per line
-  bool keepSent = false;  // keep every sensor roll value sent (tests: nothing lost, in order)
+  bool keepSent = false;   // keep every sensor roll value sent (tests: nothing lost, in order)
   // Sensor without a stand link: the emulated stand runs this program by itself at start.
   std::optional<program::StandProgram> autorun;
 };

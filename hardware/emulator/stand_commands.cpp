@@ -5,7 +5,9 @@
 namespace rb::hw {
 namespace {
 
-std::string error(int code, const std::string& text) { return "ERR," + std::to_string(code) + "," + text; }
+std::string error(int code, const std::string& text) {
+  return "ERR," + std::to_string(code) + "," + text;
+}
 
 }  // namespace
 
@@ -54,10 +56,11 @@ std::string DeviceEmulator::reply(const std::string& line) {
   }
   if (c.verb == "LIM?") return wire::formatLimits(model_->limits());
   if (c.verb == "STAT?")
-    return wire::formatStatus({standModeName(model_->mode()), moving ? model_->runTime_s() : 0.0, model_->encoder_deg(),
-                               static_cast<int>(errors_.size())});
+    return wire::formatStatus({standModeName(model_->mode()), moving ? model_->runTime_s() : 0.0,
+                               model_->encoder_deg(), static_cast<int>(errors_.size())});
   if (c.verb == "FEED") {
-    if (c.args.size() != 1 || c.args[0] < 0 || c.args[0] > 10000) return errors_.push_back(-222), error(-222, "rate out of range");
+    if (c.args.size() != 1 || c.args[0] < 0 || c.args[0] > 10000)
+      return errors_.push_back(-222), error(-222, "rate out of range");
     feedbackHz_ = c.args[0];
     nextFeedback_ = simTime_;
     return "OK";

@@ -11,7 +11,9 @@
 namespace rb::hw {
 namespace {
 
-double orZero(double v) { return std::isnan(v) ? 0.0 : v; }
+double orZero(double v) {
+  return std::isnan(v) ? 0.0 : v;
+}
 
 std::string printf(const char* format, auto... args) {
   char buffer[160];
@@ -43,7 +45,9 @@ std::string asciiLine(const SensorFrame& f, const AsciiLayout& a) {
   std::string line;
   for (int c = 0; c < columns; ++c) {
     if (c) line += a.separator;
-    const double v = c == a.rollColumn ? f.roll_deg : c == a.pitchColumn ? orZero(f.pitch_deg) : 0.0;
+    const double v = c == a.rollColumn    ? f.roll_deg
+                     : c == a.pitchColumn ? orZero(f.pitch_deg)
+                                          : 0.0;
     line += printf("%.4f", v / a.scale);
   }
   return line;
@@ -54,26 +58,35 @@ std::string nmeaBody(const SensorFrame& f, SensorFormat format, double tod) {
                heave = orZero(f.heave_m);
   switch (format) {
     case SensorFormat::Phtro:
-      return printf("PHTRO,%.2f,%c,%.2f,%c", std::fabs(pitch), pitch < 0 ? 'P' : 'M', std::fabs(roll),
-                    roll < 0 ? 'B' : 'T');
-    case SensorFormat::Ptnthpr: return printf("PTNTHPR,%.1f,N,%.2f,N,%.2f,N", heading, pitch, roll);
-    case SensorFormat::Prdid: return printf("PRDID,%.2f,%.2f,%.2f", pitch, roll, heading);
+      return printf("PHTRO,%.2f,%c,%.2f,%c", std::fabs(pitch), pitch < 0 ? 'P' : 'M',
+                    std::fabs(roll), roll < 0 ? 'B' : 'T');
+    case SensorFormat::Ptnthpr:
+      return printf("PTNTHPR,%.1f,N,%.2f,N,%.2f,N", heading, pitch, roll);
+    case SensorFormat::Prdid:
+      return printf("PRDID,%.2f,%.2f,%.2f", pitch, roll, heading);
     case SensorFormat::Pashr:
       return printf("PASHR,%s,%06.2f,T,%+06.2f,%+06.2f,%+06.2f,0.050,0.050,0.100,1,0",
                     timeOfDay(tod).c_str(), heading, roll, pitch, heave);
-    case SensorFormat::Psxn23: return printf("PSXN,23,%.2f,%.2f,%.2f,%.2f", roll, pitch, heading, heave);
-    case SensorFormat::Xdr: return printf("YXXDR,A,%.2f,D,PITCH,A,%.2f,D,ROLL", pitch, roll);
-    default: return {};
+    case SensorFormat::Psxn23:
+      return printf("PSXN,23,%.2f,%.2f,%.2f,%.2f", roll, pitch, heading, heave);
+    case SensorFormat::Xdr:
+      return printf("YXXDR,A,%.2f,D,PITCH,A,%.2f,D,ROLL", pitch, roll);
+    default:
+      return {};
   }
 }
 
 }  // namespace
 
-std::string encodeSensorFrame(const SensorFrame& frame, const EncodeOptions& options, double timeOfDay_s) {
+std::string encodeSensorFrame(const SensorFrame& frame, const EncodeOptions& options,
+                              double timeOfDay_s) {
   std::string line;
-  if (options.format == SensorFormat::Tss1) line = tss1(frame, options.corruptChecksum);
-  else if (options.format == SensorFormat::Ascii) line = asciiLine(frame, options.ascii);
-  else line = nmea::wrap(nmeaBody(frame, options.format, timeOfDay_s), options.corruptChecksum);
+  if (options.format == SensorFormat::Tss1)
+    line = tss1(frame, options.corruptChecksum);
+  else if (options.format == SensorFormat::Ascii)
+    line = asciiLine(frame, options.ascii);
+  else
+    line = nmea::wrap(nmeaBody(frame, options.format, timeOfDay_s), options.corruptChecksum);
   if (options.format == SensorFormat::Ascii && options.corruptChecksum) line.front() = '?';
   return line + "\r\n";
 }

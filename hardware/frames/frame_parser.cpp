@@ -12,8 +12,12 @@ namespace {
 
 using Fields = std::vector<std::string_view>;
 
-ParseResult bad(std::string reason) { return {ParseStatus::Bad, {}, std::move(reason)}; }
-ParseResult ignored() { return {ParseStatus::Ignored, {}, {}}; }
+ParseResult bad(std::string reason) {
+  return {ParseStatus::Bad, {}, std::move(reason)};
+}
+ParseResult ignored() {
+  return {ParseStatus::Ignored, {}, {}};
+}
 
 // Days from 1970-01-01 to y-m-d (proleptic Gregorian), Howard Hinnant's algorithm.
 long daysFromCivil(long y, unsigned m, unsigned d) {
@@ -27,16 +31,21 @@ long daysFromCivil(long y, unsigned m, unsigned d) {
 
 bool digitsAt(std::string_view s, std::size_t pos, std::size_t n) {
   if (pos + n > s.size()) return false;
-  return std::all_of(s.begin() + pos, s.begin() + pos + n, [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+  return std::all_of(s.begin() + pos, s.begin() + pos + n,
+                     [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
 }
 
 // "YY+DDD:hh:mm:ss.sss" (OpenRVDAS loggers).
 std::optional<double> parseDayOfYearStamp(std::string_view t) {
-  if (t.size() < 18 || t[2] != '+' || t[6] != ':' || t[9] != ':' || t[12] != ':') return std::nullopt;
-  if (!digitsAt(t, 0, 2) || !digitsAt(t, 3, 3) || !digitsAt(t, 7, 2) || !digitsAt(t, 10, 2)) return std::nullopt;
+  if (t.size() < 18 || t[2] != '+' || t[6] != ':' || t[9] != ':' || t[12] != ':')
+    return std::nullopt;
+  if (!digitsAt(t, 0, 2) || !digitsAt(t, 3, 3) || !digitsAt(t, 7, 2) || !digitsAt(t, 10, 2))
+    return std::nullopt;
   const auto seconds = nmea::toNumber(t.substr(13));
   if (!seconds) return std::nullopt;
-  auto num = [&](std::size_t pos, std::size_t n) { return std::stol(std::string(t.substr(pos, n))); };
+  auto num = [&](std::size_t pos, std::size_t n) {
+    return std::stol(std::string(t.substr(pos, n)));
+  };
   const long day = num(3, 3), hour = num(7, 2), minute = num(10, 2);
   if (day < 1 || day > 366 || hour > 23 || minute > 59 || *seconds >= 61) return std::nullopt;
   const long days = daysFromCivil(2000 + num(0, 2), 1, 1) + day - 1;
@@ -53,7 +62,8 @@ std::optional<double> parseTimeOfDay(std::string_view t) {
 }
 
 std::optional<double> signedDigits(std::string_view s) {  // TSS1: sign (' ', '+' or '-') + 4 digits
-  if (s.size() != 5 || !(s[0] == ' ' || s[0] == '+' || s[0] == '-') || !digitsAt(s, 1, 4)) return std::nullopt;
+  if (s.size() != 5 || !(s[0] == ' ' || s[0] == '+' || s[0] == '-') || !digitsAt(s, 1, 4))
+    return std::nullopt;
   const double v = std::stoi(std::string(s.substr(1)));
   return s[0] == '-' ? -v : v;
 }
@@ -88,7 +98,8 @@ ParseResult parseXdr(const Fields& f, const ParserOptions& o) {
   if ((f.size() - 1) % 4 != 0) return bad("transducer fields");
   ParseResult r{ParseStatus::Frame, {}, {}};
   for (std::size_t i = 1; i + 3 < f.size(); i += 4) {
-    const bool roll = nameMatches(f[i + 3], o.xdrRollName), pitch = nameMatches(f[i + 3], o.xdrPitchName);
+    const bool roll = nameMatches(f[i + 3], o.xdrRollName),
+               pitch = nameMatches(f[i + 3], o.xdrPitchName);
     if (!roll && !pitch) continue;
     const auto v = nmea::toNumber(f[i + 1]);
     if (f[i] != "A" || !v) return bad("angle transducer");
@@ -131,7 +142,10 @@ ParseResult parsePhtro(const Fields& f) {
 ParseResult parsePashr(const Fields& f) {
   if (f.size() < 2) return bad("field count");
   const auto time = parseTimeOfDay(f[1]);
-  if (!time) return f[1].find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZ") == std::string_view::npos ? ignored() : bad("time");
+  if (!time)
+    return f[1].find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZ") == std::string_view::npos
+               ? ignored()
+               : bad("time");
   auto r = readFields(f, 7, {4, 5, 2, 6});
   if (r.status == ParseStatus::Frame && f[3] != "T" && !f[3].empty()) return bad("heading flag");
   r.frame.deviceTime_s = *time;
@@ -145,15 +159,21 @@ ParseResult parseNmea(std::string_view line, const ParserOptions& o) {
   const Fields f = nmea::splitFields(sentence->body);
   const auto address = f[0];
   switch (o.format) {
-    case SensorFormat::Phtro: return address == "PHTRO" ? parsePhtro(f) : ignored();
-    case SensorFormat::Ptnthpr: return address == "PTNTHPR" ? readFields(f, 7, {5, 3, 1, -1}) : ignored();
-    case SensorFormat::Prdid: return address == "PRDID" ? readFields(f, 4, {2, 1, 3, -1}) : ignored();
-    case SensorFormat::Pashr: return address == "PASHR" ? parsePashr(f) : ignored();
+    case SensorFormat::Phtro:
+      return address == "PHTRO" ? parsePhtro(f) : ignored();
+    case SensorFormat::Ptnthpr:
+      return address == "PTNTHPR" ? readFields(f, 7, {5, 3, 1, -1}) : ignored();
+    case SensorFormat::Prdid:
+      return address == "PRDID" ? readFields(f, 4, {2, 1, 3, -1}) : ignored();
+    case SensorFormat::Pashr:
+      return address == "PASHR" ? parsePashr(f) : ignored();
     case SensorFormat::Psxn23:
-      return address == "PSXN" && f.size() > 1 && f[1] == "23" ? readFields(f, 6, {2, 3, 4, 5}) : ignored();
+      return address == "PSXN" && f.size() > 1 && f[1] == "23" ? readFields(f, 6, {2, 3, 4, 5})
+                                                               : ignored();
     case SensorFormat::Xdr:
       return address.size() == 5 && address.substr(2) == "XDR" ? parseXdr(f, o) : ignored();
-    default: return ignored();
+    default:
+      return ignored();
   }
 }
 
@@ -208,10 +228,14 @@ ParseResult parseSensorLine(std::string_view line, const ParserOptions& options)
   const auto loggerTime = takeLoggerTimestamp(line);
   if (line.empty()) return ignored();
   ParseResult r;
-  if (options.format == SensorFormat::Tss1) r = parseTss1(line);
-  else if (options.format == SensorFormat::Ascii) r = parseAscii(line, options.ascii);
-  else if (line.front() == '#') r = ignored();
-  else r = parseNmea(line, options);
+  if (options.format == SensorFormat::Tss1)
+    r = parseTss1(line);
+  else if (options.format == SensorFormat::Ascii)
+    r = parseAscii(line, options.ascii);
+  else if (line.front() == '#')
+    r = ignored();
+  else
+    r = parseNmea(line, options);
   if (r.status != ParseStatus::Frame) return r;
   applyAxes(r.frame, options.axes);
   r.frame.loggerTime_s = loggerTime;

@@ -4,7 +4,8 @@
 
 namespace rb::hw {
 
-std::size_t LineFramer::feed(std::string_view bytes, const std::function<void(std::string_view)>& onLine) {
+std::size_t LineFramer::feed(std::string_view bytes,
+                             const std::function<void(std::string_view)>& onLine) {
   std::size_t discarded = 0;
   while (!bytes.empty()) {
     const auto lf = bytes.find('\n');
@@ -66,7 +67,8 @@ void FrameReader::reset() {
 }
 
 std::string lineType(std::string_view line) {
-  if (const auto stamp = line.find(' '); !line.empty() && line[0] != '$' && stamp != std::string_view::npos &&
+  if (const auto stamp = line.find(' '); !line.empty() && line[0] != '$' &&
+                                         stamp != std::string_view::npos &&
                                          stamp + 1 < line.size() && line[stamp + 1] == '$')
     line.remove_prefix(stamp + 1);  // a logger's timestamp before the sentence
   if (line.empty()) return "empty lines";
@@ -82,14 +84,22 @@ std::string lineType(std::string_view line) {
 
 std::string expectedSentence(SensorFormat format) {
   switch (format) {
-    case SensorFormat::Tss1: return "TSS1 frames";
-    case SensorFormat::Phtro: return "$PHTRO";
-    case SensorFormat::Ptnthpr: return "$PTNTHPR";
-    case SensorFormat::Prdid: return "$PRDID";
-    case SensorFormat::Pashr: return "$PASHR";
-    case SensorFormat::Psxn23: return "$PSXN,23";
-    case SensorFormat::Xdr: return "$--XDR with a roll or pitch transducer";
-    case SensorFormat::Ascii: return "ASCII lines with the configured columns";
+    case SensorFormat::Tss1:
+      return "TSS1 frames";
+    case SensorFormat::Phtro:
+      return "$PHTRO";
+    case SensorFormat::Ptnthpr:
+      return "$PTNTHPR";
+    case SensorFormat::Prdid:
+      return "$PRDID";
+    case SensorFormat::Pashr:
+      return "$PASHR";
+    case SensorFormat::Psxn23:
+      return "$PSXN,23";
+    case SensorFormat::Xdr:
+      return "$--XDR with a roll or pitch transducer";
+    case SensorFormat::Ascii:
+      return "ASCII lines with the configured columns";
   }
   return "frames";
 }

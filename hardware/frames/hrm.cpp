@@ -8,10 +8,10 @@
 namespace rb::hw {
 namespace {
 
-constexpr const char* kFieldNames[] = {"heel",          "roll period",    "roll amplitude port",
-                                       "roll amplitude starboard", "status", "peak hold port",
-                                       "peak hold starboard", "reset time", "reset day",
-                                       "reset month"};
+constexpr const char* kFieldNames[] = {
+    "heel",      "roll period",    "roll amplitude port", "roll amplitude starboard",
+    "status",    "peak hold port", "peak hold starboard", "reset time",
+    "reset day", "reset month"};
 
 HrmParseResult bad(std::string reason) {
   HrmParseResult r;
@@ -74,7 +74,8 @@ HrmParseResult parseHrmLine(std::string_view line, bool requireChecksum) {
   const auto status = fields[5];
   if (status != "A" && status != "V") return bad(fieldReason(4));
   f.status = status[0];
-  if (f.status == 'A' && std::isnan(f.heel_deg)) return bad(fieldReason(0) + " empty with status A");
+  if (f.status == 'A' && std::isnan(f.heel_deg))
+    return bad(fieldReason(0) + " empty with status A");
   if (f.rollPeriod_s < 0) return bad(fieldReason(1) + " negative");
   if (f.rollAmplitudePort_deg < 0 || f.rollAmplitudeStarboard_deg < 0)
     return bad(fieldReason(f.rollAmplitudePort_deg < 0 ? 2 : 3) + " negative");

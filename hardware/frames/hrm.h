@@ -25,7 +25,7 @@ struct HrmFrame {
   double peakHoldStarboard_deg = std::nan("");
   std::string resetUtc;  // hhmmss.ss as sent, empty when absent
   int resetDay = 0, resetMonth = 0;
-  std::string talker;    // "II", "HE", ...
+  std::string talker;                  // "II", "HE", ...
   std::optional<double> loggerTime_s;  // a logger's timestamp before the '$'
 };
 

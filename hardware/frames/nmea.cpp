@@ -79,7 +79,8 @@ std::optional<double> toNumber(std::string_view text) {
   bool digit = false;
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
-    if (c >= '0' && c <= '9') digit = true;
+    if (c >= '0' && c <= '9')
+      digit = true;
     else if (!(c == '.' || (c == '-' && i == 0) || c == 'e' || c == 'E' ||
                ((c == '-' || c == '+') && i > 0 && (text[i - 1] == 'e' || text[i - 1] == 'E'))))
       return std::nullopt;

@@ -19,7 +19,7 @@ std::vector<SensorFormat> allFormats();
 // positive bow up. Formats whose native sign differs are flipped by the parser (documented per
 // format); `invertRoll`/`invertPitch` flip again for a sensor mounted the other way round.
 struct AxisOptions {
-  bool swapRollPitch = false;   // sensor mounted turned by 90 degrees
+  bool swapRollPitch = false;  // sensor mounted turned by 90 degrees
   bool invertRoll = false;
   bool invertPitch = false;
   double rollOffset_deg = 0.0;  // mounting offset, subtracted after the sign convention
@@ -29,16 +29,16 @@ struct AxisOptions {
 // Configurable delimited ASCII: "roll;pitch" or "t,roll,pitch,..." lines.
 struct AsciiLayout {
   char separator = ',';
-  int rollColumn = 0;    // 0-based column index
-  int pitchColumn = 1;   // -1: no pitch
-  double scale = 1.0;    // value * scale = degrees
+  int rollColumn = 0;   // 0-based column index
+  int pitchColumn = 1;  // -1: no pitch
+  double scale = 1.0;   // value * scale = degrees
 };
 
 struct ParserOptions {
   SensorFormat format = SensorFormat::Tss1;
   AxisOptions axes;
   AsciiLayout ascii;
-  bool requireChecksum = true;  // NMEA: reject sentences without "*hh"
+  bool requireChecksum = true;            // NMEA: reject sentences without "*hh"
   std::string xdrRollName = "ROLL|HEEL";  // XDR transducer names, "|" between choices
   std::string xdrPitchName = "PITCH|TRIM";
 };

@@ -34,7 +34,8 @@ std::uint32_t readLe32(const char* p) {
 QByteArray encodeReference(const std::vector<FeedbackSample>& samples) {
   QByteArray out;
   out.reserve(static_cast<qsizetype>(samples.size() * 32));
-  for (const auto& s : samples) put(out, s.t_s), put(out, static_cast<double>(s.t_us)), put(out, s.seq), put(out, s.angle_deg);
+  for (const auto& s : samples)
+    put(out, s.t_s), put(out, static_cast<double>(s.t_us)), put(out, s.seq), put(out, s.angle_deg);
   return out;
 }
 
@@ -42,8 +43,8 @@ QByteArray encodeDevice(const std::vector<SensorSample>& samples) {
   QByteArray out;
   out.reserve(static_cast<qsizetype>(samples.size() * 48));
   for (const auto& s : samples)
-    put(out, s.t_s), put(out, static_cast<double>(s.index)), put(out, s.roll_deg), put(out, s.pitch_deg),
-        put(out, s.heading_deg), put(out, s.heave_m);
+    put(out, s.t_s), put(out, static_cast<double>(s.index)), put(out, s.roll_deg),
+        put(out, s.pitch_deg), put(out, s.heading_deg), put(out, s.heave_m);
   return out;
 }
 

@@ -19,15 +19,23 @@ std::optional<RunOutcome> outcomeFrom(const QString& name) {
 bool readChunk(JournalContents& c, char type, const QByteArray& payload) {
   const auto json = QJsonDocument::fromJson(payload).object();
   switch (type) {
-    case 'H': c.header = json; return !json.isEmpty();
-    case 'R': return journal::decodeReference(payload, c.reference);
-    case 'D': return journal::decodeDevice(payload, c.device);
-    case 'E': c.events.push_back({json["t_s"].toDouble(), json["kind"].toString(), json["text"].toString()}); return true;
+    case 'H':
+      c.header = json;
+      return !json.isEmpty();
+    case 'R':
+      return journal::decodeReference(payload, c.reference);
+    case 'D':
+      return journal::decodeDevice(payload, c.device);
+    case 'E':
+      c.events.push_back(
+          {json["t_s"].toDouble(), json["kind"].toString(), json["text"].toString()});
+      return true;
     case 'F':
       c.outcome = outcomeFrom(json["outcome"].toString());
       c.finishReason = json["reason"].toString();
       return c.outcome.has_value();
-    default: return false;
+    default:
+      return false;
   }
 }
 
@@ -35,20 +43,30 @@ bool readChunk(JournalContents& c, char type, const QByteArray& payload) {
 
 QJsonObject headerToJson(const RunHeader& h) {
   const auto& id = h.standIdentity;
-  return {{"format", "rollbench-journal"}, {"version", 1},
+  return {{"format", "rollbench-journal"},
+          {"version", 1},
           {"started_utc", h.startedUtc.toString(Qt::ISODateWithMs)},
-          {"stand", QJsonObject{{"description", h.standDescription}, {"vendor", id.vendor}, {"model", id.model},
-                                {"serial", id.serial}, {"firmware", id.firmware}, {"limits", json::limitsToJson(h.standLimits)},
+          {"stand", QJsonObject{{"description", h.standDescription},
+                                {"vendor", id.vendor},
+                                {"model", id.model},
+                                {"serial", id.serial},
+                                {"firmware", id.firmware},
+                                {"limits", json::limitsToJson(h.standLimits)},
                                 {"settings", QJsonObject::fromVariantMap(h.standSettings)}}},
-          {"sensor", QJsonObject{{"description", h.sensorDescription}, {"format", h.sensorFormat},
-                                 {"rate_hz", h.sensorRate_hz}, {"settings", QJsonObject::fromVariantMap(h.sensorSettings)}}},
-          {"program", json::programToJson(h.program)}, {"feedback_rate_hz", h.feedbackRate_hz}, {"speed", h.speed},
+          {"sensor", QJsonObject{{"description", h.sensorDescription},
+                                 {"format", h.sensorFormat},
+                                 {"rate_hz", h.sensorRate_hz},
+                                 {"settings", QJsonObject::fromVariantMap(h.sensorSettings)}}},
+          {"program", json::programToJson(h.program)},
+          {"feedback_rate_hz", h.feedbackRate_hz},
+          {"speed", h.speed},
           {"run_start_s", h.runStart_s}};
 }
 
 JournalContents readJournal(const QString& path) {
   QFile file(path);
-  if (!file.open(QIODevice::ReadOnly)) throw Error(path.toStdString() + ": cannot open (" + file.errorString().toStdString() + ")");
+  if (!file.open(QIODevice::ReadOnly))
+    throw Error(path.toStdString() + ": cannot open (" + file.errorString().toStdString() + ")");
   const QByteArray data = file.readAll();
   JournalContents c;
   qsizetype at = 0;
@@ -75,7 +93,8 @@ JournalContents readJournal(const QString& path) {
     ++c.chunks;
     at += 13 + length;
   }
-  if (c.chunks == 0 || c.header.isEmpty()) throw Error(path.toStdString() + ": not a RollBench journal (" + c.damage.toStdString() + ")");
+  if (c.chunks == 0 || c.header.isEmpty())
+    throw Error(path.toStdString() + ": not a RollBench journal (" + c.damage.toStdString() + ")");
   return c;
 }
 

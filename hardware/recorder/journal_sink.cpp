@@ -1,9 +1,9 @@
 #include "recorder/journal_sink.h"
 
+#include <unistd.h>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <array>
-#include <unistd.h>
 
 #include <cstring>
 
@@ -38,10 +38,13 @@ std::uint32_t crc32(const void* data, std::size_t size, std::uint32_t crc) {
 JournalSink::JournalSink(QString path) : file_(std::move(path)) {
   // NewOnly (O_EXCL): of two recordings started onto one path, the second is refused here.
   if (!file_.open(QIODevice::WriteOnly | QIODevice::NewOnly))
-    throw Error("JournalSink: cannot create " + file_.fileName().toStdString() + ": " + file_.errorString().toStdString());
+    throw Error("JournalSink: cannot create " + file_.fileName().toStdString() + ": " +
+                file_.errorString().toStdString());
 }
 
-JournalSink::~JournalSink() { file_.close(); }
+JournalSink::~JournalSink() {
+  file_.close();
+}
 
 void JournalSink::writeChunk(char type, const QByteArray& payload) {
   QByteArray chunk(kMagic, 4);
@@ -49,7 +52,8 @@ void JournalSink::writeChunk(char type, const QByteArray& payload) {
   const auto length = static_cast<std::uint32_t>(payload.size());
   chunk.append(journal::le32(length));
   chunk.append(payload);
-  chunk.append(journal::le32(crc32(chunk.constData() + 4, static_cast<std::size_t>(chunk.size() - 4))));
+  chunk.append(
+      journal::le32(crc32(chunk.constData() + 4, static_cast<std::size_t>(chunk.size() - 4))));
   file_.write(chunk);
 }
 

@@ -36,7 +36,7 @@ struct JournalContents {
   std::vector<FeedbackSample> reference;  // t_s, seq, t_us, angle_deg
   std::vector<SensorSample> device;       // t_s, index, roll, pitch, heading, heave
   std::vector<RunEvent> events;
-  std::optional<RunOutcome> outcome;      // nullopt: the journal has no finish chunk (a crash)
+  std::optional<RunOutcome> outcome;  // nullopt: the journal has no finish chunk (a crash)
   QString finishReason;
   std::size_t chunks = 0;
   QString damage;  // empty, or "chunk 17 at byte 40210: CRC mismatch"

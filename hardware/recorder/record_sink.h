@@ -1,9 +1,9 @@
 #pragma once
 // Where a recording goes. The recorder calls begin() once, then appends samples (times in seconds
-// on the device's time base from the start of the recording; RUN is at RunHeader::runStart_s), checkpoint() about every 0.25 s (what was
-// appended must then survive a crash) and finish() once. Implementations: JournalSink (an
-// append-only file with a CRC-32 on every chunk) and SessionSink (a .rbsession).
-// All calls come from the recorder's worker thread.
+// on the device's time base from the start of the recording; RUN is at RunHeader::runStart_s),
+// checkpoint() about every 0.25 s (what was appended must then survive a crash) and finish() once.
+// Implementations: JournalSink (an append-only file with a CRC-32 on every chunk) and SessionSink
+// (a .rbsession). All calls come from the recorder's worker thread.
 #include <QDateTime>
 #include <QString>
 #include <QVariantMap>
@@ -27,8 +27,8 @@ struct RunHeader {
   QString sensorFormat;        // "tss1", ... or "sim"
   double sensorRate_hz = 0.0;  // nominal
   double feedbackRate_hz = 0.0;
-  double speed = 1.0;          // device time / host time
-  double runStart_s = 0.0;     // recording time at which RUN is sent (the pre-roll)
+  double speed = 1.0;       // device time / host time
+  double runStart_s = 0.0;  // recording time at which RUN is sent (the pre-roll)
   QVariantMap standSettings, sensorSettings;
 };
 

@@ -6,15 +6,18 @@ namespace rb::hw {
 
 QString runOutcomeName(RunOutcome o) {
   switch (o) {
-    case RunOutcome::Completed: return "completed";
-    case RunOutcome::Interrupted: return "interrupted";
-    case RunOutcome::Failed: return "failed";
+    case RunOutcome::Completed:
+      return "completed";
+    case RunOutcome::Interrupted:
+      return "interrupted";
+    case RunOutcome::Failed:
+      return "failed";
   }
   return "failed";
 }
 
-Recorder::Recorder(std::unique_ptr<Stand> stand, std::unique_ptr<AngleSensor> sensor, std::unique_ptr<RecordSink> sink,
-                   QObject* parent)
+Recorder::Recorder(std::unique_ptr<Stand> stand, std::unique_ptr<AngleSensor> sensor,
+                   std::unique_ptr<RecordSink> sink, QObject* parent)
     : QObject(parent) {
   qRegisterMetaType<RecorderProgress>();
   qRegisterMetaType<LiveBlockPtr>();
@@ -42,25 +45,32 @@ Recorder::Recorder(std::unique_ptr<Stand> stand, std::unique_ptr<AngleSensor> se
 
 Recorder::~Recorder() {
   RecorderWorker* worker = worker_;
-  QMetaObject::invokeMethod(worker, [worker] {
-    worker->shutdown();
-    delete worker;  // drivers and sink die on their own thread
-  }, Qt::BlockingQueuedConnection);
+  QMetaObject::invokeMethod(
+      worker,
+      [worker] {
+        worker->shutdown();
+        delete worker;  // drivers and sink die on their own thread
+      },
+      Qt::BlockingQueuedConnection);
   thread_.quit();
   thread_.wait();
 }
 
-bool Recorder::isRunning() const { return running_; }
+bool Recorder::isRunning() const {
+  return running_;
+}
 
 void Recorder::start(const RecorderConfig& config) {
   running_ = true;
   RecorderWorker* worker = worker_;
-  QMetaObject::invokeMethod(worker, [worker, config] { worker->start(config); }, Qt::QueuedConnection);
+  QMetaObject::invokeMethod(
+      worker, [worker, config] { worker->start(config); }, Qt::QueuedConnection);
 }
 
 void Recorder::abort(const QString& reason) {
   RecorderWorker* worker = worker_;
-  QMetaObject::invokeMethod(worker, [worker, reason] { worker->abort(reason); }, Qt::QueuedConnection);
+  QMetaObject::invokeMethod(
+      worker, [worker, reason] { worker->abort(reason); }, Qt::QueuedConnection);
 }
 
 }  // namespace rb::hw

@@ -22,10 +22,11 @@ namespace rb::hw {
 
 struct RecorderConfig {
   program::StandProgram program;
-  double speed = 1.0;            // device time runs this much faster than the host (emulator, sims)
+  double speed = 1.0;  // device time runs this much faster than the host (emulator, sims)
   double feedbackRate_hz = 100.0;
-  double preRoll_s = 0.5;        // recording before RUN, device time
-  double sensorTimeout_s = 0.15; // a stream silent this long (device time, >= 3 periods used): fault
+  double preRoll_s = 0.5;  // recording before RUN, device time
+  double sensorTimeout_s =
+      0.15;  // a stream silent this long (device time, >= 3 periods used): fault
   // Host seconds (at least 5 periods) for the first sample of each stream; none: Interrupted.
   double startupTimeout_s = 2.0;
   double stopRamp_s = 2.0;         // the stand's controlled stop ramp, device time

@@ -7,7 +7,7 @@
 namespace rb::hw {
 namespace {
 
-constexpr double kCheckpoint_s = 0.25;  // host seconds between sink checkpoints
+constexpr double kCheckpoint_s = 0.25;    // host seconds between sink checkpoints
 constexpr double kLiveSpacing_s = 0.040;  // live blocks at most 25 Hz
 // In compressed time a few device periods last only milliseconds of host time, less than the
 // host's scheduling jitter: a stream counts as silent only after this much host time as well.
@@ -48,9 +48,10 @@ void RecorderWorker::keepAlive() {
 // No accepted frame, or no feedback line, within the start-up timeout: the stand never moves.
 void RecorderWorker::checkStartup() {
   const double waited = hostNow_s() - startingSince_;
-  const double sensorLimit = std::max(config_.startupTimeout_s, kStartupPeriods / sensor_->nominalRate_hz());
-  const double feedbackLimit =
-      std::max(config_.startupTimeout_s, kStartupPeriods / (config_.feedbackRate_hz * config_.speed));
+  const double sensorLimit =
+      std::max(config_.startupTimeout_s, kStartupPeriods / sensor_->nominalRate_hz());
+  const double feedbackLimit = std::max(
+      config_.startupTimeout_s, kStartupPeriods / (config_.feedbackRate_hz * config_.speed));
   if (!sensorStarted_ && waited > sensorLimit)
     return fault("health", tr("no accepted sensor frame within %1 s: expected %2; received %3")
                                .arg(sensorLimit, 0, 'f', 1)
@@ -91,7 +92,8 @@ void RecorderWorker::flushLive() {
     const double span = now - rateWindowStart_;
     progress_.deviceRate_hz = (progress_.deviceSamples - rateDevice0_) / span;
     progress_.referenceRate_hz = (progress_.referenceSamples - rateReference0_) / span;
-    rateWindowStart_ = now, rateDevice0_ = progress_.deviceSamples, rateReference0_ = progress_.referenceSamples;
+    rateWindowStart_ = now, rateDevice0_ = progress_.deviceSamples,
+    rateReference0_ = progress_.referenceSamples;
   }
   live_->created_s = hostNow;
   live_->progress = progress_;

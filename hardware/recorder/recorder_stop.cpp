@@ -11,13 +11,15 @@ constexpr double kStopPoll_s = 0.1;  // STAT? while stopping, host seconds
 
 // Any fault: stop the stand under control, keep recording until it is at rest, then Interrupted.
 void RecorderWorker::fault(const QString& kind, const QString& reason) {
-  if (phase_ == Phase::Idle || phase_ == Phase::Done || phase_ == Phase::Stopping || phase_ == Phase::EmergencyStop)
+  if (phase_ == Phase::Idle || phase_ == Phase::Done || phase_ == Phase::Stopping ||
+      phase_ == Phase::EmergencyStop)
     return;
   note(kind, reason);
   if (phase_ < Phase::Starting) return finish(RunOutcome::Failed, reason);
   faultReason_ = reason;
   if (stand_->state() == StandState::Disconnected) return finish(RunOutcome::Interrupted, reason);
-  if (phase_ == Phase::Finishing) return finish(RunOutcome::Completed, {});  // the program had ended
+  if (phase_ == Phase::Finishing)
+    return finish(RunOutcome::Completed, {});  // the program had ended
   if (phase_ < Phase::Running) return finish(RunOutcome::Interrupted, reason);  // RUN not sent yet
   beginStop();
 }
@@ -43,13 +45,15 @@ void RecorderWorker::checkStop() {
   }
   if (phase_ == Phase::EmergencyStop) {
     if (now - estopSent_ > config_.stoppingTimeout_s)
-      finish(RunOutcome::Interrupted, faultReason_ + tr(" (the stand did not confirm the emergency stop)"));
+      finish(RunOutcome::Interrupted,
+             faultReason_ + tr(" (the stand did not confirm the emergency stop)"));
     return;
   }
   if (stand_->state() == StandState::Stopping) stoppingSeen_ = true;
   const double since = now - stopSent_;
   if (!stoppingSeen_ && since > config_.stoppingTimeout_s)
-    return escalate(tr("the stand did not report STOPPING within %1 s of STOP").arg(config_.stoppingTimeout_s));
+    return escalate(
+        tr("the stand did not report STOPPING within %1 s of STOP").arg(config_.stoppingTimeout_s));
   const double restMargin = config_.restMargin_s;
   if (since > config_.stopRamp_s / config_.speed + restMargin)
     escalate(tr("the stand did not reach rest within the stop ramp + %1 s").arg(restMargin));
@@ -66,9 +70,11 @@ void RecorderWorker::escalate(const QString& why) {
 void RecorderWorker::finish(RunOutcome outcome, const QString& reason) {
   if (phase_ == Phase::Done) return;
   QString why = reason;
-  if (outcome == RunOutcome::Completed && (progress_.deviceSamples == 0 || progress_.referenceSamples == 0)) {
+  if (outcome == RunOutcome::Completed &&
+      (progress_.deviceSamples == 0 || progress_.referenceSamples == 0)) {
     outcome = RunOutcome::Interrupted;  // a run without data of both streams proves nothing
-    why = progress_.deviceSamples == 0 ? tr("no device data was recorded") : tr("no stand feedback was recorded");
+    why = progress_.deviceSamples == 0 ? tr("no device data was recorded")
+                                       : tr("no stand feedback was recorded");
   }
   const bool recording = phase_ >= Phase::Starting;
   phase_ = Phase::Done;

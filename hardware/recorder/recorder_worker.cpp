@@ -6,8 +6,8 @@
 namespace rb::hw {
 namespace {
 
-constexpr int kLiveInterval_ms = 40;     // live blocks and progress at 25 Hz
-constexpr double kSettle_s = 0.2;        // device seconds recorded after the program ends
+constexpr int kLiveInterval_ms = 40;  // live blocks and progress at 25 Hz
+constexpr double kSettle_s = 0.2;     // device seconds recorded after the program ends
 
 }  // namespace
 
@@ -24,18 +24,21 @@ void RecorderWorker::shutdown() {
   if (phase_ != Phase::Idle && phase_ != Phase::Done) {
     // The stand's close() holds a stand that may be moving (ESTOP) before the port closes.
     const bool moving = phase_ >= Phase::Running;
-    finish(RunOutcome::Interrupted, moving ? tr("the recorder was closed during the test: emergency stop")
-                                           : tr("the recorder was closed during the test"));
+    finish(RunOutcome::Interrupted,
+           moving ? tr("the recorder was closed during the test: emergency stop")
+                  : tr("the recorder was closed during the test"));
   }
   sensor_->close();
   stand_->close();
 }
 
-double RecorderWorker::deviceNow() const { return recordTime(hostNow_s()); }
+double RecorderWorker::deviceNow() const {
+  return recordTime(hostNow_s());
+}
 
 QString RecorderWorker::phaseName() const {
-  static const char* names[] = {"idle",     "opening",  "uploading", "starting",       "pre-roll",
-                                "running",  "finishing", "stopping", "emergency stop", "done"};
+  static const char* names[] = {"idle",    "opening",   "uploading", "starting",       "pre-roll",
+                                "running", "finishing", "stopping",  "emergency stop", "done"};
   return names[static_cast<int>(phase_)];
 }
 
@@ -61,16 +64,21 @@ void RecorderWorker::connectDrivers() {
   connect(stand_.get(), &Stand::eventReceived, this, &RecorderWorker::onStandEvent);
   connect(stand_.get(), &Stand::feedbackReady, this, &RecorderWorker::onFeedback);
   connect(sensor_.get(), &AngleSensor::samplesReady, this, &RecorderWorker::onSamples);
-  connect(stand_.get(), &Stand::linkLost, this, [this](const QString& why) { fault("link", "stand link lost: " + why); });
-  connect(sensor_.get(), &AngleSensor::linkLost, this, [this](const QString& why) { fault("link", "sensor link lost: " + why); });
+  connect(stand_.get(), &Stand::linkLost, this,
+          [this](const QString& why) { fault("link", "stand link lost: " + why); });
+  connect(sensor_.get(), &AngleSensor::linkLost, this,
+          [this](const QString& why) { fault("link", "sensor link lost: " + why); });
   connect(stand_.get(), &Stand::statusReceived, this, &RecorderWorker::onStandStatus);
   connect(stand_.get(), &Stand::commandFailed, this, [this](const QString& why) {
-    if (phase_ >= Phase::Starting && phase_ <= Phase::Running) fault("stand", why);
-    else note("stand", why);
+    if (phase_ >= Phase::Starting && phase_ <= Phase::Running)
+      fault("stand", why);
+    else
+      note("stand", why);
   });
-  connect(stand_.get(), &Stand::lateReply, this, [this](const QString& command, const QString& reply) {
-    note("stand", tr("a late reply to %1 was ignored: %2").arg(command, reply));
-  });
+  connect(stand_.get(), &Stand::lateReply, this,
+          [this](const QString& command, const QString& reply) {
+            note("stand", tr("a late reply to %1 was ignored: %2").arg(command, reply));
+          });
 }
 
 void RecorderWorker::onOpened(bool ok, const QString& message) {
@@ -96,7 +104,8 @@ void RecorderWorker::beginRecording() {
   h.standIdentity = stand_->identity();
   h.standLimits = stand_->limits().value_or(program::StandLimits{});
   h.program = config_.program;
-  h.sensorFormat = sensor_->kind() == "sim" ? "sim" : sensor_->settings().value("format").toString();
+  h.sensorFormat =
+      sensor_->kind() == "sim" ? "sim" : sensor_->settings().value("format").toString();
   h.sensorRate_hz = sensor_->nominalRate_hz();
   h.feedbackRate_hz = config_.feedbackRate_hz;
   h.speed = config_.speed;
@@ -116,7 +125,8 @@ void RecorderWorker::onStreamStarted() {
   recordStart_ = hostNow_s();
   lastSensorSample_ = lastFeedback_ = 0;
   phase_ = Phase::PreRoll;
-  note("health", tr("both streams are live after %1 s").arg(recordStart_ - startingSince_, 0, 'f', 3));
+  note("health",
+       tr("both streams are live after %1 s").arg(recordStart_ - startingSince_, 0, 'f', 3));
 }
 
 void RecorderWorker::onStandEvent(int code, const QString& text) {
@@ -127,7 +137,8 @@ void RecorderWorker::onStandEvent(int code, const QString& text) {
     phaseDeadline_ = deviceNow() + kSettle_s;
   } else if (stopping && (code == wire::kStopped || code == wire::kEmergencyStop)) {
     finish(RunOutcome::Interrupted, faultReason_);
-  } else if (code == wire::kLimitHit || code == wire::kFault || code == wire::kWatchdog || code == wire::kEmergencyStop) {
+  } else if (code == wire::kLimitHit || code == wire::kFault || code == wire::kWatchdog ||
+             code == wire::kEmergencyStop) {
     fault("stand", text);
   }
 }

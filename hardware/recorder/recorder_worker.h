@@ -11,7 +11,8 @@ namespace rb::hw {
 class RecorderWorker : public QObject {
   Q_OBJECT
  public:
-  RecorderWorker(std::unique_ptr<Stand> stand, std::unique_ptr<AngleSensor> sensor, std::unique_ptr<RecordSink> sink);
+  RecorderWorker(std::unique_ptr<Stand> stand, std::unique_ptr<AngleSensor> sensor,
+                 std::unique_ptr<RecordSink> sink);
   ~RecorderWorker() override;
   void start(const RecorderConfig& config);
   void abort(const QString& reason) { fault("abort", reason); }
@@ -25,7 +26,18 @@ class RecorderWorker : public QObject {
 
  private:
   // Starting: the sink is open, FEED sent, waiting for the first sample of both streams.
-  enum class Phase { Idle, Opening, Uploading, Starting, PreRoll, Running, Finishing, Stopping, EmergencyStop, Done };
+  enum class Phase {
+    Idle,
+    Opening,
+    Uploading,
+    Starting,
+    PreRoll,
+    Running,
+    Finishing,
+    Stopping,
+    EmergencyStop,
+    Done
+  };
   void connectDrivers();
   void onOpened(bool ok, const QString& message);
   void onUploaded(bool ok, const QString& message);

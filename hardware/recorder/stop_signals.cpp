@@ -21,14 +21,16 @@ struct sigaction gPrevious[3];
 void onSignal(int signo) {
   const int saved = errno;
   const unsigned char byte = static_cast<unsigned char>(signo);
-  if (const int fd = gWriteFd.load(); fd >= 0 && ::write(fd, &byte, 1) < 0) errno = saved;  // full: one is enough
+  if (const int fd = gWriteFd.load(); fd >= 0 && ::write(fd, &byte, 1) < 0)
+    errno = saved;  // full: one is enough
   errno = saved;
 }
 
 }  // namespace
 
 StopSignals::StopSignals(QObject* parent) : QObject(parent) {
-  if (::pipe2(fds_, O_CLOEXEC | O_NONBLOCK) != 0) throw Error(std::string("StopSignals: pipe: ") + std::strerror(errno));
+  if (::pipe2(fds_, O_CLOEXEC | O_NONBLOCK) != 0)
+    throw Error(std::string("StopSignals: pipe: ") + std::strerror(errno));
   gWriteFd = fds_[1];
   notifier_ = std::make_unique<QSocketNotifier>(fds_[0], QSocketNotifier::Read);
   connect(notifier_.get(), &QSocketNotifier::activated, this, &StopSignals::onReadable);
@@ -49,10 +51,14 @@ StopSignals::~StopSignals() {
 
 QString StopSignals::describe(int signo) {
   switch (signo) {
-    case SIGINT: return "SIGINT (Ctrl-C)";
-    case SIGTERM: return "SIGTERM";
-    case SIGHUP: return "SIGHUP";
-    default: return QString("signal %1").arg(signo);
+    case SIGINT:
+      return "SIGINT (Ctrl-C)";
+    case SIGTERM:
+      return "SIGTERM";
+    case SIGHUP:
+      return "SIGHUP";
+    default:
+      return QString("signal %1").arg(signo);
   }
 }
 

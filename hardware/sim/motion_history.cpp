@@ -21,7 +21,9 @@ double MotionHistory::newestTime() const {
 double MotionHistory::at(double t) const {
   if (points_.empty()) return 0.0;
   const std::size_t n = points_.size();
-  auto point = [&](std::size_t i) -> const std::pair<double, double>& { return points_[(head_ + i) % n]; };
+  auto point = [&](std::size_t i) -> const std::pair<double, double>& {
+    return points_[(head_ + i) % n];
+  };
   if (t <= point(0).first) return point(0).second;
   if (t >= point(n - 1).first) return point(n - 1).second;
   std::size_t lo = 0, hi = n - 1;  // binary search on the ring, oldest to newest

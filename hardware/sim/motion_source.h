@@ -30,7 +30,10 @@ class MotionHistory {
   double at(double t) const;
   bool empty() const { return points_.empty(); }
   double newestTime() const;  // the time of the newest point; only when not empty
-  void clear() { points_.clear(); head_ = 0; }
+  void clear() {
+    points_.clear();
+    head_ = 0;
+  }
 
  private:
   std::size_t capacity_;

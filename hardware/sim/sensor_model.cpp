@@ -39,13 +39,15 @@ SensorModelParams sensorPreset(const std::string& name) {
     p.noise_deg = 0.005, p.resolution_deg = 0.001, p.rate_hz = 100;
     return p;
   }
-  throw Error("sensorPreset(): unknown preset '" + name + "' (ideal, inclinometer, paper-inclinometer, mems-vg, mru)");
+  throw Error("sensorPreset(): unknown preset '" + name +
+              "' (ideal, inclinometer, paper-inclinometer, mems-vg, mru)");
 }
 
 SensorModel::SensorModel(SensorModelParams p) : p_(p), bias_(p.bias_deg), rng_(p.seed) {
   if (!(p_.rate_hz > 0)) throw Error("SensorModel(): output rate must be positive");
   if (p_.lagOrder < 0 || p_.lagOrder > 2) throw Error("SensorModel(): lag order must be 0, 1 or 2");
-  if (p_.lagOrder > 0 && !(p_.bandwidth_hz > 0)) throw Error("SensorModel(): bandwidth must be positive");
+  if (p_.lagOrder > 0 && !(p_.bandwidth_hz > 0))
+    throw Error("SensorModel(): bandwidth must be positive");
   if (p_.latency_s < 0 || p_.noise_deg < 0 || p_.resolution_deg < 0 || p_.randomWalk_deg_rtHz < 0)
     throw Error("SensorModel(): latency, noise, resolution and random walk must not be negative");
 }

@@ -12,16 +12,16 @@ namespace rb::hw {
 
 struct SensorModelParams {
   double gain = 1.0;
-  int lagOrder = 0;                // 0: none, 1: first order, 2: second order
-  double bandwidth_hz = 5.0;       // corner of the lag (1st order: 1/(2 pi tau))
-  double damping = 0.7;            // 2nd order
-  double latency_s = 0.0;          // pure delay
-  double noise_deg = 0.0;          // white noise sigma per sample
-  double biasDrift_dps = 0.0;      // deterministic bias drift, deg/s
+  int lagOrder = 0;                  // 0: none, 1: first order, 2: second order
+  double bandwidth_hz = 5.0;         // corner of the lag (1st order: 1/(2 pi tau))
+  double damping = 0.7;              // 2nd order
+  double latency_s = 0.0;            // pure delay
+  double noise_deg = 0.0;            // white noise sigma per sample
+  double biasDrift_dps = 0.0;        // deterministic bias drift, deg/s
   double randomWalk_deg_rtHz = 0.0;  // bias random walk density, deg/sqrt(s)
-  double bias_deg = 0.0;           // initial bias
-  double resolution_deg = 0.0;     // output quantisation (0: none)
-  double rate_hz = 100.0;          // output rate
+  double bias_deg = 0.0;             // initial bias
+  double resolution_deg = 0.0;       // output quantisation (0: none)
+  double rate_hz = 100.0;            // output rate
   std::uint32_t seed = 1;
 };
 

@@ -16,16 +16,22 @@ constexpr double kSaturationMargin = 1.25;  // the drive saturates a little abov
 
 std::string standModeName(StandMode m) {
   switch (m) {
-    case StandMode::Idle: return "IDLE";
-    case StandMode::Ready: return "READY";
-    case StandMode::Running: return "RUNNING";
-    case StandMode::Stopping: return "STOPPING";
-    case StandMode::Fault: return "FAULT";
+    case StandMode::Idle:
+      return "IDLE";
+    case StandMode::Ready:
+      return "READY";
+    case StandMode::Running:
+      return "RUNNING";
+    case StandMode::Stopping:
+      return "STOPPING";
+    case StandMode::Fault:
+      return "FAULT";
   }
   return "IDLE";
 }
 
-StandModel::StandModel(program::StandLimits limits, ServoParams servo) : limits_(limits), servo_(servo) {}
+StandModel::StandModel(program::StandLimits limits, ServoParams servo)
+    : limits_(limits), servo_(servo) {}
 
 void StandModel::clearProgram() {
   program_ = {};
@@ -77,13 +83,17 @@ void StandModel::servo(double dt, StandEvents& events) {
   const double wn = 2 * std::numbers::pi * servo_.naturalFrequency_hz;
   command_ = target();
   double acc = wn * wn * (command_ - angle_) - 2 * servo_.damping * wn * rate_;
-  const double accMax = limits_.maxAcc_dps2 * kSaturationMargin, rateMax = limits_.maxRate_dps * kSaturationMargin;
-  if (std::fabs(acc) > accMax && !holding_) events.limitHit = true, acc = std::clamp(acc, -accMax, accMax);
+  const double accMax = limits_.maxAcc_dps2 * kSaturationMargin,
+               rateMax = limits_.maxRate_dps * kSaturationMargin;
+  if (std::fabs(acc) > accMax && !holding_)
+    events.limitHit = true, acc = std::clamp(acc, -accMax, accMax);
   rate_ += acc * dt;
-  if (std::fabs(rate_) > rateMax) events.limitHit = true, rate_ = std::clamp(rate_, -rateMax, rateMax);
+  if (std::fabs(rate_) > rateMax)
+    events.limitHit = true, rate_ = std::clamp(rate_, -rateMax, rateMax);
   angle_ += rate_ * dt;
   const double angleMax = limits_.maxAngle_deg * 1.05;
-  if (std::fabs(angle_) > angleMax) events.limitHit = true, angle_ = std::clamp(angle_, -angleMax, angleMax), rate_ = 0;
+  if (std::fabs(angle_) > angleMax)
+    events.limitHit = true, angle_ = std::clamp(angle_, -angleMax, angleMax), rate_ = 0;
 }
 
 StandEvents StandModel::step(double dt) {
@@ -98,7 +108,8 @@ StandEvents StandModel::step(double dt) {
   if (mode_ == StandMode::Running && t_ - runStart_ >= program_.duration_s) {
     mode_ = StandMode::Ready;
     events.finished = true;
-  } else if (mode_ == StandMode::Stopping && t_ - stopStart_ >= servo_.stopRamp_s && std::fabs(rate_) < 0.05) {
+  } else if (mode_ == StandMode::Stopping && t_ - stopStart_ >= servo_.stopRamp_s &&
+             std::fabs(rate_) < 0.05) {
     mode_ = faulted_ ? StandMode::Fault : StandMode::Ready;
     events.stopped = true;
   }

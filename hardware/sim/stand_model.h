@@ -15,8 +15,8 @@ namespace rb::hw {
 struct ServoParams {
   double naturalFrequency_hz = 8.0;  // bandwidth of the position loop
   double damping = 0.9;
-  double encoderStep_deg = 0.001;    // encoder quantisation
-  double stopRamp_s = 2.0;           // controlled stop: motion faded out over this time
+  double encoderStep_deg = 0.001;  // encoder quantisation
+  double stopRamp_s = 2.0;         // controlled stop: motion faded out over this time
 };
 
 enum class StandMode { Idle, Ready, Running, Stopping, Fault };
@@ -33,7 +33,10 @@ class StandModel {
   const program::StandLimits& limits() const { return limits_; }
 
   void clearProgram();
-  void setProgram(const program::StandProgram& p) { program_ = p; mode_ = StandMode::Ready; }
+  void setProgram(const program::StandProgram& p) {
+    program_ = p;
+    mode_ = StandMode::Ready;
+  }
   const program::StandProgram& program() const { return program_; }
   // Refuses a program that breaks the limits (returns the reason) or when nothing is loaded.
   std::optional<std::string> start();
@@ -42,10 +45,10 @@ class StandModel {
   void injectFault() { faultPending_ = true; }
 
   StandEvents step(double dt_s);
-  double time_s() const { return t_; }             // device time since power-up
+  double time_s() const { return t_; }  // device time since power-up
   double runTime_s() const { return t_ - runStart_; }
-  double angle_deg() const { return angle_; }      // true servo angle
-  double encoder_deg() const;                      // quantised feedback
+  double angle_deg() const { return angle_; }  // true servo angle
+  double encoder_deg() const;                  // quantised feedback
   double command_deg() const { return command_; }
   StandMode mode() const { return mode_; }
 

@@ -41,7 +41,9 @@ std::string formatFeedback(const Feedback& f) {
   return "#F," + std::to_string(f.seq) + "," + std::to_string(f.t_us) + "," + number(f.angle_deg);
 }
 
-std::string formatEvent(const Event& e) { return "#E," + std::to_string(e.code) + "," + e.text; }
+std::string formatEvent(const Event& e) {
+  return "#E," + std::to_string(e.code) + "," + e.text;
+}
 
 std::optional<Feedback> parseFeedback(std::string_view line) {
   if (line.substr(0, 3) != "#F,") return std::nullopt;
@@ -58,7 +60,8 @@ std::optional<Event> parseEvent(std::string_view line) {
   const auto comma = line.find(',', 3);
   const auto code = toInteger(line.substr(3, comma == std::string_view::npos ? comma : comma - 3));
   if (!code) return std::nullopt;
-  return Event{static_cast<int>(*code), comma == std::string_view::npos ? "" : std::string(line.substr(comma + 1))};
+  return Event{static_cast<int>(*code),
+               comma == std::string_view::npos ? "" : std::string(line.substr(comma + 1))};
 }
 
 std::string formatLimits(const program::StandLimits& l) {
@@ -85,9 +88,11 @@ std::optional<Status> parseStatus(std::string_view line) {
 }
 
 std::vector<std::string> programCommands(const program::StandProgram& p) {
-  std::vector<std::string> lines{"PROG:CLR", "PROG:RAMP " + number(p.ramp_s), "PROG:DUR " + number(p.duration_s)};
+  std::vector<std::string> lines{"PROG:CLR", "PROG:RAMP " + number(p.ramp_s),
+                                 "PROG:DUR " + number(p.duration_s)};
   for (const auto& h : p.harmonics)
-    lines.push_back("PROG:HARM " + number(h.frequency_hz) + "," + number(h.amplitude_deg) + "," + number(h.phase_rad));
+    lines.push_back("PROG:HARM " + number(h.frequency_hz) + "," + number(h.amplitude_deg) + "," +
+                    number(h.phase_rad));
   if (p.waveform) {
     lines.push_back("PROG:WAVE:RATE " + number(p.waveform->rate_hz));
     const auto& v = p.waveform->angle_deg;
@@ -121,14 +126,18 @@ std::string withTag(std::uint32_t tag, std::string_view body) {
 
 Command parseCommand(std::string_view line) {
   Command c;
-  while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back()))) line.remove_suffix(1);
+  while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back())))
+    line.remove_suffix(1);
   const auto space = line.find(' ');
-  for (char ch : line.substr(0, space)) c.verb += static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+  for (char ch : line.substr(0, space))
+    c.verb += static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
   if (space == std::string_view::npos) return c;
   for (auto f : nmea::splitFields(line.substr(space + 1))) {
     const auto v = nmea::toNumber(f);
-    if (!v) c.badArgument = true;
-    else c.args.push_back(*v);
+    if (!v)
+      c.badArgument = true;
+    else
+      c.args.push_back(*v);
   }
   return c;
 }

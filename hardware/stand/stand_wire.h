@@ -26,12 +26,12 @@ struct Event {
 // Event codes of the protocol.
 enum EventCode : int {
   kRunStarted = 100,
-  kRunFinished = 101,   // the program ended normally
-  kStopped = 102,       // a controlled stop (STOP or watchdog) reached rest
-  kLimitHit = 200,      // the servo met an angle/rate/acceleration limit
-  kWatchdog = 201,      // no command for more than 1 s during a run: ramping down
+  kRunFinished = 101,  // the program ended normally
+  kStopped = 102,      // a controlled stop (STOP or watchdog) reached rest
+  kLimitHit = 200,     // the servo met an angle/rate/acceleration limit
+  kWatchdog = 201,     // no command for more than 1 s during a run: ramping down
   kEmergencyStop = 300,
-  kFault = 400,         // drive fault (injected by the simulators)
+  kFault = 400,  // drive fault (injected by the simulators)
 };
 
 std::string formatFeedback(const Feedback& f);

@@ -36,7 +36,8 @@ double EnvelopeFit::leastSquaresSlope() const {
 
 // The lowest point (least delayed arrival) of points [from, to) about a line of slope s:
 // its x and its residual.
-std::pair<double, double> EnvelopeFit::lowestPoint(std::size_t from, std::size_t to, double s) const {
+std::pair<double, double> EnvelopeFit::lowestPoint(std::size_t from, std::size_t to,
+                                                   double s) const {
   std::pair<double, double> best{0.0, INFINITY};
   for (std::size_t i = from; i < to; ++i) {
     const auto& [x, y] = points_[i];
@@ -65,16 +66,22 @@ void EnvelopeFit::refit() {
   spread_ = high - low;
 }
 
-double EnvelopeFit::map(double x) const { return y0_ + offset_ + slope_ * (x - x0_); }
+double EnvelopeFit::map(double x) const {
+  return y0_ + offset_ + slope_ * (x - x0_);
+}
 
-double EnvelopeFit::invert(double y) const { return x0_ + (y - y0_ - offset_) / slope_; }
+double EnvelopeFit::invert(double y) const {
+  return x0_ + (y - y0_ - offset_) / slope_;
+}
 
 GridDejitter::GridDejitter(double nominalRate_hz, std::size_t window)
     : nominalPeriod_(nominalRate_hz > 0 ? 1.0 / nominalRate_hz : 0.0), fit_(window, 16) {
   fit_.setSlopePrior(nominalPeriod_);
 }
 
-double GridDejitter::period_s() const { return fit_.fitted() ? fit_.slope() : nominalPeriod_; }
+double GridDejitter::period_s() const {
+  return fit_.fitted() ? fit_.slope() : nominalPeriod_;
+}
 
 double GridDejitter::push(double arrival_s) {
   double index = lastIndex_ + 1;

@@ -53,7 +53,9 @@ class GridDejitter {
   // arrival: host time of the frame's first byte. Returns the dejittered time.
   double push(double arrival_s);
   std::uint64_t missing() const { return missing_; }
-  std::uint64_t lastIndex() const { return lastIndex_ < 0 ? 0 : static_cast<std::uint64_t>(lastIndex_); }
+  std::uint64_t lastIndex() const {
+    return lastIndex_ < 0 ? 0 : static_cast<std::uint64_t>(lastIndex_);
+  }
   double period_s() const;
 
  private:

@@ -24,7 +24,8 @@ Run cli(const QStringList& args) {
           p.readAllStandardError()};
 }
 
-const QString kPhaseDat = QStringLiteral(ROLLBENCH_TEST_DATA "/oracles/allantools_phasedat_stable32/PHASE.DAT");
+const QString kPhaseDat =
+    QStringLiteral(ROLLBENCH_TEST_DATA "/oracles/allantools_phasedat_stable32/PHASE.DAT");
 
 }  // namespace
 
@@ -36,8 +37,8 @@ class TestCliAllan : public QObject {
   // [0.28515, 0.29987] at tau 1. Tolerances: sigma 2e-4, bounds 1e-2 (relative).
   void phaseDatThroughTheCommand() {
     QVERIFY2(QFile::exists(kPhaseDat), qPrintable("missing " + kPhaseDat));
-    const auto r = cli({"allan", "--input", kPhaseDat, "--data", "phase", "--deviation", "adev",
-                        "--json"});
+    const auto r =
+        cli({"allan", "--input", kPhaseDat, "--data", "phase", "--deviation", "adev", "--json"});
     QCOMPARE(r.exitCode, 0);
     const auto o = QJsonDocument::fromJson(r.out).object();
     for (const char* key : {"tau_s", "sigma", "n", "ci68", "alpha", "noise"})
@@ -45,7 +46,8 @@ class TestCliAllan : public QObject {
     const auto sigma = o["sigma"].toArray();
     const double expected[] = {0.29223, 0.20510, 0.14943};
     for (int i = 0; i < 3; ++i)
-      QVERIFY2(std::fabs(sigma[i].toDouble() / expected[i] - 1) < 2e-4, qPrintable(QString::number(i)));
+      QVERIFY2(std::fabs(sigma[i].toDouble() / expected[i] - 1) < 2e-4,
+               qPrintable(QString::number(i)));
     QCOMPARE(o["n"].toArray()[0].toInt(), 999);
     QCOMPARE(o["alpha"].toArray()[0].toInt(), 0);
     const auto ci = o["ci68"].toObject();
@@ -66,26 +68,33 @@ class TestCliAllan : public QObject {
     std::mt19937_64 rng(3);
     std::normal_distribution<double> g(0.0, 0.02);
     f.write("time_s,roll_deg\n");
-    for (int i = 0; i < 6000; ++i) f.write(QByteArray::number(i * 0.1, 'f', 3) + "," + QByteArray::number(1.5 + g(rng), 'g', 10) + "\n");
+    for (int i = 0; i < 6000; ++i)
+      f.write(QByteArray::number(i * 0.1, 'f', 3) + "," +
+              QByteArray::number(1.5 + g(rng), 'g', 10) + "\n");
     f.close();
     const auto r = cli({"allan", "--input", path, "--column", "roll_deg", "--json"});
     QCOMPARE(r.exitCode, 0);
     const auto o = QJsonDocument::fromJson(r.out).object();
     QVERIFY(std::fabs(o["rate_hz"].toDouble() - 10.0) < 1e-6);  // from the time column
     const auto white = o["noise"].toObject()["white_noise"].toObject();
-    QVERIFY2(std::fabs(white["value"].toDouble() / (0.02 * std::sqrt(0.1)) - 1) < 0.10, r.out.constData());
+    QVERIFY2(std::fabs(white["value"].toDouble() / (0.02 * std::sqrt(0.1)) - 1) < 0.10,
+             r.out.constData());
     QCOMPARE(white["unit"].toString(), QString("deg*s^0.5"));
   }
 
   void badInput_data() {
     QTest::addColumn<QStringList>("args");
     QTest::addColumn<QString>("message");
-    QTest::newRow("missing file") << QStringList{"allan", "--input", "/nonexistent/x.txt"} << "/nonexistent/x.txt";
+    QTest::newRow("missing file") << QStringList{"allan", "--input", "/nonexistent/x.txt"}
+                                  << "/nonexistent/x.txt";
     QTest::newRow("directory") << QStringList{"allan", "--input", "/tmp"} << "/tmp";
-    QTest::newRow("deviation") << QStringList{"allan", "--input", kPhaseDat, "--deviation", "xdev"} << "xdev";
-    QTest::newRow("taus") << QStringList{"allan", "--input", kPhaseDat, "--taus", "weekly"} << "--taus";
+    QTest::newRow("deviation") << QStringList{"allan", "--input", kPhaseDat, "--deviation", "xdev"}
+                               << "xdev";
+    QTest::newRow("taus") << QStringList{"allan", "--input", kPhaseDat, "--taus", "weekly"}
+                          << "--taus";
     QTest::newRow("rate") << QStringList{"allan", "--input", kPhaseDat, "--rate", "-1"} << "--rate";
-    QTest::newRow("alpha") << QStringList{"allan", "--input", kPhaseDat, "--alpha", "5"} << "--alpha";
+    QTest::newRow("alpha") << QStringList{"allan", "--input", kPhaseDat, "--alpha", "5"}
+                           << "--alpha";
   }
   void badInput() {
     QFETCH(QStringList, args);

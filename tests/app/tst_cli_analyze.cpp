@@ -25,8 +25,9 @@ Run cli(const QStringList& args) {
 }
 
 QString seapath(const char* unit) {
-  return rb::test::dataPath(QStringLiteral("field/openrvdas_NBP1406_%1/psxn23_roll_pitch_heading_heave.csv")
-                                .arg(QLatin1String(unit)));
+  return rb::test::dataPath(
+      QStringLiteral("field/openrvdas_NBP1406_%1/psxn23_roll_pitch_heading_heave.csv")
+          .arg(QLatin1String(unit)));
 }
 
 QString writeFile(const QTemporaryDir& dir, const QString& name, const QByteArray& content) {
@@ -47,14 +48,15 @@ class TestCliAnalyze : public QObject {
     const QString psd = dir.filePath("psd.csv");
     RB_REQUIRE_DATA(seapath("seapath330"));
     RB_REQUIRE_DATA(seapath("seapath200"));
-    const auto r = cli({"analyze", "--reference", seapath("seapath330"), "--device", seapath("seapath200"),
-                        "--column", "roll_deg", "--band", "0.05:0.3", "--json", "--psd-out", psd});
+    const auto r =
+        cli({"analyze", "--reference", seapath("seapath330"), "--device", seapath("seapath200"),
+             "--column", "roll_deg", "--band", "0.05:0.3", "--json", "--psd-out", psd});
     QCOMPARE(r.exitCode, 0);
     const QJsonObject o = QJsonDocument::fromJson(r.out).object();
-    for (const char* key : {"samples", "sample_rate_hz", "duration_s", "bias_deg", "error_variance_deg2",
-                            "error_rms_deg", "error_rms_ci95_deg", "sample_rms_deg", "welch_rms_deg",
-                            "band_rms_deg", "latency_s", "motion_correlated_share", "max_lag_s", "window",
-                            "diagnostics", "psd"})
+    for (const char* key :
+         {"samples", "sample_rate_hz", "duration_s", "bias_deg", "error_variance_deg2",
+          "error_rms_deg", "error_rms_ci95_deg", "sample_rms_deg", "welch_rms_deg", "band_rms_deg",
+          "latency_s", "motion_correlated_share", "max_lag_s", "window", "diagnostics", "psd"})
       QVERIFY2(o.contains(key), key);
     for (const char* key : {"drift_share", "hf_noise_share", "flags", "peaks"})
       QVERIFY2(o["diagnostics"].toObject().contains(key), key);
@@ -73,8 +75,14 @@ class TestCliAnalyze : public QObject {
 
   // --no-psd leaves only the PSD out; the numbers are those of the full object.
   void noPsdLeavesOnlyThePsdOut() {
-    const QStringList args{"analyze", "--reference", seapath("seapath330"), "--device",
-                           seapath("seapath200"), "--column", "roll_deg", "--json"};
+    const QStringList args{"analyze",
+                           "--reference",
+                           seapath("seapath330"),
+                           "--device",
+                           seapath("seapath200"),
+                           "--column",
+                           "roll_deg",
+                           "--json"};
     const auto full = cli(args);
     const auto lean = cli(args + QStringList{"--no-psd"});
     QCOMPARE(full.exitCode, 0);
@@ -88,8 +96,8 @@ class TestCliAnalyze : public QObject {
   void summaryIsReadable() {
     RB_REQUIRE_DATA(seapath("seapath330"));
     RB_REQUIRE_DATA(seapath("seapath200"));
-    const auto r = cli({"analyze", "--reference", seapath("seapath330"), "--device", seapath("seapath200"),
-                        "--window", "parzen", "--max-lag", "40"});
+    const auto r = cli({"analyze", "--reference", seapath("seapath330"), "--device",
+                        seapath("seapath200"), "--window", "parzen", "--max-lag", "40"});
     QCOMPARE(r.exitCode, 0);
     QVERIFY(r.out.contains("Error RMS"));
     QVERIFY(r.out.contains("parzen window"));
@@ -107,16 +115,19 @@ class TestCliAnalyze : public QObject {
     QTest::newRow("NaN") << QByteArray("time,roll\n0,1\n1,NaN\n") << "not a finite number";
     QTest::newRow("text") << QByteArray("time,roll\n0,1\n1,x1\n") << "'x1' is not a number";
     QTest::newRow("non-monotonic") << QByteArray("time,roll\n5,1\n4,1\n") << "is not after";
-    QTest::newRow("garbage") << QByteArray("\x89PNG\r\n\x1a\n\x00\x00\x00\rIHDR", 16) << "not a text file";
+    QTest::newRow("garbage") << QByteArray("\x89PNG\r\n\x1a\n\x00\x00\x00\rIHDR", 16)
+                             << "not a text file";
     QTest::newRow("absurd") << QByteArray("time,roll\n0,1\n1,99999\n") << "outside";
-    QTest::newRow("no overlap") << QByteArray("time,roll\n100000,1\n100001,2\n") << "do not overlap";
+    QTest::newRow("no overlap") << QByteArray("time,roll\n100000,1\n100001,2\n")
+                                << "do not overlap";
   }
   void badInputFailsCleanly() {
     QFETCH(QByteArray, content);
     QFETCH(QString, message);
     QTemporaryDir dir;
     QByteArray good = "time,roll\n";
-    for (int i = 0; i < 100; ++i) good += QByteArray::number(i) + "," + QByteArray::number(i % 7) + "\n";
+    for (int i = 0; i < 100; ++i)
+      good += QByteArray::number(i) + "," + QByteArray::number(i % 7) + "\n";
     const QString ref = writeFile(dir, "ref.csv", good);
     const QString dev = writeFile(dir, "dev.csv", content);
     const auto r = cli({"analyze", "--reference", ref, "--device", dev});
@@ -129,12 +140,16 @@ class TestCliAnalyze : public QObject {
   void missingFileAndBadOptions_data() {
     QTest::addColumn<QStringList>("args");
     QTest::addColumn<QString>("message");
-    QTest::newRow("missing file") << QStringList{"--reference", "/no/such.csv", "--device", "/no/such.csv"}
+    QTest::newRow("missing file") << QStringList{"--reference", "/no/such.csv", "--device",
+                                                 "/no/such.csv"}
                                   << "/no/such.csv: cannot open";
-    QTest::newRow("missing --device") << QStringList{"--reference", "/no/such.csv"} << "--device is required";
-    QTest::newRow("bad window") << QStringList{"--reference", "a", "--device", "b", "--window", "hamming"}
+    QTest::newRow("missing --device")
+        << QStringList{"--reference", "/no/such.csv"} << "--device is required";
+    QTest::newRow("bad window") << QStringList{"--reference", "a",        "--device",
+                                               "b",           "--window", "hamming"}
                                 << "expected tukey, parzen, bartlett or none";
-    QTest::newRow("bad band") << QStringList{"--reference", "a", "--device", "b", "--band", "3:1"} << "LO:HI";
+    QTest::newRow("bad band") << QStringList{"--reference", "a", "--device", "b", "--band", "3:1"}
+                              << "LO:HI";
     QTest::newRow("unknown option") << QStringList{"--frobnicate"} << "Unknown option";
   }
   void missingFileAndBadOptions() {

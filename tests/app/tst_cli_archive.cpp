@@ -27,7 +27,8 @@ struct Run {
 QString sha256Of(const QString& path) {
   QFile f(path);
   f.open(QIODevice::ReadOnly);
-  return QString::fromLatin1(QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256).toHex());
+  return QString::fromLatin1(
+      QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256).toHex());
 }
 
 }  // namespace
@@ -68,8 +69,10 @@ class TestCliArchive : public QObject {
     QCOMPARE(init.json()["schema_version"].toInt(), 1);
     QCOMPARE(cli({"archive", "init", "--db", db()}).exitCode, 0);  // again: up to date
 
-    const QString a = rb::test::writeSampleSession(dir_.filePath("a.rbsession"), {"SN-7", "IN-360", 0.1, 0.5, 120, 50, 3, true});
-    const QString b = rb::test::writeSampleSession(dir_.filePath("b.rbsession"), {"SN-8", "IN-360", 0.2, 0.5, 120, 50, 4, true});
+    const QString a = rb::test::writeSampleSession(dir_.filePath("a.rbsession"),
+                                                   {"SN-7", "IN-360", 0.1, 0.5, 120, 50, 3, true});
+    const QString b = rb::test::writeSampleSession(dir_.filePath("b.rbsession"),
+                                                   {"SN-8", "IN-360", 0.2, 0.5, 120, 50, 4, true});
     const Run first = cli({"archive", "push", a, "--db", db(), "--json"});
     QVERIFY2(first.exitCode == 0, first.err.constData());
     QCOMPARE(first.json()["outcome"].toString(), QStringLiteral("stored"));
@@ -84,14 +87,22 @@ class TestCliArchive : public QObject {
     const QJsonArray sessions = list.json()["sessions"].toArray();
     QCOMPARE(sessions.size(), 1);
     const QJsonObject s = sessions.first().toObject();
-    for (const char* key : {"id", "session_id", "serial", "model", "created_utc", "verdict", "error_rms_deg",
-                            "content_sha256", "stand"})
+    for (const char* key : {"id", "session_id", "serial", "model", "created_utc", "verdict",
+                            "error_rms_deg", "content_sha256", "stand"})
       QVERIFY2(s.contains(key), key);
     QCOMPARE(s["serial"].toString(), QStringLiteral("SN-7"));
     QCOMPARE(s["content_sha256"].toString(), first.json()["content_sha256"].toString());
     QCOMPARE(s["verdict"].toString(), QStringLiteral("pass"));
-    QCOMPARE(cli({"archive", "list", "--db", db(), "--model", "IN-360", "--json"}).json()["sessions"].toArray().size(), 2);
-    QCOMPARE(cli({"archive", "list", "--db", db(), "--verdict", "fail", "--json"}).json()["sessions"].toArray().size(), 0);
+    QCOMPARE(cli({"archive", "list", "--db", db(), "--model", "IN-360", "--json"})
+                 .json()["sessions"]
+                 .toArray()
+                 .size(),
+             2);
+    QCOMPARE(cli({"archive", "list", "--db", db(), "--verdict", "fail", "--json"})
+                 .json()["sessions"]
+                 .toArray()
+                 .size(),
+             0);
     QCOMPARE(cli({"archive", "list", "--db", db(), "--verdict", "maybe"}).exitCode, 2);
 
     const QString out = dir_.filePath("pulled.rbsession");
@@ -99,12 +110,16 @@ class TestCliArchive : public QObject {
     const Run pull = cli({"archive", "pull", id, "--db", db(), "--out", out});
     QVERIFY2(pull.exitCode == 0, pull.err.constData());
     QCOMPARE(sha256Of(out), sha256Of(a));
-    QCOMPARE(cli({"archive", "pull", id, "--db", db(), "--out", out}).exitCode, 1);  // never overwrites
-    QCOMPARE(cli({"archive", "pull", "999999", "--db", db(), "--out", dir_.filePath("x.rbsession")}).exitCode, 1);
+    QCOMPARE(cli({"archive", "pull", id, "--db", db(), "--out", out}).exitCode,
+             1);  // never overwrites
+    QCOMPARE(cli({"archive", "pull", "999999", "--db", db(), "--out", dir_.filePath("x.rbsession")})
+                 .exitCode,
+             1);
 
-    for (const QJsonValue& v : cli({"archive", "list", "--db", db(), "--json"}).json()["sessions"].toArray()) {
-      const Run ok = cli({"archive", "approve", QString::number(v.toObject()["id"].toInteger()), "--db", db(),
-                          "--reason", "reviewed", "--json"});
+    for (const QJsonValue& v :
+         cli({"archive", "list", "--db", db(), "--json"}).json()["sessions"].toArray()) {
+      const Run ok = cli({"archive", "approve", QString::number(v.toObject()["id"].toInteger()),
+                          "--db", db(), "--reason", "reviewed", "--json"});
       QVERIFY2(ok.exitCode == 0, ok.err.constData());
       QCOMPARE(ok.json()["approved_by"].toString(), QStringLiteral("rb_dba"));
     }
@@ -118,10 +133,12 @@ class TestCliArchive : public QObject {
   }
 
   void badInputAndUnreachableServer() {
-    QCOMPARE(cli({"archive", "list"}).exitCode, 2);                                  // no --db
+    QCOMPARE(cli({"archive", "list"}).exitCode, 2);  // no --db
     QCOMPARE(cli({"archive", "frobnicate", "--db", db()}).exitCode, 2);
-    QCOMPARE(cli({"archive", "push", dir_.filePath("missing.rbsession"), "--db", db()}).exitCode, 2);
-    const Run down = cli({"archive", "list", "--db", "host=" + dir_.filePath("no-server") + " dbname=x"});
+    QCOMPARE(cli({"archive", "push", dir_.filePath("missing.rbsession"), "--db", db()}).exitCode,
+             2);
+    const Run down =
+        cli({"archive", "list", "--db", "host=" + dir_.filePath("no-server") + " dbname=x"});
     QCOMPARE(down.exitCode, 1);
     QVERIFY2(down.err.contains("cannot connect"), down.err.constData());
   }

@@ -15,21 +15,27 @@ void TestCliBadInput::refused_data() {
   QTest::addColumn<QStringList>("args");
   QTest::addColumn<QString>("message");  // %1: the directory, %2: a small valid text file
   const QString dirMessage = "%1: is a directory, not a file";
-  QTest::newRow("analyze, a directory") << QStringList{"analyze", "--reference", "%1", "--device", "%1"} << dirMessage;
+  QTest::newRow("analyze, a directory")
+      << QStringList{"analyze", "--reference", "%1", "--device", "%1"} << dirMessage;
   QTest::newRow("spectrum, a directory") << QStringList{"spectrum", "--input", "%1"} << dirMessage;
   QTest::newRow("linearity, a directory")
-      << QStringList{"linearity", "--reference", "%1", "--device", "%1", "--period", "5"} << dirMessage;
-  QTest::newRow("synthesize, a directory") << QStringList{"synthesize", "--target", "%1", "--out", "%1/p.json"}
-                                           << dirMessage;
+      << QStringList{"linearity", "--reference", "%1", "--device", "%1", "--period", "5"}
+      << dirMessage;
+  QTest::newRow("synthesize, a directory")
+      << QStringList{"synthesize", "--target", "%1", "--out", "%1/p.json"} << dirMessage;
   QTest::newRow("synthesize --duration 1e9")
-      << QStringList{"synthesize", "--model", "pm", "--hs", "3", "--tp", "9", "--roll-period", "8",
-                     "--roll-damping", "0.1", "--duration", "1e9", "--out", "%1/p.json"}
+      << QStringList{"synthesize", "--model",        "pm",       "--hs",
+                     "3",          "--tp",           "9",        "--roll-period",
+                     "8",          "--roll-damping", "0.1",      "--duration",
+                     "1e9",        "--out",          "%1/p.json"}
       << "--duration 1e9: a program lasts more than 0 and at most 86400 s (24 h)";
   QTest::newRow("decode --ascii-scale nan")
-      << QStringList{"decode", "--format", "ascii", "--ascii-scale", "nan", "--input", "%2", "--out", "%1/d.csv"}
+      << QStringList{"decode",  "--format", "ascii", "--ascii-scale", "nan",
+                     "--input", "%2",       "--out", "%1/d.csv"}
       << "'ascii_scale' (--ascii-scale): must be a finite number other than zero";
   QTest::newRow("linearity --until -5")
-      << QStringList{"linearity", "--reference", "%2", "--device", "%2", "--period", "5", "--until", "-5"}
+      << QStringList{"linearity", "--reference", "%2",      "--device", "%2",
+                     "--period",  "5",           "--until", "-5"}
       << "--until -5: must be a time after the start (> 0 s)";
 }
 

@@ -34,15 +34,17 @@ struct Devsim {
 QString writeProgram(const QTemporaryDir& dir) {
   QProcess p;
   const QString path = dir.filePath("program.json");
-  p.start(ROLLBENCH_CLI, {"synthesize", "--model", "pm", "--hs", "3", "--tp", "9", "--roll-period", "8",
-                          "--roll-damping", "0.1", "--harmonics", "5", "--duration", "30", "--out", path});
+  p.start(ROLLBENCH_CLI,
+          {"synthesize", "--model", "pm", "--hs", "3", "--tp", "9", "--roll-period", "8",
+           "--roll-damping", "0.1", "--harmonics", "5", "--duration", "30", "--out", path});
   p.waitForFinished(60000);
   return p.exitCode() == 0 ? path : QString();
 }
 
-QStringList recordArgs(const Devsim& d, const QString& program, const QString& out, const QString& format) {
-  return {"record", "--stand", d.stand, "--sensor", d.sensor, "--sensor-format", format,
-          "--program", program, "--out", out};
+QStringList recordArgs(const Devsim& d, const QString& program, const QString& out,
+                       const QString& format) {
+  return {"record", "--stand",   d.stand, "--sensor", d.sensor, "--sensor-format",
+          format,   "--program", program, "--out",    out};
 }
 
 QString sessionInfo(const QString& path) {
@@ -86,19 +88,23 @@ void TestCliRecord::signalStopsUnderControl() {
   QProcess record;
   record.start(ROLLBENCH_CLI, recordArgs(devsim, program, out, "psxn23"));
   QByteArray err;
-  QVERIFY(QTest::qWaitFor([&] {
-    record.waitForReadyRead(100);
-    err += record.readAllStandardError();
-    return err.contains("#E,100,run started") || record.state() == QProcess::NotRunning;
-  }, 20000));
+  QVERIFY(QTest::qWaitFor(
+      [&] {
+        record.waitForReadyRead(100);
+        err += record.readAllStandardError();
+        return err.contains("#E,100,run started") || record.state() == QProcess::NotRunning;
+      },
+      20000));
   QTest::qWait(1000);
   ::kill(static_cast<pid_t>(record.processId()), signo);
   QVERIFY(record.waitForFinished(20000));
   QCOMPARE(record.exitStatus(), QProcess::NormalExit);
   QCOMPARE(record.exitCode(), exitCode);
-  QVERIFY2(QString::fromUtf8(record.readAllStandardOutput()).contains("interrupted"), "no outcome line");
+  QVERIFY2(QString::fromUtf8(record.readAllStandardOutput()).contains("interrupted"),
+           "no outcome line");
   const QString info = sessionInfo(out);
-  QVERIFY2(info.contains(QRegularExpression("interrupted .*" + QRegularExpression::escape(reason))), qPrintable(info));
+  QVERIFY2(info.contains(QRegularExpression("interrupted .*" + QRegularExpression::escape(reason))),
+           qPrintable(info));
   QFile f(log);
   QVERIFY(f.open(QIODevice::ReadOnly));
   const QString commands = QString::fromUtf8(f.readAll());
@@ -113,11 +119,13 @@ void TestCliRecord::wrongSentenceTypeFails() {
   Devsim devsim({"--sensor", "phtro"});
   QVERIFY(!devsim.sensor.isEmpty());
   QProcess record;
-  record.start(ROLLBENCH_CLI, recordArgs(devsim, program, dir.filePath("wrong.rbsession"), "psxn23"));
+  record.start(ROLLBENCH_CLI,
+               recordArgs(devsim, program, dir.filePath("wrong.rbsession"), "psxn23"));
   QVERIFY(record.waitForFinished(30000));
   QCOMPARE(record.exitCode(), 1);
   const QString out = QString::fromUtf8(record.readAllStandardOutput());
-  QVERIFY2(out.contains(QRegularExpression("^interrupted: .*expected \\$PSXN,23; received \\d+ \\$PHTRO sentences")),
+  QVERIFY2(out.contains(QRegularExpression(
+               "^interrupted: .*expected \\$PSXN,23; received \\d+ \\$PHTRO sentences")),
            qPrintable(out));
 }
 

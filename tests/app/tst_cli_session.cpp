@@ -29,7 +29,9 @@ Run cli(const QStringList& args, const QString& nssDir = {}) {
   return {p.exitCode(), p.exitStatus(), p.readAllStandardOutput(), p.readAllStandardError()};
 }
 
-QJsonObject json(const Run& r) { return QJsonDocument::fromJson(r.out).object(); }
+QJsonObject json(const Run& r) {
+  return QJsonDocument::fromJson(r.out).object();
+}
 
 QByteArray fileBytes(const QString& path) {
   QFile f(path);
@@ -40,9 +42,10 @@ QByteArray fileBytes(const QString& path) {
 QString importSession(const QTemporaryDir& dir, const QString& name) {
   const QString base = QStringLiteral(ROLLBENCH_TEST_DATA "/field/openrvdas_NBP1406_seapath");
   const QString path = dir.filePath(name);
-  const Run r = cli({"session", "import", "--reference", base + "200/psxn23_roll_pitch_heading_heave.csv",
-                     "--device", base + "330/psxn23_roll_pitch_heading_heave.csv", "--column", "roll_deg",
-                     "--time-column", "utc_iso", "--out", path});
+  const Run r =
+      cli({"session", "import", "--reference", base + "200/psxn23_roll_pitch_heading_heave.csv",
+           "--device", base + "330/psxn23_roll_pitch_heading_heave.csv", "--column", "roll_deg",
+           "--time-column", "utc_iso", "--out", path});
   return r.exitCode == 0 ? path : QString();
 }
 
@@ -62,7 +65,8 @@ QStringList filesIn(const QString& dir) {
   return QDir(dir).entryList(QDir::Files | QDir::Hidden | QDir::NoDotAndDotDot, QDir::Name);
 }
 
-const char* kProgram = R"({"format": "rollbench-program", "version": 1, "duration_s": 8, "ramp_s": 1,
+const char* kProgram =
+    R"({"format": "rollbench-program", "version": 1, "duration_s": 8, "ramp_s": 1,
   "harmonics": [{"frequency_hz": 0.25, "amplitude_deg": 3, "phase_rad": 0}],
   "limits": {"max_angle_deg": 30, "max_rate_dps": 30, "max_acc_dps2": 60,
              "min_frequency_hz": 0.01, "max_frequency_hz": 2}})";
@@ -79,21 +83,25 @@ class TestCliSession : public QObject {
     writer.start(SESSION_WRITER, {path, "15"});
     QVERIFY(writer.waitForStarted());
     QByteArray output;
-    while (!output.contains("appended 1.000") && writer.waitForReadyRead(10000)) output += writer.readAllStandardOutput();
+    while (!output.contains("appended 1.000") && writer.waitForReadyRead(10000))
+      output += writer.readAllStandardOutput();
     QVERIFY2(output.contains("appended 1.000"), "the writer did not start recording");
 
     const Run info = cli({"session", "info", path});
     QVERIFY2(info.exitCode == 0, info.out + info.err);
     QVERIFY2(info.out.contains("recording in progress"), info.out.constData());
-    QVERIFY2(!info.out.contains("interrupted") && !info.out.contains("NOT closed"), info.out.constData());
+    QVERIFY2(!info.out.contains("interrupted") && !info.out.contains("NOT closed"),
+             info.out.constData());
     const Run infoJson = cli({"session", "info", path, "--json"});
     QVERIFY(json(infoJson)["live"].toBool());
-    QCOMPARE(json(infoJson)["runs"].toArray()[0].toObject()["status"].toString(), QString("running"));
+    QCOMPARE(json(infoJson)["runs"].toArray()[0].toObject()["status"].toString(),
+             QString("running"));
 
     const Run verify = cli({"session", "verify", path});
     QVERIFY2(verify.exitCode == 0, verify.out + verify.err);
     QVERIFY2(verify.out.contains("recording in progress"), verify.out.constData());
-    QVERIFY2(!verify.out.contains("crash") && !verify.out.contains("interrupted"), verify.out.constData());
+    QVERIFY2(!verify.out.contains("crash") && !verify.out.contains("interrupted"),
+             verify.out.constData());
 
     const Run reanalyze = cli({"session", "reanalyze", path});
     QCOMPARE(reanalyze.status, QProcess::NormalExit);
@@ -129,8 +137,11 @@ class TestCliSession : public QObject {
     program.write(kProgram);
     program.close();
     const QString path = dir.filePath("twice.rbsession");
-    const QStringList args{"record", "--stand", "sim", "--sensor", "sim", "--sensor-format", "psxn23",
-                           "--program", program.fileName(), "--out", path, "--speed", "8"};
+    const QStringList args{"record",   "--stand",   "sim",
+                           "--sensor", "sim",       "--sensor-format",
+                           "psxn23",   "--program", program.fileName(),
+                           "--out",    path,        "--speed",
+                           "8"};
     QProcess a, b;
     a.start(ROLLBENCH_CLI, args);
     b.start(ROLLBENCH_CLI, args);
@@ -140,7 +151,9 @@ class TestCliSession : public QObject {
     const QList<int> codes{a.exitCode(), b.exitCode()};
     const QByteArray errors[] = {a.readAllStandardError(), b.readAllStandardError()};
     QVERIFY2(codes.contains(0) && codes.contains(2),
-             qPrintable(QStringLiteral("exit codes %1 and %2: %3 %4").arg(codes[0]).arg(codes[1])
+             qPrintable(QStringLiteral("exit codes %1 and %2: %3 %4")
+                            .arg(codes[0])
+                            .arg(codes[1])
                             .arg(QString::fromUtf8(errors[0]), QString::fromUtf8(errors[1]))));
     const QByteArray& loserErr = errors[codes[0] == 2 ? 0 : 1];
     QVERIFY2(loserErr.contains("exists"), loserErr.constData());
@@ -168,7 +181,8 @@ class TestCliSession : public QObject {
     const Run verify = cli({"session", "verify", tampered});
     QCOMPARE(verify.exitCode, 1);
     for (const QByteArray& line : verify.out.split('\n'))
-      if (line.startsWith("ERROR")) QVERIFY2(info.out.contains(line), line.constData());  // the same issues
+      if (line.startsWith("ERROR"))
+        QVERIFY2(info.out.contains(line), line.constData());  // the same issues
 
     // Truncated: the counts are those of the chunks that can still be read, as verify finds them.
     // A 3 s recording at 1 kHz has ~60 chunks per stream, laid out last in the file.

@@ -26,9 +26,14 @@ Run cli(const QStringList& args) {
 
 QStringList seapathPair() {
   const QString base = QString(ROLLBENCH_TEST_DATA) + "/field/openrvdas_NBP1406_";
-  return {"analyze", "--reference", base + "seapath330/psxn23_roll_pitch_heading_heave.csv",
-          "--device", base + "seapath200/psxn23_roll_pitch_heading_heave.csv", "--column",
-          "roll_deg", "--json"};
+  return {"analyze",
+          "--reference",
+          base + "seapath330/psxn23_roll_pitch_heading_heave.csv",
+          "--device",
+          base + "seapath200/psxn23_roll_pitch_heading_heave.csv",
+          "--column",
+          "roll_deg",
+          "--json"};
 }
 
 QJsonObject analyze(const QStringList& extra) {
@@ -44,7 +49,8 @@ class TestCliUncertainty : public QObject {
  private slots:
   void budgetFollowsTheContract() {
     const QJsonObject u = analyze({})["uncertainty"].toObject();
-    for (const char* key : {"budget", "combined_deg", "effective_dof", "coverage_factor", "expanded_deg"})
+    for (const char* key :
+         {"budget", "combined_deg", "effective_dof", "coverage_factor", "expanded_deg"})
       QVERIFY2(u.contains(key), key);
     double sumSquares = 0.0;
     bool typeA = false;
@@ -70,10 +76,12 @@ class TestCliUncertainty : public QObject {
 
   void typeBInputsRaiseTheCombinedUncertainty() {
     const double base = analyze({})["uncertainty"].toObject()["combined_deg"].toDouble();
-    const double withRef =
-        analyze({"--reference-uncertainty", "0.05"})["uncertainty"].toObject()["combined_deg"].toDouble();
-    const double withTime =
-        analyze({"--time-uncertainty", "0.05"})["uncertainty"].toObject()["combined_deg"].toDouble();
+    const double withRef = analyze({"--reference-uncertainty", "0.05"})["uncertainty"]
+                               .toObject()["combined_deg"]
+                               .toDouble();
+    const double withTime = analyze({"--time-uncertainty", "0.05"})["uncertainty"]
+                                .toObject()["combined_deg"]
+                                .toDouble();
     QVERIFY2(withRef > base && withTime > base,
              qPrintable(QString("%1 %2 %3").arg(base).arg(withRef).arg(withTime)));
     // Independent inputs add in quadrature: the reference's 0.05 deg exactly.
@@ -85,17 +93,21 @@ class TestCliUncertainty : public QObject {
     const double sigma = o["error_rms_deg"].toDouble();
     const double u = o["uncertainty"].toObject()["expanded_deg"].toDouble();
     auto verdict = [&](double tolerance, const char* rule) {
-      const auto r = cli(seapathPair() + QStringList{"--tolerance", QString::number(tolerance, 'g', 12),
-                                                      "--decision-rule", rule});
-      return std::make_pair(r.exitCode,
-                            QJsonDocument::fromJson(r.out).object()["decision"].toObject()["verdict"].toString());
+      const auto r =
+          cli(seapathPair() + QStringList{"--tolerance", QString::number(tolerance, 'g', 12),
+                                          "--decision-rule", rule});
+      return std::make_pair(
+          r.exitCode,
+          QJsonDocument::fromJson(r.out).object()["decision"].toObject()["verdict"].toString());
     };
     QCOMPARE(verdict(sigma + 1.01 * u, "guarded"), std::make_pair(0, QString("pass")));
     QCOMPARE(verdict(sigma + 0.5 * u, "guarded"), std::make_pair(0, QString("no statement")));
     QCOMPARE(verdict(sigma - 1.01 * u, "guarded"), std::make_pair(1, QString("fail")));
     QCOMPARE(verdict(sigma + 0.5 * u, "simple"), std::make_pair(0, QString("pass")));
     QCOMPARE(verdict(sigma - 0.5 * u, "simple"), std::make_pair(1, QString("fail")));
-    QCOMPARE(cli(seapathPair() + QStringList{"--tolerance", "1", "--decision-rule", "lenient"}).exitCode, 2);
+    QCOMPARE(
+        cli(seapathPair() + QStringList{"--tolerance", "1", "--decision-rule", "lenient"}).exitCode,
+        2);
   }
 
   void clockSkewIsReported() {

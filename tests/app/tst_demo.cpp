@@ -36,10 +36,12 @@ class TestDemo : public QObject {
   void completeSimulatedTest() {
     QTemporaryDir dir;
     const QString nss = dir.filePath("nss");
-    const auto demo = run(ROLLBENCH_CLI, {"demo", "--out", dir.filePath("out"), "--json"}, nss, 600000);
+    const auto demo =
+        run(ROLLBENCH_CLI, {"demo", "--out", dir.filePath("out"), "--json"}, nss, 600000);
     QVERIFY2(demo.exitCode == 0, demo.err.constData());
     const QJsonObject o = QJsonDocument::fromJson(demo.out).object();
-    for (const char* key : {"error_rms_deg", "error_rms_ci95_deg", "linearity", "verdict", "session", "protocol"})
+    for (const char* key :
+         {"error_rms_deg", "error_rms_ci95_deg", "linearity", "verdict", "session", "protocol"})
       QVERIFY2(o.contains(key), key);
 
     const double sigma = o["error_rms_deg"].toDouble();
@@ -61,7 +63,8 @@ class TestDemo : public QObject {
     double gainSum = 0.0;
     for (const auto& p : points) {
       const auto q = p.toObject();
-      grid.insert(QString("%1/%2").arg(q["period_s"].toDouble()).arg(q["amplitude_deg"].toDouble()));
+      grid.insert(
+          QString("%1/%2").arg(q["period_s"].toDouble()).arg(q["amplitude_deg"].toDouble()));
       gainSum += q["gain"].toDouble();
     }
     QCOMPARE(grid.size(), 12);  // 3, 5, 7, 10 s x 2, 5, 10 deg

@@ -22,7 +22,8 @@ inline program::StandProgram rollProgram(double duration_s, double ramp_s) {
 inline bool contiguousIn(const std::vector<double>& sent, const std::vector<double>& received) {
   if (received.empty() || received.size() > sent.size()) return false;
   for (std::size_t k = 0; k + received.size() <= sent.size(); ++k)
-    if (std::equal(received.begin(), received.end(), sent.begin() + static_cast<long>(k))) return true;
+    if (std::equal(received.begin(), received.end(), sent.begin() + static_cast<long>(k)))
+      return true;
   return false;
 }
 

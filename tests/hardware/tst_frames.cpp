@@ -15,7 +15,9 @@ using namespace rb::hw;
 
 namespace {
 
-QString data(const char* path) { return rb::test::dataPath(QString::fromUtf8(path)); }
+QString data(const char* path) {
+  return rb::test::dataPath(QString::fromUtf8(path));
+}
 
 // Empty when the file cannot be read: each test checks its files first with RB_REQUIRE_DATA.
 QByteArray readAll(const QString& path) {
@@ -23,8 +25,8 @@ QByteArray readAll(const QString& path) {
   return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
 }
 
-std::vector<SensorFrame> decode(const QByteArray& bytes, SensorFormat format, FrameCounters* counters = nullptr,
-                                std::size_t piece = 0) {
+std::vector<SensorFrame> decode(const QByteArray& bytes, SensorFormat format,
+                                FrameCounters* counters = nullptr, std::size_t piece = 0) {
   ParserOptions o;
   o.format = format;
   FrameReader reader(o);
@@ -32,7 +34,8 @@ std::vector<SensorFrame> decode(const QByteArray& bytes, SensorFormat format, Fr
   auto take = [&](const SensorFrame& f, std::size_t) { frames.push_back(f); };
   const std::string_view all(bytes.constData(), bytes.size());
   if (piece == 0) reader.feed(all, take);
-  for (std::size_t i = 0; piece && i < all.size(); i += piece) reader.feed(all.substr(i, piece), take);
+  for (std::size_t i = 0; piece && i < all.size(); i += piece)
+    reader.feed(all.substr(i, piece), take);
   if (counters) *counters = reader.counters();
   return frames;
 }
@@ -43,7 +46,8 @@ std::vector<double> csvColumn(const QString& path, const QString& name) {
   if (lines.isEmpty()) return {};
   const int column = lines.first().split(',').indexOf(name);
   std::vector<double> values;
-  for (qsizetype i = 1; i < lines.size(); ++i) values.push_back(lines[i].split(',').value(column).toDouble());
+  for (qsizetype i = 1; i < lines.size(); ++i)
+    values.push_back(lines[i].split(',').value(column).toDouble());
   return values;
 }
 
@@ -77,11 +81,21 @@ void TestFrames::pynmeaFixtures_data() {
   QTest::addColumn<double>("pitch");
   QTest::addColumn<double>("heading");
   // Expected fields transcribed in attitude_fixtures.csv (pynmea2's asserts).
-  QTest::newRow("PASHR") << int(SensorFormat::Pashr) << "$PASHR,130533.620,0.311,T,-80.467,-1.395,0.25,0.066,0.067,0.215,2,3*12" << -80.467 << -1.395 << 0.311;
-  QTest::newRow("PASHR empty heave") << int(SensorFormat::Pashr) << "$PASHR,130533.620,0.311,T,-80.467,-1.395,,0.066,0.067,0.215,2,3*0B" << -80.467 << -1.395 << 0.311;
-  QTest::newRow("PASHR 2-decimal time") << int(SensorFormat::Pashr) << "$PASHR,130533.62,0.311,T,-80.467,-1.395,,0.066,0.067,0.215,2,3*3B" << -80.467 << -1.395 << 0.311;
-  QTest::newRow("PRDID pitch first") << int(SensorFormat::Prdid) << "$PRDID,-1.31,7.81,47.31*68" << 7.81 << -1.31 << 47.31;
-  QTest::newRow("PSXN,23") << int(SensorFormat::Psxn23) << "$PSXN,23,0.30,-0.97,298.57,0.13*1B" << 0.30 << -0.97 << 298.57;
+  QTest::newRow("PASHR") << int(SensorFormat::Pashr)
+                         << "$PASHR,130533.620,0.311,T,-80.467,-1.395,0.25,0.066,0.067,0.215,2,3*12"
+                         << -80.467 << -1.395 << 0.311;
+  QTest::newRow("PASHR empty heave")
+      << int(SensorFormat::Pashr)
+      << "$PASHR,130533.620,0.311,T,-80.467,-1.395,,0.066,0.067,0.215,2,3*0B" << -80.467 << -1.395
+      << 0.311;
+  QTest::newRow("PASHR 2-decimal time")
+      << int(SensorFormat::Pashr)
+      << "$PASHR,130533.62,0.311,T,-80.467,-1.395,,0.066,0.067,0.215,2,3*3B" << -80.467 << -1.395
+      << 0.311;
+  QTest::newRow("PRDID pitch first")
+      << int(SensorFormat::Prdid) << "$PRDID,-1.31,7.81,47.31*68" << 7.81 << -1.31 << 47.31;
+  QTest::newRow("PSXN,23") << int(SensorFormat::Psxn23) << "$PSXN,23,0.30,-0.97,298.57,0.13*1B"
+                           << 0.30 << -0.97 << 298.57;
 }
 
 void TestFrames::pynmeaFixtures() {
@@ -113,8 +127,10 @@ void TestFrames::tss1Layout() {
   QCOMPARE(r.frame.pitch_deg, -1.23);
   QCOMPARE(r.frame.heave_m, -0.12);
   QCOMPARE(r.frame.status, 'G');
-  QCOMPARE(int(parseSensorLine(":00FF00 -0012G 0345 -012", o).status), int(ParseStatus::Bad));   // 24 chars
-  QCOMPARE(int(parseSensorLine(":00FF00 -0012G 03x5 -0123", o).status), int(ParseStatus::Bad));  // bad digit
+  QCOMPARE(int(parseSensorLine(":00FF00 -0012G 0345 -012", o).status),
+           int(ParseStatus::Bad));  // 24 chars
+  QCOMPARE(int(parseSensorLine(":00FF00 -0012G 03x5 -0123", o).status),
+           int(ParseStatus::Bad));  // bad digit
   QCOMPARE(int(parseSensorLine(":00FF00 -0012G 0345  0123", o).status), int(ParseStatus::Frame));
 }
 
@@ -122,14 +138,17 @@ void TestFrames::realSeapathLogs_data() {
   QTest::addColumn<QString>("raw");
   QTest::addColumn<QString>("csv");
   QTest::addColumn<int>("rows");  // from PROVENANCE.txt
-  const char* dirs[][2] = {{"openrvdas_LMG1903_seapath", "LMG1903_lsep.d085.raw.txt"},
-                           {"openrvdas_NBP1406_seapath200", "NBP1406_seap-2014-08-01.raw.txt"},
-                           {"openrvdas_NBP1406_seapath330", "NBP1406_s330-2014-08-01.raw.txt"},
-                           {"openrvdas_SKQ201822S_seapath", "SKQ201822S_ins_seapath_position-2018-12-06.raw.txt"}};
+  const char* dirs[][2] = {
+      {"openrvdas_LMG1903_seapath", "LMG1903_lsep.d085.raw.txt"},
+      {"openrvdas_NBP1406_seapath200", "NBP1406_seap-2014-08-01.raw.txt"},
+      {"openrvdas_NBP1406_seapath330", "NBP1406_s330-2014-08-01.raw.txt"},
+      {"openrvdas_SKQ201822S_seapath", "SKQ201822S_ins_seapath_position-2018-12-06.raw.txt"}};
   const int rows[] = {2000, 714, 625, 500};
   for (int i = 0; i < 4; ++i)
     QTest::newRow(dirs[i][0]) << data("field/") + dirs[i][0] + "/" + dirs[i][1]
-                              << data("field/") + dirs[i][0] + "/psxn23_roll_pitch_heading_heave.csv" << rows[i];
+                              << data("field/") + dirs[i][0] +
+                                     "/psxn23_roll_pitch_heading_heave.csv"
+                              << rows[i];
 }
 
 void TestFrames::realSeapathLogs() {
@@ -152,7 +171,8 @@ void TestFrames::realSeapathLogs() {
     QVERIFY(std::fabs(frames[i].heave_m - heave[i]) < 1e-12);  // "-0.00" vs "-0.0"
     QVERIFY(frames[i].loggerTime_s);
     // The CSV's t_rel_s is rounded to the millisecond; the logger stamps have 0.1-1 ms digits.
-    QVERIFY2(std::fabs(*frames[i].loggerTime_s - *frames[0].loggerTime_s - t[i]) < 1e-3 + 1e-9, qPrintable(QString::number(i)));
+    QVERIFY2(std::fabs(*frames[i].loggerTime_s - *frames[0].loggerTime_s - t[i]) < 1e-3 + 1e-9,
+             qPrintable(QString::number(i)));
   }
 }
 
@@ -173,7 +193,9 @@ void TestFrames::pashrCapture() {
     QCOMPARE(frames[i].pitch_deg, pitch[i]);
     QCOMPARE(frames[i].heading_deg, heading[i]);
     QCOMPARE(frames[i].heave_m, heave[i]);
-    if (i) QVERIFY(std::fabs(*frames[i].deviceTime_s - *frames[i - 1].deviceTime_s - 0.040) < 1e-9);  // 25 Hz
+    if (i)
+      QVERIFY(std::fabs(*frames[i].deviceTime_s - *frames[i - 1].deviceTime_s - 0.040) <
+              1e-9);  // 25 Hz
   }
   QCOMPARE(*frames[0].deviceTime_s, 20 * 3600 + 41 * 60 + 32.0);
 }
@@ -204,16 +226,21 @@ void TestFrames::tntXdrPitchRoll() {
   QCOMPARE(frames[0].pitch_deg, 171.0);  // raw units, see PROVENANCE.txt
   QCOMPARE(frames[0].roll_deg, -37.0);
   FrameCounters c;
-  QCOMPARE(decode(log, SensorFormat::Ptnthpr, &c).size(), std::size_t(0));  // PTNTHTM is not PTNTHPR
+  QCOMPARE(decode(log, SensorFormat::Ptnthpr, &c).size(),
+           std::size_t(0));  // PTNTHTM is not PTNTHPR
   QCOMPARE(c.bad, 0u);
 }
 
 void TestFrames::bytewiseEqualsOneWrite_data() {
   QTest::addColumn<QString>("path");
   QTest::addColumn<int>("format");
-  QTest::newRow("seapath LMG1903") << data("field/openrvdas_LMG1903_seapath/LMG1903_lsep.d085.raw.txt") << int(SensorFormat::Psxn23);
-  QTest::newRow("oxts pashr") << data("formats/gpsd_oxts_PASHR_rst39/rst39.log") << int(SensorFormat::Pashr);
-  QTest::newRow("b&g xdr") << data("formats/gpsd_bandg_zeus9_XDR_heel_trim/bundg_zeus_9.log") << int(SensorFormat::Xdr);
+  QTest::newRow("seapath LMG1903")
+      << data("field/openrvdas_LMG1903_seapath/LMG1903_lsep.d085.raw.txt")
+      << int(SensorFormat::Psxn23);
+  QTest::newRow("oxts pashr") << data("formats/gpsd_oxts_PASHR_rst39/rst39.log")
+                              << int(SensorFormat::Pashr);
+  QTest::newRow("b&g xdr") << data("formats/gpsd_bandg_zeus9_XDR_heel_trim/bundg_zeus_9.log")
+                           << int(SensorFormat::Xdr);
 }
 
 void TestFrames::bytewiseEqualsOneWrite() {
@@ -255,17 +282,19 @@ void TestFrames::encodeParseRoundTrip() {
     const auto line = encodeSensorFrame(f, {o.format, {}, false}, 3600.0 + i * 0.01);
     const auto r = parseSensorLine(std::string_view(line).substr(0, line.size() - 2), o);
     QCOMPARE(int(r.status), int(ParseStatus::Frame));
-    QVERIFY(std::fabs(r.frame.roll_deg - f.roll_deg) <= 0.005 + 1e-9);  // every format keeps 0.01 deg
+    QVERIFY(std::fabs(r.frame.roll_deg - f.roll_deg) <=
+            0.005 + 1e-9);  // every format keeps 0.01 deg
     QVERIFY(std::fabs(r.frame.pitch_deg - f.pitch_deg) <= 0.005 + 1e-9);
     const auto bad = encodeSensorFrame(f, {o.format, {}, true}, 0.0);
-    QCOMPARE(int(parseSensorLine(std::string_view(bad).substr(0, bad.size() - 2), o).status), int(ParseStatus::Bad));
+    QCOMPARE(int(parseSensorLine(std::string_view(bad).substr(0, bad.size() - 2), o).status),
+             int(ParseStatus::Bad));
   }
 }
 
 void TestFrames::corruptedFramesNeverAccepted_data() {
   QTest::addColumn<int>("format");
-  for (auto f : {SensorFormat::Phtro, SensorFormat::Ptnthpr, SensorFormat::Prdid, SensorFormat::Pashr,
-                 SensorFormat::Psxn23, SensorFormat::Xdr})
+  for (auto f : {SensorFormat::Phtro, SensorFormat::Ptnthpr, SensorFormat::Prdid,
+                 SensorFormat::Pashr, SensorFormat::Psxn23, SensorFormat::Xdr})
     QTest::newRow(formatName(f).c_str()) << int(f);
 }
 
@@ -289,10 +318,18 @@ void TestFrames::corruptedFramesNeverAccepted() {
     std::uniform_int_distribution<std::size_t> pos(0, line.size() - 1);
     const std::size_t p = pos(rng);
     switch (kind(rng)) {
-      case 0: line[p] = static_cast<char>(byte(rng)); break;
-      case 1: line.insert(line.begin() + static_cast<long>(p), static_cast<char>(byte(rng))); break;
-      case 2: line.erase(p, 1); break;
-      default: line.resize(p); break;
+      case 0:
+        line[p] = static_cast<char>(byte(rng));
+        break;
+      case 1:
+        line.insert(line.begin() + static_cast<long>(p), static_cast<char>(byte(rng)));
+        break;
+      case 2:
+        line.erase(p, 1);
+        break;
+      default:
+        line.resize(p);
+        break;
     }
     if (line == original) continue;  // a substitution by the same byte
     const auto r = parseSensorLine(line, o);
@@ -317,7 +354,8 @@ void TestFrames::garbageNeverCrashes() {
     std::size_t frames = 0;
     reader.feed(noise, [&](const SensorFrame&, std::size_t) { ++frames; });
     QCOMPARE(reader.counters().bytes, std::uint64_t(noise.size()));
-    if (format != SensorFormat::Ascii && format != SensorFormat::Tss1) QCOMPARE(frames, std::size_t(0));
+    if (format != SensorFormat::Ascii && format != SensorFormat::Tss1)
+      QCOMPARE(frames, std::size_t(0));
     QVERIFY(reader.counters().bad > 0);
   }
 }

@@ -54,11 +54,16 @@ class TestHrm : public QObject {
   void badSentences_data() {
     QTest::addColumn<QString>("line");
     QTest::addColumn<QString>("reason");
-    QTest::newRow("checksum") << "$IIHRM,2.0,10.1,4.0,4.5,A*0E" << "checksum";
-    QTest::newRow("no checksum") << "$IIHRM,2.0,10.1,4.0,4.5,A" << "no checksum";
-    QTest::newRow("field count") << "$IIHRM,1.5,9.0,3.0,3.1,A,,,*1A" << "field count 8";
-    QTest::newRow("heel not a number") << "$IIHRM,abc,9.0,3.0,3.1,A,,,,,*50" << "field 1 (heel)";
-    QTest::newRow("status") << "$IIHRM,1.0,9.0,3.0,3.1,X,,,,,*06" << "field 5 (status)";
+    QTest::newRow("checksum") << "$IIHRM,2.0,10.1,4.0,4.5,A*0E"
+                              << "checksum";
+    QTest::newRow("no checksum") << "$IIHRM,2.0,10.1,4.0,4.5,A"
+                                 << "no checksum";
+    QTest::newRow("field count") << "$IIHRM,1.5,9.0,3.0,3.1,A,,,*1A"
+                                 << "field count 8";
+    QTest::newRow("heel not a number") << "$IIHRM,abc,9.0,3.0,3.1,A,,,,,*50"
+                                       << "field 1 (heel)";
+    QTest::newRow("status") << "$IIHRM,1.0,9.0,3.0,3.1,X,,,,,*06"
+                            << "field 5 (status)";
   }
   void badSentences() {
     QFETCH(QString, line);

@@ -38,8 +38,8 @@ struct Rig {
     QSignalSpy standOpened(&stand, &Stand::opened), sensorOpened(&sensor, &AngleSensor::opened);
     stand.open();
     sensor.open();
-    return standOpened.wait(3000) && standOpened.first().first().toBool() && !sensorOpened.isEmpty() &&
-           sensorOpened.first().first().toBool();
+    return standOpened.wait(3000) && standOpened.first().first().toBool() &&
+           !sensorOpened.isEmpty() && sensorOpened.first().first().toBool();
   }
   // FEED 0 and its reply: every #F line sent before it has arrived.
   void stopFeedback() {
@@ -77,7 +77,8 @@ void TestPtyLink::compressedRunLosesNothing() {
   o.keepSent = true;
   Rig rig(o, 1000 * o.speed);
   QVERIFY(rig.open());
-  QSignalSpy uploaded(&rig.stand, &Stand::programUploaded), events(&rig.stand, &Stand::eventReceived);
+  QSignalSpy uploaded(&rig.stand, &Stand::programUploaded),
+      events(&rig.stand, &Stand::eventReceived);
   rig.stand.uploadProgram(test::rollProgram(12, 2));
   QVERIFY(uploaded.wait(3000));
   QVERIFY2(uploaded.first().first().toBool(), qPrintable(uploaded.first().last().toString()));
@@ -86,7 +87,10 @@ void TestPtyLink::compressedRunLosesNothing() {
   QTimer keepAlive;  // the driver has none of its own: its owner feeds the stand's watchdog
   connect(&keepAlive, &QTimer::timeout, &rig.stand, &SerialStand::requestStatus);
   keepAlive.start(250);
-  QTRY_VERIFY_WITH_TIMEOUT(std::any_of(events.begin(), events.end(), [](const auto& e) { return e.first().toInt() == wire::kRunFinished; }), 20000);
+  QTRY_VERIFY_WITH_TIMEOUT(
+      std::any_of(events.begin(), events.end(),
+                  [](const auto& e) { return e.first().toInt() == wire::kRunFinished; }),
+      20000);
   rig.stopFeedback();
   const auto& stats = rig.emulator.stats();
   QCOMPARE(stats.overruns, 0u);
@@ -97,7 +101,8 @@ void TestPtyLink::compressedRunLosesNothing() {
   // Feedback: every line sent arrived, in sequence.
   QCOMPARE(rig.feedback.size(), std::size_t(stats.feedbackLines));
   QCOMPARE(rig.seqGaps, 0u);
-  for (std::size_t i = 1; i < rig.feedback.size(); ++i) QCOMPARE(rig.feedback[i].seq, rig.feedback[i - 1].seq + 1);
+  for (std::size_t i = 1; i < rig.feedback.size(); ++i)
+    QCOMPARE(rig.feedback[i].seq, rig.feedback[i - 1].seq + 1);
   // The stand's clock maps onto the host's at 1/speed (device time runs 4x faster); 5 %.
   const auto &a = rig.feedback[rig.feedback.size() / 10], &b = rig.feedback.back();
   const double slope = (b.t_s - a.t_s) / ((b.t_us - a.t_us) * 1e-6);
@@ -142,7 +147,8 @@ void TestPtyLink::programsOutsideLimitsAreNeverSent() {
   rig.stand.open();
   QVERIFY(opened.wait(3000));
   int progLines = 0, refused = 0, accepted = 0;
-  connect(&rig.emulator, &DeviceEmulator::commandReceived, this, [&](const QString& l) { progLines += l.startsWith("PROG"); });
+  connect(&rig.emulator, &DeviceEmulator::commandReceived, this,
+          [&](const QString& l) { progLines += l.startsWith("PROG"); });
   std::mt19937 rng(17);
   std::uniform_real_distribution<double> freq(0.03, 0.8), amp(0.2, 10.0);
   std::uniform_int_distribution<int> count(1, 3);
@@ -161,7 +167,8 @@ void TestPtyLink::programsOutsideLimitsAreNeverSent() {
     }
     bool inBand = true;
     for (const auto& hm : p.harmonics) inBand &= hm.frequency_hz <= o.limits.maxFrequency_hz;
-    const double worst = std::max({peakA / o.limits.maxAngle_deg, peakR / o.limits.maxRate_dps, peakAcc / o.limits.maxAcc_dps2});
+    const double worst = std::max({peakA / o.limits.maxAngle_deg, peakR / o.limits.maxRate_dps,
+                                   peakAcc / o.limits.maxAcc_dps2});
     QSignalSpy uploaded(&rig.stand, &Stand::programUploaded);
     const int before = progLines;
     rig.stand.uploadProgram(p);
@@ -176,8 +183,10 @@ void TestPtyLink::programsOutsideLimitsAreNeverSent() {
     } else {
       ++accepted;
     }
-    if (worst > 1.01 || !inBand) QVERIFY2(!ok, qPrintable(QString("trial %1 worst %2").arg(trial).arg(worst)));
-    if (worst < 0.99 && inBand) QVERIFY2(ok, qPrintable(QString("trial %1 worst %2").arg(trial).arg(worst)));
+    if (worst > 1.01 || !inBand)
+      QVERIFY2(!ok, qPrintable(QString("trial %1 worst %2").arg(trial).arg(worst)));
+    if (worst < 0.99 && inBand)
+      QVERIFY2(ok, qPrintable(QString("trial %1 worst %2").arg(trial).arg(worst)));
   }
   QVERIFY(refused > 10);
   QVERIFY(accepted > 10);

@@ -6,8 +6,8 @@
 #include <complex>
 #include <numbers>
 
-#include "dsp/record_analysis.h"
 #include "drivers/driver_factory.h"
+#include "dsp/record_analysis.h"
 #include "emulator/device_emulator.h"
 #include "pty_support.h"
 #include "recorder/journal_sink.h"
@@ -20,8 +20,8 @@ using namespace rb::hw;
 
 namespace {
 
-RecorderResult record(std::unique_ptr<Stand> stand, std::unique_ptr<AngleSensor> sensor, const QString& path,
-                      const RecorderConfig& config, int timeout_ms) {
+RecorderResult record(std::unique_ptr<Stand> stand, std::unique_ptr<AngleSensor> sensor,
+                      const QString& path, const RecorderConfig& config, int timeout_ms) {
   Recorder recorder(std::move(stand), std::move(sensor), std::make_unique<JournalSink>(path));
   QSignalSpy finished(&recorder, &Recorder::finished);
   QSignalSpy live(&recorder, &Recorder::liveData);
@@ -29,8 +29,10 @@ RecorderResult record(std::unique_ptr<Stand> stand, std::unique_ptr<AngleSensor>
   if (!finished.wait(timeout_ms)) return {RunOutcome::Failed, "timeout", {}, {}};
   // Live blocks: immutable snapshots at <= 25 Hz (>= 40 ms apart on the host clock).
   for (qsizetype i = 1; i < live.size(); ++i) {
-    const auto a = live[i - 1].first().value<LiveBlockPtr>(), b = live[i].first().value<LiveBlockPtr>();
-    if (b->progress.phase != "done" && b->created_s - a->created_s < 0.040) return {RunOutcome::Failed, "live too fast", {}, {}};
+    const auto a = live[i - 1].first().value<LiveBlockPtr>(),
+               b = live[i].first().value<LiveBlockPtr>();
+    if (b->progress.phase != "done" && b->created_s - a->created_s < 0.040)
+      return {RunOutcome::Failed, "live too fast", {}, {}};
   }
   return finished.first().first().value<RecorderResult>();
 }
@@ -59,8 +61,9 @@ void TestRecorder::sensorLinkLossStopsTheStand() {
   RecorderConfig config;
   config.program = test::rollProgram(8, 1);
   config.preRoll_s = 0.3;
-  const auto result = record(makeStand(emulator.standPath()), makeSensor(emulator.sensorPath(), "psxn23", {{"rate", 100}}),
-                             path, config, 20000);
+  const auto result =
+      record(makeStand(emulator.standPath()),
+             makeSensor(emulator.sensorPath(), "psxn23", {{"rate", 100}}), path, config, 20000);
   QVERIFY2(result.outcome == RunOutcome::Interrupted, qPrintable(result.reason));
   QVERIFY2(result.reason.contains("sensor link lost"), qPrintable(result.reason));
   const auto& s = emulator.stats();
@@ -69,8 +72,8 @@ void TestRecorder::sensorLinkLossStopsTheStand() {
   const auto journal = readJournal(path);
   QVERIFY(journal.damage.isEmpty());
   QCOMPARE(int(journal.outcome.value_or(RunOutcome::Completed)), int(RunOutcome::Interrupted));
-  QVERIFY(journal.device.size() >= 200);      // 2.3 s at 100 Hz before the loss
-  QVERIFY(journal.reference.size() >= 230);   // feedback goes on until the stand is at rest
+  QVERIFY(journal.device.size() >= 200);     // 2.3 s at 100 Hz before the loss
+  QVERIFY(journal.reference.size() >= 230);  // feedback goes on until the stand is at rest
   QVERIFY(journal.reference.back().t_s > journal.device.back().t_s);
   QCOMPARE(journal.header["program"].toObject()["duration_s"].toDouble(), 8.0);
 }
@@ -96,7 +99,8 @@ void TestRecorder::simulatedInclinometerTest() {
   QVERIFY2(result.outcome == RunOutcome::Completed, qPrintable(result.reason));
   const auto journal = readJournal(path);
   rb::dsp::TimedSeries ref, dev;
-  for (const auto& r : journal.reference) ref.time_s.push_back(r.t_s), ref.value.push_back(r.angle_deg);
+  for (const auto& r : journal.reference)
+    ref.time_s.push_back(r.t_s), ref.value.push_back(r.angle_deg);
   for (const auto& d : journal.device) dev.time_s.push_back(d.t_s), dev.value.push_back(d.roll_deg);
   QVERIFY(dev.size() > 11000);  // 120.5 s at 100 Hz
   const auto a = rb::dsp::analyzeRecords(ref, dev, {}, {});
@@ -113,14 +117,18 @@ void TestRecorder::simulatedInclinometerTest() {
   double mean = 0.0, square = 0.0;
   for (double x : ref.value) mean += x / static_cast<double>(ref.size());
   for (double x : ref.value) square += (x - mean) * (x - mean) / static_cast<double>(ref.size());
-  const double noise2 = preset.noise_deg * preset.noise_deg + preset.resolution_deg * preset.resolution_deg / 12.0;
+  const double noise2 =
+      preset.noise_deg * preset.noise_deg + preset.resolution_deg * preset.resolution_deg / 12.0;
   const double expected = std::sqrt(errorPower * square / power + noise2);
   // 3 %: the estimate's own scatter (its 95 % interval is about +-2 % here), the bias random
   // walk (0.002 deg/sqrt(s) over 120 s: < 0.1 % of sigma^2) and the servo's 8 Hz loop, which
   // the encoder and the sensor share.
   QVERIFY2(std::fabs(a.result.errorRms_deg / expected - 1.0) < 0.03,
-           qPrintable(QString("sigma %1, expected %2, 95 % CI %3 .. %4").arg(a.result.errorRms_deg)
-                          .arg(expected).arg(a.result.ciLow_deg).arg(a.result.ciHigh_deg)));
+           qPrintable(QString("sigma %1, expected %2, 95 % CI %3 .. %4")
+                          .arg(a.result.errorRms_deg)
+                          .arg(expected)
+                          .arg(a.result.ciLow_deg)
+                          .arg(a.result.ciHigh_deg)));
 }
 
 // Into a .rbsession: stopped by the operator 3 s into the run, the session keeps both streams
@@ -142,7 +150,8 @@ void TestRecorder::abortedRunIsAnInterruptedSession() {
     });
     recorder.start(config);
     QVERIFY(finished.wait(20000));
-    QCOMPARE(int(finished.first().first().value<RecorderResult>().outcome), int(RunOutcome::Interrupted));
+    QCOMPARE(int(finished.first().first().value<RecorderResult>().outcome),
+             int(RunOutcome::Interrupted));
   }
   rb::session::SessionReader reader(path);
   const auto run = reader.lastRun(rb::session::RunKind::Dynamic);

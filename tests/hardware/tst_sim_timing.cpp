@@ -18,7 +18,7 @@ using namespace rb::hw;
 
 namespace {
 
-constexpr double kSpeed = 40.0;  // the wizard test's compression: a 60 s program in 1.5 s
+constexpr double kSpeed = 40.0;    // the wizard test's compression: a 60 s program in 1.5 s
 constexpr double kStall_s = 0.06;  // 2.4 s of device time at 40x, about a quarter roll period
 
 // The encoder angle at host time t, linear between the 1 kHz feedback points.

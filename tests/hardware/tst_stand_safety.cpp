@@ -39,7 +39,8 @@ struct Rig {
 
 // Empty when the run ended interrupted with every part in its reason, else what is wrong.
 QString unlessInterruptedWith(const RecorderResult& r, const QStringList& parts) {
-  if (r.outcome != RunOutcome::Interrupted) return "outcome " + runOutcomeName(r.outcome) + ": " + r.reason;
+  if (r.outcome != RunOutcome::Interrupted)
+    return "outcome " + runOutcomeName(r.outcome) + ": " + r.reason;
   for (const auto& p : parts)
     if (!r.reason.contains(p)) return "no '" + p + "' in: " + r.reason;
   return {};
@@ -57,10 +58,12 @@ RecorderConfig shortRun() {
   return c;
 }
 
-RecorderResult record(const DeviceEmulator& emulator, const QString& sensorFormat, const QString& path,
-                      const RecorderConfig& config, const QString& sensorPort = {}) {
+RecorderResult record(const DeviceEmulator& emulator, const QString& sensorFormat,
+                      const QString& path, const RecorderConfig& config,
+                      const QString& sensorPort = {}) {
   const QString sensorAt = sensorPort.isEmpty() ? emulator.sensorPath() : sensorPort;
-  Recorder recorder(makeStand(emulator.standPath()), makeSensor(sensorAt, sensorFormat, {{"rate", 100}}),
+  Recorder recorder(makeStand(emulator.standPath()),
+                    makeSensor(sensorAt, sensorFormat, {{"rate", 100}}),
                     std::make_unique<JournalSink>(path));
   QSignalSpy finished(&recorder, &Recorder::finished);
   recorder.start(config);
@@ -69,7 +72,8 @@ RecorderResult record(const DeviceEmulator& emulator, const QString& sensorForma
 }
 
 // The first line of `command` in the log (after `from`), or nullptr.
-const test::LoggedCommand* find(const std::vector<test::LoggedCommand>& log, const QString& command, double from = -1) {
+const test::LoggedCommand* find(const std::vector<test::LoggedCommand>& log, const QString& command,
+                                double from = -1) {
   for (const auto& c : log)
     if (c.command == command && c.real_s > from) return &c;
   return nullptr;
@@ -125,7 +129,8 @@ void TestStandSafety::ignoredStopEscalatesToEstop() {
   rig.options.faults.disconnectSensorAt_s = 2.0;
   auto& emulator = rig.start();
   const auto result = record(emulator, "psxn23", rig.journal(), shortRun());
-  const QString why = unlessInterruptedWith(result, {"sensor link lost", "did not report STOPPING within 0.5 s", "emergency stop"});
+  const QString why = unlessInterruptedWith(
+      result, {"sensor link lost", "did not report STOPPING within 0.5 s", "emergency stop"});
   QVERIFY2(why.isEmpty(), qPrintable(why));
   const auto log = test::readCommandLog(rig.log());
   const auto* stop = find(log, "STOP");
@@ -133,10 +138,11 @@ void TestStandSafety::ignoredStopEscalatesToEstop() {
   const auto* estop = find(log, "ESTOP", stop->real_s);
   QVERIFY(estop);
   const double stopToEstop = estop->real_s - stop->real_s;
-  qInfo("fault to STOP %.3f s (device), STOP to ESTOP %.3f s (real)", *emulator.stats().stopAfterDisconnect_s,
-        stopToEstop);
+  qInfo("fault to STOP %.3f s (device), STOP to ESTOP %.3f s (real)",
+        *emulator.stats().stopAfterDisconnect_s, stopToEstop);
   // The log has the emulator's arrival times: its reads may lag by a scheduling slice (50 ms).
-  QVERIFY2(stopToEstop >= 0.5 - 0.05 && stopToEstop < 0.5 + 0.25, qPrintable(QString::number(stopToEstop)));
+  QVERIFY2(stopToEstop >= 0.5 - 0.05 && stopToEstop < 0.5 + 0.25,
+           qPrintable(QString::number(stopToEstop)));
   QVERIFY(*emulator.stats().stopAfterDisconnect_s <= 0.2);
   QCOMPARE(QString::fromStdString(emulator.stats().lastState), QString("FAULT"));
   const auto journal = readJournal(rig.journal());
@@ -229,7 +235,8 @@ void TestStandSafety::closingAMovingStandHoldsIt() {
   stand.reset();  // the destructor closes
   QTRY_VERIFY_WITH_TIMEOUT(received.count() >= 1, 2000);
   QCOMPARE(received.first().first().toString(), QString("ESTOP"));
-  QTRY_COMPARE_WITH_TIMEOUT(QString::fromStdString(emulator.stats().lastState), QString("FAULT"), 2000);
+  QTRY_COMPARE_WITH_TIMEOUT(QString::fromStdString(emulator.stats().lastState), QString("FAULT"),
+                            2000);
 }
 
 // The case: the sensor sends $PHTRO, the recorder expects $PSXN,23. Interrupted within
@@ -242,7 +249,8 @@ void TestStandSafety::wrongSentenceTypeIsInterrupted() {
   const double took = hostNow_s() - t0;
   const QString why = unlessInterruptedWith(result, {"no accepted sensor frame within 2.0 s"});
   QVERIFY2(why.isEmpty(), qPrintable(why));
-  QVERIFY2(result.reason.contains(QRegularExpression("expected \\$PSXN,23; received \\d+ \\$PHTRO sentences")),
+  QVERIFY2(result.reason.contains(
+               QRegularExpression("expected \\$PSXN,23; received \\d+ \\$PHTRO sentences")),
            qPrintable(result.reason));
   QVERIFY2(took < 2.0 + 1.0, qPrintable(QString::number(took)));  // 2 s, opening and closing
   QVERIFY(!find(test::readCommandLog(rig.log()), "RUN"));
@@ -259,7 +267,8 @@ void TestStandSafety::silentPtyIsInterrupted() {
   int master = -1, slave = -1;
   char name[256] = {};
   QCOMPARE(openpty(&master, &slave, name, nullptr, nullptr), 0);
-  const auto result = record(emulator, "psxn23", rig.journal(), shortRun(), QString::fromLocal8Bit(name));
+  const auto result =
+      record(emulator, "psxn23", rig.journal(), shortRun(), QString::fromLocal8Bit(name));
   ::close(master);
   ::close(slave);
   const QString why = unlessInterruptedWith(result, {"expected $PSXN,23; received nothing"});
@@ -282,7 +291,8 @@ void TestStandSafety::silentFeedbackStopsTheRun() {
   QVERIFY(run && stop);
   const double faultToStop = stop->device_s - run->device_s - 2.0;
   qInfo("feedback silent to STOP %.3f s", faultToStop);
-  QVERIFY2(faultToStop > kSilence_s && faultToStop < kSilence_s + 0.25, qPrintable(QString::number(faultToStop)));
+  QVERIFY2(faultToStop > kSilence_s && faultToStop < kSilence_s + 0.25,
+           qPrintable(QString::number(faultToStop)));
   QVERIFY(!find(log, "ESTOP"));
   QCOMPARE(QString::fromStdString(emulator.stats().lastState), QString("READY"));
 }
@@ -295,17 +305,19 @@ void TestStandSafety::keepAliveOnlyWhileHealthy() {
   auto& emulator = rig.start();
   RecorderConfig config = shortRun();
   config.program = test::rollProgram(4, 1);
-  Recorder recorder(makeStand(emulator.standPath()), makeSensor(emulator.sensorPath(), "psxn23", {{"rate", 100}}),
+  Recorder recorder(makeStand(emulator.standPath()),
+                    makeSensor(emulator.sensorPath(), "psxn23", {{"rate", 100}}),
                     std::make_unique<JournalSink>(rig.journal()));
   QSignalSpy finished(&recorder, &Recorder::finished);
   recorder.start(config);
   QVERIFY(finished.wait(20000));
-  QCOMPARE(int(finished.first().first().value<RecorderResult>().outcome), int(RunOutcome::Completed));
+  QCOMPARE(int(finished.first().first().value<RecorderResult>().outcome),
+           int(RunOutcome::Completed));
   auto log = test::readCommandLog(rig.log());
   const double finishedAt = log.back().real_s;  // FEED 0, the last command of the run
   QTest::qWait(1500);
   log = test::readCommandLog(rig.log());
-  const auto *run = find(log, "RUN");
+  const auto* run = find(log, "RUN");
   QVERIFY(run);
   int during = 0, after = 0;
   for (const auto& c : log) {

@@ -11,6 +11,11 @@
 //
 // start() returns an empty string or the reason it failed; the tests FAIL on a reason (a skipped
 // archive test would hide a missing server).
+#include <grp.h>
+#include <pwd.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <QDir>
 #include <QFile>
 #include <QProcess>
@@ -18,11 +23,6 @@
 #include <QString>
 #include <QStringList>
 #include <QTemporaryDir>
-#include <grp.h>
-#include <signal.h>
-#include <pwd.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <memory>
 
@@ -50,13 +50,14 @@ class PgCluster {
 
   QString start() {
     if (!QFile::exists(binDir() + "/initdb"))
-      return "PostgreSQL 15 is not installed (" + binDir() + "/initdb missing): run scripts/setup.sh";
+      return "PostgreSQL 15 is not installed (" + binDir() +
+             "/initdb missing): run scripts/setup.sh";
     dir_ = std::make_unique<QTemporaryDir>(QDir::tempPath() + "/rollbench-pg-XXXXXX");
     if (!dir_->isValid()) return QStringLiteral("cannot create a temporary folder");
     if (QString why = prepareFolders(); !why.isEmpty()) return why;
     QString out;
-    if (!runAsOwner({binDir() + "/initdb", "-D", dataDir(), "-U", superuser(), "-A", "trust",
-                     "-E", "UTF8", "--locale=C", "--no-sync"},
+    if (!runAsOwner({binDir() + "/initdb", "-D", dataDir(), "-U", superuser(), "-A", "trust", "-E",
+                     "UTF8", "--locale=C", "--no-sync"},
                     &out))
       return "initdb failed: " + out;
     if (QString why = writeHba(); !why.isEmpty()) return why;
@@ -66,8 +67,9 @@ class PgCluster {
   // Starts the server again after stopServer() (the offline-queue test).
   QString serverStart() {
     QString out;
-    const QString options = QStringLiteral("-k %1 -c listen_addresses='' -c fsync=off "
-                                           "-c full_page_writes=off -c synchronous_commit=off")
+    const QString options = QStringLiteral(
+                                "-k %1 -c listen_addresses='' -c fsync=off "
+                                "-c full_page_writes=off -c synchronous_commit=off")
                                 .arg(socketDir());
     if (!runAsOwner({binDir() + "/pg_ctl", "-D", dataDir(), "-l", dir_->path() + "/server.log",
                      "-o", options, "-w", "-t", "60", "start"},
@@ -101,7 +103,9 @@ class PgCluster {
       if (!QDir(dir_->path()).mkdir(sub)) return "cannot create " + dir_->path() + "/" + sub;
     if (!isRoot()) return {};
     const passwd* pw = ::getpwnam("postgres");
-    if (!pw) return QStringLiteral("running as root, but there is no 'postgres' user (install postgresql)");
+    if (!pw)
+      return QStringLiteral(
+          "running as root, but there is no 'postgres' user (install postgresql)");
     // The postgres user must reach the folder and own the data and socket folders.
     ::chmod(dir_->path().toLocal8Bit().constData(), 0755);
     for (const QString& p : {dir_->path(), dataDir(), socketDir()})
@@ -129,8 +133,8 @@ class PgCluster {
     p.setProcessChannelMode(QProcess::MergedChannels);
     p.setWorkingDirectory(QDir::tempPath());
     p.start(command.takeFirst(), command);
-    const bool ok = p.waitForFinished(120000) && p.exitStatus() == QProcess::NormalExit &&
-                    p.exitCode() == 0;
+    const bool ok =
+        p.waitForFinished(120000) && p.exitStatus() == QProcess::NormalExit && p.exitCode() == 0;
     *output = QString::fromLocal8Bit(p.readAll()) + p.errorString();
     return ok;
   }
@@ -138,13 +142,15 @@ class PgCluster {
   // Stops the server (immediate) once this test process is gone, however it ended.
   void startWatchdog() {
     if (watchdog_ > 0) ::kill(watchdog_, SIGTERM);
-    QString script = QStringLiteral("while kill -0 %1 2>/dev/null; do sleep 1; done; %2 %3/pg_ctl -D %4 "
-                                    "-m immediate stop >/dev/null 2>&1")
+    QString script = QStringLiteral(
+                         "while kill -0 %1 2>/dev/null; do sleep 1; done; %2 %3/pg_ctl -D %4 "
+                         "-m immediate stop >/dev/null 2>&1")
                          .arg(::getpid())
-                         .arg(isRoot() ? QStringLiteral("runuser -u postgres --") : QString(), binDir(),
-                              dataDir());
+                         .arg(isRoot() ? QStringLiteral("runuser -u postgres --") : QString(),
+                              binDir(), dataDir());
     qint64 pid = 0;
-    if (QProcess::startDetached("sh", {"-c", script}, QDir::tempPath(), &pid)) watchdog_ = static_cast<pid_t>(pid);
+    if (QProcess::startDetached("sh", {"-c", script}, QDir::tempPath(), &pid))
+      watchdog_ = static_cast<pid_t>(pid);
   }
 
   QStringList scramRoles_;

@@ -28,10 +28,12 @@ inline QString writeSampleSession(const QString& path, const SampleSession& s) {
   meta.device.tolerance_deg = s.tolerance_deg;
   const auto rec = testing::makeRecording(s.duration_s, s.rate_hz, s.noise_deg, s.seed);
   auto w = SessionWriter::create(path, meta);
-  const StreamId ref = w->addStream({"stand", StreamRole::Reference, "deg", "sim stand", s.rate_hz});
+  const StreamId ref =
+      w->addStream({"stand", StreamRole::Reference, "deg", "sim stand", s.rate_hz});
   const StreamId dev = w->addStream({"sensor", StreamRole::Device, "deg", "sim TSS1", s.rate_hz});
-  const RunId run = w->beginRun(RunKind::Dynamic, "dynamic", QJsonObject{{"duration_s", s.duration_s}},
-                                rec.reference.time_s.front());
+  const RunId run =
+      w->beginRun(RunKind::Dynamic, "dynamic", QJsonObject{{"duration_s", s.duration_s}},
+                  rec.reference.time_s.front());
   w->append(ref, rec.reference.time_s, rec.reference.value);
   w->append(dev, rec.device.time_s, rec.device.value);
   w->endRun(run, RunStatus::Completed, rec.device.time_s.back());
@@ -59,7 +61,8 @@ inline QString writeUnsealedSession(const QString& dir, const SampleSession& s) 
   const QString copy = QDir(dir).filePath("unsealed-" + s.serial + ".rbsession");
   const auto rec = testing::makeRecording(20, s.rate_hz, s.noise_deg, s.seed);
   auto w = SessionWriter::create(live, testing::exampleMetadata());
-  const StreamId ref = w->addStream({"stand", StreamRole::Reference, "deg", "sim stand", s.rate_hz});
+  const StreamId ref =
+      w->addStream({"stand", StreamRole::Reference, "deg", "sim stand", s.rate_hz});
   w->beginRun(RunKind::Dynamic, "dynamic", {}, rec.reference.time_s.front());
   w->append(ref, rec.reference.time_s, rec.reference.value);
   w->flush();

@@ -19,8 +19,9 @@ namespace rb::session::testing {
 inline void forgeSample(const QString& path, double delta, bool rewriteSignedDigest = false) {
   {
     sql::Connection c(path, false);
-    QSqlQuery q = sql::run(c, QStringLiteral("SELECT id, stream_id, seq, sample_count, payload FROM chunks"
-                                             " WHERE id = (SELECT (min(id) + max(id)) / 2 FROM chunks)"));
+    QSqlQuery q =
+        sql::run(c, QStringLiteral("SELECT id, stream_id, seq, sample_count, payload FROM chunks"
+                                   " WHERE id = (SELECT (min(id) + max(id)) / 2 FROM chunks)"));
     if (!q.next()) throw SessionError(path.toStdString() + ": no chunk to forge");
     const qint64 id = q.value(0).toLongLong(), count = q.value(3).toLongLong();
     QByteArray payload = q.value(4).toByteArray();
@@ -43,7 +44,8 @@ inline void forgeSample(const QString& path, double delta, bool rewriteSignedDig
       e.prevHash = prev;
       e.hash = auditHash(e);
       prev = e.hash;
-      sql::run(c, QStringLiteral("UPDATE audit SET detail = ?, prev_hash = ?, hash = ? WHERE id = ?"),
+      sql::run(c,
+               QStringLiteral("UPDATE audit SET detail = ?, prev_hash = ?, hash = ? WHERE id = ?"),
                {e.detail, QString::fromLatin1(e.prevHash), QString::fromLatin1(e.hash), e.id});
     }
     c.close();

@@ -18,7 +18,8 @@ inline std::vector<double> multisine(const std::vector<Tone>& tones, double fs, 
   for (const auto& t : tones)
     for (std::size_t i = 0; i < n; ++i)
       v[i] += t.amplitude *
-              std::sin(2.0 * std::numbers::pi * t.frequency_hz * static_cast<double>(i) / fs + t.phase_rad);
+              std::sin(2.0 * std::numbers::pi * t.frequency_hz * static_cast<double>(i) / fs +
+                       t.phase_rad);
   return v;
 }
 

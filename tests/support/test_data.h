@@ -22,19 +22,19 @@ inline QString missingDataMessage(const QString& path) {
 }  // namespace rb::test
 
 // Fails the current test function, naming the file, unless it exists and is readable.
-#define RB_REQUIRE_DATA(path)                                                          \
-  do {                                                                                 \
-    const QFileInfo rbDataFile_(path);                                                 \
-    QVERIFY2(rbDataFile_.isFile() && rbDataFile_.isReadable(),                         \
-             qPrintable(rb::test::missingDataMessage(rbDataFile_.filePath())));        \
+#define RB_REQUIRE_DATA(path)                                                   \
+  do {                                                                          \
+    const QFileInfo rbDataFile_(path);                                          \
+    QVERIFY2(rbDataFile_.isFile() && rbDataFile_.isReadable(),                  \
+             qPrintable(rb::test::missingDataMessage(rbDataFile_.filePath()))); \
   } while (false)
 
 // Declares `var` = `expr` (a default-constructible value); an exception out of `expr` fails the
 // current test function with its message (the readers' messages name the file and line).
-#define RB_LOAD(var, expr)                                                             \
-  decltype(expr) var;                                                                  \
-  try {                                                                                \
-    var = (expr);                                                                      \
-  } catch (const std::exception& rbLoadError_) {                                       \
-    QFAIL(rbLoadError_.what());                                                        \
+#define RB_LOAD(var, expr)                       \
+  decltype(expr) var;                            \
+  try {                                          \
+    var = (expr);                                \
+  } catch (const std::exception& rbLoadError_) { \
+    QFAIL(rbLoadError_.what());                  \
   }

@@ -24,7 +24,8 @@ namespace {
 QString sha256Of(const QString& path) {
   QFile f(path);
   f.open(QIODevice::ReadOnly);
-  return QString::fromLatin1(QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256).toHex());
+  return QString::fromLatin1(
+      QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256).toHex());
 }
 
 }  // namespace
@@ -73,7 +74,8 @@ void TestArchiveBrowser::settingsHoldNoPassword() {
   QFile file(settings.fileName());
   QVERIFY(file.open(QIODevice::ReadOnly));
   QVERIFY(!file.readAll().contains("hunter2"));
-  for (const QString& key : settings.allKeys()) QVERIFY2(!key.contains("password"), qPrintable(key));
+  for (const QString& key : settings.allKeys())
+    QVERIFY2(!key.contains("password"), qPrintable(key));
 }
 
 void TestArchiveBrowser::pushListOpenCompareTrend() {
@@ -112,7 +114,8 @@ void TestArchiveBrowser::pushListOpenCompareTrend() {
   QVERIFY(opened.wait(30000));
   const QString copy = opened.first().first().toString();
   QCOMPARE(sha256Of(copy), sha256Of(b));
-  QVERIFY(!(QFileInfo(copy).permissions() & QFileDevice::WriteOwner));  // read-only (root ignores it)
+  QVERIFY(
+      !(QFileInfo(copy).permissions() & QFileDevice::WriteOwner));  // read-only (root ignores it)
 
   browser.archivePanel()->findChild<QLineEdit*>("archiveSerial")->clear();
   browser.archivePanel()->refresh();

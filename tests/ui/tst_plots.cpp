@@ -153,14 +153,21 @@ void TestPlots::linearityChartFromJson() {
   for (double a : {2.0, 5.0}) {
     for (double t : {3.0, 5.0, 10.0}) {
       const double k = (a == 5.0 && t == 3.0) ? 0.97 : 0.995;
-      points.append(QJsonObject{{"period_s", t}, {"amplitude_deg", a}, {"gain", k},
-                                {"phase_deg", -1.0}, {"residual_deg", 0.01}, {"thd", 0.001},
+      points.append(QJsonObject{{"period_s", t},
+                                {"amplitude_deg", a},
+                                {"gain", k},
+                                {"phase_deg", -1.0},
+                                {"residual_deg", 0.01},
+                                {"thd", 0.001},
                                 {"pass", std::abs(k - 1) <= 0.01}});
     }
   }
   ui::LinearityChart chart;
-  chart.setTable({{"tolerance", 0.01}, {"points", points}, {"gain_mean", 0.99},
-                  {"gain_std", 0.01}, {"pass", false}});
+  chart.setTable({{"tolerance", 0.01},
+                  {"points", points},
+                  {"gain_mean", 0.99},
+                  {"gain_std", 0.01},
+                  {"pass", false}});
   // two amplitude lines, the two tolerance lines, and one series of failed points
   QCOMPARE(chart.seriesCount(), 5);
   chart.setTable({});

@@ -17,7 +17,8 @@ using namespace rb;
 namespace {
 
 QString pairFile(const QString& which) {
-  return test::dataPath("field/openrvdas_NBP1406_seapath" + which + "/psxn23_roll_pitch_heading_heave.csv");
+  return test::dataPath("field/openrvdas_NBP1406_seapath" + which +
+                        "/psxn23_roll_pitch_heading_heave.csv");
 }
 
 session::ImportedRecord record(const QString& which, const QString& name) {

@@ -29,7 +29,8 @@ double expectedGain(const hw::SensorModelParams& p, double period_s) {
   const double r = (1.0 / period_s) / p.bandwidth_hz;
   double lag = 1.0;
   if (p.lagOrder == 1) lag = 1.0 / std::sqrt(1.0 + r * r);
-  if (p.lagOrder == 2) lag = 1.0 / std::sqrt(std::pow(1 - r * r, 2) + std::pow(2 * p.damping * r, 2));
+  if (p.lagOrder == 2)
+    lag = 1.0 / std::sqrt(std::pow(1 - r * r, 2) + std::pow(2 * p.damping * r, 2));
   return p.gain * lag;
 }
 
@@ -98,8 +99,10 @@ void TestWizardEndToEnd::wholeWizardOnSimulators() {
     // went): its fit over the ramp out and from the pre-roll's nominal end read up to +6.3e-3
     // at T = 5 s, A = 10°, the lagging sensor's late envelope. The simulators add nothing
     // (hw_sim_timing).
-    QVERIFY2(std::abs(point.gain - expected) < 4e-3,
-             qPrintable(QString("T %1 A %2 K %3").arg(point.period_s).arg(point.amplitude_deg).arg(point.gain)));
+    QVERIFY2(std::abs(point.gain - expected) < 4e-3, qPrintable(QString("T %1 A %2 K %3")
+                                                                    .arg(point.period_s)
+                                                                    .arg(point.amplitude_deg)
+                                                                    .arg(point.gain)));
   }
   QVERIFY(wizard.linearityPage()->isComplete());
   wizard.next();
@@ -146,8 +149,8 @@ void TestWizardEndToEnd::wholeWizardOnSimulators() {
   QVERIFY(QFileInfo::exists(wizard.context().protocolPath));
   QVERIFY(protocol->signatureValid());
   QVERIFY(protocol->previewPages() >= 1);
-  const auto check = report::verifyPdf(wizard.context().protocolPath,
-                                       report::CertificateStore(lab.nssDirectory));
+  const auto check =
+      report::verifyPdf(wizard.context().protocolPath, report::CertificateStore(lab.nssDirectory));
   QVERIFY2(check.ok(), qPrintable(check.problems.join("; ")));
   QFile pdf(wizard.context().protocolPath);
   QVERIFY(pdf.open(QIODevice::ReadOnly));

@@ -36,11 +36,16 @@ void TestWizardPages::initTestCase() {
 void TestWizardPages::setupNamesEachMissingField_data() {
   QTest::addColumn<QString>("field");
   QTest::addColumn<QString>("named");
-  QTest::newRow("model") << "model" << "Model";
-  QTest::newRow("serial") << "serial" << "Serial number";
-  QTest::newRow("operator") << "operator" << "Operator";
-  QTest::newRow("customer") << "customer" << "Customer";
-  QTest::newRow("session folder") << "sessionFolder" << "Session folder";
+  QTest::newRow("model") << "model"
+                         << "Model";
+  QTest::newRow("serial") << "serial"
+                          << "Serial number";
+  QTest::newRow("operator") << "operator"
+                            << "Operator";
+  QTest::newRow("customer") << "customer"
+                            << "Customer";
+  QTest::newRow("session folder") << "sessionFolder"
+                                  << "Session folder";
 }
 
 void TestWizardPages::setupNamesEachMissingField() {
@@ -55,7 +60,8 @@ void TestWizardPages::setupNamesEachMissingField() {
   wizard.next();
   QCOMPARE(wizard.currentId(), int(ui::TestWizard::Setup));
   QCOMPARE(wizard.setupPage()->missingFields(), QStringList{named});
-  QVERIFY2(wizard.setupPage()->problem().contains(named), qPrintable(wizard.setupPage()->problem()));
+  QVERIFY2(wizard.setupPage()->problem().contains(named),
+           qPrintable(wizard.setupPage()->problem()));
 }
 
 void TestWizardPages::setupRefusesAnInvertedBand() {
@@ -98,8 +104,10 @@ void TestWizardPages::conditionsNameABadFile_data() {
   QTest::addColumn<QString>("path");
   QTest::addColumn<QString>("column");
   QTest::addColumn<QString>("named");
-  QTest::newRow("missing file") << dir_.filePath("nowhere.csv") << "roll_deg" << "nowhere.csv";
-  QTest::newRow("missing column") << test::demoRecordPath() << "yaw_deg" << "yaw_deg";
+  QTest::newRow("missing file") << dir_.filePath("nowhere.csv") << "roll_deg"
+                                << "nowhere.csv";
+  QTest::newRow("missing column") << test::demoRecordPath() << "yaw_deg"
+                                  << "yaw_deg";
 }
 
 void TestWizardPages::conditionsNameABadFile() {

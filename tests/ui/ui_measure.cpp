@@ -13,9 +13,9 @@
 #include <QEventLoop>
 #include <QFile>
 #include <algorithm>
-#include <map>
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 #include "browser/session_view.h"
 #include "main/main_window.h"
@@ -61,7 +61,8 @@ long rssKb(const char* key) {
   QFile status("/proc/self/status");
   if (!status.open(QIODevice::ReadOnly)) return -1;
   for (const QByteArray& line : status.readAll().split('\n')) {
-    if (line.startsWith(key)) return line.mid(static_cast<int>(strlen(key))).trimmed().split(' ').value(0).toLong();
+    if (line.startsWith(key))
+      return line.mid(static_cast<int>(strlen(key))).trimmed().split(' ').value(0).toLong();
   }
   return -1;
 }
@@ -175,10 +176,10 @@ int measureRss(const QString& path) {
   QSignalSpy reanalysed(window.sessionView(), &ui::SessionView::reanalysed);
   window.sessionView()->reanalyse();
   if (!reanalysed.wait(600000) || !loaded.wait(120000)) return 1;
-  std::printf("RSS: main window %ld MB; 15-min 1 kHz session open %ld MB (peak so far %ld MB); "
-              "after re-analysing it %ld MB (peak %ld MB)\n",
-              shown / 1024, open / 1024, openPeak / 1024, rssKb("VmRSS:") / 1024,
-              rssKb("VmHWM:") / 1024);
+  std::printf(
+      "RSS: main window %ld MB; 15-min 1 kHz session open %ld MB (peak so far %ld MB); "
+      "after re-analysing it %ld MB (peak %ld MB)\n",
+      shown / 1024, open / 1024, openPeak / 1024, rssKb("VmRSS:") / 1024, rssKb("VmHWM:") / 1024);
   return 0;
 }
 
@@ -190,6 +191,7 @@ int main(int argc, char** argv) {
   if (mode == "frames") return measureFrames(argc > 2 ? std::atof(argv[2]) : 10.0);
   if (mode == "make-session" && argc > 2) return makeSession(QString::fromLocal8Bit(argv[2]));
   if (mode == "rss" && argc > 2) return measureRss(QString::fromLocal8Bit(argv[2]));
-  std::fprintf(stderr, "usage: rollbench_ui_measure frames [speed] | make-session PATH | rss PATH\n");
+  std::fprintf(stderr,
+               "usage: rollbench_ui_measure frames [speed] | make-session PATH | rss PATH\n");
   return 2;
 }

@@ -46,9 +46,12 @@ T* child(QWidget* parent, const char* name) {
 
 // Fills setup with the demo on simulators at `speed`×, sensor at `rate_hz` (and the simulated
 // sensor `preset`, if given); goes to conditions.
-inline bool passSetup(ui::TestWizard& wizard, double speed, double rate_hz, const char* preset = nullptr) {
+inline bool passSetup(ui::TestWizard& wizard, double speed, double rate_hz,
+                      const char* preset = nullptr) {
   wizard.prefillDemo(demoRecordPath());
-  if (preset) child<QComboBox>(wizard.setupPage(), "sensorPreset")->setCurrentText(QString::fromLatin1(preset));
+  if (preset)
+    child<QComboBox>(wizard.setupPage(), "sensorPreset")
+        ->setCurrentText(QString::fromLatin1(preset));
   child<QDoubleSpinBox>(wizard.setupPage(), "speed")->setValue(speed);
   child<QDoubleSpinBox>(wizard.setupPage(), "sensorRate")->setValue(rate_hz);
   wizard.next();

@@ -24,12 +24,15 @@ void save(QWidget& widget, const QString& dir, const QString& name, const QStrin
   std::printf("%s\n", qPrintable(path));
 }
 
-bool wait(const std::function<bool()>& done, int ms = 300000) { return QTest::qWaitFor(done, ms); }
+bool wait(const std::function<bool()>& done, int ms = 300000) {
+  return QTest::qWaitFor(done, ms);
+}
 
 void tour(const QString& out, const QString& language, const QTemporaryDir& tmp) {
   ui::LabSettings lab;
   lab.name = language == "ru" ? "Испытательная лаборатория RollBench" : "RollBench test laboratory";
-  lab.address = language == "ru" ? "Санкт-Петербург, Кронверкский пр., 49" : "49 Kronverksky Pr., St Petersburg";
+  lab.address = language == "ru" ? "Санкт-Петербург, Кронверкский пр., 49"
+                                 : "49 Kronverksky Pr., St Petersburg";
   lab.authorisingPersons = {language == "ru" ? "И. И. Иванов" : "I. Ivanov"};
   lab.nssDirectory = tmp.filePath("nss");
   ui::TestWizard wizard(lab, tmp.filePath("sessions"));
@@ -54,7 +57,9 @@ void tour(const QString& out, const QString& language, const QTemporaryDir& tmp)
   save(wizard, out, "wizard-4-linearity", language);
   wizard.next();
   wizard.recordingPage()->start();
-  wait([&] { return wizard.recordingPage()->liveAnalyses() >= 6 || wizard.recordingPage()->finished(); });
+  wait([&] {
+    return wizard.recordingPage()->liveAnalyses() >= 6 || wizard.recordingPage()->finished();
+  });
   save(wizard, out, "wizard-5-recording", language);
   wait([&] { return wizard.recordingPage()->finished(); });
   wizard.next();
@@ -87,7 +92,8 @@ int main(int argc, char** argv) {
   tour(out, language, tmp);
   ui::AppSettings settings;
   settings.setSessionFolder(tmp.filePath("sessions"));
-  settings.addRecentSession(QDir(tmp.filePath("sessions")).entryInfoList({"*.rbsession"}).value(0).absoluteFilePath());
+  settings.addRecentSession(
+      QDir(tmp.filePath("sessions")).entryInfoList({"*.rbsession"}).value(0).absoluteFilePath());
   ui::MainWindow window(settings);
   window.resize(1360, 860);
   window.show();

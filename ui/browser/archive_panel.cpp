@@ -28,14 +28,16 @@ ArchivePanel::ArchivePanel(ArchiveSource* source, QWidget* parent)
   since_->setPlaceholderText(tr("since YYYY-MM-DD"));
   verdict_ = new QComboBox;
   verdict_->addItem(tr("any verdict"), QString());
-  for (const char* v : {"pass", "fail", "none"}) verdict_->addItem(QString::fromLatin1(v), QString::fromLatin1(v));
+  for (const char* v : {"pass", "fail", "none"})
+    verdict_->addItem(QString::fromLatin1(v), QString::fromLatin1(v));
   auto* refresh = new QPushButton(tr("&Refresh"));
   auto* trend = new QPushButton(tr("&Trend of the model"));
   auto* settings = new QPushButton(tr("Connection…"));
   auto* pushNow = new QPushButton(tr("Push queued now"));
   queue_ = new QLabel;
   queue_->setObjectName("archiveQueue");
-  for (QLineEdit* e : {serial_, model_filter_, since_}) connect(e, &QLineEdit::returnPressed, this, &ArchivePanel::refresh);
+  for (QLineEdit* e : {serial_, model_filter_, since_})
+    connect(e, &QLineEdit::returnPressed, this, &ArchivePanel::refresh);
   connect(refresh, &QPushButton::clicked, this, &ArchivePanel::refresh);
   connect(trend, &QPushButton::clicked, this, [this] { showTrend(model_filter_->text()); });
   connect(settings, &QPushButton::clicked, this, &ArchivePanel::editSettings);
@@ -57,8 +59,8 @@ ArchivePanel::ArchivePanel(ArchiveSource* source, QWidget* parent)
   });
   auto* row = new QHBoxLayout(this);
   row->setContentsMargins(0, 0, 0, 0);
-  for (QWidget* w : std::initializer_list<QWidget*>{serial_, model_filter_, since_, verdict_, refresh, trend,
-                                                    settings, queue_, pushNow})
+  for (QWidget* w : std::initializer_list<QWidget*>{serial_, model_filter_, since_, verdict_,
+                                                    refresh, trend, settings, queue_, pushNow})
     row->addWidget(w);
   showQueue(source_->waiting(), {});
 }
@@ -100,8 +102,9 @@ void ArchivePanel::editSettings() {
   url->setPlaceholderText("postgresql://user@host/db?sslmode=verify-full");
   auto* onClose = new QCheckBox(tr("Push each finished test automatically"));
   onClose->setChecked(s.pushOnClose);
-  auto* note = new QLabel(tr("No password here: libpq reads it from ~/.pgpass, PGPASSFILE or a "
-                             "service file."));
+  auto* note =
+      new QLabel(tr("No password here: libpq reads it from ~/.pgpass, PGPASSFILE or a "
+                    "service file."));
   note->setWordWrap(true);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
   connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);

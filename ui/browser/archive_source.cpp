@@ -31,8 +31,10 @@ void ArchiveSource::list(const ListFilter& filter) {
 
 QString ArchiveSource::tempFolder() {
   if (tempFolder_.isEmpty()) {
-    tempFolder_ = QDir(QStandardPaths::writableLocation(QStandardPaths::TempLocation))
-                      .filePath(QStringLiteral("rollbench-archive-%1").arg(QCoreApplication::applicationPid()));
+    tempFolder_ =
+        QDir(QStandardPaths::writableLocation(QStandardPaths::TempLocation))
+            .filePath(
+                QStringLiteral("rollbench-archive-%1").arg(QCoreApplication::applicationPid()));
     QDir().mkpath(tempFolder_);
   }
   return tempFolder_;
@@ -102,8 +104,10 @@ void ArchiveSource::drain() {
         lastError_ = report.reachable ? QString() : report.error;
         for (const PushResult& r : report.results) emit pushed(r);
         const int waiting = queue_.waiting();
-        if (waiting > 0) retry_.start();
-        else retry_.stop();
+        if (waiting > 0)
+          retry_.start();
+        else
+          retry_.stop();
         emit queueChanged(waiting, lastError_);
         if (std::exchange(drainAgain_, false)) drain();
       },

@@ -3,7 +3,9 @@
 namespace rb::ui {
 namespace {
 
-QString number(std::optional<double> v) { return v ? QString::number(*v, 'f', 4) : QString(); }
+QString number(std::optional<double> v) {
+  return v ? QString::number(*v, 'f', 4) : QString();
+}
 
 }  // namespace
 
@@ -36,34 +38,56 @@ QVariant ArchiveTableModel::data(const QModelIndex& index, int role) const {
   if (role == Qt::ToolTipRole) return tr("%1, content %2").arg(s.fileName, s.contentSha256);
   if (role != Qt::DisplayRole) return {};
   switch (index.column()) {
-    case Id: return s.id;
-    case Device: return (s.deviceType + " " + s.model).trimmed();
-    case Serial: return s.serial;
-    case Date: return QString(s.createdUtc.left(16)).replace('T', ' ');
-    case Sigma: return number(s.errorRms_deg);
-    case U: return number(s.u_deg);
-    case Verdict: return s.verdict;
-    case Stand: return s.stand;
-    case Approval: return s.approval;
-    case Marks: return s.marks.join(", ");
-    default: return {};
+    case Id:
+      return s.id;
+    case Device:
+      return (s.deviceType + " " + s.model).trimmed();
+    case Serial:
+      return s.serial;
+    case Date:
+      return QString(s.createdUtc.left(16)).replace('T', ' ');
+    case Sigma:
+      return number(s.errorRms_deg);
+    case U:
+      return number(s.u_deg);
+    case Verdict:
+      return s.verdict;
+    case Stand:
+      return s.stand;
+    case Approval:
+      return s.approval;
+    case Marks:
+      return s.marks.join(", ");
+    default:
+      return {};
   }
 }
 
 QVariant ArchiveTableModel::headerData(int section, Qt::Orientation orientation, int role) const {
   if (orientation != Qt::Horizontal || role != Qt::DisplayRole) return {};
   switch (section) {
-    case Id: return tr("Id");
-    case Device: return tr("Device");
-    case Serial: return tr("Serial");
-    case Date: return tr("Archived test");
-    case Sigma: return tr("σ, °");
-    case U: return tr("U, °");
-    case Verdict: return tr("Verdict");
-    case Stand: return tr("Stand");
-    case Approval: return tr("QA");
-    case Marks: return tr("Marks");
-    default: return {};
+    case Id:
+      return tr("Id");
+    case Device:
+      return tr("Device");
+    case Serial:
+      return tr("Serial");
+    case Date:
+      return tr("Archived test");
+    case Sigma:
+      return tr("σ, °");
+    case U:
+      return tr("U, °");
+    case Verdict:
+      return tr("Verdict");
+    case Stand:
+      return tr("Stand");
+    case Approval:
+      return tr("QA");
+    case Marks:
+      return tr("Marks");
+    default:
+      return {};
   }
 }
 

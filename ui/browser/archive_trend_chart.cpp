@@ -78,8 +78,9 @@ void ArchiveTrendChart::setTrend(const archive::Trend& t) {
     s->attachAxis(xAxis);
     s->attachAxis(yAxis);
   }
-  if (first == last) xAxis->setRange(QDateTime::fromMSecsSinceEpoch(qint64(first) - 86400000),
-                                     QDateTime::fromMSecsSinceEpoch(qint64(last) + 86400000));
+  if (first == last)
+    xAxis->setRange(QDateTime::fromMSecsSinceEpoch(qint64(first) - 86400000),
+                    QDateTime::fromMSecsSinceEpoch(qint64(last) + 86400000));
 }
 
 }  // namespace rb::ui

@@ -2,8 +2,8 @@
 
 #include <QFileDialog>
 #include <QHBoxLayout>
-#include <QLabel>
 #include <QHeaderView>
+#include <QLabel>
 #include <QPushButton>
 #include <QSplitter>
 #include <QVBoxLayout>
@@ -36,7 +36,8 @@ SessionBrowser::SessionBrowser(QWidget* parent) : QWidget(parent) {
   connect(folder_, &QLineEdit::returnPressed, this, [this] { setFolder(folder_->text()); });
   auto* browse = new QPushButton(tr("Folder…"));
   connect(browse, &QPushButton::clicked, this, [this] {
-    const QString dir = QFileDialog::getExistingDirectory(this, tr("Session folder"), folder_->text());
+    const QString dir =
+        QFileDialog::getExistingDirectory(this, tr("Session folder"), folder_->text());
     if (!dir.isEmpty()) setFolder(dir);
   });
   filter_ = new QLineEdit;
@@ -51,10 +52,12 @@ SessionBrowser::SessionBrowser(QWidget* parent) : QWidget(parent) {
   archive_ = new ArchivePanel(new ArchiveSource({}, this), this);
   archive_->source()->setUrl(ArchiveSettings::load().url);
   archive_->hide();
-  connect(source_, &QComboBox::currentIndexChanged, this, [this](int i) { setArchiveMode(i == 1); });
+  connect(source_, &QComboBox::currentIndexChanged, this,
+          [this](int i) { setArchiveMode(i == 1); });
   connect(archive_->source(), &ArchiveSource::pulled, this, &SessionBrowser::onPulled);
   connect(archive_->source(), &ArchiveSource::failed, this, &SessionBrowser::failed);
-  connect(archive_->model(), &ArchiveTableModel::loaded, table_, &QTableView::resizeColumnsToContents);
+  connect(archive_->model(), &ArchiveTableModel::loaded, table_,
+          &QTableView::resizeColumnsToContents);
   auto* push = new QPushButton(tr("&Push to archive"));
   push->setObjectName("browserPush");
   connect(push, &QPushButton::clicked, this, &SessionBrowser::pushSelected);
@@ -111,7 +114,8 @@ QStringList SessionBrowser::selectedPaths() const {
 void SessionBrowser::openSelected() {
   if (archiveMode()) {
     const auto ids = selectedArchiveIds();
-    if (ids.empty()) return emit failed(tr("Open session"), tr("Select a session in the table first."));
+    if (ids.empty())
+      return emit failed(tr("Open session"), tr("Select a session in the table first."));
     pendingOpen_ = ids.front();
     archive()->pull(pendingOpen_);
     return;
@@ -131,7 +135,8 @@ void SessionBrowser::updateChart() {
   for (int i = 0; i < proxy_->rowCount(); ++i) {
     const SessionRow& r = model_->row(proxy_->mapToSource(proxy_->index(i, 0)).row());
     if (!r.summary.errorRms_deg) continue;
-    entries.append({r.summary.serial + "\n" + r.summary.testedUtc.left(10), *r.summary.errorRms_deg});
+    entries.append(
+        {r.summary.serial + "\n" + r.summary.testedUtc.left(10), *r.summary.errorRms_deg});
     if (r.tolerance_deg) tolerance = r.tolerance_deg;
   }
   chart_->setEntries(entries, tolerance);

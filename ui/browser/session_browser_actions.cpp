@@ -93,9 +93,9 @@ void SessionBrowser::verifySelected() {
                        (intact ? tr("session intact") : tr("session DAMAGED"));
           if (row.protocolPath.isEmpty()) continue;
           const auto check = report::verifyPdf(row.protocolPath, report::CertificateStore(nss));
-          const QString verdict = check.ok() ? tr("signature valid (%1)").arg(check.signer)
-                                             : tr("signature NOT valid: %1")
-                                                   .arg(check.problems.join("; "));
+          const QString verdict =
+              check.ok() ? tr("signature valid (%1)").arg(check.signer)
+                         : tr("signature NOT valid: %1").arg(check.problems.join("; "));
           lines << QFileInfo(row.protocolPath).fileName() + ": " + verdict;
         }
         return lines.join('\n');

@@ -4,10 +4,13 @@
 
 namespace rb::ui {
 
-bool SessionBrowser::archiveMode() const { return source_->currentIndex() == 1; }
+bool SessionBrowser::archiveMode() const {
+  return source_->currentIndex() == 1;
+}
 
 void SessionBrowser::setArchiveMode(bool archive) {
-  if (source_->currentIndex() != (archive ? 1 : 0)) return source_->setCurrentIndex(archive ? 1 : 0);
+  if (source_->currentIndex() != (archive ? 1 : 0))
+    return source_->setCurrentIndex(archive ? 1 : 0);
   folderRow_->setVisible(!archive);
   archive_->setVisible(archive);
   chart_->setVisible(!archive);

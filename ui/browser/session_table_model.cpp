@@ -85,30 +85,45 @@ QVariant SessionTableModel::data(const QModelIndex& index, int role) const {
   if (role == Qt::ToolTipRole) return r.error.isEmpty() ? s.path : r.error;
   if (role != Qt::DisplayRole) return {};
   switch (index.column()) {
-    case Device: return (s.deviceType + " " + s.model).trimmed();
-    case Serial: return s.serial;
-    case Date: return s.testedUtc.left(16).replace('T', ' ');
-    case Sigma: return s.errorRms_deg ? QString::number(*s.errorRms_deg, 'f', 4) : QString();
-    case Verdict: return verdict(r);
+    case Device:
+      return (s.deviceType + " " + s.model).trimmed();
+    case Serial:
+      return s.serial;
+    case Date:
+      return s.testedUtc.left(16).replace('T', ' ');
+    case Sigma:
+      return s.errorRms_deg ? QString::number(*s.errorRms_deg, 'f', 4) : QString();
+    case Verdict:
+      return verdict(r);
     case Signature:
       if (r.protocols == 0) return tr("no protocol");
       return r.signedProtocols > 0 ? tr("signed (%1)").arg(r.signedProtocols) : tr("unsigned");
-    case File: return QFileInfo(s.path).fileName();
-    default: return {};
+    case File:
+      return QFileInfo(s.path).fileName();
+    default:
+      return {};
   }
 }
 
 QVariant SessionTableModel::headerData(int section, Qt::Orientation orientation, int role) const {
   if (orientation != Qt::Horizontal || role != Qt::DisplayRole) return {};
   switch (section) {
-    case Device: return tr("Device");
-    case Serial: return tr("Serial");
-    case Date: return tr("Date");
-    case Sigma: return tr("σ, °");
-    case Verdict: return tr("Verdict");
-    case Signature: return tr("Signature");
-    case File: return tr("File");
-    default: return {};
+    case Device:
+      return tr("Device");
+    case Serial:
+      return tr("Serial");
+    case Date:
+      return tr("Date");
+    case Sigma:
+      return tr("σ, °");
+    case Verdict:
+      return tr("Verdict");
+    case Signature:
+      return tr("Signature");
+    case File:
+      return tr("File");
+    default:
+      return {};
   }
 }
 

@@ -11,11 +11,11 @@ namespace rb::ui {
 
 struct SessionRow {
   session::SessionSummary summary;
-  QString runStatus;           // of the last dynamic run: completed, interrupted, ...
+  QString runStatus;  // of the last dynamic run: completed, interrupted, ...
   std::optional<double> tolerance_deg;
   int protocols = 0, signedProtocols = 0;
-  QString protocolPath;        // the PDF beside the session, if any
-  QString error;               // when the file could not be read
+  QString protocolPath;  // the PDF beside the session, if any
+  QString error;         // when the file could not be read
 };
 
 // Reads one session file into a row (any thread); never throws.

@@ -24,8 +24,10 @@ struct SessionView::Loaded {
 dsp::Spectrum psdFromJson(const QJsonObject& result) {
   dsp::Spectrum s;
   const QJsonObject psd = result.value("psd").toObject();
-  for (const QJsonValue& v : psd.value("frequency_hz").toArray()) s.frequency_hz.push_back(v.toDouble());
-  for (const QJsonValue& v : psd.value("density_deg2_per_hz").toArray()) s.density.push_back(v.toDouble());
+  for (const QJsonValue& v : psd.value("frequency_hz").toArray())
+    s.frequency_hz.push_back(v.toDouble());
+  for (const QJsonValue& v : psd.value("density_deg2_per_hz").toArray())
+    s.density.push_back(v.toDouble());
   return s;
 }
 
@@ -73,7 +75,9 @@ SessionView::SessionView(QWidget* parent) : QWidget(parent) {
   layout->addLayout(right, 3);
 }
 
-QString SessionView::summaryText() const { return summary_->toPlainText(); }
+QString SessionView::summaryText() const {
+  return summary_->toPlainText();
+}
 
 void SessionView::open(const QString& path) {
   path_ = path;
@@ -119,7 +123,8 @@ void SessionView::show(const Loaded& d) {
   html << "<b>" + tr("Runs") + "</b>";
   for (const auto& r : d.runs) {
     html << QString("%1 — %2 (%3) %4")
-                .arg(session::kindName(r.kind), r.name, session::statusName(r.status), r.statusDetail)
+                .arg(session::kindName(r.kind), r.name, session::statusName(r.status),
+                     r.statusDetail)
                 .toHtmlEscaped();
   }
   dynamicRun_.reset();
@@ -127,12 +132,13 @@ void SessionView::show(const Loaded& d) {
     dynamicRun_ = d.dynamic->runId;
     const QJsonObject& r = d.dynamic->result;
     const QJsonArray ci = r.value("error_rms_ci95_deg").toArray();
-    html << "<b>" + tr("σ = %1° (95 % CI %2–%3°), bias %4°, revision %5")
-                        .arg(r.value("error_rms_deg").toDouble(), 0, 'f', 4)
-                        .arg(ci.at(0).toDouble(), 0, 'f', 4)
-                        .arg(ci.at(1).toDouble(), 0, 'f', 4)
-                        .arg(r.value("bias_deg").toDouble(), 0, 'f', 4)
-                        .arg(d.dynamic->revision) +
+    html << "<b>" +
+                tr("σ = %1° (95 % CI %2–%3°), bias %4°, revision %5")
+                    .arg(r.value("error_rms_deg").toDouble(), 0, 'f', 4)
+                    .arg(ci.at(0).toDouble(), 0, 'f', 4)
+                    .arg(ci.at(1).toDouble(), 0, 'f', 4)
+                    .arg(r.value("bias_deg").toDouble(), 0, 'f', 4)
+                    .arg(d.dynamic->revision) +
                 "</b>";
     psd_->removeCurves();
     psd_->setCurve(tr("error PSD"), QColor(214, 39, 40), psdFromJson(r));
@@ -146,8 +152,8 @@ void SessionView::show(const Loaded& d) {
                             : tr("Integrity: %1 problem(s) found.").arg(d.integrity.issues.size()));
   for (const auto& p : d.protocols) {
     html << tr("Protocol %1 issued %2 — %3")
-                .arg(p.protocolId, p.issuedUtc, p.isSigned ? tr("signed by %1").arg(p.signer)
-                                                           : tr("unsigned"))
+                .arg(p.protocolId, p.issuedUtc,
+                     p.isSigned ? tr("signed by %1").arg(p.signer) : tr("unsigned"))
                 .toHtmlEscaped();
   }
   summary_->setHtml(html.join("<br>"));

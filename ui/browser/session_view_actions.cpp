@@ -20,10 +20,10 @@ void SessionView::reanalyse() {
   p.analysis.window = static_cast<dsp::LagWindow>(window_->currentData().toInt());
   p.analysis.maxLag_s.reset();
   if (maxLag_->value() > 0) p.analysis.maxLag_s = maxLag_->value();
-  const QString reason = tr("QA re-analysis: %1 window, M %2")
-                             .arg(window_->currentText())
-                             .arg(maxLag_->value() > 0 ? QString::number(maxLag_->value()) + " s"
-                                                       : tr("by the rule"));
+  const QString reason =
+      tr("QA re-analysis: %1 window, M %2")
+          .arg(window_->currentText())
+          .arg(maxLag_->value() > 0 ? QString::number(maxLag_->value()) + " s" : tr("by the rule"));
   const QString path = path_;
   const qint64 run = *dynamicRun_;
   log_->addItem(tr("Re-analysing…"));
@@ -56,9 +56,9 @@ void SessionView::verify() {
         return std::make_pair(report.ok(), lines);
       },
       [this](std::pair<bool, QStringList> outcome) {
-        const QString report = outcome.first
-                                   ? tr("Session verified: chunks, audit chain and seal are intact.")
-                                   : tr("Session damaged:\n%1").arg(outcome.second.join('\n'));
+        const QString report =
+            outcome.first ? tr("Session verified: chunks, audit chain and seal are intact.")
+                          : tr("Session damaged:\n%1").arg(outcome.second.join('\n'));
         log_->addItem(report);
         emit verified(outcome.first, report);
       },

@@ -6,8 +6,8 @@
 
 namespace rb::ui {
 
-AppSettings::AppSettings() : settings_(QSettings::IniFormat, QSettings::UserScope, "RollBench",
-                                       "rollbench") {}
+AppSettings::AppSettings()
+    : settings_(QSettings::IniFormat, QSettings::UserScope, "RollBench", "rollbench") {}
 
 LabSettings AppSettings::lab() const {
   LabSettings lab;
@@ -31,8 +31,12 @@ void AppSettings::setLab(const LabSettings& lab) {
   settings_.endGroup();
 }
 
-QString AppSettings::language() const { return settings_.value("ui/language").toString(); }
-void AppSettings::setLanguage(const QString& code) { settings_.setValue("ui/language", code); }
+QString AppSettings::language() const {
+  return settings_.value("ui/language").toString();
+}
+void AppSettings::setLanguage(const QString& code) {
+  settings_.setValue("ui/language", code);
+}
 
 QStringList AppSettings::recentSessions() const {
   QStringList kept;
@@ -68,8 +72,8 @@ void AppSettings::setWindowGeometry(const QByteArray& geometry) {
 }
 
 QString AppSettings::sessionFolder() const {
-  const QString fallback =
-      QDir(QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation)).filePath("RollBench");
+  const QString fallback = QDir(QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation))
+                               .filePath("RollBench");
   return settings_.value("sessions/folder", fallback).toString();
 }
 

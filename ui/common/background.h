@@ -23,8 +23,10 @@ void runInBackground(QObject* owner, Work work, Done done, Fail fail) {
                    [watcher, done = std::move(done), fail = std::move(fail)]() mutable {
                      Outcome<Result> outcome = watcher->result();
                      watcher->deleteLater();
-                     if (outcome.value) done(std::move(*outcome.value));
-                     else fail(outcome.error);
+                     if (outcome.value)
+                       done(std::move(*outcome.value));
+                     else
+                       fail(outcome.error);
                    });
   watcher->setFuture(QtConcurrent::run([work = std::move(work)]() mutable {
     Outcome<Result> outcome;

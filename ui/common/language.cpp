@@ -7,7 +7,9 @@
 
 namespace rb::ui {
 
-QStringList availableLanguages() { return {"en", "ru"}; }
+QStringList availableLanguages() {
+  return {"en", "ru"};
+}
 
 QString languageName(const QString& code) {
   if (code == "ru") return QStringLiteral("Русский");
@@ -21,7 +23,9 @@ QString resolveLanguage(const QString& override) {
 }
 
 Translation::Translation() = default;
-Translation::~Translation() { uninstall(); }
+Translation::~Translation() {
+  uninstall();
+}
 
 void Translation::uninstall() {
   for (QTranslator* translator : {app_.get(), qt_.get()}) {

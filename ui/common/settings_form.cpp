@@ -57,16 +57,19 @@ SettingsForm::SettingsForm(const hw::SettingsSchema& schema, const QVariantMap& 
 QWidget* SettingsForm::makeEditor(const hw::SettingDescriptor& s, const QVariant& value) {
   switch (s.type) {
     case hw::SettingType::Integer:
-    case hw::SettingType::Real: return numberEditor(s, value);
+    case hw::SettingType::Real:
+      return numberEditor(s, value);
     case hw::SettingType::Bool: {
       auto* box = new QCheckBox;
       box->setChecked(value.toBool());
       return box;
     }
-    case hw::SettingType::Choice: return choiceBox(s.choices, value.toString(), false);
+    case hw::SettingType::Choice:
+      return choiceBox(s.choices, value.toString(), false);
     case hw::SettingType::SerialPort:
       return choiceBox(hw::availablePorts(), value.toString(), true);
-    case hw::SettingType::Text: break;
+    case hw::SettingType::Text:
+      break;
   }
   return new QLineEdit(value.toString());
 }
@@ -75,11 +78,16 @@ QVariantMap SettingsForm::values() const {
   QVariantMap out;
   for (const hw::SettingDescriptor& s : schema_) {
     QWidget* e = editors_.value(s.key);
-    if (auto* spin = qobject_cast<QSpinBox*>(e)) out[s.key] = spin->value();
-    else if (auto* real = qobject_cast<QDoubleSpinBox*>(e)) out[s.key] = real->value();
-    else if (auto* check = qobject_cast<QCheckBox*>(e)) out[s.key] = check->isChecked();
-    else if (auto* combo = qobject_cast<QComboBox*>(e)) out[s.key] = combo->currentText();
-    else if (auto* line = qobject_cast<QLineEdit*>(e)) out[s.key] = line->text();
+    if (auto* spin = qobject_cast<QSpinBox*>(e))
+      out[s.key] = spin->value();
+    else if (auto* real = qobject_cast<QDoubleSpinBox*>(e))
+      out[s.key] = real->value();
+    else if (auto* check = qobject_cast<QCheckBox*>(e))
+      out[s.key] = check->isChecked();
+    else if (auto* combo = qobject_cast<QComboBox*>(e))
+      out[s.key] = combo->currentText();
+    else if (auto* line = qobject_cast<QLineEdit*>(e))
+      out[s.key] = line->text();
   }
   return out;
 }

@@ -13,7 +13,9 @@ namespace rb::ui {
 namespace {
 
 // A port name only to make a serial driver and read its settings; nothing is opened.
-QString anyPort() { return hw::availablePorts().value(0, QStringLiteral("/dev/ttyUSB0")); }
+QString anyPort() {
+  return hw::availablePorts().value(0, QStringLiteral("/dev/ttyUSB0"));
+}
 
 }  // namespace
 
@@ -25,7 +27,8 @@ DeviceSettingsDialog::DeviceSettingsDialog(AppSettings& settings, QWidget* paren
   addDriver("stand/sim", tr("Stand (simulated)"), hw::makeStand("sim")->settingsSchema());
   addDriver("sensor/serial", tr("Sensor (serial)"),
             hw::makeSensor(anyPort(), "tss1")->settingsSchema());
-  addDriver("sensor/sim", tr("Sensor (simulated)"), hw::makeSensor("sim", "tss1")->settingsSchema());
+  addDriver("sensor/sim", tr("Sensor (simulated)"),
+            hw::makeSensor("sim", "tss1")->settingsSchema());
   status_ = new QLabel;
   status_->setObjectName("deviceStatus");
   status_->setWordWrap(true);

@@ -13,7 +13,8 @@ namespace rb::ui {
 class LabSettingsDialog : public QDialog {
   Q_OBJECT
  public:
-  LabSettingsDialog(const LabSettings& lab, const QString& sessionFolder, QWidget* parent = nullptr);
+  LabSettingsDialog(const LabSettings& lab, const QString& sessionFolder,
+                    QWidget* parent = nullptr);
   LabSettings lab() const;
   QString sessionFolder() const { return folder_->text().trimmed(); }
   void accept() override;

@@ -44,9 +44,8 @@ MainWindow::MainWindow(AppSettings& settings, QWidget* parent)
     QMessageBox::information(this, tr("Verification"), report);
   });
   connect(view_, &SessionView::failed, this, &MainWindow::showError);
-  connect(view_, &SessionView::verified, this, [this](bool, const QString& report) {
-    statusBar()->showMessage(report, 10000);
-  });
+  connect(view_, &SessionView::verified, this,
+          [this](bool, const QString& report) { statusBar()->showMessage(report, 10000); });
   buildMenus();
   refreshRecent();
   statusBar()->showMessage(tr("RollBench %1 (git %2)").arg(rb::kVersion, rb::kGitHash));
@@ -59,9 +58,10 @@ MainWindow::~MainWindow() = default;
 QWidget* MainWindow::buildStart() {
   auto* page = new QWidget;
   auto* layout = new QVBoxLayout(page);
-  auto* title = new QLabel(tr("<h2>RollBench</h2><p>Tests the dynamic error of inclinometers, gyro "
-                              "verticals and other navigation sensors under ship roll reproduced "
-                              "on a motion stand (Gryazin &amp; Belova, 2023).</p>"));
+  auto* title =
+      new QLabel(tr("<h2>RollBench</h2><p>Tests the dynamic error of inclinometers, gyro "
+                    "verticals and other navigation sensors under ship roll reproduced "
+                    "on a motion stand (Gryazin &amp; Belova, 2023).</p>"));
   title->setWordWrap(true);
   auto* newTest = new QPushButton(QIcon(":/icons/rollbench.svg"), tr("&New test…"));
   newTest->setObjectName("newTestButton");
@@ -116,8 +116,10 @@ TestWizard* MainWindow::newTest() {
     devices.insert(id, settings_.deviceSettings(id));
   }
   wizard->setupPage()->setDeviceDefaults(devices);
-  if (demo_) wizard->prefillDemo(demoRecord_);
-  else if (!demoRecord_.isEmpty()) wizard->conditionsPage()->setFieldRecord(demoRecord_);
+  if (demo_)
+    wizard->prefillDemo(demoRecord_);
+  else if (!demoRecord_.isEmpty())
+    wizard->conditionsPage()->setFieldRecord(demoRecord_);
   connect(wizard, &TestWizard::sessionSaved, this, [this](const QString& path) {
     browser_->archive()->sessionFinished(path, ArchiveSettings::load().pushOnClose);
     settings_.addRecentSession(path);
@@ -128,9 +130,8 @@ TestWizard* MainWindow::newTest() {
 }
 
 void MainWindow::askOpenSession() {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open session"),
-                                                    settings_.sessionFolder(),
-                                                    tr("RollBench sessions (*.rbsession)"));
+  const QString path = QFileDialog::getOpenFileName(
+      this, tr("Open session"), settings_.sessionFolder(), tr("RollBench sessions (*.rbsession)"));
   if (!path.isEmpty()) openSession(path);
 }
 

@@ -10,8 +10,8 @@ namespace rb::ui {
 
 namespace {
 
-const QColor kAmplitudeColors[] = {QColor(31, 119, 180), QColor(255, 127, 14),
-                                   QColor(44, 160, 44), QColor(148, 103, 189)};
+const QColor kAmplitudeColors[] = {QColor(31, 119, 180), QColor(255, 127, 14), QColor(44, 160, 44),
+                                   QColor(148, 103, 189)};
 
 QLineSeries* horizontalLine(const QString& name, double y, double x0, double x1) {
   auto* line = new QLineSeries;
@@ -31,7 +31,9 @@ LinearityChart::LinearityChart(QWidget* parent) : QChartView(parent) {
   chart()->legend()->setAlignment(Qt::AlignBottom);
 }
 
-int LinearityChart::seriesCount() const { return static_cast<int>(chart()->series().size()); }
+int LinearityChart::seriesCount() const {
+  return static_cast<int>(chart()->series().size());
+}
 
 void LinearityChart::setTable(const QJsonObject& linearity) {
   QChart* c = chart();
@@ -79,7 +81,10 @@ void LinearityChart::setTable(const QJsonObject& linearity) {
   for (auto& [amplitude, line] : byAmplitude) all.append(line);
   all.append(horizontalLine(tr("1 − tolerance"), 1 - tolerance, minT - 0.5, maxT + 0.5));
   all.append(horizontalLine(tr("1 + tolerance"), 1 + tolerance, minT - 0.5, maxT + 0.5));
-  if (failed->count() > 0) all.append(failed); else delete failed;
+  if (failed->count() > 0)
+    all.append(failed);
+  else
+    delete failed;
   for (QAbstractSeries* s : all) {
     c->addSeries(s);
     s->attachAxis(xAxis);

@@ -56,7 +56,9 @@ LiveAnalyzer::LiveAnalyzer(dsp::AnalysisOptions options, QObject* parent)
   connect(&watcher_, &QFutureWatcherBase::finished, this, &LiveAnalyzer::onFinished);
 }
 
-LiveAnalyzer::~LiveAnalyzer() { waitForIdle(); }
+LiveAnalyzer::~LiveAnalyzer() {
+  waitForIdle();
+}
 
 void LiveAnalyzer::appendReference(ChunkPtr chunk) {
   referenceSamples_ += chunk->value.size();

@@ -19,8 +19,8 @@ struct SampleChunk {
 using ChunkPtr = std::shared_ptr<const SampleChunk>;
 
 struct LiveResult {
-  dsp::AnalysisResult error;     // of the whole record so far
-  dsp::Spectrum referencePsd;    // Welch PSD of the stand's reference, for the amplitude plot
+  dsp::AnalysisResult error;   // of the whole record so far
+  dsp::Spectrum referencePsd;  // Welch PSD of the stand's reference, for the amplitude plot
   std::size_t referenceSamples = 0, deviceSamples = 0;
   double computeTime_ms = 0.0;
 };

@@ -10,7 +10,8 @@ SpectrumPoints peakDecimate(std::span<const double> frequency_hz, std::span<cons
   SpectrumPoints out;
   const std::size_t n = std::min(frequency_hz.size(), value.size());
   if (n <= maxPoints || n < 2) {
-    out.frequency_hz.assign(frequency_hz.begin(), frequency_hz.begin() + static_cast<std::ptrdiff_t>(n));
+    out.frequency_hz.assign(frequency_hz.begin(),
+                            frequency_hz.begin() + static_cast<std::ptrdiff_t>(n));
     out.value.assign(value.begin(), value.begin() + static_cast<std::ptrdiff_t>(n));
     return out;
   }

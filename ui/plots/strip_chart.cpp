@@ -22,7 +22,8 @@ void StripChart::append(int channel, std::span<const double> time_s,
                         std::span<const double> value) {
   if (time_s.empty()) return;
   QCPGraph* line = graph(channel);
-  if (lastKept_.size() < static_cast<std::size_t>(graphCount())) lastKept_.resize(graphCount(), -1e300);
+  if (lastKept_.size() < static_cast<std::size_t>(graphCount()))
+    lastKept_.resize(graphCount(), -1e300);
   double& last = lastKept_[static_cast<std::size_t>(channel)];
   const double step = 1.0 / displayRate_hz_;
   QVector<double> keys, values;

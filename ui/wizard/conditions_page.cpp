@@ -15,12 +15,12 @@
 
 namespace rb::ui {
 
-
 ConditionsPage::ConditionsPage(TestContext& context, QWidget* parent)
     : WizardPage(context, parent) {
   setTitle(tr("Operating conditions"));
-  setSubTitle(tr("The ship roll the stand is to reproduce: load a field record, measure it now "
-                 "with the connected sensor, or model it from a sea state and the ship."));
+  setSubTitle(
+      tr("The ship roll the stand is to reproduce: load a field record, measure it now "
+         "with the connected sensor, or model it from a sea state and the ship."));
   amplitude_ = new SpectrumPlot;
   amplitude_->setObjectName("amplitudePlot");
   amplitude_->setLabels(tr("frequency, Hz"), tr("amplitude, °"));
@@ -109,9 +109,13 @@ void ConditionsPage::setFieldRecord(const QString& path, const QString& column) 
   setSource(FieldRecord);
 }
 
-void ConditionsPage::setSource(Source source) { source_->button(source)->setChecked(true); }
+void ConditionsPage::setSource(Source source) {
+  source_->button(source)->setChecked(true);
+}
 
-bool ConditionsPage::isComplete() const { return !busy_ && context_.conditions.has_value(); }
+bool ConditionsPage::isComplete() const {
+  return !busy_ && context_.conditions.has_value();
+}
 
 bool ConditionsPage::validatePage() {
   if (context_.conditions) return true;
@@ -122,9 +126,15 @@ bool ConditionsPage::validatePage() {
 void ConditionsPage::compute() {
   showProblem({});
   switch (source_->checkedId()) {
-    case FieldRecord: computeRecord(); break;
-    case MeasureNow: measureNow(); break;
-    default: computeModel(); break;
+    case FieldRecord:
+      computeRecord();
+      break;
+    case MeasureNow:
+      measureNow();
+      break;
+    default:
+      computeModel();
+      break;
   }
 }
 
@@ -178,7 +188,8 @@ void ConditionsPage::computeModel() {
                    .arg(roll.dampingRatio);
     c.spectrum.psd = program::rollSpectrum(program::SeaSpectrum(sea), roll);
     const double df = c.spectrum.psd.step_hz();
-    for (double g : c.spectrum.psd.density) c.spectrum.amplitude_deg.push_back(std::sqrt(2 * g * df));
+    for (double g : c.spectrum.psd.density)
+      c.spectrum.amplitude_deg.push_back(std::sqrt(2 * g * df));
     program::fillSpectrumFigures(c.spectrum, 0.95);
     show(std::move(c));
   });

@@ -26,9 +26,10 @@ std::vector<double> parseNumberList(const QString& text) {
 LinearityPage::LinearityPage(TestContext& context, SessionStore& store, QWidget* parent)
     : WizardPage(context, parent), store_(store) {
   setTitle(tr("Linearity"));
-  setSubTitle(tr("Stage 1: harmonic motion over a grid of periods and amplitudes. The gain K "
-                 "= |Y|/|X| of each point from a least-squares sine fit; the channel is linear "
-                 "when every |K − 1| is within the tolerance."));
+  setSubTitle(
+      tr("Stage 1: harmonic motion over a grid of periods and amplitudes. The gain K "
+         "= |Y|/|X| of each point from a least-squares sine fit; the channel is linear "
+         "when every |K − 1| is within the tolerance."));
   auto* box = new QGroupBox(tr("Grid"));
   auto* form = new QFormLayout(box);
   periods_ = new QLineEdit("3, 5, 7, 10");

@@ -15,7 +15,8 @@ void LinearityPage::runNext() {
     return;
   }
   const GridPoint point = pending_.front();
-  const QString name = tr("linearity T = %1 s, A = %2°").arg(point.period_s).arg(point.amplitude_deg);
+  const QString name =
+      tr("linearity T = %1 s, A = %2°").arg(point.period_s).arg(point.amplitude_deg);
   summary_->setText(tr("Running %1…").arg(name));
   live_->clearChannels();
   controller_ = std::make_unique<RunController>();
@@ -44,20 +45,20 @@ void LinearityPage::runNext() {
 void LinearityPage::onPointFinished(const hw::RecorderResult& result) {
   const GridPoint point = pending_.front();
   pending_.erase(pending_.begin());
-  const bool fitted = result.outcome == hw::RunOutcome::Completed &&
-                      attempt(tr("Linearity fit"), [&] {
-                        // One more period is skipped after the ramp in; the ramp out is left out.
-                        const auto span = program::steadySpan(pointProgram_, result.runStart_s,
-                                                              point.period_s, point.period_s);
-                        const auto steady = [&](const std::vector<ChunkPtr>& chunks) {
-                          return dsp::timeWindow(joinChunks(chunks), span.from_s, span.to_s);
-                        };
-                        const auto aligned = dsp::alignRecords(steady(controller_->reference()),
-                                                               steady(controller_->device()));
-                        points_.push_back(program::measureLinearity(
-                            aligned.reference, aligned.device, point.period_s, point.amplitude_deg,
-                            {}, tolerance_->value()));
-                      });
+  const bool fitted =
+      result.outcome == hw::RunOutcome::Completed && attempt(tr("Linearity fit"), [&] {
+        // One more period is skipped after the ramp in; the ramp out is left out.
+        const auto span =
+            program::steadySpan(pointProgram_, result.runStart_s, point.period_s, point.period_s);
+        const auto steady = [&](const std::vector<ChunkPtr>& chunks) {
+          return dsp::timeWindow(joinChunks(chunks), span.from_s, span.to_s);
+        };
+        const auto aligned =
+            dsp::alignRecords(steady(controller_->reference()), steady(controller_->device()));
+        points_.push_back(program::measureLinearity(aligned.reference, aligned.device,
+                                                    point.period_s, point.amplitude_deg, {},
+                                                    tolerance_->value()));
+      });
   if (!fitted) {
     if (result.outcome != hw::RunOutcome::Completed) {
       showProblem(tr("The run at T = %1 s, A = %2° did not complete: %3")
@@ -106,8 +107,10 @@ void LinearityPage::showTable() {
   auto addUnique = [](std::vector<double>& v, double x) {
     if (std::find(v.begin(), v.end(), x) == v.end()) v.push_back(x);
   };
-  for (const auto& p : points_) addUnique(periods, p.period_s), addUnique(amplitudes, p.amplitude_deg);
-  for (const auto& p : pending_) addUnique(periods, p.period_s), addUnique(amplitudes, p.amplitude_deg);
+  for (const auto& p : points_)
+    addUnique(periods, p.period_s), addUnique(amplitudes, p.amplitude_deg);
+  for (const auto& p : pending_)
+    addUnique(periods, p.period_s), addUnique(amplitudes, p.amplitude_deg);
   std::sort(periods.begin(), periods.end());
   std::sort(amplitudes.begin(), amplitudes.end());
   grid_->clear();
@@ -120,7 +123,8 @@ void LinearityPage::showTable() {
   grid_->setHorizontalHeaderLabels(columns);
   for (const auto& p : points_) {
     const auto row = std::find(periods.begin(), periods.end(), p.period_s) - periods.begin();
-    const auto col = std::find(amplitudes.begin(), amplitudes.end(), p.amplitude_deg) - amplitudes.begin();
+    const auto col =
+        std::find(amplitudes.begin(), amplitudes.end(), p.amplitude_deg) - amplitudes.begin();
     auto* item = new QTableWidgetItem(QString::number(p.gain, 'f', 4));
     item->setToolTip(tr("phase %1°, residual %2°, THD %3 %")
                          .arg(p.phase_deg, 0, 'f', 2)
@@ -133,7 +137,8 @@ void LinearityPage::showTable() {
     chart_->setTable({});
     return;
   }
-  chart_->setTable(json::linearityTableToJson(program::makeLinearityTable(points_, tolerance_->value())));
+  chart_->setTable(
+      json::linearityTableToJson(program::makeLinearityTable(points_, tolerance_->value())));
 }
 
 }  // namespace rb::ui

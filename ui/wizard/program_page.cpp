@@ -27,9 +27,10 @@ struct Synthesis {
 ProgramPage::ProgramPage(TestContext& context, SessionStore& store, QWidget* parent)
     : WizardPage(context, parent), store_(store) {
   setTitle(tr("Stand program"));
-  setSubTitle(tr("A multisine whose spectrum matches the target in every band, on whole cycles, "
-                 "within the stand's limits. Edit the harmonics if needed; a trial run "
-                 "equalises the program to what the stand really does."));
+  setSubTitle(
+      tr("A multisine whose spectrum matches the target in every band, on whole cycles, "
+         "within the stand's limits. Edit the harmonics if needed; a trial run "
+         "equalises the program to what the stand really does."));
   table_ = new QTableWidget(0, 3);
   table_->setObjectName("harmonics");
   table_->setHorizontalHeaderLabels({tr("frequency, Hz"), tr("amplitude, °"), tr("phase, rad")});
@@ -69,7 +70,8 @@ QWidget* ProgramPage::buildOptions() {
   duration_->setObjectName("duration");
   ramp_ = makeSpin(0, 120, 10, 1, tr(" s"));
   phases_ = new QComboBox;
-  phases_->addItem(tr("minimum crest factor"), static_cast<int>(program::PhaseMethod::MinimumCrest));
+  phases_->addItem(tr("minimum crest factor"),
+                   static_cast<int>(program::PhaseMethod::MinimumCrest));
   phases_->addItem(tr("random"), static_cast<int>(program::PhaseMethod::Random));
   seed_ = new QSpinBox;
   seed_->setRange(1, 1'000'000);
@@ -127,7 +129,9 @@ void ProgramPage::initializePage() {
   if (!context_.program && !busy_) synthesise();
 }
 
-bool ProgramPage::isComplete() const { return !busy_ && context_.program.has_value(); }
+bool ProgramPage::isComplete() const {
+  return !busy_ && context_.program.has_value();
+}
 
 bool ProgramPage::validatePage() {
   if (!context_.program) {
@@ -174,7 +178,8 @@ void ProgramPage::synthesise() {
           w.ramp_s = options.ramp_s;
           s.program = program::makeWaveformProgram(*conditions.record, l, w);
         } else {
-          program::SynthesisResult r = program::synthesizeProgram(conditions.spectrum.psd, l, options);
+          program::SynthesisResult r =
+              program::synthesizeProgram(conditions.spectrum.psd, l, options);
           s.program = std::move(r.program);
           s.prediction = std::move(r.prediction);
           s.edges = std::move(r.bandEdges_hz);

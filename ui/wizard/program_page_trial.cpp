@@ -64,7 +64,8 @@ void ProgramPage::onTrialFinished(const hw::RecorderResult& result) {
     return;
   }
   if (equaliser_->exhausted()) {
-    checks_->addItem(tr("✘ not within ±1 dB after %1 trial runs").arg(equaliser_->history().size()));
+    checks_->addItem(
+        tr("✘ not within ±1 dB after %1 trial runs").arg(equaliser_->history().size()));
     context_.program = equaliser_->command();
     fillTable(*context_.program);
     return;

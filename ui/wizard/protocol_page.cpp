@@ -23,8 +23,9 @@ constexpr double kPreviewDpi = 72.0;
 ProtocolPage::ProtocolPage(TestContext& context, const LabSettings& lab, QWidget* parent)
     : WizardPage(context, parent), lab_(lab) {
   setTitle(tr("Protocol"));
-  setSubTitle(tr("The test protocol from the session: preview it, sign it with the lab's "
-                 "certificate and export it. Finish saves the session."));
+  setSubTitle(
+      tr("The test protocol from the session: preview it, sign it with the lab's "
+         "certificate and export it. Finish saves the session."));
   setFinalPage(true);
   language_ = new QComboBox;
   language_->setObjectName("protocolLanguage");
@@ -81,10 +82,13 @@ void ProtocolPage::setLanguage(const QString& code) {
 
 void ProtocolPage::initializePage() {
   setLanguage(QLocale().language() == QLocale::Russian ? "ru" : "en");
-  if (authorisedBy_->currentText().isEmpty()) authorisedBy_->setEditText(context_.metadata.operatorName);
+  if (authorisedBy_->currentText().isEmpty())
+    authorisedBy_->setEditText(context_.metadata.operatorName);
 }
 
-bool ProtocolPage::isComplete() const { return !busy_ && !context_.protocolPath.isEmpty(); }
+bool ProtocolPage::isComplete() const {
+  return !busy_ && !context_.protocolPath.isEmpty();
+}
 
 bool ProtocolPage::validatePage() {
   if (context_.protocolPath.isEmpty()) {
@@ -126,7 +130,8 @@ void ProtocolPage::issue() {
         if (out.protocol.isSigned) {
           out.verification = report::verifyPdf(pdf, report::CertificateStore(options.nssDirectory));
         }
-        for (int i = 0; i < out.protocol.pages; ++i) out.pages << report::renderPage(pdf, i, kPreviewDpi);
+        for (int i = 0; i < out.protocol.pages; ++i)
+          out.pages << report::renderPage(pdf, i, kPreviewDpi);
         return out;
       },
       [this, pdf](Issued issued) {

@@ -21,8 +21,9 @@ constexpr int kAnalysisInterval_ms = 1000;
 RecordingPage::RecordingPage(TestContext& context, SessionStore& store, QWidget* parent)
     : WizardPage(context, parent), store_(store) {
   setTitle(tr("Recording"));
-  setSubTitle(tr("Stage 2: the stand reproduces the program while the sensor records on the same "
-                 "clock. The error PSD and σ are estimated live as the record grows."));
+  setSubTitle(
+      tr("Stage 2: the stand reproduces the program while the sensor records on the same "
+         "clock. The error PSD and σ are estimated live as the record grows."));
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(buildControls());
   layout->addWidget(buildPlots(), 1);
@@ -124,10 +125,16 @@ QWidget* RecordingPage::buildPlots() {
   return widget;
 }
 
-bool RecordingPage::running() const { return controller_ && controller_->running(); }
-int RecordingPage::liveAnalyses() const { return analyzer_ ? analyzer_->completed() : 0; }
+bool RecordingPage::running() const {
+  return controller_ && controller_->running();
+}
+int RecordingPage::liveAnalyses() const {
+  return analyzer_ ? analyzer_->completed() : 0;
+}
 
-bool RecordingPage::isComplete() const { return finished_ && context_.dynamicRunId.has_value(); }
+bool RecordingPage::isComplete() const {
+  return finished_ && context_.dynamicRunId.has_value();
+}
 
 bool RecordingPage::validatePage() {
   if (isComplete()) return true;

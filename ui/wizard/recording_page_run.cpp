@@ -29,7 +29,8 @@ QString phaseText(const QString& phase) {
 // Amplitude per bin at the target's resolution, so target and reproduced compare like for like.
 std::vector<double> amplitudeAt(const dsp::Spectrum& psd, double step_hz) {
   std::vector<double> a(psd.density.size());
-  for (std::size_t i = 0; i < a.size(); ++i) a[i] = std::sqrt(2.0 * std::max(0.0, psd.density[i]) * step_hz);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    a[i] = std::sqrt(2.0 * std::max(0.0, psd.density[i]) * step_hz);
   return a;
 }
 
@@ -46,7 +47,8 @@ void RecordingPage::start() {
   recentReference_.clear();
   for (int i = 0; i < convergence_->graphCount(); ++i) convergence_->graph(i)->data()->clear();
   dsp::AnalysisOptions options;
-  if (context_.metadata.device.workingBand) options.workingBand = context_.metadata.device.workingBand;
+  if (context_.metadata.device.workingBand)
+    options.workingBand = context_.metadata.device.workingBand;
   analyzer_ = std::make_unique<LiveAnalyzer>(options);
   connect(analyzer_.get(), &LiveAnalyzer::analysed, this, &RecordingPage::onAnalysed);
   controller_ = std::make_unique<RunController>();
@@ -147,8 +149,8 @@ void RecordingPage::onAnalysed(const std::shared_ptr<const LiveResult>& live) {
       const double step = target.psd.step_hz();
       amplitudes_->setCurve(tr("target"), QColor(120, 120, 120), target.psd.frequency_hz,
                             target.amplitude_deg);
-      amplitudes_->setCurve(tr("reproduced"), QColor(31, 119, 180),
-                            live->referencePsd.frequency_hz, amplitudeAt(live->referencePsd, step));
+      amplitudes_->setCurve(tr("reproduced"), QColor(31, 119, 180), live->referencePsd.frequency_hz,
+                            amplitudeAt(live->referencePsd, step));
       amplitudes_->fitToData();
       amplitudes_->xAxis->setRange(0, std::min(1.0, target.varianceBand.high_hz * 2));
       amplitudes_->requestReplot();

@@ -11,12 +11,15 @@
 
 namespace rb::ui {
 
-QString formatSigma(double sigma_deg) { return QString::number(sigma_deg, 'f', 4); }
+QString formatSigma(double sigma_deg) {
+  return QString::number(sigma_deg, 'f', 4);
+}
 
 ResultsPage::ResultsPage(TestContext& context, QWidget* parent) : WizardPage(context, parent) {
   setTitle(tr("Results"));
-  setSubTitle(tr("The dynamic error from the session's raw data: its PSD, RMS σ with the 95 % "
-                 "confidence interval, bias, where it comes from, and the diagnostics."));
+  setSubTitle(
+      tr("The dynamic error from the session's raw data: its PSD, RMS σ with the 95 % "
+         "confidence interval, bias, where it comes from, and the diagnostics."));
   psd_ = new SpectrumPlot;
   psd_->setObjectName("resultPsd");
   psd_->setLabels(tr("frequency, Hz"), tr("error PSD, °²/Hz"));
@@ -57,9 +60,13 @@ ResultsPage::ResultsPage(TestContext& context, QWidget* parent) : WizardPage(con
   layOutColumns(psd_, 3, side, 2);
 }
 
-bool ResultsPage::isComplete() const { return !busy_ && context_.result.has_value(); }
+bool ResultsPage::isComplete() const {
+  return !busy_ && context_.result.has_value();
+}
 
-QString ResultsPage::shownSigma() const { return sigma_->property("sigma").toString(); }
+QString ResultsPage::shownSigma() const {
+  return sigma_->property("sigma").toString();
+}
 
 void ResultsPage::initializePage() {
   if (!context_.result && !busy_) analyse();

@@ -7,7 +7,9 @@ namespace rb::ui {
 
 namespace {
 
-QString percent(double share) { return QString::number(100.0 * share, 'f', 1) + " %"; }
+QString percent(double share) {
+  return QString::number(100.0 * share, 'f', 1) + " %";
+}
 
 // The engine's diagnostic flags, as the operator reads them.
 QString flagText(const std::string& flag) {
@@ -82,8 +84,9 @@ void ResultsPage::updateComparison() {
   const double field = fieldSigma_->value();
   if (field <= 0 || !context_.result) {
     context_.fieldTrialSigma_deg.reset();
-    comparison_->setText(tr("Enter the σ of a sea trial to compare (the paper: 0.36° on the stand, "
-                            "0.28° at sea against a fibre-optic INS)."));
+    comparison_->setText(
+        tr("Enter the σ of a sea trial to compare (the paper: 0.36° on the stand, "
+           "0.28° at sea against a fibre-optic INS)."));
     return;
   }
   context_.fieldTrialSigma_deg = field;

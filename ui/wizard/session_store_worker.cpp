@@ -12,9 +12,12 @@ constexpr double kPreRollRoom_s = 5.0;
 
 session::RunStatus statusOf(hw::RunOutcome outcome) {
   switch (outcome) {
-    case hw::RunOutcome::Completed: return session::RunStatus::Completed;
-    case hw::RunOutcome::Interrupted: return session::RunStatus::Interrupted;
-    case hw::RunOutcome::Failed: break;
+    case hw::RunOutcome::Completed:
+      return session::RunStatus::Completed;
+    case hw::RunOutcome::Interrupted:
+      return session::RunStatus::Interrupted;
+    case hw::RunOutcome::Failed:
+      break;
   }
   return session::RunStatus::Failed;
 }
@@ -23,10 +26,10 @@ session::RunStatus statusOf(hw::RunOutcome outcome) {
 
 void SessionStoreWorker::create(const QString& path, const session::SessionMetadata& metadata) {
   writer_ = session::SessionWriter::create(path, metadata);
-  reference_ = writer_->addStream({"stand", session::StreamRole::Reference, "deg",
-                                   "stand feedback (encoder angle)", 0.0});
-  device_ = writer_->addStream({"sensor", session::StreamRole::Device, "deg",
-                                "device under test (roll)", 0.0});
+  reference_ = writer_->addStream(
+      {"stand", session::StreamRole::Reference, "deg", "stand feedback (encoder angle)", 0.0});
+  device_ = writer_->addStream(
+      {"sensor", session::StreamRole::Device, "deg", "device under test (roll)", 0.0});
 }
 
 void SessionStoreWorker::beginRun(session::RunKind kind, const QString& name,

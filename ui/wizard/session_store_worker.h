@@ -30,8 +30,8 @@ class SessionStoreWorker : public QObject {
   std::unique_ptr<session::SessionWriter> writer_;
   session::StreamId reference_ = 0, device_ = 0;
   std::optional<qint64> run_, lastRun_;
-  double base_s_ = 0.0;        // session time of run time 0
-  double cursor_s_ = 0.0;      // latest session time written
+  double base_s_ = 0.0;    // session time of run time 0
+  double cursor_s_ = 0.0;  // latest session time written
   double lastReference_ = -1e300, lastDevice_ = -1e300;
 };
 

@@ -3,11 +3,11 @@
 #include <QDate>
 #include <QDir>
 #include <QFileInfo>
-#include <QRegularExpression>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QScrollArea>
 #include <QVBoxLayout>
 
@@ -22,7 +22,9 @@ namespace rb::ui {
 
 namespace {
 
-QLabel* label(const QString& text) { return new QLabel(text); }
+QLabel* label(const QString& text) {
+  return new QLabel(text);
+}
 
 QLineEdit* line(const QString& name) {
   auto* edit = new QLineEdit;
@@ -35,8 +37,9 @@ QLineEdit* line(const QString& name) {
 SetupPage::SetupPage(TestContext& context, SessionStore& store, QWidget* parent)
     : WizardPage(context, parent), store_(store) {
   setTitle(tr("Test setup"));
-  setSubTitle(tr("The device under test, who tests it for whom, the conditions, and where the "
-                 "stand and the sensor are connected. Fields marked * are required."));
+  setSubTitle(
+      tr("The device under test, who tests it for whom, the conditions, and where the "
+         "stand and the sensor are connected. Fields marked * are required."));
   auto* columns = new QHBoxLayout;
   auto* left = new QVBoxLayout;
   left->addWidget(buildItem());
@@ -133,7 +136,8 @@ QWidget* SetupPage::buildConnections() {
   sensorFormat_->addItems({"tss1", "phtro", "ptnthpr", "prdid", "pashr", "psxn23", "xdr", "ascii"});
   sensorPreset_ = new QComboBox;
   sensorPreset_->setObjectName("sensorPreset");
-  for (const auto& name : hw::sensorPresetNames()) sensorPreset_->addItem(QString::fromStdString(name));
+  for (const auto& name : hw::sensorPresetNames())
+    sensorPreset_->addItem(QString::fromStdString(name));
   sensorPreset_->setCurrentText("inclinometer");
   sensorRate_ = makeSpin(1, 2000, 100, 0, tr(" Hz"));
   sensorRate_->setObjectName("sensorRate");
@@ -239,7 +243,8 @@ QString SetupPage::sessionFilePath() const {
   QString path = folder.filePath(serial + "-" + stamp + session::kFileSuffix);
   // Two tests of one item within a second get distinct files.
   for (int n = 2; QFileInfo::exists(path); ++n) {
-    path = folder.filePath(QString("%1-%2-%3%4").arg(serial, stamp).arg(n).arg(session::kFileSuffix));
+    path =
+        folder.filePath(QString("%1-%2-%3%4").arg(serial, stamp).arg(n).arg(session::kFileSuffix));
   }
   return path;
 }

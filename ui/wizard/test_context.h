@@ -20,7 +20,7 @@ struct Connections {
   QString sensor = QStringLiteral("sim");
   QString sensorFormat = QStringLiteral("tss1");
   QVariantMap sensorSettings;
-  double speed = 1.0;  // time compression, simulators only
+  double speed = 1.0;              // time compression, simulators only
   double feedbackRate_hz = 100.0;  // the stand's feedback stream (the reference x)
   bool simulated() const { return stand == "sim" && sensor == "sim"; }
 };
@@ -28,7 +28,7 @@ struct Connections {
 // The operating conditions the stand is to reproduce.
 struct OperatingConditions {
   QString source;  // "field record file.csv", "measured now", "JONSWAP Hs 2 m Tp 10 s ..."
-  program::RecordSpectrum spectrum;  // PSD, amplitude spectrum and key figures
+  program::RecordSpectrum spectrum;        // PSD, amplitude spectrum and key figures
   std::optional<dsp::TimedSeries> record;  // the field record, when there is one
 };
 

@@ -52,8 +52,12 @@ class WizardPage : public QWizardPage {
 };
 
 namespace detail {
-inline void addColumn(QHBoxLayout* row, QLayout* column, int stretch) { row->addLayout(column, stretch); }
-inline void addColumn(QHBoxLayout* row, QWidget* column, int stretch) { row->addWidget(column, stretch); }
+inline void addColumn(QHBoxLayout* row, QLayout* column, int stretch) {
+  row->addLayout(column, stretch);
+}
+inline void addColumn(QHBoxLayout* row, QWidget* column, int stretch) {
+  row->addWidget(column, stretch);
+}
 }  // namespace detail
 
 template <typename Left, typename Right>

@@ -14,8 +14,9 @@ program::StandProgram linearityProgram(double period_s, double amplitude_deg,
   return program::makeHarmonicProgram(period_s, amplitude_deg, kCycles, period_s, limits);
 }
 
-program::LinearityPoint fitLinearityRun(const RecordedRun& run, const program::StandProgram& program,
-                                        double period_s, double amplitude_deg, double tolerance) {
+program::LinearityPoint fitLinearityRun(const RecordedRun& run,
+                                        const program::StandProgram& program, double period_s,
+                                        double amplitude_deg, double tolerance) {
   // Whole cycles of the steady part: after the ramp in and one settling cycle, before the ramp out.
   const auto span = program::steadySpan(program, run.header.runStart_s, period_s, period_s);
   const auto [rt, rv] = referenceColumns(run);

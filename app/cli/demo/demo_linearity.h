@@ -17,7 +17,8 @@ program::StandProgram linearityProgram(double period_s, double amplitude_deg,
 
 // K, phase and residual of a recorded harmonic run: the fit skips the ramp in and one settling
 // cycle, and stops at the ramp out.
-program::LinearityPoint fitLinearityRun(const RecordedRun& run, const program::StandProgram& program,
-                                        double period_s, double amplitude_deg, double tolerance);
+program::LinearityPoint fitLinearityRun(const RecordedRun& run,
+                                        const program::StandProgram& program, double period_s,
+                                        double amplitude_deg, double tolerance);
 
 }  // namespace rb::cli

@@ -23,8 +23,8 @@ DemoProtocol writeDemoProtocol(const QString& sessionPath, const QString& pdfPat
   const auto issued = report::issueProtocol(sessionPath, pdfPath, o);
   const auto check = report::verifyPdf(pdfPath, report::CertificateStore(o.nssDirectory));
   if (!check.signatureValid || !check.coversWholeDocument)
-    throw rb::Error("demo: the signed protocol " + pdfPath.toStdString() + " does not verify: " +
-                    check.problems.join("; ").toStdString());
+    throw rb::Error("demo: the signed protocol " + pdfPath.toStdString() +
+                    " does not verify: " + check.problems.join("; ").toStdString());
   return {verdictOf(issued.conformity), issued.selfSigned};
 }
 

@@ -24,13 +24,14 @@ void MemorySink::finish(hw::RunOutcome outcome, const QString& reason) {
   run_->reason = reason;
 }
 
-RecordedRun recordOnEmulator(const hw::DeviceEmulator& emulator, const program::StandProgram& program,
-                             double speed, const QString& sensorFormat) {
+RecordedRun recordOnEmulator(const hw::DeviceEmulator& emulator,
+                             const program::StandProgram& program, double speed,
+                             const QString& sensorFormat) {
   auto run = std::make_shared<RecordedRun>();
-  hw::Recorder recorder(hw::makeStand(emulator.standPath()),
-                        hw::makeSensor(emulator.sensorPath(), sensorFormat,
-                                       {{"rate", kSensorRate_hz * speed}}),
-                        std::make_unique<MemorySink>(run));
+  hw::Recorder recorder(
+      hw::makeStand(emulator.standPath()),
+      hw::makeSensor(emulator.sensorPath(), sensorFormat, {{"rate", kSensorRate_hz * speed}}),
+      std::make_unique<MemorySink>(run));
   QEventLoop loop;
   hw::RecorderResult result;
   QObject::connect(&recorder, &hw::Recorder::finished, &loop, [&](const hw::RecorderResult& r) {
@@ -57,9 +58,11 @@ RecordedRun recordOnEmulator(const hw::DeviceEmulator& emulator, const program::
   settle.exec();
   if (result.outcome != hw::RunOutcome::Completed) {
     QString detail = result.reason;
-    for (const auto& e : run->events) detail += QString("; %1 at %2 s: %3").arg(e.kind).arg(e.t_s).arg(e.text);
+    for (const auto& e : run->events)
+      detail += QString("; %1 at %2 s: %3").arg(e.kind).arg(e.t_s).arg(e.text);
     throw rb::Error("demo: the run '" + program.description + "' did not complete (" +
-                    hw::runOutcomeName(result.outcome).toStdString() + "): " + detail.toStdString());
+                    hw::runOutcomeName(result.outcome).toStdString() +
+                    "): " + detail.toStdString());
   }
   return std::move(*run);
 }

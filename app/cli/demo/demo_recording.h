@@ -48,8 +48,8 @@ class MemorySink : public hw::RecordSink {
 
 // A recorded stream as columns: times (shifted by `offset_s`) and the angle `angle(sample)` picks.
 template <typename Sample, typename Angle>
-std::pair<std::vector<double>, std::vector<double>> sampleColumns(const std::vector<Sample>& samples,
-                                                                  Angle angle, double offset_s = 0.0) {
+std::pair<std::vector<double>, std::vector<double>> sampleColumns(
+    const std::vector<Sample>& samples, Angle angle, double offset_s = 0.0) {
   std::vector<double> t, v;
   t.reserve(samples.size());
   v.reserve(samples.size());
@@ -63,21 +63,25 @@ std::pair<std::vector<double>, std::vector<double>> sampleColumns(const std::vec
 using Columns = std::pair<std::vector<double>, std::vector<double>>;
 // The stand's feedback angle (the reference) and the sensor's roll (the device) of a run.
 inline Columns referenceColumns(const RecordedRun& run, double offset_s = 0.0) {
-  return sampleColumns(run.reference, [](const hw::FeedbackSample& s) { return s.angle_deg; }, offset_s);
+  return sampleColumns(
+      run.reference, [](const hw::FeedbackSample& s) { return s.angle_deg; }, offset_s);
 }
 inline Columns deviceColumns(const RecordedRun& run, double offset_s = 0.0) {
-  return sampleColumns(run.device, [](const hw::SensorSample& s) { return s.roll_deg; }, offset_s);
+  return sampleColumns(
+      run.device, [](const hw::SensorSample& s) { return s.roll_deg; }, offset_s);
 }
 
 // A run stopped by SIGINT, SIGTERM or SIGHUP (under control, escalating to ESTOP).
 struct DemoStopped : std::runtime_error {
-  DemoStopped(int signo, const QString& reason) : std::runtime_error(reason.toStdString()), signo(signo) {}
+  DemoStopped(int signo, const QString& reason)
+      : std::runtime_error(reason.toStdString()), signo(signo) {}
   int signo;
 };
 
 // Blocks (running an event loop) until the run ends; throws rb::Error if it does not complete,
 // DemoStopped when a signal stopped it.
-RecordedRun recordOnEmulator(const hw::DeviceEmulator& emulator, const program::StandProgram& program,
-                             double speed, const QString& sensorFormat);
+RecordedRun recordOnEmulator(const hw::DeviceEmulator& emulator,
+                             const program::StandProgram& program, double speed,
+                             const QString& sensorFormat);
 
 }  // namespace rb::cli

@@ -10,9 +10,9 @@
 #include "dsp/error.h"
 #include "emulator/device_emulator.h"
 #include "io/csv_reader.h"
+#include "json/linearity_json.h"
 #include "session/session_review.h"
 #include "session/session_writer.h"
-#include "json/linearity_json.h"
 
 namespace rb::cli {
 namespace {
@@ -25,8 +25,10 @@ program::RecordSpectrum fieldSpectrum(const DemoLog& log) {
   const auto record = io::readAngleRecord(demoRecordPath().toStdString(), csv);
   auto spectrum = program::analyzeRecordSpectrum(record.series);
   log(QString("Operating conditions: %1 (%2 s at %3 Hz): significant roll %4 deg, peak period %5 s")
-          .arg(QString::fromStdString(record.source)).arg(spectrum.duration_s, 0, 'f', 0)
-          .arg(spectrum.sampleRate_hz, 0, 'g', 4).arg(spectrum.significantAmplitude_deg, 0, 'f', 2)
+          .arg(QString::fromStdString(record.source))
+          .arg(spectrum.duration_s, 0, 'f', 0)
+          .arg(spectrum.sampleRate_hz, 0, 'g', 4)
+          .arg(spectrum.significantAmplitude_deg, 0, 'f', 2)
           .arg(spectrum.peakPeriod_s, 0, 'f', 1));
   return spectrum;
 }
@@ -40,8 +42,11 @@ program::SynthesisResult standProgram(const program::RecordSpectrum& field,
   result.program.description = "multisine from the LMG1903 roll spectrum";
   const auto& f = result.program.fidelity;
   log(QString("Stand program: %1 harmonics over %2 s, crest factor %3, band error <= %4 dB%5")
-          .arg(result.program.harmonics.size()).arg(duration_s).arg(f.crestFactor, 0, 'f', 2)
-          .arg(f.bandErrorDbMax, 0, 'f', 2).arg(f.scaled ? " (scaled to the limits)" : ""));
+          .arg(result.program.harmonics.size())
+          .arg(duration_s)
+          .arg(f.crestFactor, 0, 'f', 2)
+          .arg(f.bandErrorDbMax, 0, 'f', 2)
+          .arg(f.scaled ? " (scaled to the limits)" : ""));
   return result;
 }
 
@@ -56,8 +61,12 @@ std::vector<LinearityRun> linearityStage(const hw::DeviceEmulator& emulator, con
       run.recording = recordOnEmulator(emulator, run.program, o.speed, "tss1");
       run.point = fitLinearityRun(run.recording, run.program, t, a, kLinearityTolerance);
       log(QString("Linearity T = %1 s, A = %2 deg: K = %3, phase %4 deg (%5 + %6 samples)")
-              .arg(t, 4).arg(a, 4).arg(run.point.gain, 0, 'f', 4).arg(run.point.phase_deg, 0, 'f', 2)
-              .arg(run.recording.reference.size()).arg(run.recording.device.size()));
+              .arg(t, 4)
+              .arg(a, 4)
+              .arg(run.point.gain, 0, 'f', 4)
+              .arg(run.point.phase_deg, 0, 'f', 2)
+              .arg(run.recording.reference.size())
+              .arg(run.recording.device.size()));
       runs.push_back(std::move(run));
     }
   }
@@ -73,13 +82,14 @@ QString outputPath(const DemoOptions& o, const QString& id, const char* suffix) 
 QString demoRecordPath() {
   const QString name = "LMG1903_seapath_roll.csv";
   QStringList dirs;
-  if (qEnvironmentVariableIsSet("ROLLBENCH_DATA_DIR")) dirs << qEnvironmentVariable("ROLLBENCH_DATA_DIR");
+  if (qEnvironmentVariableIsSet("ROLLBENCH_DATA_DIR"))
+    dirs << qEnvironmentVariable("ROLLBENCH_DATA_DIR");
   dirs << QCoreApplication::applicationDirPath() + "/../share/rollbench/data"
        << QStringLiteral(ROLLBENCH_SOURCE_DATA_DIR);
   for (const auto& d : dirs)
     if (QFileInfo::exists(d + "/" + name)) return QDir(d).filePath(name);
-  throw rb::Error("demo: the ship-roll record " + name.toStdString() + " is not installed (looked in " +
-                  dirs.join(", ").toStdString() + ")");
+  throw rb::Error("demo: the ship-roll record " + name.toStdString() +
+                  " is not installed (looked in " + dirs.join(", ").toStdString() + ")");
 }
 
 DemoOutcome runDemoScenario(const DemoOptions& o, const DemoLog& log) {
@@ -97,7 +107,8 @@ DemoOutcome runDemoScenario(const DemoOptions& o, const DemoLog& log) {
   hw::DeviceEmulator emulator(emu);
   emulator.start();
   log(QString("Emulator: stand on %1, inclinometer (TSS1, 50 Hz) on %2, %3x real time")
-          .arg(emulator.standPath(), emulator.sensorPath()).arg(o.speed));
+          .arg(emulator.standPath(), emulator.sensorPath())
+          .arg(o.speed));
 
   out.program = standProgram(out.field, emu.limits, o.duration_s, log);
   DemoRecordings recordings;

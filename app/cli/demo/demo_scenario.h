@@ -16,11 +16,11 @@ namespace rb::cli {
 
 struct DemoOptions {
   QString outDir;
-  double speed = 20.0;           // device time / wall time; 1 = real time
-  QString language = "en";       // of the protocol
-  double tolerance_deg = 0.5;    // the inclinometer's specified dynamic-error RMS
-  double duration_s = 900.0;     // the dynamic run (the paper: about 15 minutes)
-  std::vector<double> periods_s{3, 5, 7, 10};        // linearity grid (the paper's)
+  double speed = 20.0;                         // device time / wall time; 1 = real time
+  QString language = "en";                     // of the protocol
+  double tolerance_deg = 0.5;                  // the inclinometer's specified dynamic-error RMS
+  double duration_s = 900.0;                   // the dynamic run (the paper: about 15 minutes)
+  std::vector<double> periods_s{3, 5, 7, 10};  // linearity grid (the paper's)
   std::vector<double> amplitudes_deg{2, 5, 10};
 };
 
@@ -30,7 +30,7 @@ struct DemoOutcome {
   program::SynthesisResult program;
   program::LinearityTable linearity;
   QJsonObject dynamic;  // the stored analysis (rb::json::analysisToJson), revision 1
-  QString verdict;  // "pass", "fail" or "inconclusive" (decision rule of the protocol)
+  QString verdict;      // "pass", "fail" or "inconclusive" (decision rule of the protocol)
   bool selfSignedCertificate = false;
   double wallTime_s = 0.0;
 };
@@ -40,7 +40,8 @@ using DemoLog = std::function<void(const QString&)>;
 // Throws rb::Error when a step fails; the session written so far is kept.
 DemoOutcome runDemoScenario(const DemoOptions& options, const DemoLog& log);
 
-// The bundled record: $ROLLBENCH_DATA_DIR, then <exe>/../share/rollbench/data, then the source tree.
+// The bundled record: $ROLLBENCH_DATA_DIR, then <exe>/../share/rollbench/data, then the source
+// tree.
 QString demoRecordPath();
 
 }  // namespace rb::cli

@@ -22,8 +22,8 @@ struct AppendedRun {
 
 // Appends one run's samples, shifted by `offset`, as a completed run.
 AppendedRun appendRun(session::SessionWriter& w, const StreamIds& ids, const RecordedRun& run,
-                 double offset, session::RunKind kind, const QString& name,
-                 const program::StandProgram& program) {
+                      double offset, session::RunKind kind, const QString& name,
+                      const program::StandProgram& program) {
   const double runStart = offset + run.header.runStart_s;
   const auto id = w.beginRun(kind, name, json::programToJson(program), runStart);
   const auto [rt, rv] = referenceColumns(run, offset);
@@ -55,7 +55,8 @@ session::SessionMetadata demoMetadata(double tolerance_deg, double linearityTole
   m.customer = {"Demo customer", "Example Street 1, Example City", ""};
   m.lab = {"RollBench demonstration laboratory", "Simulated lab, no address", ""};
   m.testSite = "rollbench-devsim pseudo-terminals on this computer";
-  m.stand = {"RollBench emulated roll stand", "EMU-STAND-1", "none (emulated stand)", "", "", "", 0.005};
+  m.stand = {
+      "RollBench emulated roll stand", "EMU-STAND-1", "none (emulated stand)", "", "", "", 0.005};
   m.environment.notes = "simulation; no physical environment";
   m.profile = "demo: LMG1903 roll spectrum, paper linearity grid, 15 min dynamic run";
   return m;
@@ -65,19 +66,25 @@ WrittenSession writeDemoSession(const QString& path, const session::SessionMetad
                                 const DemoRecordings& r) {
   auto writer = session::SessionWriter::create(path, metadata);
   StreamIds ids;
-  ids.stand = writer->addStream({"stand", session::StreamRole::Reference, "deg", "emulated stand feedback (serial)", kFeedbackRate_hz});
-  ids.sensor = writer->addStream({"sensor", session::StreamRole::Device, "deg", "emulated inclinometer, TSS1 (serial)", kSensorRate_hz});
+  ids.stand = writer->addStream({"stand", session::StreamRole::Reference, "deg",
+                                 "emulated stand feedback (serial)", kFeedbackRate_hz});
+  ids.sensor = writer->addStream({"sensor", session::StreamRole::Device, "deg",
+                                  "emulated inclinometer, TSS1 (serial)", kSensorRate_hz});
   double offset = 0.0;
   for (const auto& run : r.linearity) {
-    const QString name = QString("linearity T=%1 s A=%2 deg").arg(run.point.period_s).arg(run.point.amplitude_deg);
+    const QString name =
+        QString("linearity T=%1 s A=%2 deg").arg(run.point.period_s).arg(run.point.amplitude_deg);
     offset = appendRun(*writer, ids, run.recording, offset, session::RunKind::Linearity, name,
-                       run.program).end_s + kGapBetweenRuns_s;
+                       run.program)
+                 .end_s +
+             kGapBetweenRuns_s;
   }
   WrittenSession out;
   out.path = path;
   out.sessionId = writer->sessionId();
-  out.dynamicRun =
-      appendRun(*writer, ids, r.dynamic, offset, session::RunKind::Dynamic, "dynamic", r.dynamicProgram).id;
+  out.dynamicRun = appendRun(*writer, ids, r.dynamic, offset, session::RunKind::Dynamic, "dynamic",
+                             r.dynamicProgram)
+                       .id;
   writer->close();
   return out;
 }

@@ -4,8 +4,8 @@
 // control limits, the offline queue drained once the server is back, passwords only from libpq.
 #include <QCryptographicHash>
 #include <QSqlError>
-#include <QUuid>
 #include <QTemporaryDir>
+#include <QUuid>
 #include <QtTest>
 #include <cmath>
 
@@ -23,7 +23,8 @@ namespace {
 QString sha256Of(const QString& path) {
   QFile f(path);
   f.open(QIODevice::ReadOnly);
-  return QString::fromLatin1(QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256).toHex());
+  return QString::fromLatin1(
+      QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256).toHex());
 }
 
 double sigmaInFile(const QString& path) {
@@ -92,7 +93,8 @@ void ArchiveTest::initCreatesAndKeepsTheSchema() {
   const InitResult again = initArchive(c);  // a second init migrates nothing and keeps settings
   QCOMPARE(again.fromVersion, kArchiveSchemaVersion);
   QCOMPARE(again.toVersion, kArchiveSchemaVersion);
-  QCOMPARE(c.scalar("owner", "SELECT nspowner::regrole::text FROM pg_namespace WHERE nspname = 'rollbench'")
+  QCOMPARE(c.scalar("owner",
+                    "SELECT nspowner::regrole::text FROM pg_namespace WHERE nspname = 'rollbench'")
                .toString(),
            QStringLiteral("rollbench_admin"));
   QCOMPARE(c.scalar("version rows", "SELECT count(*) FROM rollbench.schema_version").toInt(), 1);
@@ -119,8 +121,8 @@ void ArchiveTest::pushListPullGiveTheIdenticalFile() {
   QCOMPARE(s.verdict, QStringLiteral("pass"));  // sigma ~0.1 with tolerance 0.5
   QVERIFY(s.errorRms_deg && std::abs(*s.errorRms_deg - sigmaInFile(signed_)) == 0.0);
   const QStringList keys = sessionToJson(s).keys();
-  for (const char* key : {"id", "session_id", "serial", "model", "created_utc", "verdict", "error_rms_deg",
-                          "content_sha256", "stand"})
+  for (const char* key : {"id", "session_id", "serial", "model", "created_utc", "verdict",
+                          "error_rms_deg", "content_sha256", "stand"})
     QVERIFY2(keys.contains(key), key);
   QVERIFY(listSessions(qa, {{}, "IN-360", {}, {}, 0}).size() >= 1);
   QCOMPARE(listSessions(qa, {{}, "NO-SUCH", {}, {}, 0}).size(), std::size_t{0});
@@ -144,14 +146,19 @@ void ArchiveTest::secondPushIsIdempotent() {
   QVERIFY(second.sameFile);
   ArchiveConnection qa(url("qa_user"));
   QCOMPARE(qa.scalar("count", "SELECT count(*) FROM rollbench.sessions WHERE content_sha256 = ?",
-                     {second.contentSha256}).toInt(), 1);
-  QCOMPARE(qa.scalar("count", "SELECT count(*) FROM rollbench.evidence WHERE session_pk = ?", {first.id})
-               .toInt(), 1);
+                     {second.contentSha256})
+               .toInt(),
+           1);
+  QCOMPARE(
+      qa.scalar("count", "SELECT count(*) FROM rollbench.evidence WHERE session_pk = ?", {first.id})
+          .toInt(),
+      1);
 }
 
 void ArchiveTest::evidenceIsImmutableForEveryRole_data() {
   QTest::addColumn<QString>("role");
-  QTest::addColumn<bool>("ownerOrSuperuser");  // privileges would allow it: only the trigger stops it
+  QTest::addColumn<bool>(
+      "ownerOrSuperuser");  // privileges would allow it: only the trigger stops it
   QTest::newRow("rollbench_operator") << "op_user" << false;
   QTest::newRow("rollbench_qa") << "qa_user" << false;
   QTest::newRow("rollbench_admin (owner)") << "admin_user" << true;
@@ -197,12 +204,17 @@ void ArchiveTest::evidenceIsImmutableForEveryRole() {
   }
   // Everything is still there, the file byte for byte.
   ArchiveConnection qa(url("qa_user"));
-  QCOMPARE(qa.scalar("verdict", "SELECT verdict FROM rollbench.sessions WHERE id = ?", {id}).toString(),
-           QStringLiteral("pass"));
-  QCOMPARE(qa.scalar("file", "SELECT encode(sha256(file), 'hex') FROM rollbench.evidence WHERE session_pk = ?",
-                     {id}).toString(),
-           before);
-  QVERIFY(qa.scalar("audit", "SELECT count(*) FROM rollbench.audit WHERE session_pk = ?", {id}).toInt() > 0);
+  QCOMPARE(
+      qa.scalar("verdict", "SELECT verdict FROM rollbench.sessions WHERE id = ?", {id}).toString(),
+      QStringLiteral("pass"));
+  QCOMPARE(
+      qa.scalar("file",
+                "SELECT encode(sha256(file), 'hex') FROM rollbench.evidence WHERE session_pk = ?",
+                {id})
+          .toString(),
+      before);
+  QVERIFY(qa.scalar("audit", "SELECT count(*) FROM rollbench.audit WHERE session_pk = ?", {id})
+              .toInt() > 0);
   QVERIFY(approvals(qa, id).size() >= 1);
   QCOMPARE(approvals(qa, id).front().decision, QStringLiteral("approved"));
 }
@@ -222,21 +234,28 @@ void ArchiveTest::approvalIsARow() {
   QCOMPARE(a.decision, QStringLiteral("rejected"));
   QVERIFY(!a.approvedUtc.isEmpty());
   // Who and when are the server's: a forged name is replaced by the login.
-  qa.run("forge", "INSERT INTO rollbench.approvals (session_pk, decision, reason, approved_by, approved_utc)"
-                  " VALUES (?, 'approved', 'second look', 'the director', '2000-01-01')", {id});
+  qa.run("forge",
+         "INSERT INTO rollbench.approvals (session_pk, decision, reason, approved_by, approved_utc)"
+         " VALUES (?, 'approved', 'second look', 'the director', '2000-01-01')",
+         {id});
   const auto all = approvals(qa, id);
   QCOMPARE(all.size(), before + 2);
   QCOMPARE(all.back().approvedBy, QStringLiteral("qa_user"));
   QVERIFY(!all.back().approvedUtc.startsWith("2000"));
-  QCOMPARE(listSessions(qa, {"SN-1002", {}, {}, {}, 0}).front().approval, QStringLiteral("approved"));
-  QVERIFY_THROWS_EXCEPTION(ArchiveError, approveSession(qa, id, true, "   "));  // a reason is required
+  QCOMPARE(listSessions(qa, {"SN-1002", {}, {}, {}, 0}).front().approval,
+           QStringLiteral("approved"));
+  QVERIFY_THROWS_EXCEPTION(ArchiveError,
+                           approveSession(qa, id, true, "   "));  // a reason is required
 }
 
 void ArchiveTest::policyRefusesOrMarks() {
-  const QString unsignedFile = session("unsigned.rbsession", {"SN-2001", "IN-360", 0.1, 0.5, 60, 50, 5, false});
-  const QString unsealed = rb::test::writeUnsealedSession(dir_.path(), {"SN-2002", "IN-360", 0.1, 0.5, 60, 50, 6, true});
+  const QString unsignedFile =
+      session("unsigned.rbsession", {"SN-2001", "IN-360", 0.1, 0.5, 60, 50, 5, false});
+  const QString unsealed =
+      rb::test::writeUnsealedSession(dir_.path(), {"SN-2002", "IN-360", 0.1, 0.5, 60, 50, 6, true});
   QString damaged = dir_.filePath("damaged.rbsession");
-  QFile::copy(session("to-damage.rbsession", {"SN-2003", "IN-360", 0.1, 0.5, 60, 50, 7, true}), damaged);
+  QFile::copy(session("to-damage.rbsession", {"SN-2003", "IN-360", 0.1, 0.5, 60, 50, 7, true}),
+              damaged);
   {
     QFile f(damaged);
     QVERIFY(f.open(QIODevice::ReadWrite));
@@ -311,14 +330,17 @@ void ArchiveTest::trendHasControlLimitsOfAcceptedResults() {
     QCOMPARE(p.outsideLimits, out);
   }
   QVERIFY(t.points.back().outsideLimits || t.points.front().outsideLimits ||
-          std::any_of(t.points.begin(), t.points.end(), [](const TrendPoint& p) { return p.outsideLimits; }));
+          std::any_of(t.points.begin(), t.points.end(),
+                      [](const TrendPoint& p) { return p.outsideLimits; }));
   QVERIFY(trendToJson(t)["limits"].toObject().contains("error_rms_deg"));
 }
 
 void ArchiveTest::offlineQueueDrainsWhenTheServerIsBack() {
   OfflineQueue queue(dir_.filePath("queue"));
-  const QString a = session("queued-a.rbsession", {"SN-3001", "IN-360", 0.1, 0.5, 60, 50, 60, false});
-  const QString b = session("queued-b.rbsession", {"SN-3002", "IN-360", 0.1, 0.5, 60, 50, 61, false});
+  const QString a =
+      session("queued-a.rbsession", {"SN-3001", "IN-360", 0.1, 0.5, 60, 50, 60, false});
+  const QString b =
+      session("queued-b.rbsession", {"SN-3002", "IN-360", 0.1, 0.5, 60, 50, 61, false});
   pg_.stopServer();
   queue.enqueue(a);
   queue.enqueue(b);

@@ -67,23 +67,35 @@ class Mutator {
   void applyOne(std::string& t) {
     const std::size_t at = pick(t.size());
     switch (pick(8)) {
-      case 0: t[at] = static_cast<char>(t[at] ^ (1 << pick(8))); break;  // bit flip
-      case 1: t[at] = interestingByte(); break;
+      case 0:
+        t[at] = static_cast<char>(t[at] ^ (1 << pick(8)));
+        break;  // bit flip
+      case 1:
+        t[at] = interestingByte();
+        break;
       case 2: {
         std::string bytes(1 + pick(6), '\0');
         for (char& c : bytes) c = interestingByte();
         t.insert(at, bytes);
         break;
       }
-      case 3: t.erase(at, 1 + pick(12)); break;
-      case 4: truncate(t, at); break;
+      case 3:
+        t.erase(at, 1 + pick(12));
+        break;
+      case 4:
+        truncate(t, at);
+        break;
       case 5: {
         const auto [b, e] = lineAround(t, at);
         t.insert(e, t.substr(b, e - b));  // duplicated line
         break;
       }
-      case 6: swapLines(t, at, pick(t.size())); break;
-      default: t.insert(at, 1, pick(2) ? '\n' : '\r'); break;
+      case 6:
+        swapLines(t, at, pick(t.size()));
+        break;
+      default:
+        t.insert(at, 1, pick(2) ? '\n' : '\r');
+        break;
     }
   }
 
@@ -91,9 +103,15 @@ class Mutator {
   // just after a delimiter.
   void truncate(std::string& t, std::size_t at) {
     switch (pick(4)) {
-      case 0: t.resize(at); break;
-      case 1: t.resize(lineStart(t, at)); break;
-      case 2: t.resize(lineAround(t, at).second - 1); break;
+      case 0:
+        t.resize(at);
+        break;
+      case 1:
+        t.resize(lineStart(t, at));
+        break;
+      case 2:
+        t.resize(lineAround(t, at).second - 1);
+        break;
       default: {
         const auto comma = t.find(',', at);
         t.resize(comma == std::string::npos ? at : comma + 1);

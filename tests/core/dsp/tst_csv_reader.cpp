@@ -1,6 +1,6 @@
 // CSV import: the variants labs produce, and every kind of bad input the issue names.
-#include <QtTest>
 #include <sys/stat.h>
+#include <QtTest>
 
 #include <thread>
 
@@ -27,18 +27,24 @@ class TestCsvReader : public QObject {
     QTest::addColumn<QString>("column");
     QTest::addColumn<double>("secondTime");
     QTest::addColumn<double>("secondValue");
-    QTest::newRow("comma, seconds") << QByteArray("time_s,roll_deg\n0,1.5\n0.1,-2.25\n") << "" << 0.1 << -2.25;
-    QTest::newRow("semicolon, decimal comma") << QByteArray("t;roll\n0,0;1,5\n0,1;-2,25\n") << "" << 0.1 << -2.25;
-    QTest::newRow("tab, CRLF, BOM") << QByteArray("\xEF\xBB\xBFtime\troll\r\n0\t1\r\n0.5\t2\r\n") << "" << 0.5 << 2.0;
+    QTest::newRow("comma, seconds")
+        << QByteArray("time_s,roll_deg\n0,1.5\n0.1,-2.25\n") << "" << 0.1 << -2.25;
+    QTest::newRow("semicolon, decimal comma")
+        << QByteArray("t;roll\n0,0;1,5\n0,1;-2,25\n") << "" << 0.1 << -2.25;
+    QTest::newRow("tab, CRLF, BOM")
+        << QByteArray("\xEF\xBB\xBFtime\troll\r\n0\t1\r\n0.5\t2\r\n") << "" << 0.5 << 2.0;
     QTest::newRow("ISO time, skips t_rel_s")
-        << QByteArray("utc_iso,t_rel_s,roll_deg\n2014-08-01T00:00:00.951000Z,0,0.58\n"
-                      "2014-08-01T00:00:01.951000Z,1,0.5\n")
+        << QByteArray(
+               "utc_iso,t_rel_s,roll_deg\n2014-08-01T00:00:00.951000Z,0,0.58\n"
+               "2014-08-01T00:00:01.951000Z,1,0.5\n")
         << "" << 1406851201.951 << 0.5;
     QTest::newRow("named column, quoted header")
         << QByteArray("\"time\",\"pitch\",\"roll\"\n0,9,1\n1,9,2\n") << "roll" << 1.0 << 2.0;
-    QTest::newRow("ISO with offset") << QByteArray("time,roll\n2020-01-01 03:00:00+03:00,1\n2020-01-01T00:00:02Z,2\n")
-                                     << "" << 1577836802.0 << 2.0;
-    QTest::newRow("blank trailing lines") << QByteArray("time,roll\n0,1\n1,2\n\n\n") << "" << 1.0 << 2.0;
+    QTest::newRow("ISO with offset")
+        << QByteArray("time,roll\n2020-01-01 03:00:00+03:00,1\n2020-01-01T00:00:02Z,2\n") << ""
+        << 1577836802.0 << 2.0;
+    QTest::newRow("blank trailing lines")
+        << QByteArray("time,roll\n0,1\n1,2\n\n\n") << "" << 1.0 << 2.0;
   }
   void readsVariants() {
     QFETCH(QByteArray, text);
@@ -60,15 +66,23 @@ class TestCsvReader : public QObject {
     QTest::newRow("only blank lines") << QByteArray("\n\n") << "bad.csv: the file is empty";
     QTest::newRow("header only") << QByteArray("time,roll\n") << "bad.csv:2: no data rows";
     QTest::newRow("no header") << QByteArray("0,1\n1,2\n") << "bad.csv:1: expected a header row";
-    QTest::newRow("NaN") << QByteArray("time,roll\n0,1\n1,nan\n") << "bad.csv:3: column 'roll': 'nan' is not a finite";
-    QTest::newRow("text in numeric column") << QByteArray("time,roll\n0,1\n1,abc\n") << "bad.csv:3: column 'roll': 'abc' is not a number";
-    QTest::newRow("non-monotonic time") << QByteArray("time,roll\n0,1\n2,1\n1,1\n") << "bad.csv:4: time 1 s is not after";
-    QTest::newRow("binary garbage") << QByteArray("\x7f\x45\x4c\x46\x02\x01\x00\x00garbage", 16) << "bad.csv: not a text file (NUL byte at offset 6)";
-    QTest::newRow("absurd value") << QByteArray("time,roll\n0,1\n1,1e30\n") << "bad.csv:3: column 'roll': 1e+30 is outside";
-    QTest::newRow("short row") << QByteArray("time,roll,pitch\n0,1,2\n1,2\n") << "bad.csv:3: 2 fields, but the header has 3";
+    QTest::newRow("NaN") << QByteArray("time,roll\n0,1\n1,nan\n")
+                         << "bad.csv:3: column 'roll': 'nan' is not a finite";
+    QTest::newRow("text in numeric column") << QByteArray("time,roll\n0,1\n1,abc\n")
+                                            << "bad.csv:3: column 'roll': 'abc' is not a number";
+    QTest::newRow("non-monotonic time")
+        << QByteArray("time,roll\n0,1\n2,1\n1,1\n") << "bad.csv:4: time 1 s is not after";
+    QTest::newRow("binary garbage") << QByteArray("\x7f\x45\x4c\x46\x02\x01\x00\x00garbage", 16)
+                                    << "bad.csv: not a text file (NUL byte at offset 6)";
+    QTest::newRow("absurd value") << QByteArray("time,roll\n0,1\n1,1e30\n")
+                                  << "bad.csv:3: column 'roll': 1e+30 is outside";
+    QTest::newRow("short row") << QByteArray("time,roll,pitch\n0,1,2\n1,2\n")
+                               << "bad.csv:3: 2 fields, but the header has 3";
     QTest::newRow("unknown column") << QByteArray("time,roll\n0,1\n") << "no column named 'heave'";
-    QTest::newRow("no numeric column") << QByteArray("time,name\n0,abc\n") << "bad.csv:2: no numeric angle column";
-    QTest::newRow("bad ISO later") << QByteArray("time,roll\n2020-01-01T00:00:00Z,1\nyesterday,2\n") << "bad.csv:3: column 'time': 'yesterday' is not an ISO-8601";
+    QTest::newRow("no numeric column")
+        << QByteArray("time,name\n0,abc\n") << "bad.csv:2: no numeric angle column";
+    QTest::newRow("bad ISO later") << QByteArray("time,roll\n2020-01-01T00:00:00Z,1\nyesterday,2\n")
+                                   << "bad.csv:3: column 'time': 'yesterday' is not an ISO-8601";
   }
   void rejectsBadInput() {
     QFETCH(QByteArray, text);
@@ -76,7 +90,8 @@ class TestCsvReader : public QObject {
     io::CsvOptions o;
     if (QTest::currentDataTag() == QString("unknown column")) o.valueColumn = "heave";
     try {
-      io::parseAngleRecord(std::string(text.constData(), static_cast<std::size_t>(text.size())), "bad.csv", o);
+      io::parseAngleRecord(std::string(text.constData(), static_cast<std::size_t>(text.size())),
+                           "bad.csv", o);
       QFAIL("no exception");
     } catch (const io::CsvError& e) {
       QVERIFY2(QString(e.what()).contains(message), e.what());
@@ -100,7 +115,8 @@ class TestCsvReader : public QObject {
     constexpr int rows = 400000;  // about 7 MB
     QByteArray text = "time_s,roll_deg,pitch_deg\n";
     for (int i = 0; i < rows; ++i)
-      text += QByteArray::number(i * 0.001, 'f', 3) + "," + QByteArray::number(i % 1000 * 0.01, 'f', 6) + ",0.5\n";
+      text += QByteArray::number(i * 0.001, 'f', 3) + "," +
+              QByteArray::number(i % 1000 * 0.01, 'f', 6) + ",0.5\n";
     writeFile(path, text);
     const auto r = io::readAngleRecord(path.toStdString());
     QCOMPARE(r.series.size(), std::size_t(rows));

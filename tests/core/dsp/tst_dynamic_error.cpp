@@ -1,7 +1,8 @@
 // The oracle of the method: a multisine reference through a known sensor (gain K, first-order
 // lag T, delay d) plus white noise, drift and bias has an exactly known error variance
 //   D = sum_k A_k^2/2 |H(f_k) - 1|^2 + s_n^2 + r^2 (N^2 - 1)/(12 fs^2) + 2 cov(ramp, motion error)
-// when every tone has whole cycles in the record (then the tones are exactly orthogonal on the grid).
+// when every tone has whole cycles in the record (then the tones are exactly orthogonal on the
+// grid).
 #include <QtTest>
 
 #include "dsp/dynamic_error.h"
@@ -77,8 +78,10 @@ class TestDynamicError : public QObject {
   void recoversExactErrorVariance_data() {
     QTest::addColumn<double>("duration");
     QTest::addColumn<Sensor>("sensor");
-    QTest::newRow("paper-like inclinometer, 15 min") << 900.0 << Sensor{0.995, 0.05, 0.03, 0.05, 0.0, 0.3};
-    QTest::newRow("with drift, 10 min") << 600.0 << Sensor{0.995, 0.05, 0.03, 0.05, 0.2 / 600, -0.4};
+    QTest::newRow("paper-like inclinometer, 15 min")
+        << 900.0 << Sensor{0.995, 0.05, 0.03, 0.05, 0.0, 0.3};
+    QTest::newRow("with drift, 10 min")
+        << 600.0 << Sensor{0.995, 0.05, 0.03, 0.05, 0.2 / 600, -0.4};
     QTest::newRow("noise dominated, 15 min") << 900.0 << Sensor{1.0, 0.0, 0.0, 0.2, 0.0, 0.0};
     QTest::newRow("gain error only, 12 min") << 720.0 << Sensor{0.98, 0.0, 0.0, 0.002, 0.0, 1.0};
     QTest::newRow("slow sensor, 15 min") << 900.0 << Sensor{1.0, 0.2, 0.1, 0.02, 0.0, 0.05};
@@ -90,8 +93,14 @@ class TestDynamicError : public QObject {
     const auto r = dsp::analyzeDynamicError(c.x, c.y, kFs);
     const double exactRms = std::sqrt(c.exactVariance);
     const QString got = QString("sigma %1 exact %2 CI [%3, %4] bias %5 exact %6 motion %7 exact %8")
-                            .arg(r.errorRms_deg).arg(exactRms).arg(r.ciLow_deg).arg(r.ciHigh_deg)
-                            .arg(r.bias_deg).arg(c.exactBias).arg(r.motionShare).arg(c.exactMotionShare);
+                            .arg(r.errorRms_deg)
+                            .arg(exactRms)
+                            .arg(r.ciLow_deg)
+                            .arg(r.ciHigh_deg)
+                            .arg(r.bias_deg)
+                            .arg(c.exactBias)
+                            .arg(r.motionShare)
+                            .arg(c.exactMotionShare);
     QVERIFY2(std::fabs(r.errorRms_deg / exactRms - 1.0) < 0.01, qPrintable(got));  // issue: 1 %
     QVERIFY2(r.ciLow_deg <= exactRms && exactRms <= r.ciHigh_deg, qPrintable(got));
     // Bias: the noise mean adds s_n / sqrt(N); allow 4 of those.
@@ -101,7 +110,8 @@ class TestDynamicError : public QObject {
     QVERIFY(std::fabs(r.errorVariance_deg2 / r.errorCorrelation[0] - 1.0) < 1e-9);
     QVERIFY(std::fabs(r.errorRms_deg / r.sampleRms_deg - 1.0) < 1e-9);
     // The Welch cross-check loses only what lies below its resolution.
-    QVERIFY2(std::fabs(r.welchRms_deg / r.errorRms_deg - 1.0) < 0.05, qPrintable(QString::number(r.welchRms_deg)));
+    QVERIFY2(std::fabs(r.welchRms_deg / r.errorRms_deg - 1.0) < 0.05,
+             qPrintable(QString::number(r.welchRms_deg)));
     // The motion-explained share comes from Welch spectra: a few per cent of bias.
     QVERIFY2(std::fabs(r.motionShare - c.exactMotionShare) < 0.05, qPrintable(got));
   }
@@ -117,7 +127,8 @@ class TestDynamicError : public QObject {
     const Case c = makeCase(900.0, Sensor{1.0, 0.0, delay, 0.02, 0.0, 0.0}, 22);
     const auto r = dsp::analyzeDynamicError(c.x, c.y, kFs);
     // Sub-sample resolution: within 5 % of a sample interval.
-    QVERIFY2(std::fabs(r.latency_s - delay) < 0.05 / kFs, qPrintable(QString::number(r.latency_s, 'g', 8)));
+    QVERIFY2(std::fabs(r.latency_s - delay) < 0.05 / kFs,
+             qPrintable(QString::number(r.latency_s, 'g', 8)));
   }
 
   void latencyOfALagIsItsLowFrequencyGroupDelay() {
@@ -135,7 +146,8 @@ class TestDynamicError : public QObject {
     o.workingBand = dsp::Band{0.04, 0.3};
     const auto r = dsp::analyzeDynamicError(c.x, c.y, kFs, o);
     QVERIFY(r.band.has_value());
-    const double total = r.bandVariance_deg2 / r.errorVariance_deg2 + r.shareBelowBand + r.shareAboveBand;
+    const double total =
+        r.bandVariance_deg2 / r.errorVariance_deg2 + r.shareBelowBand + r.shareAboveBand;
     QVERIFY(std::fabs(total - 1.0) < 1e-9);  // the three bands tile 0..fs/2
     // White noise above 0.3 Hz holds (10 - 0.3)/10 of the noise variance.
     const double noiseAbove = 0.01 * (10.0 - 0.3) / 10.0;
@@ -165,7 +177,8 @@ class TestDynamicError : public QObject {
     QVERIFY(!r.diagnostics.peaks.empty());
     const auto& top = r.diagnostics.peaks.front();
     const double f12 = std::round(900.0 / 12.0) / 900.0;
-    QVERIFY2(std::fabs(top.frequency_hz - f12) < 0.001, qPrintable(QString::number(top.frequency_hz)));
+    QVERIFY2(std::fabs(top.frequency_hz - f12) < 0.001,
+             qPrintable(QString::number(top.frequency_hz)));
     QVERIFY2(std::fabs(top.share - 0.379) < 0.03, qPrintable(QString::number(top.share)));
   }
 

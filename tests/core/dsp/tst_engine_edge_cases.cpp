@@ -26,9 +26,9 @@ std::vector<double> rollMotion() {
 }
 
 bool isFiniteResult(const dsp::AnalysisResult& r) {
-  for (double v : {r.errorVariance_deg2, r.errorRms_deg, r.ciLow_deg, r.ciHigh_deg,
-                   r.sampleRms_deg, r.welchRms_deg, r.latency_s, r.motionShare,
-                   r.diagnostics.driftShare, r.diagnostics.hfNoiseShare})
+  for (double v : {r.errorVariance_deg2, r.errorRms_deg, r.ciLow_deg, r.ciHigh_deg, r.sampleRms_deg,
+                   r.welchRms_deg, r.latency_s, r.motionShare, r.diagnostics.driftShare,
+                   r.diagnostics.hfNoiseShare})
     if (!std::isfinite(v)) return false;
   return true;
 }

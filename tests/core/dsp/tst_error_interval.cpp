@@ -161,8 +161,11 @@ class TestErrorInterval : public QObject {
       o.maxLag_s = m;
       const auto r = dsp::analyzeDynamicError(c.x, c.y, Deterministic::fs, o);
       const QString what = QString("M %1 s: sigma %2, CI [%3, %4], truth %5")
-                               .arg(m).arg(r.errorRms_deg, 0, 'f', 5).arg(r.ciLow_deg, 0, 'f', 5)
-                               .arg(r.ciHigh_deg, 0, 'f', 5).arg(truth, 0, 'f', 5);
+                               .arg(m)
+                               .arg(r.errorRms_deg, 0, 'f', 5)
+                               .arg(r.ciLow_deg, 0, 'f', 5)
+                               .arg(r.ciHigh_deg, 0, 'f', 5)
+                               .arg(truth, 0, 'f', 5);
       qInfo("%s", qPrintable(what));
       QVERIFY2(r.ciLow_deg <= truth && truth <= r.ciHigh_deg, qPrintable(what));
       QVERIFY2(r.ciLow_deg >= 0.97 * r.errorRms_deg && r.ciHigh_deg <= 1.03 * r.errorRms_deg,

@@ -51,7 +51,8 @@ Reading readPerfectSensor(const Motion& m, double deviceRate, double refStart, d
   const auto a = dsp::analyzeRecords(ref, dev);
   program::SineFitOptions fit;
   fit.settling_s = 0.0;
-  const auto p = program::measureLinearity(a.aligned.reference, a.aligned.device, m.period, 0.0, fit);
+  const auto p =
+      program::measureLinearity(a.aligned.reference, a.aligned.device, m.period, 0.0, fit);
   return {p.gain, p.phase_deg, a.result.errorRms_deg};
 }
 
@@ -127,8 +128,10 @@ class TestInterpolation : public QObject {
     QFETCH(double, jitter);
     const Reading r =
         readPerfectSensor({10.0, period, 0.3}, deviceRate, refStart, devStart, 120.0, jitter);
-    const QString what =
-        QString("K - 1 = %1, phase %2 deg, sigma %3 deg").arg(r.gain - 1).arg(r.phase_deg).arg(r.sigma);
+    const QString what = QString("K - 1 = %1, phase %2 deg, sigma %3 deg")
+                             .arg(r.gain - 1)
+                             .arg(r.phase_deg)
+                             .arg(r.sigma);
     QVERIFY2(std::fabs(r.gain - 1.0) <= 2e-4, qPrintable(what));
     QVERIFY2(std::fabs(r.phase_deg) <= 0.05, qPrintable(what));
     QVERIFY2(r.sigma <= 5e-4, qPrintable(what));
@@ -215,7 +218,8 @@ class TestInterpolation : public QObject {
     dsp::AlignOptions align;
     align.deviceClockSkew = s.skew;
     const auto corrected = dsp::analyzeRecords(ref, dev, align);
-    QVERIFY2(skewed.result.errorRms_deg > 0.1, qPrintable(QString::number(skewed.result.errorRms_deg)));
+    QVERIFY2(skewed.result.errorRms_deg > 0.1,
+             qPrintable(QString::number(skewed.result.errorRms_deg)));
     // Left: the mid-record offset of 450 s x 150 ppm = 0.07 s, a latency the skew keeps.
     QVERIFY2(std::fabs(corrected.result.latency_s - 0.0675) < 0.005,
              qPrintable(QString::number(corrected.result.latency_s)));

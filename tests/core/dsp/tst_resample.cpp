@@ -24,7 +24,7 @@ class TestResample : public QObject {
   Q_OBJECT
  private slots:
   void alignsOverTheOverlapAtTheLowerRate() {
-    const auto ref = line(10.0, 0.01, 5000, 0.5, 1.0);   // 100 Hz, 10 .. 59.99 s
+    const auto ref = line(10.0, 0.01, 5000, 0.5, 1.0);    // 100 Hz, 10 .. 59.99 s
     const auto dev = line(12.345, 0.04, 1000, 0.5, 2.0);  // 25 Hz, 12.345 .. 52.305 s
     const auto a = dsp::alignRecords(ref, dev);
     QVERIFY(std::fabs(a.reference.rate_hz - 25.0) < 1e-9);
@@ -65,11 +65,21 @@ class TestResample : public QObject {
     auto ref = line(0.0, 1.0, 10, 1.0, 0.0);
     auto dev = line(0.0, 1.0, 10, 1.0, 0.0);
     switch (defect) {
-      case 0: dev.time_s[5] = 3.5; break;
-      case 1: dev.time_s[3] = dev.time_s[2]; break;
-      case 2: dev = line(100.0, 1.0, 10, 1.0, 0.0); break;
-      case 3: dev = line(0.0, 1.0, 1, 1.0, 0.0); break;
-      case 4: ref.value[2] = std::nan(""); break;
+      case 0:
+        dev.time_s[5] = 3.5;
+        break;
+      case 1:
+        dev.time_s[3] = dev.time_s[2];
+        break;
+      case 2:
+        dev = line(100.0, 1.0, 10, 1.0, 0.0);
+        break;
+      case 3:
+        dev = line(0.0, 1.0, 1, 1.0, 0.0);
+        break;
+      case 4:
+        ref.value[2] = std::nan("");
+        break;
     }
     try {
       dsp::alignRecords(ref, dev);

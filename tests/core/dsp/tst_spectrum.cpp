@@ -46,7 +46,8 @@ class TestSpectrum : public QObject {
     const double level = 2.0 * sigma * sigma / fs;
     std::vector<double> inner(s.density.begin() + 5, s.density.end() - 5);
     // Median over the band; the estimate's spread is ~sqrt(M/N) ~ 3 %, sigma^2's ~0.3 %.
-    QVERIFY2(std::fabs(median(inner) / level - 1.0) < 0.05, qPrintable(QString::number(median(inner) / level)));
+    QVERIFY2(std::fabs(median(inner) / level - 1.0) < 0.05,
+             qPrintable(QString::number(median(inner) / level)));
   }
 
   void areaEqualsZeroLag_data() {
@@ -85,10 +86,14 @@ class TestSpectrum : public QObject {
       const double halfWidth = 2.5 / (2.0 * 600 / fs);
       std::size_t best = 0;
       for (std::size_t j = 0; j < s.density.size(); ++j)
-        if (std::fabs(s.frequency_hz[j] - t.frequency_hz) < halfWidth && s.density[j] > s.density[best]) best = j;
+        if (std::fabs(s.frequency_hz[j] - t.frequency_hz) < halfWidth &&
+            s.density[j] > s.density[best])
+          best = j;
       QVERIFY(std::fabs(s.frequency_hz[best] - t.frequency_hz) <= s.step_hz());
-      const double area = dsp::bandArea(s, {t.frequency_hz - halfWidth, t.frequency_hz + halfWidth});
-      QVERIFY2(std::fabs(area / (0.5 * t.amplitude * t.amplitude) - 1.0) < 0.03, qPrintable(QString::number(area)));
+      const double area =
+          dsp::bandArea(s, {t.frequency_hz - halfWidth, t.frequency_hz + halfWidth});
+      QVERIFY2(std::fabs(area / (0.5 * t.amplitude * t.amplitude) - 1.0) < 0.03,
+               qPrintable(QString::number(area)));
     }
   }
 

@@ -51,15 +51,17 @@ class TestJsonText : public QObject {
     std::string text;
     json::appendNumberArray(text, std::vector<double>{1.5, std::nan(""), HUGE_VAL});
     QCOMPARE(QByteArray::fromStdString(text), QByteArray("[1.5,null,null]"));
-    const QByteArray qt = QJsonDocument(QJsonArray{1.5, std::nan(""), HUGE_VAL}).toJson(QJsonDocument::Compact);
+    const QByteArray qt =
+        QJsonDocument(QJsonArray{1.5, std::nan(""), HUGE_VAL}).toJson(QJsonDocument::Compact);
     QCOMPARE(QByteArray::fromStdString(text), qt);
   }
 
   void membersAreAddedToTheObject() {
     QCOMPARE(QByteArray::fromStdString(json::compactTextWith({}, {{"a", "[1]"}})),
              QByteArray(R"({"a":[1]})"));
-    QCOMPARE(QByteArray::fromStdString(json::compactTextWith({{"b", 2}}, {{"a", "[1]"}, {"c", "{}"}})),
-             QByteArray(R"({"b":2,"a":[1],"c":{}})"));
+    QCOMPARE(
+        QByteArray::fromStdString(json::compactTextWith({{"b", 2}}, {{"a", "[1]"}, {"c", "{}"}})),
+        QByteArray(R"({"b":2,"a":[1],"c":{}})"));
   }
 
   // An analysis with every array filled: the two-part text reads back as analysisToJson().

@@ -99,8 +99,10 @@ class TestAllanModel : public QObject {
       m /= x.size();
       for (double a : x) v += (a - m) * (a - m);
       const double se = std::sqrt(v / (x.size() - 1) / x.size());
-      QVERIFY2(std::fabs(m - truth) < 3 * se + 0.05 * truth,
-               qPrintable(QStringLiteral("%1: mean %2, truth %3, se %4").arg(what).arg(m).arg(truth).arg(se)));
+      QVERIFY2(
+          std::fabs(m - truth) < 3 * se + 0.05 * truth,
+          qPrintable(
+              QStringLiteral("%1: mean %2, truth %3, se %4").arg(what).arg(m).arg(truth).arg(se)));
     };
     check(ns, trueN, "white noise N");
     check(ks, trueK, "random walk K");

@@ -44,7 +44,9 @@ std::vector<Row> readStable32(const QString& path) {
   return rows;
 }
 
-bool close(double a, double b, double rel) { return std::fabs(a - b) <= rel * std::fabs(b); }
+bool close(double a, double b, double rel) {
+  return std::fabs(a - b) <= rel * std::fabs(b);
+}
 
 struct Record {
   std::vector<double> data, phase;
@@ -69,7 +71,9 @@ Record loadOcxo() {
   return r;
 }
 
-int maxDifferences(Deviation d) { return d == Deviation::Hdev || d == Deviation::Ohdev ? 3 : 2; }
+int maxDifferences(Deviation d) {
+  return d == Deviation::Hdev || d == Deviation::Ohdev ? 3 : 2;
+}
 
 }  // namespace
 
@@ -89,10 +93,12 @@ class TestAllanStable32 : public QObject {
     for (const auto& row : rows) {
       const auto v = deviation(d, rec.phase, 1.0, row.m);
       const QString where = QStringLiteral("%1 m=%2").arg(file.section('/', -1)).arg(row.m);
-      QVERIFY2(v.n == row.n, qPrintable(where + QStringLiteral(": n %1, Stable32 %2").arg(v.n).arg(row.n)));
+      QVERIFY2(v.n == row.n,
+               qPrintable(where + QStringLiteral(": n %1, Stable32 %2").arg(v.n).arg(row.n)));
       if (checkSigma)
         QVERIFY2(close(v.sigma, row.sigma, 2e-4),
-                 qPrintable(where + QStringLiteral(": sigma %1, Stable32 %2").arg(v.sigma).arg(row.sigma)));
+                 qPrintable(where +
+                            QStringLiteral(": sigma %1, Stable32 %2").arg(v.sigma).arg(row.sigma)));
       if (row.lower <= 0) continue;  // Stable32 gave no interval here
       // Noise type: where at least 30 averages remain, Stable32 and we both use the lag-1
       // autocorrelation and must agree exactly. Below that Stable32 falls back to B1 / R(n),
@@ -102,8 +108,10 @@ class TestAllanStable32 : public QObject {
       const auto id = identifyNoise(rec.data, rec.kind, rec.phase, 1.0, row.m, maxDifferences(d));
       int alpha = id.alpha;
       if (id.method == NoiseIdMethod::Lag1Acf) {
-        QVERIFY2(id.alpha == row.alpha,
-                 qPrintable(where + QStringLiteral(": alpha %1, Stable32 %2").arg(id.alpha).arg(row.alpha)));
+        QVERIFY2(
+            id.alpha == row.alpha,
+            qPrintable(where +
+                       QStringLiteral(": alpha %1, Stable32 %2").arg(id.alpha).arg(row.alpha)));
       } else if (id.alpha != row.alpha) {
         ++b1Differences_;
         alpha = row.alpha;
@@ -115,10 +123,12 @@ class TestAllanStable32 : public QObject {
       // relative to each side's own sigma.
       const double lo = intervalRelativeToSigma ? ci.lower / v.sigma * row.sigma : ci.lower;
       const double hi = intervalRelativeToSigma ? ci.upper / v.sigma * row.sigma : ci.upper;
-      QVERIFY2(close(lo, row.lower, 1e-2),
-               qPrintable(where + QStringLiteral(": lower %1, Stable32 %2").arg(lo).arg(row.lower)));
-      QVERIFY2(close(hi, row.upper, 1e-2),
-               qPrintable(where + QStringLiteral(": upper %1, Stable32 %2").arg(hi).arg(row.upper)));
+      QVERIFY2(
+          close(lo, row.lower, 1e-2),
+          qPrintable(where + QStringLiteral(": lower %1, Stable32 %2").arg(lo).arg(row.lower)));
+      QVERIFY2(
+          close(hi, row.upper, 1e-2),
+          qPrintable(where + QStringLiteral(": upper %1, Stable32 %2").arg(hi).arg(row.upper)));
     }
   }
 
@@ -143,8 +153,11 @@ class TestAllanStable32 : public QObject {
       QFAIL(e.what());
     }
     QCOMPARE(rec.data.size(), std::size_t(1001));  // PROVENANCE.txt: 1001 phase values
-    checkTable(rec, d, oracle("allantools_phasedat_stable32/phase_dat_" + name.toLatin1() + "_octave.txt"), true, false);
-    checkTable(rec, d, oracle("allantools_phasedat_stable32/phase_dat_" + name.toLatin1() + ".txt"), true, false);
+    checkTable(rec, d,
+               oracle("allantools_phasedat_stable32/phase_dat_" + name.toLatin1() + "_octave.txt"),
+               true, false);
+    checkTable(rec, d, oracle("allantools_phasedat_stable32/phase_dat_" + name.toLatin1() + ".txt"),
+               true, false);
   }
 
   void ocxo_data() {
@@ -166,8 +179,11 @@ class TestAllanStable32 : public QObject {
     // sigma 5e-4 higher for OADEV, MDEV, TDEV, OHDEV and TOTDEV (AllanTools compares those at
     // 2e-3): there the bounds are compared relative to each side's own sigma.
     const bool sameSigma = d == Deviation::Adev || d == Deviation::Hdev;
-    checkTable(rec, d, oracle("allantools_ocxo_real_stable32/stable32_" + name.toLatin1() + "_alltau.txt"), true, false);
-    checkTable(rec, d, oracle("allantools_ocxo_real_stable32/" + name.toLatin1() + "_octave.txt"), sameSigma, !sameSigma);
+    checkTable(rec, d,
+               oracle("allantools_ocxo_real_stable32/stable32_" + name.toLatin1() + "_alltau.txt"),
+               true, false);
+    checkTable(rec, d, oracle("allantools_ocxo_real_stable32/" + name.toLatin1() + "_octave.txt"),
+               sameSigma, !sameSigma);
   }
 };
 

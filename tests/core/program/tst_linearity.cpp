@@ -6,9 +6,9 @@
 #include <random>
 
 #include "dsp/error.h"
+#include "dsp/resample.h"
 #include "program/linearity.h"
 #include "program/program_eval.h"
-#include "dsp/resample.h"
 #include "program/servo_model.h"
 
 using namespace rb;
@@ -111,8 +111,9 @@ class TestLinearity : public QObject {
     const auto k = measureLinearity(steady.reference, steady.device, period, 10.0).gain;
     QVERIFY2(std::abs(k - truth) < 2e-4, qPrintable(QString("K %1, |H| %2").arg(k).arg(truth)));
     const auto whole = dsp::alignRecords(reference, device);
-    const auto biased = measureLinearity(whole.reference, whole.device, period, 10.0,
-                                         {2.0 * period, false, 5, 0.0}).gain;
+    const auto biased =
+        measureLinearity(whole.reference, whole.device, period, 10.0, {2.0 * period, false, 5, 0.0})
+            .gain;
     QVERIFY2(biased - truth > 1e-3, qPrintable(QString("K %1, |H| %2").arg(biased).arg(truth)));
     QVERIFY_THROWS_EXCEPTION(Error, steadySpan(p, runStart, 50.0, 0.0));
   }

@@ -35,10 +35,12 @@ class TestRollCycles : public QObject {
   // at 120 samples a period errs by less than 1e-3 s in time and 1e-3 deg in value.
   void sineWithList() {
     const double a = 10, period = 12, list = 2;
-    const auto s = sample([&](double t) { return list + a * std::sin(2 * pi * t / period); }, 10, 120);
+    const auto s =
+        sample([&](double t) { return list + a * std::sin(2 * pi * t / period); }, 10, 120);
     const auto c = program::rollCycles(s);
     QVERIFY2(c.peaks.size() >= 18, qPrintable(QString::number(c.peaks.size())));
-    for (const auto& p : c.periods) QVERIFY2(std::fabs(p.period_s - period) < 1e-3, qPrintable(QString::number(p.period_s)));
+    for (const auto& p : c.periods)
+      QVERIFY2(std::fabs(p.period_s - period) < 1e-3, qPrintable(QString::number(p.period_s)));
     for (const auto& p : c.peaks) {
       const double expected = p.starboard ? list + a : list - a;
       QVERIFY2(std::fabs(p.heel_deg - expected) < 1e-3, qPrintable(QString::number(p.heel_deg)));
@@ -65,10 +67,15 @@ class TestRollCycles : public QObject {
   void rippleAndNoiseMakeNoExtraPeaks() {
     std::mt19937_64 rng(11);
     std::normal_distribution<double> noise(0.0, 0.05);
-    const auto s = sample([&](double t) { return 3 * std::sin(2 * pi * t / 9) + 0.15 * std::sin(2 * pi * 1.3 * t) + noise(rng); }, 20, 180);
+    const auto s = sample(
+        [&](double t) {
+          return 3 * std::sin(2 * pi * t / 9) + 0.15 * std::sin(2 * pi * 1.3 * t) + noise(rng);
+        },
+        20, 180);
     const auto c = program::rollCycles(s);
     QCOMPARE(c.peaks.size(), std::size_t(2 * 180 / 9 - 1));  // the last excursion is still open
-    for (std::size_t k = 1; k < c.peaks.size(); ++k) QVERIFY(c.peaks[k].starboard != c.peaks[k - 1].starboard);
+    for (std::size_t k = 1; k < c.peaks.size(); ++k)
+      QVERIFY(c.peaks[k].starboard != c.peaks[k - 1].starboard);
     double mean = 0;
     for (const auto& p : c.periods) mean += p.period_s;
     mean /= c.periods.size();
@@ -79,14 +86,17 @@ class TestRollCycles : public QObject {
   // brute force on the continuous signal at 0.1 ms steps; times to 5e-3 s, values to 2e-3 deg
   // (three samples at 20 Hz around a rippled top are close to, not exactly, a parabola).
   void rippleAgainstTheTrueMaxima() {
-    auto x = [](double t) { return 3 * std::sin(2 * pi * t / 9) + 0.15 * std::sin(2 * pi * 1.3 * t); };
+    auto x = [](double t) {
+      return 3 * std::sin(2 * pi * t / 9) + 0.15 * std::sin(2 * pi * 1.3 * t);
+    };
     const auto c = program::rollCycles(sample(x, 20, 90));
     QVERIFY(c.peaks.size() > 15);
     for (const auto& p : c.peaks) {
       double best = p.time_s;
       for (double t = p.time_s - 1.5; t <= p.time_s + 1.5; t += 1e-4)
         if (p.starboard ? x(t) > x(best) : x(t) < x(best)) best = t;
-      QVERIFY2(std::fabs(p.time_s - best) < 5e-3, qPrintable(QString("%1 vs %2").arg(p.time_s).arg(best)));
+      QVERIFY2(std::fabs(p.time_s - best) < 5e-3,
+               qPrintable(QString("%1 vs %2").arg(p.time_s).arg(best)));
       QVERIFY(std::fabs(p.heel_deg - x(best)) < 2e-3);
     }
   }
@@ -94,17 +104,24 @@ class TestRollCycles : public QObject {
   // Irregular roll, x = 4 sin(2 pi t/10) + 2.5 sin(2 pi t/14 + 1): each excursion's maximum is a
   // root of x'(t) found by bisection on the continuous signal; periods to 2e-3 s.
   void irregularRollAgainstTheAnalyticMaxima() {
-    auto x = [](double t) { return 4 * std::sin(2 * pi * t / 10) + 2.5 * std::sin(2 * pi * t / 14 + 1); };
-    auto dx = [](double t) { return 4 * 2 * pi / 10 * std::cos(2 * pi * t / 10) + 2.5 * 2 * pi / 14 * std::cos(2 * pi * t / 14 + 1); };
+    auto x = [](double t) {
+      return 4 * std::sin(2 * pi * t / 10) + 2.5 * std::sin(2 * pi * t / 14 + 1);
+    };
+    auto dx = [](double t) {
+      return 4 * 2 * pi / 10 * std::cos(2 * pi * t / 10) +
+             2.5 * 2 * pi / 14 * std::cos(2 * pi * t / 14 + 1);
+    };
     const auto s = sample(x, 10, 300);
     const auto c = program::rollCycles(s);
     QVERIFY(c.peaks.size() > 20);
     for (const auto& p : c.peaks) {
       double lo = p.time_s - 0.3, hi = p.time_s + 0.3;  // bracket the root near the detected peak
       QVERIFY(dx(lo) * dx(hi) < 0);
-      for (int i = 0; i < 60; ++i) ((dx(lo) > 0) == (dx(0.5 * (lo + hi)) > 0) ? lo : hi) = 0.5 * (lo + hi);
+      for (int i = 0; i < 60; ++i)
+        ((dx(lo) > 0) == (dx(0.5 * (lo + hi)) > 0) ? lo : hi) = 0.5 * (lo + hi);
       const double root = 0.5 * (lo + hi);
-      QVERIFY2(std::fabs(p.time_s - root) < 1e-3, qPrintable(QString("%1 vs %2").arg(p.time_s).arg(root)));
+      QVERIFY2(std::fabs(p.time_s - root) < 1e-3,
+               qPrintable(QString("%1 vs %2").arg(p.time_s).arg(root)));
       QVERIFY(std::fabs(p.heel_deg - x(root)) < 1e-3);
     }
     // Periods vary from cycle to cycle, as at sea.

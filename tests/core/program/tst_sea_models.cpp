@@ -86,7 +86,8 @@ class TestSeaModels : public QObject {
     // DNV-RP-C205 3.5.5.4: Tz / Tp = 0.6673 + 0.05037 g - 0.006230 g^2 + 0.0003341 g^3, a fit
     // good to ~0.2 % for 1 <= g <= 7; m2's slow tail (~f^-3) cut at 40 fp adds ~0.1 %: 5e-3.
     const double m2 = integrate([&](double f) { return j.density(f); }, 0.0, 40.0 / tp, 2);
-    const double dnv = 0.6673 + 0.05037 * gamma - 0.006230 * gamma * gamma + 0.0003341 * std::pow(gamma, 3);
+    const double dnv =
+        0.6673 + 0.05037 * gamma - 0.006230 * gamma * gamma + 0.0003341 * std::pow(gamma, 3);
     QVERIFY2(std::abs(std::sqrt(m0 / m2) / tp / dnv - 1.0) < 5e-3,
              qPrintable(QString::number(std::sqrt(m0 / m2) / tp)));
     // The peak enhancement raises the peak by gamma over PM times the normalisation.
@@ -123,10 +124,12 @@ class TestSeaModels : public QObject {
     QCOMPARE(s.frequency_hz.size(), std::size_t(501));
     double variance = 0.0;  // trapezoid over the returned grid
     for (std::size_t i = 0; i + 1 < s.density.size(); ++i)
-      variance += 0.5 * (s.density[i] + s.density[i + 1]) * (s.frequency_hz[i + 1] - s.frequency_hz[i]);
+      variance +=
+          0.5 * (s.density[i] + s.density[i + 1]) * (s.frequency_hz[i + 1] - s.frequency_hz[i]);
     const double e1 = -std::expint(-1.25 * std::pow(fp / top, 4));  // E1(x) = -Ei(-x)
     const double m4 = 5.0 / 64.0 * hs * hs * std::pow(fp, 4) * e1;
-    const double scale = 180.0 / std::numbers::pi * mu * std::pow(2.0 * std::numbers::pi, 2) / kGravity;
+    const double scale =
+        180.0 / std::numbers::pi * mu * std::pow(2.0 * std::numbers::pi, 2) / kGravity;
     // 2e-3: the RAO's rise to 1.0013 (squared) at 0.5 Hz, weighted by the high-frequency tail,
     // plus the trapezoid's error at 0.001 Hz steps (~1e-6).
     QVERIFY2(std::abs(variance / (scale * scale * m4) - 1.0) < 2e-3,

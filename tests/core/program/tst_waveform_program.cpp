@@ -52,7 +52,7 @@ class TestWaveformProgram : public QObject {
     dsp::TimedSeries tiny{{0.0, 1.0}, {0.0, 1.0}};
     QVERIFY_THROWS_EXCEPTION(Error, makeWaveformProgram(tiny, {}, {}));
     WaveformOptions slow;
-    slow.rate_hz = 1.0;  // below twice the stand's 2 Hz band
+    slow.rate_hz = 1.0;                       // below twice the stand's 2 Hz band
     RB_LOAD(record, testing::lmg1903Roll());  // loaded first: a missing file is no refusal
     QVERIFY_THROWS_EXCEPTION(Error, makeWaveformProgram(record.series, {}, slow));
   }

@@ -66,7 +66,8 @@ QString EvidenceTest::record(const QString& name, unsigned seed) const {
   auto w = session::SessionWriter::create(path(name), session::testing::exampleMetadata());
   const auto ref = w->addStream({"stand", session::StreamRole::Reference, "deg", "sim", 20});
   const auto dev = w->addStream({"sensor", session::StreamRole::Device, "deg", "sim", 20});
-  const auto run = w->beginRun(session::RunKind::Dynamic, "dynamic", {}, rec.reference.time_s.front());
+  const auto run =
+      w->beginRun(session::RunKind::Dynamic, "dynamic", {}, rec.reference.time_s.front());
   w->append(ref, rec.reference.time_s, rec.reference.value);
   w->append(dev, rec.device.time_s, rec.device.value);
   w->endRun(run, session::RunStatus::Completed, rec.device.time_s.back());
@@ -80,7 +81,8 @@ CliRun EvidenceTest::cli(const QStringList& args) const {
   QProcess p;
   p.setProcessChannelMode(QProcess::MergedChannels);
   p.start(ROLLBENCH_CLI, args);
-  if (!p.waitForFinished(120000)) qFatal("rollbench-cli %s did not finish", qPrintable(args.join(' ')));
+  if (!p.waitForFinished(120000))
+    qFatal("rollbench-cli %s did not finish", qPrintable(args.join(' ')));
   return {p.exitCode(), QString::fromLocal8Bit(p.readAll())};
 }
 
@@ -91,8 +93,11 @@ void EvidenceTest::installToolWrappers() const {
   for (const char* tool : {"certutil", "pk12util", "cmsutil", "openssl"}) {
     QFile script(path("bin/") + tool);
     QVERIFY(script.open(QIODevice::WriteOnly));
-    script.write(QStringLiteral("#!/bin/sh\n{ echo \"argv: $0 $*\"; env; echo; } >> '%1'\nexec /usr/bin/%2 \"$@\"\n")
-                     .arg(path("tools.log"), tool).toUtf8());
+    script.write(
+        QStringLiteral(
+            "#!/bin/sh\n{ echo \"argv: $0 $*\"; env; echo; } >> '%1'\nexec /usr/bin/%2 \"$@\"\n")
+            .arg(path("tools.log"), tool)
+            .toUtf8());
     script.close();
     script.setPermissions(script.permissions() | QFileDevice::ExeOwner);
   }
@@ -127,7 +132,8 @@ void EvidenceTest::protocolStatesItsData() {
   QCOMPARE(stated->sessionId, reader.metadata().sessionId);
   QCOMPARE(stated->sessionFile, QStringLiteral("own.rbsession"));
   QCOMPARE(stated->analysesThrough, qint64(1));
-  QCOMPARE(stated->contentSha256, reader.contentDigest());  // signing the protocol changed no evidence
+  QCOMPARE(stated->contentSha256,
+           reader.contentDigest());  // signing the protocol changed no evidence
   QFile f(pdf_);
   QVERIFY(f.open(QIODevice::ReadOnly));
   const QString text = report::pageTexts(f.readAll()).join(' ').simplified();
@@ -150,7 +156,9 @@ void EvidenceTest::protocolVerifiesAgainstItsOwnSession() {
 void EvidenceTest::protocolFailsAgainstAnotherSession() {
   const auto r = cli({"verify", pdf_, "--session", other_, "--nss", nss()});
   QCOMPARE(r.exitCode, 1);
-  QVERIFY2(r.output.contains("the session's data differs from the data this protocol was computed from"), qPrintable(r.output));
+  QVERIFY2(
+      r.output.contains("the session's data differs from the data this protocol was computed from"),
+      qPrintable(r.output));
 }
 
 void EvidenceTest::protocolFailsAfterAForgedSampleEdit() {
@@ -159,7 +167,9 @@ void EvidenceTest::protocolFailsAfterAForgedSampleEdit() {
   QVERIFY(session::SessionReader(forged).verify().ok());  // the keyless checks all hold
   const auto r = cli({"verify", pdf_, "--session", forged, "--nss", nss()});
   QCOMPARE(r.exitCode, 1);
-  QVERIFY2(r.output.contains("the session's data differs from the data this protocol was computed from"), qPrintable(r.output));
+  QVERIFY2(
+      r.output.contains("the session's data differs from the data this protocol was computed from"),
+      qPrintable(r.output));
 }
 
 void EvidenceTest::signedSessionVerifiesAndRejectsTheForgery() {
@@ -172,7 +182,8 @@ void EvidenceTest::signedSessionVerifiesAndRejectsTheForgery() {
     QVERIFY(session::SessionReader(forged).verify().ok());
     const auto r = cli({"session", "verify", forged, "--nss", nss()});
     QVERIFY2(r.exitCode == 1, qPrintable(r.output));
-    QVERIFY(r.output.contains(rewriteSigned ? "the CMS signature does not hold" : "differs from the data that was signed"));
+    QVERIFY(r.output.contains(rewriteSigned ? "the CMS signature does not hold"
+                                            : "differs from the data that was signed"));
   }
 }
 
@@ -180,20 +191,31 @@ void EvidenceTest::sessionSignedOnRequestNamesItsSigner() {
   const QString s = copy(other_, "signed-on-request.rbsession");
   const auto unsignedRun = cli({"session", "verify", s, "--nss", nss(), "--require-signature"});
   QCOMPARE(unsignedRun.exitCode, 1);
-  const QByteArray before = [&] { QFile f(s); f.open(QIODevice::ReadOnly); return f.readAll(); }();
-  const auto sign = cli({"session", "sign", s, "--nss", nss(), "--password-file", path("db-password")});
+  const QByteArray before = [&] {
+    QFile f(s);
+    f.open(QIODevice::ReadOnly);
+    return f.readAll();
+  }();
+  const auto sign =
+      cli({"session", "sign", s, "--nss", nss(), "--password-file", path("db-password")});
   QVERIFY2(sign.exitCode == 0, qPrintable(sign.output));
-  const auto verify = cli({"session", "verify", s, "--nss", nss(), "--require-signature", "--json"});
+  const auto verify =
+      cli({"session", "verify", s, "--nss", nss(), "--require-signature", "--json"});
   QVERIFY2(verify.exitCode == 0, qPrintable(verify.output));
   QVERIFY(verify.output.contains("\"signer\":\"CN = RollBench TEST certificate (self-signed)"));
   // Reading (verify) never changes the file; signing changed only records, not the evidence.
-  const QByteArray afterSign = [&] { QFile f(s); f.open(QIODevice::ReadOnly); return f.readAll(); }();
+  const QByteArray afterSign = [&] {
+    QFile f(s);
+    f.open(QIODevice::ReadOnly);
+    return f.readAll();
+  }();
   cli({"session", "verify", s, "--nss", nss()});
   QFile f(s);
   QVERIFY(f.open(QIODevice::ReadOnly));
   QCOMPARE(f.readAll(), afterSign);
   QVERIFY(before != afterSign);
-  QCOMPARE(session::SessionReader(s).contentDigest(), session::SessionReader(other_).contentDigest());
+  QCOMPARE(session::SessionReader(s).contentDigest(),
+           session::SessionReader(other_).contentDigest());
 }
 
 void EvidenceTest::laterReanalysisKeepsTheProtocolCheckable() {
@@ -211,25 +233,32 @@ void EvidenceTest::laterReanalysisKeepsTheProtocolCheckable() {
 
 void EvidenceTest::noPasswordOnAnyCommandLineOrEnvironment() {
   // A PKCS#12 import with its password from a file too.
-  QVERIFY(QProcess::execute("openssl", {"req", "-x509", "-newkey", "rsa:2048", "-nodes", "-sha256", "-days", "30",
-                                        "-keyout", path("lab.key"), "-out", path("lab.pem"), "-subj", "/CN=Lab signer/O=Lab",
-                                        "-addext", "keyUsage=critical,digitalSignature,nonRepudiation"}) == 0);
+  QVERIFY(QProcess::execute("openssl", {"req", "-x509", "-newkey", "rsa:2048", "-nodes", "-sha256",
+                                        "-days", "30", "-keyout", path("lab.key"), "-out",
+                                        path("lab.pem"), "-subj", "/CN=Lab signer/O=Lab", "-addext",
+                                        "keyUsage=critical,digitalSignature,nonRepudiation"}) == 0);
   QFile p12Secret(path("p12-password"));
   QVERIFY(p12Secret.open(QIODevice::WriteOnly));
   p12Secret.write("P12-Secret-1d2e\n");
   p12Secret.close();
-  QVERIFY(QProcess::execute("openssl", {"pkcs12", "-export", "-inkey", path("lab.key"), "-in", path("lab.pem"), "-name",
-                                        "lab-signer", "-out", path("lab.p12"), "-passout", "file:" + path("p12-password")}) == 0);
-  const QString nickname = report::importPkcs12(path("lab.p12"), report::Password::fromFile(path("p12-password")), nss(),
-                                                report::Password::fromFile(path("db-password")));
+  QVERIFY(
+      QProcess::execute("openssl", {"pkcs12", "-export", "-inkey", path("lab.key"), "-in",
+                                    path("lab.pem"), "-name", "lab-signer", "-out", path("lab.p12"),
+                                    "-passout", "file:" + path("p12-password")}) == 0);
+  const QString nickname =
+      report::importPkcs12(path("lab.p12"), report::Password::fromFile(path("p12-password")), nss(),
+                           report::Password::fromFile(path("db-password")));
   QCOMPARE(nickname, QStringLiteral("lab-signer"));
   QFile log(path("tools.log"));
   QVERIFY(log.open(QIODevice::ReadOnly));
   const QByteArray everything = log.readAll();
-  for (const char* tool : {"certutil", "pk12util", "cmsutil"}) QVERIFY2(everything.contains(tool), tool);
+  for (const char* tool : {"certutil", "pk12util", "cmsutil"})
+    QVERIFY2(everything.contains(tool), tool);
   QVERIFY(everything.contains("-k ") || everything.contains("-f "));  // the password went as a file
-  QVERIFY2(!everything.contains(kSecret), "the database password appears in a child's argv or environment");
-  QVERIFY2(!everything.contains("P12-Secret-1d2e"), "the PKCS#12 password appears in a child's argv or environment");
+  QVERIFY2(!everything.contains(kSecret),
+           "the database password appears in a child's argv or environment");
+  QVERIFY2(!everything.contains("P12-Secret-1d2e"),
+           "the PKCS#12 password appears in a child's argv or environment");
 }
 
 QTEST_MAIN(EvidenceTest)

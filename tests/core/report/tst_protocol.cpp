@@ -40,8 +40,17 @@ QByteArray ProtocolTest::read(const QString& path) {
 void ProtocolTest::initTestCase() {
   session_ = dir_.filePath("protocol.rbsession");
   session::SessionMetadata m;
-  m.device = {"MEMS gyro vertical", "GV-9", "SN-777", "1.4", "Acme", "a gyro vertical", "as new", "2024-04-30",
-              0.5, dsp::Band{0.02, 0.5}, 0.01};
+  m.device = {"MEMS gyro vertical",
+              "GV-9",
+              "SN-777",
+              "1.4",
+              "Acme",
+              "a gyro vertical",
+              "as new",
+              "2024-04-30",
+              0.5,
+              dsp::Band{0.02, 0.5},
+              0.01};
   m.customer = {"Northern Shipyard", "12 Quay, Arkhangelsk", "qa@shipyard.example"};
   m.lab = {"Motion Test Lab", "5 Lab Street, City", "lab@example.org"};
   m.testSite = "Stand hall 2";
@@ -51,14 +60,30 @@ void ProtocolTest::initTestCase() {
   auto w = session::SessionWriter::create(session_, m);
   const auto ref = w->addStream({"stand", session::StreamRole::Reference, "deg", "sim", 20});
   const auto dev = w->addStream({"sensor", session::StreamRole::Device, "deg", "sim", 20});
-  const QJsonObject program{{"harmonics", QJsonArray{QJsonObject{{"frequency_hz", 0.1}, {"amplitude_deg", 5.0}, {"phase_rad", 0.0}},
-                                                     QJsonObject{{"frequency_hz", 0.2}, {"amplitude_deg", 2.0}, {"phase_rad", 0.3}}}}};
+  const QJsonObject program{
+      {"harmonics",
+       QJsonArray{QJsonObject{{"frequency_hz", 0.1}, {"amplitude_deg", 5.0}, {"phase_rad", 0.0}},
+                  QJsonObject{{"frequency_hz", 0.2}, {"amplitude_deg", 2.0}, {"phase_rad", 0.3}}}}};
   const auto lin = w->beginRun(session::RunKind::Linearity, "linearity", {}, 0.0);
   w->endRun(lin, session::RunStatus::Completed, 1.0);
-  w->storeAnalysis({lin, "linearity", {}, "stage 1", "stand", "sensor", {},
-                    QJsonObject{{"tolerance", 0.01}, {"gain_mean", 0.995}, {"gain_std", 0.002}, {"pass", true},
-                                {"points", QJsonArray{QJsonObject{{"period_s", 5}, {"amplitude_deg", 5}, {"gain", 0.995},
-                                                                  {"phase_deg", -1.2}, {"residual_deg", 0.01}, {"thd", 0.002}, {"pass", true}}}}}});
+  w->storeAnalysis({lin,
+                    "linearity",
+                    {},
+                    "stage 1",
+                    "stand",
+                    "sensor",
+                    {},
+                    QJsonObject{{"tolerance", 0.01},
+                                {"gain_mean", 0.995},
+                                {"gain_std", 0.002},
+                                {"pass", true},
+                                {"points", QJsonArray{QJsonObject{{"period_s", 5},
+                                                                  {"amplitude_deg", 5},
+                                                                  {"gain", 0.995},
+                                                                  {"phase_deg", -1.2},
+                                                                  {"residual_deg", 0.01},
+                                                                  {"thd", 0.002},
+                                                                  {"pass", true}}}}}});
   const auto run = w->beginRun(session::RunKind::Dynamic, "dynamic", program, 10.0);
   std::mt19937 rng(3);
   std::normal_distribution<double> noise(0.0, 0.1);
@@ -84,30 +109,47 @@ void ProtocolTest::containsEvery17025Item() {
   QCOMPARE(pages.size(), doc.pages);
   const QString all = pages.join('\n').simplified();
   for (int i = 0; i < pages.size(); ++i) {  // d) the id and "page x of y" on every page
-    QVERIFY2(pages[i].contains(doc.protocolId), qPrintable(QStringLiteral("no id on page %1").arg(i + 1)));
-    QVERIFY(pages[i].simplified().contains(QStringLiteral("Page %1 of %2").arg(i + 1).arg(pages.size())));
+    QVERIFY2(pages[i].contains(doc.protocolId),
+             qPrintable(QStringLiteral("no id on page %1").arg(i + 1)));
+    QVERIFY(pages[i].simplified().contains(
+        QStringLiteral("Page %1 of %2").arg(i + 1).arg(pages.size())));
   }
   QVERIFY(pages.back().contains("End of report"));  // d) the end
-  const QStringList expected{
-      "Test report",                          // a) title
-      "Motion Test Lab", "5 Lab Street, City",  // b) lab
-      "Stand hall 2",                         // c) where the work was done
-      "Northern Shipyard", "12 Quay, Arkhangelsk",  // e) customer
-      "Gryazin", "doi:10.17586/2226-1494-2023-23-3-652-658", "RollBench",  // f) method, software
-      "MEMS gyro vertical", "SN-777", "as new",  // g) item, serial, condition
-      "2024-04-30", "2024-05-03",             // h) received, j) issued
-      "Not applicable",                       // k) sampling
-      "relate only to the item tested",       // l)
-      "K(T, A)", "0.9950", "confidence interval", "Bias", "Error power spectral density", "Amplitude spectra",  // m)
-      "Deviations from the method",           // n)
-      "Dr. B. Head",                          // o) authorising person
-      "external providers",                   // p)
-      "Decision rule", "CONFORMS"};           // 7.8.3.1 b, 7.8.6
+  const QStringList expected{"Test report",         // a) title
+                             "Motion Test Lab",
+                             "5 Lab Street, City",  // b) lab
+                             "Stand hall 2",        // c) where the work was done
+                             "Northern Shipyard",
+                             "12 Quay, Arkhangelsk",  // e) customer
+                             "Gryazin",
+                             "doi:10.17586/2226-1494-2023-23-3-652-658",
+                             "RollBench",  // f) method, software
+                             "MEMS gyro vertical",
+                             "SN-777",
+                             "as new",  // g) item, serial, condition
+                             "2024-04-30",
+                             "2024-05-03",                      // h) received, j) issued
+                             "Not applicable",                  // k) sampling
+                             "relate only to the item tested",  // l)
+                             "K(T, A)",
+                             "0.9950",
+                             "confidence interval",
+                             "Bias",
+                             "Error power spectral density",
+                             "Amplitude spectra",           // m)
+                             "Deviations from the method",  // n)
+                             "Dr. B. Head",                 // o) authorising person
+                             "external providers",          // p)
+                             "Decision rule",
+                             "CONFORMS"};  // 7.8.3.1 b, 7.8.6
   for (const auto& text : expected) QVERIFY2(all.contains(text), qPrintable("missing: " + text));
   // i) the test date: the day the runs were recorded.
   QVERIFY(all.contains(reader.runs().front().startedUtc.left(10)));
   // The sigma printed is the stored result's (0.1 deg noise: truth 0.1 within 0.005).
-  const double sigma = reader.latestAnalysis(reader.lastRun(session::RunKind::Dynamic)->id, "dynamic")->result["error_rms_deg"].toDouble();
+  const double sigma =
+      reader.latestAnalysis(reader.lastRun(session::RunKind::Dynamic)->id, "dynamic")
+          ->result["error_rms_deg"]
+          .toDouble();
   QVERIFY(std::abs(sigma - 0.1) < 0.005);
   QVERIFY(all.contains(QString::number(sigma, 'f', 4)));
   QCOMPARE(doc.conformity, QStringLiteral("conforms"));
@@ -129,7 +171,9 @@ void ProtocolTest::russianRendersCyrillic() {
   f.write(doc.pdf);
   f.close();
   // Rendered by pdftoppm, as one would look at it: the title region holds dark glyph pixels.
-  QCOMPARE(QProcess::execute("pdftoppm", {"-png", "-r", "50", "-f", "1", "-l", "1", pdf, dir_.filePath("ru")}), 0);
+  QCOMPARE(QProcess::execute("pdftoppm",
+                             {"-png", "-r", "50", "-f", "1", "-l", "1", pdf, dir_.filePath("ru")}),
+           0);
   const QImage page(dir_.filePath("ru-1.png"));
   QVERIFY(!page.isNull());
   int dark = 0;
@@ -149,20 +193,24 @@ void ProtocolTest::signedProtocolVerifies() {
   const auto check = report::verifyPdf(pdf, report::CertificateStore(nss()));
   QVERIFY2(check.ok(), qPrintable(check.problems.join("; ")));
   QVERIFY(check.selfSigned);
-  QVERIFY(report::pageTexts(read(pdf)).join(' ').simplified().contains("SELF-SIGNED TEST CERTIFICATE"));
+  QVERIFY(
+      report::pageTexts(read(pdf)).join(' ').simplified().contains("SELF-SIGNED TEST CERTIFICATE"));
   QProcess pdfsig;
   pdfsig.start("pdfsig", {"-nssdir", "sql:" + nss(), "-nocert", pdf});
   QVERIFY(pdfsig.waitForFinished(30000));
   QVERIFY(pdfsig.readAllStandardOutput().contains("Signature is Valid"));
   const auto protocols = session::SessionReader(session_).protocols();
-  QVERIFY(std::any_of(protocols.begin(), protocols.end(), [&](const auto& p) { return p.protocolId == issued.protocolId && p.isSigned; }));
+  QVERIFY(std::any_of(protocols.begin(), protocols.end(), [&](const auto& p) {
+    return p.protocolId == issued.protocolId && p.isSigned;
+  }));
 }
 
 void ProtocolTest::oneChangedByteIsRejected() {
   const QString signedPdf = dir_.filePath("signed.pdf"), changed = dir_.filePath("changed.pdf");
   QByteArray bytes = read(signedPdf);
   QVERIFY(!bytes.isEmpty());
-  const auto m = QRegularExpression("/ByteRange\\s*\\[\\s*(\\d+)\\s+(\\d+)").match(QString::fromLatin1(bytes));
+  const auto m =
+      QRegularExpression("/ByteRange\\s*\\[\\s*(\\d+)\\s+(\\d+)").match(QString::fromLatin1(bytes));
   QVERIFY(m.hasMatch());
   const qsizetype offset = m.captured(2).toLongLong() / 2;  // inside the first signed range
   bytes[offset] = static_cast<char>(bytes[offset] ^ 0x01);

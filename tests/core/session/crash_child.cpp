@@ -22,8 +22,10 @@ int main(int argc, char** argv) {
   SessionMetadata meta;
   meta.device.serial = QStringLiteral("CRASH-1");
   auto writer = SessionWriter::create(QString::fromLocal8Bit(argv[1]), meta);
-  const StreamId stand = writer->addStream({"stand", StreamRole::Reference, "deg", "crash child", 1000});
-  const StreamId sensor = writer->addStream({"sensor", StreamRole::Device, "deg", "crash child", 1000});
+  const StreamId stand =
+      writer->addStream({"stand", StreamRole::Reference, "deg", "crash child", 1000});
+  const StreamId sensor =
+      writer->addStream({"sensor", StreamRole::Device, "deg", "crash child", 1000});
   const RunId run = writer->beginRun(RunKind::Dynamic, "dynamic", {}, 0.0);
   std::printf("ready\n");
   std::fflush(stdout);

@@ -44,7 +44,8 @@ inline SessionMetadata exampleMetadata() {
   m.device.workingBand = dsp::Band{0.02, 0.5};
   m.operatorName = QStringLiteral("A. Operator");
   m.customer = {QStringLiteral("Shipyard Ltd"), QStringLiteral("1 Dock Road, Port"), QString()};
-  m.lab = {QStringLiteral("Motion Test Lab"), QStringLiteral("5 Lab Street, City"), QStringLiteral("lab@example.org")};
+  m.lab = {QStringLiteral("Motion Test Lab"), QStringLiteral("5 Lab Street, City"),
+           QStringLiteral("lab@example.org")};
   m.stand.model = QStringLiteral("RS-2");
   m.stand.serial = QStringLiteral("ST-7");
   m.stand.calibrationCertificate = QStringLiteral("CAL-2024-118");

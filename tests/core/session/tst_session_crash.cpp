@@ -39,7 +39,8 @@ void SessionCrashTest::killNineLosesAtMost100ms() {
     child.start(QStringLiteral(SESSION_CRASH_CHILD), {path});
     QVERIFY(child.waitForStarted());
     QByteArray output;
-    while (!output.contains("ready\n") && child.waitForReadyRead(10000)) output += child.readAllStandardOutput();
+    while (!output.contains("ready\n") && child.waitForReadyRead(10000))
+      output += child.readAllStandardOutput();
     QVERIFY2(output.contains("ready\n"), "the child did not start recording");
     const int killAfter_ms = rng.bounded(10, 1500);
     QTest::qWait(killAfter_ms);
@@ -50,8 +51,11 @@ void SessionCrashTest::killNineLosesAtMost100ms() {
 
     const SessionReader reader(path);
     const IntegrityReport report = reader.verify();
-    QVERIFY2(report.ok(), qPrintable(QStringLiteral("kill %1 after %2 ms: %3").arg(i).arg(killAfter_ms)
-                                         .arg(report.issues.empty() ? QString() : report.issues.front().what)));
+    QVERIFY2(report.ok(),
+             qPrintable(QStringLiteral("kill %1 after %2 ms: %3")
+                            .arg(i)
+                            .arg(killAfter_ms)
+                            .arg(report.issues.empty() ? QString() : report.issues.front().what)));
     const auto runs = reader.runs();
     QCOMPARE(runs.size(), std::size_t(1));
     QCOMPARE(runs[0].status, RunStatus::Interrupted);
@@ -61,7 +65,9 @@ void SessionCrashTest::killNineLosesAtMost100ms() {
       if (std::isnan(handed)) continue;  // killed before the first append returned
       const double loss = handed - recovered;
       worstLoss = std::max(worstLoss, loss);
-      QVERIFY2(loss <= 0.100, qPrintable(QStringLiteral("kill %1: %2 s lost from '%3'").arg(i).arg(loss).arg(name)));
+      QVERIFY2(
+          loss <= 0.100,
+          qPrintable(QStringLiteral("kill %1: %2 s lost from '%3'").arg(i).arg(loss).arg(name)));
       // What was recovered is exactly what was recorded: sample k at k / 1000 s.
       for (std::size_t k = 0; k < series.size(); ++k) QCOMPARE(series.time_s[k], (k + 1) / 1000.0);
     }

@@ -73,8 +73,10 @@ void SessionDamageTest::bitFlipsAreAllDetected() {
     try {
       const SessionReader reader(path);
       const IntegrityReport report = reader.verify();
-      if (!report.ok() && !reader.openReport().ok()) ++detected;
-      else qWarning("flip at byte %lld bit %d not detected", offset, bit);
+      if (!report.ok() && !reader.openReport().ok())
+        ++detected;
+      else
+        qWarning("flip at byte %lld bit %d not detected", offset, bit);
       if (const auto s = reader.stream("stand")) reader.readStream(s->id);  // must not crash
     } catch (const SessionError& e) {
       QVERIFY(QString::fromUtf8(e.what()).startsWith(path));  // a clear error names the file
@@ -87,7 +89,8 @@ void SessionDamageTest::bitFlipsAreAllDetected() {
 
 void SessionDamageTest::truncationRecoversPrefixOrFailsClearly() {
   const qint64 size = QFileInfo(original_).size();
-  std::vector<qint64> offsets{0, 1, 16, 99, 100, 101, 1024, 4095, 4096, 4097, size / 2, size - 4096, size - 1};
+  std::vector<qint64> offsets{0,    1,    16,   99,       100,         101,     1024,
+                              4095, 4096, 4097, size / 2, size - 4096, size - 1};
   for (qint64 o = size / 40 + 123; o < size; o += size / 40) offsets.push_back(o);
   int recoveredSome = 0;
   for (qint64 offset : offsets) {
@@ -95,7 +98,8 @@ void SessionDamageTest::truncationRecoversPrefixOrFailsClearly() {
     QVERIFY(QFile::resize(path, offset));
     try {
       const SessionReader reader(path);
-      QVERIFY2(!reader.openReport().ok(), qPrintable(QStringLiteral("truncation at %1 not reported").arg(offset)));
+      QVERIFY2(!reader.openReport().ok(),
+               qPrintable(QStringLiteral("truncation at %1 not reported").arg(offset)));
       const auto stream = reader.stream("stand");
       if (!stream) continue;
       ChunkReadStats stats;

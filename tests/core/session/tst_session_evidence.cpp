@@ -41,13 +41,16 @@ class ThirdPartyDigest {
       T("metadata"), T(key), T(q.value(1).toString());
     }
     for (QSqlQuery q = rows("SELECT * FROM streams ORDER BY id"); q.next();)
-      T("stream"), I(q.value("id").toLongLong()), T(q.value("name").toString()), T(q.value("role").toString()),
-          T(q.value("unit").toString()), T(q.value("source").toString()), R(q.value("nominal_rate_hz")),
+      T("stream"), I(q.value("id").toLongLong()), T(q.value("name").toString()),
+          T(q.value("role").toString()), T(q.value("unit").toString()),
+          T(q.value("source").toString()), R(q.value("nominal_rate_hz")),
           T(q.value("created_utc").toString());
     for (QSqlQuery q = rows("SELECT * FROM runs ORDER BY id"); q.next();) {
-      T("run"), I(q.value("id").toLongLong()), T(q.value("kind").toString()), T(q.value("name").toString());
+      T("run"), I(q.value("id").toLongLong()), T(q.value("kind").toString()),
+          T(q.value("name").toString());
       T(q.value("program_json").toString()), R(q.value("start_s")), R(q.value("end_s"));
-      for (const char* c : {"started_utc", "ended_utc", "status", "status_detail"}) T(q.value(c).toString());
+      for (const char* c : {"started_utc", "ended_utc", "status", "status_detail"})
+        T(q.value(c).toString());
     }
     for (QSqlQuery q = rows("SELECT * FROM chunks ORDER BY id"); q.next();) {
       T("chunk");
@@ -56,10 +59,12 @@ class ThirdPartyDigest {
     }
     for (QSqlQuery q = rows("SELECT * FROM analyses ORDER BY id"); q.next();) {
       if (q.value("id").toLongLong() > through) break;
-      T("analysis"), I(q.value("id").toLongLong()), I(q.value("run_id").toLongLong()), T(q.value("kind").toString());
-      I(q.value("revision").toLongLong()), I(q.value("parent_id").isNull() ? 0 : q.value("parent_id").toLongLong());
-      for (const char* c : {"created_utc", "actor", "reason", "reference_stream", "device_stream", "parameters_json",
-                            "result_json", "software_version", "git_hash"})
+      T("analysis"), I(q.value("id").toLongLong()), I(q.value("run_id").toLongLong()),
+          T(q.value("kind").toString());
+      I(q.value("revision").toLongLong()),
+          I(q.value("parent_id").isNull() ? 0 : q.value("parent_id").toLongLong());
+      for (const char* c : {"created_utc", "actor", "reason", "reference_stream", "device_stream",
+                            "parameters_json", "result_json", "software_version", "git_hash"})
         T(q.value(c).toString());
     }
     return QString::fromLatin1(h_.result().toHex());
@@ -112,7 +117,8 @@ QString SessionEvidenceTest::record(const QString& name, unsigned seed) {
   auto w = SessionWriter::create(path, testing::exampleMetadata());
   const StreamId ref = w->addStream({"stand", StreamRole::Reference, "deg", "sim stand", 50});
   const StreamId dev = w->addStream({"sensor", StreamRole::Device, "deg", "sim TSS1", 50});
-  const RunId run = w->beginRun(RunKind::Dynamic, "dynamic", QJsonObject{{"duration_s", 60}}, rec.reference.time_s.front());
+  const RunId run = w->beginRun(RunKind::Dynamic, "dynamic", QJsonObject{{"duration_s", 60}},
+                                rec.reference.time_s.front());
   w->append(ref, rec.reference.time_s, rec.reference.value);
   w->append(dev, rec.device.time_s, rec.device.value);
   w->endRun(run, RunStatus::Completed, rec.device.time_s.back());

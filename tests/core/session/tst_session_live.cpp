@@ -98,7 +98,8 @@ void SessionLiveTest::liveSessionReadsAsSnapshotAndIsNeverWritten() {
     const SessionReader reader(path);
     QVERIFY(reader.live());
     QVERIFY(!reader.closedCleanly());
-    QVERIFY2(mentions(reader.openReport(), "recording in progress"), "the open report does not say it");
+    QVERIFY2(mentions(reader.openReport(), "recording in progress"),
+             "the open report does not say it");
     QVERIFY(!mentions(reader.openReport(), "interrupted"));
     const IntegrityReport full = reader.verify();
     QVERIFY2(full.ok(), qPrintable(full.issues.empty() ? QString() : full.issues.front().what));
@@ -150,7 +151,8 @@ void SessionLiveTest::liveSessionIsRefusedForReanalysisAndAppend() {
     QVERIFY2(QString::fromUtf8(e.what()).contains("recording in progress"), e.what());
   }
   QCOMPARE(fingerprint(path), before);
-  rec.writer->endRun(rec.run, RunStatus::Completed, rec.data.reference.time_s[rec.data.reference.size() / 2 - 1]);
+  rec.writer->endRun(rec.run, RunStatus::Completed,
+                     rec.data.reference.time_s[rec.data.reference.size() / 2 - 1]);
   rec.writer->close();
   QVERIFY2(!rec.writer->failed(), qPrintable(rec.writer->failure()));
   const SessionReader reader(path);

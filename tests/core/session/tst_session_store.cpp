@@ -6,11 +6,11 @@
 #include "dsp/record_analysis.h"
 #include "io/csv_reader.h"
 #include "session/session_import.h"
-#include "version/version.h"
 #include "session/session_reader.h"
 #include "session/session_review.h"
 #include "session_fixture.h"
 #include "test_data.h"
+#include "version/version.h"
 
 using namespace rb::session;
 
@@ -32,7 +32,8 @@ class SessionStoreTest : public QObject {
   void refusesMisuse();
 };
 
-QString SessionStoreTest::record(const QString& name, const testing::Recording& rec, int blockSize) {
+QString SessionStoreTest::record(const QString& name, const testing::Recording& rec,
+                                 int blockSize) {
   const QString path = dir_.filePath(name);
   auto w = SessionWriter::create(path, testing::exampleMetadata());
   const StreamId ref = w->addStream({"stand", StreamRole::Reference, "deg", "sim stand", 50});
@@ -42,8 +43,10 @@ QString SessionStoreTest::record(const QString& name, const testing::Recording& 
   const auto n = rec.reference.size();
   for (std::size_t i = 0; i < n; i += blockSize) {
     const std::size_t m = std::min<std::size_t>(blockSize, n - i);
-    w->append(ref, std::span(rec.reference.time_s).subspan(i, m), std::span(rec.reference.value).subspan(i, m));
-    w->append(dev, std::span(rec.device.time_s).subspan(i, m), std::span(rec.device.value).subspan(i, m));
+    w->append(ref, std::span(rec.reference.time_s).subspan(i, m),
+              std::span(rec.reference.value).subspan(i, m));
+    w->append(dev, std::span(rec.device.time_s).subspan(i, m),
+              std::span(rec.device.value).subspan(i, m));
   }
   w->endRun(run, RunStatus::Completed, rec.device.time_s.back());
   w->close();
@@ -128,7 +131,9 @@ void SessionStoreTest::reproductionTo1e12() {
   const SessionReader reader(path);
   const auto stored = reader.latestAnalysis(reader.runs().front().id, "dynamic");
   const ReproductionCheck check = checkReproduction(reader, *stored);
-  QVERIFY2(check.reproduces(1e-12), qPrintable(QStringLiteral("worst %1: %2").arg(check.worstKey).arg(check.maxRelativeDeviation)));
+  QVERIFY2(check.reproduces(1e-12),
+           qPrintable(
+               QStringLiteral("worst %1: %2").arg(check.worstKey).arg(check.maxRelativeDeviation)));
   QVERIFY(check.numbersCompared > 100);
   // Independent truth: the device adds white noise of sigma 0.2 deg; 6000 samples estimate it
   // to about 0.2 / sqrt(2 * 6000) ~ 0.002 deg, so 0.01 deg is a safe bound.
@@ -141,7 +146,8 @@ void SessionStoreTest::comparesSerialNumbers() {
   const double sigmas[] = {0.1, 0.2, 0.3};
   for (int i = 0; i < 3; ++i) {
     auto meta = testing::exampleMetadata();
-    const QString path = record(QStringLiteral("cmp-%1.rbsession").arg(i), testing::makeRecording(300, 10, sigmas[i], 20 + i), 10);
+    const QString path = record(QStringLiteral("cmp-%1.rbsession").arg(i),
+                                testing::makeRecording(300, 10, sigmas[i], 20 + i), 10);
     auto w = SessionWriter::openForAppend(path);
     meta.device.serial = QStringLiteral("SN-%1").arg(i);
     w->updateMetadata(meta);
@@ -162,11 +168,14 @@ void SessionStoreTest::importsRealSeapathPair() {
   rb::io::CsvOptions csv;
   csv.valueColumn = "roll_deg";
   csv.timeColumn = "utc_iso";
-  RB_LOAD(a, rb::io::readAngleRecord((base + "200/psxn23_roll_pitch_heading_heave.csv").toStdString(), csv));
-  RB_LOAD(b, rb::io::readAngleRecord((base + "330/psxn23_roll_pitch_heading_heave.csv").toStdString(), csv));
+  RB_LOAD(a, rb::io::readAngleRecord(
+                 (base + "200/psxn23_roll_pitch_heading_heave.csv").toStdString(), csv));
+  RB_LOAD(b, rb::io::readAngleRecord(
+                 (base + "330/psxn23_roll_pitch_heading_heave.csv").toStdString(), csv));
   const QString path = dir_.filePath("nbp1406.rbsession");
-  const qint64 run = importRecords(path, testing::exampleMetadata(), {a.series, "seapath200", "seapath200.csv"},
-                                   {b.series, "seapath330", "seapath330.csv"});
+  const qint64 run =
+      importRecords(path, testing::exampleMetadata(), {a.series, "seapath200", "seapath200.csv"},
+                    {b.series, "seapath330", "seapath330.csv"});
   const SessionReader reader(path);
   QVERIFY(reader.verify().ok());
   const auto stored = reader.latestAnalysis(run, "dynamic");

@@ -29,7 +29,8 @@ class TestSessionVerdict : public QObject {
     QCOMPARE(session::decideVerdict(measured(0.30, 0.05, 0.36)).code(), QString("pass"));
     QCOMPARE(session::decideVerdict(measured(0.30, 0.05, 0.36)).conformity, QString("conforms"));
     QCOMPARE(session::decideVerdict(measured(0.34, 0.05, 0.36)).code(), QString("no statement"));
-    QCOMPARE(session::decideVerdict(measured(0.34, 0.05, 0.36)).conformity, QString("inconclusive"));
+    QCOMPARE(session::decideVerdict(measured(0.34, 0.05, 0.36)).conformity,
+             QString("inconclusive"));
     QCOMPARE(session::decideVerdict(measured(0.42, 0.05, 0.36)).code(), QString("fail"));
   }
 
