@@ -16,6 +16,7 @@ add_library(rollbench_hardware STATIC
   frames/frame_encoder.cpp
   frames/frame_parser.cpp
   frames/frame_reader.cpp
+  frames/hrm.cpp
   frames/nmea.cpp
   frames/sensor_format.cpp
   recorder/journal_codec.cpp
@@ -25,6 +26,7 @@ add_library(rollbench_hardware STATIC
   recorder/session_sink.cpp
   recorder/session_store.cpp
   recorder/session_store_worker.cpp
+  recorder/stop_signals.cpp
   recorder/test_lifecycle.cpp
   recorder/recorder_health.cpp
   recorder/recorder_stop.cpp

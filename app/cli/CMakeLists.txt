@@ -7,6 +7,8 @@ add_executable(rollbench-cli
   cli_records.cpp
   cmd_allan.cpp
   cmd_analyze.cpp
+  cmd_archive.cpp
+  cmd_archive_query.cpp
   cmd_decode.cpp
   cmd_demo.cpp
   cmd_devices.cpp
@@ -16,6 +18,7 @@ add_executable(rollbench-cli
   cmd_session.cpp
   cmd_session_edit.cpp
   cmd_session_info.cpp
+  cmd_session_sign.cpp
   cmd_spectrum.cpp
   cmd_synthesize.cpp
   cmd_verify.cpp
@@ -29,7 +32,7 @@ target_include_directories(rollbench-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(rollbench-cli PRIVATE
   ROLLBENCH_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/resources/data")
 target_link_libraries(rollbench-cli PRIVATE
-  rollbench_report rollbench_session rollbench_hardware rollbench_program rollbench_io
+  rollbench_archive rollbench_report rollbench_session rollbench_hardware rollbench_program rollbench_io
   rollbench_json rollbench_noise rollbench_version Qt6::Core Qt6::Gui)
 rollbench_apply_warnings(rollbench-cli)
 install(TARGETS rollbench-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -4,7 +4,9 @@
 
 #include "command_line.h"
 #include "commands.h"
+#include "demo/demo_recording.h"
 #include "demo/demo_scenario.h"
+#include "recorder/stop_signals.h"
 
 namespace rb::cli {
 namespace {
@@ -80,10 +82,16 @@ int runDemo(const QStringList& args) {
   if (options.language != "en" && options.language != "ru")
     throw CliError("--language must be en or ru");
   const bool json = cl.isSet("json");
-  const auto outcome = runDemoScenario(options, [&](const QString& line) {
-    std::fprintf(json ? stderr : stdout, "%s\n", qPrintable(line));
-    std::fflush(json ? stderr : stdout);
-  });
+  DemoOutcome outcome;
+  try {
+    outcome = runDemoScenario(options, [&](const QString& line) {
+      std::fprintf(json ? stderr : stdout, "%s\n", qPrintable(line));
+      std::fflush(json ? stderr : stdout);
+    });
+  } catch (const DemoStopped& stopped) {
+    std::fprintf(stderr, "rollbench-cli demo: %s\n", stopped.what());
+    return hw::StopSignals::exitCode(stopped.signo);
+  }
   if (json)
     printJson(outcomeJson(outcome));
   else

@@ -12,6 +12,7 @@
 #include "json/program_json.h"
 #include "recorder/journal_sink.h"
 #include "recorder/recorder.h"
+#include "recorder/stop_signals.h"
 #include "recorder/test_lifecycle.h"
 
 namespace rb::cli {
@@ -141,6 +142,11 @@ int runRecord(const QStringList& args) {
     result = r;
     loop.quit();
   });
+  // Ctrl-C, SIGTERM, SIGHUP: the operator's stop (escalating to ESTOP), the session closed
+  // interrupted with the signal as the reason, then exit 128 + the signal.
+  hw::StopSignals stopSignals;
+  QObject::connect(&stopSignals, &hw::StopSignals::stopRequested, &test,
+                   [&](int, const QString& reason) { test.stopRun(reason); });
   QString refused;
   if (!test.startRun(std::move(run), &refused)) throw CliError(refused.toStdString());
   loop.exec();
@@ -154,6 +160,7 @@ int runRecord(const QStringList& args) {
     std::printf("%s: %s%s\n", qPrintable(hw::runOutcomeName(result.outcome)),
                 qPrintable(result.location),
                 result.reason.isEmpty() ? "" : qPrintable(" (" + result.reason + ")"));
+  if (stopSignals.received()) return hw::StopSignals::exitCode(stopSignals.received());
   return result.outcome == hw::RunOutcome::Completed ? kOk : kFailed;
 }
 

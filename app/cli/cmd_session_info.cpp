@@ -95,6 +95,8 @@ QJsonObject sessionInfoJson(const session::SessionReader& reader,
           {"closed_cleanly", reader.closedCleanly()},
           {"live", report.live},
           {"damaged", !report.ok()},
+          {"content_sha256", reader.contentDigest()},
+          {"content_analyses_through", reader.contentDigestAnalysesThrough()},
           {"device", QJsonObject{{"type", m.device.type},
                                  {"model", m.device.model},
                                  {"serial", m.device.serial},
@@ -120,6 +122,10 @@ void printSessionInfo(const QJsonObject& o) {
   std::printf("Software   RollBench %s (git %s), created %s\n",
               qPrintable(o["software_version"].toString()), qPrintable(o["git_hash"].toString()),
               qPrintable(o["created_utc"].toString()));
+  std::printf("Content    SHA-256 %s (through analysis %lld)\n",
+              o["content_sha256"].toString().isEmpty() ? "none recorded (never closed)"
+                                                       : qPrintable(o["content_sha256"].toString()),
+              static_cast<long long>(o["content_analyses_through"].toInteger()));
   std::printf("Device     %s %s, serial %s\n", qPrintable(d["type"].toString()),
               qPrintable(d["model"].toString()), qPrintable(d["serial"].toString()));
   for (const auto& v : o["streams"].toArray()) {

@@ -26,6 +26,8 @@ const Command kCommands[] = {
      rb::cli::runAllan, false},
     {"analyze", "dynamic error of a device record against a reference record", rb::cli::runAnalyze,
      false},
+    {"archive", "the lab's archive on PostgreSQL: init, push, list, pull, trend, approve",
+     rb::cli::runArchive, false},
     {"demo", "a complete simulated test: session and signed protocol", rb::cli::runDemo, true},
     {"devices", "list the serial ports", rb::cli::runDevices, false},
     {"decode", "decode a sensor log (TSS1, NMEA, ASCII) to CSV", rb::cli::runDecode, false},
@@ -65,6 +67,9 @@ int main(int argc, char** argv) {
   // instead of returning them to the kernel avoids re-faulting them on every analysis.
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  // One heap for all threads: a record parsed on a helper thread (analyze reads its two files at
+  // once) is freed into the heap the analysis then allocates from, not into a separate arena.
+  mallopt(M_ARENA_MAX, 1);
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
     printUsage();
     return argc < 2 ? rb::cli::kBadInput : rb::cli::kOk;
@@ -75,11 +80,16 @@ int main(int argc, char** argv) {
   }
   for (const auto& command : kCommands) {
     if (std::strcmp(argv[1], command.name) != 0) continue;
-    auto app = makeApplication(argc, argv, command.needsGui);
+    QStringList args;
+    for (int i = 2; i < argc; ++i) args << QString::fromLocal8Bit(argv[i]);
+    // The application sees no option of the command: QGuiApplication would take Qt's own
+    // (`--session NAME` is X11 session management) out of the arguments.
+    int appArgc = 2;
+    auto app = makeApplication(appArgc, argv, command.needsGui);
     QCoreApplication::setApplicationName("rollbench-cli");
     QCoreApplication::setApplicationVersion(rb::kVersion);
     try {
-      return command.run(QCoreApplication::arguments().mid(2));
+      return command.run(args);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "rollbench-cli %s: %s\n", command.name, e.what());
       return rb::cli::kBadInput;

@@ -74,7 +74,13 @@ class Evaluator {
       while (near_ + 1 < r_.size() && r_.time_s[near_] < t - tol) ++near_;
       if (std::fabs(r_.time_s[near_] - t) <= tol) return r_.value[near_];
     }
-    return interp_.at(r_, t, hint_);
+    // No sample within the kernel's reach (a hole shorter than the gap limit but longer than
+    // the kernel, or a time step the gap search did not flag): an invalid sample, never a fault.
+    try {
+      return interp_.at(r_, t, hint_);
+    } catch (const Error&) {
+      return kNaN;
+    }
   }
 
  private:
@@ -180,6 +186,13 @@ std::size_t AlignedPair::validCount() const {
 
 double medianRate(const TimedSeries& record) {
   return 1.0 / medianStep(record);
+}
+
+TimedSeries timeWindow(const TimedSeries& r, double from_s, double to_s) {
+  const auto first = std::lower_bound(r.time_s.begin(), r.time_s.end(), from_s);
+  const auto last = std::upper_bound(first, r.time_s.end(), to_s);
+  const auto i = first - r.time_s.begin(), j = last - r.time_s.begin();
+  return {{first, last}, {r.value.begin() + i, r.value.begin() + j}};
 }
 
 std::vector<double> interpolateLinear(const TimedSeries& r, double t0, double rateHz,

@@ -91,6 +91,8 @@ void SimStand::open() {
   {
     std::lock_guard lock(historyMutex_);
     history_.clear();
+    historyStart_ = hostStart_;
+    simulating_ = true;
   }
   timer_.start();
   setState(StandState::Idle);
@@ -99,6 +101,10 @@ void SimStand::open() {
 
 void SimStand::close() {
   timer_.stop();
+  {
+    std::lock_guard lock(historyMutex_);
+    simulating_ = false;  // closed: the stand holds its last angle for ever
+  }
   model_.reset();
   setState(StandState::Disconnected);
 }
@@ -152,6 +158,12 @@ double SimStand::angleAt(double host_s) const {
   return history_.at(host_s);
 }
 
+double SimStand::simulatedUntil_s() const {
+  std::lock_guard lock(historyMutex_);
+  if (!simulating_) return MotionSource::simulatedUntil_s();
+  return history_.empty() ? historyStart_ : history_.newestTime();
+}
+
 void SimStand::tick() {
   if (!model_) return;
   const double target = (hostNow_s() - hostStart_) * speed_;
@@ -174,6 +186,7 @@ void SimStand::tick() {
     }
   }
   if (!block->samples.empty()) emit feedbackReady(std::move(block));
+  emit motionAdvanced();
 }
 
 void SimStand::emitEvents(const StandEvents& e) {

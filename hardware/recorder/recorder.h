@@ -2,7 +2,8 @@
 // The recorder runs a test end to end: opens the stand and the sensor, checks and uploads the
 // program, starts the feedback and the sensor streams, and sends RUN only once both have delivered
 // (a silent or wrong-format sensor never sets the stand moving). It journals both streams into a
-// RecordSink and watches health (rates, silence, gaps, bad frames, link loss, limit events). Any
+// RecordSink and watches health (silence, gaps, bad frames, link loss, limit events); the streams'
+// rates are only measured, for the progress display, never acted on. Any
 // fault stops the stand, escalating (DESIGN.md 4): STOP; ESTOP when the stand does not report
 // STOPPING within stoppingTimeout_s or rest within the stop ramp + restMargin_s. The data stays
 // recorded (outcome Interrupted). The STAT? keep-alive goes out only while the run is healthy.
@@ -61,6 +62,9 @@ struct RecorderResult {
   QString reason;  // empty when completed
   RecorderProgress progress;
   QString location;
+  // Recording time at which RUN was sent: the health tick sends it, so it comes up to one tick
+  // (40 ms host, times the compression) after the pre-roll. A fit of the steady part starts here.
+  double runStart_s = 0.0;
 };
 
 class RecorderWorker;

@@ -58,6 +58,7 @@ void TestLifecycle::onLiveData(const LiveBlockPtr& block) {
 
 void TestLifecycle::onFinished(const RecorderResult& result) {
   record_.result = result;
+  record_.runStart_s = result.runStart_s;  // when RUN went (the request said when it was due)
   // A run that failed before recording began never reached the session.
   if (intoSession_ && store_->lastRunId() != runBefore_) record_.runId = store_->lastRunId();
   live_ = false;

@@ -7,6 +7,15 @@ rollbench_add_test(demo SOURCES tst_demo.cpp LIBS Qt6::Core TIMEOUT 900)
 target_compile_definitions(tst_demo PRIVATE ROLLBENCH_CLI="$<TARGET_FILE:rollbench-cli>")
 add_dependencies(tst_demo rollbench-cli)
 
+# The archive's CLI against a real PostgreSQL server the test starts (tests/support/pg_cluster.h).
+rollbench_add_test(cli_archive SOURCES tst_cli_archive.cpp LIBS rollbench_archive rollbench_session TIMEOUT 600)
+target_compile_definitions(tst_cli_archive PRIVATE ROLLBENCH_CLI="$<TARGET_FILE:rollbench-cli>")
+add_dependencies(tst_cli_archive rollbench-cli)
+
+rollbench_add_test(cli_uncertainty SOURCES tst_cli_uncertainty.cpp LIBS Qt6::Core)
+target_compile_definitions(tst_cli_uncertainty PRIVATE ROLLBENCH_CLI="$<TARGET_FILE:rollbench-cli>")
+add_dependencies(tst_cli_uncertainty rollbench-cli)
+
 rollbench_add_test(cli_allan SOURCES tst_cli_allan.cpp LIBS Qt6::Core)
 target_compile_definitions(tst_cli_allan PRIVATE ROLLBENCH_CLI="$<TARGET_FILE:rollbench-cli>")
 add_dependencies(tst_cli_allan rollbench-cli)
@@ -15,3 +24,16 @@ rollbench_add_test(cli_session SOURCES tst_cli_session.cpp LIBS Qt6::Core TIMEOU
 target_compile_definitions(tst_cli_session PRIVATE ROLLBENCH_CLI="$<TARGET_FILE:rollbench-cli>"
   SESSION_WRITER="$<TARGET_FILE:session_crash_child>")
 add_dependencies(tst_cli_session rollbench-cli session_crash_child)
+
+rollbench_add_test(cli_record SOURCES tst_cli_record.cpp LIBS Qt6::Core TIMEOUT 300)
+target_compile_definitions(tst_cli_record PRIVATE ROLLBENCH_CLI="$<TARGET_FILE:rollbench-cli>"
+  ROLLBENCH_DEVSIM="$<TARGET_FILE:rollbench-devsim>")
+add_dependencies(tst_cli_record rollbench-cli rollbench-devsim)
+
+rollbench_add_test(cli_bad_input SOURCES tst_cli_bad_input.cpp LIBS Qt6::Core)
+target_compile_definitions(tst_cli_bad_input PRIVATE ROLLBENCH_CLI="$<TARGET_FILE:rollbench-cli>")
+add_dependencies(tst_cli_bad_input rollbench-cli)
+
+rollbench_add_test(cli_decode_hrm SOURCES tst_cli_decode_hrm.cpp LIBS Qt6::Core)
+target_compile_definitions(tst_cli_decode_hrm PRIVATE ROLLBENCH_CLI="$<TARGET_FILE:rollbench-cli>")
+add_dependencies(tst_cli_decode_hrm rollbench-cli)

@@ -90,15 +90,20 @@ void TestWizardEndToEnd::wholeWizardOnSimulators() {
   QCOMPARE(int(table.points.size()), 6);
   const auto preset = hw::sensorPreset("inclinometer");  // chosen in passSetup
   for (const auto& point : table.points) {
-    // 4e-3: the sensor's white noise (0.05° per sample) over 8 cycles at 50 Hz gives a gain
-    // error of ~1e-3 at ±2° (1 σ), plus its bias random walk and 0.01° quantisation
-    // + up to 2e-3 that the in-process simulators add at 40x compressed time (seen at T = 5 s,
-    // A = 10 deg: 4.0e-3 in CI); the cause is their time stamping under compression.
-    QVERIFY2(std::abs(point.gain - expectedGain(preset, point.period_s)) < 6e-3,
-             qPrintable(QString("T %1 A %2 K %3")
-                            .arg(point.period_s)
-                            .arg(point.amplitude_deg)
-                            .arg(point.gain)));
+    // Printed for every point, so a CI log shows the margin and not only a failure.
+    const double expected = expectedGain(preset, point.period_s);
+    qInfo("linearity T %g s A %g deg: K %.5f, model %.5f, off by %+.5f", point.period_s,
+          point.amplitude_deg, point.gain, expected, point.gain - expected);
+    // The model's bound: the sensor's white noise (0.05° per sample) over the 7 fitted cycles at
+    // 50 Hz gives a gain error of ~1e-3 at ±2° (1 σ), plus its bias random walk and 0.01°
+    // quantisation. The page fits the steady part only (program::steadySpan, from when RUN
+    // went): its fit over the ramp out and from the pre-roll's nominal end read up to +6.3e-3
+    // at T = 5 s, A = 10°, the lagging sensor's late envelope. The simulators add nothing
+    // (hw_sim_timing).
+    QVERIFY2(std::abs(point.gain - expected) < 4e-3, qPrintable(QString("T %1 A %2 K %3")
+                                                                    .arg(point.period_s)
+                                                                    .arg(point.amplitude_deg)
+                                                                    .arg(point.gain)));
   }
   QVERIFY(wizard.linearityPage()->isComplete());
   wizard.next();

@@ -12,6 +12,7 @@
 #include <QTimer>
 #include <QVBoxLayout>
 
+#include "browser/archive_settings.h"
 #include "browser/session_browser.h"
 #include "browser/session_view.h"
 #include "common/language.h"
@@ -136,6 +137,7 @@ TestWizard* MainWindow::newTest() {
 void MainWindow::connectWizard(TestWizard* wizard) {
   wizard_ = wizard;
   connect(wizard, &TestWizard::sessionSaved, this, [this](const QString& path) {
+    browser_->archive()->sessionFinished(path, ArchiveSettings::load().pushOnClose);
     settings_.addRecentSession(path);
     refreshRecent();
   });

@@ -10,18 +10,6 @@
 
 namespace rb::ui {
 
-namespace {
-
-// Ramps of one period at each end let the servo settle gently; one more period is skipped
-// before the fit.
-program::SineFitOptions fitOptions(double period_s) {
-  program::SineFitOptions options;
-  options.settling_s = 2.0 * period_s;
-  return options;
-}
-
-}  // namespace
-
 LinearityPage::~LinearityPage() = default;
 
 void LinearityPage::connectController() {
@@ -60,10 +48,12 @@ void LinearityPage::runNext() {
   QString refused;
   const bool started = attempt(tr("Linearity"), [&] {
     const auto limits = context_.program ? context_.program->limits : program::StandLimits{};
-    const auto p = program::makeHarmonicProgram(point.period_s, point.amplitude_deg,
-                                                static_cast<std::size_t>(cycles_->value()),
-                                                point.period_s, limits);
-    controller_->start(context_.connections, p, session::RunKind::Linearity, name, &refused);
+    // Ramps of one period at each end let the servo settle gently.
+    pointProgram_ = program::makeHarmonicProgram(point.period_s, point.amplitude_deg,
+                                                 static_cast<std::size_t>(cycles_->value()),
+                                                 point.period_s, limits);
+    controller_->start(context_.connections, pointProgram_, session::RunKind::Linearity, name,
+                       &refused);
   });
   if (!started)
     stopGrid({});
@@ -81,14 +71,18 @@ void LinearityPage::onPointFinished(const hw::RecorderResult& result) {
                  .arg(result.reason));
     return;
   }
+  // The steady part only, from when RUN went: one more period is skipped after the ramp in;
+  // the ramp out is left out.
+  const auto span =
+      program::steadySpan(pointProgram_, result.runStart_s, point.period_s, point.period_s);
   runInBackground(
       this,
       [reference = joinChunks(controller_->reference()), device = joinChunks(controller_->device()),
-       point, tolerance = tolerance_->value()] {
-        const auto aligned = dsp::alignRecords(reference, device);
+       point, span, tolerance = tolerance_->value()] {
+        const auto aligned = dsp::alignRecords(dsp::timeWindow(reference, span.from_s, span.to_s),
+                                               dsp::timeWindow(device, span.from_s, span.to_s));
         return program::measureLinearity(aligned.reference, aligned.device, point.period_s,
-                                         point.amplitude_deg, fitOptions(point.period_s),
-                                         tolerance);
+                                         point.amplitude_deg, {}, tolerance);
       },
       [this](const program::LinearityPoint& fitted) { onPointFitted(fitted); },
       [this](const QString& error) {

@@ -6,6 +6,7 @@
 #include "drivers/driver_factory.h"
 #include "dsp/error.h"
 #include "emulator/device_emulator.h"
+#include "recorder/stop_signals.h"
 
 namespace rb::cli {
 
@@ -26,10 +27,16 @@ RecordedRun recordOnEmulator(hw::TestLifecycle& test, const hw::DeviceEmulator& 
   request.config.preRoll_s = kPreRoll_s;
   QEventLoop loop;
   QObject::connect(&test, &hw::TestLifecycle::runFinished, &loop, &QEventLoop::quit);
+  hw::StopSignals stopSignals;  // Ctrl-C: the stand stops under control, as in record
+  QObject::connect(&stopSignals, &hw::StopSignals::stopRequested, &test,
+                   [&](int, const QString& reason) { test.stopRun(reason); });
   QString refused;
   if (!test.startRun(std::move(request), &refused))
     throw rb::Error("demo: " + refused.toStdString());
   loop.exec();
+  // The run record's runStart_s is when RUN went (the recorder's result), not when it was due.
+  if (stopSignals.received())
+    throw DemoStopped(stopSignals.received(), test.lastRun().result.reason);
   // Let the emulator answer what the closing drivers sent last, before the next run opens.
   QEventLoop settle;
   QTimer::singleShot(200, &settle, &QEventLoop::quit);

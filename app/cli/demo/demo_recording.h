@@ -3,6 +3,7 @@
 // serial drivers on the emulator's pseudo-terminals, driven by the test's owner (TestLifecycle)
 // into the test's session, the samples kept for the fits.
 #include <QString>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -44,7 +45,15 @@ inline Columns deviceColumns(const RecordedRun& run) {
   return sampleColumns(run.device, [](const hw::SensorSample& s) { return s.roll_deg; });
 }
 
-// Blocks (running an event loop) until the run ends; throws rb::Error if it does not complete.
+// A run stopped by SIGINT, SIGTERM or SIGHUP (under control, escalating to ESTOP).
+struct DemoStopped : std::runtime_error {
+  DemoStopped(int signo, const QString& reason)
+      : std::runtime_error(reason.toStdString()), signo(signo) {}
+  int signo;
+};
+
+// Blocks (running an event loop) until the run ends; throws rb::Error if it does not complete,
+// DemoStopped when a signal stopped it.
 // The test's session must be open: the run is recorded into it as `kind` named `name`.
 RecordedRun recordOnEmulator(hw::TestLifecycle& test, const hw::DeviceEmulator& emulator,
                              const program::StandProgram& program, double speed,
