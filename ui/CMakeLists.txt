@@ -63,10 +63,31 @@ qt_add_resources(rollbench_ui rollbench_icons
   PREFIX /icons
   BASE ${PROJECT_SOURCE_DIR}/resources/icons
   FILES ${PROJECT_SOURCE_DIR}/resources/icons/rollbench.svg)
+# lupdate reads the layers below too: the GUI shows the recorder's fault reasons and health messages
+# (tr() in hardware) and core's QCoreApplication::translate texts, so their contexts go into the same
+# .ts files. Only the scan is shared; nothing below ui links Qt Widgets.
+function(rollbench_translatable_sources out_var)
+  set(result "")
+  foreach(target IN LISTS ARGN)
+    get_target_property(dir ${target} SOURCE_DIR)
+    get_target_property(sources ${target} SOURCES)
+    foreach(source IN LISTS sources)
+      if(source MATCHES "\\.(cpp|h)$" AND NOT source MATCHES "^\\$<")
+        get_filename_component(path "${source}" ABSOLUTE BASE_DIR "${dir}")
+        list(APPEND result "${path}")
+      endif()
+    endforeach()
+  endforeach()
+  set(${out_var} "${result}" PARENT_SCOPE)
+endfunction()
+rollbench_translatable_sources(rollbench_lupdate_sources
+  rollbench_ui rollbench_hardware rollbench_archive rollbench_report rollbench_session
+  rollbench_program rollbench_dsp rollbench_io rollbench_json rollbench_noise)
 qt_add_translations(rollbench_ui
   TS_FILES
     ${PROJECT_SOURCE_DIR}/resources/translations/rollbench_en.ts
     ${PROJECT_SOURCE_DIR}/resources/translations/rollbench_ru.ts
+  SOURCES ${rollbench_lupdate_sources}
   RESOURCE_PREFIX /i18n
   LUPDATE_OPTIONS -locations relative -no-obsolete)
 # Also installed as files, for the package and for translators' checks (the GUI uses the embedded copy).

@@ -2,14 +2,436 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en" sourcelanguage="en">
 <context>
+    <name>rb::hw::AngleSensor</name>
+    <message>
+        <location filename="../../hardware/drivers/angle_sensor.cpp" line="+9"/>
+        <source>frames</source>
+        <translation>frames</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 %2 sentences</source>
+        <translation>%1 %2 sentences</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 bad frames</source>
+        <translation>%1 bad frames</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 good frames</source>
+        <translation>%1 good frames</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>nothing</source>
+        <translation>nothing</translation>
+    </message>
+</context>
+<context>
+    <name>rb::hw::RecorderWorker</name>
+    <message>
+        <location filename="../../hardware/recorder/recorder_health.cpp" line="+26"/>
+        <source>RUN sent at %1 s of the recording</source>
+        <translation>RUN sent at %1 s of the recording</translation>
+    </message>
+    <message>
+        <location line="+30"/>
+        <source>no accepted sensor frame within %1 s: expected %2; received %3</source>
+        <translation>no accepted sensor frame within %1 s: expected %2; received %3</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>no stand feedback within %1 s of FEED</source>
+        <translation>no stand feedback within %1 s of FEED</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>no sensor frame for %1 s</source>
+        <translation>no sensor frame for %1 s</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>no stand feedback for %1 s</source>
+        <translation>no stand feedback for %1 s</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 bad frames of %2</source>
+        <translation>%1 bad frames of %2</translation>
+    </message>
+    <message>
+        <location filename="../../hardware/recorder/recorder_stop.cpp" line="+49"/>
+        <source> (the stand did not confirm the emergency stop)</source>
+        <translation> (the stand did not confirm the emergency stop)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>the stand did not report STOPPING within %1 s of STOP</source>
+        <translation>the stand did not report STOPPING within %1 s of STOP</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the stand did not reach rest within the stop ramp + %1 s</source>
+        <translation>the stand did not reach rest within the stop ramp + %1 s</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>: ESTOP</source>
+        <translation>: ESTOP</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>: emergency stop</source>
+        <translation>: emergency stop</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>no device data was recorded</source>
+        <translation>no device data was recorded</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>no stand feedback was recorded</source>
+        <translation>no stand feedback was recorded</translation>
+    </message>
+    <message>
+        <location filename="../../hardware/recorder/recorder_worker.cpp" line="+28"/>
+        <source>the recorder was closed during the test: emergency stop</source>
+        <translation>the recorder was closed during the test: emergency stop</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the recorder was closed during the test</source>
+        <translation>the recorder was closed during the test</translation>
+    </message>
+    <message>
+        <location line="+51"/>
+        <source>a late reply to %1 was ignored: %2</source>
+        <translation>a late reply to %1 was ignored: %2</translation>
+    </message>
+    <message>
+        <location line="+49"/>
+        <source>both streams are live after %1 s</source>
+        <translation>both streams are live after %1 s</translation>
+    </message>
+</context>
+<context>
+    <name>rb::hw::StopSignals</name>
+    <message>
+        <location filename="../../hardware/recorder/stop_signals.cpp" line="+69"/>
+        <source>stopped by %1</source>
+        <translation>stopped by %1</translation>
+    </message>
+</context>
+<context>
+    <name>rb::report</name>
+    <message>
+        <location filename="../../core/report/evidence_check.cpp" line="+39"/>
+        <source>the session&apos;s data differs from the data this protocol was computed from</source>
+        <translation>the session&apos;s data differs from the data this protocol was computed from</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>: it is another session (%1; the protocol names %2)</source>
+        <translation>: it is another session (%1; the protocol names %2)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source> (content digest %1, the protocol states %2)</source>
+        <translation> (content digest %1, the protocol states %2)</translation>
+    </message>
+    <message>
+        <location filename="../../core/report/protocol_issue.cpp" line="+56"/>
+        <source>issue a protocol of</source>
+        <translation>issue a protocol of</translation>
+    </message>
+    <message>
+        <location filename="../../core/report/sign_verify.cpp" line="+88"/>
+        <source>self-signed test certificate: identity not established</source>
+        <translation>self-signed test certificate: identity not established</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>trusted by the lab&apos;s NSS database</source>
+        <translation>trusted by the lab&apos;s NSS database</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>not trusted by the lab&apos;s NSS database (%1)</source>
+        <translation>not trusted by the lab&apos;s NSS database (%1)</translation>
+    </message>
+</context>
+<context>
+    <name>rb::session::Integrity</name>
+    <message>
+        <location filename="../../core/session/integrity.cpp" line="+117"/>
+        <source>%1: recording in progress: nothing committed yet</source>
+        <translation>%1: recording in progress: nothing committed yet</translation>
+    </message>
+    <message>
+        <location line="+62"/>
+        <source>recording in progress: this is a snapshot of what the writer has committed so far</source>
+        <translation>recording in progress: this is a snapshot of what the writer has committed so far</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>a review is in progress: the session is open for append</source>
+        <translation>a review is in progress: the session is open for append</translation>
+    </message>
+</context>
+<context>
+    <name>rb::session::LiveLock</name>
+    <message>
+        <location filename="../../core/session/live_lock.cpp" line="+39"/>
+        <source>%1: recording in progress (a writer holds the session open); %2 it after the recording has closed</source>
+        <translation>%1: recording in progress (a writer holds the session open); %2 it after the recording has closed</translation>
+    </message>
+    <message>
+        <location line="+30"/>
+        <source>change</source>
+        <translation>change</translation>
+    </message>
+    <message>
+        <location filename="../../core/session/session_review.cpp" line="+74"/>
+        <source>re-analyse</source>
+        <translation>re-analyse</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::ArchivePanel</name>
+    <message>
+        <location filename="../../ui/browser/archive_panel.cpp" line="+22"/>
+        <source>serial</source>
+        <translation>serial</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>model</source>
+        <translation>model</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>since YYYY-MM-DD</source>
+        <translation>since YYYY-MM-DD</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>any verdict</source>
+        <translation>any verdict</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Refresh</source>
+        <translation>&amp;Refresh</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Trend of the model</source>
+        <translation>&amp;Trend of the model</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Connection…</source>
+        <translation>Connection…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Push queued now</source>
+        <translation>Push queued now</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Trend of %1</source>
+        <translation>Trend of %1</translation>
+    </message>
+    <message>
+        <location line="+33"/>
+        <source>Trend</source>
+        <translation>Trend</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Type the model whose trend to show.</source>
+        <translation>Type the model whose trend to show.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Queue: empty</source>
+        <translation>Queue: empty</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Queue: %1 waiting</source>
+        <translation>Queue: %1 waiting</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Pushes wait here while the archive is unreachable</source>
+        <translation>Pushes wait here while the archive is unreachable</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <location line="+24"/>
+        <source>Archive connection</source>
+        <translation>Archive connection</translation>
+    </message>
+    <message>
+        <location line="-20"/>
+        <source>Push each finished test automatically</source>
+        <translation>Push each finished test automatically</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>No password here: libpq reads it from ~/.pgpass, PGPASSFILE or a service file.</source>
+        <translation>No password here: libpq reads it from ~/.pgpass, PGPASSFILE or a service file.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Server (libpq URL)</source>
+        <translation>Server (libpq URL)</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::ArchiveSource</name>
+    <message>
+        <location filename="../../ui/browser/archive_source.cpp" line="+29"/>
+        <location line="+28"/>
+        <source>Archive</source>
+        <translation>Archive</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Archive trend</source>
+        <translation>Archive trend</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Archive queue</source>
+        <translation>Archive queue</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>no archive connection is set (Archive settings)</source>
+        <translation>no archive connection is set (Archive settings)</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::ArchiveTableModel</name>
+    <message>
+        <location filename="../../ui/browser/archive_table_model.cpp" line="+38"/>
+        <source>%1, content %2</source>
+        <translation>%1, content %2</translation>
+    </message>
+    <message>
+        <location line="+32"/>
+        <source>Id</source>
+        <translation>Id</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Device</source>
+        <translation>Device</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Serial</source>
+        <translation>Serial</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Archived test</source>
+        <translation>Archived test</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>σ, °</source>
+        <translation>σ, °</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>U, °</source>
+        <translation>U, °</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Verdict</source>
+        <translation>Verdict</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Stand</source>
+        <translation>Stand</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>QA</source>
+        <translation>QA</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Marks</source>
+        <translation>Marks</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::ArchiveTrendChart</name>
+    <message>
+        <location filename="../../ui/browser/archive_trend_chart.cpp" line="+39"/>
+        <source>Model %1: σ and U of every archived test</source>
+        <translation>Model %1: σ and U of every archived test</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>σ, °</source>
+        <translation>σ, °</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>U, °</source>
+        <translation>U, °</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>outside the limits</source>
+        <translation>outside the limits</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>mean σ of accepted</source>
+        <translation>mean σ of accepted</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>control limits (mean ± 3 sd)</source>
+        <translation>control limits (mean ± 3 sd)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>test date (UTC)</source>
+        <translation>test date (UTC)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+</context>
+<context>
     <name>rb::ui::ConditionsPage</name>
     <message>
-        <location filename="../../ui/wizard/conditions_page.cpp" line="+21"/>
+        <location filename="../../ui/wizard/conditions_page.cpp" line="+20"/>
         <source>Operating conditions</source>
         <translation>Operating conditions</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>The ship roll the stand is to reproduce: load a field record, measure it now with the connected sensor, or model it from a sea state and the ship.</source>
         <translation>The ship roll the stand is to reproduce: load a field record, measure it now with the connected sensor, or model it from a sea state and the ship.</translation>
     </message>
@@ -56,12 +478,12 @@
     </message>
     <message>
         <location line="+2"/>
-        <location line="+95"/>
+        <location line="+105"/>
         <source>Field record</source>
         <translation>Field record</translation>
     </message>
     <message>
-        <location line="-94"/>
+        <location line="-104"/>
         <source>Records (*.csv *.txt);;All files (*)</source>
         <translation>Records (*.csv *.txt);;All files (*)</translation>
     </message>
@@ -138,12 +560,12 @@
         <translation>Roll damping ζ</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+20"/>
         <source>Compute the spectrum of the operating conditions first.</source>
         <translation>Compute the spectrum of the operating conditions first.</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+22"/>
         <source>Choose the field record file.</source>
         <translation>Choose the field record file.</translation>
     </message>
@@ -235,7 +657,7 @@
 <context>
     <name>rb::ui::DeviceSettingsDialog</name>
     <message>
-        <location filename="../../ui/main/device_settings_dialog.cpp" line="+22"/>
+        <location filename="../../ui/main/device_settings_dialog.cpp" line="+24"/>
         <source>Device settings</source>
         <translation>Device settings</translation>
     </message>
@@ -260,7 +682,7 @@
         <translation>Sensor (simulated)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>&amp;Test connection</source>
         <translation>&amp;Test connection</translation>
     </message>
@@ -371,7 +793,7 @@
         <translation>Gain K against period</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+15"/>
         <source>fail</source>
         <translation>fail</translation>
     </message>
@@ -405,13 +827,13 @@
     <name>rb::ui::LinearityPage</name>
     <message>
         <location filename="../../ui/wizard/linearity_page.cpp" line="+28"/>
-        <location filename="../../ui/wizard/linearity_page_run.cpp" line="+40"/>
-        <location line="+48"/>
+        <location filename="../../ui/wizard/linearity_page_run.cpp" line="+29"/>
+        <location line="+55"/>
         <source>Linearity</source>
         <translation>Linearity</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Stage 1: harmonic motion over a grid of periods and amplitudes. The gain K = |Y|/|X| of each point from a least-squares sine fit; the channel is linear when every |K − 1| is within the tolerance.</source>
         <translation>Stage 1: harmonic motion over a grid of periods and amplitudes. The gain K = |Y|/|X| of each point from a least-squares sine fit; the channel is linear when every |K − 1| is within the tolerance.</translation>
     </message>
@@ -481,7 +903,7 @@
         <translation>Periods and amplitudes must be lists of positive numbers, e.g. 3, 5, 7, 10.</translation>
     </message>
     <message>
-        <location filename="../../ui/wizard/linearity_page_run.cpp" line="-58"/>
+        <location filename="../../ui/wizard/linearity_page_run.cpp" line="-65"/>
         <source>linearity T = %1 s, A = %2°</source>
         <translation>linearity T = %1 s, A = %2°</translation>
     </message>
@@ -491,12 +913,12 @@
         <translation>Running %1…</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+29"/>
         <source>Linearity fit</source>
         <translation>Linearity fit</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+15"/>
         <source>The run at T = %1 s, A = %2° did not complete: %3</source>
         <translation>The run at T = %1 s, A = %2° did not complete: %3</translation>
     </message>
@@ -521,7 +943,7 @@
         <translation>NOT linear within the tolerance</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+20"/>
         <source>T = %1 s</source>
         <translation>T = %1 s</translation>
     </message>
@@ -531,7 +953,7 @@
         <translation>K at ±%1°</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>phase %1°, residual %2°, THD %3 %</source>
         <translation>phase %1°, residual %2°, THD %3 %</translation>
     </message>
@@ -539,7 +961,7 @@
 <context>
     <name>rb::ui::MainWindow</name>
     <message>
-        <location filename="../../ui/main/main_window.cpp" line="+30"/>
+        <location filename="../../ui/main/main_window.cpp" line="+32"/>
         <source>RollBench — dynamic error of navigation sensors</source>
         <translation>RollBench — dynamic error of navigation sensors</translation>
     </message>
@@ -549,12 +971,12 @@
         <translation>Verification</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+7"/>
         <source>RollBench %1 (git %2)</source>
         <translation>RollBench %1 (git %2)</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>&lt;h2&gt;RollBench&lt;/h2&gt;&lt;p&gt;Tests the dynamic error of inclinometers, gyro verticals and other navigation sensors under ship roll reproduced on a motion stand (Gryazin &amp;amp; Belova, 2023).&lt;/p&gt;</source>
         <translation>&lt;h2&gt;RollBench&lt;/h2&gt;&lt;p&gt;Tests the dynamic error of inclinometers, gyro verticals and other navigation sensors under ship roll reproduced on a motion stand (Gryazin &amp;amp; Belova, 2023).&lt;/p&gt;</translation>
     </message>
@@ -583,12 +1005,12 @@
         <translation>&amp;Recent sessions</translation>
     </message>
     <message>
-        <location line="+47"/>
+        <location line="+56"/>
         <source>Open session</source>
         <translation>Open session</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+0"/>
         <source>RollBench sessions (*.rbsession)</source>
         <translation>RollBench sessions (*.rbsession)</translation>
     </message>
@@ -691,12 +1113,12 @@
     <name>rb::ui::ProgramPage</name>
     <message>
         <location filename="../../ui/wizard/program_page.cpp" line="+29"/>
-        <location line="+164"/>
+        <location line="+169"/>
         <source>Stand program</source>
         <translation>Stand program</translation>
     </message>
     <message>
-        <location line="-163"/>
+        <location line="-167"/>
         <source>A multisine whose spectrum matches the target in every band, on whole cycles, within the stand&apos;s limits. Edit the harmonics if needed; a trial run equalises the program to what the stand really does.</source>
         <translation>A multisine whose spectrum matches the target in every band, on whole cycles, within the stand&apos;s limits. Edit the harmonics if needed; a trial run equalises the program to what the stand really does.</translation>
     </message>
@@ -773,7 +1195,7 @@
         <translation>minimum crest factor</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>random</source>
         <translation>random</translation>
     </message>
@@ -849,7 +1271,7 @@
         <translation>Band</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+26"/>
         <source>Synthesise a program first.</source>
         <translation>Synthesise a program first.</translation>
     </message>
@@ -905,7 +1327,7 @@
         <translation>✔ equalised: the stand reproduces every harmonic within ±1 dB</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>✘ not within ±1 dB after %1 trial runs</source>
         <translation>✘ not within ±1 dB after %1 trial runs</translation>
     </message>
@@ -969,12 +1391,12 @@
     <name>rb::ui::ProtocolPage</name>
     <message>
         <location filename="../../ui/wizard/protocol_page.cpp" line="+25"/>
-        <location line="+116"/>
+        <location line="+121"/>
         <source>Protocol</source>
         <translation>Protocol</translation>
     </message>
     <message>
-        <location line="-115"/>
+        <location line="-119"/>
         <source>The test protocol from the session: preview it, sign it with the lab&apos;s certificate and export it. Finish saves the session.</source>
         <translation>The test protocol from the session: preview it, sign it with the lab&apos;s certificate and export it. Finish saves the session.</translation>
     </message>
@@ -1004,7 +1426,7 @@
         <translation>Language</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+43"/>
         <source>Issue the protocol first.</source>
         <translation>Issue the protocol first.</translation>
     </message>
@@ -1108,12 +1530,12 @@
     <name>rb::ui::RecordingPage</name>
     <message>
         <location filename="../../ui/wizard/recording_page.cpp" line="+23"/>
-        <location filename="../../ui/wizard/recording_page_run.cpp" line="+57"/>
+        <location filename="../../ui/wizard/recording_page_run.cpp" line="+59"/>
         <source>Recording</source>
         <translation>Recording</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Stage 2: the stand reproduces the program while the sensor records on the same clock. The error PSD and σ are estimated live as the record grows.</source>
         <translation>Stage 2: the stand reproduces the program while the sensor records on the same clock. The error PSD and σ are estimated live as the record grows.</translation>
     </message>
@@ -1124,12 +1546,12 @@
     </message>
     <message>
         <location line="+2"/>
-        <location line="+100"/>
+        <location line="+106"/>
         <source>&amp;Pause view</source>
         <translation>&amp;Pause view</translation>
     </message>
     <message>
-        <location line="-97"/>
+        <location line="-103"/>
         <source>Freezes the live plots; the recording goes on</source>
         <translation>Freezes the live plots; the recording goes on</translation>
     </message>
@@ -1221,7 +1643,7 @@
         <translation>Estimate and link health</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+29"/>
         <source>The recording is still running.</source>
         <translation>The recording is still running.</translation>
     </message>
@@ -1246,7 +1668,7 @@
         <translation>aborted by the operator</translation>
     </message>
     <message>
-        <location filename="../../ui/wizard/recording_page_run.cpp" line="-37"/>
+        <location filename="../../ui/wizard/recording_page_run.cpp" line="-39"/>
         <source>opening</source>
         <translation>opening</translation>
     </message>
@@ -1276,7 +1698,7 @@
         <translation>done</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+36"/>
         <source>dynamic error</source>
         <translation>dynamic error</translation>
     </message>
@@ -1359,12 +1781,12 @@
 <context>
     <name>rb::ui::ResultsPage</name>
     <message>
-        <location filename="../../ui/wizard/results_page.cpp" line="+17"/>
+        <location filename="../../ui/wizard/results_page.cpp" line="+19"/>
         <source>Results</source>
         <translation>Results</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>The dynamic error from the session&apos;s raw data: its PSD, RMS σ with the 95 % confidence interval, bias, where it comes from, and the diagnostics.</source>
         <translation>The dynamic error from the session&apos;s raw data: its PSD, RMS σ with the 95 % confidence interval, bias, where it comes from, and the diagnostics.</translation>
     </message>
@@ -1399,7 +1821,7 @@
         <translation>Diagnostics</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+20"/>
         <source>Analysing…</source>
         <translation>Analysing…</translation>
     </message>
@@ -1414,7 +1836,7 @@
         <translation>Analysis</translation>
     </message>
     <message>
-        <location filename="../../ui/wizard/results_page_show.cpp" line="+14"/>
+        <location filename="../../ui/wizard/results_page_show.cpp" line="+16"/>
         <source>low-frequency drift</source>
         <translation>low-frequency drift</translation>
     </message>
@@ -1494,7 +1916,7 @@
         <translation>no flags raised</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>Enter the σ of a sea trial to compare (the paper: 0.36° on the stand, 0.28° at sea against a fibre-optic INS).</source>
         <translation>Enter the σ of a sea trial to compare (the paper: 0.36° on the stand, 0.28° at sea against a fibre-optic INS).</translation>
     </message>
@@ -1507,12 +1929,12 @@
 <context>
     <name>rb::ui::SessionBrowser</name>
     <message>
-        <location filename="../../ui/browser/session_browser.cpp" line="+36"/>
+        <location filename="../../ui/browser/session_browser.cpp" line="+37"/>
         <source>Folder…</source>
         <translation>Folder…</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Session folder</source>
         <translation>Session folder</translation>
     </message>
@@ -1522,7 +1944,22 @@
         <translation>Filter: device, serial, verdict…</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+6"/>
+        <source>Local folder</source>
+        <translation>Local folder</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Archive</source>
+        <translation>Archive</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>&amp;Push to archive</source>
+        <translation>&amp;Push to archive</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>&amp;Open</source>
         <translation>&amp;Open</translation>
     </message>
@@ -1537,33 +1974,40 @@
         <translation>&amp;Verify</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+10"/>
         <source>Folder</source>
         <translation>Folder</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+15"/>
+        <source>Source</source>
+        <translation>Source</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <location line="+7"/>
         <source>Open session</source>
         <translation>Open session</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-7"/>
+        <location line="+7"/>
         <source>Select a session in the table first.</source>
         <translation>Select a session in the table first.</translation>
     </message>
     <message>
-        <location filename="../../ui/browser/session_browser_actions.cpp" line="+40"/>
-        <location line="+26"/>
+        <location filename="../../ui/browser/session_browser_actions.cpp" line="+41"/>
+        <location line="+33"/>
         <source>Compare</source>
         <translation>Compare</translation>
     </message>
     <message>
-        <location line="-26"/>
+        <location line="-33"/>
         <source>Select exactly two sessions to compare.</source>
         <translation>Select exactly two sessions to compare.</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+16"/>
         <source>Error PSDs compared</source>
         <translation>Error PSDs compared</translation>
     </message>
@@ -1605,7 +2049,7 @@
         <translation>session DAMAGED</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>signature valid (%1)</source>
         <translation>signature valid (%1)</translation>
     </message>
@@ -1613,6 +2057,16 @@
         <location line="+1"/>
         <source>signature NOT valid: %1</source>
         <translation>signature NOT valid: %1</translation>
+    </message>
+    <message>
+        <location filename="../../ui/browser/session_browser_archive.cpp" line="+38"/>
+        <source>Push to archive</source>
+        <translation>Push to archive</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Select local sessions to push first.</source>
+        <translation>Select local sessions to push first.</translation>
     </message>
 </context>
 <context>
@@ -1653,7 +2107,7 @@
         <translation>fail</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+26"/>
         <source>no protocol</source>
         <translation>no protocol</translation>
     </message>
@@ -1668,37 +2122,37 @@
         <translation>unsigned</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+12"/>
         <source>Device</source>
         <translation>Device</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Serial</source>
         <translation>Serial</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Date</source>
         <translation>Date</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>σ, °</source>
         <translation>σ, °</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Verdict</source>
         <translation>Verdict</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Signature</source>
         <translation>Signature</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>File</source>
         <translation>File</translation>
     </message>
@@ -1706,7 +2160,7 @@
 <context>
     <name>rb::ui::SessionView</name>
     <message>
-        <location filename="../../ui/browser/session_view.cpp" line="+36"/>
+        <location filename="../../ui/browser/session_view.cpp" line="+38"/>
         <source>frequency, Hz</source>
         <translation>frequency, Hz</translation>
     </message>
@@ -1747,7 +2201,7 @@
         <translation>Maximum lag</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+23"/>
         <source>Reading %1…</source>
         <translation>Reading %1…</translation>
     </message>
@@ -1777,7 +2231,7 @@
         <translation>Runs</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+13"/>
         <source>σ = %1° (95 % CI %2–%3°), bias %4°, revision %5</source>
         <translation>σ = %1° (95 % CI %2–%3°), bias %4°, revision %5</translation>
     </message>
@@ -1807,12 +2261,12 @@
         <translation>Protocol %1 issued %2 — %3</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>signed by %1</source>
         <translation>signed by %1</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>unsigned</source>
         <translation>unsigned</translation>
     </message>
@@ -1828,12 +2282,12 @@
         <translation>The session has no dynamic run to re-analyse.</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+14"/>
         <source>QA re-analysis: %1 window, M %2</source>
         <translation>QA re-analysis: %1 window, M %2</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+5"/>
         <source>Re-analysing…</source>
         <translation>Re-analysing…</translation>
     </message>
@@ -1858,12 +2312,12 @@
 <context>
     <name>rb::ui::SetupPage</name>
     <message>
-        <location filename="../../ui/wizard/setup_page.cpp" line="+37"/>
+        <location filename="../../ui/wizard/setup_page.cpp" line="+39"/>
         <source>Test setup</source>
         <translation>Test setup</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>The device under test, who tests it for whom, the conditions, and where the stand and the sensor are connected. Fields marked * are required.</source>
         <translation>The device under test, who tests it for whom, the conditions, and where the stand and the sensor are connected. Fields marked * are required.</translation>
     </message>
@@ -1907,13 +2361,13 @@
     <message>
         <location line="-5"/>
         <location line="+1"/>
-        <location line="+69"/>
+        <location line="+70"/>
         <location line="+2"/>
         <source> Hz</source>
         <translation> Hz</translation>
     </message>
     <message>
-        <location line="-66"/>
+        <location line="-67"/>
         <source>Model</source>
         <translation>Model</translation>
     </message>
@@ -2003,7 +2457,7 @@
         <translation>&quot;sim&quot; is the built-in simulated sensor; else a serial port</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+15"/>
         <source>Simulators only: device time runs this much faster</source>
         <translation>Simulators only: device time runs this much faster</translation>
     </message>
@@ -2078,12 +2532,12 @@
         <translation>Demo customer</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+52"/>
         <source>simulated stand</source>
         <translation>simulated stand</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+24"/>
         <source>The working band&apos;s upper edge must lie above its lower edge.</source>
         <translation>The working band&apos;s upper edge must lie above its lower edge.</translation>
     </message>

@@ -2,14 +2,436 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="ru" sourcelanguage="en">
 <context>
+    <name>rb::hw::AngleSensor</name>
+    <message>
+        <location filename="../../hardware/drivers/angle_sensor.cpp" line="+9"/>
+        <source>frames</source>
+        <translation>кадры</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 %2 sentences</source>
+        <translation>сообщений %2: %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 %2</source>
+        <translation>%2: %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 bad frames</source>
+        <translation>ошибочных кадров: %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 good frames</source>
+        <translation>верных кадров: %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>nothing</source>
+        <translation>ничего</translation>
+    </message>
+</context>
+<context>
+    <name>rb::hw::RecorderWorker</name>
+    <message>
+        <location filename="../../hardware/recorder/recorder_health.cpp" line="+26"/>
+        <source>RUN sent at %1 s of the recording</source>
+        <translation>команда RUN отправлена на %1 с записи</translation>
+    </message>
+    <message>
+        <location line="+30"/>
+        <source>no accepted sensor frame within %1 s: expected %2; received %3</source>
+        <translation>за %1 с не принято ни одного кадра датчика: ожидалось: %2; получено: %3</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>no stand feedback within %1 s of FEED</source>
+        <translation>нет обратной связи стенда в течение %1 с после FEED</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>no sensor frame for %1 s</source>
+        <translation>нет кадров датчика в течение %1 с</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>no stand feedback for %1 s</source>
+        <translation>нет обратной связи стенда в течение %1 с</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 bad frames of %2</source>
+        <translation>ошибочных кадров: %1 из %2</translation>
+    </message>
+    <message>
+        <location filename="../../hardware/recorder/recorder_stop.cpp" line="+49"/>
+        <source> (the stand did not confirm the emergency stop)</source>
+        <translation> (стенд не подтвердил аварийный останов)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>the stand did not report STOPPING within %1 s of STOP</source>
+        <translation>стенд не сообщил о состоянии STOPPING в течение %1 с после STOP</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the stand did not reach rest within the stop ramp + %1 s</source>
+        <translation>стенд не остановился за время плавного останова + %1 с</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>: ESTOP</source>
+        <translation>: ESTOP</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>: emergency stop</source>
+        <translation>: аварийный останов</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>no device data was recorded</source>
+        <translation>данные испытуемого изделия не записаны</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>no stand feedback was recorded</source>
+        <translation>обратная связь стенда не записана</translation>
+    </message>
+    <message>
+        <location filename="../../hardware/recorder/recorder_worker.cpp" line="+28"/>
+        <source>the recorder was closed during the test: emergency stop</source>
+        <translation>регистратор закрыт во время испытания: аварийный останов</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the recorder was closed during the test</source>
+        <translation>регистратор закрыт во время испытания</translation>
+    </message>
+    <message>
+        <location line="+51"/>
+        <source>a late reply to %1 was ignored: %2</source>
+        <translation>запоздалый ответ на %1 проигнорирован: %2</translation>
+    </message>
+    <message>
+        <location line="+49"/>
+        <source>both streams are live after %1 s</source>
+        <translation>оба потока данных поступают через %1 с</translation>
+    </message>
+</context>
+<context>
+    <name>rb::hw::StopSignals</name>
+    <message>
+        <location filename="../../hardware/recorder/stop_signals.cpp" line="+69"/>
+        <source>stopped by %1</source>
+        <translation>остановлено по сигналу %1</translation>
+    </message>
+</context>
+<context>
+    <name>rb::report</name>
+    <message>
+        <location filename="../../core/report/evidence_check.cpp" line="+39"/>
+        <source>the session&apos;s data differs from the data this protocol was computed from</source>
+        <translation>данные сеанса отличаются от данных, по которым составлен этот протокол</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>: it is another session (%1; the protocol names %2)</source>
+        <translation>: это другой сеанс (%1; в протоколе указан %2)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source> (content digest %1, the protocol states %2)</source>
+        <translation> (дайджест содержимого %1, в протоколе указан %2)</translation>
+    </message>
+    <message>
+        <location filename="../../core/report/protocol_issue.cpp" line="+56"/>
+        <source>issue a protocol of</source>
+        <translation>выпуск протокола</translation>
+    </message>
+    <message>
+        <location filename="../../core/report/sign_verify.cpp" line="+88"/>
+        <source>self-signed test certificate: identity not established</source>
+        <translation>самоподписанный тестовый сертификат: личность подписавшего не установлена</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>trusted by the lab&apos;s NSS database</source>
+        <translation>доверенный в базе NSS лаборатории</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>not trusted by the lab&apos;s NSS database (%1)</source>
+        <translation>не доверенный в базе NSS лаборатории (%1)</translation>
+    </message>
+</context>
+<context>
+    <name>rb::session::Integrity</name>
+    <message>
+        <location filename="../../core/session/integrity.cpp" line="+117"/>
+        <source>%1: recording in progress: nothing committed yet</source>
+        <translation>%1: идёт запись: ещё ничего не зафиксировано</translation>
+    </message>
+    <message>
+        <location line="+62"/>
+        <source>recording in progress: this is a snapshot of what the writer has committed so far</source>
+        <translation>идёт запись: это снимок того, что записывающий процесс успел зафиксировать</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>a review is in progress: the session is open for append</source>
+        <translation>идёт просмотр: сеанс открыт для дополнения</translation>
+    </message>
+</context>
+<context>
+    <name>rb::session::LiveLock</name>
+    <message>
+        <location filename="../../core/session/live_lock.cpp" line="+39"/>
+        <source>%1: recording in progress (a writer holds the session open); %2 it after the recording has closed</source>
+        <translation>%1: идёт запись (сеанс удерживается записывающим процессом); операция «%2» возможна только после окончания записи</translation>
+    </message>
+    <message>
+        <location line="+30"/>
+        <source>change</source>
+        <translation>изменение</translation>
+    </message>
+    <message>
+        <location filename="../../core/session/session_review.cpp" line="+74"/>
+        <source>re-analyse</source>
+        <translation>повторный анализ</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::ArchivePanel</name>
+    <message>
+        <location filename="../../ui/browser/archive_panel.cpp" line="+22"/>
+        <source>serial</source>
+        <translation>зав. №</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>model</source>
+        <translation>модель</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>since YYYY-MM-DD</source>
+        <translation>с ГГГГ-ММ-ДД</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>any verdict</source>
+        <translation>любое заключение</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Refresh</source>
+        <translation>О&amp;бновить</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Trend of the model</source>
+        <translation>&amp;Тренд по модели</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Connection…</source>
+        <translation>Подключение…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Push queued now</source>
+        <translation>Отправить очередь сейчас</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Trend of %1</source>
+        <translation>Тренд: %1</translation>
+    </message>
+    <message>
+        <location line="+33"/>
+        <source>Trend</source>
+        <translation>Тренд</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Type the model whose trend to show.</source>
+        <translation>Введите модель, тренд которой нужно показать.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Queue: empty</source>
+        <translation>Очередь: пусто</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Queue: %1 waiting</source>
+        <translation>Очередь: ожидают отправки: %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Pushes wait here while the archive is unreachable</source>
+        <translation>Здесь ждут отправки, пока архив недоступен</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <location line="+24"/>
+        <source>Archive connection</source>
+        <translation>Подключение к архиву</translation>
+    </message>
+    <message>
+        <location line="-20"/>
+        <source>Push each finished test automatically</source>
+        <translation>Отправлять каждое завершённое испытание автоматически</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>No password here: libpq reads it from ~/.pgpass, PGPASSFILE or a service file.</source>
+        <translation>Пароль здесь не вводится: libpq берёт его из ~/.pgpass, PGPASSFILE или файла служб.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Server (libpq URL)</source>
+        <translation>Сервер (URL libpq)</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::ArchiveSource</name>
+    <message>
+        <location filename="../../ui/browser/archive_source.cpp" line="+29"/>
+        <location line="+28"/>
+        <source>Archive</source>
+        <translation>Архив</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Archive trend</source>
+        <translation>Тренд по архиву</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Archive queue</source>
+        <translation>Очередь архива</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>no archive connection is set (Archive settings)</source>
+        <translation>подключение к архиву не задано (настройки архива)</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::ArchiveTableModel</name>
+    <message>
+        <location filename="../../ui/browser/archive_table_model.cpp" line="+38"/>
+        <source>%1, content %2</source>
+        <translation>%1, содержимое %2</translation>
+    </message>
+    <message>
+        <location line="+32"/>
+        <source>Id</source>
+        <translation>№</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Device</source>
+        <translation>Устройство</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Serial</source>
+        <translation>Зав. №</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Archived test</source>
+        <translation>Дата испытания</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>σ, °</source>
+        <translation>σ, °</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>U, °</source>
+        <translation>U, °</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Verdict</source>
+        <translation>Заключение</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Stand</source>
+        <translation>Стенд</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>QA</source>
+        <translation>ОТК</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Marks</source>
+        <translation>Отметки</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::ArchiveTrendChart</name>
+    <message>
+        <location filename="../../ui/browser/archive_trend_chart.cpp" line="+39"/>
+        <source>Model %1: σ and U of every archived test</source>
+        <translation>Модель %1: σ и U всех испытаний в архиве</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>σ, °</source>
+        <translation>σ, °</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>U, °</source>
+        <translation>U, °</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>outside the limits</source>
+        <translation>за контрольными границами</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>mean σ of accepted</source>
+        <translation>среднее σ принятых</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>control limits (mean ± 3 sd)</source>
+        <translation>контрольные границы (среднее ± 3 СКО)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>test date (UTC)</source>
+        <translation>дата испытания (UTC)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+</context>
+<context>
     <name>rb::ui::ConditionsPage</name>
     <message>
-        <location filename="../../ui/wizard/conditions_page.cpp" line="+21"/>
+        <location filename="../../ui/wizard/conditions_page.cpp" line="+20"/>
         <source>Operating conditions</source>
         <translation>Условия эксплуатации</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>The ship roll the stand is to reproduce: load a field record, measure it now with the connected sensor, or model it from a sea state and the ship.</source>
         <translation>Качка судна, которую воспроизводит стенд: загрузите натурную запись, измерьте её сейчас подключённым датчиком или рассчитайте по модели волнения и судна.</translation>
     </message>
@@ -56,12 +478,12 @@
     </message>
     <message>
         <location line="+2"/>
-        <location line="+95"/>
+        <location line="+105"/>
         <source>Field record</source>
         <translation>Натурная запись</translation>
     </message>
     <message>
-        <location line="-94"/>
+        <location line="-104"/>
         <source>Records (*.csv *.txt);;All files (*)</source>
         <translation>Записи (*.csv *.txt);;Все файлы (*)</translation>
     </message>
@@ -138,12 +560,12 @@
         <translation>Демпфирование качки ζ</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+20"/>
         <source>Compute the spectrum of the operating conditions first.</source>
         <translation>Сначала рассчитайте спектр условий эксплуатации.</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+22"/>
         <source>Choose the field record file.</source>
         <translation>Выберите файл натурной записи.</translation>
     </message>
@@ -235,7 +657,7 @@
 <context>
     <name>rb::ui::DeviceSettingsDialog</name>
     <message>
-        <location filename="../../ui/main/device_settings_dialog.cpp" line="+22"/>
+        <location filename="../../ui/main/device_settings_dialog.cpp" line="+24"/>
         <source>Device settings</source>
         <translation>Настройки устройств</translation>
     </message>
@@ -260,7 +682,7 @@
         <translation>Датчик (симулятор)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>&amp;Test connection</source>
         <translation>&amp;Проверить связь</translation>
     </message>
@@ -371,7 +793,7 @@
         <translation>Коэффициент передачи K в зависимости от периода</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+15"/>
         <source>fail</source>
         <translation>не соответствует</translation>
     </message>
@@ -405,13 +827,13 @@
     <name>rb::ui::LinearityPage</name>
     <message>
         <location filename="../../ui/wizard/linearity_page.cpp" line="+28"/>
-        <location filename="../../ui/wizard/linearity_page_run.cpp" line="+40"/>
-        <location line="+48"/>
+        <location filename="../../ui/wizard/linearity_page_run.cpp" line="+29"/>
+        <location line="+55"/>
         <source>Linearity</source>
         <translation>Линейность</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Stage 1: harmonic motion over a grid of periods and amplitudes. The gain K = |Y|/|X| of each point from a least-squares sine fit; the channel is linear when every |K − 1| is within the tolerance.</source>
         <translation>Этап 1: гармоническое движение на сетке периодов и амплитуд. Коэффициент передачи K = |Y|/|X| в каждой точке — по МНК-аппроксимации синусоидой; канал линеен, если каждое |K − 1| не превышает допуска.</translation>
     </message>
@@ -481,7 +903,7 @@
         <translation>Периоды и амплитуды должны быть списками положительных чисел, например 3, 5, 7, 10.</translation>
     </message>
     <message>
-        <location filename="../../ui/wizard/linearity_page_run.cpp" line="-58"/>
+        <location filename="../../ui/wizard/linearity_page_run.cpp" line="-65"/>
         <source>linearity T = %1 s, A = %2°</source>
         <translation>линейность T = %1 с, A = %2°</translation>
     </message>
@@ -491,12 +913,12 @@
         <translation>Выполняется %1…</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+29"/>
         <source>Linearity fit</source>
         <translation>Аппроксимация линейности</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+15"/>
         <source>The run at T = %1 s, A = %2° did not complete: %3</source>
         <translation>Прогон при T = %1 с, A = %2° не завершён: %3</translation>
     </message>
@@ -521,7 +943,7 @@
         <translation>НЕ линеен в пределах допуска</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+20"/>
         <source>T = %1 s</source>
         <translation>T = %1 с</translation>
     </message>
@@ -531,7 +953,7 @@
         <translation>K при ±%1°</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>phase %1°, residual %2°, THD %3 %</source>
         <translation>фаза %1°, остаток %2°, КНИ %3 %</translation>
     </message>
@@ -539,7 +961,7 @@
 <context>
     <name>rb::ui::MainWindow</name>
     <message>
-        <location filename="../../ui/main/main_window.cpp" line="+31"/>
+        <location filename="../../ui/main/main_window.cpp" line="+32"/>
         <source>RollBench — dynamic error of navigation sensors</source>
         <translation>RollBench — динамическая погрешность навигационных датчиков</translation>
     </message>
@@ -549,12 +971,12 @@
         <translation>Проверка</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+7"/>
         <source>RollBench %1 (git %2)</source>
         <translation>RollBench %1 (git %2)</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>&lt;h2&gt;RollBench&lt;/h2&gt;&lt;p&gt;Tests the dynamic error of inclinometers, gyro verticals and other navigation sensors under ship roll reproduced on a motion stand (Gryazin &amp;amp; Belova, 2023).&lt;/p&gt;</source>
         <translation>&lt;h2&gt;RollBench&lt;/h2&gt;&lt;p&gt;Испытание динамической погрешности инклинометров, гировертикалей и других навигационных датчиков при качке судна, воспроизводимой на стенде (Грязин и Белова, 2023).&lt;/p&gt;</translation>
     </message>
@@ -583,12 +1005,12 @@
         <translation>&amp;Недавние сеансы</translation>
     </message>
     <message>
-        <location line="+52"/>
+        <location line="+56"/>
         <source>Open session</source>
         <translation>Открыть сеанс</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+0"/>
         <source>RollBench sessions (*.rbsession)</source>
         <translation>Сеансы RollBench (*.rbsession)</translation>
     </message>
@@ -691,12 +1113,12 @@
     <name>rb::ui::ProgramPage</name>
     <message>
         <location filename="../../ui/wizard/program_page.cpp" line="+29"/>
-        <location line="+164"/>
+        <location line="+169"/>
         <source>Stand program</source>
         <translation>Программа стенда</translation>
     </message>
     <message>
-        <location line="-163"/>
+        <location line="-167"/>
         <source>A multisine whose spectrum matches the target in every band, on whole cycles, within the stand&apos;s limits. Edit the harmonics if needed; a trial run equalises the program to what the stand really does.</source>
         <translation>Полигармонический сигнал, спектр которого совпадает с целевым в каждой полосе, на целом числе периодов и в пределах возможностей стенда. При необходимости отредактируйте гармоники; пробный прогон выравнивает программу по фактическому движению стенда.</translation>
     </message>
@@ -773,7 +1195,7 @@
         <translation>минимальный пик-фактор</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>random</source>
         <translation>случайные</translation>
     </message>
@@ -849,7 +1271,7 @@
         <translation>Полоса</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+26"/>
         <source>Synthesise a program first.</source>
         <translation>Сначала синтезируйте программу.</translation>
     </message>
@@ -905,7 +1327,7 @@
         <translation>✔ выровнено: стенд воспроизводит каждую гармонику в пределах ±1 дБ</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>✘ not within ±1 dB after %1 trial runs</source>
         <translation>✘ не в пределах ±1 дБ после %1 пробных прогонов</translation>
     </message>
@@ -969,12 +1391,12 @@
     <name>rb::ui::ProtocolPage</name>
     <message>
         <location filename="../../ui/wizard/protocol_page.cpp" line="+25"/>
-        <location line="+116"/>
+        <location line="+121"/>
         <source>Protocol</source>
         <translation>Протокол</translation>
     </message>
     <message>
-        <location line="-115"/>
+        <location line="-119"/>
         <source>The test protocol from the session: preview it, sign it with the lab&apos;s certificate and export it. Finish saves the session.</source>
         <translation>Протокол испытаний по данным сеанса: просмотрите его, подпишите сертификатом лаборатории и экспортируйте. «Готово» сохраняет сеанс.</translation>
     </message>
@@ -1004,7 +1426,7 @@
         <translation>Язык</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+43"/>
         <source>Issue the protocol first.</source>
         <translation>Сначала выпустите протокол.</translation>
     </message>
@@ -1108,12 +1530,12 @@
     <name>rb::ui::RecordingPage</name>
     <message>
         <location filename="../../ui/wizard/recording_page.cpp" line="+23"/>
-        <location filename="../../ui/wizard/recording_page_run.cpp" line="+57"/>
+        <location filename="../../ui/wizard/recording_page_run.cpp" line="+59"/>
         <source>Recording</source>
         <translation>Запись</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Stage 2: the stand reproduces the program while the sensor records on the same clock. The error PSD and σ are estimated live as the record grows.</source>
         <translation>Этап 2: стенд воспроизводит программу, датчик записывается по тем же часам. СПМ погрешности и σ оцениваются по мере записи.</translation>
     </message>
@@ -1124,12 +1546,12 @@
     </message>
     <message>
         <location line="+2"/>
-        <location line="+100"/>
+        <location line="+106"/>
         <source>&amp;Pause view</source>
         <translation>&amp;Пауза графиков</translation>
     </message>
     <message>
-        <location line="-97"/>
+        <location line="-103"/>
         <source>Freezes the live plots; the recording goes on</source>
         <translation>Останавливает обновление графиков; запись продолжается</translation>
     </message>
@@ -1221,7 +1643,7 @@
         <translation>Оценка и состояние связи</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+29"/>
         <source>The recording is still running.</source>
         <translation>Запись ещё идёт.</translation>
     </message>
@@ -1246,7 +1668,7 @@
         <translation>прервано оператором</translation>
     </message>
     <message>
-        <location filename="../../ui/wizard/recording_page_run.cpp" line="-37"/>
+        <location filename="../../ui/wizard/recording_page_run.cpp" line="-39"/>
         <source>opening</source>
         <translation>подключение</translation>
     </message>
@@ -1276,7 +1698,7 @@
         <translation>готово</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+36"/>
         <source>dynamic error</source>
         <translation>динамическая погрешность</translation>
     </message>
@@ -1359,12 +1781,12 @@
 <context>
     <name>rb::ui::ResultsPage</name>
     <message>
-        <location filename="../../ui/wizard/results_page.cpp" line="+17"/>
+        <location filename="../../ui/wizard/results_page.cpp" line="+19"/>
         <source>Results</source>
         <translation>Результаты</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>The dynamic error from the session&apos;s raw data: its PSD, RMS σ with the 95 % confidence interval, bias, where it comes from, and the diagnostics.</source>
         <translation>Динамическая погрешность по исходным данным сеанса: её СПМ, СКО σ с 95 % доверительным интервалом, смещение, источники и диагностика.</translation>
     </message>
@@ -1399,7 +1821,7 @@
         <translation>Диагностика</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+20"/>
         <source>Analysing…</source>
         <translation>Анализ…</translation>
     </message>
@@ -1414,7 +1836,7 @@
         <translation>Анализ</translation>
     </message>
     <message>
-        <location filename="../../ui/wizard/results_page_show.cpp" line="+14"/>
+        <location filename="../../ui/wizard/results_page_show.cpp" line="+16"/>
         <source>low-frequency drift</source>
         <translation>низкочастотный дрейф</translation>
     </message>
@@ -1494,7 +1916,7 @@
         <translation>признаков нет</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>Enter the σ of a sea trial to compare (the paper: 0.36° on the stand, 0.28° at sea against a fibre-optic INS).</source>
         <translation>Введите σ натурных испытаний для сравнения (в статье: 0,36° на стенде, 0,28° в море относительно волоконно-оптической ИНС).</translation>
     </message>
@@ -1507,12 +1929,12 @@
 <context>
     <name>rb::ui::SessionBrowser</name>
     <message>
-        <location filename="../../ui/browser/session_browser.cpp" line="+36"/>
+        <location filename="../../ui/browser/session_browser.cpp" line="+37"/>
         <source>Folder…</source>
         <translation>Папка…</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Session folder</source>
         <translation>Папка сеансов</translation>
     </message>
@@ -1522,7 +1944,22 @@
         <translation>Фильтр: устройство, номер, заключение…</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+6"/>
+        <source>Local folder</source>
+        <translation>Локальная папка</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Archive</source>
+        <translation>Архив</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>&amp;Push to archive</source>
+        <translation>Отправить в &amp;архив</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>&amp;Open</source>
         <translation>&amp;Открыть</translation>
     </message>
@@ -1537,33 +1974,40 @@
         <translation>&amp;Проверить</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+10"/>
         <source>Folder</source>
         <translation>Папка</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+15"/>
+        <source>Source</source>
+        <translation>Источник</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <location line="+7"/>
         <source>Open session</source>
         <translation>Открыть сеанс</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-7"/>
+        <location line="+7"/>
         <source>Select a session in the table first.</source>
         <translation>Сначала выберите сеанс в таблице.</translation>
     </message>
     <message>
-        <location filename="../../ui/browser/session_browser_actions.cpp" line="+40"/>
-        <location line="+26"/>
+        <location filename="../../ui/browser/session_browser_actions.cpp" line="+41"/>
+        <location line="+33"/>
         <source>Compare</source>
         <translation>Сравнение</translation>
     </message>
     <message>
-        <location line="-26"/>
+        <location line="-33"/>
         <source>Select exactly two sessions to compare.</source>
         <translation>Выберите ровно два сеанса для сравнения.</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+16"/>
         <source>Error PSDs compared</source>
         <translation>Сравнение СПМ погрешности</translation>
     </message>
@@ -1605,7 +2049,7 @@
         <translation>сеанс ПОВРЕЖДЁН</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>signature valid (%1)</source>
         <translation>подпись действительна (%1)</translation>
     </message>
@@ -1613,6 +2057,16 @@
         <location line="+1"/>
         <source>signature NOT valid: %1</source>
         <translation>подпись НЕдействительна: %1</translation>
+    </message>
+    <message>
+        <location filename="../../ui/browser/session_browser_archive.cpp" line="+38"/>
+        <source>Push to archive</source>
+        <translation>Отправка в архив</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Select local sessions to push first.</source>
+        <translation>Сначала выберите локальные сеансы для отправки.</translation>
     </message>
 </context>
 <context>
@@ -1653,7 +2107,7 @@
         <translation>не соответствует</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+26"/>
         <source>no protocol</source>
         <translation>нет протокола</translation>
     </message>
@@ -1668,37 +2122,37 @@
         <translation>не подписан</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+12"/>
         <source>Device</source>
         <translation>Устройство</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Serial</source>
         <translation>Зав. №</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Date</source>
         <translation>Дата</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>σ, °</source>
         <translation>σ, °</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Verdict</source>
         <translation>Заключение</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Signature</source>
         <translation>Подпись</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>File</source>
         <translation>Файл</translation>
     </message>
@@ -1706,7 +2160,7 @@
 <context>
     <name>rb::ui::SessionView</name>
     <message>
-        <location filename="../../ui/browser/session_view.cpp" line="+36"/>
+        <location filename="../../ui/browser/session_view.cpp" line="+38"/>
         <source>frequency, Hz</source>
         <translation>частота, Гц</translation>
     </message>
@@ -1747,7 +2201,7 @@
         <translation>Максимальный сдвиг</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+23"/>
         <source>Reading %1…</source>
         <translation>Чтение %1…</translation>
     </message>
@@ -1777,7 +2231,7 @@
         <translation>Прогоны</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+13"/>
         <source>σ = %1° (95 % CI %2–%3°), bias %4°, revision %5</source>
         <translation>σ = %1° (95 % ДИ %2–%3°), смещение %4°, редакция %5</translation>
     </message>
@@ -1807,12 +2261,12 @@
         <translation>Протокол %1 выпущен %2 — %3</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>signed by %1</source>
         <translation>подписал %1</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>unsigned</source>
         <translation>не подписан</translation>
     </message>
@@ -1828,12 +2282,12 @@
         <translation>В сеансе нет динамического прогона для повторного анализа.</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+14"/>
         <source>QA re-analysis: %1 window, M %2</source>
         <translation>Повторный анализ ОТК: окно %1, M %2</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+5"/>
         <source>Re-analysing…</source>
         <translation>Повторный анализ…</translation>
     </message>
@@ -1858,12 +2312,12 @@
 <context>
     <name>rb::ui::SetupPage</name>
     <message>
-        <location filename="../../ui/wizard/setup_page.cpp" line="+37"/>
+        <location filename="../../ui/wizard/setup_page.cpp" line="+39"/>
         <source>Test setup</source>
         <translation>Подготовка испытания</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>The device under test, who tests it for whom, the conditions, and where the stand and the sensor are connected. Fields marked * are required.</source>
         <translation>Испытуемое изделие, кто испытывает и для кого, условия, подключение стенда и датчика. Поля, отмеченные *, обязательны.</translation>
     </message>
@@ -1907,13 +2361,13 @@
     <message>
         <location line="-5"/>
         <location line="+1"/>
-        <location line="+69"/>
+        <location line="+70"/>
         <location line="+2"/>
         <source> Hz</source>
         <translation> Гц</translation>
     </message>
     <message>
-        <location line="-66"/>
+        <location line="-67"/>
         <source>Model</source>
         <translation>Модель</translation>
     </message>
@@ -2003,7 +2457,7 @@
         <translation>«sim» — встроенный симулятор датчика; иначе последовательный порт</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+15"/>
         <source>Simulators only: device time runs this much faster</source>
         <translation>Только для симуляторов: время устройства идёт во столько раз быстрее</translation>
     </message>
@@ -2078,12 +2532,12 @@
         <translation>Демо-заказчик</translation>
     </message>
     <message>
-        <location line="+50"/>
+        <location line="+52"/>
         <source>simulated stand</source>
         <translation>симулятор стенда</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+24"/>
         <source>The working band&apos;s upper edge must lie above its lower edge.</source>
         <translation>Верхняя граница рабочей полосы должна быть выше нижней.</translation>
     </message>

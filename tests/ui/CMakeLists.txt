@@ -6,6 +6,9 @@ rollbench_add_test(ui_recording_abort SOURCES tst_recording_abort.cpp ui_test_su
   LIBS rollbench_ui TIMEOUT 600)
 rollbench_add_test(ui_session_browser SOURCES tst_session_browser.cpp ui_test_support.h
   LIBS rollbench_ui)
+# rollbench_ru.ts complete (no unfinished/empty message, same %N and & as the source); the
+# embedded .qm translates ui, hardware and core strings.
+rollbench_add_test(ui_translations SOURCES tst_translations.cpp LIBS rollbench_ui)
 rollbench_add_test(wizard_end_to_end SOURCES tst_wizard_end_to_end.cpp ui_test_support.h
   LIBS rollbench_ui TIMEOUT 900)
 
