@@ -7,8 +7,15 @@ rollbench_add_test(ui_recording_abort SOURCES tst_recording_abort.cpp ui_test_su
 rollbench_add_test(ui_session_browser SOURCES tst_session_browser.cpp ui_test_support.h
   LIBS rollbench_ui)
 # rollbench_ru.ts complete (no unfinished/empty message, same %N and & as the source); the
-# embedded .qm translates ui, hardware and core strings.
+# embedded .qm translates ui, hardware and core strings ...
 rollbench_add_test(ui_translations SOURCES tst_translations.cpp LIBS rollbench_ui)
+# ... and current: lupdate over the same sources (the project ui/CMakeLists.txt gives it) on a copy
+# finds no message the .ts lacks.
+target_compile_definitions(tst_ui_translations PRIVATE
+  ROLLBENCH_CMAKE="${CMAKE_COMMAND}"
+  ROLLBENCH_LUPDATE="$<TARGET_FILE:Qt6::lupdate>"
+  ROLLBENCH_LUPDATE_SCRIPT="${Qt6LinguistTools_DIR}/GenerateLUpdateProject.cmake"
+  ROLLBENCH_LUPDATE_PROJECT="${PROJECT_BINARY_DIR}/ui/.lupdate/rollbench_ui_project.cmake")
 rollbench_add_test(wizard_end_to_end SOURCES tst_wizard_end_to_end.cpp ui_test_support.h
   LIBS rollbench_ui TIMEOUT 900)
 

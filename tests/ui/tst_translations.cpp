@@ -1,9 +1,12 @@
-// The Russian translation is complete and sound: no unfinished or empty message, the same %N
-// placeholders and the same shortcut (&) as the English source, and the compiled .qm the GUI
-// embeds translates strings of the ui layer and of the layers below (hardware, core).
+// The Russian translation is current, complete and sound: every string of the sources is in it,
+// no message is unfinished or empty, each keeps the English source's %N placeholders and shortcut
+// (&), and the compiled .qm the GUI embeds translates strings of the ui layer and of the layers
+// below (hardware, core).
 #include <QBuffer>
 #include <QFile>
+#include <QProcess>
 #include <QRegularExpression>
+#include <QTemporaryDir>
 #include <QTranslator>
 #include <QXmlStreamReader>
 #include <QtTest>
@@ -98,6 +101,32 @@ QStringList problemsOf(const std::vector<TsMessage>& messages, int pluralForms) 
   return all;
 }
 
+std::vector<TsMessage> readTsFile(const QString& path) {
+  QFile file(path);
+  if (!file.open(QIODevice::ReadOnly)) qFatal("%s: cannot open", qPrintable(path));
+  QString error;
+  auto messages = readTs(file, &error);
+  if (!error.isEmpty()) qFatal("%s: %s", qPrintable(path), qPrintable(error));
+  return messages;
+}
+
+QSet<QString> keysOf(const std::vector<TsMessage>& messages) {
+  QSet<QString> keys;
+  for (const auto& m : messages) keys << m.context + " / \"" + m.source + "\"";
+  return keys;
+}
+
+// Runs a program to its end: empty, or what went wrong with its output.
+QString run(const QString& program, const QStringList& arguments) {
+  QProcess process;
+  process.setProcessChannelMode(QProcess::MergedChannels);
+  process.start(program, arguments);
+  const bool finished = process.waitForFinished(120'000);
+  if (finished && process.exitStatus() == QProcess::NormalExit && process.exitCode() == 0)
+    return {};
+  return program + " failed (" + process.errorString() + "): " + process.readAll();
+}
+
 std::vector<TsMessage> readTsText(const QByteArray& text) {
   QBuffer buffer;
   buffer.setData(text);
@@ -164,11 +193,7 @@ class TranslationsTest : public QObject {
 
   // Every message of rollbench_ru.ts, the GUI's own and those of the layers below it.
   void russianIsComplete() {
-    QFile file(kRussianTs);
-    QVERIFY2(file.open(QIODevice::ReadOnly), qPrintable(kRussianTs));
-    QString error;
-    const auto messages = readTs(file, &error);
-    QVERIFY2(error.isEmpty(), qPrintable(kRussianTs + ": " + error));
+    const auto messages = readTsFile(kRussianTs);
     QVERIFY(messages.size() > 400);
     QSet<QString> contexts;
     for (const auto& m : messages) contexts << m.context;
@@ -178,6 +203,33 @@ class TranslationsTest : public QObject {
     QVERIFY2(problems.isEmpty(),
              qPrintable(QString::number(problems.size()) + " problem(s) in rollbench_ru.ts:\n" +
                         problems.join('\n')));
+  }
+
+  // No string of the sources is missing from rollbench_ru.ts: lupdate, run as the build runs it
+  // (update_translations) but on a copy, adds no message.
+  void russianIsCurrent() {
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString project = dir.filePath("project.json");
+    const QString ts = dir.filePath("rollbench_ru.ts");
+    QVERIFY(QFile::copy(kRussianTs, ts));
+    QFile::setPermissions(ts, QFile::ReadOwner | QFile::WriteOwner);
+    QString failure =
+        run(ROLLBENCH_CMAKE, {"-DIN_FILE=" ROLLBENCH_LUPDATE_PROJECT, "-DOUT_FILE=" + project, "-P",
+                              ROLLBENCH_LUPDATE_SCRIPT});
+    QVERIFY2(failure.isEmpty(), qPrintable(failure));
+    failure = run(ROLLBENCH_LUPDATE, {"-project", project, "-ts", ts, "-locations", "none",
+                                      "-no-obsolete", "-silent"});
+    QVERIFY2(failure.isEmpty(), qPrintable(failure));
+    const auto current = readTsFile(ts);
+    QVERIFY(current.size() > 400);
+    QStringList missing = (keysOf(current) - keysOf(readTsFile(kRussianTs))).values();
+    missing.sort();
+    QVERIFY2(missing.isEmpty(),
+             qPrintable(QString::number(missing.size()) +
+                        " message(s) of the sources not in rollbench_ru.ts (cmake --build BUILD "
+                        "--target update_translations, then translate them):\n" +
+                        missing.join('\n')));
   }
 
   // The .qm compiled into the GUI (resource /i18n) translates a ui, a hardware and a core string.
