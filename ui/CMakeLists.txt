@@ -40,6 +40,7 @@ add_library(rollbench_ui STATIC
   browser/session_browser.cpp
   browser/session_browser_actions.cpp
   browser/session_browser_archive.cpp
+  browser/session_browser_verify.cpp
   browser/archive_panel.cpp
   browser/archive_settings.cpp
   browser/archive_source.cpp

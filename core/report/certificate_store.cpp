@@ -60,13 +60,18 @@ Password Password::fromFile(const QString& path) {
 }
 
 bool CertificateStore::needsPassword() const {
-  if (!exists()) return false;
-  try {
-    runTool(QStringLiteral("certutil"),
-            {"-K", "-d", "sql:" + directory_});  // lists the keys if unlocked
-    return false;
+  return !CertificateStore(directory_).unlocks();
+}
+
+bool CertificateStore::unlocks() const {
+  if (!exists()) return true;
+  std::unique_ptr<SecretFile> secret;
+  try {  // lists the keys when unlocked; "no keys found" is unlocked too
+    runTool(QStringLiteral("certutil"), QStringList{"-K", "-d", "sql:" + directory_} +
+                                            passwordFileArgs(password_, "-f", secret));
+    return true;
   } catch (const rb::Error& e) {
-    return QString::fromUtf8(e.what()).contains(QLatin1String("authenticate"));
+    return !QString::fromUtf8(e.what()).contains(QLatin1String("authenticate"));
   }
 }
 

@@ -52,6 +52,8 @@ class CertificateStore {
   const Password& password() const { return password_; }
   // True when the database's keys are locked by a password (the GUI then asks for it).
   bool needsPassword() const;
+  // True when password() unlocks them (or none is needed): the GUI asks again when it does not.
+  bool unlocks() const;
   // A new database protected by password() (none when empty); throws rb::Error.
   void create() const;
   // The lab's certificate and key from a PKCS#12 file into the database (created first when

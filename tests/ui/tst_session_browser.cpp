@@ -1,6 +1,7 @@
 // The QA browser lists a folder of sessions (made from the real NBP1406 Seapath pair), filters
 // and sorts them, opens one read-only, re-analyses it as a new revision, compares two and
-// verifies them.
+// verifies them, a protocol beside its session included.
+#include <QDir>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -8,7 +9,10 @@
 #include "browser/session_browser.h"
 #include "browser/session_view.h"
 #include "io/csv_reader.h"
+#include "report/evidence.h"
+#include "report/protocol.h"
 #include "session/session_import.h"
+#include "session_forgery.h"
 #include "test_data.h"
 #include "ui_test_support.h"
 
@@ -37,6 +41,7 @@ class TestSessionBrowser : public QObject {
   void listsFiltersAndSorts();
   void opensReanalysesAndVerifies();
   void comparesTwoSessions();
+  void verifiesASessionBesideItsProtocol();
 
  private:
   QTemporaryDir dir_;
@@ -129,6 +134,75 @@ void TestSessionBrowser::comparesTwoSessions() {
   QTRY_VERIFY(browser.findChild<QDialog*>("compareDialog"));
   auto* plot = browser.findChild<QDialog*>("compareDialog")->findChild<ui::SpectrumPlot*>();
   QCOMPARE(plot->curveCount(), 2);
+}
+
+// A signed protocol beside its session: the browser's Verify says that the lab's signatures of
+// the PDF and of the session hold and that the session is the protocol's data; beside another
+// session, that it is another session; after a forged sample edit (every CRC, digest, chain and
+// seal recomputed, as docs/session-format.md allows), which checks fail and which still hold.
+void TestSessionBrowser::verifiesASessionBesideItsProtocol() {
+  const QString folder = dir_.filePath("with-protocol"), nss = dir_.filePath("nss");
+  QVERIFY(QDir().mkpath(folder));
+  session::SessionMetadata meta;
+  meta.device.serial = "SP-P1";
+  const QString path = folder + "/SP-P1.rbsession", pdf = folder + "/SP-P1.pdf";
+  try {
+    session::importRecords(path, meta, record("330", "stand"), record("200", "sensor"));
+    report::IssueOptions o;
+    o.nssDirectory = nss;
+    o.sign = true;
+    report::issueProtocol(path, pdf, o);
+  } catch (const std::exception& e) {
+    QFAIL(e.what());
+  }
+  // The protocol beside a session it was not computed from.
+  QVERIFY(QFile::copy(dir_.filePath("SP-330.rbsession"), folder + "/SP-330.rbsession"));
+  QVERIFY(QFile::copy(pdf, folder + "/SP-330.pdf"));
+  const auto verifyFolder = [&] {
+    ui::SessionBrowser browser;
+    browser.setNssDirectory(nss);
+    QSignalSpy loaded(browser.model(), &ui::SessionTableModel::loaded);
+    browser.setFolder(folder);
+    if (!loaded.wait(30000)) return QStringList();
+    browser.table()->selectAll();
+    QSignalSpy verified(&browser, &ui::SessionBrowser::verified);
+    browser.verifySelected();
+    return verified.wait(60000) ? verified.at(0).at(0).toString().split('\n') : QStringList();
+  };
+  const auto line = [](const QStringList& lines, const QString& start, const QString& text) {
+    for (const QString& l : lines)
+      if (l.startsWith(start + ": ") && l.contains(text)) return true;
+    return false;
+  };
+  const QString digest = session::SessionReader(path).contentDigest();  // recorded at close
+  QCOMPARE(digest.size(), 64);
+  const QStringList good = verifyFolder();
+  const QString all = good.join('\n');
+  QVERIFY2(line(good, "SP-P1.rbsession", "chunks, audit chain and seal intact"), qPrintable(all));
+  QVERIFY2(line(good, "SP-P1.rbsession", "lab's signature holds"), qPrintable(all));
+  QVERIFY2(line(good, "SP-P1.rbsession", "self-signed test certificate"), qPrintable(all));
+  QVERIFY2(line(good, "SP-P1.pdf", "signature valid"), qPrintable(all));
+  QVERIFY2(
+      line(good, "SP-P1.pdf", "the data this protocol was computed from (content digest " + digest),
+      qPrintable(all));
+  QVERIFY2(line(good, "SP-330.rbsession", "carries no signature of the lab"), qPrintable(all));
+  QVERIFY2(line(good, "SP-330.pdf", report::dataDiffersText() + ": it is another session"),
+           qPrintable(all));
+  QVERIFY2(!all.contains("NOT") && !all.contains("DAMAGED"), qPrintable(all));
+
+  session::testing::forgeSample(path, 0.5);
+  const QStringList forged = verifyFolder();
+  const QString forgedAll = forged.join('\n');
+  // The keyless checks hold (that is the forgery); the lab's signatures name what changed.
+  QVERIFY2(line(forged, "SP-P1.rbsession", "chunks, audit chain and seal intact"),
+           qPrintable(forgedAll));
+  QVERIFY2(line(forged, "SP-P1.rbsession", "lab's signature does NOT hold"), qPrintable(forgedAll));
+  QVERIFY2(line(forged, "SP-P1.rbsession", "the data differs from the data that was signed"),
+           qPrintable(forgedAll));
+  QVERIFY2(line(forged, "SP-P1.pdf", "signature valid"), qPrintable(forgedAll));
+  QVERIFY2(line(forged, "SP-P1.pdf", report::dataDiffersText() + " (content digest "),
+           qPrintable(forgedAll));
+  QVERIFY2(line(forged, "SP-P1.pdf", "the protocol states " + digest), qPrintable(forgedAll));
 }
 
 QTEST_MAIN(TestSessionBrowser)

@@ -1,10 +1,17 @@
 // Page validation: each page refuses to go on while something it needs is missing, and its
-// message names what is missing.
+// message names what is missing; the protocol page asks for a locked NSS database's password.
+#include <unistd.h>
 #include <QComboBox>
+#include <QInputDialog>
 #include <QLineEdit>
+#include <QProcess>
+#include <QTimer>
 #include <QtTest>
 
+#include "report/evidence.h"
+#include "sample_sessions.h"
 #include "ui_test_support.h"
+#include "wizard/protocol_page.h"
 
 using namespace rb;
 
@@ -23,6 +30,7 @@ class TestWizardPages : public QObject {
   void linearityGridMustBeNumbers();
   void linearityMaySkipStageOne();
   void programAndRecordingNeedTheirWork();
+  void protocolAsksForTheDatabasePassword();
 
  private:
   QTemporaryDir dir_;
@@ -167,6 +175,95 @@ void TestWizardPages::programAndRecordingNeedTheirWork() {
   QVERIFY(!wizard.recordingPage()->isComplete());
   QVERIFY(!wizard.recordingPage()->validatePage());
   QVERIFY(wizard.recordingPage()->problem().contains("Start the recording"));
+}
+
+namespace {
+
+// Runs a tool with its arguments (never a secret: passwords go in files), stdin closed and no
+// terminal to prompt on.
+QString runTool(const QString& program, const QStringList& args, int* exitCode) {
+  QProcess p;
+  p.setChildProcessModifier([] { setsid(); });
+  p.setProcessChannelMode(QProcess::MergedChannels);
+  p.start(program, args);
+  p.closeWriteChannel();
+  p.waitForFinished(60000);
+  *exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+  return QString::fromLocal8Bit(p.readAll());
+}
+
+// Answers the password dialogs as they open, one answer each (cancel when none is left), and
+// notes what each dialog asked and whether it echoed.
+struct PasswordAnswers {
+  QStringList answers, labels;
+  bool echoed = false;
+  QTimer timer;
+  explicit PasswordAnswers(QStringList a) : answers(std::move(a)) {
+    timer.setInterval(20);
+    QObject::connect(&timer, &QTimer::timeout, [this] {
+      auto* dialog = qobject_cast<QInputDialog*>(QApplication::activeModalWidget());
+      if (!dialog || dialog->objectName() != "nssPasswordDialog" || !dialog->isVisible()) return;
+      labels << dialog->labelText();
+      echoed = echoed || dialog->textEchoMode() != QLineEdit::Password;
+      if (answers.isEmpty()) return dialog->reject();
+      dialog->setTextValue(answers.takeFirst());
+      dialog->accept();
+    });
+    timer.start();
+  }
+};
+
+}  // namespace
+
+// The lab's NSS database made with a password (certutil -N -f FILE, as a lab would): the protocol
+// page asks for it (echo off) before signing, issues nothing when cancelled, asks again after a
+// wrong one, and signs with the right one a protocol that pdfsig verifies, and the session.
+void TestWizardPages::protocolAsksForTheDatabasePassword() {
+  const QString nss = dir_.filePath("locked-nss"), secret = dir_.filePath("nss-password");
+  const QString password = QStringLiteral("correct horse 7");
+  QVERIFY(QDir().mkpath(nss) && QDir().mkpath(dir_.filePath("locked")));
+  {
+    QFile f(secret);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    QVERIFY(f.setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner));
+    f.write(password.toUtf8() + "\n");
+  }
+  int rc = 0;
+  const QString made = runTool("certutil", {"-N", "-d", "sql:" + nss, "-f", secret}, &rc);
+  QVERIFY2(rc == 0, qPrintable(made));
+  QVERIFY(report::CertificateStore(nss).needsPassword());
+  ui::TestContext context;
+  context.sessionPath = test::writeSampleSession(dir_.filePath("locked/SN-7.rbsession"), {});
+  context.metadata.operatorName = "QA test";
+  ui::LabSettings lab;
+  lab.nssDirectory = nss;
+  ui::ProtocolPage page(context, lab);
+  page.initializePage();
+  const QString pdf = dir_.filePath("locked/SN-7.pdf");
+  {
+    PasswordAnswers cancel({});
+    page.issue();
+    QCOMPARE(cancel.labels.size(), 1);
+    QVERIFY2(cancel.labels[0].startsWith("Password of the lab's certificate database"),
+             qPrintable(cancel.labels[0]));
+    QVERIFY(!page.busy() && !QFile::exists(pdf));
+    QVERIFY(page.findChild<QLabel*>("protocolStatus")->text().contains("Not issued"));
+  }
+  PasswordAnswers answers({"wrong", password});
+  page.issue();
+  QVERIFY(answers.answers.isEmpty());
+  QCOMPARE(answers.labels.size(), 2);
+  QVERIFY2(answers.labels[1].startsWith("Wrong password."), qPrintable(answers.labels[1]));
+  QVERIFY(!answers.echoed);
+  QVERIFY(QTest::qWaitFor([&] { return !page.busy(); }, 120000));
+  QVERIFY2(page.signatureValid(), qPrintable(page.problem()));
+  const QString pdfsig = runTool("pdfsig", {"-nssdir", "sql:" + nss, pdf}, &rc);
+  QVERIFY2(rc == 0 && pdfsig.contains("Signature Validation: Signature is Valid."),
+           qPrintable(pdfsig));
+  const auto signatures = report::verifySessionSignatures(
+      session::SessionReader(context.sessionPath), report::CertificateStore(nss));
+  QCOMPARE(signatures.size(), size_t(1));
+  QVERIFY2(signatures[0].ok(), qPrintable(signatures[0].problems.join("; ")));
 }
 
 QTEST_MAIN(TestWizardPages)

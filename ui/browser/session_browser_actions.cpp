@@ -1,5 +1,4 @@
-// The browser's comparison of two sessions' error PSDs, and verification of sessions and their
-// signed protocols.
+// The browser's comparison of two sessions' error PSDs (verification: session_browser_verify.cpp).
 #include <QDialog>
 #include <QFileInfo>
 #include <QVBoxLayout>
@@ -7,7 +6,6 @@
 #include "browser/session_browser.h"
 #include "browser/session_view.h"
 #include "common/background.h"
-#include "report/signing.h"
 #include "session/session_reader.h"
 
 namespace rb::ui {
@@ -72,36 +70,6 @@ void SessionBrowser::compare(const QStringList& paths) {
         dialog->show();
       },
       [this](const QString& error) { emit failed(tr("Compare"), error); });
-}
-
-void SessionBrowser::verifySelected() {
-  QStringList paths = selectedPaths();
-  if (paths.isEmpty()) {
-    emit failed(tr("Verify"), tr("Select the sessions to verify."));
-    return;
-  }
-  const QString nss = nssDirectory_;
-  runInBackground(
-      this,
-      [paths, nss] {
-        QStringList lines;
-        for (const QString& path : paths) {
-          const SessionRow row = readSessionRow(path);
-          session::SessionReader reader(path);
-          const bool intact = reader.verify().ok();
-          lines << QFileInfo(path).fileName() + ": " +
-                       (intact ? tr("session intact") : tr("session DAMAGED"));
-          if (row.protocolPath.isEmpty()) continue;
-          const auto check = report::verifyPdf(row.protocolPath, report::CertificateStore(nss));
-          const QString verdict =
-              check.ok() ? tr("signature valid (%1)").arg(check.signer)
-                         : tr("signature NOT valid: %1").arg(check.problems.join("; "));
-          lines << QFileInfo(row.protocolPath).fileName() + ": " + verdict;
-        }
-        return lines.join('\n');
-      },
-      [this](const QString& report) { emit verified(report); },
-      [this](const QString& error) { emit failed(tr("Verify"), error); });
 }
 
 }  // namespace rb::ui

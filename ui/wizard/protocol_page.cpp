@@ -4,8 +4,11 @@
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
+#include <QInputDialog>
+#include <QLineEdit>
 #include <QPixmap>
 #include <QScrollArea>
+#include <optional>
 
 #include "common/background.h"
 #include "report/preview.h"
@@ -17,6 +20,28 @@ namespace {
 
 // Preview resolution: a page fits the wizard's width at about 80 % zoom.
 constexpr double kPreviewDpi = 72.0;
+
+// The password that unlocks the lab's NSS database, asked (echo off) until it does; nullopt when
+// the operator cancels. It stays in memory: core/report hands it to NSS as a 0600 file, never on
+// a command line.
+std::optional<report::Password> askDatabasePassword(QWidget* parent, const QString& directory) {
+  report::CertificateStore store(directory);
+  QInputDialog dialog(parent);
+  dialog.setObjectName("nssPasswordDialog");
+  dialog.setWindowTitle(ProtocolPage::tr("Sign the protocol"));
+  dialog.setTextEchoMode(QLineEdit::Password);
+  dialog.setLabelText(
+      ProtocolPage::tr("Password of the lab's certificate database (%1):").arg(directory));
+  while (dialog.exec() == QDialog::Accepted) {
+    store.setPassword(report::Password::fromText(dialog.textValue()));
+    if (store.unlocks()) return store.password();
+    dialog.setTextValue({});
+    dialog.setLabelText(
+        ProtocolPage::tr("Wrong password. Password of the lab's certificate database (%1):")
+            .arg(directory));
+  }
+  return std::nullopt;
+}
 
 }  // namespace
 
@@ -115,6 +140,16 @@ void ProtocolPage::issue() {
   }
   options.sign = sign_->isChecked();
   options.nssDirectory = nssDirectory();
+  if (options.sign && report::CertificateStore(options.nssDirectory).needsPassword()) {
+    const auto password = askDatabasePassword(this, options.nssDirectory);
+    if (!password) {
+      status_->setText(
+          tr("Not issued: signing needs the password of the lab's certificate "
+             "database."));
+      return;
+    }
+    options.password = *password;
+  }
   const QFileInfo session(context_.sessionPath);
   const QString pdf = session.dir().filePath(session.completeBaseName() + ".pdf");
   const QString sessionPath = context_.sessionPath;
