@@ -1,5 +1,6 @@
 // The detached CMS signature of a session's content digest (evidence.h), made and checked with
 // NSS's cmsutil against the lab's database: the same key and the same trust as the PDF.
+#include <QCoreApplication>
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -84,20 +85,25 @@ SessionSignature checkEntry(const session::AuditEntry& e, const session::Session
   s.digestMatches = session.recomputeContentDigest(s.analysesThrough) == s.contentSha256;
   if (!s.digestMatches)
     s.problems
-        << QStringLiteral(
+        << QCoreApplication::translate(
+               "rb::report",
                "the data differs from the data that was signed (content digest now %1, signed %2)")
                .arg(session.recomputeContentDigest(s.analysesThrough), s.contentSha256);
   if (!store.exists()) {
-    s.problems << QStringLiteral("no NSS database at %1 to check the signature against")
+    s.problems << QCoreApplication::translate(
+                      "rb::report", "no NSS database at %1 to check the signature against")
                       .arg(store.directory());
     return s;
   }
   cmsVerify(QByteArray::fromBase64(d.value("cms").toString().toLatin1()), s, store);
   if (s.status == QLatin1String("SigningCertNotTrusted"))
-    s.problems << QStringLiteral("the signer's certificate is not trusted by the NSS database %1")
+    s.problems << QCoreApplication::translate(
+                      "rb::report",
+                      "the signer's certificate is not trusted by the NSS database %1")
                       .arg(store.directory());
   else if (!s.signatureValid)
-    s.problems << QStringLiteral("the CMS signature does not hold (NSS: %1)")
+    s.problems << QCoreApplication::translate("rb::report",
+                                              "the CMS signature does not hold (NSS: %1)")
                       .arg(s.status.isEmpty() ? "unreadable" : s.status);
   return s;
 }

@@ -15,6 +15,7 @@
 #include "browser/session_browser.h"
 #include "browser/session_view.h"
 #include "common/language.h"
+#include "report/signing.h"
 #include "version/version.h"
 #include "wizard/conditions_page.h"
 #include "wizard/setup_page.h"
@@ -145,6 +146,9 @@ void MainWindow::openSession(const QString& path) {
 
 void MainWindow::showBrowser() {
   pages_->setCurrentIndex(BrowserPage);
+  // The lab's database, as the wizard signs with it (the settings may have changed since).
+  const QString nss = settings_.lab().nssDirectory;
+  browser_->setNssDirectory(nss.isEmpty() ? report::defaultNssDirectory() : nss);
   if (browser_->model()->folder().isEmpty()) browser_->setFolder(settings_.sessionFolder());
 }
 
