@@ -174,6 +174,18 @@ void TestSessionBrowser::verifiesASessionBesideItsProtocol() {
       if (l.startsWith(start + ": ") && l.contains(text)) return true;
     return false;
   };
+  // The session view's Verify: the keyless checks, then the lab's signature.
+  const auto verifyInView = [&]() -> std::pair<bool, QString> {
+    ui::SessionView view;
+    view.setNssDirectory(nss);
+    QSignalSpy viewLoaded(&view, &ui::SessionView::loaded);
+    view.open(path);
+    if (!viewLoaded.wait(30000)) return {false, "not loaded"};
+    QSignalSpy verified(&view, &ui::SessionView::verified);
+    view.verify();
+    if (!verified.wait(60000)) return {false, "not verified"};
+    return {verified.at(0).at(0).toBool(), verified.at(0).at(1).toString()};
+  };
   const QString digest = session::SessionReader(path).contentDigest();  // recorded at close
   QCOMPARE(digest.size(), 64);
   const QStringList good = verifyFolder();
@@ -189,6 +201,8 @@ void TestSessionBrowser::verifiesASessionBesideItsProtocol() {
   QVERIFY2(line(good, "SP-330.pdf", report::dataDiffersText() + ": it is another session"),
            qPrintable(all));
   QVERIFY2(!all.contains("NOT") && !all.contains("DAMAGED"), qPrintable(all));
+  const auto [viewOk, viewReport] = verifyInView();
+  QVERIFY2(viewOk && viewReport.contains("lab's signature holds"), qPrintable(viewReport));
 
   session::testing::forgeSample(path, 0.5);
   const QStringList forged = verifyFolder();
@@ -203,6 +217,11 @@ void TestSessionBrowser::verifiesASessionBesideItsProtocol() {
   QVERIFY2(line(forged, "SP-P1.pdf", report::dataDiffersText() + " (content digest "),
            qPrintable(forgedAll));
   QVERIFY2(line(forged, "SP-P1.pdf", "the protocol states " + digest), qPrintable(forgedAll));
+  const auto [forgedOk, forgedReport] = verifyInView();
+  QVERIFY2(!forgedOk, qPrintable(forgedReport));
+  QVERIFY2(forgedReport.contains("chunks, audit chain and seal are intact") &&
+               forgedReport.contains("the data differs from the data that was signed"),
+           qPrintable(forgedReport));
 }
 
 QTEST_MAIN(TestSessionBrowser)

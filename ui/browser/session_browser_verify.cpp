@@ -4,6 +4,7 @@
 #include <QFileInfo>
 
 #include "browser/session_browser.h"
+#include "browser/session_signatures.h"
 #include "common/background.h"
 #include "report/evidence.h"
 #include "report/signing.h"
@@ -65,6 +66,19 @@ QString verifyOne(const QString& path, const report::CertificateStore& nss) {
 }
 
 }  // namespace
+
+QStringList sessionSignatureLines(const session::SessionReader& reader,
+                                  const report::CertificateStore& nss, bool* allHold) {
+  const auto signatures = report::verifySessionSignatures(reader, nss);
+  if (signatures.empty())
+    return {SessionBrowser::tr("carries no signature of the lab (keyless checks only)")};
+  QStringList lines;
+  for (const auto& s : signatures) {
+    lines << sessionSignatureVerdict(s);
+    *allHold = *allHold && s.ok();
+  }
+  return lines;
+}
 
 void SessionBrowser::verifySelected() {
   const QStringList paths = selectedPaths();

@@ -9,6 +9,7 @@
 #include <QVBoxLayout>
 
 #include "common/background.h"
+#include "report/signing.h"
 #include "session/session_review.h"
 
 namespace rb::ui {
@@ -31,7 +32,8 @@ dsp::Spectrum psdFromJson(const QJsonObject& result) {
   return s;
 }
 
-SessionView::SessionView(QWidget* parent) : QWidget(parent) {
+SessionView::SessionView(QWidget* parent)
+    : QWidget(parent), nssDirectory_(report::defaultNssDirectory()) {
   summary_ = new QTextBrowser;
   summary_->setObjectName("sessionSummary");
   psd_ = new SpectrumPlot;

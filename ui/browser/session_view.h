@@ -1,7 +1,8 @@
 #pragma once
 // One session for QA, read-only: the item, the runs and their status, the latest dynamic result
 // with its error PSD, the linearity table, the integrity check, the protocols; re-analysis with
-// other parameters (stored as a new revision, the original kept) and verification.
+// other parameters (stored as a new revision, the original kept) and verification (the keyless
+// checks and the lab's signatures of its content digest).
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QJsonObject>
@@ -23,6 +24,8 @@ class SessionView : public QWidget {
   QString path() const { return path_; }
   QString summaryText() const;
   void reanalyse();
+  // Verify checks the lab's signatures against this NSS database (default: the lab's).
+  void setNssDirectory(const QString& directory) { nssDirectory_ = directory; }
   void verify();
 
  signals:
@@ -43,6 +46,7 @@ class SessionView : public QWidget {
   QDoubleSpinBox* maxLag_;
   QListWidget* log_;
   std::optional<qint64> dynamicRun_;
+  QString nssDirectory_;
 };
 
 // The σ-PSD of a stored analysis result (analysisToJson's "psd").

@@ -1,4 +1,5 @@
 // The session view's QA actions: re-analyse with other parameters, verify the file.
+#include "browser/session_signatures.h"
 #include "browser/session_view.h"
 #include "common/background.h"
 #include "session/session_review.h"
@@ -45,22 +46,27 @@ void SessionView::reanalyse() {
 }
 
 void SessionView::verify() {
-  const QString path = path_;
+  const QString path = path_, nss = nssDirectory_;
   runInBackground(
       this,
-      [path] {
+      [path, nss] {
         session::SessionReader reader(path);
         const session::IntegrityReport report = reader.verify();
         QStringList lines;
         for (const auto& issue : report.issues) lines << issue.where + ": " + issue.what;
-        return std::make_pair(report.ok(), lines);
+        bool signaturesHold = true;
+        const QStringList signatures =
+            sessionSignatureLines(reader, report::CertificateStore(nss), &signaturesHold);
+        return std::make_tuple(report.ok(), lines, signaturesHold, signatures);
       },
-      [this](std::pair<bool, QStringList> outcome) {
-        const QString report =
-            outcome.first ? tr("Session verified: chunks, audit chain and seal are intact.")
-                          : tr("Session damaged:\n%1").arg(outcome.second.join('\n'));
+      [this](std::tuple<bool, QStringList, bool, QStringList> outcome) {
+        const auto& [intact, issues, signaturesHold, signatures] = outcome;
+        QString report = intact ? tr("Session verified: chunks, audit chain and seal are intact.")
+                                : tr("Session damaged:\n%1").arg(issues.join('\n'));
+        // Keyless checks pass a careful forgery: only the lab's signature can reveal it.
+        report += '\n' + signatures.join('\n');
         log_->addItem(report);
-        emit verified(outcome.first, report);
+        emit verified(intact && signaturesHold, report);
       },
       [this](const QString& error) {
         log_->addItem(error);

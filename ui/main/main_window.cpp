@@ -25,7 +25,13 @@ namespace rb::ui {
 
 namespace {
 enum StackPage { StartPage, BrowserPage, ViewPage };
+
+// The database the wizard signs with, so that QA checks against the same trust (the settings may
+// have changed since the window opened).
+QString labNssDirectory(const LabSettings& lab) {
+  return lab.nssDirectory.isEmpty() ? report::defaultNssDirectory() : lab.nssDirectory;
 }
+}  // namespace
 
 MainWindow::MainWindow(AppSettings& settings, QWidget* parent)
     : QMainWindow(parent), settings_(settings) {
@@ -138,6 +144,7 @@ void MainWindow::askOpenSession() {
 
 void MainWindow::openSession(const QString& path) {
   pages_->setCurrentIndex(ViewPage);
+  view_->setNssDirectory(labNssDirectory(settings_.lab()));
   view_->open(path);
   settings_.addRecentSession(path);
   refreshRecent();
@@ -146,9 +153,7 @@ void MainWindow::openSession(const QString& path) {
 
 void MainWindow::showBrowser() {
   pages_->setCurrentIndex(BrowserPage);
-  // The lab's database, as the wizard signs with it (the settings may have changed since).
-  const QString nss = settings_.lab().nssDirectory;
-  browser_->setNssDirectory(nss.isEmpty() ? report::defaultNssDirectory() : nss);
+  browser_->setNssDirectory(labNssDirectory(settings_.lab()));
   if (browser_->model()->folder().isEmpty()) browser_->setFolder(settings_.sessionFolder());
 }
 
