@@ -15,6 +15,7 @@
 #include "browser/session_browser.h"
 #include "browser/session_view.h"
 #include "common/language.h"
+#include "report/signing.h"
 #include "version/version.h"
 #include "wizard/conditions_page.h"
 #include "wizard/setup_page.h"
@@ -24,7 +25,13 @@ namespace rb::ui {
 
 namespace {
 enum StackPage { StartPage, BrowserPage, ViewPage };
+
+// The database the wizard signs with, so that QA checks against the same trust (the settings may
+// have changed since the window opened).
+QString labNssDirectory(const LabSettings& lab) {
+  return lab.nssDirectory.isEmpty() ? report::defaultNssDirectory() : lab.nssDirectory;
 }
+}  // namespace
 
 MainWindow::MainWindow(AppSettings& settings, QWidget* parent)
     : QMainWindow(parent), settings_(settings) {
@@ -137,6 +144,7 @@ void MainWindow::askOpenSession() {
 
 void MainWindow::openSession(const QString& path) {
   pages_->setCurrentIndex(ViewPage);
+  view_->setNssDirectory(labNssDirectory(settings_.lab()));
   view_->open(path);
   settings_.addRecentSession(path);
   refreshRecent();
@@ -145,6 +153,7 @@ void MainWindow::openSession(const QString& path) {
 
 void MainWindow::showBrowser() {
   pages_->setCurrentIndex(BrowserPage);
+  browser_->setNssDirectory(labNssDirectory(settings_.lab()));
   if (browser_->model()->folder().isEmpty()) browser_->setFolder(settings_.sessionFolder());
 }
 
