@@ -167,6 +167,26 @@
         <source>not trusted by the lab&apos;s NSS database (%1)</source>
         <translation>not trusted by the lab&apos;s NSS database (%1)</translation>
     </message>
+    <message>
+        <location filename="../../core/report/session_signature.cpp" line="+88"/>
+        <source>the data differs from the data that was signed (content digest now %1, signed %2)</source>
+        <translation>the data differs from the data that was signed (content digest now %1, signed %2)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>no NSS database at %1 to check the signature against</source>
+        <translation>no NSS database at %1 to check the signature against</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>the signer&apos;s certificate is not trusted by the NSS database %1</source>
+        <translation>the signer&apos;s certificate is not trusted by the NSS database %1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>the CMS signature does not hold (NSS: %1)</source>
+        <translation>the CMS signature does not hold (NSS: %1)</translation>
+    </message>
 </context>
 <context>
     <name>rb::session::Integrity</name>
@@ -961,7 +981,7 @@
 <context>
     <name>rb::ui::MainWindow</name>
     <message>
-        <location filename="../../ui/main/main_window.cpp" line="+32"/>
+        <location filename="../../ui/main/main_window.cpp" line="+39"/>
         <source>RollBench — dynamic error of navigation sensors</source>
         <translation>RollBench — dynamic error of navigation sensors</translation>
     </message>
@@ -1015,7 +1035,7 @@
         <translation>RollBench sessions (*.rbsession)</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>RollBench — %1 (read-only)</source>
         <translation>RollBench — %1 (read-only)</translation>
     </message>
@@ -1390,13 +1410,28 @@
 <context>
     <name>rb::ui::ProtocolPage</name>
     <message>
-        <location filename="../../ui/wizard/protocol_page.cpp" line="+25"/>
-        <location line="+121"/>
+        <location filename="../../ui/wizard/protocol_page.cpp" line="+31"/>
+        <source>Sign the protocol</source>
+        <translation>Sign the protocol</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Password of the lab&apos;s certificate database (%1):</source>
+        <translation>Password of the lab&apos;s certificate database (%1):</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Wrong password. Password of the lab&apos;s certificate database (%1):</source>
+        <translation>Wrong password. Password of the lab&apos;s certificate database (%1):</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <location line="+131"/>
         <source>Protocol</source>
         <translation>Protocol</translation>
     </message>
     <message>
-        <location line="-119"/>
+        <location line="-129"/>
         <source>The test protocol from the session: preview it, sign it with the lab&apos;s certificate and export it. Finish saves the session.</source>
         <translation>The test protocol from the session: preview it, sign it with the lab&apos;s certificate and export it. Finish saves the session.</translation>
     </message>
@@ -1436,7 +1471,12 @@
         <translation>re-issued from the test wizard</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+8"/>
+        <source>Not issued: signing needs the password of the lab&apos;s certificate database.</source>
+        <translation>Not issued: signing needs the password of the lab&apos;s certificate database.</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>Issuing the protocol…</source>
         <translation>Issuing the protocol…</translation>
     </message>
@@ -1996,7 +2036,7 @@
         <translation>Select a session in the table first.</translation>
     </message>
     <message>
-        <location filename="../../ui/browser/session_browser_actions.cpp" line="+41"/>
+        <location filename="../../ui/browser/session_browser_actions.cpp" line="+39"/>
         <location line="+33"/>
         <source>Compare</source>
         <translation>Compare</translation>
@@ -2028,33 +2068,59 @@
         <translation>%1: σ %2°</translation>
     </message>
     <message>
-        <location line="+14"/>
-        <location line="+24"/>
+        <location filename="../../ui/browser/session_browser_verify.cpp" line="+18"/>
+        <source>lab&apos;s signature holds (%1, %2; %3)</source>
+        <translation>lab&apos;s signature holds (%1, %2; %3)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>lab&apos;s signature does NOT hold (%1, %2): %3</source>
+        <translation>lab&apos;s signature does NOT hold (%1, %2): %3</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>chunks, audit chain and seal intact</source>
+        <translation>chunks, audit chain and seal intact</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+42"/>
+        <source>carries no signature of the lab (keyless checks only)</source>
+        <translation>carries no signature of the lab (keyless checks only)</translation>
+    </message>
+    <message>
+        <location line="-35"/>
+        <source>signature valid (%1; %2)</source>
+        <translation>signature valid (%1; %2)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>: the protocol names no session data (an older protocol)</source>
+        <translation>: the protocol names no session data (an older protocol)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the data this protocol was computed from (content digest %1 through analysis %2)</source>
+        <translation>the data this protocol was computed from (content digest %1 through analysis %2)</translation>
+    </message>
+    <message>
+        <location line="+37"/>
+        <location line="+12"/>
         <source>Verify</source>
         <translation>Verify</translation>
     </message>
     <message>
-        <location line="-24"/>
+        <location line="-12"/>
         <source>Select the sessions to verify.</source>
         <translation>Select the sessions to verify.</translation>
     </message>
     <message>
-        <location line="+13"/>
-        <source>session intact</source>
-        <translation>session intact</translation>
-    </message>
-    <message>
-        <location line="+0"/>
+        <location line="-57"/>
         <source>session DAMAGED</source>
         <translation>session DAMAGED</translation>
     </message>
     <message>
-        <location line="+4"/>
-        <source>signature valid (%1)</source>
-        <translation>signature valid (%1)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+11"/>
         <source>signature NOT valid: %1</source>
         <translation>signature NOT valid: %1</translation>
     </message>
@@ -2160,7 +2226,7 @@
 <context>
     <name>rb::ui::SessionView</name>
     <message>
-        <location filename="../../ui/browser/session_view.cpp" line="+38"/>
+        <location filename="../../ui/browser/session_view.cpp" line="+40"/>
         <source>frequency, Hz</source>
         <translation>frequency, Hz</translation>
     </message>
@@ -2176,7 +2242,7 @@
     </message>
     <message>
         <location line="+1"/>
-        <location filename="../../ui/browser/session_view_actions.cpp" line="+26"/>
+        <location filename="../../ui/browser/session_view_actions.cpp" line="+27"/>
         <source>by the rule</source>
         <translation>by the rule</translation>
     </message>
@@ -2297,7 +2363,7 @@
         <translation>Revision %1: σ = %2°</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+26"/>
         <source>Session verified: chunks, audit chain and seal are intact.</source>
         <translation>Session verified: chunks, audit chain and seal are intact.</translation>
     </message>
