@@ -15,12 +15,20 @@ function(rollbench_add_test name)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
+  # Sanitized code runs a few times slower: the test and each Qt Test function get 3x the time
+  # (QTEST_FUNCTION_TIMEOUT is Qt Test's own 5-minute limit per function, in ms).
+  set(qtest_timeout_ms 300000)
+  if(ROLLBENCH_SANITIZE)
+    math(EXPR T_TIMEOUT "${T_TIMEOUT} * 3")
+    set(qtest_timeout_ms 900000)
+  endif()
   # The label is the layer folder (core, hardware, app, ui): CI runs core and hardware under the
   # sanitizers with `ctest -L "core|hardware"`, built alone by the target tests-core-hardware.
   file(RELATIVE_PATH folder "${PROJECT_SOURCE_DIR}/tests" "${CMAKE_CURRENT_SOURCE_DIR}")
   string(REGEX REPLACE "/.*" "" layer "${folder}")
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT ${T_TIMEOUT}
-                       LABELS ${layer})
+  set_tests_properties(${name} PROPERTIES
+                       ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QTEST_FUNCTION_TIMEOUT=${qtest_timeout_ms}"
+                       TIMEOUT ${T_TIMEOUT} LABELS ${layer})
   set_property(GLOBAL APPEND PROPERTY ROLLBENCH_TESTS_${layer} tst_${name})
 endfunction()
 

@@ -38,6 +38,11 @@ session::DynamicParameters parameters(const CommandLine& cl, session::DynamicPar
   if (auto m = cl.number("max-lag")) p.analysis.maxLag_s = *m;
   if (auto f = cl.number("lowest-frequency")) p.analysis.lowestFrequency_hz = *f;
   if (auto r = cl.number("rate")) p.align.rateHz = *r;
+  if (cl.isSet("span")) {
+    p.span = cl.value("span");
+    if (p.span != "steady" && p.span != "run")
+      throw CliError("--span: expected steady (the program's steady part) or run (the whole run)");
+  }
   if (cl.isSet("band")) {
     const auto [lo, hi] = parseRange("band", cl.value("band"));
     p.analysis.workingBand = dsp::Band{lo, hi};
@@ -56,6 +61,8 @@ void declareSessionOptions(CommandLine& cl) {
   cl.addValue("lowest-frequency", "HZ", "reanalyze: slowest motion of interest");
   cl.addValue("band", "LO:HI", "reanalyze: working band in Hz");
   cl.addValue("rate", "HZ", "reanalyze: rate of the common grid");
+  cl.addValue("span", "steady|run",
+              "reanalyze: the program's steady part (default for new analyses) or the whole run");
   cl.addValue("reason", "TEXT", "reanalyze: why (stored with the revision)");
   cl.addValue("actor", "NAME", "who does it (audit trail)");
   cl.addValue("reference", "REF.csv", "import: the reference record");

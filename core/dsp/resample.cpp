@@ -53,6 +53,56 @@ void findGaps(const TimedSeries& r, const char* name, double factor, std::vector
   }
 }
 
+// Cubic (4-point Lagrange) value of r at t, from the samples i-1 .. i+2 around t_i <= t < t_i+1
+// (clamped at the ends).
+double cubicAt(const TimedSeries& r, std::size_t i, double t) {
+  const std::size_t n = r.size();
+  const std::size_t first = std::min(i > 0 ? i - 1 : 0, n >= 4 ? n - 4 : 0);
+  const std::size_t count = std::min<std::size_t>(4, n);
+  double sum = 0.0;
+  for (std::size_t a = first; a < first + count; ++a) {
+    double w = 1.0;
+    for (std::size_t b = first; b < first + count; ++b)
+      if (b != a) w *= (t - r.time_s[b]) / (r.time_s[a] - r.time_s[b]);
+    sum += w * r.value[a];
+  }
+  return sum;
+}
+
+bool isUniform(const TimedSeries& r, double step) {
+  for (std::size_t i = 1; i < r.size(); ++i)
+    if (std::fabs(r.time_s[i] - r.time_s[i - 1] - step) > 1e-6 * step) return false;
+  return true;
+}
+
+// A record with jittered times, or single samples missing, resampled onto its own median step by
+// cubic interpolation, segment by segment between its gaps (a gap stays a gap). The band-limited
+// kernel is a quadrature on uniform samples: on irregular times its sum errs by a share of the
+// signal's slope (+-30 % jitter of a 100 Hz record cost 1.8e-3 of a 0.1 Hz sine's amplitude on a
+// 10 Hz grid, one sample missing in 37 cost 3.5e-3), while the cubic step errs by (2 pi f h)^4 /
+// 200.
+TimedSeries regularized(const TimedSeries& r, double step, const std::vector<Gap>& gaps,
+                        const char* name) {
+  TimedSeries out;
+  out.time_s.reserve(r.size() + r.size() / 8);
+  out.value.reserve(r.size() + r.size() / 8);
+  std::size_t segment = 0, i = 0;
+  auto gap = gaps.begin();
+  while (segment < r.size()) {
+    while (gap != gaps.end() && (gap->record != name || gap->index <= segment)) ++gap;
+    const std::size_t end = gap != gaps.end() ? gap->index : r.size();  // one past the segment
+    const double t0 = r.time_s[segment], t1 = r.time_s[end - 1];
+    for (double k = 0; t0 + k * step <= t1 + 1e-9 * step; ++k) {
+      const double t = t0 + k * step;
+      while (i + 1 < end && r.time_s[i + 1] <= t) ++i;
+      out.time_s.push_back(t);
+      out.value.push_back(cubicAt(r, i, t));
+    }
+    segment = end;
+  }
+  return out;
+}
+
 // A record with its interpolator and the spans around its gaps where it cannot be evaluated.
 class Evaluator {
  public:
@@ -61,6 +111,7 @@ class Evaluator {
       : r_(r), interp_(cutoffHz), rate_(rateHz) {
     for (const auto& g : gaps)
       if (g.record == name) holes_.push_back({g.start_s, g.start_s + g.length_s});
+    if (!isUniform(r, 1.0 / rateHz)) uniform_ = regularized(r, 1.0 / rateHz, gaps, name);
   }
   double halfWidth() const { return interp_.halfWidthS(); }
   double passband() const { return interp_.passbandHz(); }
@@ -77,7 +128,7 @@ class Evaluator {
     // No sample within the kernel's reach (a hole shorter than the gap limit but longer than
     // the kernel, or a time step the gap search did not flag): an invalid sample, never a fault.
     try {
-      return interp_.at(r_, t, hint_);
+      return interp_.at(uniform_.size() > 0 ? uniform_ : r_, t, hint_);
     } catch (const Error&) {
       return kNaN;
     }
@@ -85,6 +136,7 @@ class Evaluator {
 
  private:
   const TimedSeries& r_;
+  TimedSeries uniform_;  // r_ on its median step when its times are irregular, else empty
   BandLimitedInterpolator interp_;
   double rate_;
   std::vector<std::pair<double, double>> holes_;

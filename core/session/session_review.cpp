@@ -2,6 +2,7 @@
 
 #include <QCoreApplication>
 #include <QJsonArray>
+#include <cmath>
 
 #include "json/analysis_json.h"
 
@@ -41,7 +42,7 @@ NewAnalysis makeAnalysis(const SessionReader& reader, qint64 runId, DynamicParam
 QJsonObject parametersToJson(const DynamicParameters& p) {
   QJsonObject align{{"gap_factor", p.align.gapFactor}};
   if (p.align.rateHz) align["rate_hz"] = *p.align.rateHz;
-  return {{"align", align}, {"analysis", json::optionsToJson(p.analysis)}};
+  return {{"align", align}, {"analysis", json::optionsToJson(p.analysis)}, {"span", p.span}};
 }
 
 DynamicParameters parametersFromJson(const QJsonObject& j) {
@@ -50,7 +51,23 @@ DynamicParameters parametersFromJson(const QJsonObject& j) {
   p.align.gapFactor = align["gap_factor"].toDouble(p.align.gapFactor);
   if (align.contains("rate_hz")) p.align.rateHz = align["rate_hz"].toDouble();
   p.analysis = json::optionsFromJson(j["analysis"].toObject());
+  p.span = j["span"].toString(QStringLiteral("run"));  // stored before the steady span existed
+  if (p.span != "steady" && p.span != "run")
+    throw SessionError("analysis parameters: span must be \"steady\" or \"run\", not \"" +
+                       p.span.toStdString() + "\"");
   return p;
+}
+
+TimeWindow analysedWindow(const RunInfo& run, const QString& span) {
+  const double end = std::isfinite(run.end_s) ? run.end_s : INFINITY;
+  // Only the program's timing is needed: an imported run's program may be partial.
+  const double duration = run.program["duration_s"].toDouble(NAN);
+  const double ramp = run.program["ramp_s"].toDouble(NAN);
+  if (span == "run" || !(ramp >= 0.0) || !(duration > 2.0 * ramp)) return {run.start_s, end};
+  const double from = run.start_s + ramp;
+  const double to = run.start_s + duration - ramp;
+  // An interrupted run keeps what it has of its steady part.
+  return {from, std::min(to, end)};
 }
 
 dsp::RecordAnalysis analyzeRun(const SessionReader& reader, qint64 runId,
@@ -60,7 +77,7 @@ dsp::RecordAnalysis analyzeRun(const SessionReader& reader, qint64 runId,
   const RunStreams wanted = streams ? *streams : RunStreams{};
   const StreamInfo ref = pickStream(reader, wanted.reference, StreamRole::Reference);
   const StreamInfo dev = pickStream(reader, wanted.device, StreamRole::Device);
-  const TimeWindow window{run->start_s, std::isfinite(run->end_s) ? run->end_s : INFINITY};
+  const TimeWindow window = analysedWindow(*run, parameters.span);
   if (streams) *streams = {ref.spec.name, dev.spec.name};
   return dsp::analyzeRecords(reader.readStream(ref.id, window), reader.readStream(dev.id, window),
                              parameters.align, parameters.analysis);

@@ -19,9 +19,18 @@ namespace rb::session {
 struct DynamicParameters {
   dsp::AlignOptions align;
   dsp::AnalysisOptions analysis;
+  // Stage 2 analyses the steady part of the program only: from the end of its ramp in to the
+  // start of its ramp out (whole periods of a periodic program), "steady". "run" is the whole
+  // run's window, ramps included: what analyses stored before "span" existed used.
+  QString span = QStringLiteral("steady");
 };
 QJsonObject parametersToJson(const DynamicParameters& parameters);
 DynamicParameters parametersFromJson(const QJsonObject& json);
+
+// The time window a run is analysed over (DynamicParameters::span): the program's steady part
+// from the run's start, or the whole run (also when the run's program has no duration_s and
+// ramp_s, as an imported record's may not).
+TimeWindow analysedWindow(const RunInfo& run, const QString& span);
 
 // The streams a run is analysed on: by name, or the first reference / device stream.
 struct RunStreams {

@@ -1,7 +1,14 @@
-// Alignment of two records onto one grid: linear functions are interpolated exactly.
+// Alignment of two records onto one grid: linear functions are interpolated exactly; sines up to
+// the interpolator's passband edge, from a record with jittered times or with single samples
+// missing (steps below the gap threshold), come out within stated bounds of their known values.
 #include <QtTest>
 
+#include <cmath>
+#include <numbers>
+#include <random>
+
 #include "dsp/error.h"
+#include "dsp/interpolation.h"
 #include "dsp/resample.h"
 
 using namespace rb;
@@ -18,10 +25,47 @@ dsp::TimedSeries line(double t0, double dt, std::size_t n, double slope, double 
   return s;
 }
 
+constexpr double kPi = std::numbers::pi;
+
+// A unit sine at f_hz sampled at `rate` from t0 for `duration`, times jittered uniformly by
+// ±jitter of a step (the value is the sine's at the jittered time: what a logger stamps), and
+// every `dropEvery`-th sample left out (0: none).
+dsp::TimedSeries sine(double f_hz, double t0, double rate, double duration, double jitter = 0.0,
+                      std::size_t dropEvery = 0, unsigned seed = 7) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-jitter, jitter);
+  dsp::TimedSeries s;
+  const auto n = static_cast<std::size_t>(duration * rate);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = t0 + (static_cast<double>(i) + u(rng)) / rate;
+    if (dropEvery > 0 && i % dropEvery == dropEvery / 2) continue;
+    s.time_s.push_back(t);
+    s.value.push_back(std::sin(2.0 * kPi * f_hz * t + 0.4));
+  }
+  return s;
+}
+
+// The largest error of the aligned reference against the sine's value at each valid grid time.
+double worstReferenceError(const dsp::AlignedPair& a, double f_hz) {
+  double worst = 0.0;
+  for (std::size_t k = 0; k < a.reference.size(); ++k) {
+    if (!a.valid.empty() && !a.valid[k]) continue;
+    const double t = a.reference.start_s + static_cast<double>(k) / a.reference.rate_hz;
+    worst = std::max(worst, std::fabs(a.reference.value[k] - std::sin(2.0 * kPi * f_hz * t + 0.4)));
+  }
+  return worst;
+}
+
 }  // namespace
 
 class TestResample : public QObject {
   Q_OBJECT
+ private:
+  static void frequencies() {
+    QTest::addColumn<double>("f");
+    for (double f : {0.1, 1.0, 2.5, 4.0}) QTest::newRow(qPrintable(QString("%1 Hz").arg(f))) << f;
+  }
+
  private slots:
   void alignsOverTheOverlapAtTheLowerRate() {
     const auto ref = line(10.0, 0.01, 5000, 0.5, 1.0);    // 100 Hz, 10 .. 59.99 s
@@ -37,6 +81,62 @@ class TestResample : public QObject {
       QVERIFY(std::fabs(a.device.value[k] - (2.0 + 0.5 * t)) < 1e-9);
     }
     QVERIFY(a.gaps.empty());
+  }
+
+  // A 100 Hz reference onto a 10 Hz device grid: sines at 0.1 Hz (roll) up to the passband edge
+  // (0.8 of the grid's Nyquist frequency, 4 Hz), with the device starting between samples.
+  // Bound: the interpolator's design ripple, 5e-5 of the amplitude (interpolation.h). Linear
+  // interpolation of the same record errs by (2 pi f / 100 Hz)^2 / 8 = 2e-3 at 4 Hz.
+  void sinesUpToThePassbandEdge_data() { frequencies(); }
+  void sinesUpToThePassbandEdge() {
+    QFETCH(double, f);
+    const auto a = dsp::alignRecords(sine(f, 0.0, 100.0, 60.0), sine(f, 0.0537, 10.0, 55.0));
+    QCOMPARE(a.interpolationPassbandHz, 4.0);
+    const double worst = worstReferenceError(a, f);
+    QVERIFY2(worst < dsp::kPassbandRipple, qPrintable(QString::number(worst)));
+  }
+
+  // The same with the reference's times jittered by ±30 % of its 10 ms step, as a logger on a
+  // busy PC stamps them. The record is first put on its own median step by cubic interpolation
+  // (the kernel's sum is a quadrature of uniform samples: on the jittered times it erred by
+  // 1.8e-3 of the amplitude at 0.1 Hz and 3.8e-2 at 4 Hz). Bound: the design ripple in the roll
+  // band (<= 1 Hz), and above it a seventh of linear interpolation's 2e-3 at 4 Hz.
+  void jitteredTimes_data() { frequencies(); }
+  void jitteredTimes() {
+    QFETCH(double, f);
+    const auto a = dsp::alignRecords(sine(f, 0.0, 100.0, 60.0, 0.3), sine(f, 0.0537, 10.0, 55.0));
+    QVERIFY(a.gaps.empty());
+    const double worst = worstReferenceError(a, f);
+    const double bound = f <= 1.0 ? dsp::kPassbandRipple : 3e-4;
+    QVERIFY2(worst < bound, qPrintable(QString("%1 (bound %2)").arg(worst).arg(bound)));
+  }
+
+  // Single samples missing from the reference (every 37th: a step of 2 periods, below the
+  // 3-period gap threshold, so no gap is reported and every grid time stays valid). They erred by
+  // 3.5e-3 at 0.1 Hz and 8.0e-2 at 4 Hz before the cubic step. Bounds as for jitter.
+  void missingSingleSamples_data() { frequencies(); }
+  void missingSingleSamples() {
+    QFETCH(double, f);
+    const auto a =
+        dsp::alignRecords(sine(f, 0.0, 100.0, 60.0, 0.0, 37), sine(f, 0.0537, 10.0, 55.0));
+    QVERIFY(a.gaps.empty());
+    QCOMPARE(a.validCount(), a.reference.size());
+    const double worst = worstReferenceError(a, f);
+    const double bound = f <= 1.0 ? dsp::kPassbandRipple : 3e-4;
+    QVERIFY2(worst < bound, qPrintable(QString("%1 (bound %2)").arg(worst).arg(bound)));
+  }
+
+  // Both records at 10 Hz, the reference's times jittered by ±30 %: a roll-band sine (0.1 and
+  // 0.2 Hz) comes out within the design ripple. (Near the records' own Nyquist frequency a cubic
+  // cannot rebuild irregular samples: 7.8e-3 at 1 Hz, so the bound is for the roll band only.)
+  void jitteredTimesAtEqualRates() {
+    for (double f : {0.1, 0.2}) {
+      const auto a =
+          dsp::alignRecords(sine(f, 0.0, 10.0, 120.0, 0.3), sine(f, 0.0537, 10.0, 115.0));
+      QCOMPARE(a.gridRecord, std::string("device"));
+      const double worst = worstReferenceError(a, f);
+      QVERIFY2(worst < dsp::kPassbandRipple, qPrintable(QString("%1 Hz: %2").arg(f).arg(worst)));
+    }
   }
 
   void reportsGaps() {

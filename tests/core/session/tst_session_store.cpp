@@ -30,6 +30,7 @@ class SessionStoreTest : public QObject {
   void comparesSerialNumbers();
   void importsRealSeapathPair();
   void refusesMisuse();
+  void analysesTheSteadyPartOnly();
 };
 
 QString SessionStoreTest::record(const QString& name, const testing::Recording& rec,
@@ -186,6 +187,50 @@ void SessionStoreTest::importsRealSeapathPair() {
   // PROVENANCE.txt: mean roll offset seapath200 - seapath330 = +0.228 deg over the overlap; the
   // bias is device - reference = 330 - 200 = -0.228 deg (0.02 deg allows for the different grid).
   QVERIFY(std::abs(stored->result["bias_deg"].toDouble() + 0.228) < 0.02);
+}
+
+// A run whose program ramps for 10 s at each end of 120 s: the device reads 1 deg off during the
+// ramps only. Stage 2's default span is the steady part, so sigma is the noise alone; "run" takes
+// the ramps in. Both spans round-trip through the stored parameters, and an analysis stored
+// before "span" existed reads as "run".
+void SessionStoreTest::analysesTheSteadyPartOnly() {
+  auto rec = testing::makeRecording(150.0, 50.0, 0.02, 11);  // t = 100 .. 250 s
+  const double start = 110.0;
+  for (std::size_t i = 0; i < rec.device.size(); ++i) {
+    const double t = rec.device.time_s[i];
+    if (t < start + 10.0 || t > start + 110.0) rec.device.value[i] += 1.0;
+  }
+  const QString path = dir_.filePath("steady.rbsession");
+  auto w = SessionWriter::create(path, testing::exampleMetadata());
+  const StreamId ref = w->addStream({"stand", StreamRole::Reference, "deg", "sim stand", 50});
+  const StreamId dev = w->addStream({"sensor", StreamRole::Device, "deg", "sim TSS1", 50});
+  const RunId run = w->beginRun(RunKind::Dynamic, "dynamic",
+                                QJsonObject{{"duration_s", 120.0}, {"ramp_s", 10.0}}, start);
+  w->append(ref, rec.reference.time_s, rec.reference.value);
+  w->append(dev, rec.device.time_s, rec.device.value);
+  w->endRun(run, RunStatus::Completed, rec.device.time_s.back());
+  w->close();
+  const SessionReader reader(path);
+  const auto info = reader.run(run);
+  QVERIFY(info);
+  const TimeWindow steady = analysedWindow(*info, "steady");
+  QCOMPARE(steady.start_s, 120.0);
+  QCOMPARE(steady.end_s, 220.0);
+  const auto a = analyzeRun(reader, run, {}).result;
+  // The noise's 0.02 deg: within its chi-square spread over 100 s at 50 Hz (5000 samples).
+  QVERIFY2(std::abs(a.errorRms_deg / 0.02 - 1.0) < 0.05,
+           qPrintable(QString::number(a.errorRms_deg)));
+  DynamicParameters whole;
+  whole.span = "run";
+  const auto b = analyzeRun(reader, run, whole).result;
+  QVERIFY2(b.errorRms_deg > 0.3, qPrintable(QString::number(b.errorRms_deg)));
+  QCOMPARE(parametersFromJson(parametersToJson(whole)).span, QString("run"));
+  QCOMPARE(parametersFromJson(parametersToJson({})).span, QString("steady"));
+  QJsonObject old = parametersToJson({});
+  old.remove("span");
+  QCOMPARE(parametersFromJson(old).span, QString("run"));
+  old["span"] = "ramps";
+  QVERIFY_THROWS_EXCEPTION(SessionError, parametersFromJson(old));
 }
 
 void SessionStoreTest::refusesMisuse() {
