@@ -28,6 +28,22 @@ CertificateSummary summarize(const Poppler::CertificateInfo& c) {
           c.validityStart(), c.validityEnd(), c.isSelfSigned() || subject == issuer};
 }
 
+// The nickname of the database's certificate whose subject is `subject` as the NSS tools print
+// it ("O=Lab,CN=Signer", quotes included); empty when none.
+QString nicknameOfSubject(const QString& directory, const QString& subject) {
+  const QString list = runTool(QStringLiteral("certutil"), {"-L", "-d", "sql:" + directory});
+  static const QRegularExpression row(
+      QStringLiteral("^(\\S[^\\n]*\\S)[ \\t]+[^\\s,]*,[^\\s,]*,[^\\s,]*$"),
+      QRegularExpression::MultilineOption);
+  for (auto it = row.globalMatch(list); it.hasNext();) {
+    const QString nickname = it.next().captured(1);
+    const QString certificate =
+        runTool(QStringLiteral("certutil"), {"-L", "-d", "sql:" + directory, "-n", nickname});
+    if (certificate.contains("Subject: " + subject)) return nickname;
+  }
+  return {};
+}
+
 }  // namespace
 
 QString defaultNssDirectory() {
@@ -95,8 +111,19 @@ QString CertificateStore::importPkcs12(const QString& p12Path, const Password& p
   runTool(QStringLiteral("pk12util"), QStringList{"-i", p12Path, "-d", "sql:" + directory_} +
                                           p12Args + passwordFileArgs(password_, "-k", dbSecret));
   const QString listing = runTool(QStringLiteral("pk12util"), QStringList{"-l", p12Path} + p12Args);
-  const auto match = QRegularExpression(QStringLiteral("Friendly Name: (.+)")).match(listing);
-  return match.hasMatch() ? match.captured(1).trimmed() : QString();
+  const auto named = QRegularExpression(QStringLiteral("Friendly Name: (.+)")).match(listing);
+  if (named.hasMatch()) return named.captured(1).trimmed();
+  // A file without a friendly name: NSS named its certificate on the first import; find it by
+  // the subject of the certificate that has the key.
+  const auto subject =
+      QRegularExpression(QStringLiteral("has private key\\):[\\s\\S]*?Subject: (\"[^\n]+\")"))
+          .match(listing);
+  const QString nickname =
+      subject.hasMatch() ? nicknameOfSubject(directory_, subject.captured(1)) : QString();
+  if (nickname.isEmpty())
+    throw rb::Error(p12Path.toStdString() + ": imported, but its certificate is not found in " +
+                    directory_.toStdString());
+  return nickname;
 }
 
 QString importPkcs12(const QString& p12Path, const Password& p12Password, const QString& nssDir,

@@ -47,6 +47,12 @@ std::optional<report::Password> askDatabasePassword(QWidget* parent, const QStri
 
 ProtocolPage::ProtocolPage(TestContext& context, const LabSettings& lab, QWidget* parent)
     : WizardPage(context, parent), lab_(lab) {
+  passwordPrompt_ = [this](const QString& title, const QString& label) -> std::optional<QString> {
+    bool given = false;
+    const QString text = QInputDialog::getText(this, title, label, QLineEdit::Password, {}, &given);
+    if (!given) return std::nullopt;
+    return text;
+  };
   setTitle(tr("Protocol"));
   setSubTitle(
       tr("The test protocol from the session: preview it, sign it with the lab's "
@@ -150,6 +156,9 @@ void ProtocolPage::issue() {
     }
     options.password = *password;
   }
+  QString importFrom;
+  report::Password importPassword;
+  if (!chooseCertificate(options, importFrom, importPassword)) return;
   const QFileInfo session(context_.sessionPath);
   const QString pdf = session.dir().filePath(session.completeBaseName() + ".pdf");
   const QString sessionPath = context_.sessionPath;
@@ -159,8 +168,13 @@ void ProtocolPage::issue() {
   emit completeChanged();
   runInBackground(
       this,
-      [sessionPath, pdf, options] {
+      [sessionPath, pdf, options, importFrom, importPassword]() mutable {
         Issued out;
+        if (!importFrom.isEmpty()) {
+          out.labNickname = report::importPkcs12(importFrom, importPassword, options.nssDirectory,
+                                                 options.password);
+          options.nickname = out.labNickname;
+        }
         out.protocol = report::issueProtocol(sessionPath, pdf, options);
         if (out.protocol.isSigned) {
           out.verification = report::verifyPdf(pdf, report::CertificateStore(options.nssDirectory));
@@ -170,6 +184,7 @@ void ProtocolPage::issue() {
         return out;
       },
       [this, pdf](Issued issued) {
+        if (!issued.labNickname.isEmpty()) labNickname_ = issued.labNickname;
         context_.protocolPath = pdf;
         showIssued(issued);
       },
@@ -181,6 +196,27 @@ void ProtocolPage::issue() {
         emit failed(tr("Protocol"), error);
         emit completeChanged();
       });
+}
+
+bool ProtocolPage::chooseCertificate(report::IssueOptions& options, QString& importFrom,
+                                     report::Password& importPassword) {
+  if (!options.sign || lab_.certificatePath.isEmpty()) return true;
+  // The lab's certificate is configured: a self-signed test certificate never stands in for it.
+  options.createTestCertificate = false;
+  if (!labNickname_.isEmpty()) {
+    options.nickname = labNickname_;
+    return true;
+  }
+  const auto password = passwordPrompt_(
+      tr("Lab certificate"),
+      tr("Password of the lab's certificate %1:").arg(QFileInfo(lab_.certificatePath).fileName()));
+  if (!password) {
+    status_->setText(tr("Not issued: the password of the lab's certificate was not given."));
+    return false;
+  }
+  importFrom = lab_.certificatePath;
+  importPassword = report::Password::fromText(*password);
+  return true;
 }
 
 }  // namespace rb::ui

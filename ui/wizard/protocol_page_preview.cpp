@@ -70,25 +70,30 @@ void ProtocolPage::askExport() {
 }
 
 // On a pool thread: the copy goes to a temporary file beside the target and is renamed into
-// place, so a failed export leaves the target as it was; exporting onto the protocol's own path
-// leaves it alone.
+// place, so a failed export leaves the target as it was. Exporting onto the protocol's own path
+// (however it is spelled) is refused with a message: the copy would first remove the protocol.
 void ProtocolPage::exportTo(const QString& path) {
+  enum class Export { Copied, OwnPath, Failed };
   const QString source = context_.protocolPath;
   runInBackground(
       this,
       [source, path] {
         const QFileInfo from(source), to(path);
-        if (to.exists() && from.canonicalFilePath() == to.canonicalFilePath()) return true;
+        if (to.exists() && from.canonicalFilePath() == to.canonicalFilePath())
+          return Export::OwnPath;
         const QString partial = path + ".part";
         QFile::remove(partial);
-        if (!QFile::copy(source, partial)) return false;
+        if (!QFile::copy(source, partial)) return Export::Failed;
         QFile::remove(path);
-        if (QFile::rename(partial, path)) return true;
+        if (QFile::rename(partial, path)) return Export::Copied;
         QFile::remove(partial);
-        return false;
+        return Export::Failed;
       },
-      [this, path](bool ok) {
-        if (ok) return;
+      [this, path](Export result) {
+        if (result == Export::Copied) return showProblem({});
+        if (result == Export::OwnPath)
+          return showProblem(
+              tr("Not exported: %1 is the protocol itself; choose another file.").arg(path));
         const QString error = tr("The protocol could not be copied to %1.").arg(path);
         showProblem(error);
         emit failed(tr("Export protocol"), error);
