@@ -11,6 +11,7 @@
 #include "io/csv_reader.h"
 #include "report/evidence.h"
 #include "report/protocol.h"
+#include "seapath_pair.h"
 #include "session/session_import.h"
 #include "session_forgery.h"
 #include "test_data.h"
@@ -21,15 +22,11 @@ using namespace rb;
 namespace {
 
 QString pairFile(const QString& which) {
-  return test::dataPath("field/openrvdas_NBP1406_seapath" + which +
-                        "/psxn23_roll_pitch_heading_heave.csv");
+  return test::seapathPairFile(which);
 }
 
 session::ImportedRecord record(const QString& which, const QString& name) {
-  const QString path = pairFile(which);
-  io::CsvOptions options;
-  options.valueColumn = "roll_deg";
-  return {io::readAngleRecord(path.toStdString(), options).series, name, path};
+  return test::seapathRecord(which, name);
 }
 
 }  // namespace

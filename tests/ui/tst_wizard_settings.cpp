@@ -12,9 +12,11 @@
 
 #include "io/csv_reader.h"
 #include "report/signing.h"
+#include "seapath_pair.h"
 #include "session/session_import.h"
 #include "session/session_reader.h"
 #include "test_data.h"
+#include "tool_log.h"
 #include "ui_test_support.h"
 #include "wizard/protocol_page.h"
 #include "wizard/run_controller.h"
@@ -26,15 +28,11 @@ namespace {
 constexpr const char* kP12Secret = "P12-lab-5e7c9a";
 
 QString pairFile(const QString& which) {
-  return test::dataPath("field/openrvdas_NBP1406_seapath" + which +
-                        "/psxn23_roll_pitch_heading_heave.csv");
+  return test::seapathPairFile(which);
 }
 
 session::ImportedRecord record(const QString& which, const QString& name) {
-  const QString path = pairFile(which);
-  io::CsvOptions options;
-  options.valueColumn = "roll_deg";
-  return {io::readAngleRecord(path.toStdString(), options).series, name, path};
+  return test::seapathRecord(which, name);
 }
 
 bool run(const QString& program, const QStringList& args, QString* output = nullptr) {
@@ -89,19 +87,8 @@ void TestWizardSettings::initTestCase() {
     QFAIL(e.what());  // the reader's message names the file and line
   }
   // certutil, pk12util and openssl first on PATH: each logs its argv and environment.
-  QVERIFY(QDir().mkpath(path("bin")));
-  for (const char* tool : {"certutil", "pk12util", "openssl"}) {
-    QFile script(path("bin/") + tool);
-    QVERIFY(script.open(QIODevice::WriteOnly));
-    script.write(
-        QStringLiteral(
-            "#!/bin/sh\n{ echo \"argv: $0 $*\"; env; echo; } >> '%1'\nexec /usr/bin/%2 \"$@\"\n")
-            .arg(path("tools.log"), tool)
-            .toUtf8());
-    script.close();
-    script.setPermissions(script.permissions() | QFileDevice::ExeOwner);
-  }
-  qputenv("PATH", (path("bin") + ":" + qEnvironmentVariable("PATH")).toLocal8Bit());
+  QVERIFY(
+      test::installToolLog(path("bin"), path("tools.log"), {"certutil", "pk12util", "openssl"}));
 }
 
 QString TestWizardSettings::freshSession(const QString& name) const {

@@ -15,6 +15,7 @@
 #include "session/session_review.h"
 #include "session_fixture.h"
 #include "session_forgery.h"
+#include "tool_log.h"
 
 using namespace rb;
 
@@ -89,19 +90,8 @@ CliRun EvidenceTest::cli(const QStringList& args) const {
 // certutil, pk12util, cmsutil and openssl first on PATH: each logs its argv and environment,
 // then runs the real tool.
 void EvidenceTest::installToolWrappers() const {
-  QDir().mkpath(path("bin"));
-  for (const char* tool : {"certutil", "pk12util", "cmsutil", "openssl"}) {
-    QFile script(path("bin/") + tool);
-    QVERIFY(script.open(QIODevice::WriteOnly));
-    script.write(
-        QStringLiteral(
-            "#!/bin/sh\n{ echo \"argv: $0 $*\"; env; echo; } >> '%1'\nexec /usr/bin/%2 \"$@\"\n")
-            .arg(path("tools.log"), tool)
-            .toUtf8());
-    script.close();
-    script.setPermissions(script.permissions() | QFileDevice::ExeOwner);
-  }
-  qputenv("PATH", (path("bin") + ":" + qEnvironmentVariable("PATH")).toLocal8Bit());
+  QVERIFY(test::installToolLog(path("bin"), path("tools.log"),
+                               {"certutil", "pk12util", "cmsutil", "openssl"}));
 }
 
 void EvidenceTest::initTestCase() {
