@@ -69,9 +69,13 @@ double cubicAt(const TimedSeries& r, std::size_t i, double t) {
   return sum;
 }
 
-bool isUniform(const TimedSeries& r, double step) {
-  for (std::size_t i = 1; i < r.size(); ++i)
-    if (std::fabs(r.time_s[i] - r.time_s[i - 1] - step) > 1e-6 * step) return false;
+// Every step but the gaps' (those as long as the shortest gap, or longer) is the median step, to
+// 1e-6 of it.
+bool isUniform(const TimedSeries& r, double step, double shortestGap) {
+  for (std::size_t i = 1; i < r.size(); ++i) {
+    const double d = r.time_s[i] - r.time_s[i - 1];
+    if (d < shortestGap && std::fabs(d - step) > 1e-6 * step) return false;
+  }
   return true;
 }
 
@@ -92,8 +96,11 @@ TimedSeries regularized(const TimedSeries& r, double step, const std::vector<Gap
     while (gap != gaps.end() && (gap->record != name || gap->index <= segment)) ++gap;
     const std::size_t end = gap != gaps.end() ? gap->index : r.size();  // one past the segment
     const double t0 = r.time_s[segment], t1 = r.time_s[end - 1];
-    for (double k = 0; t0 + k * step <= t1 + 1e-9 * step; ++k) {
-      const double t = t0 + k * step;
+    // No step inside a segment exceeds the gap limit, so this is at most a few times its samples
+    // (counted, not stepped: at 1e300 s adding a step changes nothing).
+    const auto count = static_cast<std::size_t>(std::floor((t1 - t0) / step + 1e-9)) + 1;
+    for (std::size_t k = 0; k < count; ++k) {
+      const double t = t0 + static_cast<double>(k) * step;
       while (i + 1 < end && r.time_s[i + 1] <= t) ++i;
       out.time_s.push_back(t);
       out.value.push_back(cubicAt(r, i, t));
@@ -109,9 +116,14 @@ class Evaluator {
   Evaluator(const TimedSeries& r, const char* name, double cutoffHz, const std::vector<Gap>& gaps,
             double rateHz)
       : r_(r), interp_(cutoffHz), rate_(rateHz) {
+    double shortestGap = INFINITY;
     for (const auto& g : gaps)
-      if (g.record == name) holes_.push_back({g.start_s, g.start_s + g.length_s});
-    if (!isUniform(r, 1.0 / rateHz)) uniform_ = regularized(r, 1.0 / rateHz, gaps, name);
+      if (g.record == name) {
+        holes_.push_back({g.start_s, g.start_s + g.length_s});
+        shortestGap = std::min(shortestGap, g.length_s);
+      }
+    if (!isUniform(r, 1.0 / rateHz, shortestGap))
+      uniform_ = regularized(r, 1.0 / rateHz, gaps, name);
   }
   double halfWidth() const { return interp_.halfWidthS(); }
   double passband() const { return interp_.passbandHz(); }

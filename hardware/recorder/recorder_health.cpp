@@ -10,8 +10,11 @@ namespace {
 constexpr double kCheckpoint_s = 0.25;    // host seconds between sink checkpoints
 constexpr double kLiveSpacing_s = 0.040;  // live blocks at most 25 Hz
 // In compressed time a few device periods last only milliseconds of host time, less than the
-// host's scheduling jitter: a stream counts as silent only after this much host time as well.
-constexpr double kMinSilentHost_s = 0.1;
+// host's scheduling stalls: a stream counts as silent only after this much host time as well.
+// 0.1 s was too little: on a loaded 2-core machine the emulator process was starved for 0.13 s
+// and the demo's dynamic run at 20x stopped with "no sensor frame for 2.552 s" 729 s in. At
+// speed 1 the sensor timeout (2 s) decides; a real sensor's silence is never waited out longer.
+constexpr double kMinSilentHost_s = 0.5;
 constexpr double kStartupPeriods = 5.0;  // the start-up timeout is at least this many periods
 
 }  // namespace

@@ -126,13 +126,14 @@ class TestResample : public QObject {
     QVERIFY2(worst < bound, qPrintable(QString("%1 (bound %2)").arg(worst).arg(bound)));
   }
 
-  // Both records at 10 Hz, the reference's times jittered by ±30 %: a roll-band sine (0.1 and
+  // Both records near 10 Hz (the device at 9.95 Hz, so that it is the grid whatever the jittered
+  // record's median step), the reference's times jittered by ±30 %: a roll-band sine (0.1 and
   // 0.2 Hz) comes out within the design ripple. (Near the records' own Nyquist frequency a cubic
   // cannot rebuild irregular samples: 7.8e-3 at 1 Hz, so the bound is for the roll band only.)
   void jitteredTimesAtEqualRates() {
     for (double f : {0.1, 0.2}) {
       const auto a =
-          dsp::alignRecords(sine(f, 0.0, 10.0, 120.0, 0.3), sine(f, 0.0537, 10.0, 115.0));
+          dsp::alignRecords(sine(f, 0.0, 10.0, 120.0, 0.3), sine(f, 0.0537, 9.95, 115.0));
       QCOMPARE(a.gridRecord, std::string("device"));
       const double worst = worstReferenceError(a, f);
       QVERIFY2(worst < dsp::kPassbandRipple, qPrintable(QString("%1 Hz: %2").arg(f).arg(worst)));
