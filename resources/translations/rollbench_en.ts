@@ -37,7 +37,7 @@
 <context>
     <name>rb::hw::RecorderWorker</name>
     <message>
-        <location filename="../../hardware/recorder/recorder_health.cpp" line="+26"/>
+        <location filename="../../hardware/recorder/recorder_health.cpp" line="+29"/>
         <source>RUN sent at %1 s of the recording</source>
         <translation>RUN sent at %1 s of the recording</translation>
     </message>
@@ -131,6 +131,24 @@
     </message>
 </context>
 <context>
+    <name>rb::hw::TestLifecycle</name>
+    <message>
+        <location filename="../../hardware/recorder/test_lifecycle.cpp" line="+22"/>
+        <source>another run is live: %1</source>
+        <translation>another run is live: %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the test&apos;s session is not open</source>
+        <translation>the test&apos;s session is not open</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the test&apos;s session file has failed</source>
+        <translation>the test&apos;s session file has failed</translation>
+    </message>
+</context>
+<context>
     <name>rb::report</name>
     <message>
         <location filename="../../core/report/evidence_check.cpp" line="+39"/>
@@ -219,7 +237,7 @@
         <translation>change</translation>
     </message>
     <message>
-        <location filename="../../core/session/session_review.cpp" line="+74"/>
+        <location filename="../../core/session/session_review.cpp" line="+91"/>
         <source>re-analyse</source>
         <translation>re-analyse</translation>
     </message>
@@ -847,8 +865,8 @@
     <name>rb::ui::LinearityPage</name>
     <message>
         <location filename="../../ui/wizard/linearity_page.cpp" line="+28"/>
-        <location filename="../../ui/wizard/linearity_page_run.cpp" line="+29"/>
-        <location line="+55"/>
+        <location filename="../../ui/wizard/linearity_page_run.cpp" line="+49"/>
+        <location line="+58"/>
         <source>Linearity</source>
         <translation>Linearity</translation>
     </message>
@@ -913,7 +931,7 @@
         <translation>sensor y</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+29"/>
         <source>Run the linearity grid, or skip stage 1.</source>
         <translation>Run the linearity grid, or skip stage 1.</translation>
     </message>
@@ -923,7 +941,7 @@
         <translation>Periods and amplitudes must be lists of positive numbers, e.g. 3, 5, 7, 10.</translation>
     </message>
     <message>
-        <location filename="../../ui/wizard/linearity_page_run.cpp" line="-65"/>
+        <location filename="../../ui/wizard/linearity_page_run.cpp" line="-62"/>
         <source>linearity T = %1 s, A = %2°</source>
         <translation>linearity T = %1 s, A = %2°</translation>
     </message>
@@ -933,17 +951,27 @@
         <translation>Running %1…</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+44"/>
         <source>Linearity fit</source>
         <translation>Linearity fit</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="-22"/>
         <source>The run at T = %1 s, A = %2° did not complete: %3</source>
         <translation>The run at T = %1 s, A = %2° did not complete: %3</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="-7"/>
+        <source>The linearity run cannot start: %1.</source>
+        <translation>The linearity run cannot start: %1.</translation>
+    </message>
+    <message>
+        <location line="+38"/>
+        <source>The linearity grid was stopped.</source>
+        <translation>The linearity grid was stopped.</translation>
+    </message>
+    <message>
+        <location line="+14"/>
         <source>stage 1 of the test</source>
         <translation>stage 1 of the test</translation>
     </message>
@@ -981,7 +1009,7 @@
 <context>
     <name>rb::ui::MainWindow</name>
     <message>
-        <location filename="../../ui/main/main_window.cpp" line="+39"/>
+        <location filename="../../ui/main/main_window.cpp" line="+41"/>
         <source>RollBench — dynamic error of navigation sensors</source>
         <translation>RollBench — dynamic error of navigation sensors</translation>
     </message>
@@ -1002,7 +1030,7 @@
     </message>
     <message>
         <location line="+4"/>
-        <location filename="../../ui/main/main_window_menus.cpp" line="+16"/>
+        <location filename="../../ui/main/main_window_menus.cpp" line="+17"/>
         <source>&amp;New test…</source>
         <translation>&amp;New test…</translation>
     </message>
@@ -1025,7 +1053,12 @@
         <translation>&amp;Recent sessions</translation>
     </message>
     <message>
-        <location line="+56"/>
+        <location line="+35"/>
+        <source>A test is open; finish or cancel it before a new one.</source>
+        <translation>A test is open; finish or cancel it before a new one.</translation>
+    </message>
+    <message>
+        <location line="+50"/>
         <source>Open session</source>
         <translation>Open session</translation>
     </message>
@@ -1038,6 +1071,11 @@
         <location line="+10"/>
         <source>RollBench — %1 (read-only)</source>
         <translation>RollBench — %1 (read-only)</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>close RollBench</source>
+        <translation>close RollBench</translation>
     </message>
     <message>
         <location filename="../../ui/main/main_window_menus.cpp" line="-3"/>
@@ -1094,6 +1132,11 @@
         <source>&lt;p&gt;&lt;b&gt;RollBench %1&lt;/b&gt; (git %2)&lt;/p&gt;&lt;p&gt;Measures the dynamic error of navigation sensors under ship motion reproduced on a motion stand, by the method of D. G. Gryazin and O. O. Belova (2023).&lt;/p&gt;</source>
         <translation>&lt;p&gt;&lt;b&gt;RollBench %1&lt;/b&gt; (git %2)&lt;/p&gt;&lt;p&gt;Measures the dynamic error of navigation sensors under ship motion reproduced on a motion stand, by the method of D. G. Gryazin and O. O. Belova (2023).&lt;/p&gt;</translation>
     </message>
+    <message>
+        <location line="+15"/>
+        <source>switch the language</source>
+        <translation>switch the language</translation>
+    </message>
 </context>
 <context>
     <name>rb::ui::PlotView</name>
@@ -1132,7 +1175,7 @@
 <context>
     <name>rb::ui::ProgramPage</name>
     <message>
-        <location filename="../../ui/wizard/program_page.cpp" line="+29"/>
+        <location filename="../../ui/wizard/program_page.cpp" line="+30"/>
         <location line="+169"/>
         <source>Stand program</source>
         <translation>Stand program</translation>
@@ -1301,23 +1344,23 @@
         <translation>The program exceeds the stand&apos;s limits; lower the amplitudes.</translation>
     </message>
     <message>
-        <location filename="../../ui/wizard/program_page_trial.cpp" line="+13"/>
+        <location filename="../../ui/wizard/program_page_trial.cpp" line="+26"/>
         <source>Equalisation needs a multisine program; a waveform is replayed as it is.</source>
         <translation>Equalisation needs a multisine program; a waveform is replayed as it is.</translation>
     </message>
     <message>
         <location line="+3"/>
-        <location line="+31"/>
+        <location line="+50"/>
         <source>Equalisation</source>
         <translation>Equalisation</translation>
     </message>
     <message>
-        <location line="-27"/>
+        <location line="-45"/>
         <source>Trial runs of %1 s each…</source>
         <translation>Trial runs of %1 s each…</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+8"/>
         <source>Trial run</source>
         <translation>Trial run</translation>
     </message>
@@ -1327,27 +1370,32 @@
         <translation>trial %1</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+1"/>
+        <source>The trial run cannot start: %1.</source>
+        <translation>The trial run cannot start: %1.</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>The trial run did not complete: %1</source>
         <translation>The trial run did not complete: %1</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>The trial run recorded no stand feedback.</source>
         <translation>The trial run recorded no stand feedback.</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+23"/>
         <source>trial %1: level error up to %2 dB, phase error up to %3°</source>
         <translation>trial %1: level error up to %2 dB, phase error up to %3°</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+5"/>
         <source>✔ equalised: the stand reproduces every harmonic within ±1 dB</source>
         <translation>✔ equalised: the stand reproduces every harmonic within ±1 dB</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+3"/>
         <source>✘ not within ±1 dB after %1 trial runs</source>
         <translation>✘ not within ±1 dB after %1 trial runs</translation>
     </message>
@@ -1425,13 +1473,13 @@
         <translation>Wrong password. Password of the lab&apos;s certificate database (%1):</translation>
     </message>
     <message>
-        <location line="+10"/>
-        <location line="+131"/>
+        <location line="+16"/>
+        <location line="+140"/>
         <source>Protocol</source>
         <translation>Protocol</translation>
     </message>
     <message>
-        <location line="-129"/>
+        <location line="-138"/>
         <source>The test protocol from the session: preview it, sign it with the lab&apos;s certificate and export it. Finish saves the session.</source>
         <translation>The test protocol from the session: preview it, sign it with the lab&apos;s certificate and export it. Finish saves the session.</translation>
     </message>
@@ -1476,12 +1524,27 @@
         <translation>Not issued: signing needs the password of the lab&apos;s certificate database.</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+14"/>
         <source>Issuing the protocol…</source>
         <translation>Issuing the protocol…</translation>
     </message>
     <message>
-        <location filename="../../ui/wizard/protocol_page_preview.cpp" line="+15"/>
+        <location line="+44"/>
+        <source>Lab certificate</source>
+        <translation>Lab certificate</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Password of the lab&apos;s certificate %1:</source>
+        <translation>Password of the lab&apos;s certificate %1:</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Not issued: the password of the lab&apos;s certificate was not given.</source>
+        <translation>Not issued: the password of the lab&apos;s certificate was not given.</translation>
+    </message>
+    <message>
+        <location filename="../../ui/wizard/protocol_page_preview.cpp" line="+17"/>
         <source>conforms</source>
         <translation>conforms</translation>
     </message>
@@ -1537,17 +1600,23 @@
     </message>
     <message>
         <location line="+7"/>
-        <location line="+10"/>
+        <location line="+32"/>
+        <location line="+4"/>
         <source>Export protocol</source>
         <translation>Export protocol</translation>
     </message>
     <message>
-        <location line="-9"/>
+        <location line="-35"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+28"/>
+        <source>Not exported: %1 is the protocol itself; choose another file.</source>
+        <translation>Not exported: %1 is the protocol itself; choose another file.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>The protocol could not be copied to %1.</source>
         <translation>The protocol could not be copied to %1.</translation>
     </message>
@@ -1570,7 +1639,7 @@
     <name>rb::ui::RecordingPage</name>
     <message>
         <location filename="../../ui/wizard/recording_page.cpp" line="+23"/>
-        <location filename="../../ui/wizard/recording_page_run.cpp" line="+59"/>
+        <location filename="../../ui/wizard/recording_page_run.cpp" line="+55"/>
         <source>Recording</source>
         <translation>Recording</translation>
     </message>
@@ -1580,18 +1649,18 @@
         <translation>Stage 2: the stand reproduces the program while the sensor records on the same clock. The error PSD and σ are estimated live as the record grows.</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+22"/>
         <source>&amp;Start</source>
         <translation>&amp;Start</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location line="+106"/>
+        <location line="+115"/>
         <source>&amp;Pause view</source>
         <translation>&amp;Pause view</translation>
     </message>
     <message>
-        <location line="-103"/>
+        <location line="-112"/>
         <source>Freezes the live plots; the recording goes on</source>
         <translation>Freezes the live plots; the recording goes on</translation>
     </message>
@@ -1683,7 +1752,7 @@
         <translation>Estimate and link health</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+33"/>
         <source>The recording is still running.</source>
         <translation>The recording is still running.</translation>
     </message>
@@ -1693,22 +1762,27 @@
         <translation>Start the recording; the results need it.</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+4"/>
+        <source>Sealing the session file…</source>
+        <translation>Sealing the session file…</translation>
+    </message>
+    <message>
+        <location line="+13"/>
         <source>&amp;Resume view</source>
         <translation>&amp;Resume view</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+9"/>
         <source>Abort requested: the stand ramps down, the record is kept.</source>
         <translation>Abort requested: the stand ramps down, the record is kept.</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-5"/>
         <source>aborted by the operator</source>
         <translation>aborted by the operator</translation>
     </message>
     <message>
-        <location filename="../../ui/wizard/recording_page_run.cpp" line="-39"/>
+        <location filename="../../ui/wizard/recording_page_run.cpp" line="-35"/>
         <source>opening</source>
         <translation>opening</translation>
     </message>
@@ -1738,12 +1812,17 @@
         <translation>done</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="+32"/>
         <source>dynamic error</source>
         <translation>dynamic error</translation>
     </message>
     <message>
-        <location line="+53"/>
+        <location line="+4"/>
+        <source>The recording cannot start: %1.</source>
+        <translation>The recording cannot start: %1.</translation>
+    </message>
+    <message>
+        <location line="+68"/>
         <source>elapsed %1, remaining %2</source>
         <translation>elapsed %1, remaining %2</translation>
     </message>
@@ -1783,7 +1862,7 @@
         <translation>stopped automatically: the 95 % CI of σ is within ±%1 %</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+21"/>
         <source>completed</source>
         <translation>completed</translation>
     </message>
@@ -1808,12 +1887,7 @@
         <translation>Run %1: %2</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>Session file</source>
-        <translation>Session file</translation>
-    </message>
-    <message>
-        <location line="+6"/>
+        <location line="+3"/>
         <source>The run was interrupted (%1); the session keeps what was recorded.</source>
         <translation>The run was interrupted (%1); the session keeps what was recorded.</translation>
     </message>
@@ -1964,6 +2038,14 @@
         <location line="+6"/>
         <source>Stand σ %1° against sea-trial σ %2°: ratio %3 (the paper: 0.36 / 0.28 = 1.29)</source>
         <translation>Stand σ %1° against sea-trial σ %2°: ratio %3 (the paper: 0.36 / 0.28 = 1.29)</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::RunController</name>
+    <message>
+        <location filename="../../ui/wizard/run_controller.cpp" line="+58"/>
+        <source>another run is live</source>
+        <translation>another run is live</translation>
     </message>
 </context>
 <context>
@@ -2242,7 +2324,7 @@
     </message>
     <message>
         <location line="+1"/>
-        <location filename="../../ui/browser/session_view_actions.cpp" line="+27"/>
+        <location filename="../../ui/browser/session_view_actions.cpp" line="+22"/>
         <source>by the rule</source>
         <translation>by the rule</translation>
     </message>
@@ -2337,18 +2419,18 @@
         <translation>unsigned</translation>
     </message>
     <message>
-        <location filename="../../ui/browser/session_view_actions.cpp" line="-16"/>
-        <location line="+33"/>
+        <location filename="../../ui/browser/session_view_actions.cpp" line="-11"/>
+        <location line="+37"/>
         <source>Re-analyse</source>
         <translation>Re-analyse</translation>
     </message>
     <message>
-        <location line="-33"/>
+        <location line="-37"/>
         <source>The session has no dynamic run to re-analyse.</source>
         <translation>The session has no dynamic run to re-analyse.</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+9"/>
         <source>QA re-analysis: %1 window, M %2</source>
         <translation>QA re-analysis: %1 window, M %2</translation>
     </message>
@@ -2358,7 +2440,7 @@
         <translation>Re-analysing…</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+17"/>
         <source>Revision %1: σ = %2°</source>
         <translation>Revision %1: σ = %2°</translation>
     </message>
@@ -2378,7 +2460,7 @@
 <context>
     <name>rb::ui::SetupPage</name>
     <message>
-        <location filename="../../ui/wizard/setup_page.cpp" line="+39"/>
+        <location filename="../../ui/wizard/setup_page.cpp" line="+41"/>
         <source>Test setup</source>
         <translation>Test setup</translation>
     </message>
@@ -2598,7 +2680,7 @@
         <translation>Demo customer</translation>
     </message>
     <message>
-        <location line="+52"/>
+        <location line="+54"/>
         <source>simulated stand</source>
         <translation>simulated stand</translation>
     </message>
@@ -2608,9 +2690,25 @@
         <translation>The working band&apos;s upper edge must lie above its lower edge.</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+15"/>
+        <source>Another test is still open; finish or cancel it first.</source>
+        <translation>Another test is still open; finish or cancel it first.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+24"/>
         <source>Session file</source>
         <translation>Session file</translation>
+    </message>
+    <message>
+        <location line="-21"/>
+        <source>Cannot create the folder %1.</source>
+        <translation>Cannot create the folder %1.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Creating the session file…</source>
+        <translation>Creating the session file…</translation>
     </message>
     <message>
         <location filename="../../ui/wizard/setup_page_devices.cpp" line="+15"/>
@@ -2660,19 +2758,45 @@
 <context>
     <name>rb::ui::TestWizard</name>
     <message>
-        <location filename="../../ui/wizard/test_wizard.cpp" line="+21"/>
+        <location filename="../../ui/wizard/test_wizard.cpp" line="+24"/>
+        <location line="+117"/>
         <source>New test</source>
         <translation>New test</translation>
     </message>
     <message>
-        <location line="+48"/>
-        <source>Recording</source>
-        <translation>Recording</translation>
+        <location line="-85"/>
+        <source>Test stopped</source>
+        <translation>Test stopped</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>A recording is running. Abort it? The session keeps what was recorded.</source>
-        <translation>A recording is running. Abort it? The session keeps what was recorded.</translation>
+        <location line="+11"/>
+        <source>the test&apos;s window was closed</source>
+        <translation>the test&apos;s window was closed</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <source>A run of the stand is live. Stop it and %1? The stand ramps down under control and the session keeps what was recorded.</source>
+        <translation>A run of the stand is live. Stop it and %1? The stand ramps down under control and the session keeps what was recorded.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Stop the run</source>
+        <translation>Stop the run</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>stopped by the operator (%1)</source>
+        <translation>stopped by the operator (%1)</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>go back</source>
+        <translation>go back</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>cancel the test</source>
+        <translation>cancel the test</translation>
     </message>
 </context>
 <context>
