@@ -54,11 +54,21 @@ void findGaps(const TimedSeries& r, const char* name, double factor, std::vector
 }
 
 // Cubic (4-point Lagrange) value of r at t, from the samples i-1 .. i+2 around t_i <= t < t_i+1
-// (clamped at the ends).
-double cubicAt(const TimedSeries& r, std::size_t i, double t) {
+// (clamped at the ends). Lagrange weights blow up when nodes crowd (two stamps a microsecond
+// apart after a burst of frames): where a step among the four is under 0.3 of the median step,
+// the value is linear between t_i and t_i+1 instead (bounded by its two samples).
+double cubicAt(const TimedSeries& r, std::size_t i, double t, double step) {
   const std::size_t n = r.size();
   const std::size_t first = std::min(i > 0 ? i - 1 : 0, n >= 4 ? n - 4 : 0);
   const std::size_t count = std::min<std::size_t>(4, n);
+  bool crowded = count < 4;
+  for (std::size_t a = first + 1; a < first + count; ++a)
+    crowded = crowded || r.time_s[a] - r.time_s[a - 1] < 0.3 * step;
+  if (crowded) {
+    const std::size_t j = std::min(i, n - 2);
+    const double frac = std::clamp((t - r.time_s[j]) / (r.time_s[j + 1] - r.time_s[j]), 0.0, 1.0);
+    return r.value[j] + frac * (r.value[j + 1] - r.value[j]);
+  }
   double sum = 0.0;
   for (std::size_t a = first; a < first + count; ++a) {
     double w = 1.0;
@@ -103,7 +113,7 @@ TimedSeries regularized(const TimedSeries& r, double step, const std::vector<Gap
       const double t = t0 + static_cast<double>(k) * step;
       while (i + 1 < end && r.time_s[i + 1] <= t) ++i;
       out.time_s.push_back(t);
-      out.value.push_back(cubicAt(r, i, t));
+      out.value.push_back(cubicAt(r, i, t, step));
     }
     segment = end;
   }

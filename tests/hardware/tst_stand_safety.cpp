@@ -144,7 +144,9 @@ void TestStandSafety::ignoredStopEscalatesToEstop() {
   QVERIFY2(stopToEstop >= 0.5 - 0.05 && stopToEstop < 0.5 + 0.25,
            qPrintable(QString::number(stopToEstop)));
   QVERIFY(*emulator.stats().stopAfterDisconnect_s <= 0.2);
-  QCOMPARE(QString::fromStdString(emulator.stats().lastState), QString("FAULT"));
+  // The emulator acts on ESTOP on its own thread: wait for it, it may lag a loaded machine.
+  QTRY_COMPARE_WITH_TIMEOUT(QString::fromStdString(emulator.stats().lastState), QString("FAULT"),
+                            3000);
   const auto journal = readJournal(rig.journal());
   QCOMPARE(int(journal.outcome.value_or(RunOutcome::Completed)), int(RunOutcome::Interrupted));
 }

@@ -140,6 +140,22 @@ class TestResample : public QObject {
     }
   }
 
+  // A burst: pairs of stamps 1 us apart every 50 samples (frames that queued behind a stall),
+  // with 0.02 deg of noise on each value. The cubic through crowded nodes would amplify the
+  // noise by the ratio of the spacings (1e4); there the step is linear, bounded by its samples.
+  void crowdedStampsStayBounded() {
+    const double f = 0.1;
+    auto ref = sine(f, 0.0, 100.0, 120.0);
+    std::mt19937 rng(5);
+    std::normal_distribution<double> noise(0.0, 0.02);
+    for (std::size_t i = 50; i + 1 < ref.size(); i += 50) ref.time_s[i] = ref.time_s[i + 1] - 1e-6;
+    for (auto& v : ref.value) v += noise(rng);
+    const auto a = dsp::alignRecords(ref, sine(f, 0.0537, 10.0, 115.0));
+    const double worst = worstReferenceError(a, f);
+    // The kernel averages the noise down; 5 sigma of one sample is far above what it leaves.
+    QVERIFY2(worst < 0.1, qPrintable(QString::number(worst)));
+  }
+
   void reportsGaps() {
     auto ref = line(0.0, 1.0, 100, 0.0, 0.0);
     for (std::size_t i = 50; i < ref.size(); ++i) ref.time_s[i] += 7.0;  // 8 s step at sample 50
