@@ -24,8 +24,10 @@ QString safeSubjectText(const QString& text) {
 CertificateSummary summarize(const Poppler::CertificateInfo& c) {
   const QString subject = c.subjectInfo(Poppler::CertificateInfo::DistinguishedName);
   const QString issuer = c.issuerInfo(Poppler::CertificateInfo::DistinguishedName);
-  return {c.nickName(),      subject,         issuer,
-          c.validityStart(), c.validityEnd(), c.isSelfSigned() || subject == issuer};
+  // Self-signed here means self-issued (subject == issuer). Poppler's isSelfSigned() is not used:
+  // for certificates from NSS's list it returns an uninitialised bool (UBSan: "load of value 190"
+  // in the copy of this summary).
+  return {c.nickName(), subject, issuer, c.validityStart(), c.validityEnd(), subject == issuer};
 }
 
 // The nickname of the database's certificate whose subject is `subject` as the NSS tools print
