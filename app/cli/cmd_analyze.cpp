@@ -142,6 +142,16 @@ void printSummary(const dsp::RecordAnalysis& a, const dsp::AnalysisOptions& o,
     std::printf("Gap        %s record: %.3f s before sample %zu\n", g.record.c_str(), g.length_s,
                 g.index);
   std::printf("Bias       %+.4f deg (removed)\n", r.bias_deg);
+  if (r.staticOffset)
+    std::printf("At rest    %+.4f deg +- %.4f deg over %.1f s (%zu samples)\n",
+                r.staticOffset->offset_deg, r.staticOffset->uncertainty_deg,
+                r.staticOffset->duration_s, r.staticOffset->samples);
+  std::printf(
+      "Dynamic    bias %+.4f deg (u %.4f; %s), total error sqrt(b^2 + sigma^2) %.4f deg "
+      "(u %.4f)\n",
+      r.dynamicBias_deg, r.dynamicBiasUncertainty_deg,
+      r.staticOffset ? "in motion minus at rest" : "no rest span: the mean error", r.totalError_deg,
+      r.totalErrorUncertainty_deg);
   std::printf("Error RMS  %.4f deg   95%% CI [%.4f, %.4f] deg   (nu = %.0f)\n", r.errorRms_deg,
               r.ciLow_deg, r.ciHigh_deg, r.degreesOfFreedom);
   const auto& u = r.uncertainty;

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "cmd_session_parts.h"
+#include "session/session_verdict.h"
 
 namespace rb::cli {
 namespace {
@@ -76,7 +77,22 @@ QJsonObject sessionInfoJson(const session::SessionReader& reader,
                                   {"created_utc", a.createdUtc},
                                   {"error_rms_deg", a.result.value("error_rms_deg")},
                                   {"gain_mean", a.result.value("gain_mean")},
-                                  {"pass", a.result.value("pass")}});
+                                  {"pass", a.result.value("pass")},
+                                  {"uncertainty", a.result.value("uncertainty")},
+                                  {"dynamic_bias_deg", a.result.value("dynamic_bias_deg")},
+                                  {"total_error_deg", a.result.value("total_error_deg")}});
+  });
+  QJsonObject verdict;
+  readPart("verdict", unreadable, [&] {
+    auto inputs = session::verdictInputs(reader);
+    inputs.integrityOk = report.ok();
+    const auto v = session::decideVerdict(inputs);
+    verdict = {{"decision", v.code()},
+               {"conformity", v.conformity},
+               {"reasons", QJsonArray::fromStringList(v.reasons)},
+               {"decision_rule", QString::fromStdString(dsp::decisionRuleName(v.rule))},
+               {"expanded_deg", v.expanded_deg},
+               {"coverage_factor", v.coverageFactor}};
   });
   readPart("protocols", unreadable, [&] {
     for (const auto& p : reader.protocols())
@@ -108,6 +124,7 @@ QJsonObject sessionInfoJson(const session::SessionReader& reader,
           {"runs", runs},
           {"analyses", analyses},
           {"protocols", protocols},
+          {"verdict", verdict},
           {"unreadable", unreadable}};
 }
 
@@ -150,7 +167,10 @@ void printSessionInfo(const QJsonObject& o) {
                                                   .arg(a["gain_mean"].toDouble(), 0, 'f', 4)
                                                   .arg(a["pass"].toBool() ? "pass" : "fail")
         : a["error_rms_deg"].isDouble()
-            ? QString("sigma %1 deg").arg(a["error_rms_deg"].toDouble(), 0, 'f', 4)
+            ? QString("sigma %1 deg, U %2 deg (k %3)")
+                  .arg(a["error_rms_deg"].toDouble(), 0, 'f', 4)
+                  .arg(a["uncertainty"].toObject()["expanded_deg"].toDouble(), 0, 'f', 4)
+                  .arg(a["uncertainty"].toObject()["coverage_factor"].toDouble(), 0, 'f', 2)
             : QString("sigma unreadable");
     std::printf("Analysis %lld run %lld %s rev %d: %s (%s)\n",
                 static_cast<long long>(a["id"].toInteger()),
@@ -161,6 +181,13 @@ void printSessionInfo(const QJsonObject& o) {
     std::printf("Protocol   %s issued %s%s\n", qPrintable(v.toObject()["id"].toString()),
                 qPrintable(v.toObject()["issued_utc"].toString()),
                 v.toObject()["signed"].toBool() ? ", signed" : "");
+  const QJsonObject verdict = o["verdict"].toObject();
+  if (!verdict.isEmpty())
+    std::printf("Verdict    %s (%s; %s acceptance): %s\n",
+                qPrintable(verdict["decision"].toString().toUpper()),
+                qPrintable(verdict["conformity"].toString()),
+                qPrintable(verdict["decision_rule"].toString()),
+                qPrintable(verdict["reasons"].toVariant().toStringList().join("; ")));
   for (const auto& v : o["unreadable"].toArray())
     std::printf("Unreadable %s\n", qPrintable(v.toString()));
 }

@@ -2,6 +2,7 @@
 #include <QJsonArray>
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 #include "cli_records.h"
 #include "commands.h"
@@ -18,7 +19,8 @@ const char* kSynopsis =
     "rollbench-cli synthesize (--target FILE.csv [--column NAME] [--time-column NAME] [--replay]\n"
     "      | --model pm|jonswap --hs M --tp S [--gamma G] --roll-period S --roll-damping Z)\n"
     "    [--harmonics N] [--duration S] [--ramp S] [--max-angle DEG] [--max-rate DEG_PER_S]\n"
-    "    [--max-acc DEG_PER_S2] [--min-frequency HZ] [--max-frequency HZ] [--seed N]\n"
+    "    [--max-acc DEG_PER_S2] [--min-frequency HZ] [--max-frequency HZ]\n"
+    "    [--phases random|minimum-crest] [--seed N]"
     "    [--no-scaling]"
     " --out PROGRAM.json [--waveform-out FILE.csv --rate HZ] [--json]";
 
@@ -43,7 +45,10 @@ void declareOptions(CommandLine& cl) {
   cl.addValue("max-acc", "DEG_PER_S2", "stand limit on acceleration (default 60)");
   cl.addValue("min-frequency", "HZ", "lowest frequency the stand reproduces (default 0)");
   cl.addValue("max-frequency", "HZ", "highest frequency the stand reproduces (default 2)");
-  cl.addValue("seed", "N", "random phases with this seed (default: minimum crest factor)");
+  cl.addValue("phases", "random|minimum-crest",
+              "random phases (default: a Gaussian sea's crest factor) or Schroeder's phases "
+              "clipped to the lowest crest factor");
+  cl.addValue("seed", "N", "seed of the random phases (default: drawn, and recorded)");
   cl.addFlag("no-scaling", "refuse rather than scale down when a limit binds");
   cl.addValue("out", "PROGRAM.json", "the program file to write");
   cl.addValue("waveform-out", "FILE.csv", "also write the program sampled at --rate");
@@ -112,9 +117,19 @@ program::SynthesisOptions synthesisOptions(const CommandLine& cl) {
   o.harmonics = wholeNumber(cl, "harmonics", o.harmonics);
   o.duration_s = durationOption(cl).value_or(o.duration_s);
   o.ramp_s = cl.number("ramp").value_or(o.ramp_s);
-  if (cl.isSet("seed")) {
+  const QString phases = cl.isSet("phases") ? cl.value("phases") : QStringLiteral("random");
+  if (phases == "minimum-crest" || phases == "schroeder") {
+    o.phases = program::PhaseMethod::MinimumCrest;
+    if (cl.isSet("seed")) throw CliError("synthesize: --seed is for random phases only");
+  } else if (phases == "random") {
     o.phases = program::PhaseMethod::Random;
-    o.seed = wholeNumber(cl, "seed", 1);
+    // Drawn when not given; the program and the report record it, so the motion can be made
+    // again with --seed.
+    o.seed = cl.isSet("seed") ? wholeNumber(cl, "seed", 1) : std::random_device{}();
+    if (o.seed >= (std::uint64_t{1} << 53)) throw CliError("synthesize: --seed must be below 2^53");
+  } else {
+    throw CliError("synthesize: --phases '" + phases.toStdString() +
+                   "': expected random or minimum-crest");
   }
   o.allowScaling = !cl.isSet("no-scaling");
   return o;
@@ -139,6 +154,12 @@ void printSummary(const QJsonObject& report, const QString& out) {
               report["peak_angle_deg"].toDouble(), report["peak_rate_dps"].toDouble(),
               report["peak_acc_dps2"].toDouble(),
               report["scaled"].toBool() ? "  (scaled to the limits)" : "");
+  const QJsonObject phases = report["phases"].toObject();
+  if (!phases.isEmpty())
+    std::printf("Phases       %s%s\n", qPrintable(phases["method"].toString()),
+                phases.contains("seed")
+                    ? qPrintable(QString(", seed %1").arg(phases["seed"].toInteger()))
+                    : "");
   for (const auto& w : report["warnings"].toArray())
     std::printf("Warning      %s\n", qPrintable(w.toString()));
 }

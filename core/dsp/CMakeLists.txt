@@ -12,6 +12,7 @@ add_library(rollbench_dsp STATIC
   interpolation.cpp
   resample.cpp
   spectrum.cpp
+  static_offset.cpp
   statistics.cpp
   transfer.cpp
   uncertainty.cpp

@@ -297,7 +297,31 @@ AnalysisResult analyzeDynamicError(std::span<const double> x, std::span<const do
       o.referenceUncertainty_deg, o.timeUncertainty_s,    0.0,
       quantisationStep(x),        quantisationStep(yRaw), o.targetReproduction};
   r.uncertainty = makeBudget(r, inputs, o.confidence);
+  r.dynamicBias_deg = r.bias_deg;
+  r.dynamicBiasUncertainty_deg = r.biasUncertainty_deg;
+  setTotalError(r);
   return r;
+}
+
+void applyStaticOffset(AnalysisResult& r, const StaticOffset& rest,
+                       std::optional<double> motionMean) {
+  r.staticOffset = rest;
+  r.dynamicBias_deg = motionMean.value_or(r.bias_deg) - rest.offset_deg;
+  r.dynamicBiasUncertainty_deg = std::hypot(r.biasUncertainty_deg, rest.uncertainty_deg);
+  setTotalError(r);
+}
+
+void setTotalError(AnalysisResult& r) {
+  const double b = r.dynamicBias_deg, s = r.errorRms_deg;
+  r.totalError_deg = std::hypot(b, s);
+  if (!(r.totalError_deg > 0)) {
+    r.totalErrorUncertainty_deg =
+        std::hypot(r.dynamicBiasUncertainty_deg, r.uncertainty.combined_deg);
+    return;
+  }
+  r.totalErrorUncertainty_deg =
+      std::hypot(b * r.dynamicBiasUncertainty_deg, s * r.uncertainty.combined_deg) /
+      r.totalError_deg;
 }
 
 }  // namespace rb::dsp

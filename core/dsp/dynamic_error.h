@@ -13,6 +13,7 @@
 #include "dsp/lag_window.h"
 #include "dsp/series.h"
 #include "dsp/spectrum.h"
+#include "dsp/static_offset.h"
 #include "dsp/uncertainty_budget.h"
 
 namespace rb::dsp {
@@ -77,9 +78,16 @@ struct AnalysisResult {
   double residualVariance_deg2 = 0.0;    // D_r: the rest
   double residualDof = 0.0;              // nu_r = 2 T (int G_r)^2 / int G_r^2
   double biasUncertainty_deg = 0.0;      // sqrt(G_r(0) / 2T): a mean's, not a variance's
-  UncertaintyBudget uncertainty;         // GUM budget of sigma (uncertainty.h)
-  double sampleRms_deg = 0.0;            // direct, from e itself
-  double welchRms_deg = 0.0;             // area under the Welch PSD of e
+  // The dynamic bias b: the mean error in motion minus the static offset at rest when the
+  // records hold a rest span (static_offset.h), the bias itself otherwise; and the total error
+  // sqrt(b^2 + sigma^2), its uncertainty from u(b) and u_c(sigma) (uncorrelated: one is a mean,
+  // the other a variance of the same error).
+  std::optional<StaticOffset> staticOffset;
+  double dynamicBias_deg = 0.0, dynamicBiasUncertainty_deg = 0.0;
+  double totalError_deg = 0.0, totalErrorUncertainty_deg = 0.0;
+  UncertaintyBudget uncertainty;  // GUM budget of sigma (uncertainty.h)
+  double sampleRms_deg = 0.0;     // direct, from e itself
+  double welchRms_deg = 0.0;      // area under the Welch PSD of e
 
   std::optional<Band> band;
   double bandVariance_deg2 = 0.0, bandRms_deg = 0.0;
@@ -112,5 +120,13 @@ std::size_t chooseMaxLag(std::size_t samples, double sampleRateHz, double lowest
 AnalysisResult analyzeDynamicError(std::span<const double> x, std::span<const double> y,
                                    double sampleRateHz, const AnalysisOptions& options = {},
                                    std::span<const std::uint8_t> valid = {});
+
+// The dynamic bias against a static offset measured at rest, then the total error again:
+// b = motionMean - offset, motionMean the mean error in motion when the analysed records hold
+// the rest spans themselves (else the bias: the records are all motion).
+void applyStaticOffset(AnalysisResult& result, const StaticOffset& rest,
+                       std::optional<double> motionMean = std::nullopt);
+// The total error and its uncertainty from the dynamic bias and sigma's budget.
+void setTotalError(AnalysisResult& result);
 
 }  // namespace rb::dsp

@@ -64,6 +64,21 @@ std::vector<Complex> errorResponse(const std::vector<Complex>& x, const std::vec
   return h;
 }
 
+// nu2 = 2 T (int G^2)^2 / int G^4 of the +-half-bin smoothed periodogram: the degrees of freedom
+// of the squared spectrum, as nu = 2 T (int G)^2 / int G^2 is those of the spectrum.
+double squaredSpectrumDof(const std::vector<double>& power, std::size_t half, double duration_s,
+                          double binHz) {
+  const auto smooth = windowSums(power, half);
+  const double width = 2.0 * static_cast<double>(half) + 1.0;
+  double g2 = 0.0, g4 = 0.0;
+  for (std::size_t j = 1; j < smooth.size(); ++j) {
+    const double g = smooth[j] / width, g2j = g * g;
+    g2 += g2j;
+    g4 += g2j * g2j;
+  }
+  return g4 > 0 ? 2.0 * duration_s * g2 * g2 * binHz / g4 : 0.0;
+}
+
 }  // namespace
 
 ErrorSplit splitError(std::span<const double> x, std::span<const double> y, double meanX,
@@ -133,6 +148,7 @@ ErrorSplit splitError(std::span<const double> x, std::span<const double> y, doub
     cross += coherent * densityScale * level[j] * binHz;
     power[j] = filled;
   }
+  out.spectrumShapeDof = squaredSpectrumDof(power, half, static_cast<double>(nv) / fs, binHz);
   for (std::size_t j = 0; j < es.size(); ++j) es[j] = power[j];
   std::vector<double> circular;
   fft.inverse(es, circular);
@@ -148,6 +164,11 @@ ErrorSplit splitError(std::span<const double> x, std::span<const double> y, doub
   const double floor = (2.0 * l + 1.0) / nd - l * (l + 1.0) / (nd * nd);
   const double residual = circular[0] * scale;  // D_r with the residual's share at the lines
   out.residualVarianceOfD = 2.0 * sum / (1.0 + floor) / nd;
+  // var D^ is itself estimated, and nu = 2 D^2 / var^ D runs high by Jensen's inequality,
+  // E[1/v^] ~ (1 + relvar v^) / v: a record of a few dozen correlation times read nu 17 % high
+  // and covered 92.7 %. The relative variance of this quadratic functional of the spectrum is
+  // about 4 / nu2 (docs/method.md, "The interval"); the correction is nil for a broad spectrum.
+  if (out.spectrumShapeDof > 0) out.residualVarianceOfD *= 1.0 + 4.0 / out.spectrumShapeDof;
   out.residualDof = out.residualVarianceOfD > 0
                         ? std::clamp(2.0 * residual * residual / out.residualVarianceOfD, 1.0, nd)
                         : nd;

@@ -24,6 +24,7 @@ struct ErrorSplit {
   double crossVarianceOfD = 0.0;       // (2/T) int G_c G_r, deg^4
   double residualDensityAtZero = 0.0;  // G_r(0), deg^2/Hz: the bias's variance is G_r(0) / 2T
   std::size_t lags = 0;                // L
+  double spectrumShapeDof = 0.0;       // nu2 of the residual's squared spectrum (error_split.cpp)
 };
 
 // x, y : reference and (calibrated) device, meanX, meanY their means over the valid samples,

@@ -6,10 +6,36 @@ namespace rb::dsp {
 
 namespace {
 
+bool insideRest(const std::vector<RestSpan>& spans, double t) {
+  for (const auto& s : spans)
+    if (t >= s.begin_s && t <= s.to_s) return true;
+  return false;
+}
+
+// The mean of e over the grid's valid pairs outside the rest spans (after the static
+// calibration, as the bias is), nullopt when the stand never moved.
+std::optional<double> meanErrorInMotion(const AlignedPair& a, const std::vector<RestSpan>& spans,
+                                        const AnalysisOptions& analysis) {
+  const auto [offset, scale] = analysis.calibration.value_or(StaticCalibration{});
+  const auto& x = a.reference;
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    if (!a.valid.empty() && a.valid[k] == 0) continue;
+    if (insideRest(spans, x.start_s + static_cast<double>(k) / x.rate_hz)) continue;
+    sum += (a.device.value[k] - offset) / scale - x.value[k];
+    ++n;
+  }
+  if (n == 0) return std::nullopt;
+  return sum / static_cast<double>(n);
+}
+
 // referenceStep, deviceStep : the raw records' resolutions (quantisationStep), taken before
 // they may be freed.
+// rest: the static offset; restInside: it was measured in these records, so their rest spans are
+// left out of the mean error in motion.
 void analyzeAligned(RecordAnalysis& out, const AnalysisOptions& analysis, double referenceStep,
-                    double deviceStep) {
+                    double deviceStep, const std::optional<StaticOffset>& rest, bool restInside) {
   out.result = analyzeDynamicError(out.aligned.reference.value, out.aligned.device.value,
                                    out.aligned.reference.rate_hz, analysis, out.aligned.valid);
   // The budget again with what only the records know: their own resolution and the
@@ -21,27 +47,50 @@ void analyzeAligned(RecordAnalysis& out, const AnalysisOptions& analysis, double
                                  deviceStep,
                                  analysis.targetReproduction};
   out.result.uncertainty = makeBudget(out.result, inputs, analysis.confidence);
+  if (rest) {
+    applyStaticOffset(
+        out.result, *rest,
+        restInside ? meanErrorInMotion(out.aligned, rest->spans, analysis) : std::nullopt);
+  } else {
+    setTotalError(out.result);
+  }
 }
 
 }  // namespace
 
+std::optional<StaticOffset> restOffsetOf(const TimedSeries& reference, const TimedSeries& device,
+                                         const AnalysisOptions& analysis) {
+  if (!analysis.calibration) return measureStaticOffset(reference, device);
+  TimedSeries calibrated = device;
+  const auto [offset, scale] = *analysis.calibration;
+  for (double& v : calibrated.value) v = (v - offset) / scale;
+  return measureStaticOffset(reference, calibrated);
+}
+
 RecordAnalysis analyzeRecords(const TimedSeries& reference, const TimedSeries& device,
-                              const AlignOptions& align, const AnalysisOptions& analysis) {
+                              const AlignOptions& align, const AnalysisOptions& analysis,
+                              std::optional<StaticOffset> rest) {
   RecordAnalysis out;
+  const bool restInside = !rest;
+  if (restInside) rest = restOffsetOf(reference, device, analysis);
   out.aligned = alignRecords(reference, device, align);
-  analyzeAligned(out, analysis, quantisationStep(reference.value), quantisationStep(device.value));
+  analyzeAligned(out, analysis, quantisationStep(reference.value), quantisationStep(device.value),
+                 rest, restInside);
   return out;
 }
 
 RecordAnalysis analyzeRecords(TimedSeries&& reference, TimedSeries&& device,
-                              const AlignOptions& align, const AnalysisOptions& analysis) {
+                              const AlignOptions& align, const AnalysisOptions& analysis,
+                              std::optional<StaticOffset> rest) {
   RecordAnalysis out;
+  const bool restInside = !rest;
+  if (restInside) rest = restOffsetOf(reference, device, analysis);
   out.aligned = alignRecords(reference, device, align);
   const double referenceStep = quantisationStep(reference.value);
   const double deviceStep = quantisationStep(device.value);
   reference = {};
   device = {};
-  analyzeAligned(out, analysis, referenceStep, deviceStep);
+  analyzeAligned(out, analysis, referenceStep, deviceStep, rest, restInside);
   return out;
 }
 

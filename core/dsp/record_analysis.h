@@ -12,11 +12,20 @@ struct RecordAnalysis {
   AnalysisResult result;
 };
 
+// rest: the device's static offset measured outside these records (a session's rest before its
+// run); without one, rest spans inside the records give it (static_offset.h), if they hold any.
 RecordAnalysis analyzeRecords(const TimedSeries& reference, const TimedSeries& device,
-                              const AlignOptions& align = {}, const AnalysisOptions& analysis = {});
+                              const AlignOptions& align = {}, const AnalysisOptions& analysis = {},
+                              std::optional<StaticOffset> rest = std::nullopt);
 // The same, taking the records over: they are freed once aligned, before the analysis allocates
 // its buffers (a 15-min pair at 1 kHz: 29 MB less at the peak, and that memory reused).
 RecordAnalysis analyzeRecords(TimedSeries&& reference, TimedSeries&& device,
-                              const AlignOptions& align = {}, const AnalysisOptions& analysis = {});
+                              const AlignOptions& align = {}, const AnalysisOptions& analysis = {},
+                              std::optional<StaticOffset> rest = std::nullopt);
+
+// The static offset of the device at rest in these records, after the analysis's static
+// calibration if it has one.
+std::optional<StaticOffset> restOffsetOf(const TimedSeries& reference, const TimedSeries& device,
+                                         const AnalysisOptions& analysis);
 
 }  // namespace rb::dsp

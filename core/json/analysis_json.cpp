@@ -55,6 +55,10 @@ QJsonObject analysisScalarsToJson(const dsp::AnalysisResult& r) {
       {"residual_variance_deg2", r.residualVariance_deg2},
       {"residual_dof", r.residualDof},
       {"bias_uncertainty_deg", r.biasUncertainty_deg},
+      {"dynamic_bias_deg", r.dynamicBias_deg},
+      {"dynamic_bias_uncertainty_deg", r.dynamicBiasUncertainty_deg},
+      {"total_error_deg", r.totalError_deg},
+      {"total_error_uncertainty_deg", r.totalErrorUncertainty_deg},
       {"grid_samples", static_cast<qint64>(r.gridSamples)},
       {"uncertainty", budgetToJson(r.uncertainty)},
       {"sample_rms_deg", r.sampleRms_deg},
@@ -68,6 +72,11 @@ QJsonObject analysisScalarsToJson(const dsp::AnalysisResult& r) {
       {"window", QString::fromStdString(dsp::lagWindowName(r.window))},
       {"diagnostics", diagnosticsToJson(r.diagnostics)},
   };
+  if (r.staticOffset)
+    o["static_offset"] = QJsonObject{{"offset_deg", r.staticOffset->offset_deg},
+                                     {"uncertainty_deg", r.staticOffset->uncertainty_deg},
+                                     {"rest_s", r.staticOffset->duration_s},
+                                     {"samples", static_cast<qint64>(r.staticOffset->samples)}};
   if (r.band) {
     o["band_hz"] = bandToJson(*r.band);
     o["band_rms_deg"] = r.bandRms_deg;

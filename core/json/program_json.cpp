@@ -49,6 +49,24 @@ program::Fidelity fidelityFromJson(const Fields& in) {
   return f;
 }
 
+QJsonObject phasesToJson(const program::PhaseChoice& c) {
+  QJsonObject o{{"method", QString::fromStdString(c.method)}};
+  if (c.seed) o["seed"] = static_cast<double>(*c.seed);
+  return o;
+}
+
+program::PhaseChoice phasesFromJson(const Fields& in) {
+  program::PhaseChoice c;
+  c.method = in.text("method");
+  if (in.has("seed")) {
+    const double seed = in.nonNegative("seed");
+    if (seed != std::floor(seed) || seed >= 9007199254740992.0)
+      in.fail("seed", "must be a whole number below 2^53");
+    c.seed = static_cast<std::uint64_t>(seed);
+  }
+  return c;
+}
+
 void readMotion(const Fields& in, program::StandProgram& p) {
   const bool hasHarmonics = in.has("harmonics"), hasWaveform = in.has("waveform");
   if (hasHarmonics == hasWaveform)
@@ -114,6 +132,7 @@ QJsonObject programToJson(const program::StandProgram& p) {
                               {"amplitude_deg", h.amplitude_deg},
                               {"phase_rad", h.phase_rad}});
     o["harmonics"] = list;
+    if (!p.phases.method.empty()) o["phases"] = phasesToJson(p.phases);
   }
   return o;
 }
@@ -134,6 +153,7 @@ program::StandProgram programFromJson(const QJsonObject& json, const std::string
   p.limits = limitsFromJson(in.object("limits"));
   if (in.has("fidelity")) p.fidelity = fidelityFromJson(in.object("fidelity"));
   readMotion(in, p);
+  if (in.has("phases")) p.phases = phasesFromJson(in.object("phases"));
   checkAgainstLimits(p, source);
   return p;
 }
@@ -174,6 +194,7 @@ QJsonObject synthesisReportToJson(const program::SynthesisResult& r) {
                              {"predicted_deg2", b.predicted_deg2},
                              {"error_db", b.error_db}});
   o["bands"] = bands;
+  if (!r.program.phases.method.empty()) o["phases"] = phasesToJson(r.program.phases);
   return o;
 }
 

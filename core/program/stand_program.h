@@ -3,6 +3,7 @@
 // harmonics on whole cycles of the duration) or a sampled waveform, always with cosine ramps in
 // and out, and always made for a stand's limits. The contract between program synthesis
 // (core/program), the stand drivers (hardware/) and the program file (docs/program-format.md).
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -40,8 +41,18 @@ struct Fidelity {
   std::vector<std::string> warnings;
 };
 
+// How a multisine's phases were chosen, so that the program can be made again: "random" (seeded:
+// the crest factor of a Gaussian sea, ~3-4), "minimum crest" (Schroeder's phases, then iterative
+// clipping) or "random, clipped" (random phases that bound a limit, then clipped). Empty: not
+// recorded (a program read from a file that did not say).
+struct PhaseChoice {
+  std::string method;
+  std::optional<std::uint64_t> seed;  // of the random phases
+};
+
 struct StandProgram {
   std::vector<Harmonic> harmonics;  // empty for a waveform program
+  PhaseChoice phases;
   std::optional<Waveform> waveform;
   double duration_s = 0.0;  // including the ramps
   double ramp_s = 0.0;      // cosine ramp in and out

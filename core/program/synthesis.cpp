@@ -93,17 +93,21 @@ SynthesisResult synthesizeProgram(const dsp::Spectrum& target, const StandLimits
   p.fidelity.warnings = std::move(layout.warnings);
   if (o.phases == PhaseMethod::Random) {
     detail::randomPhases(p.harmonics, o.seed);
+    p.phases = {"random", o.seed};
   } else {
     detail::schroederPhases(p.harmonics);
+    p.phases = {"minimum crest", std::nullopt};
   }
   const LimitUse use = measureUse(p, limits, o.limitMargin);
   if (o.phases == PhaseMethod::MinimumCrest || use.worst() > 1.0) {
     const int q = bindingQuantity(use);
     detail::clipPhases(p.harmonics, period, q, o.clippingIterations);
-    if (o.phases == PhaseMethod::Random)
+    if (o.phases == PhaseMethod::Random) {
+      p.phases.method = "random, clipped";
       p.fidelity.warnings.push_back(
           std::string("the ") + kQuantity[q] +
           " limit bound with random phases: phases optimised for crest factor");
+    }
   }
   fitWithinLimits(p, limits, {o.allowScaling, o.maxScaleLoss_db, o.limitMargin});
   out.bandEdges_hz = std::move(layout.edges_hz);

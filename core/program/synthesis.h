@@ -38,8 +38,10 @@ struct SynthesisOptions {
   double duration_s = 900.0;   // whole program incl. ramps, > 0
   double ramp_s = 10.0;        // cosine ramp in and out, 0 <= 2 ramp_s < duration_s
   double bandShare = 0.99;     // share of the target's variance in the synthesis band
-  PhaseMethod phases = PhaseMethod::MinimumCrest;
-  std::uint64_t seed = 1;                // random phases, and the start of nothing else
+  // Random by default: the motion's crest factor is then that of a Gaussian sea, as at sea; the
+  // program records the method and the seed (StandProgram::phases).
+  PhaseMethod phases = PhaseMethod::Random;
+  std::uint64_t seed = 1;                // random phases (< 2^53: stored in JSON as a number)
   std::size_t clippingIterations = 200;  // iterative-clipping passes, >= 0
   bool allowScaling = true;              // false: refuse when a limit binds after crest reduction
   double maxScaleLoss_db = 20.0;         // refuse when scaling would lower the level more than this

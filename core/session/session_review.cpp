@@ -70,6 +70,35 @@ TimeWindow analysedWindow(const RunInfo& run, const QString& span) {
   return {from, std::min(to, end)};
 }
 
+std::vector<TimeWindow> restWindows(const std::vector<RunInfo>& runs, const RunInfo& run) {
+  double before = -INFINITY, after = INFINITY;
+  for (const auto& other : runs) {
+    if (other.id == run.id) continue;
+    const double end = std::isfinite(other.end_s) ? other.end_s : INFINITY;
+    if (end <= run.start_s) before = std::max(before, end);
+    if (other.start_s >= run.end_s) after = std::min(after, other.start_s);
+  }
+  std::vector<TimeWindow> windows{{before, run.start_s}};
+  if (std::isfinite(run.end_s)) windows.push_back({run.end_s, after});
+  return windows;
+}
+
+namespace {
+
+// The static offset at rest around the run, nullopt when the stand never rested long enough.
+std::optional<dsp::StaticOffset> restOffsetAround(const SessionReader& reader, const RunInfo& run,
+                                                  qint64 ref, qint64 dev,
+                                                  const dsp::AnalysisOptions& analysis) {
+  std::optional<dsp::StaticOffset> best;
+  for (const auto& w : restWindows(reader.runs(), run)) {
+    auto offset = dsp::restOffsetOf(reader.readStream(ref, w), reader.readStream(dev, w), analysis);
+    if (offset && (!best || offset->samples > best->samples)) best = offset;
+  }
+  return best;
+}
+
+}  // namespace
+
 dsp::RecordAnalysis analyzeRun(const SessionReader& reader, qint64 runId,
                                const DynamicParameters& parameters, RunStreams* streams) {
   const auto run = reader.run(runId);
@@ -79,8 +108,9 @@ dsp::RecordAnalysis analyzeRun(const SessionReader& reader, qint64 runId,
   const StreamInfo dev = pickStream(reader, wanted.device, StreamRole::Device);
   const TimeWindow window = analysedWindow(*run, parameters.span);
   if (streams) *streams = {ref.spec.name, dev.spec.name};
+  auto rest = restOffsetAround(reader, *run, ref.id, dev.id, parameters.analysis);
   return dsp::analyzeRecords(reader.readStream(ref.id, window), reader.readStream(dev.id, window),
-                             parameters.align, parameters.analysis);
+                             parameters.align, parameters.analysis, std::move(rest));
 }
 
 AnalysisRecord reanalyze(const QString& path, qint64 runId, const DynamicParameters& parameters,

@@ -32,6 +32,11 @@ DynamicParameters parametersFromJson(const QJsonObject& json);
 // ramp_s, as an imported record's may not).
 TimeWindow analysedWindow(const RunInfo& run, const QString& span);
 
+// Where the stand rests around a run: from the end of the previous run (or the recording's
+// start) to the run's start, and from the run's end to the next run. The device's static offset
+// for the dynamic bias is measured there (dsp::measureStaticOffset).
+std::vector<TimeWindow> restWindows(const std::vector<RunInfo>& runs, const RunInfo& run);
+
 // The streams a run is analysed on: by name, or the first reference / device stream.
 struct RunStreams {
   QString reference, device;

@@ -69,6 +69,9 @@ class SessionWriter {
 
   RunId beginRun(RunKind kind, const QString& name, const QJsonObject& program, double start_s);
   void endRun(RunId run, RunStatus status, double end_s, const QString& detail = {});
+  // A running run's start moved to when it really started (the recorder sends RUN on its health
+  // tick, after the pre-roll that beginRun was given); audited.
+  void setRunStart(RunId run, double start_s);
 
   // Stores the next revision of (runId, kind); returns its id.
   qint64 storeAnalysis(const NewAnalysis& analysis);

@@ -1,6 +1,7 @@
 // SessionWriter: runs, analyses, protocols and audit entries (the rare, important records,
 // each committed at once).
 #include <QJsonDocument>
+#include <cmath>
 
 #include "session/audit_chain.h"
 #include "session/writer_state.h"
@@ -56,6 +57,20 @@ void SessionWriter::endRun(RunId run, RunStatus status, double end_s, const QStr
     appendAudit(d_->db(), d_->actor, QStringLiteral("run.end"),
                 QStringLiteral("run %1: %2 %3").arg(run).arg(statusName(status), detail).trimmed());
     d_->commit();
+  });
+}
+
+void SessionWriter::setRunStart(RunId run, double start_s) {
+  if (!std::isfinite(start_s)) throw SessionError("setRunStart(): the start must be finite");
+  d_->guarded([&] {
+    d_->ensureTransaction();
+    const QSqlQuery q = sql::run(
+        d_->db(), QStringLiteral("UPDATE runs SET start_s = ? WHERE id = ? AND status = 'running'"),
+        {start_s, run});
+    if (q.numRowsAffected() != 1)
+      throw SessionError("setRunStart(): run " + std::to_string(run) + " is not running");
+    appendAudit(d_->db(), d_->actor, QStringLiteral("run.start"),
+                QStringLiteral("run %1 started at %2 s").arg(run).arg(start_s, 0, 'f', 6));
   });
 }
 

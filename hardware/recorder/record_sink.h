@@ -45,6 +45,8 @@ class RecordSink {
   virtual void appendReference(const std::vector<FeedbackSample>& samples) = 0;
   virtual void appendDevice(const std::vector<SensorSample>& samples) = 0;
   virtual void appendEvent(const RunEvent& event) = 0;
+  // RUN went at this recording time (RunHeader::runStart_s is the earliest it was due).
+  virtual void runStarted(double /*runStart_s*/) {}
   virtual void checkpoint() = 0;
   virtual void finish(RunOutcome outcome, const QString& reason) = 0;
   virtual QString location() const = 0;  // file path, for messages

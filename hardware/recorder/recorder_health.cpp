@@ -26,6 +26,7 @@ void RecorderWorker::onHealthTick() {
     phase_ = Phase::Running;
     runStartRecord_ = now;  // the pre-roll was the earliest; this is when RUN actually went
     stand_->run();
+    sink_->runStarted(now);
     note("stand", tr("RUN sent at %1 s of the recording").arg(now, 0, 'f', 3));
   }
   if (phase_ == Phase::Finishing && now >= phaseDeadline_) return finish(RunOutcome::Completed, {});

@@ -49,6 +49,10 @@ void SessionSink::appendEvent(const RunEvent& event) {
   post([w = store_, k = event.kind, detail] { w->note(k, detail); });
 }
 
+void SessionSink::runStarted(double runStart_s) {
+  post([w = store_, runStart_s] { w->runStarted(runStart_s); });
+}
+
 void SessionSink::finish(RunOutcome outcome, const QString& reason) {
   QMetaObject::invokeMethod(
       store_, [w = store_, outcome, reason] { w->endRun(outcome, reason); },

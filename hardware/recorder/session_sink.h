@@ -21,6 +21,7 @@ class SessionSink : public RecordSink {
   void appendReference(const std::vector<FeedbackSample>& samples) override;
   void appendDevice(const std::vector<SensorSample>& samples) override;
   void appendEvent(const RunEvent& event) override;
+  void runStarted(double runStart_s) override;
   void checkpoint() override {}  // the writer commits on its own timer, at most 50 ms apart
   void finish(RunOutcome outcome, const QString& reason) override;
   QString location() const override { return path_; }

@@ -140,6 +140,14 @@ void SessionStoreWorker::appendDevice(const std::vector<double>& t, const std::v
   append(device_, lastDevice_, t, v);
 }
 
+void SessionStoreWorker::runStarted(double runStart_s) {
+  if (!writer_ || !run_) return;
+  guarded("run start", [&] {
+    runStart_s_ = base_s_ + runStart_s;
+    writer_->setRunStart(*run_, runStart_s_);
+  });
+}
+
 void SessionStoreWorker::note(const QString& action, const QString& detail) {
   guarded("audit", [&] {
     if (writer_) writer_->audit(action, detail);

@@ -22,6 +22,7 @@ class SessionStoreWorker : public QObject {
   void appendReference(const std::vector<double>& t, const std::vector<double>& v);
   void appendDevice(const std::vector<double>& t, const std::vector<double>& v);
   void note(const QString& action, const QString& detail);
+  void runStarted(double runStart_s);  // recording time RUN went: the run's start in the file
   void endRun(RunOutcome outcome, const QString& reason);
   std::optional<qint64> storeAnalysis(const session::NewAnalysis& analysis);
   void close();

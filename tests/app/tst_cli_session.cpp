@@ -169,6 +169,12 @@ class TestCliSession : public QObject {
     const QString intact = importSession(dir, "intact.rbsession");
     QVERIFY(!intact.isEmpty());
     QCOMPARE(cli({"session", "info", intact}).exitCode, 0);
+    // The one verdict, with its rule and U (no tolerance recorded: no statement).
+    const QJsonObject verdict =
+        json(cli({"session", "info", intact, "--json"}))["verdict"].toObject();
+    QCOMPARE(verdict["decision"].toString(), QString("no statement"));
+    QCOMPARE(verdict["decision_rule"].toString(), QString("guarded"));
+    QVERIFY2(verdict["expanded_deg"].toDouble() > 0.0, qPrintable(QJsonDocument(verdict).toJson()));
 
     const QString tampered = dir.filePath("tampered.rbsession");
     QVERIFY(QFile::copy(intact, tampered));

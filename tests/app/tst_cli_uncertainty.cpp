@@ -74,6 +74,19 @@ class TestCliUncertainty : public QObject {
                  qPrintable(v.toObject()["source"].toString()));
   }
 
+  // Two units on one ship, always moving: no rest span, so the dynamic bias is the mean error;
+  // the total error is sqrt(b^2 + sigma^2).
+  void totalErrorCombinesTheBiasAndSigma() {
+    const QJsonObject o = analyze({});
+    QVERIFY(!o.contains("static_offset"));
+    QCOMPARE(o["dynamic_bias_deg"].toDouble(), o["bias_deg"].toDouble());
+    QCOMPARE(o["dynamic_bias_uncertainty_deg"].toDouble(), o["bias_uncertainty_deg"].toDouble());
+    const double total =
+        std::hypot(o["dynamic_bias_deg"].toDouble(), o["error_rms_deg"].toDouble());
+    QVERIFY(std::fabs(o["total_error_deg"].toDouble() - total) < 1e-12);
+    QVERIFY(o["total_error_uncertainty_deg"].toDouble() > 0.0);
+  }
+
   void typeBInputsRaiseTheCombinedUncertainty() {
     const double base = analyze({})["uncertainty"].toObject()["combined_deg"].toDouble();
     const double withRef = analyze({"--reference-uncertainty", "0.05"})["uncertainty"]

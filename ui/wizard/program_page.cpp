@@ -74,8 +74,14 @@ QWidget* ProgramPage::buildOptions() {
   phases_->addItem(tr("minimum crest factor"),
                    static_cast<int>(program::PhaseMethod::MinimumCrest));
   phases_->addItem(tr("random"), static_cast<int>(program::PhaseMethod::Random));
+  // Random phases by default: a Gaussian sea's crest factor; the seed goes into the program.
+  phases_->setCurrentIndex(phases_->findData(static_cast<int>(program::PhaseMethod::Random)));
   seed_ = new QSpinBox;
   seed_->setRange(1, 1'000'000);
+  connect(phases_, &QComboBox::currentIndexChanged, this, [this] {
+    seed_->setEnabled(phases_->currentData().toInt() ==
+                      static_cast<int>(program::PhaseMethod::Random));
+  });
   synthesise_ = new QPushButton(tr("&Synthesise"));
   synthesise_->setObjectName("synthesise");
   connect(synthesise_, &QPushButton::clicked, this, &ProgramPage::synthesise);

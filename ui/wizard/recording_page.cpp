@@ -57,7 +57,7 @@ QWidget* RecordingPage::buildControls() {
   connect(start_, &QPushButton::clicked, this, &RecordingPage::start);
   connect(pause_, &QPushButton::toggled, this, &RecordingPage::setPaused);
   connect(abort_, &QPushButton::clicked, this, [this] { abort(); });
-  autoStop_ = new QCheckBox(tr("Stop when the 95 % CI of σ is within ±"));
+  autoStop_ = new QCheckBox(tr("Stop when U(σ) is within ±"));
   autoStop_->setObjectName("autoStop");
   autoStopTolerance_ = new QDoubleSpinBox;
   autoStopTolerance_->setRange(0.5, 50);

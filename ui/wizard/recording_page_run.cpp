@@ -49,6 +49,8 @@ void RecordingPage::start() {
   dsp::AnalysisOptions options;
   if (context_.metadata.device.workingBand)
     options.workingBand = context_.metadata.device.workingBand;
+  // The live budget is the stored one's: the stand's calibration is the reference standard.
+  options.referenceUncertainty_deg = context_.metadata.stand.encoderUncertainty_deg;
   analyzer_ = std::make_unique<LiveAnalyzer>(options);
   connect(analyzer_.get(), &LiveAnalyzer::analysed, this, &RecordingPage::onAnalysed);
   QString refused;
@@ -174,16 +176,20 @@ void RecordingPage::onAnalysed(const std::shared_ptr<const LiveResult>& live) {
     convergence_->requestReplot();
   }
   if (autoStopDue(r)) {
-    events_->addItem(tr("The CI is within ±%1 %: stopping.").arg(autoStopTolerance_->value()));
-    controller_->abort(tr("stopped automatically: the 95 % CI of σ is within ±%1 %")
+    events_->addItem(tr("U(σ) is within ±%1 % of σ: stopping.").arg(autoStopTolerance_->value()));
+    controller_->abort(tr("stopped automatically: the expanded uncertainty U(σ) is within ±%1 % "
+                          "of σ")
                            .arg(autoStopTolerance_->value()));
   }
 }
 
+// The same uncertainty as the verdict's: the budget's expanded U (its Type B part does not shrink
+// with the record, so a tolerance below it is never reached and the run goes to its end).
 bool RecordingPage::autoStopDue(const dsp::AnalysisResult& r) const {
   if (!autoStop_->isChecked() || !running() || r.errorRms_deg <= 0) return false;
-  const double halfWidth = 0.5 * (r.ciHigh_deg - r.ciLow_deg) / r.errorRms_deg;
-  return halfWidth <= autoStopTolerance_->value() / 100.0;
+  const double u = r.uncertainty.expanded_deg > 0 ? r.uncertainty.expanded_deg
+                                                  : 0.5 * (r.ciHigh_deg - r.ciLow_deg);
+  return u / r.errorRms_deg <= autoStopTolerance_->value() / 100.0;
 }
 
 // The analysis still in flight finishes on its own (the page waits for nothing here); the

@@ -34,7 +34,24 @@ void ResultsPage::show(const dsp::AnalysisResult& r) {
                       .arg(r.ciLow_deg, 0, 'f', 4)
                       .arg(r.ciHigh_deg, 0, 'f', 4));
   QStringList lines;
+  const auto& u = r.uncertainty;
+  if (u.expanded_deg > 0)
+    lines << tr("Expanded uncertainty of σ: U = %1° (k = %2 for 95 %, ν_eff = %3; u_c = %4°)")
+                 .arg(u.expanded_deg, 0, 'f', 4)
+                 .arg(u.coverageFactor, 0, 'f', 2)
+                 .arg(u.effectiveDof, 0, 'f', 0)
+                 .arg(u.combined_deg, 0, 'f', 4);
   lines << tr("Bias (static error, removed): %1°").arg(r.bias_deg, 0, 'f', 4);
+  if (r.staticOffset)
+    lines << tr("Offset at rest %1° (u = %2°, %3 s of rest); dynamic bias b = %4° (u = %5°)")
+                 .arg(r.staticOffset->offset_deg, 0, 'f', 4)
+                 .arg(r.staticOffset->uncertainty_deg, 0, 'f', 4)
+                 .arg(r.staticOffset->duration_s, 0, 'f', 1)
+                 .arg(r.dynamicBias_deg, 0, 'f', 4)
+                 .arg(r.dynamicBiasUncertainty_deg, 0, 'f', 4);
+  lines << tr("Total error √(b² + σ²) = %1° (u = %2°)")
+               .arg(r.totalError_deg, 0, 'f', 4)
+               .arg(r.totalErrorUncertainty_deg, 0, 'f', 4);
   lines << tr("Error variance %1 °², %2 samples at %3 Hz over %4 s, M = %5 s (%6)")
                .arg(r.errorVariance_deg2, 0, 'g', 4)
                .arg(r.samples)

@@ -142,10 +142,8 @@ class TestErrorInterval : public QObject {
         },
         fs, sigma);
     qInfo("narrowband error, 50 s: coverage %.1f %% of %d records", 100 * cov, kRecords);
-    // Measured 92.8 %, short of issue 11's 93 %: nu^ = 2 D^2 / var^ D runs ~15 % above the
-    // empirical nu for this spectrum (white: within 6 %), so the interval is a little narrow.
-    // The bound records what is reached; the shortfall is open (see docs/method.md).
-    QVERIFY2(cov >= 0.92 && cov <= 0.97, qPrintable(QString::number(cov)));
+    // 92.7 % before nu^ was corrected for its own randomness (error_split.cpp); 94.0 % now.
+    QVERIFY2(cov >= 0.93 && cov <= 0.97, qPrintable(QString::number(cov)));
   }
 
   // Issue 11's case read [0.230, 0.335] at M = 60 s, [0.239, 0.318] at 30 s and [0.202, 0.420]

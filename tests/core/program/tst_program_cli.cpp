@@ -103,6 +103,26 @@ class TestProgramCli : public QObject {
     QVERIFY2(r.code == 0, r.err.constData());
     QVERIFY(r.json()["band_error_db_max"].toDouble() <= 0.5);
     QCOMPARE(r.json()["scaled"].toBool(), false);
+    // Random phases by default, the drawn seed in the report and in the program; that seed
+    // makes the same program again.
+    const QJsonObject phases = r.json()["phases"].toObject();
+    QCOMPARE(phases["method"].toString(), QString("random"));
+    QVERIFY(phases.contains("seed"));
+    const auto first = rb::json::loadProgramFile(dir.filePath("p.json"));
+    QCOMPARE(first.phases.seed.value_or(0), std::uint64_t(phases["seed"].toInteger()));
+    const auto again =
+        cli({"synthesize", "--target", rb::program::testing::lmg1903Path(), "--column", "roll_deg",
+             "--seed", QString::number(phases["seed"].toInteger()), "--out", dir.filePath("q.json"),
+             "--json"});
+    QVERIFY2(again.code == 0, again.err.constData());
+    const auto second = rb::json::loadProgramFile(dir.filePath("q.json"));
+    QCOMPARE(second.harmonics.front().phase_rad, first.harmonics.front().phase_rad);
+    const auto schroeder =
+        cli({"synthesize", "--target", rb::program::testing::lmg1903Path(), "--column", "roll_deg",
+             "--phases", "minimum-crest", "--out", dir.filePath("s.json"), "--json"});
+    QVERIFY2(schroeder.code == 0, schroeder.err.constData());
+    QCOMPARE(schroeder.json()["phases"].toObject()["method"].toString(), QString("minimum crest"));
+    QVERIFY(schroeder.json()["crest_factor"].toDouble() < r.json()["crest_factor"].toDouble());
   }
 
   void refusalAndBadInput_data() {
@@ -121,6 +141,13 @@ class TestProgramCli : public QObject {
     QTest::newRow("unknown model")
         << QStringList{"synthesize", "--model", "bretschneider", "--out", "/tmp/n.json"} << 2
         << "expected pm or jonswap";
+    QTest::newRow("unknown phases")
+        << (model + QStringList{"--phases", "zero", "--out", "/tmp/never.json"}) << 2
+        << "expected random or minimum-crest";
+    QTest::newRow("a seed without random phases")
+        << (model +
+            QStringList{"--phases", "minimum-crest", "--seed", "3", "--out", "/tmp/never.json"})
+        << 2 << "--seed is for random phases only";
     QTest::newRow("missing record")
         << QStringList{"spectrum", "--input", "/nonexistent.csv"} << 2 << "nonexistent.csv";
     QTest::newRow("linearity without period")

@@ -57,6 +57,23 @@ class TestProgramJson : public QObject {
     QCOMPARE(q.fidelity.warnings, p.fidelity.warnings);
     QCOMPARE(q.fidelity.crestFactor, p.fidelity.crestFactor);
     QCOMPARE(evaluate(q, 123.4).angle_deg, evaluate(p, 123.4).angle_deg);
+    QCOMPARE(q.phases.method, p.phases.method);
+    QCOMPARE(q.phases.seed, p.phases.seed);
+  }
+
+  void phasesAndSeedRoundTrip() {
+    StandProgram p = multisine();
+    p.phases = {"random", std::uint64_t{9007199254740991}};  // 2^53 - 1: exact in a double
+    const StandProgram q = json::programFromJson(json::programToJson(p));
+    QCOMPARE(q.phases.method, std::string("random"));
+    QCOMPARE(q.phases.seed.value_or(0), std::uint64_t{9007199254740991});
+    QJsonObject j = json::programToJson(p);
+    QJsonObject phases = j["phases"].toObject();
+    phases["seed"] = 1.5;
+    j["phases"] = phases;
+    QVERIFY_THROWS_EXCEPTION(rb::Error, json::programFromJson(j, "p.json"));
+    j.remove("phases");  // files written before the phases were recorded
+    QVERIFY(json::programFromJson(j).phases.method.empty());
   }
 
   void waveformRoundTrip() {

@@ -109,7 +109,11 @@ class TestSynthesis : public QObject {
     const auto target = testing::jonswapRoll();
     SynthesisOptions o;
     o.harmonics = 60;
-    const double optimised = synthesizeProgram(target, {}, o).program.fidelity.crestFactor;
+    o.phases = PhaseMethod::MinimumCrest;
+    const auto minimum = synthesizeProgram(target, {}, o).program;
+    QCOMPARE(QString::fromStdString(minimum.phases.method), QString("minimum crest"));
+    QVERIFY(!minimum.phases.seed);
+    const double optimised = minimum.fidelity.crestFactor;
     o.phases = PhaseMethod::Random;
     double worstRandom = 0.0;
     for (std::uint64_t seed = 1; seed <= 5; ++seed) {
@@ -121,6 +125,24 @@ class TestSynthesis : public QObject {
     QVERIFY2(optimised < 2.0, qPrintable(QString::number(optimised)));
     QVERIFY(optimised >= std::sqrt(2.0) * 0.999);
     QVERIFY(worstRandom > optimised);
+  }
+
+  // Issue 11: random phases by default, the seed recorded, the crest factor of a Gaussian sea:
+  // the peak of a Gaussian record of n independent cycles is about sqrt(2 ln n) times its RMS,
+  // about 3 for the 100-200 roll cycles of 900 s (Cartwright & Longuet-Higgins 1956; measured
+  // 3.00 over these 8 seeds).
+  void randomPhasesByDefaultWithTheSeedRecorded() {
+    SynthesisOptions o;
+    double crest = 0.0;
+    for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+      o.seed = seed;
+      const auto p = synthesizeProgram(testing::jonswapRoll(), {}, o).program;
+      QCOMPARE(QString::fromStdString(p.phases.method), QString("random"));
+      QCOMPARE(p.phases.seed.value_or(0), seed);
+      crest += p.fidelity.crestFactor / 8.0;
+    }
+    qInfo("random phases: mean crest factor %.2f over 8 seeds", crest);
+    QVERIFY2(crest > 2.7 && crest < 4.2, qPrintable(QString::number(crest)));
   }
 
   void randomPhasesAreSeeded() {
