@@ -20,6 +20,8 @@ QJsonArray linearityJson(const program::LinearityTable& table) {
                               {"amplitude_deg", p.amplitude_deg},
                               {"gain", p.gain},
                               {"phase_deg", p.phase_deg},
+                              {"u_gain", p.uGain},
+                              {"u_phase_deg", p.uPhase_deg},
                               {"pass", p.pass}});
   return points;
 }

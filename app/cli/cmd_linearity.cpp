@@ -14,7 +14,7 @@ namespace {
 const char* kSynopsis =
     "rollbench-cli linearity --reference REF.csv --device DEV.csv --period S [--column NAME]\n"
     "    [--reference-column NAME] [--device-column NAME] [--time-column NAME] [--settling S]\n"
-    "    [--until S] [--drift] [--amplitude DEG] [--tolerance K] [--json]";
+    "    [--until S] [--no-drift] [--amplitude DEG] [--tolerance K] [--json]";
 
 void declareOptions(CommandLine& cl) {
   cl.addValue("reference", "REF.csv", "reference record: the stand's angle (CSV with time)");
@@ -26,7 +26,8 @@ void declareOptions(CommandLine& cl) {
   cl.addValue("time-column", "NAME", "time column in both files (seconds or ISO-8601)");
   cl.addValue("settling", "S", "skipped at the start of the common span (default: one period)");
   cl.addValue("until", "S", "fit only before this time from the start of the common span");
-  cl.addFlag("drift", "also fit a linear drift");
+  cl.addFlag("drift", "fit a linear drift with the sine (the default; kept for old scripts)");
+  cl.addFlag("no-drift", "do not fit a linear drift");
   cl.addValue("amplitude", "DEG", "nominal amplitude of the run (default: the fitted reference)");
   cl.addValue("tolerance", "K", "pass when |gain - 1| <= K (default 0.01); exit code 1 otherwise");
   cl.addFlag("json", "print one JSON object");
@@ -38,7 +39,10 @@ void printSummary(const program::LinearityPoint& p, double tolerance) {
               p.amplitudeDevice_deg);
   std::printf("Gain K       %.5f  (%s, tolerance %.4g)\n", p.gain, p.pass ? "pass" : "FAIL",
               tolerance);
-  std::printf("Phase        %+.3f deg (negative: the device lags)\n", p.phase_deg);
+  std::printf("u(K)         %.5f; decision with U = %.0f u: %s\n", p.uGain,
+              program::kLinearityCoverageFactor, dsp::decisionName(p.decision).c_str());
+  std::printf("Phase        %+.3f deg (negative: the device lags), u %.3f deg\n", p.phase_deg,
+              p.uPhase_deg);
   std::printf("Residual     %.4f deg RMS; THD %.3f %%\n", p.residual_deg, 100.0 * p.thd);
 }
 
@@ -73,7 +77,9 @@ int runLinearity(const QStringList& args) {
   program::SineFitOptions fit;
   fit.settling_s = cl.number("settling").value_or(period);
   fit.until_s = until.value_or(0.0);  // 0: the whole common span
-  fit.fitDrift = cl.isSet("drift");
+  if (cl.isSet("drift") && cl.isSet("no-drift"))
+    throw CliError("linearity: --drift and --no-drift exclude each other");
+  fit.fitDrift = !cl.isSet("no-drift");
   auto point =
       program::measureLinearity(aligned.reference, aligned.device, period, 0.0, fit, tolerance);
   point.amplitude_deg = cl.number("amplitude").value_or(point.amplitudeReference_deg);

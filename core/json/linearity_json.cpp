@@ -15,7 +15,11 @@ QJsonObject linearityPointToJson(const program::LinearityPoint& p) {
           {"thd", p.thd},
           {"pass", p.pass},
           {"amplitude_reference_deg", p.amplitudeReference_deg},
-          {"amplitude_device_deg", p.amplitudeDevice_deg}};
+          {"amplitude_device_deg", p.amplitudeDevice_deg},
+          {"u_gain", p.uGain},
+          {"u_phase_deg", p.uPhase_deg},
+          {"u_dof", p.uDof},
+          {"decision", QString::fromStdString(dsp::decisionName(p.decision))}};
 }
 
 QJsonObject linearityTableToJson(const program::LinearityTable& t) {
@@ -25,7 +29,8 @@ QJsonObject linearityTableToJson(const program::LinearityTable& t) {
           {"points", points},
           {"gain_mean", t.gainMean},
           {"gain_std", t.gainStd},
-          {"pass", t.pass}};
+          {"pass", t.pass},
+          {"decision", QString::fromStdString(dsp::decisionName(t.decision))}};
 }
 
 program::LinearityTable linearityTableFromJson(const QJsonObject& json, const std::string& source) {
@@ -47,11 +52,15 @@ program::LinearityTable linearityTableFromJson(const QJsonObject& json, const st
       point.amplitudeReference_deg = p.nonNegative("amplitude_reference_deg");
     if (p.has("amplitude_device_deg"))
       point.amplitudeDevice_deg = p.nonNegative("amplitude_device_deg");
+    if (p.has("u_gain")) point.uGain = p.nonNegative("u_gain");
+    if (p.has("u_phase_deg")) point.uPhase_deg = p.nonNegative("u_phase_deg");
+    if (p.has("u_dof")) point.uDof = p.nonNegative("u_dof");
     t.points.push_back(point);
   }
   t.gainMean = in.number("gain_mean");
   t.gainStd = in.nonNegative("gain_std");
   t.pass = in.boolean("pass");
+  program::decideLinearity(t);  // from the stored numbers; old tables, without u, get them too
   return t;
 }
 

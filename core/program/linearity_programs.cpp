@@ -1,4 +1,9 @@
 // The stand programs of the linearity stage: one harmonic, or all periods in one multisine.
+// The multisine's tones sit on the grid of the periods' common period T_c, and no tone's 2nd or
+// 3rd harmonic falls on another tone or on another tone's 2nd or 3rd harmonic: the harmonics
+// of the paper's 10 s period would otherwise land on the 5 s tone (2 / 10 Hz = 1 / 5 Hz), biasing
+// its K by the device's distortion and hiding it from the THD. The 5 s tone moves to 210/41 s.
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
@@ -19,6 +24,25 @@ void refuseOutsideLimits(StandProgram& p, const StandLimits& limits) {
   fitWithinLimits(p, limits, {false, 0.0, 0.0});
 }
 
+// Harmonics 1..3 of grid index m meet those of one of the placed indices.
+bool collides(long long m, const std::vector<long long>& placed) {
+  for (long long other : placed)
+    for (long long h = 1; h <= 3; ++h)
+      for (long long g = 1; g <= 3; ++g)
+        if (h * m == g * other) return true;
+  return false;
+}
+
+// The nearest free index to m: m, m - 1, m + 1, m - 2, ... (never below 1). Each placed index
+// excludes at most 9, so one is free within 9 x placed + 1 steps up.
+long long freeIndex(long long m, const std::vector<long long>& placed) {
+  const auto reach = static_cast<long long>(9 * placed.size() + 1);
+  for (long long d = 0; d <= reach; ++d)
+    for (long long c : {m - d, m + d})
+      if (c >= 1 && !collides(c, placed)) return c;
+  throw Error("linearityMultisineTones(): no free grid frequency near the tone");
+}
+
 }  // namespace
 
 double commonPeriod(const std::vector<double>& periods) {
@@ -33,6 +57,23 @@ double commonPeriod(const std::vector<double>& periods) {
       throw Error("commonPeriod(): the periods have no common period within 3600 s");
   }
   return static_cast<double>(lcm) / 1000.0;
+}
+
+MultisineTones linearityMultisineTones(const std::vector<double>& periods) {
+  MultisineTones tones;
+  tones.commonPeriod_s = commonPeriod(periods);
+  std::vector<std::size_t> order(periods.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return periods[a] > periods[b]; });
+  std::vector<long long> placed;
+  tones.frequencies_hz.assign(periods.size(), 0.0);
+  for (std::size_t k : order) {
+    const long long m = freeIndex(std::llround(tones.commonPeriod_s / periods[k]), placed);
+    placed.push_back(m);
+    tones.frequencies_hz[k] = static_cast<double>(m) / tones.commonPeriod_s;
+  }
+  return tones;
 }
 
 StandProgram makeHarmonicProgram(double period, double amplitude, std::size_t cycles, double ramp,
@@ -61,9 +102,10 @@ StandProgram makeLinearityMultisine(const std::vector<double>& periods, double p
   validateLimits(limits);
   if (!(peak > 0.0) || repeats < 1 || !(ramp >= 0.0))
     throw Error("makeLinearityMultisine(): need peak > 0, repeats >= 1, ramp >= 0");
-  const double common = commonPeriod(periods);
+  const MultisineTones tones = linearityMultisineTones(periods);
+  const double common = tones.commonPeriod_s;
   StandProgram p;
-  for (double t : periods) p.harmonics.push_back({1.0 / t, 1.0, 0.0});
+  for (double f : tones.frequencies_hz) p.harmonics.push_back({f, 1.0, 0.0});
   p.duration_s = runDuration(common, static_cast<double>(repeats), ramp);
   p.ramp_s = ramp;
   p.limits = limits;

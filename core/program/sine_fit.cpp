@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "dsp/error.h"
 
@@ -16,49 +17,128 @@ struct Span {
 };
 
 struct LeastSquares {
+  Eigen::MatrixXd design;          // A
+  Eigen::MatrixXd unitCovariance;  // (A^T A)^-1
   Eigen::VectorXd coefficients, residual;
 };
+
+double timeOf(const dsp::UniformSeries& x, std::size_t i) {
+  return static_cast<double>(i) / x.rate_hz;
+}
+
+// cos and sin of 2 pi f t over the span: a phasor turned by a fixed step, rebuilt exactly every
+// 256 samples so that rounding does not accumulate (and much cheaper than sin and cos each).
+struct Phasor {
+  Eigen::VectorXd cos, sin;
+};
+
+Phasor phasor(const dsp::UniformSeries& x, Span span, double f) {
+  const auto rows = static_cast<Eigen::Index>(span.count);
+  Phasor p{Eigen::VectorXd(rows), Eigen::VectorXd(rows)};
+  const std::complex<double> step = std::polar(1.0, kTwoPi * f / x.rate_hz);
+  std::complex<double> e;
+  for (Eigen::Index r = 0; r < rows; ++r, e *= step) {
+    if (r % 256 == 0)
+      e = std::polar(1.0, kTwoPi * f * timeOf(x, span.first + static_cast<std::size_t>(r)));
+    p.cos(r) = e.real(), p.sin(r) = e.imag();
+  }
+  return p;
+}
 
 // Columns: sin, cos per frequency, then the offset and (optionally) the drift about the middle.
 LeastSquares solve(const dsp::UniformSeries& x, Span span, std::span<const double> f, bool drift) {
   const auto rows = static_cast<Eigen::Index>(span.count);
   const auto cols = static_cast<Eigen::Index>(2 * f.size() + (drift ? 2 : 1));
-  Eigen::MatrixXd a(rows, cols);
+  LeastSquares out;
+  Eigen::MatrixXd& a = out.design;
+  a.resize(rows, cols);
   Eigen::VectorXd b(rows);
   const double tMid =
       (static_cast<double>(span.first) + 0.5 * static_cast<double>(span.count - 1)) / x.rate_hz;
+  for (std::size_t k = 0; k < f.size(); ++k) {
+    Phasor p = phasor(x, span, f[k]);
+    a.col(static_cast<Eigen::Index>(2 * k)) = std::move(p.sin);
+    a.col(static_cast<Eigen::Index>(2 * k + 1)) = std::move(p.cos);
+  }
   for (Eigen::Index r = 0; r < rows; ++r) {
     const std::size_t i = span.first + static_cast<std::size_t>(r);
-    const double t = static_cast<double>(i) / x.rate_hz;
-    for (std::size_t k = 0; k < f.size(); ++k) {
-      const double arg = kTwoPi * f[k] * t;
-      a(r, static_cast<Eigen::Index>(2 * k)) = std::sin(arg);
-      a(r, static_cast<Eigen::Index>(2 * k + 1)) = std::cos(arg);
-    }
     a(r, static_cast<Eigen::Index>(2 * f.size())) = 1.0;
-    if (drift) a(r, cols - 1) = t - tMid;
+    if (drift) a(r, cols - 1) = timeOf(x, i) - tMid;
     b(r) = x.value[i];
   }
-  LeastSquares out;
   out.coefficients = a.colPivHouseholderQr().solve(b);
   out.residual = b - a * out.coefficients;
+  const Eigen::MatrixXd normal = a.transpose() * a;
+  out.unitCovariance = normal.ldlt().solve(Eigen::MatrixXd::Identity(cols, cols));
   return out;
 }
 
-SineFit package(const LeastSquares& ls, std::span<const double> f, bool drift, Span span,
-                double rate) {
+bool near(double a, double b, double tolerance) {
+  return std::abs(a - b) < tolerance;
+}
+
+// Frequencies the residual has no free power at: the fitted ones and their harmonics 2..top.
+bool occupied(double v, std::span<const double> f, std::size_t top, double halfBin) {
+  for (double fk : f)
+    for (std::size_t h = 1; h <= std::max<std::size_t>(1, top); ++h)
+      if (near(v, static_cast<double>(h) * fk, halfBin)) return true;
+  return false;
+}
+
+// The kNeighbourBins frequencies f0 +- j/T nearest to f0 that the residual is free at.
+std::vector<double> neighbours(double f0, std::span<const double> f, std::size_t top, double span_s,
+                               double rate) {
+  std::vector<double> out;
+  const double bin = 1.0 / span_s;
+  for (double j = 1.0;
+       out.size() < kNeighbourBins && (f0 - j * bin > 0.0 || f0 + j * bin < 0.5 * rate); ++j)
+    for (double v : {f0 - j * bin, f0 + j * bin})
+      if (out.size() < kNeighbourBins && v > 1.5 * bin && v < 0.5 * rate - 0.5 * bin &&
+          !occupied(v, f, top, 0.5 * bin))
+        out.push_back(v);
+  return out;
+}
+
+// The residual's DFT at v over the span, divided by sqrt(N (1 - h)), h = v^H (A^T A)^-1 v / N
+// with v = A^T e the frequency's projection on the design: E|.|^2 is then sigma^2 for white
+// noise. 0 where the fit removed most of the frequency (h >= 0.5: nothing left to see).
+std::complex<double> normalisedDft(const dsp::UniformSeries& x, Span span, const LeastSquares& ls,
+                                   double v) {
+  const Phasor e = phasor(x, span, v);  // e^(-j w t) = cos - j sin
+  const Eigen::VectorXd pRe = ls.design.transpose() * e.cos, pIm = ls.design.transpose() * e.sin;
+  // v^H C v for v = pRe - j pIm and a symmetric C.
+  const double vCv = pRe.dot(ls.unitCovariance * pRe) + pIm.dot(ls.unitCovariance * pIm);
+  const double n = static_cast<double>(span.count), h = vCv / n;
+  if (!(h < 0.5)) return 0.0;
+  return std::complex<double>(ls.residual.dot(e.cos), -ls.residual.dot(e.sin)) /
+         std::sqrt(n * (1.0 - h));
+}
+
+SineFit package(const dsp::UniformSeries& x, const LeastSquares& ls, std::span<const double> f,
+                bool drift, Span span, std::optional<std::size_t> top) {
   SineFit fit;
+  const double span_s = static_cast<double>(span.count) / x.rate_hz;
   for (std::size_t k = 0; k < f.size(); ++k) {
-    const double s = ls.coefficients(static_cast<Eigen::Index>(2 * k));
-    const double c = ls.coefficients(static_cast<Eigen::Index>(2 * k + 1));
-    fit.components.push_back({f[k], std::hypot(s, c), std::atan2(c, s)});
+    const auto i = static_cast<Eigen::Index>(2 * k);
+    const double s = ls.coefficients(i), c = ls.coefficients(i + 1);
+    SineComponent comp;
+    comp.frequency_hz = f[k];
+    comp.amplitude = std::hypot(s, c);
+    comp.phase_rad = std::atan2(c, s);
+    comp.unitVarSin = ls.unitCovariance(i, i);
+    comp.unitCovSinCos = ls.unitCovariance(i, i + 1);
+    comp.unitVarCos = ls.unitCovariance(i + 1, i + 1);
+    if (top)
+      for (double v : neighbours(f[k], f, *top, span_s, x.rate_hz))
+        comp.residualSpectrum.push_back(normalisedDft(x, span, ls, v));
+    fit.components.push_back(std::move(comp));
   }
   fit.offset = ls.coefficients(static_cast<Eigen::Index>(2 * f.size()));
   if (drift) fit.drift_per_s = ls.coefficients(ls.coefficients.size() - 1);
   fit.residualRms = std::sqrt(ls.residual.squaredNorm() / static_cast<double>(span.count));
   fit.samples = span.count;
-  fit.start_s = static_cast<double>(span.first) / rate;
-  fit.end_s = static_cast<double>(span.first + span.count) / rate;
+  fit.start_s = static_cast<double>(span.first) / x.rate_hz;
+  fit.end_s = static_cast<double>(span.first + span.count) / x.rate_hz;
   return fit;
 }
 
@@ -84,20 +164,50 @@ std::size_t usableEnd(const dsp::UniformSeries& x, double until) {
   return std::min(x.size(), static_cast<std::size_t>(std::ceil(until * x.rate_hz - 1e-9)));
 }
 
-// THD from harmonics 2..H of f fitted to the residual of the fundamental.
-double harmonicDistortion(const dsp::UniformSeries& x, Span span, double f, double a1,
-                          const Eigen::VectorXd& residual, std::size_t top) {
-  std::vector<double> harmonics;
-  for (std::size_t h = 2; h <= top && h * f < 0.5 * x.rate_hz; ++h) harmonics.push_back(h * f);
-  if (harmonics.empty() || !(a1 > 0.0)) return 0.0;
+// Harmonics 2..top of f below the Nyquist frequency.
+std::vector<double> harmonicsOf(double f, std::size_t top, double rate) {
+  std::vector<double> out;
+  for (std::size_t h = 2; h <= top && static_cast<double>(h) * f < 0.5 * rate; ++h)
+    out.push_back(static_cast<double>(h) * f);
+  return out;
+}
+
+// Whether every harmonic of component k stays half a bin off the fitted frequencies and off the
+// other components' harmonics.
+bool separable(std::size_t k, std::span<const double> f, std::size_t top, double rate,
+               double halfBin) {
+  for (double v : harmonicsOf(f[k], top, rate)) {
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      if (near(v, f[i], halfBin)) return false;
+      if (i == k) continue;
+      for (double w : harmonicsOf(f[i], top, rate))
+        if (near(v, w, halfBin)) return false;
+    }
+  }
+  return true;
+}
+
+// THD of each separable component: its harmonics, fitted to the residual of the fundamentals.
+void harmonicDistortion(const dsp::UniformSeries& x, Span span, std::size_t top,
+                        const Eigen::VectorXd& residual, SineFit& fit) {
+  std::vector<double> f, harmonics;
+  for (const auto& c : fit.components) f.push_back(c.frequency_hz);
+  std::vector<std::size_t> owner;
+  const double halfBin = 0.5 * x.rate_hz / static_cast<double>(span.count);
+  for (std::size_t k = 0; k < f.size(); ++k) {
+    if (!separable(k, f, top, x.rate_hz, halfBin) || !(fit.components[k].amplitude > 0.0)) continue;
+    for (double v : harmonicsOf(f[k], top, x.rate_hz)) harmonics.push_back(v), owner.push_back(k);
+  }
+  if (harmonics.empty()) return;
   dsp::UniformSeries r{0.0, x.rate_hz, std::vector<double>(x.size(), 0.0)};
   for (std::size_t i = 0; i < span.count; ++i)
     r.value[span.first + i] = residual(static_cast<Eigen::Index>(i));
   const auto ls = solve(r, span, harmonics, false);
-  double power = 0.0;
-  for (std::size_t k = 0; k < harmonics.size(); ++k)
-    power += ls.coefficients.segment(static_cast<Eigen::Index>(2 * k), 2).squaredNorm();
-  return std::sqrt(power) / a1;
+  std::vector<double> power(f.size(), 0.0);
+  for (std::size_t j = 0; j < harmonics.size(); ++j)
+    power[owner[j]] += ls.coefficients.segment(static_cast<Eigen::Index>(2 * j), 2).squaredNorm();
+  for (std::size_t k = 0; k < f.size(); ++k)
+    fit.components[k].thd = std::sqrt(power[k]) / fit.components[k].amplitude;
 }
 
 }  // namespace
@@ -119,10 +229,10 @@ SineFit fitSine(const dsp::UniformSeries& x, double f, const SineFitOptions& o) 
                 " s remains after the settling time");
   const Span span{first, count};
   const auto ls = solve(x, span, freq, o.fitDrift);
-  SineFit fit = package(ls, freq, o.fitDrift, span, x.rate_hz);
+  SineFit fit = package(x, ls, freq, o.fitDrift, span, o.thdHarmonics);
   fit.cycles = cycles;
-  fit.thd =
-      harmonicDistortion(x, span, f, fit.components[0].amplitude, ls.residual, o.thdHarmonics);
+  harmonicDistortion(x, span, o.thdHarmonics, ls.residual, fit);
+  fit.thd = fit.components[0].thd;
   return fit;
 }
 
@@ -134,7 +244,10 @@ SineFit fitSines(const dsp::UniformSeries& x, std::span<const double> f, const S
     throw Error("fitSines(): too few samples after the settling time for " +
                 std::to_string(f.size()) + " frequencies");
   const Span span{first, end - first};
-  SineFit fit = package(solve(x, span, f, o.fitDrift), f, o.fitDrift, span, x.rate_hz);
+  const auto ls = solve(x, span, f, o.fitDrift);
+  const auto top = o.componentStatistics ? std::optional(o.thdHarmonics) : std::nullopt;
+  SineFit fit = package(x, ls, f, o.fitDrift, span, top);
+  if (top) harmonicDistortion(x, span, *top, ls.residual, fit);
   double lowest = f[0];
   for (double v : f) lowest = std::min(lowest, v);
   fit.cycles = static_cast<double>(span.count) / x.rate_hz * lowest;

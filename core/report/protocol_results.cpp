@@ -7,6 +7,7 @@
 
 #include "dsp/fft.h"
 #include "dsp/resample.h"
+#include "program/linearity.h"
 #include "report/protocol_content.h"
 #include "session/session_verdict.h"
 
@@ -33,17 +34,29 @@ std::optional<session::AnalysisRecord> latestOfKind(const session::SessionReader
   return best;
 }
 
+// An expanded uncertainty k u of a stored standard uncertainty, a dash where none is stored.
+QString expandedOrDash(const QJsonObject& p, const char* key, int decimals) {
+  if (!p.contains(key) || !(p["u_dof"].toDouble() > 0.0)) return QString::fromUtf8("\u2014");
+  return QString::number(program::kLinearityCoverageFactor * p[key].toDouble(), 'f', decimals);
+}
+
+QString pointDecision(const QJsonObject& p, const ProtocolTexts& t) {
+  const QString d = p["decision"].toString(p["pass"].toBool() ? "pass" : "fail");
+  return d == "pass" ? t.yes : d == "fail" ? t.no : t.noStatement;
+}
+
 Block linearityTable(const QJsonObject& lin, const ProtocolTexts& t) {
   Block b{Block::Kind::Table, {}, {}, {t.linearityHeaders.split('|'), {}}, {}};
   for (const auto& v : lin["points"].toArray()) {
     const QJsonObject p = v.toObject();
-    b.table.rows.push_back({QString::number(p["period_s"].toDouble(), 'g', 4),
-                            QString::number(p["amplitude_deg"].toDouble(), 'g', 4),
-                            QString::number(p["gain"].toDouble(), 'f', 4),
-                            QString::number(p["phase_deg"].toDouble(), 'f', 2),
-                            QString::number(p["residual_deg"].toDouble(), 'f', 4),
-                            QString::number(p["thd"].toDouble(), 'f', 4),
-                            p["pass"].toBool() ? t.yes : t.no});
+    b.table.rows.push_back(
+        {QString::number(p["period_s"].toDouble(), 'g', 4),
+         QString::number(p["amplitude_deg"].toDouble(), 'g', 4),
+         QString::number(p["gain"].toDouble(), 'f', 4), expandedOrDash(p, "u_gain", 4),
+         QString::number(p["phase_deg"].toDouble(), 'f', 2), expandedOrDash(p, "u_phase_deg", 2),
+         QString::number(p["residual_deg"].toDouble(), 'f', 4),
+         QString::number(p["thd"].toDouble(), 'f', 4), p["pass"].toBool() ? t.yes : t.no,
+         pointDecision(p, t)});
   }
   return b;
 }
@@ -205,6 +218,7 @@ Section buildResults(const session::SessionReader& s, const ProtocolTexts& t,
   if (const auto lin = latestOfKind(s, QStringLiteral("linearity"))) {
     sec.blocks.push_back(emphasis(t.linearity));
     sec.blocks.push_back(linearityTable(lin->result, t));
+    sec.blocks.push_back(paragraph(t.linearityNote));
     const bool linearityFailed = !lin->result["pass"].toBool();
     sec.blocks.push_back(
         paragraph(t.linearitySummary.arg(lin->result["gain_mean"].toDouble(), 0, 'f', 4)

@@ -72,7 +72,18 @@ ProtocolTexts english() {
   t.flags = "Flags";
   t.peaks = "Error peaks";
   t.linearity = "Linearity (stage 1): gain K(T, A)";
-  t.linearityHeaders = "T, s|A, deg|K|phase, deg|residual, deg|THD|pass";
+  t.linearityHeaders =
+      "T, s|A, deg|K|U(K)|phase, deg|U(\u03c6), deg|residual, deg|THD|pass|decision (w = U)";
+  t.linearityNote =
+      "U(K), U(\u03c6): expanded uncertainties U = k u with k = 2 (about 95 %; JCGM 100:2008), "
+      "from the least-squares covariance of the sine fits of reference and device and the "
+      "residuals' spectra at the period; \u2014 where the stored point carries none. A point "
+      "passes "
+      "when |K \u2212 1| does not exceed the tolerance; its decision by guarded acceptance (guard "
+      "band w = U) is pass when |K \u2212 1| + U does not exceed it, fail when |K \u2212 1| \u2212 "
+      "U "
+      "does, otherwise no statement.";
+  t.noStatement = "no statement";
   t.linearitySummary = "Mean K = %1 \u00b1 %2 (tolerance \u00b1%3): %4";
   t.yes = "yes";
   t.no = "no";
@@ -200,7 +211,16 @@ ProtocolTexts russian() {
   t.flags = "Признаки";
   t.peaks = "Пики погрешности";
   t.linearity = "Линейность (этап 1): коэффициент передачи K(T, A)";
-  t.linearityHeaders = "T, с|A, град|K|фаза, град|остаток, град|КНИ|годен";
+  t.linearityHeaders =
+      "T, с|A, град|K|U(K)|фаза, град|U(φ), град|остаток, град|КНИ|годен|решение (w = U)";
+  t.linearityNote =
+      "U(K), U(φ): расширенные неопределённости U = k u при k = 2 (около 95 %; JCGM 100:2008), "
+      "по ковариации оценок метода наименьших квадратов для синусоид эталона и прибора и спектрам "
+      "их остатков на данном периоде; «—», если для точки они не сохранены. Точка годна, если "
+      "|K − 1| не превышает допуск; решение по защищённой приёмке (защитная полоса w = U): годна, "
+      "если |K − 1| + U не превышает допуск, негодна, если его превышает |K − 1| − U, иначе "
+      "заключение невозможно.";
+  t.noStatement = "заключение невозможно";
   t.linearitySummary = "Среднее K = %1 ± %2 (допуск ±%3): %4";
   t.yes = "да";
   t.no = "нет";

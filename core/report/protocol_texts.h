@@ -16,8 +16,8 @@ struct ProtocolTexts {
   QString method, methodText, software, parameters, stand, calibration, encoderUncertainty,
       environment, profile, operatorName;
   QString results, sigma, ci, dof, bias, biasUncertainty, bandRms, record, lag, latency,
-      motionShare, checks, drift, hfNoise, flags, peaks, linearity, linearityHeaders,
-      linearitySummary, yes, no, diagnostics;
+      motionShare, checks, drift, hfNoise, flags, peaks, linearity, linearityHeaders, linearityNote,
+      linearitySummary, yes, no, noStatement, diagnostics;
   QString relateOnly, external, externalImported;
   QString decisionRule, conforms, notConforms, inconclusive, noTolerance, linearityFailed;
   QString expanded, expandedValue, runIncomplete;

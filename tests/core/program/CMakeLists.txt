@@ -4,6 +4,7 @@ rollbench_add_test(program_record_spectrum SOURCES tst_record_spectrum.cpp LIBS 
 rollbench_add_test(program_synthesis SOURCES tst_synthesis.cpp LIBS rollbench_program rollbench_io)
 rollbench_add_test(program_limits SOURCES tst_program_limits.cpp LIBS rollbench_program)
 rollbench_add_test(program_linearity SOURCES tst_linearity.cpp LIBS rollbench_program)
+rollbench_add_test(program_linearity_uncertainty SOURCES tst_linearity_uncertainty.cpp LIBS rollbench_program)
 rollbench_add_test(program_equalisation SOURCES tst_equalisation.cpp LIBS rollbench_program)
 rollbench_add_test(program_waveform SOURCES tst_waveform_program.cpp LIBS rollbench_program rollbench_io)
 rollbench_add_test(program_json SOURCES tst_program_json.cpp LIBS rollbench_json rollbench_io)

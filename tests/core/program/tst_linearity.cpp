@@ -118,15 +118,36 @@ class TestLinearity : public QObject {
     QVERIFY_THROWS_EXCEPTION(Error, steadySpan(p, runStart, 50.0, 0.0));
   }
 
-  void driftIsFittedOut() {
+  void driftIsFittedOutByDefault() {
     // 0.002 deg/s of drift over a run that does not start at a zero of the sine's odd part.
     const Run run = harmonicRun(7.0, 2.0, 0.995, -1.0, 0.0, 100.0, 1, 0.002);
-    SineFitOptions o{3.0, true, 5, 0.0};
+    SineFitOptions o;
+    o.settling_s = 3.0;  // the default options otherwise: drift fitted
+    QVERIFY(o.fitDrift);
     const auto withDrift = measureLinearity(run.reference, run.device, 7.0, 2.0, o);
     QVERIFY(std::abs(withDrift.gain - 0.995) < 1e-9);  // exact model, no noise
+    QVERIFY(std::abs(withDrift.phase_deg + 1.0) < 1e-7);
     o.fitDrift = false;
     const auto without = measureLinearity(run.reference, run.device, 7.0, 2.0, o);
     QVERIFY(std::abs(without.gain - 0.995) > 1e-4);  // the drift leaks into the fit
+  }
+
+  void driftWithNoiseIsUnbiased() {
+    // 200 noisy records with drift, default options: the mean K is within 3 standard errors of
+    // the truth, and the drift does not inflate u(K) (within 15 % of the empirical sd).
+    double sum = 0.0, sum2 = 0.0, meanU = 0.0;
+    const std::size_t records = 200;
+    for (std::size_t r = 0; r < records; ++r) {
+      const Run run = harmonicRun(7.0, 2.0, 0.995, -1.0, 0.02, 100.0, 100 + r, 0.005);
+      const auto p = measureLinearity(run.reference, run.device, 7.0, 2.0, {3.0});
+      sum += p.gain, sum2 += p.gain * p.gain, meanU += p.uGain;
+    }
+    const auto n = static_cast<double>(records);
+    const double mean = sum / n, sd = std::sqrt((sum2 - sum * sum / n) / (n - 1.0));
+    meanU /= n;
+    QVERIFY2(std::abs(mean - 0.995) < 3.0 * sd / std::sqrt(n),
+             qPrintable(QString("mean K %1, sd %2").arg(mean).arg(sd)));
+    QVERIFY2(std::abs(meanU / sd - 1.0) < 0.15, qPrintable(QString::number(meanU / sd)));
   }
 
   void thdOfASecondHarmonic() {
@@ -171,10 +192,10 @@ class TestLinearity : public QObject {
         makeLinearityMultisine(kLinearityPeriods_s, amplitude, 2, 10.0, limits), rate);
     // Settle 10 s after the 10 s ramp in; stop at the ramp out (2 x 210 s steady part).
     const auto fast = measureMultisineLinearity(multi.reference, multi.device, kLinearityPeriods_s,
-                                                amplitude, {20.0, false, 5, 430.0});
+                                                {}, {20.0, false, 5, 430.0});
     QCOMPARE(fast.size(), kLinearityPeriods_s.size());
     for (std::size_t k = 0; k < fast.size(); ++k) {
-      const double period = kLinearityPeriods_s[k];
+      const double period = fast[k].period_s;  // the tone's own (5 s moves to 210/41 s)
       const auto run =
           throughSensor(makeHarmonicProgram(period, amplitude, 20, 10.0, limits), rate);
       const double rampOut = 10.0 + 20.0 * period;
@@ -191,6 +212,70 @@ class TestLinearity : public QObject {
       QVERIFY(std::abs(fast[k].phase_deg - std::arg(h) * 180.0 / kPi) < 0.01);
       QVERIFY(std::abs(fast[k].gain - slow.gain) < 1e-4);
     }
+  }
+
+  void multisineTonesKeepHarmonicsApart() {
+    // T_c = 210 s: 3, 5, 7, 10 s are m = 70, 42, 30, 21, and 2 x 21 = 42. The 5 s tone moves to
+    // m = 41; then no h m_i = g m_j for h, g in 1..3 (i != j).
+    const MultisineTones tones = linearityMultisineTones(kLinearityPeriods_s);
+    QCOMPARE(tones.commonPeriod_s, 210.0);
+    const std::vector<double> m{70.0, 41.0, 30.0, 21.0};
+    for (std::size_t k = 0; k < m.size(); ++k)
+      QVERIFY(std::abs(tones.frequencies_hz[k] * 210.0 - m[k]) < 1e-9);
+    for (std::size_t i = 0; i < m.size(); ++i)
+      for (std::size_t j = 0; j < m.size(); ++j)
+        for (double h : {1.0, 2.0, 3.0})
+          for (double g : {1.0, 2.0, 3.0})
+            if (i != j) QVERIFY(std::abs(h * m[i] - g * m[j]) >= 1.0);
+    const auto p = makeLinearityMultisine(kLinearityPeriods_s, 5.0, 2, 10.0, {});
+    for (std::size_t k = 0; k < m.size(); ++k)
+      QCOMPARE(p.harmonics[k].frequency_hz, tones.frequencies_hz[k]);
+  }
+
+  void multisinePointsCarryTheirTonesAmplitudeAndThd() {
+    // The multisine's tones (peak 5 deg) through a device with gain 0.995 and a 2nd harmonic of
+    // 1 %, 2 %, 3 %, 4 % of each tone; the 10 s tone's 2nd harmonic no longer lands on a tone.
+    const auto program = makeLinearityMultisine(kLinearityPeriods_s, 5.0, 2, 10.0, {});
+    const double rate = 20.0;
+    Run run{{0.0, rate, {}}, {0.0, rate, {}}};
+    for (std::size_t i = 0; i < static_cast<std::size_t>(420.0 * rate); ++i) {
+      const double t = static_cast<double>(i) / rate;
+      double x = 0.0, y = 0.0;
+      for (std::size_t k = 0; k < program.harmonics.size(); ++k) {
+        const auto& h = program.harmonics[k];
+        const double arg = 2.0 * kPi * h.frequency_hz * t + h.phase_rad;
+        x += h.amplitude_deg * std::sin(arg);
+        y += 0.995 * h.amplitude_deg * (std::sin(arg) + 0.01 * (k + 1) * std::sin(2.0 * arg));
+      }
+      run.reference.value.push_back(x);
+      run.device.value.push_back(y);
+    }
+    std::vector<double> nominal;
+    for (const auto& h : program.harmonics) nominal.push_back(h.amplitude_deg);
+    const auto points =
+        measureMultisineLinearity(run.reference, run.device, kLinearityPeriods_s, nominal);
+    const auto fitted = measureMultisineLinearity(run.reference, run.device, kLinearityPeriods_s);
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      QCOMPARE(points[k].amplitude_deg, nominal[k]);  // the tone's, not the peak's 5 deg
+      QVERIFY(nominal[k] < 4.0);
+      QVERIFY(std::abs(fitted[k].amplitude_deg - nominal[k]) < 1e-9);
+      QVERIFY(std::abs(points[k].period_s - 1.0 / program.harmonics[k].frequency_hz) < 1e-12);
+      QVERIFY2(std::abs(points[k].gain - 0.995) < 1e-9,
+               qPrintable(QString::number(points[k].gain)));
+      QVERIFY2(std::abs(points[k].thd - 0.01 * (k + 1)) < 1e-9,
+               qPrintable(QString::number(points[k].thd)));
+    }
+    // On the old grid (1/3, 1/5, 1/7, 1/10 Hz) the 10 s tone's 2nd harmonic is fitted as part of
+    // the 5 s tone: its K is off by the distortion.
+    std::vector<double> old{1.0 / 3.0, 1.0 / 5.0, 1.0 / 7.0, 1.0 / 10.0};
+    for (std::size_t i = 0; i < run.device.size(); ++i) {
+      const double t = static_cast<double>(i) / rate;
+      const double arg = 2.0 * kPi * old[3] * t;
+      run.device.value[i] =
+          0.995 * (std::sin(2.0 * kPi * old[1] * t) + std::sin(arg) + 0.04 * std::sin(2.0 * arg));
+    }
+    const SineFit onOld = fitSines(run.device, old);
+    QVERIFY(std::abs(onOld.components[1].amplitude - 0.995) > 0.01);
   }
 
   void multisineProgramShape() {

@@ -152,9 +152,10 @@ class TestProgramCli : public QObject {
         cli({"linearity", "--reference", ref, "--device", dev, "--period", "5", "--json"});
     QCOMPARE(r.code, code);
     const QJsonObject o = r.json();
-    for (const char* key :
-         {"gain", "phase_deg", "amplitude_reference_deg", "amplitude_device_deg", "residual_deg"})
+    for (const char* key : {"gain", "phase_deg", "amplitude_reference_deg", "amplitude_device_deg",
+                            "residual_deg", "u_gain", "u_phase_deg", "u_dof", "decision"})
       QVERIFY2(o.contains(key), key);
+    QCOMPARE(o["decision"].toString(), QString(code == 0 ? "pass" : "fail"));
     // Noise-free run on whole cycles: exact to the printed precision (12 digits).
     QVERIFY(std::abs(o["gain"].toDouble() - gain) < 1e-9);
     QVERIFY(std::abs(o["phase_deg"].toDouble() + 2.0) < 1e-7);

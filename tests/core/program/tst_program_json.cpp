@@ -131,24 +131,54 @@ class TestProgramJson : public QObject {
   }
 
   void linearityTableContract() {
-    LinearityPoint a{3.0, 2.0, 0.995, -1.5, 0.01, 0.002, 2.0, 1.99, true};
+    // a: |K - 1| + 2 u = 0.009 within 0.01, a pass; c: |K - 1| = 0.008 passes simply, but
+    // |K - 1| + 2 u = 0.012: no statement; b fails.
+    LinearityPoint a{3.0, 2.0, 0.995, -1.5, 0.01, 0.002, 2.0, 1.99, true, 0.002, 0.1, 48.0};
     LinearityPoint b{10.0, 10.0, 0.97, -0.5, 0.02, 0.001, 10.0, 9.7, false};
-    const LinearityTable t = makeLinearityTable({a, b}, 0.01);
+    LinearityPoint c{5.0, 5.0, 1.008, -1.0, 0.01, 0.001, 5.0, 5.04, true, 0.002, 0.1, 48.0};
+    const LinearityTable t = makeLinearityTable({a, b, c}, 0.01);
+    QCOMPARE(t.points[0].decision, dsp::Decision::Pass);
+    QCOMPARE(t.points[1].decision, dsp::Decision::Fail);
+    QCOMPARE(t.points[2].decision, dsp::Decision::NoStatement);
+    QVERIFY(t.points[2].pass);
+    QCOMPARE(t.decision, dsp::Decision::Fail);
+    QCOMPARE(makeLinearityTable({a, c}, 0.01).decision, dsp::Decision::NoStatement);
+    QCOMPARE(makeLinearityTable({a}, 0.01).decision, dsp::Decision::Pass);
     const QJsonObject o = json::linearityTableToJson(t);
     // The shape the protocol and GUI helpers rely on.
-    for (const char* key : {"tolerance", "points", "gain_mean", "gain_std", "pass"})
+    for (const char* key : {"tolerance", "points", "gain_mean", "gain_std", "pass", "decision"})
       QVERIFY2(o.contains(key), key);
     const QJsonObject p = o["points"].toArray().first().toObject();
-    for (const char* key :
-         {"period_s", "amplitude_deg", "gain", "phase_deg", "residual_deg", "thd", "pass"})
+    for (const char* key : {"period_s", "amplitude_deg", "gain", "phase_deg", "residual_deg", "thd",
+                            "pass", "u_gain", "u_phase_deg", "u_dof", "decision"})
       QVERIFY2(p.contains(key), key);
+    QCOMPARE(p["u_gain"].toDouble(), 0.002);
+    QCOMPARE(p["u_phase_deg"].toDouble(), 0.1);
+    QCOMPARE(o["points"].toArray()[2].toObject()["decision"].toString(), QString("no statement"));
     QCOMPARE(o["tolerance"].toDouble(), 0.01);
     QCOMPARE(o["pass"].toBool(), false);
     const LinearityTable back = json::linearityTableFromJson(o);
-    QCOMPARE(back.points.size(), std::size_t(2));
+    QCOMPARE(back.points.size(), std::size_t(3));
     QCOMPARE(back.points[1].gain, 0.97);
+    QCOMPARE(back.points[0].uGain, 0.002);
+    QCOMPARE(back.points[0].uPhase_deg, 0.1);
+    QCOMPARE(back.points[2].decision, dsp::Decision::NoStatement);
     QCOMPARE(back.gainMean, t.gainMean);
     QCOMPARE(back.pass, false);
+    // A table stored before the uncertainties loads with u = 0 (not known): simple acceptance.
+    QJsonObject old = o;
+    QJsonArray oldPoints;
+    for (const auto& v : o["points"].toArray()) {
+      QJsonObject q = v.toObject();
+      for (const char* key : {"u_gain", "u_phase_deg", "u_dof", "decision"}) q.remove(key);
+      oldPoints.append(q);
+    }
+    old["points"] = oldPoints;
+    old.remove("decision");
+    const LinearityTable legacy = json::linearityTableFromJson(old);
+    QCOMPARE(legacy.points[2].uGain, 0.0);
+    QCOMPARE(legacy.points[2].decision, dsp::Decision::Pass);
+    QCOMPARE(legacy.decision, dsp::Decision::Fail);
     QJsonObject broken = o;
     broken.remove("gain_std");
     QVERIFY_THROWS_EXCEPTION(Error, json::linearityTableFromJson(broken));
