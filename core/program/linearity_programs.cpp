@@ -113,6 +113,10 @@ StandProgram makeLinearityMultisine(const std::vector<double>& periods, double p
   detail::clipPhases(p.harmonics, common, 0, 100);
   const double scale = peak / detail::steadyPeak(p.harmonics, common, 0);
   for (auto& h : p.harmonics) h.amplitude_deg *= scale;
+  // steadyPeak samples 16 points per cycle of the highest tone and can miss the peak by up to
+  // 2 %: trued up on the program's finely sampled peak (0.5 % for the paper's periods).
+  const double trim = peak / programPeaks(p).angle_deg;
+  for (auto& h : p.harmonics) h.amplitude_deg *= trim;
   p.description =
       detail::formatText("linearity multisine: %zu periods, peak %.4g deg", periods.size(), peak);
   refuseOutsideLimits(p, limits);

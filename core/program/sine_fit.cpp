@@ -99,14 +99,57 @@ std::vector<double> neighbours(double f0, std::span<const double> f, std::size_t
   return out;
 }
 
+// Sums over the span's samples n = 0..N-1, c = (N - 1) / 2, of e^(j psi (n - c)): the Dirichlet
+// kernel D(psi) = sin(N psi / 2) / sin(psi / 2), real, and of (n - c) e^(j psi (n - c)), which is
+// -j D'(psi). Near psi = 2 pi k (sin(psi / 2) ~ 0) by their limits and Taylor series.
+double dirichlet(double psi, double n) {
+  const double s = std::sin(0.5 * psi);
+  if (std::abs(s) < 1e-12) return n * std::cos(0.5 * n * psi) / std::cos(0.5 * psi);
+  return std::sin(0.5 * n * psi) / s;
+}
+
+double dirichletSlope(double psi, double n) {
+  const double delta = std::remainder(psi, kTwoPi);
+  if (std::abs(n * delta) < 1e-2) {  // D even about 2 pi k: D' = -N (N^2 - 1) delta / 12 there
+    const double sign = std::cos(0.5 * n * (psi - delta)) / std::cos(0.5 * (psi - delta));
+    return -sign * n * (n * n - 1.0) * delta / 12.0;
+  }
+  const double s = std::sin(0.5 * psi), c = std::cos(0.5 * psi);
+  return (0.5 * n * std::cos(0.5 * n * psi) * s - 0.5 * std::sin(0.5 * n * psi) * c) / (s * s);
+}
+
+// A^T e, e = e^(-j 2 pi v t) over the span, column by column in closed form (geometric sums):
+// O(columns), where the sums over the samples would be O(N columns) for each frequency.
+Eigen::VectorXcd designProjection(const dsp::UniformSeries& x, Span span, std::span<const double> f,
+                                  Eigen::Index cols, double v) {
+  using C = std::complex<double>;
+  const double n = static_cast<double>(span.count);
+  const double centre = static_cast<double>(span.first) + 0.5 * (n - 1.0);  // in samples
+  // sum_n e^(j psi (first + n)) for an angle psi per sample
+  const auto sum = [&](double psi) { return std::polar(dirichlet(psi, n), psi * centre); };
+  const double wv = kTwoPi * v / x.rate_hz;
+  Eigen::VectorXcd p(cols);
+  for (std::size_t k = 0; k < f.size(); ++k) {
+    const double wk = kTwoPi * f[k] / x.rate_hz;
+    const C difference = sum(wk - wv), total = sum(-wk - wv);
+    p(static_cast<Eigen::Index>(2 * k)) = (difference - total) / C(0.0, 2.0);  // sin
+    p(static_cast<Eigen::Index>(2 * k + 1)) = 0.5 * (difference + total);      // cos
+  }
+  p(static_cast<Eigen::Index>(2 * f.size())) = sum(-wv);
+  if (cols > static_cast<Eigen::Index>(2 * f.size() + 1))  // drift: (t - t_mid) in seconds
+    p(cols - 1) = std::polar(1.0, -wv * centre) * C(0.0, -1.0) * dirichletSlope(-wv, n) / x.rate_hz;
+  return p;
+}
+
 // The residual's DFT at v over the span, divided by sqrt(N (1 - h)), h = v^H (A^T A)^-1 v / N
 // with v = A^T e the frequency's projection on the design: E|.|^2 is then sigma^2 for white
 // noise. 0 where the fit removed most of the frequency (h >= 0.5: nothing left to see).
 std::complex<double> normalisedDft(const dsp::UniformSeries& x, Span span, const LeastSquares& ls,
-                                   double v) {
+                                   std::span<const double> fitted, double v) {
   const Phasor e = phasor(x, span, v);  // e^(-j w t) = cos - j sin
-  const Eigen::VectorXd pRe = ls.design.transpose() * e.cos, pIm = ls.design.transpose() * e.sin;
-  // v^H C v for v = pRe - j pIm and a symmetric C.
+  const Eigen::VectorXcd p = designProjection(x, span, fitted, ls.design.cols(), v);
+  const Eigen::VectorXd pRe = p.real(), pIm = p.imag();
+  // v^H C v for a symmetric C.
   const double vCv = pRe.dot(ls.unitCovariance * pRe) + pIm.dot(ls.unitCovariance * pIm);
   const double n = static_cast<double>(span.count), h = vCv / n;
   if (!(h < 0.5)) return 0.0;
@@ -115,7 +158,8 @@ std::complex<double> normalisedDft(const dsp::UniformSeries& x, Span span, const
 }
 
 SineFit package(const dsp::UniformSeries& x, const LeastSquares& ls, std::span<const double> f,
-                bool drift, Span span, std::optional<std::size_t> top) {
+                std::span<const double> fitted, bool drift, Span span,
+                std::optional<std::size_t> top) {
   SineFit fit;
   const double span_s = static_cast<double>(span.count) / x.rate_hz;
   for (std::size_t k = 0; k < f.size(); ++k) {
@@ -130,12 +174,11 @@ SineFit package(const dsp::UniformSeries& x, const LeastSquares& ls, std::span<c
     comp.unitVarCos = ls.unitCovariance(i + 1, i + 1);
     if (top)
       for (double v : neighbours(f[k], f, *top, span_s, x.rate_hz))
-        comp.residualSpectrum.push_back(normalisedDft(x, span, ls, v));
+        comp.residualSpectrum.push_back(normalisedDft(x, span, ls, fitted, v));
     fit.components.push_back(std::move(comp));
   }
-  fit.offset = ls.coefficients(static_cast<Eigen::Index>(2 * f.size()));
+  fit.offset = ls.coefficients(static_cast<Eigen::Index>(2 * fitted.size()));
   if (drift) fit.drift_per_s = ls.coefficients(ls.coefficients.size() - 1);
-  fit.residualRms = std::sqrt(ls.residual.squaredNorm() / static_cast<double>(span.count));
   fit.samples = span.count;
   fit.start_s = static_cast<double>(span.first) / x.rate_hz;
   fit.end_s = static_cast<double>(span.first + span.count) / x.rate_hz;
@@ -187,27 +230,55 @@ bool separable(std::size_t k, std::span<const double> f, std::size_t top, double
   return true;
 }
 
-// THD of each separable component: its harmonics, fitted to the residual of the fundamentals.
-void harmonicDistortion(const dsp::UniformSeries& x, Span span, std::size_t top,
-                        const Eigen::VectorXd& residual, SineFit& fit) {
-  std::vector<double> f, harmonics;
-  for (const auto& c : fit.components) f.push_back(c.frequency_hz);
+// The frequencies fitted: the fundamentals f, then, with statistics, harmonics 2..top of each
+// component whose harmonics are separable (owner: the component of each harmonic). Fitting them
+// with the fundamentals, not afterwards to the residual, keeps the drift column from taking a
+// share of a harmonic (they are not orthogonal) and from passing it on to the fundamental.
+struct Model {
+  std::vector<double> frequencies;
   std::vector<std::size_t> owner;
-  const double halfBin = 0.5 * x.rate_hz / static_cast<double>(span.count);
+};
+
+// A span too short for 4 samples per column fits no harmonics (thd 0).
+Model modelOf(std::span<const double> f, std::optional<std::size_t> top, double rate,
+              double halfBin, std::size_t samples) {
+  Model m{{f.begin(), f.end()}, {}};
+  if (!top) return m;
   for (std::size_t k = 0; k < f.size(); ++k) {
-    if (!separable(k, f, top, x.rate_hz, halfBin) || !(fit.components[k].amplitude > 0.0)) continue;
-    for (double v : harmonicsOf(f[k], top, x.rate_hz)) harmonics.push_back(v), owner.push_back(k);
+    if (!separable(k, f, *top, rate, halfBin)) continue;
+    for (double v : harmonicsOf(f[k], *top, rate)) m.frequencies.push_back(v), m.owner.push_back(k);
   }
-  if (harmonics.empty()) return;
-  dsp::UniformSeries r{0.0, x.rate_hz, std::vector<double>(x.size(), 0.0)};
-  for (std::size_t i = 0; i < span.count; ++i)
-    r.value[span.first + i] = residual(static_cast<Eigen::Index>(i));
-  const auto ls = solve(r, span, harmonics, false);
-  std::vector<double> power(f.size(), 0.0);
-  for (std::size_t j = 0; j < harmonics.size(); ++j)
-    power[owner[j]] += ls.coefficients.segment(static_cast<Eigen::Index>(2 * j), 2).squaredNorm();
-  for (std::size_t k = 0; k < f.size(); ++k)
-    fit.components[k].thd = std::sqrt(power[k]) / fit.components[k].amplitude;
+  if (4 * (2 * m.frequencies.size() + 2) > samples) return {{f.begin(), f.end()}, {}};
+  return m;
+}
+
+// Each component's THD from its harmonics' coefficients, and the residual of the fundamentals
+// (the harmonics count in it, as in a fit of the fundamentals alone).
+void harmonicDistortion(const LeastSquares& ls, const Model& m, SineFit& fit) {
+  const auto fundamentals = static_cast<Eigen::Index>(2 * fit.components.size());
+  const auto harmonics = static_cast<Eigen::Index>(2 * m.owner.size());
+  std::vector<double> power(fit.components.size(), 0.0);
+  for (std::size_t j = 0; j < m.owner.size(); ++j)
+    power[m.owner[j]] +=
+        ls.coefficients.segment(fundamentals + static_cast<Eigen::Index>(2 * j), 2).squaredNorm();
+  for (std::size_t k = 0; k < fit.components.size(); ++k)
+    if (fit.components[k].amplitude > 0.0)
+      fit.components[k].thd = std::sqrt(power[k]) / fit.components[k].amplitude;
+  const Eigen::VectorXd withHarmonics =
+      ls.residual + ls.design.middleCols(fundamentals, harmonics) *
+                        ls.coefficients.segment(fundamentals, harmonics);
+  fit.residualRms = std::sqrt(withHarmonics.squaredNorm() / static_cast<double>(fit.samples));
+}
+
+// The fit of f (with their harmonics and statistics when top is set) over the span.
+SineFit fitModel(const dsp::UniformSeries& x, Span span, std::span<const double> f, bool drift,
+                 std::optional<std::size_t> top) {
+  const double halfBin = 0.5 * x.rate_hz / static_cast<double>(span.count);
+  const Model m = modelOf(f, top, x.rate_hz, halfBin, span.count);
+  const auto ls = solve(x, span, m.frequencies, drift);
+  SineFit fit = package(x, ls, f, m.frequencies, drift, span, top);
+  harmonicDistortion(ls, m, fit);
+  return fit;
 }
 
 }  // namespace
@@ -227,11 +298,8 @@ SineFit fitSine(const dsp::UniformSeries& x, double f, const SineFitOptions& o) 
   if (cycles < 1.0 || count < 8 || count > available)
     throw Error("fitSine(): less than one whole cycle of " + std::to_string(1.0 / f) +
                 " s remains after the settling time");
-  const Span span{first, count};
-  const auto ls = solve(x, span, freq, o.fitDrift);
-  SineFit fit = package(x, ls, freq, o.fitDrift, span, o.thdHarmonics);
+  SineFit fit = fitModel(x, {first, count}, freq, o.fitDrift, o.thdHarmonics);
   fit.cycles = cycles;
-  harmonicDistortion(x, span, o.thdHarmonics, ls.residual, fit);
   fit.thd = fit.components[0].thd;
   return fit;
 }
@@ -244,10 +312,8 @@ SineFit fitSines(const dsp::UniformSeries& x, std::span<const double> f, const S
     throw Error("fitSines(): too few samples after the settling time for " +
                 std::to_string(f.size()) + " frequencies");
   const Span span{first, end - first};
-  const auto ls = solve(x, span, f, o.fitDrift);
   const auto top = o.componentStatistics ? std::optional(o.thdHarmonics) : std::nullopt;
-  SineFit fit = package(x, ls, f, o.fitDrift, span, top);
-  if (top) harmonicDistortion(x, span, *top, ls.residual, fit);
+  SineFit fit = fitModel(x, span, f, o.fitDrift, top);
   double lowest = f[0];
   for (double v : f) lowest = std::min(lowest, v);
   fit.cycles = static_cast<double>(span.count) / x.rate_hz * lowest;

@@ -45,14 +45,15 @@ struct SineComponent {
   double phase_rad = 0.0;  // of sin(2 pi f t + phase), t from the series' first sample
   double unitVarSin = 0.0, unitCovSinCos = 0.0, unitVarCos = 0.0;  // block of (A^T A)^-1
   std::vector<std::complex<double>> residualSpectrum;  // normalised DFT of the residual, above
-  double thd = 0.0;  // sqrt(sum_h A_h^2) / A of harmonics 2.. fitted to the residual; 0: none
+  double thd = 0.0;  // sqrt(sum_h A_h^2) / A of harmonics 2.. fitted with it; 0: none
 };
 
 struct SineFit {
   std::vector<SineComponent> components;
   double offset = 0.0;       // c, at the middle of the fitted span
   double drift_per_s = 0.0;  // d
-  double residualRms = 0.0;  // RMS of the residual of the fit
+  double residualRms = 0.0;  // RMS of the residual of the fit (harmonics included: they are
+                             // fitted with the fundamentals for the THD, then counted back in)
   double thd = 0.0;          // sqrt(sum_h A_h^2) / A_1 of harmonics 2.. (single frequency only)
   double start_s = 0.0, end_s = 0.0;  // the fitted span, from the series' first sample
   double cycles = 0.0;                // cycles of the lowest frequency in the span

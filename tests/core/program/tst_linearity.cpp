@@ -282,7 +282,8 @@ class TestLinearity : public QObject {
     const auto p = makeLinearityMultisine(kLinearityPeriods_s, 5.0, 2, 10.0, {});
     QCOMPARE(commonPeriod(kLinearityPeriods_s), 210.0);
     QCOMPARE(p.duration_s, 2 * 210.0 + 20.0);
-    QVERIFY(std::abs(p.fidelity.peakAngle_deg - 5.0) < 0.01);  // the peak is the run's amplitude
+    QVERIFY2(std::abs(p.fidelity.peakAngle_deg - 5.0) < 0.01,
+             qPrintable(QString::number(p.fidelity.peakAngle_deg)));
     QVERIFY_THROWS_EXCEPTION(Error, commonPeriod({3.001, 7.003}));  // LCM 21016 s
     StandLimits small;
     small.maxAngle_deg = 4.0;

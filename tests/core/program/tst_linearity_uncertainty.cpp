@@ -14,7 +14,7 @@ using namespace rb::program;
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kRate = 20.0, kPeriod = 5.0, kDuration = 200.0, kAmplitude = 5.0;
+constexpr double kRate = 10.0, kPeriod = 5.0, kDuration = 200.0, kAmplitude = 5.0;
 constexpr double kGain = 0.995, kPhaseDeg = -2.5;
 constexpr std::size_t kRecords = 2000;  // coverage's binomial sd 0.5 %: 93..97 % is +-4 sd
 
@@ -102,7 +102,7 @@ class TestLinearityUncertainty : public QObject {
   Q_OBJECT
  private slots:
   void whiteNoise() {
-    // 0.02 deg on the reference, 0.05 deg on the device. Least-squares theory (N = 4000 samples
+    // 0.02 deg on the reference, 0.05 deg on the device. Least-squares theory (N = 2000 samples
     // on 40 whole cycles): var(K) / K^2 = (2 / N) (s_x^2 / A_x^2 + s_y^2 / A_y^2).
     const double sx = 0.02, sy = 0.05, n = kDuration * kRate;
     const MonteCarlo mc = monteCarlo(sx, sy, 0.0);
@@ -117,10 +117,11 @@ class TestLinearityUncertainty : public QObject {
   }
 
   void colouredNoise() {
-    // AR(1), rho = 0.95 at 20 Hz (correlation time 1 s): at 0.2 Hz its spectral level is about
-    // 15 times the white level of the same variance, so the white-noise u (from the residual's
-    // RMS over N samples) is about 4 times too small; the spectral level near f0 gets it right.
-    const MonteCarlo mc = monteCarlo(0.0, 0.05, 0.95);
+    // AR(1), rho = 0.9 at 10 Hz (correlation time 1 s): at 0.2 Hz its spectral level is 7.9
+    // times the white level of the same variance, (1 - rho^2) / |1 - rho e^(-j w)|^2, so the
+    // white-noise u (from the residual's RMS over N samples) is 2.8 times too small; the
+    // spectral level near f0 gets it right.
+    const MonteCarlo mc = monteCarlo(0.0, 0.05, 0.9);
     verifyAgreement(mc);
     QVERIFY2(mc.naiveUGain / mc.sdGain < 0.85, qPrintable(describe(mc)));
   }
@@ -129,7 +130,7 @@ class TestLinearityUncertainty : public QObject {
     // Motion the encoder and the sensor both see (here coloured noise on the stand's angle,
     // passed by the device with its gain and a 0.2 s delay) is not an error of K: the residuals'
     // cross-spectrum takes it out of u(K), which would otherwise be sqrt(2) times the level.
-    Noise n(0.05, 0.95, 5);
+    Noise n(0.05, 0.9, 5);
     const std::size_t delay = static_cast<std::size_t>(0.2 * kRate);
     std::vector<double> stand;
     const double w = 2.0 * kPi / kPeriod;
