@@ -57,6 +57,8 @@ int runLinearity(const QStringList& args) {
   if (!(period > 0.0)) throw CliError("linearity: --period must be positive");
   const double tolerance = cl.number("tolerance").value_or(0.01);
   if (!(tolerance > 0.0)) throw CliError("linearity: --tolerance must be positive");
+  if (cl.isSet("drift") && cl.isSet("no-drift"))
+    throw CliError("linearity: --drift and --no-drift exclude each other");
   const auto until = cl.number("until");
   if (until && !(*until > 0.0))
     throw CliError("linearity: --until " + cl.value("until").toStdString() +
@@ -77,8 +79,6 @@ int runLinearity(const QStringList& args) {
   program::SineFitOptions fit;
   fit.settling_s = cl.number("settling").value_or(period);
   fit.until_s = until.value_or(0.0);  // 0: the whole common span
-  if (cl.isSet("drift") && cl.isSet("no-drift"))
-    throw CliError("linearity: --drift and --no-drift exclude each other");
   fit.fitDrift = !cl.isSet("no-drift");
   auto point =
       program::measureLinearity(aligned.reference, aligned.device, period, 0.0, fit, tolerance);

@@ -72,18 +72,15 @@ ProtocolTexts english() {
   t.flags = "Flags";
   t.peaks = "Error peaks";
   t.linearity = "Linearity (stage 1): gain K(T, A)";
-  t.linearityHeaders =
-      "T, s|A, deg|K|U(K)|phase, deg|U(\u03c6), deg|residual, deg|THD|pass|decision (w = U)";
+  t.linearityHeaders = "T, s|A, deg|K|U(K)|phase, deg|U(\u03c6), deg|resid., deg|THD|pass|decision";
   t.linearityNote =
       "U(K), U(\u03c6): expanded uncertainties U = k u with k = 2 (about 95 %; JCGM 100:2008), "
       "from the least-squares covariance of the sine fits of reference and device and the "
       "residuals' spectra at the period; \u2014 where the stored point carries none. A point "
-      "passes "
-      "when |K \u2212 1| does not exceed the tolerance; its decision by guarded acceptance (guard "
-      "band w = U) is pass when |K \u2212 1| + U does not exceed it, fail when |K \u2212 1| \u2212 "
-      "U "
-      "does, otherwise no statement.";
-  t.noStatement = "no statement";
+      "passes when |K \u2212 1| does not exceed the tolerance; its decision by guarded acceptance "
+      "(guard band w = U) is yes when |K \u2212 1| + U does not exceed it, no when "
+      "|K \u2212 1| \u2212 U does, otherwise undecided (no statement possible).";
+  t.noStatement = "undecided";
   t.linearitySummary = "Mean K = %1 \u00b1 %2 (tolerance \u00b1%3): %4";
   t.yes = "yes";
   t.no = "no";
@@ -211,16 +208,15 @@ ProtocolTexts russian() {
   t.flags = "Признаки";
   t.peaks = "Пики погрешности";
   t.linearity = "Линейность (этап 1): коэффициент передачи K(T, A)";
-  t.linearityHeaders =
-      "T, с|A, град|K|U(K)|фаза, град|U(φ), град|остаток, град|КНИ|годен|решение (w = U)";
+  t.linearityHeaders = "T, с|A, град|K|U(K)|фаза, град|U(φ), град|ост., град|КНИ|годен|решение";
   t.linearityNote =
       "U(K), U(φ): расширенные неопределённости U = k u при k = 2 (около 95 %; JCGM 100:2008), "
       "по ковариации оценок метода наименьших квадратов для синусоид эталона и прибора и спектрам "
       "их остатков на данном периоде; «—», если для точки они не сохранены. Точка годна, если "
-      "|K − 1| не превышает допуск; решение по защищённой приёмке (защитная полоса w = U): годна, "
-      "если |K − 1| + U не превышает допуск, негодна, если его превышает |K − 1| − U, иначе "
-      "заключение невозможно.";
-  t.noStatement = "заключение невозможно";
+      "|K − 1| не превышает допуск; решение по защищённой приёмке (защитная полоса w = U): «да», "
+      "если |K − 1| + U не превышает допуск, «нет», если его превышает |K − 1| − U, иначе «не "
+      "решено» (заключение невозможно).";
+  t.noStatement = "не решено";
   t.linearitySummary = "Среднее K = %1 ± %2 (допуск ±%3): %4";
   t.yes = "да";
   t.no = "нет";

@@ -126,6 +126,10 @@ class TestProgramCli : public QObject {
     QTest::newRow("linearity without period")
         << QStringList{"linearity", "--reference", "a.csv", "--device", "b.csv"} << 2
         << "--period is required";
+    QTest::newRow("linearity --drift --no-drift")
+        << QStringList{"linearity", "--reference", "a.csv",   "--device",  "b.csv",
+                       "--period",  "5",           "--drift", "--no-drift"}
+        << 2 << "exclude each other";
   }
   void refusalAndBadInput() {
     QFETCH(QStringList, args);
@@ -160,6 +164,10 @@ class TestProgramCli : public QObject {
     QVERIFY(std::abs(o["gain"].toDouble() - gain) < 1e-9);
     QVERIFY(std::abs(o["phase_deg"].toDouble() + 2.0) < 1e-7);
     QVERIFY(std::abs(o["amplitude_reference_deg"].toDouble() - 5.0) < 1e-9);
+    // Without the drift term the same exact run gives the same K.
+    const auto noDrift = cli({"linearity", "--reference", ref, "--device", dev, "--period", "5",
+                              "--no-drift", "--json"});
+    QVERIFY(std::abs(noDrift.json()["gain"].toDouble() - gain) < 1e-9);
   }
 };
 

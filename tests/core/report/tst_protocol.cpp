@@ -83,7 +83,11 @@ void ProtocolTest::initTestCase() {
                                                                   {"phase_deg", -1.2},
                                                                   {"residual_deg", 0.01},
                                                                   {"thd", 0.002},
-                                                                  {"pass", true}}}}}});
+                                                                  {"pass", true},
+                                                                  {"u_gain", 0.0012},
+                                                                  {"u_phase_deg", 0.05},
+                                                                  {"u_dof", 48},
+                                                                  {"decision", "pass"}}}}}});
   const auto run = w->beginRun(session::RunKind::Dynamic, "dynamic", program, 10.0);
   std::mt19937 rng(3);
   std::normal_distribution<double> noise(0.0, 0.1);
@@ -133,6 +137,9 @@ void ProtocolTest::containsEvery17025Item() {
                              "relate only to the item tested",  // l)
                              "K(T, A)",
                              "0.9950",
+                             "U(K)",
+                             "0.0024",  // U = 2 u
+                             "with k = 2",
                              "confidence interval",
                              "Bias",
                              "Error power spectral density",
