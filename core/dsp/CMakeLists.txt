@@ -8,6 +8,7 @@ add_library(rollbench_dsp STATIC
   fft.cpp
   huge_pages.cpp
   lag_window.cpp
+  line_reproduction.cpp
   record_analysis.cpp
   interpolation.cpp
   resample.cpp

@@ -1,5 +1,6 @@
 #include "dsp/clock_skew.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -62,6 +63,58 @@ ClockSkew estimateClockSkew(const AlignedPair& p, std::size_t windows) {
   }
   s.standardError = std::sqrt(rss / (m - 2.0) / stt);
   return s;
+}
+
+namespace {
+
+double medianOf(std::vector<double> v) {
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
+}
+
+// The residuals of the stamps about their least-squares line over their slots.
+std::vector<double> clockResiduals(const TimedSeries& r, double step) {
+  const std::size_t n = r.size();
+  std::vector<double> k(n);
+  double mk = 0.0, mt = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    // Slot by slot: a median step a little off would misplace far slots if taken from t_0.
+    k[i] =
+        i == 0 ? 0.0 : k[i - 1] + std::max(1.0, std::round((r.time_s[i] - r.time_s[i - 1]) / step));
+    mk += k[i] / static_cast<double>(n);
+    mt += (r.time_s[i] - r.time_s[0]) / static_cast<double>(n);
+  }
+  double skk = 0.0, skt = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    skk += (k[i] - mk) * (k[i] - mk);
+    skt += (k[i] - mk) * (r.time_s[i] - r.time_s[0] - mt);
+  }
+  const double slope = skk > 0 ? skt / skk : step;
+  std::vector<double> res(n);
+  for (std::size_t i = 0; i < n; ++i) res[i] = r.time_s[i] - r.time_s[0] - mt - slope * (k[i] - mk);
+  return res;
+}
+
+}  // namespace
+
+std::optional<double> clockLineUncertainty(const TimedSeries& record) {
+  const std::size_t n = record.size();
+  if (n < 16) return std::nullopt;
+  std::vector<double> steps(n - 1);
+  for (std::size_t i = 0; i + 1 < n; ++i) steps[i] = record.time_s[i + 1] - record.time_s[i];
+  const double step = medianOf(steps);
+  for (double& d : steps) d = std::fabs(d - step);
+  if (!(step > 0) || medianOf(steps) > 0.25 * step) return std::nullopt;
+  const std::vector<double> res = clockResiduals(record, step);
+  double s2 = 0.0, c1 = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    s2 += res[i] * res[i];
+    if (i > 0) c1 += res[i] * res[i - 1];
+  }
+  const double r1 = s2 > 0 ? std::clamp(c1 / s2, 0.0, 1.0) : 0.0;
+  const double nEff = std::max(1.0, static_cast<double>(n) * (1.0 - r1) / (1.0 + r1));
+  return std::sqrt(s2 / static_cast<double>(n) / nEff);
 }
 
 }  // namespace rb::dsp

@@ -6,6 +6,7 @@
 // the least-squares slope of d over the windows' centres. AlignOptions::deviceClockSkew = s
 // corrects it (d0, the sensor's own latency, is kept).
 #include <cstddef>
+#include <optional>
 
 #include "dsp/resample.h"
 
@@ -19,5 +20,14 @@ struct ClockSkew {
 
 // Throws rb::Error when the pair holds fewer than 4 windows of 64 valid samples with motion.
 ClockSkew estimateClockSkew(const AlignedPair& pair, std::size_t windows = 8);
+
+// The standard uncertainty of a fixed-rate stream's time base, from the residuals of its stamps
+// about their least-squares clock line t = a + b k (k the sample's slot on the median step, so a
+// dropped sample leaves a hole): u = s / sqrt(n_eff), s the residuals' RMS, n_eff =
+// n (1 - r1) / (1 + r1) with r1 their lag-1 autocorrelation. A recorder's dejitter leaves stamps
+// on a line that wanders slowly (r1 near 1: u near s); a logger's white jitter averages out.
+// nullopt for fewer than 16 stamps, or a stream whose steps scatter by more than a quarter of the
+// median step (not fixed-rate).
+std::optional<double> clockLineUncertainty(const TimedSeries& record);
 
 }  // namespace rb::dsp

@@ -4,6 +4,8 @@
 #include <QJsonArray>
 #include <cmath>
 
+#include "dsp/clock_skew.h"
+#include "dsp/line_reproduction.h"
 #include "json/analysis_json.h"
 
 namespace rb::session {
@@ -97,6 +99,28 @@ std::optional<dsp::StaticOffset> restOffsetAround(const SessionReader& reader, c
   return best;
 }
 
+// The relative RMS error of the motion's spectrum against the target: the stand's reproduction
+// of its program's lines over the whole steady part (measured on the reference), and the
+// program's own band error against the target as it was made (fidelity.band_error_db_max, a
+// bound: uniform within it). nullopt for a run without a multisine or with its steady part cut.
+std::optional<double> reproductionError(const SessionReader& reader, const RunInfo& run,
+                                        qint64 ref) {
+  const QJsonArray harmonics = run.program["harmonics"].toArray();
+  const TimeWindow steady = analysedWindow(run, QStringLiteral("steady"));
+  const double period = run.program["duration_s"].toDouble() - 2 * run.program["ramp_s"].toDouble();
+  if (harmonics.isEmpty() || !(steady.end_s - steady.start_s >= 0.999 * period)) return {};
+  std::vector<dsp::Line> lines;
+  for (const auto& h : harmonics)
+    lines.push_back(
+        {h.toObject()["frequency_hz"].toDouble(), h.toObject()["amplitude_deg"].toDouble()});
+  const auto stand =
+      dsp::lineReproductionError(reader.readStream(ref, steady), steady.start_s, lines);
+  if (!stand) return {};
+  const double db = run.program["fidelity"].toObject()["band_error_db_max"].toDouble(0.0);
+  const double program = (std::pow(10.0, std::fabs(db) / 10.0) - 1.0) / std::sqrt(3.0);
+  return std::hypot(*stand, program);
+}
+
 }  // namespace
 
 dsp::RecordAnalysis analyzeRun(const SessionReader& reader, qint64 runId,
@@ -109,8 +133,17 @@ dsp::RecordAnalysis analyzeRun(const SessionReader& reader, qint64 runId,
   const TimeWindow window = analysedWindow(*run, parameters.span);
   if (streams) *streams = {ref.spec.name, dev.spec.name};
   auto rest = restOffsetAround(reader, *run, ref.id, dev.id, parameters.analysis);
-  return dsp::analyzeRecords(reader.readStream(ref.id, window), reader.readStream(dev.id, window),
-                             parameters.align, parameters.analysis, std::move(rest));
+  dsp::AnalysisOptions analysis = parameters.analysis;
+  if (!analysis.targetReproduction)
+    analysis.targetReproduction = reproductionError(reader, *run, ref.id);
+  auto reference = reader.readStream(ref.id, window);
+  auto device = reader.readStream(dev.id, window);
+  // No timing uncertainty given: each stream's clock line, from its stamps' residuals.
+  if (analysis.timeUncertainty_s == 0.0)
+    analysis.timeUncertainty_s = std::hypot(dsp::clockLineUncertainty(reference).value_or(0.0),
+                                            dsp::clockLineUncertainty(device).value_or(0.0));
+  return dsp::analyzeRecords(std::move(reference), std::move(device), parameters.align, analysis,
+                             std::move(rest));
 }
 
 AnalysisRecord reanalyze(const QString& path, qint64 runId, const DynamicParameters& parameters,

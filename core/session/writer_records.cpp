@@ -62,16 +62,20 @@ void SessionWriter::endRun(RunId run, RunStatus status, double end_s, const QStr
 
 void SessionWriter::setRunStart(RunId run, double start_s) {
   if (!std::isfinite(start_s)) throw SessionError("setRunStart(): the start must be finite");
-  d_->guarded([&] {
+  // Misuse (a run no longer running) is refused without failing the writer: the data is fine.
+  bool moved = false;
+  const bool written = d_->guarded([&] {
     d_->ensureTransaction();
     const QSqlQuery q = sql::run(
         d_->db(), QStringLiteral("UPDATE runs SET start_s = ? WHERE id = ? AND status = 'running'"),
         {start_s, run});
-    if (q.numRowsAffected() != 1)
-      throw SessionError("setRunStart(): run " + std::to_string(run) + " is not running");
-    appendAudit(d_->db(), d_->actor, QStringLiteral("run.start"),
-                QStringLiteral("run %1 started at %2 s").arg(run).arg(start_s, 0, 'f', 6));
+    moved = q.numRowsAffected() == 1;
+    if (moved)
+      appendAudit(d_->db(), d_->actor, QStringLiteral("run.start"),
+                  QStringLiteral("run %1 started at %2 s").arg(run).arg(start_s, 0, 'f', 6));
   });
+  if (written && !moved)
+    throw SessionError("setRunStart(): run " + std::to_string(run) + " is not running");
 }
 
 qint64 SessionWriter::storeAnalysis(const NewAnalysis& a) {

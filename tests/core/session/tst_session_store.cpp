@@ -1,7 +1,11 @@
 // Round trip, re-analysis with revisions, reproduction to 1e-12, comparison, import of the real
 // NBP1406 Seapath pair.
+#include <QJsonArray>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <cmath>
+#include <numbers>
+#include <random>
 
 #include "dsp/record_analysis.h"
 #include "io/csv_reader.h"
@@ -31,6 +35,7 @@ class SessionStoreTest : public QObject {
   void importsRealSeapathPair();
   void refusesMisuse();
   void analysesTheSteadyPartOnly();
+  void restAndReproductionEnterTheAnalysis();
 };
 
 QString SessionStoreTest::record(const QString& name, const testing::Recording& rec,
@@ -231,6 +236,71 @@ void SessionStoreTest::analysesTheSteadyPartOnly() {
   QCOMPARE(parametersFromJson(old).span, QString("run"));
   old["span"] = "ramps";
   QVERIFY_THROWS_EXCEPTION(SessionError, parametersFromJson(old));
+}
+
+// A multisine run (2 lines on whole cycles of its 100 s steady part) between rests, as the recorder
+// stores it: begun at the pre-roll, its start then moved to when RUN went. The stand reproduces
+// every line at 0.95 of its amplitude (a variance error of 1 - 0.95^2 = 0.0975 per line); the
+// device reads 0.98 x + 0.1 deg, and 0.02 deg more in motion, plus 0.005 deg of noise.
+void SessionStoreTest::restAndReproductionEnterTheAnalysis() {
+  constexpr double kStart = 20.0, kDuration = 120.0, kRamp = 10.0, kPi = std::numbers::pi;
+  const double f[] = {0.1, 0.23}, amplitude[] = {5.0, 2.0};
+  const auto stand = [&](double t) {
+    const double u = t - kStart;
+    if (u <= 0 || u >= kDuration) return 0.0;
+    const double edge = std::min(u, kDuration - u);
+    const double w = edge < kRamp ? 0.5 * (1 - std::cos(kPi * edge / kRamp)) : 1.0;
+    return w * 0.95 *
+           (amplitude[0] * std::sin(2 * kPi * f[0] * u) +
+            amplitude[1] * std::sin(2 * kPi * f[1] * u + 1.0));
+  };
+  std::mt19937 rng(4);
+  std::normal_distribution<double> noise(0.0, 0.005);
+  rb::dsp::TimedSeries x, y;
+  for (int i = 0; i <= 170 * 50; ++i) {
+    const double t = i / 50.0, u = t - kStart;
+    x.time_s.push_back(t);
+    x.value.push_back(stand(t));
+    y.time_s.push_back(t + 0.004);
+    y.value.push_back(0.98 * stand(t + 0.004) + 0.1 + (u > 0 && u < kDuration ? 0.02 : 0.0) +
+                      noise(rng));
+  }
+  const QJsonObject program{
+      {"duration_s", kDuration},
+      {"ramp_s", kRamp},
+      {"harmonics",
+       QJsonArray{QJsonObject{{"frequency_hz", f[0]}, {"amplitude_deg", amplitude[0]}},
+                  QJsonObject{{"frequency_hz", f[1]}, {"amplitude_deg", amplitude[1]}}}},
+      {"fidelity", QJsonObject{{"band_error_db_max", 0.0}}}};
+  const QString path = dir_.filePath("rest.rbsession");
+  auto w = SessionWriter::create(path, testing::exampleMetadata());
+  const StreamId ref = w->addStream({"stand", StreamRole::Reference, "deg", "sim stand", 50});
+  const StreamId dev = w->addStream({"sensor", StreamRole::Device, "deg", "sim TSS1", 50});
+  const RunId run = w->beginRun(RunKind::Dynamic, "dynamic", program, kStart - 0.3);
+  w->setRunStart(run, kStart);
+  w->append(ref, x.time_s, x.value);
+  w->append(dev, y.time_s, y.value);
+  w->endRun(run, RunStatus::Completed, kStart + kDuration);
+  QVERIFY_THROWS_EXCEPTION(SessionError, w->setRunStart(run, kStart));  // no longer running
+  w->close();
+  const SessionReader reader(path);
+  QCOMPARE(reader.run(run)->start_s, kStart);
+  const auto a = analyzeRun(reader, run, {}).result;
+  QVERIFY(a.staticOffset);
+  qInfo("offset at rest %.5f (u %.5f, %.1f s), dynamic bias %.5f, total %.5f",
+        a.staticOffset->offset_deg, a.staticOffset->uncertainty_deg, a.staticOffset->duration_s,
+        a.dynamicBias_deg, a.totalError_deg);
+  QVERIFY(std::fabs(a.staticOffset->offset_deg - 0.1) < 1e-3);
+  QVERIFY(std::fabs(a.dynamicBias_deg - 0.02) < 1e-3);
+  bool found = false;
+  for (const auto& c : a.uncertainty.budget) {
+    if (c.source != "target reproduction") continue;
+    found = true;
+    const double expected = 0.5 * (1 - 0.95 * 0.95) * std::sqrt(a.coherentVariance_deg2);
+    QVERIFY2(std::fabs(c.u_deg / expected - 1.0) < 0.02,
+             qPrintable(QString("%1 vs %2").arg(c.u_deg).arg(expected)));
+  }
+  QVERIFY(found);
 }
 
 void SessionStoreTest::refusesMisuse() {
