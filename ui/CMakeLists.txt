@@ -12,6 +12,7 @@ add_library(rollbench_ui STATIC
   plots/live_analyzer.cpp
   common/app_settings.cpp
   common/language.cpp
+  common/retranslate.cpp
   common/settings_form.cpp
   wizard/wizard_page.cpp
   wizard/run_controller.cpp

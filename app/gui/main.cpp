@@ -64,20 +64,10 @@ class Gui {
   void build() {
     window_ = std::make_unique<rb::ui::MainWindow>(settings_, test_);
     window_->setDemo(demoRecord(), demo_);
-    // A new language rebuilds the window, so every string is translated again; an open wizard
-    // (and its test) moves to the new window with its state.
-    QObject::connect(
-        window_.get(), &rb::ui::MainWindow::languageChangeRequested, window_.get(),
-        [this](const QString& code) {
-          QTimer::singleShot(0, [this, code] {
-            rb::ui::TestWizard* wizard = window_->takeWizard();
-            window_.reset();
-            translation_.install(code);
-            build();
-            window_->adoptWizard(wizard);
-          });
-        },
-        Qt::QueuedConnection);
+    // A new language is installed in place: every window retranslates itself (LanguageChange),
+    // so an open wizard keeps what was typed, its page and a live run.
+    QObject::connect(window_.get(), &rb::ui::MainWindow::languageChangeRequested, window_.get(),
+                     [this](const QString& code) { translation_.install(code); });
     window_->show();
     if (openDemo_) window_->newTest();
     openDemo_ = false;

@@ -8,6 +8,9 @@ rollbench_add_test(ui_session_browser SOURCES tst_session_browser.cpp ui_test_su
   LIBS rollbench_ui)
 rollbench_add_test(ui_test_lifecycle SOURCES tst_test_lifecycle.cpp ui_test_support.h
   LIBS rollbench_ui TIMEOUT 600)
+# A language switch retranslates in place: typed values, the page and a live run are kept.
+rollbench_add_test(ui_language_switch SOURCES tst_language_switch.cpp ui_test_support.h
+  LIBS rollbench_ui TIMEOUT 600)
 # rollbench_ru.ts complete (no unfinished/empty message, same %N and & as the source); the
 # embedded .qm translates ui, hardware and core strings ...
 rollbench_add_test(ui_translations SOURCES tst_translations.cpp LIBS rollbench_ui)

@@ -1,9 +1,8 @@
-// The GUI's test lifecycle on the simulators: Back, Cancel, closing the main window and a
-// language switch during a run ask first and then stop the stand under control (the stand
-// reports rest before the run ends); Back is disabled while a run is live; one test at a time;
-// a failure on a worker thread stops the run and the operator sees why.
+// The GUI's test lifecycle on the simulators: Back, Cancel and closing the main window during a
+// run ask first and then stop the stand under control (the stand reports rest before the run
+// ends; a language switch needs no stop: tst_language_switch.cpp); Back is disabled while a run is
+// live; one test at a time; a failure on a worker thread stops the run and the operator sees why.
 #include <QAbstractButton>
-#include <QMenuBar>
 #include <QtTest>
 
 #include "emulator/device_emulator.h"
@@ -12,20 +11,11 @@
 #include "ui_test_support.h"
 
 using namespace rb;
+using test::Answers;
+using test::reachRecording;
+using test::recordingMoving;
 
 namespace {
-
-// The operator's answers to the wizard's questions, and how often it asked.
-struct Answers {
-  bool yes = true;
-  int asked = 0;
-  ui::TestWizard::Question question() {
-    return [this](const QString&, const QString&) {
-      ++asked;
-      return yes;
-    };
-  }
-};
 
 // The run ended by a controlled stop: interrupted with `why`, after the stand reported rest.
 bool stoppedUnderControl(const hw::RunRecord& run, const QString& why, QString& detail) {
@@ -34,22 +24,6 @@ bool stoppedUnderControl(const hw::RunRecord& run, const QString& why, QString& 
   for (const auto& e : run.events) atRest = atRest || e.text.startsWith("#E,102");
   return run.result.outcome == hw::RunOutcome::Interrupted && detail.contains(why) &&
          !detail.contains("did not report rest") && atRest;
-}
-
-// Setup and conditions done, linearity skipped: on the recording page with a long program.
-bool reachRecording(ui::TestWizard& wizard) {
-  if (!test::passSetup(wizard, 10, 50)) return false;
-  if (!test::passConditions(wizard, 1200, 24)) return false;
-  wizard.next();
-  wizard.linearityPage()->setSkipped(true);
-  wizard.next();
-  return wizard.currentId() == ui::TestWizard::Recording;
-}
-
-// The recording started and moving: some seconds of feedback have arrived.
-bool recordingMoving(ui::TestWizard& wizard, hw::TestLifecycle& test) {
-  wizard.recordingPage()->start();
-  return QTest::qWaitFor([&] { return test.lastRun().reference.size() > 300; }, 60000);
 }
 
 }  // namespace
@@ -61,7 +35,6 @@ class TestTestLifecycle : public QObject {
   void backDuringTheRecordingAsksAndStops();
   void cancelDuringATrialRunAsksAndStops();
   void closingTheMainWindowStopsTheRunFirst();
-  void languageSwitchStopsTheRunAndKeepsTheWizard();
   void oneTestAndOneRunAtATime();
   void aSessionFailureStopsTheRunWithItsReason();
   void aDriverThatThrowsFailsTheRunWithItsReason();
@@ -156,47 +129,6 @@ void TestTestLifecycle::closingTheMainWindowStopsTheRunFirst() {
   QTRY_VERIFY_WITH_TIMEOUT(!window.isVisible(), 30000);
   QString detail;
   QVERIFY2(stoppedUnderControl(test.lastRun(), "close RollBench", detail), qPrintable(detail));
-}
-
-void TestTestLifecycle::languageSwitchStopsTheRunAndKeepsTheWizard() {
-  ui::AppSettings settings;
-  settings.setLanguage("en");
-  settings.setSessionFolder(dir_.filePath("language"));
-  hw::TestLifecycle test;
-  auto window = std::make_unique<ui::MainWindow>(settings, test);
-  window->show();
-  QPointer<ui::TestWizard> wizard = window->newTest();
-  Answers answers;
-  wizard->setQuestion(answers.question());
-  QVERIFY(reachRecording(*wizard));
-  QVERIFY(recordingMoving(*wizard, test));
-  const QString serial = wizard->context().metadata.device.serial;
-  const QString path = wizard->context().sessionPath;
-  // What the composition root does: the wizard moves to the new window.
-  QSignalSpy requested(window.get(), &ui::MainWindow::languageChangeRequested);
-  QAction* russian = nullptr;
-  for (QAction* a : window->menuBar()->findChildren<QAction*>()) {
-    if (a->text() == QStringLiteral("Русский")) russian = a;
-  }
-  QVERIFY(russian);
-  russian->trigger();
-  QCOMPARE(answers.asked, 1);
-  QCOMPARE(requested.count(), 0);  // only once the stand has stopped
-  QVERIFY(requested.wait(30000));
-  QVERIFY(!test.runLive());
-  QString detail;
-  QVERIFY2(stoppedUnderControl(test.lastRun(), "language", detail), qPrintable(detail));
-  ui::TestWizard* taken = window->takeWizard();
-  QCOMPARE(taken, wizard.data());
-  window = std::make_unique<ui::MainWindow>(settings, test);
-  window->adoptWizard(taken);
-  QVERIFY(wizard);  // the same wizard, with what was typed and recorded
-  QCOMPARE(window->wizard(), wizard.data());
-  QCOMPARE(wizard->context().metadata.device.serial, serial);
-  QCOMPARE(wizard->context().sessionPath, path);
-  QCOMPARE(wizard->currentId(), int(ui::TestWizard::Recording));
-  QVERIFY(wizard->recordingPage()->isComplete());
-  settings.setLanguage("en");
 }
 
 void TestTestLifecycle::oneTestAndOneRunAtATime() {

@@ -70,4 +70,32 @@ inline bool passConditions(ui::TestWizard& wizard, double programDuration_s, int
   return wizard.currentId() == ui::TestWizard::Program;
 }
 
+// The operator's answers to the wizard's questions, and how often it asked.
+struct Answers {
+  bool yes = true;
+  int asked = 0;
+  ui::TestWizard::Question question() {
+    return [this](const QString&, const QString&) {
+      ++asked;
+      return yes;
+    };
+  }
+};
+
+// Setup and conditions done, linearity skipped: on the recording page with a long program.
+inline bool reachRecording(ui::TestWizard& wizard) {
+  if (!passSetup(wizard, 10, 50)) return false;
+  if (!passConditions(wizard, 1200, 24)) return false;
+  wizard.next();
+  wizard.linearityPage()->setSkipped(true);
+  wizard.next();
+  return wizard.currentId() == ui::TestWizard::Recording;
+}
+
+// The recording started and moving: some seconds of feedback have arrived.
+inline bool recordingMoving(ui::TestWizard& wizard, hw::TestLifecycle& test) {
+  wizard.recordingPage()->start();
+  return QTest::qWaitFor([&] { return test.lastRun().reference.size() > 300; }, 60000);
+}
+
 }  // namespace rb::test

@@ -11,6 +11,7 @@
 
 #include "browser/archive_settings.h"
 #include "browser/archive_trend_chart.h"
+#include "common/retranslate.h"
 
 namespace rb::ui {
 
@@ -19,21 +20,27 @@ ArchivePanel::ArchivePanel(ArchiveSource* source, QWidget* parent)
   setObjectName("archivePanel");
   serial_ = new QLineEdit;
   serial_->setObjectName("archiveSerial");
-  serial_->setPlaceholderText(tr("serial"));
+  retranslate(serial_, "setPlaceholderText",
+              [w = serial_] { w->setPlaceholderText(tr("serial")); });
   model_filter_ = new QLineEdit;
   model_filter_->setObjectName("archiveModel");
-  model_filter_->setPlaceholderText(tr("model"));
+  retranslate(model_filter_, "setPlaceholderText",
+              [w = model_filter_] { w->setPlaceholderText(tr("model")); });
   since_ = new QLineEdit;
   since_->setObjectName("archiveSince");
-  since_->setPlaceholderText(tr("since YYYY-MM-DD"));
+  retranslate(since_, "setPlaceholderText",
+              [w = since_] { w->setPlaceholderText(tr("since YYYY-MM-DD")); });
   verdict_ = new QComboBox;
-  verdict_->addItem(tr("any verdict"), QString());
+  verdict_->addItem(QString(), QString());
   for (const char* v : {"pass", "fail", "none"})
-    verdict_->addItem(QString::fromLatin1(v), QString::fromLatin1(v));
-  auto* refresh = new QPushButton(tr("&Refresh"));
-  auto* trend = new QPushButton(tr("&Trend of the model"));
-  auto* settings = new QPushButton(tr("Connection…"));
-  auto* pushNow = new QPushButton(tr("Push queued now"));
+    verdict_->addItem(QString(), QString::fromLatin1(v));
+  bindItems(verdict_, [] {
+    return QStringList{tr("any verdict"), tr("pass"), tr("fail"), tr("no verdict")};
+  });
+  auto* refresh = withText(new QPushButton, [] { return tr("&Refresh"); });
+  auto* trend = withText(new QPushButton, [] { return tr("&Trend of the model"); });
+  auto* settings = withText(new QPushButton, [] { return tr("Connection…"); });
+  auto* pushNow = withText(new QPushButton, [] { return tr("Push queued now"); });
   queue_ = new QLabel;
   queue_->setObjectName("archiveQueue");
   for (QLineEdit* e : {serial_, model_filter_, since_})
@@ -88,9 +95,13 @@ void ArchivePanel::showTrend(const QString& model) {
 }
 
 void ArchivePanel::showQueue(int waiting, const QString& lastError) {
-  queue_->setText(waiting == 0 ? tr("Queue: empty") : tr("Queue: %1 waiting").arg(waiting));
-  queue_->setToolTip(lastError.isEmpty() ? tr("Pushes wait here while the archive is unreachable")
-                                         : lastError);
+  bindText(queue_, [waiting] {
+    return waiting == 0 ? tr("Queue: empty") : tr("Queue: %1 waiting").arg(waiting);
+  });
+  bindToolTip(queue_, [lastError] {
+    return lastError.isEmpty() ? tr("Pushes wait here while the archive is unreachable")
+                               : lastError;
+  });
 }
 
 void ArchivePanel::editSettings() {
@@ -100,7 +111,8 @@ void ArchivePanel::editSettings() {
   auto* url = new QLineEdit(s.url);
   url->setObjectName("archiveUrl");
   url->setPlaceholderText("postgresql://user@host/db?sslmode=verify-full");
-  auto* onClose = new QCheckBox(tr("Push each finished test automatically"));
+  auto* onClose =
+      withText(new QCheckBox, [] { return tr("Push each finished test automatically"); });
   onClose->setChecked(s.pushOnClose);
   auto* note =
       new QLabel(tr("No password here: libpq reads it from ~/.pgpass, PGPASSFILE or a "
@@ -110,7 +122,7 @@ void ArchivePanel::editSettings() {
   connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
   connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
   auto* form = new QFormLayout(&dialog);
-  form->addRow(tr("Server (libpq URL)"), url);
+  form->addRow(boundLabel([] { return tr("Server (libpq URL)"); }), url);
   form->addRow(onClose);
   form->addRow(note);
   form->addRow(buttons);

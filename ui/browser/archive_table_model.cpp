@@ -1,15 +1,19 @@
 #include "browser/archive_table_model.h"
 
+#include "common/retranslate.h"
+
 namespace rb::ui {
 namespace {
 
 QString number(std::optional<double> v) {
-  return v ? QString::number(*v, 'f', 4) : QString();
+  return v ? QLocale().toString(*v, 'f', 4) : QString();
 }
 
 }  // namespace
 
-ArchiveTableModel::ArchiveTableModel(QObject* parent) : QAbstractTableModel(parent) {}
+ArchiveTableModel::ArchiveTableModel(QObject* parent) : QAbstractTableModel(parent) {
+  retranslateModel(this);
+}
 
 void ArchiveTableModel::setRows(std::vector<archive::ArchivedSession> rows) {
   beginResetModel();

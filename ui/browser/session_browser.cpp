@@ -9,6 +9,7 @@
 #include <QVBoxLayout>
 
 #include "browser/archive_settings.h"
+#include "common/retranslate.h"
 #include "report/signing.h"
 
 namespace rb::ui {
@@ -34,7 +35,7 @@ SessionBrowser::SessionBrowser(QWidget* parent) : QWidget(parent) {
   folder_ = new QLineEdit;
   folder_->setObjectName("browserFolder");
   connect(folder_, &QLineEdit::returnPressed, this, [this] { setFolder(folder_->text()); });
-  auto* browse = new QPushButton(tr("Folder…"));
+  auto* browse = withText(new QPushButton, [] { return tr("Folder…"); });
   connect(browse, &QPushButton::clicked, this, [this] {
     const QString dir =
         QFileDialog::getExistingDirectory(this, tr("Session folder"), folder_->text());
@@ -42,13 +43,14 @@ SessionBrowser::SessionBrowser(QWidget* parent) : QWidget(parent) {
   });
   filter_ = new QLineEdit;
   filter_->setObjectName("browserFilter");
-  filter_->setPlaceholderText(tr("Filter: device, serial, verdict…"));
+  retranslate(filter_, "setPlaceholderText",
+              [w = filter_] { w->setPlaceholderText(tr("Filter: device, serial, verdict…")); });
   filter_->setClearButtonEnabled(true);
   connect(filter_, &QLineEdit::textChanged, proxy_, &QSortFilterProxyModel::setFilterFixedString);
   connect(filter_, &QLineEdit::textChanged, this, &SessionBrowser::updateChart);
   source_ = new QComboBox;
   source_->setObjectName("browserSource");
-  source_->addItems({tr("Local folder"), tr("Archive")});
+  bindItems(source_, [] { return QStringList{tr("Local folder"), tr("Archive")}; });
   archive_ = new ArchivePanel(new ArchiveSource({}, this), this);
   archive_->source()->setUrl(ArchiveSettings::load().url);
   archive_->hide();
@@ -58,12 +60,12 @@ SessionBrowser::SessionBrowser(QWidget* parent) : QWidget(parent) {
   connect(archive_->source(), &ArchiveSource::failed, this, &SessionBrowser::failed);
   connect(archive_->model(), &ArchiveTableModel::loaded, table_,
           &QTableView::resizeColumnsToContents);
-  auto* push = new QPushButton(tr("&Push to archive"));
+  auto* push = withText(new QPushButton, [] { return tr("&Push to archive"); });
   push->setObjectName("browserPush");
   connect(push, &QPushButton::clicked, this, &SessionBrowser::pushSelected);
-  auto* open = new QPushButton(tr("&Open"));
-  auto* compare = new QPushButton(tr("&Compare two"));
-  auto* verify = new QPushButton(tr("&Verify"));
+  auto* open = withText(new QPushButton, [] { return tr("&Open"); });
+  auto* compare = withText(new QPushButton, [] { return tr("&Compare two"); });
+  auto* verify = withText(new QPushButton, [] { return tr("&Verify"); });
   connect(open, &QPushButton::clicked, this, &SessionBrowser::openSelected);
   connect(compare, &QPushButton::clicked, this, &SessionBrowser::compareSelected);
   connect(verify, &QPushButton::clicked, this, &SessionBrowser::verifySelected);
@@ -73,7 +75,7 @@ SessionBrowser::SessionBrowser(QWidget* parent) : QWidget(parent) {
   folderRow_ = new QWidget;
   auto* top = new QHBoxLayout(folderRow_);
   top->setContentsMargins(0, 0, 0, 0);
-  top->addWidget(new QLabel(tr("Folder")));
+  top->addWidget(boundLabel([] { return tr("Folder"); }));
   top->addWidget(folder_, 2);
   top->addWidget(browse);
   top->addWidget(filter_, 2);
@@ -88,7 +90,7 @@ SessionBrowser::SessionBrowser(QWidget* parent) : QWidget(parent) {
   split->addWidget(chart_);
   auto* layout = new QVBoxLayout(this);
   auto* sourceRow = new QHBoxLayout;
-  sourceRow->addWidget(new QLabel(tr("Source")));
+  sourceRow->addWidget(boundLabel([] { return tr("Source"); }));
   sourceRow->addWidget(source_);
   sourceRow->addWidget(folderRow_, 1);
   sourceRow->addWidget(archive_, 1);

@@ -55,7 +55,7 @@ void SessionBrowser::compare(const QStringList& paths) {
         dialog->setWindowTitle(tr("Error PSDs compared"));
         auto* plot = new SpectrumPlot;
         plot->setObjectName("comparePlot");
-        plot->setLabels(tr("frequency, Hz"), tr("error PSD, °²/Hz"));
+        plot->setLabels([] { return tr("frequency, Hz"); }, [] { return tr("error PSD, °²/Hz"); });
         plot->setLogY(true);
         plot->setLogX(true);
         const auto& [a, b] = pair;

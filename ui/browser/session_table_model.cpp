@@ -4,6 +4,7 @@
 #include <QFileInfo>
 
 #include "common/background.h"
+#include "common/retranslate.h"
 
 namespace rb::ui {
 
@@ -30,7 +31,9 @@ SessionRow readSessionRow(const QString& path) {
   return row;
 }
 
-SessionTableModel::SessionTableModel(QObject* parent) : QAbstractTableModel(parent) {}
+SessionTableModel::SessionTableModel(QObject* parent) : QAbstractTableModel(parent) {
+  retranslateModel(this);
+}
 
 void SessionTableModel::setFolder(const QString& folder) {
   folder_ = folder;
@@ -92,7 +95,7 @@ QVariant SessionTableModel::data(const QModelIndex& index, int role) const {
     case Date:
       return s.testedUtc.left(16).replace('T', ' ');
     case Sigma:
-      return s.errorRms_deg ? QString::number(*s.errorRms_deg, 'f', 4) : QString();
+      return s.errorRms_deg ? QLocale().toString(*s.errorRms_deg, 'f', 4) : QString();
     case Verdict:
       return verdict(r);
     case Signature:

@@ -9,6 +9,7 @@
 #include <QVBoxLayout>
 
 #include "common/background.h"
+#include "common/retranslate.h"
 #include "report/signing.h"
 #include "session/session_review.h"
 
@@ -32,12 +33,42 @@ dsp::Spectrum psdFromJson(const QJsonObject& result) {
   return s;
 }
 
+namespace {
+
+QString kindText(session::RunKind kind) {
+  switch (kind) {
+    case session::RunKind::Linearity:
+      return SessionView::tr("linearity");
+    case session::RunKind::Dynamic:
+      return SessionView::tr("dynamic");
+    case session::RunKind::Trial:
+      return SessionView::tr("trial");
+    default:
+      return SessionView::tr("other");
+  }
+}
+
+QString statusText(session::RunStatus status) {
+  switch (status) {
+    case session::RunStatus::Running:
+      return SessionView::tr("running");
+    case session::RunStatus::Completed:
+      return SessionView::tr("completed");
+    case session::RunStatus::Interrupted:
+      return SessionView::tr("interrupted");
+    default:
+      return SessionView::tr("failed");
+  }
+}
+
+}  // namespace
+
 SessionView::SessionView(QWidget* parent)
     : QWidget(parent), nssDirectory_(report::defaultNssDirectory()) {
   summary_ = new QTextBrowser;
   summary_->setObjectName("sessionSummary");
   psd_ = new SpectrumPlot;
-  psd_->setLabels(tr("frequency, Hz"), tr("error PSD, °²/Hz"));
+  psd_->setLabels([] { return tr("frequency, Hz"); }, [] { return tr("error PSD, °²/Hz"); });
   psd_->setLogY(true);
   psd_->setLogX(true);
   linearity_ = new LinearityChart;
@@ -48,19 +79,20 @@ SessionView::SessionView(QWidget* parent)
   }
   maxLag_ = new QDoubleSpinBox;
   maxLag_->setRange(0, 3600);
-  maxLag_->setSuffix(tr(" s"));
-  maxLag_->setSpecialValueText(tr("by the rule"));
-  auto* reanalyse = new QPushButton(tr("&Re-analyse"));
+  retranslate(maxLag_, "suffix", [w = maxLag_] { w->setSuffix(tr(" s")); });
+  retranslate(maxLag_, "setSpecialValueText",
+              [w = maxLag_] { w->setSpecialValueText(tr("by the rule")); });
+  auto* reanalyse = withText(new QPushButton, [] { return tr("&Re-analyse"); });
   reanalyse->setObjectName("reanalyse");
   connect(reanalyse, &QPushButton::clicked, this, &SessionView::reanalyse);
-  auto* verify = new QPushButton(tr("&Verify"));
+  auto* verify = withText(new QPushButton, [] { return tr("&Verify"); });
   verify->setObjectName("verify");
   connect(verify, &QPushButton::clicked, this, &SessionView::verify);
   log_ = new QListWidget;
   log_->setObjectName("reviewLog");
   auto* controls = new QFormLayout;
-  controls->addRow(tr("Lag window"), window_);
-  controls->addRow(tr("Maximum lag"), maxLag_);
+  controls->addRow(boundLabel([] { return tr("Lag window"); }), window_);
+  controls->addRow(boundLabel([] { return tr("Maximum lag"); }), maxLag_);
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(reanalyse);
   buttons->addWidget(verify);
@@ -83,7 +115,10 @@ QString SessionView::summaryText() const {
 
 void SessionView::open(const QString& path) {
   path_ = path;
-  summary_->setPlainText(tr("Reading %1…").arg(QFileInfo(path).fileName()));
+  // The summary is drawn again in the new language from what is held (keyed: each open replaces).
+  retranslate(summary_, "summary", [this, name = QFileInfo(path).fileName()] {
+    summary_->setPlainText(tr("Reading %1…").arg(name));
+  });
   runInBackground(
       this,
       [path] {
@@ -102,11 +137,11 @@ void SessionView::open(const QString& path) {
         return data;
       },
       [this](Loaded data) {
-        show(data);
+        retranslate(summary_, "summary", [this, data] { show(data); });
         emit loaded(path_);
       },
       [this](const QString& error) {
-        summary_->setPlainText(error);
+        retranslate(summary_, "summary", [this, error] { summary_->setPlainText(error); });
         emit failed(tr("Open session"), error);
       });
 }
@@ -124,9 +159,8 @@ void SessionView::show(const Loaded& d) {
               .toHtmlEscaped();
   html << "<b>" + tr("Runs") + "</b>";
   for (const auto& r : d.runs) {
-    html << QString("%1 — %2 (%3) %4")
-                .arg(session::kindName(r.kind), r.name, session::statusName(r.status),
-                     r.statusDetail)
+    html << tr("%1 — %2 (%3) %4")
+                .arg(kindText(r.kind), r.name, statusText(r.status), storedText(r.statusDetail))
                 .toHtmlEscaped();
   }
   dynamicRun_.reset();
@@ -136,14 +170,14 @@ void SessionView::show(const Loaded& d) {
     const QJsonArray ci = r.value("error_rms_ci95_deg").toArray();
     html << "<b>" +
                 tr("σ = %1° (95 % CI %2–%3°), bias %4°, revision %5")
-                    .arg(r.value("error_rms_deg").toDouble(), 0, 'f', 4)
-                    .arg(ci.at(0).toDouble(), 0, 'f', 4)
-                    .arg(ci.at(1).toDouble(), 0, 'f', 4)
-                    .arg(r.value("bias_deg").toDouble(), 0, 'f', 4)
+                    .arg(QLocale().toString(r.value("error_rms_deg").toDouble(), 'f', 4),
+                         QLocale().toString(ci.at(0).toDouble(), 'f', 4),
+                         QLocale().toString(ci.at(1).toDouble(), 'f', 4),
+                         QLocale().toString(r.value("bias_deg").toDouble(), 'f', 4))
                     .arg(d.dynamic->revision) +
                 "</b>";
     psd_->removeCurves();
-    psd_->setCurve(tr("error PSD"), QColor(214, 39, 40), psdFromJson(r));
+    psd_->setCurve([] { return tr("error PSD"); }, QColor(214, 39, 40), psdFromJson(r));
     psd_->fitToData();
     psd_->replot();
   } else {

@@ -1,9 +1,10 @@
 #include "common/language.h"
 
-#include <QCoreApplication>
+#include <QApplication>
 #include <QLibraryInfo>
 #include <QLocale>
 #include <QTranslator>
+#include <QWidget>
 
 namespace rb::ui {
 
@@ -35,10 +36,21 @@ void Translation::uninstall() {
   qt_.reset();
 }
 
+// Widgets take the default locale when made; the open ones (spin boxes' decimal separators,
+// dates) follow the new one too. Children inherit it from their window.
+void Translation::followDefaultLocale() {
+  if (!qobject_cast<QApplication*>(QCoreApplication::instance())) return;
+  for (QWidget* window : QApplication::topLevelWidgets()) window->setLocale(QLocale());
+}
+
 bool Translation::install(const QString& code) {
   uninstall();
   current_ = code;
-  QLocale::setDefault(QLocale(code == "ru" ? QLocale::Russian : QLocale::English));
+  // Numbers as the language writes them (0,6 in Russian), without thousands separators, as before.
+  QLocale locale(code == "ru" ? QLocale::Russian : QLocale::English);
+  locale.setNumberOptions(QLocale::OmitGroupSeparator);
+  QLocale::setDefault(locale);
+  followDefaultLocale();
   if (code == "en") return true;
   auto app = std::make_unique<QTranslator>();
   if (!app->load(":/i18n/rollbench_" + code + ".qm")) return false;

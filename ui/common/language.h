@@ -15,7 +15,8 @@ QStringList availableLanguages();
 QString languageName(const QString& code);
 
 // Owns the installed RollBench and Qt translators; the composition root keeps one for the
-// whole run. install() is safe to call again to switch the language.
+// whole run. install() is safe to call again to switch the language: the open windows then
+// retranslate in place (QEvent::LanguageChange, common/retranslate.h) and take the new locale.
 class Translation {
  public:
   Translation();
@@ -26,6 +27,7 @@ class Translation {
 
  private:
   void uninstall();
+  static void followDefaultLocale();
   std::unique_ptr<QTranslator> app_, qt_;
   QString current_ = QStringLiteral("en");
 };

@@ -1,6 +1,9 @@
 #pragma once
 // Small widget factories the pages share.
 #include <QDoubleSpinBox>
+#include <functional>
+
+#include "common/retranslate.h"
 
 namespace rb::ui {
 
@@ -12,6 +15,14 @@ inline QDoubleSpinBox* makeSpin(double lo, double hi, double value, int decimals
   s->setDecimals(decimals);
   s->setValue(value);
   s->setSuffix(suffix);
+  return s;
+}
+
+// The same with a translated unit suffix (" Hz"), which follows the interface language.
+inline QDoubleSpinBox* makeSpin(double lo, double hi, double value, int decimals,
+                                std::function<QString()> suffix) {
+  auto* s = makeSpin(lo, hi, value, decimals, QString());
+  retranslate(s, "suffix", [s, suffix] { s->setSuffix(suffix()); });
   return s;
 }
 

@@ -5,6 +5,7 @@
 #include <QScrollArea>
 #include <QVBoxLayout>
 
+#include "common/retranslate.h"
 #include "drivers/driver_factory.h"
 #include "wizard/connection_check.h"
 
@@ -21,7 +22,7 @@ QString anyPort() {
 
 DeviceSettingsDialog::DeviceSettingsDialog(AppSettings& settings, QWidget* parent)
     : QDialog(parent), settings_(settings) {
-  setWindowTitle(tr("Device settings"));
+  retranslate(this, [this] { setWindowTitle(tr("Device settings")); });
   tabs_ = new QTabWidget;
   addDriver("stand/serial", tr("Stand (serial)"), hw::makeStand(anyPort())->settingsSchema());
   addDriver("stand/sim", tr("Stand (simulated)"), hw::makeStand("sim")->settingsSchema());
@@ -32,7 +33,7 @@ DeviceSettingsDialog::DeviceSettingsDialog(AppSettings& settings, QWidget* paren
   status_ = new QLabel;
   status_->setObjectName("deviceStatus");
   status_->setWordWrap(true);
-  auto* test = new QPushButton(tr("&Test connection"));
+  auto* test = withText(new QPushButton, [] { return tr("&Test connection"); });
   connect(test, &QPushButton::clicked, this, &DeviceSettingsDialog::testConnection);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
   buttons->addButton(test, QDialogButtonBox::ActionRole);

@@ -7,12 +7,14 @@
 #include <QLabel>
 #include <QPushButton>
 
+#include "common/retranslate.h"
+
 namespace rb::ui {
 
 LabSettingsDialog::LabSettingsDialog(const LabSettings& lab, const QString& sessionFolder,
                                      QWidget* parent)
     : QDialog(parent), original_(lab) {
-  setWindowTitle(tr("Lab settings"));
+  retranslate(this, [this] { setWindowTitle(tr("Lab settings")); });
   name_ = new QLineEdit(lab.name);
   name_->setObjectName("labName");
   address_ = new QPlainTextEdit(lab.address);
@@ -20,10 +22,14 @@ LabSettingsDialog::LabSettingsDialog(const LabSettings& lab, const QString& sess
   persons_ = new QPlainTextEdit(lab.authorisingPersons.join('\n'));
   persons_->setObjectName("authorisingPersons");
   persons_->setMaximumHeight(90);
-  persons_->setToolTip(tr("One person per line"));
+  bindToolTip(persons_, [] { return tr("One person per line"); });
   certificate_ = new QLineEdit(lab.certificatePath);
-  certificate_->setPlaceholderText(tr("empty: a self-signed test certificate"));
-  auto* browse = new QPushButton(tr("Browse…"));
+  retranslate(certificate_, [this] {
+    retranslate(certificate_, "setPlaceholderText", [w = certificate_] {
+      w->setPlaceholderText(tr("empty: a self-signed test certificate"));
+    });
+  });
+  auto* browse = withText(new QPushButton, [] { return tr("Browse…"); });
   connect(browse, &QPushButton::clicked, this, [this] {
     const QString file = QFileDialog::getOpenFileName(this, tr("Signing certificate"), QString(),
                                                       tr("PKCS#12 (*.p12 *.pfx)"));
@@ -39,11 +45,11 @@ LabSettingsDialog::LabSettingsDialog(const LabSettings& lab, const QString& sess
   connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
   auto* form = new QFormLayout(this);
-  form->addRow(tr("Lab name *"), name_);
-  form->addRow(tr("Address *"), address_);
-  form->addRow(tr("Authorising persons"), persons_);
-  form->addRow(tr("Certificate"), certificateRow);
-  form->addRow(tr("Session folder *"), folder_);
+  form->addRow(boundLabel([] { return tr("Lab name *"); }), name_);
+  form->addRow(boundLabel([] { return tr("Address *"); }), address_);
+  form->addRow(boundLabel([] { return tr("Authorising persons"); }), persons_);
+  form->addRow(boundLabel([] { return tr("Certificate"); }), certificateRow);
+  form->addRow(boundLabel([] { return tr("Session folder *"); }), folder_);
   form->addRow(problem_);
   form->addRow(buttons);
 }

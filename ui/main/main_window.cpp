@@ -16,6 +16,7 @@
 #include "browser/session_browser.h"
 #include "browser/session_view.h"
 #include "common/language.h"
+#include "common/retranslate.h"
 #include "recorder/test_lifecycle.h"
 #include "report/signing.h"
 #include "version/version.h"
@@ -38,7 +39,8 @@ QString labNssDirectory(const LabSettings& lab) {
 MainWindow::MainWindow(AppSettings& settings, hw::TestLifecycle& test, QWidget* parent)
     : QMainWindow(parent), settings_(settings), test_(test) {
   setObjectName("mainWindow");
-  setWindowTitle(tr("RollBench — dynamic error of navigation sensors"));
+  retranslate(this, "windowTitle",
+              [this] { setWindowTitle(tr("RollBench — dynamic error of navigation sensors")); });
   setWindowIcon(QIcon(":/icons/rollbench.svg"));
   pages_ = new QStackedWidget;
   browser_ = new SessionBrowser;
@@ -67,15 +69,18 @@ MainWindow::~MainWindow() = default;
 QWidget* MainWindow::buildStart() {
   auto* page = new QWidget;
   auto* layout = new QVBoxLayout(page);
-  auto* title =
-      new QLabel(tr("<h2>RollBench</h2><p>Tests the dynamic error of inclinometers, gyro "
-                    "verticals and other navigation sensors under ship roll reproduced "
-                    "on a motion stand (Gryazin &amp; Belova, 2023).</p>"));
+  auto* title = boundLabel([] {
+    return tr(
+        "<h2>RollBench</h2><p>Tests the dynamic error of inclinometers, gyro "
+        "verticals and other navigation sensors under ship roll reproduced "
+        "on a motion stand (Gryazin &amp; Belova, 2023).</p>");
+  });
   title->setWordWrap(true);
-  auto* newTest = new QPushButton(QIcon(":/icons/rollbench.svg"), tr("&New test…"));
+  auto* newTest = withText(new QPushButton(QIcon(":/icons/rollbench.svg"), QString()),
+                           [] { return tr("&New test…"); });
   newTest->setObjectName("newTestButton");
-  auto* open = new QPushButton(tr("&Open session…"));
-  auto* browse = new QPushButton(tr("Session &browser"));
+  auto* open = withText(new QPushButton, [] { return tr("&Open session…"); });
+  auto* browse = withText(new QPushButton, [] { return tr("Session &browser"); });
   for (QPushButton* b : {newTest, open, browse}) b->setMinimumHeight(44);
   connect(newTest, &QPushButton::clicked, this, &MainWindow::newTest);
   connect(open, &QPushButton::clicked, this, &MainWindow::askOpenSession);
@@ -84,7 +89,7 @@ QWidget* MainWindow::buildStart() {
   recent_->setObjectName("recentSessions");
   connect(recent_, &QListWidget::itemActivated, this,
           [this](QListWidgetItem* item) { openSession(item->data(Qt::UserRole).toString()); });
-  auto* recentLabel = new QLabel(tr("&Recent sessions"));
+  auto* recentLabel = boundLabel([] { return tr("&Recent sessions"); });
   recentLabel->setBuddy(recent_);
   layout->addWidget(title);
   layout->addWidget(newTest);
@@ -150,23 +155,6 @@ void MainWindow::connectWizard(TestWizard* wizard) {
   });
 }
 
-TestWizard* MainWindow::takeWizard() {
-  TestWizard* wizard = wizard_;
-  if (!wizard) return nullptr;
-  wizard->hide();
-  wizard->setParent(nullptr);
-  disconnect(wizard, nullptr, this, nullptr);
-  wizard_ = nullptr;
-  return wizard;
-}
-
-void MainWindow::adoptWizard(TestWizard* wizard) {
-  if (!wizard) return;
-  wizard->setParent(this, wizard->windowFlags());
-  connectWizard(wizard);
-  wizard->show();
-}
-
 void MainWindow::askOpenSession() {
   const QString path = QFileDialog::getOpenFileName(
       this, tr("Open session"), settings_.sessionFolder(), tr("RollBench sessions (*.rbsession)"));
@@ -179,7 +167,9 @@ void MainWindow::openSession(const QString& path) {
   view_->open(path);
   settings_.addRecentSession(path);
   refreshRecent();
-  setWindowTitle(tr("RollBench — %1 (read-only)").arg(QFileInfo(path).fileName()));
+  const QString name = QFileInfo(path).fileName();
+  retranslate(this, "windowTitle",
+              [this, name] { setWindowTitle(tr("RollBench — %1 (read-only)").arg(name)); });
 }
 
 void MainWindow::showBrowser() {
@@ -198,7 +188,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     event->ignore();
     if (closingAfterStop_) return;
     closingAfterStop_ = wizard_->stopRunThen(
-        tr("close RollBench"), [this] { QTimer::singleShot(0, this, &QWidget::close); });
+        TestWizard::StopFor::Close, [this] { QTimer::singleShot(0, this, &QWidget::close); });
     return;
   }
   settings_.setWindowGeometry(saveGeometry());

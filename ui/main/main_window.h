@@ -36,10 +36,6 @@ class MainWindow : public QMainWindow {
   // The test wizard; while a test is open, shows it again instead of opening a second one.
   TestWizard* newTest();
   TestWizard* wizard() const { return wizard_; }
-  // For a language switch: the open wizard leaves this window (keeping its state) and is
-  // adopted by the next one.
-  TestWizard* takeWizard();
-  void adoptWizard(TestWizard* wizard);
   void openSession(const QString& path);
   void showBrowser();
   SessionBrowser* browser() const { return browser_; }
@@ -47,7 +43,7 @@ class MainWindow : public QMainWindow {
   QListWidget* recentList() const { return recent_; }
 
  signals:
-  // The composition root installs the language and rebuilds the window.
+  // The composition root installs the language; the open windows retranslate in place.
   void languageChangeRequested(const QString& code);
 
  protected:

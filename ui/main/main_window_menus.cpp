@@ -4,6 +4,7 @@
 #include <QMessageBox>
 
 #include "common/language.h"
+#include "common/retranslate.h"
 #include "main/device_settings_dialog.h"
 #include "main/lab_settings_dialog.h"
 #include "main/main_window.h"
@@ -13,51 +14,64 @@
 namespace rb::ui {
 
 void MainWindow::buildMenus() {
-  QMenu* file = menuBar()->addMenu(tr("&File"));
-  file->addAction(tr("&New test…"), QKeySequence::New, this, &MainWindow::newTest);
-  file->addAction(tr("&Open session…"), QKeySequence::Open, this, &MainWindow::askOpenSession);
-  recentMenu_ = file->addMenu(tr("&Recent sessions"));
-  file->addAction(tr("Session &browser"), QKeySequence(Qt::CTRL | Qt::Key_B), this,
-                  &MainWindow::showBrowser);
+  // Each menu and action keeps its text bound to the language (common/retranslate.h).
+  auto menu = [](QMenu* parent, std::function<QString()> title) {
+    QMenu* m = parent->addMenu(QString());
+    bindTitle(m, std::move(title));
+    return m;
+  };
+  QMenu* file = menuBar()->addMenu(QString());
+  bindTitle(file, [] { return tr("&File"); });
+  bindText(file->addAction(QString(), QKeySequence::New, this, &MainWindow::newTest),
+           [] { return tr("&New test…"); });
+  bindText(file->addAction(QString(), QKeySequence::Open, this, &MainWindow::askOpenSession),
+           [] { return tr("&Open session…"); });
+  recentMenu_ = menu(file, [] { return tr("&Recent sessions"); });
+  bindText(file->addAction(QString(), QKeySequence(Qt::CTRL | Qt::Key_B), this,
+                           &MainWindow::showBrowser),
+           [] { return tr("Session &browser"); });
   file->addSeparator();
-  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
-  QMenu* settings = menuBar()->addMenu(tr("&Settings"));
-  settings->addAction(tr("&Devices…"), QKeySequence(Qt::CTRL | Qt::Key_D), this,
-                      &MainWindow::editDeviceSettings);
-  settings->addAction(tr("&Lab…"), QKeySequence(Qt::CTRL | Qt::Key_L), this,
-                      &MainWindow::editLabSettings);
-  QMenu* language = settings->addMenu(tr("Lan&guage"));
+  bindText(file->addAction(QString(), QKeySequence::Quit, this, &QWidget::close),
+           [] { return tr("&Quit"); });
+  QMenu* settings = menuBar()->addMenu(QString());
+  bindTitle(settings, [] { return tr("&Settings"); });
+  bindText(settings->addAction(QString(), QKeySequence(Qt::CTRL | Qt::Key_D), this,
+                               &MainWindow::editDeviceSettings),
+           [] { return tr("&Devices…"); });
+  bindText(settings->addAction(QString(), QKeySequence(Qt::CTRL | Qt::Key_L), this,
+                               &MainWindow::editLabSettings),
+           [] { return tr("&Lab…"); });
+  QMenu* language = menu(settings, [] { return tr("Lan&guage"); });
   auto* group = new QActionGroup(this);
   const QString current = settings_.language();
-  auto addLanguage = [&](const QString& code, const QString& name) {
-    QAction* action = language->addAction(name, this, [this, code] { chooseLanguage(code); });
+  auto addLanguage = [&](const QString& code, std::function<QString()> name) {
+    QAction* action = language->addAction(QString(), this, [this, code] { chooseLanguage(code); });
+    bindText(action, std::move(name));
     action->setCheckable(true);
     action->setChecked(current == code);
     group->addAction(action);
   };
-  addLanguage(QString(), tr("Follow the system"));
-  for (const QString& code : availableLanguages()) addLanguage(code, languageName(code));
-  QMenu* help = menuBar()->addMenu(tr("&Help"));
-  help->addAction(tr("&About RollBench"), this, [this] {
+  addLanguage(QString(), [] { return tr("Follow the system"); });
+  for (const QString& code : availableLanguages())
+    addLanguage(code, [code] { return languageName(code); });
+  QMenu* help = menuBar()->addMenu(QString());
+  bindTitle(help, [] { return tr("&Help"); });
+  QAction* about = help->addAction(QString(), this, [this] {
     QMessageBox::about(this, tr("About RollBench"),
                        tr("<p><b>RollBench %1</b> (git %2)</p><p>Measures the dynamic error of "
                           "navigation sensors under ship motion reproduced on a motion stand, by "
                           "the method of D. G. Gryazin and O. O. Belova (2023).</p>")
                            .arg(rb::kVersion, rb::kGitHash));
   });
+  about->setText(tr("&About RollBench"));
 }
 
-// A live run is stopped first (asked); the open wizard keeps its state across the switch.
+// The windows retranslate in place (the wizard keeps its state and a live run goes on), so a
+// switch needs no stop.
 void MainWindow::chooseLanguage(const QString& code) {
   if (code == settings_.language()) return;
-  auto apply = [this, code] {
-    settings_.setLanguage(code);
-    emit languageChangeRequested(resolveLanguage(code));
-  };
-  if (wizard_)
-    wizard_->stopRunThen(tr("switch the language"), apply);
-  else
-    apply();
+  settings_.setLanguage(code);
+  emit languageChangeRequested(resolveLanguage(code));
 }
 
 void MainWindow::editLabSettings() {

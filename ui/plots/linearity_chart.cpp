@@ -6,6 +6,8 @@
 #include <QValueAxis>
 #include <map>
 
+#include "common/retranslate.h"
+
 namespace rb::ui {
 
 namespace {
@@ -27,7 +29,7 @@ QLineSeries* horizontalLine(const QString& name, double y, double x0, double x1)
 LinearityChart::LinearityChart(QWidget* parent) : QChartView(parent) {
   setRenderHint(QPainter::Antialiasing);
   setMinimumSize(320, 220);
-  chart()->setTitle(tr("Gain K against period"));
+  retranslate(this, [this] { chart()->setTitle(tr("Gain K against period")); });
   chart()->legend()->setAlignment(Qt::AlignBottom);
 }
 
@@ -36,6 +38,10 @@ int LinearityChart::seriesCount() const {
 }
 
 void LinearityChart::setTable(const QJsonObject& linearity) {
+  retranslate(this, "table", [this, linearity] { draw(linearity); });
+}
+
+void LinearityChart::draw(const QJsonObject& linearity) {
   QChart* c = chart();
   c->removeAllSeries();
   for (QAbstractAxis* axis : c->axes()) c->removeAxis(axis);
@@ -55,7 +61,7 @@ void LinearityChart::setTable(const QJsonObject& linearity) {
     QLineSeries*& line = byAmplitude[amplitude];
     if (!line) {
       line = new QLineSeries;
-      line->setName(tr("±%1°").arg(amplitude));
+      line->setName(tr("±%1°").arg(QLocale().toString(amplitude)));
       line->setPointsVisible(true);
       const auto index = (byAmplitude.size() - 1) % std::size(kAmplitudeColors);
       line->setPen(QPen(kAmplitudeColors[index], 2));

@@ -14,6 +14,10 @@ class LinearityChart : public QChartView {
   explicit LinearityChart(QWidget* parent = nullptr);
   void setTable(const QJsonObject& linearity);
   int seriesCount() const;
+
+ private:
+  // Draws the table (again on a language change, from the table held).
+  void draw(const QJsonObject& linearity);
 };
 
 }  // namespace rb::ui

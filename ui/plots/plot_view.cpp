@@ -5,6 +5,8 @@
 #include <QMenu>
 #include <QSvgGenerator>
 
+#include "common/retranslate.h"
+
 namespace rb::ui {
 
 PlotView::PlotView(QWidget* parent)
@@ -33,6 +35,13 @@ PlotView::PlotView(QWidget* parent)
 void PlotView::setLabels(const QString& xLabel, const QString& yLabel) {
   xAxis->setLabel(xLabel);
   yAxis->setLabel(yLabel);
+}
+
+void PlotView::setLabels(std::function<QString()> xLabel, std::function<QString()> yLabel) {
+  retranslate(this, "labels", [this, xLabel, yLabel] {
+    setLabels(xLabel(), yLabel());
+    requestReplot();
+  });
 }
 
 void PlotView::setLogY(bool logY) {
@@ -70,6 +79,19 @@ int PlotView::addLine(const QString& name, const QColor& color) {
   graph->setPen(QPen(color, 1.4));
   legend->setVisible(graphCount() > 1);
   return graphCount() - 1;
+}
+
+int PlotView::addLine(std::function<QString()> name, const QColor& color) {
+  const int index = addLine(name(), color);
+  nameGraph(graph(index), std::move(name));
+  return index;
+}
+
+void PlotView::nameGraph(QCPAbstractPlottable* graph, std::function<QString()> name) {
+  retranslate(graph, "name", [this, graph, name] {
+    graph->setName(name());
+    requestReplot();
+  });
 }
 
 void PlotView::setLineData(int index, std::span<const double> x, std::span<const double> y) {
@@ -133,8 +155,8 @@ void PlotView::mouseMoveEvent(QMouseEvent* event) {
   cursorLine_->point1->setCoords(x, 0);
   cursorLine_->point2->setCoords(x, 1);
   cursorLabel_->setText(QStringLiteral("%1 = %2\n%3 = %4")
-                            .arg(xAxis->label(), QString::number(x, 'g', 5), yAxis->label(),
-                                 QString::number(y, 'g', 5)));
+                            .arg(xAxis->label(), QLocale().toString(x, 'g', 5), yAxis->label(),
+                                 QLocale().toString(y, 'g', 5)));
   cursorLine_->setVisible(true);
   cursorLabel_->setVisible(true);
   requestReplot();

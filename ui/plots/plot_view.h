@@ -4,6 +4,7 @@
 // view, switch the y axis to log and export to PNG, SVG or PDF, and coalesced redraws.
 #include <qcustomplot.h>
 
+#include <functional>
 #include <span>
 
 #include "plots/replot_throttle.h"
@@ -16,6 +17,8 @@ class PlotView : public QCustomPlot {
   explicit PlotView(QWidget* parent = nullptr);
 
   void setLabels(const QString& xLabel, const QString& yLabel);
+  // Axis titles that follow the interface language.
+  void setLabels(std::function<QString()> xLabel, std::function<QString()> yLabel);
   void setLogY(bool logY);
   // A log frequency axis, for spectra that span decades (the error PSD up to fs/2).
   void setLogX(bool logX);
@@ -24,6 +27,9 @@ class PlotView : public QCustomPlot {
 
   // Adds a line graph (returns its index) and replaces a graph's data.
   int addLine(const QString& name, const QColor& color);
+  int addLine(std::function<QString()> name, const QColor& color);
+  // The graph's legend name follows the interface language (as long as the graph lives).
+  void nameGraph(QCPAbstractPlottable* graph, std::function<QString()> name);
   void setLineData(int graph, std::span<const double> x, std::span<const double> y);
 
   // Fits both axes to the data (positive values only on a log axis).

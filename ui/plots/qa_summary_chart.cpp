@@ -6,17 +6,23 @@
 #include <QLineSeries>
 #include <QValueAxis>
 
+#include "common/retranslate.h"
+
 namespace rb::ui {
 
 QaSummaryChart::QaSummaryChart(QWidget* parent) : QChartView(parent) {
   setRenderHint(QPainter::Antialiasing);
   setMinimumHeight(180);
-  chart()->setTitle(tr("Dynamic error σ of the listed sessions"));
+  retranslate(this, [this] { chart()->setTitle(tr("Dynamic error σ of the listed sessions")); });
   chart()->legend()->setVisible(false);
 }
 
 void QaSummaryChart::setEntries(const QList<SigmaEntry>& entries,
                                 std::optional<double> tolerance_deg) {
+  retranslate(this, "entries", [this, entries, tolerance_deg] { draw(entries, tolerance_deg); });
+}
+
+void QaSummaryChart::draw(const QList<SigmaEntry>& entries, std::optional<double> tolerance_deg) {
   QChart* c = chart();
   c->removeAllSeries();
   for (QAbstractAxis* axis : c->axes()) c->removeAxis(axis);

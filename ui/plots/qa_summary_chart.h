@@ -19,6 +19,8 @@ class QaSummaryChart : public QChartView {
   int barCount() const { return bars_; }
 
  private:
+  // Draws the bars (again on a language change, from the entries held).
+  void draw(const QList<SigmaEntry>& entries, std::optional<double> tolerance_deg);
   int bars_ = 0;
 };
 

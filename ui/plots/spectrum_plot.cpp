@@ -68,6 +68,13 @@ void SpectrumPlot::setCurve(const QString& name, const QColor& color,
   setLineData(index, points.frequency_hz, points.value);
 }
 
+void SpectrumPlot::setCurve(std::function<QString()> name, const QColor& color,
+                            std::span<const double> frequency_hz, std::span<const double> values) {
+  const QString current = name();
+  setCurve(current, color, frequency_hz, values);
+  nameGraph(graph(indexOf(current)), std::move(name));
+}
+
 void SpectrumPlot::removeCurves() {
   clearGraphs();
   legend->setVisible(false);

@@ -31,6 +31,12 @@ class SpectrumPlot : public PlotView {
   void setCurve(const QString& name, const QColor& color, const dsp::Spectrum& spectrum) {
     setCurve(name, color, spectrum.frequency_hz, spectrum.density);
   }
+  // The same with a name that follows the interface language.
+  void setCurve(std::function<QString()> name, const QColor& color,
+                std::span<const double> frequency_hz, std::span<const double> values);
+  void setCurve(std::function<QString()> name, const QColor& color, const dsp::Spectrum& spectrum) {
+    setCurve(std::move(name), color, spectrum.frequency_hz, spectrum.density);
+  }
   void removeCurves();
   void setBand(std::optional<dsp::Band> band);
   int curveCount() const { return graphCount(); }

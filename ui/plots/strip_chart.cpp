@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "common/retranslate.h"
+
 namespace rb::ui {
 
 StripChart::StripChart(QWidget* parent) : PlotView(parent) {
@@ -9,12 +11,18 @@ StripChart::StripChart(QWidget* parent) : PlotView(parent) {
   // A noisy trace redrawn 25 times a second: antialiased wide pens cost ~80 ms a frame in the
   // raster engine (measured), aliased 1-pixel lines a few.
   setNotAntialiasedElements(QCP::aeAll);
-  xAxis->setLabel(tr("time, s"));
+  retranslate(this, "timeAxis", [this] { xAxis->setLabel(tr("time, s")); });
 }
 
 int StripChart::addChannel(const QString& name, const QColor& color) {
   const int index = addLine(name, color);
   graph(index)->setPen(QPen(color, 1));
+  return index;
+}
+
+int StripChart::addChannel(std::function<QString()> name, const QColor& color) {
+  const int index = addChannel(name(), color);
+  nameGraph(graph(index), std::move(name));
   return index;
 }
 

@@ -14,6 +14,7 @@ class StripChart : public PlotView {
   explicit StripChart(QWidget* parent = nullptr);
 
   int addChannel(const QString& name, const QColor& color);
+  int addChannel(std::function<QString()> name, const QColor& color);
   // Appends samples to a channel and asks for a redraw; times must increase.
   void append(int channel, std::span<const double> time_s, std::span<const double> value);
   void setWindow(double window_s) { window_s_ = window_s; }

@@ -17,16 +17,18 @@ namespace rb::ui {
 
 ConditionsPage::ConditionsPage(TestContext& context, QWidget* parent)
     : WizardPage(context, parent) {
-  setTitle(tr("Operating conditions"));
-  setSubTitle(
-      tr("The ship roll the stand is to reproduce: load a field record, measure it now "
-         "with the connected sensor, or model it from a sea state and the ship."));
+  retranslate(this, [this] {
+    setTitle(tr("Operating conditions"));
+    setSubTitle(
+        tr("The ship roll the stand is to reproduce: load a field record, measure it now "
+           "with the connected sensor, or model it from a sea state and the ship."));
+  });
   amplitude_ = new SpectrumPlot;
   amplitude_->setObjectName("amplitudePlot");
-  amplitude_->setLabels(tr("frequency, Hz"), tr("amplitude, °"));
+  amplitude_->setLabels([] { return tr("frequency, Hz"); }, [] { return tr("amplitude, °"); });
   psd_ = new SpectrumPlot;
   psd_->setObjectName("psdPlot");
-  psd_->setLabels(tr("frequency, Hz"), tr("PSD, °²/Hz"));
+  psd_->setLabels([] { return tr("frequency, Hz"); }, [] { return tr("PSD, °²/Hz"); });
   psd_->setLogY(true);
   figures_ = new QLabel;
   figures_->setObjectName("figures");
@@ -42,14 +44,15 @@ ConditionsPage::ConditionsPage(TestContext& context, QWidget* parent)
 }
 
 QWidget* ConditionsPage::buildSources() {
-  auto* box = new QGroupBox(tr("Source"));
+  auto* box = withTitle(new QGroupBox, [] { return tr("Source"); });
   auto* grid = new QHBoxLayout(box);
   auto* choices = new QVBoxLayout;
   source_ = new QButtonGroup(this);
-  const QStringList names{tr("&Field record (CSV)"), tr("&Measure now with the sensor"),
-                          tr("Sea &model")};
-  for (int i = 0; i < names.size(); ++i) {
-    auto* radio = new QRadioButton(names[i]);
+  const std::function<QString()> names[] = {[] { return tr("&Field record (CSV)"); },
+                                            [] { return tr("&Measure now with the sensor"); },
+                                            [] { return tr("Sea &model"); }};
+  for (int i = 0; i < 3; ++i) {
+    auto* radio = withText(new QRadioButton, names[i]);
     source_->addButton(radio, i);
     choices->addWidget(radio);
   }
@@ -57,7 +60,7 @@ QWidget* ConditionsPage::buildSources() {
   auto* record = new QFormLayout;
   path_ = new QLineEdit;
   path_->setObjectName("recordPath");
-  auto* browse = new QPushButton(tr("Browse…"));
+  auto* browse = withText(new QPushButton, [] { return tr("Browse…"); });
   connect(browse, &QPushButton::clicked, this, [this] {
     const QString file = QFileDialog::getOpenFileName(this, tr("Field record"), path_->text(),
                                                       tr("Records (*.csv *.txt);;All files (*)"));
@@ -67,11 +70,11 @@ QWidget* ConditionsPage::buildSources() {
   pathRow->addWidget(path_);
   pathRow->addWidget(browse);
   column_ = new QLineEdit("roll_deg");
-  measureDuration_ = makeSpin(10, 3600, 120, 0, tr(" s"));
-  record->addRow(tr("File"), pathRow);
-  record->addRow(tr("Angle column"), column_);
-  record->addRow(tr("Measure for"), measureDuration_);
-  compute_ = new QPushButton(tr("&Compute spectrum"));
+  measureDuration_ = makeSpin(10, 3600, 120, 0, [] { return tr(" s"); });
+  record->addRow(boundLabel([] { return tr("File"); }), pathRow);
+  record->addRow(boundLabel([] { return tr("Angle column"); }), column_);
+  record->addRow(boundLabel([] { return tr("Measure for"); }), measureDuration_);
+  compute_ = withText(new QPushButton, [] { return tr("&Compute spectrum"); });
   compute_->setObjectName("computeSpectrum");
   connect(compute_, &QPushButton::clicked, this, &ConditionsPage::compute);
   grid->addLayout(choices);
@@ -86,20 +89,20 @@ QWidget* ConditionsPage::buildModel() {
   auto* form = new QFormLayout(widget);
   form->setContentsMargins(0, 0, 0, 0);
   seaModel_ = new QComboBox;
-  seaModel_->addItem(tr("JONSWAP"), static_cast<int>(program::SeaModel::Jonswap));
-  seaModel_->addItem(tr("Pierson–Moskowitz (ITTC)"),
-                     static_cast<int>(program::SeaModel::PiersonMoskowitz));
-  hs_ = makeSpin(0.1, 20, 2.0, 2, tr(" m"));
-  tp_ = makeSpin(2, 25, 9.0, 1, tr(" s"));
+  seaModel_->addItem(QString(), static_cast<int>(program::SeaModel::Jonswap));
+  seaModel_->addItem(QString(), static_cast<int>(program::SeaModel::PiersonMoskowitz));
+  bindItems(seaModel_, [] { return QStringList{tr("JONSWAP"), tr("Pierson–Moskowitz (ITTC)")}; });
+  hs_ = makeSpin(0.1, 20, 2.0, 2, [] { return tr(" m"); });
+  tp_ = makeSpin(2, 25, 9.0, 1, [] { return tr(" s"); });
   gamma_ = makeSpin(1, 10, 3.3, 1, QString());
-  rollPeriod_ = makeSpin(2, 40, 14.7, 1, tr(" s"));
+  rollPeriod_ = makeSpin(2, 40, 14.7, 1, [] { return tr(" s"); });
   damping_ = makeSpin(0.01, 0.9, 0.08, 3, QString());
-  form->addRow(tr("Sea spectrum"), seaModel_);
-  form->addRow(tr("Hs"), hs_);
-  form->addRow(tr("Tp"), tp_);
-  form->addRow(tr("γ"), gamma_);
-  form->addRow(tr("Roll period"), rollPeriod_);
-  form->addRow(tr("Roll damping ζ"), damping_);
+  form->addRow(boundLabel([] { return tr("Sea spectrum"); }), seaModel_);
+  form->addRow(boundLabel([] { return tr("Hs"); }), hs_);
+  form->addRow(boundLabel([] { return tr("Tp"); }), tp_);
+  form->addRow(boundLabel([] { return tr("γ"); }), gamma_);
+  form->addRow(boundLabel([] { return tr("Roll period"); }), rollPeriod_);
+  form->addRow(boundLabel([] { return tr("Roll damping ζ"); }), damping_);
   return widget;
 }
 
@@ -180,12 +183,11 @@ void ConditionsPage::computeModel() {
   roll.dampingRatio = damping_->value();
   attempt(tr("Sea model"), [&] {
     OperatingConditions c;
+    const QLocale locale;
     c.source = tr("%1, Hs %2 m, Tp %3 s; roll period %4 s, damping %5")
-                   .arg(seaModel_->currentText())
-                   .arg(sea.significantHeight_m)
-                   .arg(sea.peakPeriod_s)
-                   .arg(roll.naturalPeriod_s)
-                   .arg(roll.dampingRatio);
+                   .arg(seaModel_->currentText(), locale.toString(sea.significantHeight_m),
+                        locale.toString(sea.peakPeriod_s), locale.toString(roll.naturalPeriod_s),
+                        locale.toString(roll.dampingRatio));
     c.spectrum.psd = program::rollSpectrum(program::SeaSpectrum(sea), roll);
     const double df = c.spectrum.psd.step_hz();
     for (double g : c.spectrum.psd.density)

@@ -1,6 +1,8 @@
 // The conditions page's results (plots and key figures) and the "measure now" source.
 #include <QTimer>
+#include <array>
 
+#include "common/retranslate.h"
 #include "wizard/conditions_page.h"
 #include "wizard/run_controller.h"
 
@@ -11,25 +13,28 @@ void ConditionsPage::show(OperatingConditions c) {
   compute_->setEnabled(true);
   const program::RecordSpectrum& s = c.spectrum;
   amplitude_->removeCurves();
-  amplitude_->setCurve(tr("amplitude"), QColor(31, 119, 180), s.psd.frequency_hz, s.amplitude_deg);
+  amplitude_->setCurve([] { return tr("amplitude"); }, QColor(31, 119, 180), s.psd.frequency_hz,
+                       s.amplitude_deg);
   amplitude_->setBand(s.varianceBand);
   amplitude_->fitToData();
   amplitude_->replot();
   psd_->removeCurves();
-  psd_->setCurve(tr("PSD"), QColor(31, 119, 180), s.psd);
+  psd_->setCurve([] { return tr("PSD"); }, QColor(31, 119, 180), s.psd);
   psd_->setBand(s.varianceBand);
   psd_->fitToData();
   psd_->replot();
-  figures_->setText(
-      tr("%1 — significant amplitude 2√m0 = %2°, σ = %3°, peak period %4 s, mean period %5 s, "
-         "95 % of the variance in %6–%7 Hz")
-          .arg(c.source)
-          .arg(s.significantAmplitude_deg, 0, 'f', 2)
-          .arg(std::sqrt(s.variance_deg2), 0, 'f', 3)
-          .arg(s.peakPeriod_s, 0, 'f', 1)
-          .arg(s.meanPeriod_s, 0, 'f', 1)
-          .arg(s.varianceBand.low_hz, 0, 'f', 3)
-          .arg(s.varianceBand.high_hz, 0, 'f', 3));
+  // Re-rendered from the figures on a language change (and in the new locale's numbers).
+  const std::array<double, 6> f{
+      s.significantAmplitude_deg, std::sqrt(s.variance_deg2), s.peakPeriod_s, s.meanPeriod_s,
+      s.varianceBand.low_hz,      s.varianceBand.high_hz};
+  bindText(figures_, [source = c.source, f] {
+    const QLocale locale;
+    return tr("%1 — significant amplitude 2√m0 = %2°, σ = %3°, peak period %4 s, mean period "
+              "%5 s, 95 % of the variance in %6–%7 Hz")
+        .arg(source, locale.toString(f[0], 'f', 2), locale.toString(f[1], 'f', 3),
+             locale.toString(f[2], 'f', 1), locale.toString(f[3], 'f', 1),
+             locale.toString(f[4], 'f', 3), locale.toString(f[5], 'f', 3));
+  });
   context_.conditions = std::move(c);
   // A new target invalidates a program made for the old one.
   context_.program.reset();

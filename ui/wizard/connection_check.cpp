@@ -28,9 +28,8 @@ void ConnectionCheck::start(const Connections& connections, int timeout_ms) {
     if (ok && stand_->limits()) {
       const auto& l = *stand_->limits();
       lines_ << tr("Stand limits: ±%1°, %2°/s, %3°/s²")
-                    .arg(l.maxAngle_deg)
-                    .arg(l.maxRate_dps)
-                    .arg(l.maxAcc_dps2);
+                    .arg(QLocale().toString(l.maxAngle_deg), QLocale().toString(l.maxRate_dps),
+                         QLocale().toString(l.maxAcc_dps2));
     }
   });
   connect(sensor_.get(), &hw::AngleSensor::opened, this, [this](bool ok, const QString& message) {
@@ -43,8 +42,8 @@ void ConnectionCheck::start(const Connections& connections, int timeout_ms) {
             if (samples_ >= 10 && !sensorOk_) {
               sensorOk_ = true;
               lines_ << tr("Sensor: %1, roll %2°")
-                            .arg(sensor_->description())
-                            .arg(block->samples.back().roll_deg, 0, 'f', 3);
+                            .arg(sensor_->description(),
+                                 QLocale().toString(block->samples.back().roll_deg, 'f', 3));
             }
             if (standDone_ && sensorOk_) conclude();
           });

@@ -7,6 +7,7 @@
 #include <QRegularExpression>
 #include <QVBoxLayout>
 
+#include "common/retranslate.h"
 #include "wizard/run_controller.h"
 
 namespace rb::ui {
@@ -25,12 +26,14 @@ std::vector<double> parseNumberList(const QString& text) {
 
 LinearityPage::LinearityPage(TestContext& context, hw::TestLifecycle& test, QWidget* parent)
     : WizardPage(context, parent), test_(test), controller_(std::make_unique<RunController>(test)) {
-  setTitle(tr("Linearity"));
-  setSubTitle(
-      tr("Stage 1: harmonic motion over a grid of periods and amplitudes. The gain K "
-         "= |Y|/|X| of each point from a least-squares sine fit; the channel is linear "
-         "when every |K − 1| is within the tolerance."));
-  auto* box = new QGroupBox(tr("Grid"));
+  retranslate(this, [this] {
+    setTitle(tr("Linearity"));
+    setSubTitle(
+        tr("Stage 1: harmonic motion over a grid of periods and amplitudes. The gain K "
+           "= |Y|/|X| of each point from a least-squares sine fit; the channel is linear "
+           "when every |K − 1| is within the tolerance."));
+  });
+  auto* box = withTitle(new QGroupBox, [] { return tr("Grid"); });
   auto* form = new QFormLayout(box);
   periods_ = new QLineEdit("3, 5, 7, 10");
   periods_->setObjectName("periods");
@@ -43,18 +46,19 @@ LinearityPage::LinearityPage(TestContext& context, hw::TestLifecycle& test, QWid
   tolerance_->setRange(0.0001, 0.5);
   tolerance_->setDecimals(4);
   tolerance_->setValue(0.01);
-  skip_ = new QCheckBox(tr("Skip stage 1 (stated as a deviation in the protocol)"));
+  skip_ = withText(new QCheckBox,
+                   [] { return tr("Skip stage 1 (stated as a deviation in the protocol)"); });
   skip_->setObjectName("skipLinearity");
   connect(skip_, &QCheckBox::toggled, this, &QWizardPage::completeChanged);
-  run_ = new QPushButton(tr("&Run linearity"));
+  run_ = withText(new QPushButton, [] { return tr("&Run linearity"); });
   run_->setObjectName("runLinearity");
   connect(run_, &QPushButton::clicked, this, &LinearityPage::run);
-  auto* periodsLabel = new QLabel(tr("Periods, s"));
-  auto* amplitudesLabel = new QLabel(tr("Amplitudes, °"));
+  auto* periodsLabel = boundLabel([] { return tr("Periods, s"); });
+  auto* amplitudesLabel = boundLabel([] { return tr("Amplitudes, °"); });
   form->addRow(periodsLabel, periods_);
   form->addRow(amplitudesLabel, amplitudes_);
-  form->addRow(tr("Cycles per point"), cycles_);
-  form->addRow(tr("Tolerance on |K − 1|"), tolerance_);
+  form->addRow(boundLabel([] { return tr("Cycles per point"); }), cycles_);
+  form->addRow(boundLabel([] { return tr("Tolerance on |K − 1|"); }), tolerance_);
   form->addRow(skip_);
   form->addRow(run_);
   require(periodsLabel, periods_);
@@ -63,14 +67,18 @@ LinearityPage::LinearityPage(TestContext& context, hw::TestLifecycle& test, QWid
   grid_->setObjectName("kTable");
   grid_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   grid_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  // The table's headers and tooltips follow the language, redrawn from the points held.
+  retranslate(grid_, "table", [this] {
+    if (!points_.empty() || !pending_.empty()) showTable();
+  });
   summary_ = new QLabel;
   summary_->setObjectName("linearitySummary");
   summary_->setWordWrap(true);
   chart_ = new LinearityChart;
   live_ = new StripChart;
-  live_->setLabels(tr("time, s"), tr("angle, °"));
-  live_->addChannel(tr("stand x"), QColor(31, 119, 180));
-  live_->addChannel(tr("sensor y"), QColor(255, 127, 14));
+  live_->setLabels([] { return tr("time, s"); }, [] { return tr("angle, °"); });
+  live_->addChannel([] { return tr("stand x"); }, QColor(31, 119, 180));
+  live_->addChannel([] { return tr("sensor y"); }, QColor(255, 127, 14));
   auto* left = new QVBoxLayout;
   left->addWidget(box);
   left->addWidget(grid_, 1);

@@ -3,6 +3,7 @@
 #include <QJsonDocument>
 
 #include "common/background.h"
+#include "common/retranslate.h"
 #include "json/linearity_json.h"
 #include "recorder/test_lifecycle.h"
 #include "wizard/linearity_page.h"
@@ -43,7 +44,12 @@ void LinearityPage::runNext() {
   const GridPoint point = pending_.front();
   const QString name =
       tr("linearity T = %1 s, A = %2°").arg(point.period_s).arg(point.amplitude_deg);
-  summary_->setText(tr("Running %1…").arg(name));
+  bindText(summary_, [point] {
+    const QLocale l;
+    return tr("Running %1…")
+        .arg(tr("linearity T = %1 s, A = %2°")
+                 .arg(l.toString(point.period_s), l.toString(point.amplitude_deg)));
+  });
   live_->clearChannels();
   QString refused;
   const bool started = attempt(tr("Linearity"), [&] {
@@ -115,12 +121,13 @@ void LinearityPage::finish() {
     analysis.result = context_.linearity;
     test_.session().storeAnalysis(analysis);  // on the store's thread; a failure is a fault
   });
-  summary_->setText(tr("K = %1 ± %2 over %3 points: %4")
-                        .arg(table_.gainMean, 0, 'f', 4)
-                        .arg(table_.gainStd, 0, 'f', 4)
-                        .arg(table_.points.size())
-                        .arg(table_.pass ? tr("linear within the tolerance")
-                                         : tr("NOT linear within the tolerance")));
+  bindText(summary_, [mean = table_.gainMean, sd = table_.gainStd, count = table_.points.size(),
+                      pass = table_.pass] {
+    const QLocale l;
+    return (pass ? tr("K = %1 ± %2 over %3 points: linear within the tolerance")
+                 : tr("K = %1 ± %2 over %3 points: NOT linear within the tolerance"))
+        .arg(l.toString(mean, 'f', 4), l.toString(sd, 'f', 4), l.toString(qlonglong(count)));
+  });
   emit completeChanged();
 }
 
@@ -140,19 +147,19 @@ void LinearityPage::showTable() {
   grid_->setRowCount(static_cast<int>(periods.size()));
   grid_->setColumnCount(static_cast<int>(amplitudes.size()));
   QStringList rows, columns;
-  for (double t : periods) rows << tr("T = %1 s").arg(t);
-  for (double a : amplitudes) columns << tr("K at ±%1°").arg(a);
+  const QLocale l;
+  for (double t : periods) rows << tr("T = %1 s").arg(l.toString(t));
+  for (double a : amplitudes) columns << tr("K at ±%1°").arg(l.toString(a));
   grid_->setVerticalHeaderLabels(rows);
   grid_->setHorizontalHeaderLabels(columns);
   for (const auto& p : points_) {
     const auto row = std::find(periods.begin(), periods.end(), p.period_s) - periods.begin();
     const auto col =
         std::find(amplitudes.begin(), amplitudes.end(), p.amplitude_deg) - amplitudes.begin();
-    auto* item = new QTableWidgetItem(QString::number(p.gain, 'f', 4));
+    auto* item = new QTableWidgetItem(l.toString(p.gain, 'f', 4));
     item->setToolTip(tr("phase %1°, residual %2°, THD %3 %")
-                         .arg(p.phase_deg, 0, 'f', 2)
-                         .arg(p.residual_deg, 0, 'f', 4)
-                         .arg(100 * p.thd, 0, 'f', 2));
+                         .arg(l.toString(p.phase_deg, 'f', 2), l.toString(p.residual_deg, 'f', 4),
+                              l.toString(100 * p.thd, 'f', 2)));
     item->setForeground(p.pass ? QColor(30, 120, 50) : QColor(176, 0, 32));
     grid_->setItem(static_cast<int>(row), static_cast<int>(col), item);
   }

@@ -27,27 +27,35 @@ struct Synthesis {
 ProgramPage::ProgramPage(TestContext& context, hw::TestLifecycle& test, QWidget* parent)
     : WizardPage(context, parent), trialRun_(std::make_unique<RunController>(test)) {
   connect(trialRun_.get(), &RunController::finished, this, &ProgramPage::onTrialFinished);
-  setTitle(tr("Stand program"));
-  setSubTitle(
-      tr("A multisine whose spectrum matches the target in every band, on whole cycles, "
-         "within the stand's limits. Edit the harmonics if needed; a trial run "
-         "equalises the program to what the stand really does."));
+  retranslate(this, [this] {
+    setTitle(tr("Stand program"));
+    setSubTitle(
+        tr("A multisine whose spectrum matches the target in every band, on whole cycles, "
+           "within the stand's limits. Edit the harmonics if needed; a trial run "
+           "equalises the program to what the stand really does."));
+  });
   table_ = new QTableWidget(0, 3);
   table_->setObjectName("harmonics");
-  table_->setHorizontalHeaderLabels({tr("frequency, Hz"), tr("amplitude, °"), tr("phase, rad")});
+  retranslate(table_, "headers", [t = table_] {
+    t->setHorizontalHeaderLabels({tr("frequency, Hz"), tr("amplitude, °"), tr("phase, rad")});
+  });
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   connect(table_, &QTableWidget::cellChanged, this, &ProgramPage::onTableEdited);
   checks_ = new QListWidget;
   checks_->setObjectName("checks");
   preview_ = new PlotView;
-  preview_->setLabels(tr("time, s"), tr("angle, °"));
-  preview_->addLine(tr("program"), QColor(31, 119, 180));
+  preview_->setLabels([] { return tr("time, s"); }, [] { return tr("angle, °"); });
+  preview_->addLine([] { return tr("program"); }, QColor(31, 119, 180));
   predicted_ = new SpectrumPlot;
-  predicted_->setLabels(tr("frequency, Hz"), tr("PSD, °²/Hz"));
+  predicted_->setLabels([] { return tr("frequency, Hz"); }, [] { return tr("PSD, °²/Hz"); });
   predicted_->setLogY(true);
   auto* tabs = new QTabWidget;
-  tabs->addTab(preview_, tr("Waveform"));
-  tabs->addTab(predicted_, tr("Predicted vs target"));
+  tabs->addTab(preview_, QString());
+  tabs->addTab(predicted_, QString());
+  retranslate(tabs, [tabs] {
+    tabs->setTabText(0, tr("Waveform"));
+    tabs->setTabText(1, tr("Predicted vs target"));
+  });
   auto* right = new QVBoxLayout;
   right->addWidget(tabs, 3);
   right->addWidget(checks_, 1);
@@ -59,35 +67,36 @@ ProgramPage::ProgramPage(TestContext& context, hw::TestLifecycle& test, QWidget*
 }
 
 QWidget* ProgramPage::buildOptions() {
-  auto* box = new QGroupBox(tr("Synthesis"));
+  auto* box = withTitle(new QGroupBox, [] { return tr("Synthesis"); });
   auto* form = new QFormLayout(box);
   kind_ = new QComboBox;
-  kind_->addItem(tr("multisine"));
-  kind_->addItem(tr("waveform (replay the field record)"));
+  bindItems(kind_, [] {
+    return QStringList{tr("multisine"), tr("waveform (replay the field record)")};
+  });
   harmonics_ = new QSpinBox;
   harmonics_->setRange(1, 2000);
   harmonics_->setValue(48);
-  duration_ = makeSpin(20, 7200, 900, 0, tr(" s"));
+  duration_ = makeSpin(20, 7200, 900, 0, [] { return tr(" s"); });
   duration_->setObjectName("duration");
-  ramp_ = makeSpin(0, 120, 10, 1, tr(" s"));
+  ramp_ = makeSpin(0, 120, 10, 1, [] { return tr(" s"); });
   phases_ = new QComboBox;
-  phases_->addItem(tr("minimum crest factor"),
-                   static_cast<int>(program::PhaseMethod::MinimumCrest));
-  phases_->addItem(tr("random"), static_cast<int>(program::PhaseMethod::Random));
+  phases_->addItem(QString(), static_cast<int>(program::PhaseMethod::MinimumCrest));
+  phases_->addItem(QString(), static_cast<int>(program::PhaseMethod::Random));
+  bindItems(phases_, [] { return QStringList{tr("minimum crest factor"), tr("random")}; });
   seed_ = new QSpinBox;
   seed_->setRange(1, 1'000'000);
-  synthesise_ = new QPushButton(tr("&Synthesise"));
+  synthesise_ = withText(new QPushButton, [] { return tr("&Synthesise"); });
   synthesise_->setObjectName("synthesise");
   connect(synthesise_, &QPushButton::clicked, this, &ProgramPage::synthesise);
-  trial_ = new QPushButton(tr("&Trial run and equalise"));
+  trial_ = withText(new QPushButton, [] { return tr("&Trial run and equalise"); });
   trial_->setObjectName("trial");
   connect(trial_, &QPushButton::clicked, this, &ProgramPage::startTrial);
-  form->addRow(tr("Program"), kind_);
-  form->addRow(tr("Harmonics"), harmonics_);
-  form->addRow(tr("Duration"), duration_);
-  form->addRow(tr("Ramps"), ramp_);
-  form->addRow(tr("Phases"), phases_);
-  form->addRow(tr("Seed"), seed_);
+  form->addRow(boundLabel([] { return tr("Program"); }), kind_);
+  form->addRow(boundLabel([] { return tr("Harmonics"); }), harmonics_);
+  form->addRow(boundLabel([] { return tr("Duration"); }), duration_);
+  form->addRow(boundLabel([] { return tr("Ramps"); }), ramp_);
+  form->addRow(boundLabel([] { return tr("Phases"); }), phases_);
+  form->addRow(boundLabel([] { return tr("Seed"); }), seed_);
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(synthesise_);
   buttons->addWidget(trial_);
@@ -96,21 +105,21 @@ QWidget* ProgramPage::buildOptions() {
 }
 
 QWidget* ProgramPage::buildLimits() {
-  auto* box = new QGroupBox(tr("Stand limits"));
+  auto* box = withTitle(new QGroupBox, [] { return tr("Stand limits"); });
   auto* form = new QFormLayout(box);
   const program::StandLimits defaults;
   maxAngle_ = makeSpin(0.1, 90, defaults.maxAngle_deg, 1, " °");
-  maxRate_ = makeSpin(0.1, 500, defaults.maxRate_dps, 1, " °/s");
-  maxAcc_ = makeSpin(0.1, 5000, defaults.maxAcc_dps2, 1, " °/s²");
-  minF_ = makeSpin(0, 5, defaults.minFrequency_hz, 3, tr(" Hz"));
-  maxF_ = makeSpin(0.01, 50, defaults.maxFrequency_hz, 3, tr(" Hz"));
-  form->addRow(tr("Angle"), maxAngle_);
-  form->addRow(tr("Rate"), maxRate_);
-  form->addRow(tr("Acceleration"), maxAcc_);
+  maxRate_ = makeSpin(0.1, 500, defaults.maxRate_dps, 1, [] { return tr(" °/s"); });
+  maxAcc_ = makeSpin(0.1, 5000, defaults.maxAcc_dps2, 1, [] { return tr(" °/s²"); });
+  minF_ = makeSpin(0, 5, defaults.minFrequency_hz, 3, [] { return tr(" Hz"); });
+  maxF_ = makeSpin(0.01, 50, defaults.maxFrequency_hz, 3, [] { return tr(" Hz"); });
+  form->addRow(boundLabel([] { return tr("Angle"); }), maxAngle_);
+  form->addRow(boundLabel([] { return tr("Rate"); }), maxRate_);
+  form->addRow(boundLabel([] { return tr("Acceleration"); }), maxAcc_);
   auto* band = new QHBoxLayout;
   band->addWidget(minF_);
   band->addWidget(maxF_);
-  form->addRow(tr("Band"), band);
+  form->addRow(boundLabel([] { return tr("Band"); }), band);
   return box;
 }
 

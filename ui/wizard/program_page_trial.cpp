@@ -31,7 +31,8 @@ void ProgramPage::startTrial() {
     return;
   }
   stopRequested_ = false;
-  checks_->addItem(tr("Trial runs of %1 s each…").arg(context_.program->duration_s));
+  checks_->addItem(
+      tr("Trial runs of %1 s each…").arg(QLocale().toString(context_.program->duration_s)));
   runTrialIteration();
 }
 
@@ -83,8 +84,8 @@ void ProgramPage::onTrialFinished(const hw::RecorderResult& result) {
 void ProgramPage::onTrialAnalysed(const program::EqualisationStep& step) {
   checks_->addItem(tr("trial %1: level error up to %2 dB, phase error up to %3°")
                        .arg(step.iteration)
-                       .arg(step.maxLevelError_db, 0, 'f', 2)
-                       .arg(step.maxPhaseError_deg, 0, 'f', 1));
+                       .arg(QLocale().toString(step.maxLevelError_db, 'f', 2),
+                            QLocale().toString(step.maxPhaseError_deg, 'f', 1)));
   if (equaliser_->converged()) {
     checks_->addItem(tr("✔ equalised: the stand reproduces every harmonic within ±1 dB"));
   } else if (equaliser_->exhausted()) {

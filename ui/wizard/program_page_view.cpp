@@ -3,6 +3,7 @@
 #include <QTimer>
 
 #include "common/background.h"
+#include "common/retranslate.h"
 #include "program/program_eval.h"
 #include "wizard/program_page.h"
 
@@ -26,10 +27,11 @@ void ProgramPage::showProgram(const program::StandProgram& p,
   preview_->replot();
   predicted_->removeCurves();
   if (context_.conditions) {
-    predicted_->setCurve(tr("target"), QColor(120, 120, 120), context_.conditions->spectrum.psd);
+    predicted_->setCurve([] { return tr("target"); }, QColor(120, 120, 120),
+                         context_.conditions->spectrum.psd);
   }
   if (!prediction.spectrum.frequency_hz.empty()) {
-    predicted_->setCurve(tr("predicted"), QColor(214, 39, 40), prediction.spectrum);
+    predicted_->setCurve([] { return tr("predicted"); }, QColor(214, 39, 40), prediction.spectrum);
   }
   predicted_->fitToData();
   predicted_->replot();
@@ -43,7 +45,7 @@ void ProgramPage::fillTable(const program::StandProgram& p) {
     const auto& h = p.harmonics[static_cast<std::size_t>(row)];
     const double values[] = {h.frequency_hz, h.amplitude_deg, h.phase_rad};
     for (int col = 0; col < 3; ++col) {
-      auto* item = new QTableWidgetItem(QString::number(values[col], 'g', 6));
+      auto* item = new QTableWidgetItem(QLocale().toString(values[col], 'g', 6));
       // Frequencies stay on the whole-cycle grid; only amplitude and phase are editable.
       if (col == 0) item->setFlags(item->flags() & ~Qt::ItemIsEditable);
       table_->setItem(row, col, item);
@@ -58,12 +60,13 @@ void ProgramPage::onTableEdited(int row, int column) {
   auto& harmonics = context_.program->harmonics;
   if (row < 0 || static_cast<std::size_t>(row) >= harmonics.size()) return;
   bool ok = false;
-  const double value = table_->item(row, column)->text().toDouble(&ok);
+  const QString text = table_->item(row, column)->text();
+  // In the interface's numbers (decimal comma in Russian), or with a point.
+  double value = QLocale().toDouble(text, &ok);
+  if (!ok) value = QLocale::c().toDouble(text, &ok);
   if (!ok || (column == 1 && value < 0)) {
-    showProblem(tr("Row %1: '%2' is not a valid %3.")
-                    .arg(row + 1)
-                    .arg(table_->item(row, column)->text())
-                    .arg(column == 1 ? tr("amplitude") : tr("phase")));
+    showProblem(column == 1 ? tr("Row %1: '%2' is not a valid amplitude.").arg(row + 1).arg(text)
+                            : tr("Row %1: '%2' is not a valid phase.").arg(row + 1).arg(text));
     return;
   }
   showProblem({});
@@ -98,35 +101,49 @@ void ProgramPage::repredict() {
 
 void ProgramPage::showChecks(const program::StandProgram& p,
                              const program::Prediction& prediction) {
-  checks_->clear();
-  const program::Fidelity& f = p.fidelity;
+  const program::Fidelity f = p.fidelity;
+  const program::StandLimits limits = p.limits;
   const program::MotionPeaks peaks{f.peakAngle_deg, f.peakRate_dps, f.peakAcc_dps2};
-  const program::LimitUse use = program::limitUse(peaks, p.limits);
+  const program::LimitUse use = program::limitUse(peaks, limits);
   withinLimits_ = use.worst() <= 1.0;
-  auto add = [this](bool ok, const QString& text) {
-    auto* item = new QListWidgetItem((ok ? QStringLiteral("✔ ") : QStringLiteral("✘ ")) + text);
-    item->setForeground(ok ? QColor(30, 120, 50) : QColor(176, 0, 32));
-    checks_->addItem(item);
+  const bool bands = !prediction.bands.empty();
+  const double bandError = prediction.bandErrorDbMax;
+  // Made once, then retranslated in place on a language change (the trial's lines that follow
+  // stay where they are).
+  auto render = [this, f, limits, peaks, use, bands, bandError, fresh = true]() mutable {
+    if (fresh) checks_->clear();
+    int row = 0;
+    auto add = [&](bool ok, const QString& text) {
+      const QString line = (ok ? QStringLiteral("✔ ") : QStringLiteral("✘ ")) + text;
+      if (!fresh) {
+        if (QListWidgetItem* item = checks_->item(row++)) item->setText(line);
+        return;
+      }
+      auto* item = new QListWidgetItem(line);
+      item->setForeground(ok ? QColor(30, 120, 50) : QColor(176, 0, 32));
+      checks_->addItem(item);
+    };
+    const QLocale l;
+    add(use.angle <= 1,
+        tr("angle %1° of ±%2° (%3 %)")
+            .arg(l.toString(peaks.angle_deg, 'f', 2), l.toString(limits.maxAngle_deg),
+                 l.toString(100 * use.angle, 'f', 0)));
+    add(use.rate <= 1, tr("rate %1°/s of %2°/s (%3 %)")
+                           .arg(l.toString(peaks.rate_dps, 'f', 2), l.toString(limits.maxRate_dps),
+                                l.toString(100 * use.rate, 'f', 0)));
+    add(use.acc <= 1, tr("acceleration %1°/s² of %2°/s² (%3 %)")
+                          .arg(l.toString(peaks.acc_dps2, 'f', 2), l.toString(limits.maxAcc_dps2),
+                               l.toString(100 * use.acc, 'f', 0)));
+    if (bands) {
+      add(bandError <= 0.5,
+          tr("band variances within %1 dB of the target").arg(l.toString(bandError, 'f', 2)));
+    }
+    add(true, tr("crest factor %1").arg(l.toString(f.crestFactor, 'f', 2)));
+    if (f.scaled) add(false, tr("amplitudes were scaled down to fit the limits"));
+    for (const auto& w : f.warnings) add(false, QString::fromStdString(w));
+    fresh = false;
   };
-  add(use.angle <= 1, tr("angle %1° of ±%2° (%3 %)")
-                          .arg(peaks.angle_deg, 0, 'f', 2)
-                          .arg(p.limits.maxAngle_deg)
-                          .arg(100 * use.angle, 0, 'f', 0));
-  add(use.rate <= 1, tr("rate %1°/s of %2°/s (%3 %)")
-                         .arg(peaks.rate_dps, 0, 'f', 2)
-                         .arg(p.limits.maxRate_dps)
-                         .arg(100 * use.rate, 0, 'f', 0));
-  add(use.acc <= 1, tr("acceleration %1°/s² of %2°/s² (%3 %)")
-                        .arg(peaks.acc_dps2, 0, 'f', 2)
-                        .arg(p.limits.maxAcc_dps2)
-                        .arg(100 * use.acc, 0, 'f', 0));
-  if (!prediction.bands.empty()) {
-    add(prediction.bandErrorDbMax <= 0.5,
-        tr("band variances within %1 dB of the target").arg(prediction.bandErrorDbMax, 0, 'f', 2));
-  }
-  add(true, tr("crest factor %1").arg(f.crestFactor, 0, 'f', 2));
-  if (f.scaled) add(false, tr("amplitudes were scaled down to fit the limits"));
-  for (const auto& w : f.warnings) add(false, QString::fromStdString(w));
+  retranslate(checks_, "checks", render);
 }
 
 }  // namespace rb::ui

@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "common/background.h"
+#include "common/retranslate.h"
 #include "report/preview.h"
 #include "report/protocol.h"
 
@@ -53,10 +54,12 @@ ProtocolPage::ProtocolPage(TestContext& context, const LabSettings& lab, QWidget
     if (!given) return std::nullopt;
     return text;
   };
-  setTitle(tr("Protocol"));
-  setSubTitle(
-      tr("The test protocol from the session: preview it, sign it with the lab's "
-         "certificate and export it. Finish saves the session."));
+  retranslate(this, [this] {
+    setTitle(tr("Protocol"));
+    setSubTitle(
+        tr("The test protocol from the session: preview it, sign it with the lab's "
+           "certificate and export it. Finish saves the session."));
+  });
   setFinalPage(true);
   language_ = new QComboBox;
   language_->setObjectName("protocolLanguage");
@@ -66,21 +69,21 @@ ProtocolPage::ProtocolPage(TestContext& context, const LabSettings& lab, QWidget
   authorisedBy_->setObjectName("authorisedBy");
   authorisedBy_->setEditable(true);
   authorisedBy_->addItems(lab.authorisingPersons);
-  sign_ = new QCheckBox(tr("Sign with the lab's certificate"));
+  sign_ = withText(new QCheckBox, [] { return tr("Sign with the lab's certificate"); });
   sign_->setObjectName("sign");
   sign_->setChecked(true);
-  issue_ = new QPushButton(tr("&Issue protocol"));
+  issue_ = withText(new QPushButton, [] { return tr("&Issue protocol"); });
   issue_->setObjectName("issueProtocol");
   connect(issue_, &QPushButton::clicked, this, &ProtocolPage::issue);
-  export_ = new QPushButton(tr("&Export…"));
+  export_ = withText(new QPushButton, [] { return tr("&Export…"); });
   export_->setEnabled(false);
   connect(export_, &QPushButton::clicked, this, &ProtocolPage::askExport);
   status_ = new QLabel;
   status_->setObjectName("protocolStatus");
   status_->setWordWrap(true);
-  auto* authorisedLabel = new QLabel(tr("Authorised by"));
+  auto* authorisedLabel = boundLabel([] { return tr("Authorised by"); });
   auto* form = new QFormLayout;
-  form->addRow(tr("Language"), language_);
+  form->addRow(boundLabel([] { return tr("Language"); }), language_);
   form->addRow(authorisedLabel, authorisedBy_);
   form->addRow(sign_);
   auto* buttons = new QHBoxLayout;
@@ -149,9 +152,9 @@ void ProtocolPage::issue() {
   if (options.sign && report::CertificateStore(options.nssDirectory).needsPassword()) {
     const auto password = askDatabasePassword(this, options.nssDirectory);
     if (!password) {
-      status_->setText(
-          tr("Not issued: signing needs the password of the lab's certificate "
-             "database."));
+      bindText(status_, [] {
+        return tr("Not issued: signing needs the password of the lab's certificate database.");
+      });
       return;
     }
     options.password = *password;
@@ -164,7 +167,7 @@ void ProtocolPage::issue() {
   const QString sessionPath = context_.sessionPath;
   busy_ = true;
   issue_->setEnabled(false);
-  status_->setText(tr("Issuing the protocol…"));
+  bindText(status_, [] { return tr("Issuing the protocol…"); });
   emit completeChanged();
   runInBackground(
       this,
@@ -191,7 +194,7 @@ void ProtocolPage::issue() {
       [this](const QString& error) {
         busy_ = false;
         issue_->setEnabled(true);
-        status_->clear();
+        bindText(status_, [] { return QString(); });
         showProblem(error);
         emit failed(tr("Protocol"), error);
         emit completeChanged();
@@ -211,7 +214,8 @@ bool ProtocolPage::chooseCertificate(report::IssueOptions& options, QString& imp
       tr("Lab certificate"),
       tr("Password of the lab's certificate %1:").arg(QFileInfo(lab_.certificatePath).fileName()));
   if (!password) {
-    status_->setText(tr("Not issued: the password of the lab's certificate was not given."));
+    bindText(status_,
+             [] { return tr("Not issued: the password of the lab's certificate was not given."); });
     return false;
   }
   importFrom = lab_.certificatePath;

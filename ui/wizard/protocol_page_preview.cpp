@@ -5,6 +5,7 @@
 #include <QPixmap>
 
 #include "common/background.h"
+#include "common/retranslate.h"
 #include "report/protocol.h"
 #include "wizard/protocol_page.h"
 
@@ -40,26 +41,29 @@ void ProtocolPage::showIssued(const Issued& issued) {
     pagesLayout_->addWidget(label);
     if (!page.isNull()) ++previewPages_;
   }
-  QStringList lines;
-  lines << tr("Protocol %1, %2 pages: %3")
-               .arg(issued.protocol.protocolId)
-               .arg(issued.protocol.pages)
-               .arg(issued.protocol.path);
-  lines << tr("Statement of conformity: %1").arg(conformityText(issued.protocol.conformity));
-  for (const QString& d : issued.protocol.deviations) lines << tr("Deviation: %1").arg(d);
-  const auto& v = issued.verification;
-  signatureValid_ = issued.protocol.isSigned && v.ok();
-  if (!issued.protocol.isSigned) {
-    lines << tr("Not signed.");
-  } else if (signatureValid_) {
-    lines << tr("✔ Signature valid, signed by %1").arg(issued.protocol.signer);
-    if (issued.protocol.selfSigned) {
-      lines << tr("The certificate is a self-signed test certificate; the protocol says so.");
+  signatureValid_ = issued.protocol.isSigned && issued.verification.ok();
+  // Rendered again from what was issued when the language changes.
+  bindText(status_, [protocol = issued.protocol, problems = issued.verification.problems,
+                     valid = signatureValid_] {
+    QStringList lines;
+    lines << tr("Protocol %1, %2 pages: %3")
+                 .arg(protocol.protocolId)
+                 .arg(protocol.pages)
+                 .arg(protocol.path);
+    lines << tr("Statement of conformity: %1").arg(conformityText(protocol.conformity));
+    for (const QString& d : protocol.deviations) lines << tr("Deviation: %1").arg(d);
+    if (!protocol.isSigned) {
+      lines << tr("Not signed.");
+    } else if (valid) {
+      lines << tr("✔ Signature valid, signed by %1").arg(protocol.signer);
+      if (protocol.selfSigned) {
+        lines << tr("The certificate is a self-signed test certificate; the protocol says so.");
+      }
+    } else {
+      lines << tr("✘ Signature NOT valid: %1").arg(problems.join("; "));
     }
-  } else {
-    lines << tr("✘ Signature NOT valid: %1").arg(v.problems.join("; "));
-  }
-  status_->setText(lines.join('\n'));
+    return lines.join('\n');
+  });
   emit completeChanged();
 }
 

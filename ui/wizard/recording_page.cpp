@@ -6,6 +6,7 @@
 #include <QHBoxLayout>
 #include <QVBoxLayout>
 
+#include "common/retranslate.h"
 #include "recorder/test_lifecycle.h"
 #include "wizard/run_controller.h"
 
@@ -20,10 +21,12 @@ constexpr int kAnalysisInterval_ms = 1000;
 
 RecordingPage::RecordingPage(TestContext& context, hw::TestLifecycle& test, QWidget* parent)
     : WizardPage(context, parent), test_(test), controller_(std::make_unique<RunController>(test)) {
-  setTitle(tr("Recording"));
-  setSubTitle(
-      tr("Stage 2: the stand reproduces the program while the sensor records on the same "
-         "clock. The error PSD and σ are estimated live as the record grows."));
+  retranslate(this, [this] {
+    setTitle(tr("Recording"));
+    setSubTitle(
+        tr("Stage 2: the stand reproduces the program while the sensor records on the same "
+           "clock. The error PSD and σ are estimated live as the record grows."));
+  });
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(buildControls());
   layout->addWidget(buildPlots(), 1);
@@ -44,20 +47,20 @@ QWidget* RecordingPage::buildControls() {
   auto* box = new QWidget;
   auto* row = new QHBoxLayout(box);
   row->setContentsMargins(0, 0, 0, 0);
-  start_ = new QPushButton(tr("&Start"));
+  start_ = withText(new QPushButton, [] { return tr("&Start"); });
   start_->setObjectName("startRecording");
-  pause_ = new QPushButton(tr("&Pause view"));
+  pause_ = withText(new QPushButton, [] { return tr("&Pause view"); });
   pause_->setObjectName("pauseView");
   pause_->setCheckable(true);
-  pause_->setToolTip(tr("Freezes the live plots; the recording goes on"));
-  abort_ = new QPushButton(tr("&Abort"));
+  bindToolTip(pause_, [] { return tr("Freezes the live plots; the recording goes on"); });
+  abort_ = withText(new QPushButton, [] { return tr("&Abort"); });
   abort_->setObjectName("abortRecording");
   pause_->setEnabled(false);
   abort_->setEnabled(false);
   connect(start_, &QPushButton::clicked, this, &RecordingPage::start);
   connect(pause_, &QPushButton::toggled, this, &RecordingPage::setPaused);
   connect(abort_, &QPushButton::clicked, this, [this] { abort(); });
-  autoStop_ = new QCheckBox(tr("Stop when the 95 % CI of σ is within ±"));
+  autoStop_ = withText(new QCheckBox, [] { return tr("Stop when the 95 % CI of σ is within ±"); });
   autoStop_->setObjectName("autoStop");
   autoStopTolerance_ = new QDoubleSpinBox;
   autoStopTolerance_->setRange(0.5, 50);
@@ -89,28 +92,37 @@ QWidget* RecordingPage::buildPlots() {
   auto* grid = new QGridLayout(widget);
   grid->setContentsMargins(0, 0, 0, 0);
   angles_ = new StripChart;
-  angles_->setLabels(tr("time, s"), tr("angle, °"));
-  angles_->addChannel(tr("stand x"), QColor(31, 119, 180));
-  angles_->addChannel(tr("sensor y"), QColor(255, 127, 14));
+  angles_->setLabels([] { return tr("time, s"); }, [] { return tr("angle, °"); });
+  angles_->addChannel([] { return tr("stand x"); }, QColor(31, 119, 180));
+  angles_->addChannel([] { return tr("sensor y"); }, QColor(255, 127, 14));
   error_ = new StripChart;
-  error_->setLabels(tr("time, s"), tr("error e = y − x, °"));
-  error_->addChannel(tr("e"), QColor(214, 39, 40));
+  error_->setLabels([] { return tr("time, s"); }, [] { return tr("error e = y − x, °"); });
+  error_->addChannel([] { return tr("e"); }, QColor(214, 39, 40));
   amplitudes_ = new SpectrumPlot;
   amplitudes_->setObjectName("liveAmplitudes");
-  amplitudes_->setLabels(tr("frequency, Hz"), tr("amplitude, °"));
+  amplitudes_->setLabels([] { return tr("frequency, Hz"); }, [] { return tr("amplitude, °"); });
   errorPsd_ = new SpectrumPlot;
   errorPsd_->setObjectName("liveErrorPsd");
-  errorPsd_->setLabels(tr("frequency, Hz"), tr("error PSD, °²/Hz"));
+  errorPsd_->setLabels([] { return tr("frequency, Hz"); }, [] { return tr("error PSD, °²/Hz"); });
   errorPsd_->setLogY(true);
   errorPsd_->setLogX(true);
   convergence_ = new PlotView;
-  convergence_->setLabels(tr("record length, s"), tr("σ and 95 % CI, °"));
-  convergence_->addLine(tr("σ"), QColor(214, 39, 40));
-  convergence_->addLine(tr("CI low"), QColor(150, 150, 150));
-  convergence_->addLine(tr("CI high"), QColor(150, 150, 150));
+  convergence_->setLabels([] { return tr("record length, s"); },
+                          [] { return tr("σ and 95 % CI, °"); });
+  convergence_->addLine([] { return tr("σ"); }, QColor(214, 39, 40));
+  convergence_->addLine([] { return tr("CI low"); }, QColor(150, 150, 150));
+  convergence_->addLine([] { return tr("CI high"); }, QColor(150, 150, 150));
   events_ = new QListWidget;
   events_->setObjectName("events");
-  auto* status = new QGroupBox(tr("Estimate and link health"));
+  // The recorder's events are kept with each line and shown again in the new language.
+  retranslate(events_, "events", [this] {
+    for (int i = 0; i < events_->count(); ++i) {
+      QListWidgetItem* item = events_->item(i);
+      const QVariant event = item->data(Qt::UserRole);
+      if (event.isValid()) item->setText(eventLine(event.value<hw::RunEvent>()));
+    }
+  });
+  auto* status = withTitle(new QGroupBox, [] { return tr("Estimate and link health"); });
   auto* statusLayout = new QVBoxLayout(status);
   statusLayout->addWidget(sigma_);
   statusLayout->addWidget(health_);
@@ -161,7 +173,7 @@ void RecordingPage::setAutoStop(bool enabled, double relativeHalfWidth) {
 void RecordingPage::setPaused(bool paused) {
   paused_ = paused;
   if (pause_->isChecked() != paused) pause_->setChecked(paused);
-  pause_->setText(paused ? tr("&Resume view") : tr("&Pause view"));
+  bindText(pause_, [paused] { return paused ? tr("&Resume view") : tr("&Pause view"); });
 }
 
 void RecordingPage::abort() {

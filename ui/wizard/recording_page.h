@@ -60,6 +60,8 @@ class RecordingPage : public WizardPage {
   void onFinished(const hw::RecorderResult& result);
   void appendError(const ChunkPtr& device);
   bool autoStopDue(const dsp::AnalysisResult& r) const;
+  // A recorder event as the operator reads it (stand events translated), in the UI language.
+  static QString eventLine(const hw::RunEvent& event);
 
   void connectController();
 

@@ -2,6 +2,7 @@
 // live analysis, and closes the session when the run ends (completed or not).
 #include <cmath>
 
+#include "common/retranslate.h"
 #include "recorder/test_lifecycle.h"
 #include "wizard/recording_page.h"
 #include "wizard/run_controller.h"
@@ -26,6 +27,43 @@ QString phaseText(const QString& phase) {
   return phase;
 }
 
+// A stand event line "#E,code,text" (kept raw in the session) as the operator reads it.
+QString standEventText(const QString& raw) {
+  const QStringList parts = raw.split(',');
+  bool ok = false;
+  const int code = parts.size() >= 2 && parts[0] == "#E" ? parts[1].toInt(&ok) : 0;
+  if (!ok) return raw;
+  switch (code) {
+    case 100:
+      return RecordingPage::tr("the stand started the run");
+    case 101:
+      return RecordingPage::tr("the program finished");
+    case 102:
+      return RecordingPage::tr("the stand is at rest after a controlled stop");
+    case 200:
+      return RecordingPage::tr("the servo met an angle, rate or acceleration limit");
+    case 201:
+      return RecordingPage::tr("the stand's watchdog: no command for over 1 s, ramping down");
+    case 300:
+      return RecordingPage::tr("emergency stop");
+    case 400:
+      return RecordingPage::tr("drive fault, ramping down");
+    default:
+      return RecordingPage::tr("stand event %1: %2").arg(code).arg(parts.mid(2).join(','));
+  }
+}
+
+// The kind of a recorder event, as the operator reads it.
+QString eventKindText(const QString& kind) {
+  if (kind == "stand") return RecordingPage::tr("stand");
+  if (kind == "health") return RecordingPage::tr("health");
+  if (kind == "link") return RecordingPage::tr("link");
+  if (kind == "fault") return RecordingPage::tr("fault");
+  if (kind == "abort") return RecordingPage::tr("abort");
+  if (kind == "open") return RecordingPage::tr("opening");
+  return kind;
+}
+
 // Amplitude per bin at the target's resolution, so target and reproduced compare like for like.
 std::vector<double> amplitudeAt(const dsp::Spectrum& psd, double step_hz) {
   std::vector<double> a(psd.density.size());
@@ -35,6 +73,12 @@ std::vector<double> amplitudeAt(const dsp::Spectrum& psd, double step_hz) {
 }
 
 }  // namespace
+
+QString RecordingPage::eventLine(const hw::RunEvent& event) {
+  const QString text = event.kind == "stand" ? standEventText(event.text) : event.text;
+  return tr("%1 s  %2: %3")
+      .arg(QLocale().toString(event.t_s, 'f', 1), eventKindText(event.kind), text);
+}
 
 void RecordingPage::start() {
   if (running() || !context_.program) return;
@@ -124,48 +168,53 @@ void RecordingPage::appendError(const ChunkPtr& device) {
 void RecordingPage::onProgress(const hw::RecorderProgress& p) {
   const double share = p.duration_s > 0 ? std::clamp(p.runTime_s / p.duration_s, 0.0, 1.0) : 0.0;
   progress_->setValue(static_cast<int>(1000 * share));
-  progress_->setFormat(phaseText(p.phase) + QString(" %p%"));
+  retranslate(progress_, "format", [bar = progress_, phase = p.phase] {
+    bar->setFormat(phaseText(phase) + QString(" %p%"));
+  });
   const double speed = context_.connections.speed;
-  elapsed_->setText(tr("elapsed %1, remaining %2")
-                        .arg(clockText(clock_.elapsed() / 1000.0))
-                        .arg(clockText((p.duration_s - p.runTime_s) / speed)));
-  health_->setText(tr("sensor %1 Hz: %2 good, %3 bad, %4 missing frames; stand %5 Hz, %6 gaps")
-                       .arg(p.deviceRate_hz, 0, 'f', 1)
-                       .arg(p.sensor.good)
-                       .arg(p.sensor.bad)
-                       .arg(p.sensor.missing)
-                       .arg(p.referenceRate_hz, 0, 'f', 1)
-                       .arg(p.feedbackGaps));
+  bindText(elapsed_, [elapsed = clockText(clock_.elapsed() / 1000.0),
+                      remaining = clockText((p.duration_s - p.runTime_s) / speed)] {
+    return tr("elapsed %1, remaining %2").arg(elapsed, remaining);
+  });
+  bindText(health_, [p] {
+    const QLocale l;
+    return tr("sensor %1 Hz: %2 good, %3 bad, %4 missing frames; stand %5 Hz, %6 gaps")
+        .arg(l.toString(p.deviceRate_hz, 'f', 1), l.toString(qlonglong(p.sensor.good)),
+             l.toString(qlonglong(p.sensor.bad)), l.toString(qlonglong(p.sensor.missing)),
+             l.toString(p.referenceRate_hz, 'f', 1), l.toString(qlonglong(p.feedbackGaps)));
+  });
 }
 
 void RecordingPage::onHealth(const hw::RunEvent& event) {
-  events_->addItem(QString("%1 s  %2: %3").arg(event.t_s, 0, 'f', 1).arg(event.kind, event.text));
+  auto* item = new QListWidgetItem(eventLine(event), events_);
+  item->setData(Qt::UserRole, QVariant::fromValue(event));
   events_->scrollToBottom();
 }
 
 void RecordingPage::onAnalysed(const std::shared_ptr<const LiveResult>& live) {
   const dsp::AnalysisResult& r = live->error;
-  sigma_->setText(tr("σ = %1° (95 % CI %2–%3°), bias %4°, after %5 s")
-                      .arg(r.errorRms_deg, 0, 'f', 4)
-                      .arg(r.ciLow_deg, 0, 'f', 4)
-                      .arg(r.ciHigh_deg, 0, 'f', 4)
-                      .arg(r.bias_deg, 0, 'f', 4)
-                      .arg(r.duration_s, 0, 'f', 0));
+  bindText(sigma_, [sigma = r.errorRms_deg, low = r.ciLow_deg, high = r.ciHigh_deg,
+                    bias = r.bias_deg, duration = r.duration_s] {
+    const QLocale l;
+    return tr("σ = %1° (95 % CI %2–%3°), bias %4°, after %5 s")
+        .arg(l.toString(sigma, 'f', 4), l.toString(low, 'f', 4), l.toString(high, 'f', 4),
+             l.toString(bias, 'f', 4), l.toString(duration, 'f', 0));
+  });
   convergence_->graph(0)->addData(r.duration_s, r.errorRms_deg);
   convergence_->graph(1)->addData(r.duration_s, r.ciLow_deg);
   convergence_->graph(2)->addData(r.duration_s, r.ciHigh_deg);
   if (!paused_) {
-    errorPsd_->setCurve(tr("error PSD"), QColor(214, 39, 40), r.psd);
+    errorPsd_->setCurve([] { return tr("error PSD"); }, QColor(214, 39, 40), r.psd);
     errorPsd_->setBand(r.band);
     errorPsd_->fitToData();
     errorPsd_->requestReplot();
     if (context_.conditions) {
       const auto& target = context_.conditions->spectrum;
       const double step = target.psd.step_hz();
-      amplitudes_->setCurve(tr("target"), QColor(120, 120, 120), target.psd.frequency_hz,
-                            target.amplitude_deg);
-      amplitudes_->setCurve(tr("reproduced"), QColor(31, 119, 180), live->referencePsd.frequency_hz,
-                            amplitudeAt(live->referencePsd, step));
+      amplitudes_->setCurve([] { return tr("target"); }, QColor(120, 120, 120),
+                            target.psd.frequency_hz, target.amplitude_deg);
+      amplitudes_->setCurve([] { return tr("reproduced"); }, QColor(31, 119, 180),
+                            live->referencePsd.frequency_hz, amplitudeAt(live->referencePsd, step));
       amplitudes_->fitToData();
       amplitudes_->xAxis->setRange(0, std::min(1.0, target.varianceBand.high_hz * 2));
       amplitudes_->requestReplot();
@@ -174,9 +223,10 @@ void RecordingPage::onAnalysed(const std::shared_ptr<const LiveResult>& live) {
     convergence_->requestReplot();
   }
   if (autoStopDue(r)) {
-    events_->addItem(tr("The CI is within ±%1 %: stopping.").arg(autoStopTolerance_->value()));
-    controller_->abort(tr("stopped automatically: the 95 % CI of σ is within ±%1 %")
-                           .arg(autoStopTolerance_->value()));
+    const QString tolerance = QLocale().toString(autoStopTolerance_->value());
+    events_->addItem(tr("The CI is within ±%1 %: stopping.").arg(tolerance));
+    controller_->abort(
+        tr("stopped automatically: the 95 % CI of σ is within ±%1 %").arg(tolerance));
   }
 }
 

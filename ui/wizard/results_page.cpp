@@ -6,6 +6,7 @@
 #include <QVBoxLayout>
 
 #include "common/background.h"
+#include "common/retranslate.h"
 #include "json/analysis_json.h"
 #include "session/session_review.h"
 
@@ -16,13 +17,15 @@ QString formatSigma(double sigma_deg) {
 }
 
 ResultsPage::ResultsPage(TestContext& context, QWidget* parent) : WizardPage(context, parent) {
-  setTitle(tr("Results"));
-  setSubTitle(
-      tr("The dynamic error from the session's raw data: its PSD, RMS σ with the 95 % "
-         "confidence interval, bias, where it comes from, and the diagnostics."));
+  retranslate(this, [this] {
+    setTitle(tr("Results"));
+    setSubTitle(
+        tr("The dynamic error from the session's raw data: its PSD, RMS σ with the 95 % "
+           "confidence interval, bias, where it comes from, and the diagnostics."));
+  });
   psd_ = new SpectrumPlot;
   psd_->setObjectName("resultPsd");
-  psd_->setLabels(tr("frequency, Hz"), tr("error PSD, °²/Hz"));
+  psd_->setLabels([] { return tr("frequency, Hz"); }, [] { return tr("error PSD, °²/Hz"); });
   psd_->setLogY(true);
   psd_->setLogX(true);
   sigma_ = new QLabel;
@@ -37,12 +40,17 @@ ResultsPage::ResultsPage(TestContext& context, QWidget* parent) : WizardPage(con
   details_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   flags_ = new QListWidget;
   flags_->setObjectName("flags");
+  // The read-out is drawn again from the result held when the language changes.
+  retranslate(flags_, "result", [this] {
+    if (context_.result && !busy_) show(*context_.result);
+  });
   fieldSigma_ = new QDoubleSpinBox;
   fieldSigma_->setObjectName("fieldSigma");
   fieldSigma_->setRange(0, 10);
   fieldSigma_->setDecimals(3);
   fieldSigma_->setSuffix(" °");
-  fieldSigma_->setSpecialValueText(tr("none"));
+  retranslate(fieldSigma_, "setSpecialValueText",
+              [w = fieldSigma_] { w->setSpecialValueText(tr("none")); });
   connect(fieldSigma_, &QDoubleSpinBox::valueChanged, this, &ResultsPage::updateComparison);
   comparison_ = new QLabel;
   comparison_->setObjectName("comparison");
@@ -50,12 +58,12 @@ ResultsPage::ResultsPage(TestContext& context, QWidget* parent) : WizardPage(con
   auto* side = new QVBoxLayout;
   side->addWidget(sigma_);
   side->addWidget(details_);
-  auto* field = new QGroupBox(tr("Field trial"));
+  auto* field = withTitle(new QGroupBox, [] { return tr("Field trial"); });
   auto* form = new QFormLayout(field);
-  form->addRow(tr("σ measured at sea"), fieldSigma_);
+  form->addRow(boundLabel([] { return tr("σ measured at sea"); }), fieldSigma_);
   form->addRow(comparison_);
   side->addWidget(field);
-  side->addWidget(new QLabel(tr("Diagnostics")));
+  side->addWidget(boundLabel([] { return tr("Diagnostics"); }));
   side->addWidget(flags_, 1);
   layOutColumns(psd_, 3, side, 2);
 }
@@ -75,7 +83,7 @@ void ResultsPage::initializePage() {
 void ResultsPage::analyse() {
   if (!context_.dynamicRunId) return;
   busy_ = true;
-  sigma_->setText(tr("Analysing…"));
+  bindText(sigma_, [] { return tr("Analysing…"); });
   emit completeChanged();
   session::DynamicParameters parameters;
   parameters.analysis.workingBand = context_.metadata.device.workingBand;
@@ -99,7 +107,7 @@ void ResultsPage::analyse() {
       },
       [this](const QString& error) {
         busy_ = false;
-        sigma_->setText(tr("No result"));
+        bindText(sigma_, [] { return tr("No result"); });
         showProblem(error);
         emit failed(tr("Analysis"), error);
         emit completeChanged();

@@ -22,10 +22,6 @@ namespace rb::ui {
 
 namespace {
 
-QLabel* label(const QString& text) {
-  return new QLabel(text);
-}
-
 QLineEdit* line(const QString& name) {
   auto* edit = new QLineEdit;
   edit->setObjectName(name);
@@ -38,10 +34,12 @@ SetupPage::SetupPage(TestContext& context, hw::TestLifecycle& test, QWidget* par
     : WizardPage(context, parent), test_(test) {
   connect(&test_.session(), &hw::SessionStore::created, this, &SetupPage::onSessionCreated);
   connect(&test_.session(), &hw::SessionStore::failed, this, &SetupPage::onSessionFailed);
-  setTitle(tr("Test setup"));
-  setSubTitle(
-      tr("The device under test, who tests it for whom, the conditions, and where the "
-         "stand and the sensor are connected. Fields marked * are required."));
+  retranslate(this, [this] {
+    setTitle(tr("Test setup"));
+    setSubTitle(
+        tr("The device under test, who tests it for whom, the conditions, and where the "
+           "stand and the sensor are connected. Fields marked * are required."));
+  });
   auto* columns = new QHBoxLayout;
   auto* left = new QVBoxLayout;
   left->addWidget(buildItem());
@@ -54,13 +52,15 @@ SetupPage::SetupPage(TestContext& context, hw::TestLifecycle& test, QWidget* par
 }
 
 QWidget* SetupPage::buildItem() {
-  auto* box = new QGroupBox(tr("Device under test"));
+  auto* box = withTitle(new QGroupBox, [] { return tr("Device under test"); });
   auto* form = new QFormLayout(box);
   deviceType_ = new QComboBox;
   deviceType_->setObjectName("deviceType");
   deviceType_->setEditable(true);
-  deviceType_->addItems({tr("electronic inclinometer"), tr("MEMS gyro vertical"),
-                         tr("magnetic compass"), tr("inertial measurement unit")});
+  bindItems(deviceType_, [] {
+    return QStringList{tr("electronic inclinometer"), tr("MEMS gyro vertical"),
+                       tr("magnetic compass"), tr("inertial measurement unit")};
+  });
   model_ = line("model");
   serial_ = line("serial");
   firmware_ = line("firmware");
@@ -69,34 +69,37 @@ QWidget* SetupPage::buildItem() {
   condition_->setText(tr("no visible damage"));
   tolerance_ = makeSpin(0.0, 10.0, 0.5, 3, " °");
   tolerance_->setObjectName("tolerance");
-  tolerance_->setSpecialValueText(tr("not specified"));
-  bandLow_ = makeSpin(0.0, 10.0, 0.0, 3, tr(" Hz"));
-  bandHigh_ = makeSpin(0.0, 50.0, 0.0, 3, tr(" Hz"));
+  retranslate(tolerance_, "setSpecialValueText",
+              [w = tolerance_] { w->setSpecialValueText(tr("not specified")); });
+  bandLow_ = makeSpin(0.0, 10.0, 0.0, 3, [] { return tr(" Hz"); });
+  bandHigh_ = makeSpin(0.0, 50.0, 0.0, 3, [] { return tr(" Hz"); });
   bandLow_->setObjectName("bandLow");
   bandHigh_->setObjectName("bandHigh");
-  bandLow_->setSpecialValueText(tr("not specified"));
-  bandHigh_->setSpecialValueText(tr("not specified"));
-  auto* modelLabel = label(tr("Model"));
-  auto* serialLabel = label(tr("Serial number"));
-  form->addRow(tr("Type"), deviceType_);
+  retranslate(bandLow_, "setSpecialValueText",
+              [w = bandLow_] { w->setSpecialValueText(tr("not specified")); });
+  retranslate(bandHigh_, "setSpecialValueText",
+              [w = bandHigh_] { w->setSpecialValueText(tr("not specified")); });
+  auto* modelLabel = boundLabel([] { return tr("Model"); });
+  auto* serialLabel = boundLabel([] { return tr("Serial number"); });
+  form->addRow(boundLabel([] { return tr("Type"); }), deviceType_);
   form->addRow(modelLabel, model_);
   form->addRow(serialLabel, serial_);
-  form->addRow(tr("Firmware"), firmware_);
-  form->addRow(tr("Manufacturer"), manufacturer_);
-  form->addRow(tr("Condition on receipt"), condition_);
-  form->addRow(tr("Specified σ limit"), tolerance_);
+  form->addRow(boundLabel([] { return tr("Firmware"); }), firmware_);
+  form->addRow(boundLabel([] { return tr("Manufacturer"); }), manufacturer_);
+  form->addRow(boundLabel([] { return tr("Condition on receipt"); }), condition_);
+  form->addRow(boundLabel([] { return tr("Specified σ limit"); }), tolerance_);
   auto* band = new QHBoxLayout;
   band->addWidget(bandLow_);
   band->addWidget(new QLabel("–"));
   band->addWidget(bandHigh_);
-  form->addRow(tr("Working band"), band);
+  form->addRow(boundLabel([] { return tr("Working band"); }), band);
   require(modelLabel, model_);
   require(serialLabel, serial_);
   return box;
 }
 
 QWidget* SetupPage::buildParties() {
-  auto* box = new QGroupBox(tr("Operator, customer and conditions"));
+  auto* box = withTitle(new QGroupBox, [] { return tr("Operator, customer and conditions"); });
   auto* form = new QFormLayout(box);
   operator_ = line("operator");
   customer_ = line("customer");
@@ -104,21 +107,21 @@ QWidget* SetupPage::buildParties() {
   temperature_ = makeSpin(-40, 80, 20, 1, " °C");
   humidity_ = makeSpin(0, 100, 50, 0, " %");
   notes_ = line("notes");
-  auto* operatorLabel = label(tr("Operator"));
-  auto* customerLabel = label(tr("Customer"));
+  auto* operatorLabel = boundLabel([] { return tr("Operator"); });
+  auto* customerLabel = boundLabel([] { return tr("Customer"); });
   form->addRow(operatorLabel, operator_);
   form->addRow(customerLabel, customer_);
-  form->addRow(tr("Customer address"), customerAddress_);
-  form->addRow(tr("Temperature"), temperature_);
-  form->addRow(tr("Humidity"), humidity_);
-  form->addRow(tr("Notes"), notes_);
+  form->addRow(boundLabel([] { return tr("Customer address"); }), customerAddress_);
+  form->addRow(boundLabel([] { return tr("Temperature"); }), temperature_);
+  form->addRow(boundLabel([] { return tr("Humidity"); }), humidity_);
+  form->addRow(boundLabel([] { return tr("Notes"); }), notes_);
   require(operatorLabel, operator_);
   require(customerLabel, customer_);
   return box;
 }
 
 QWidget* SetupPage::buildConnections() {
-  auto* box = new QGroupBox(tr("Stand, sensor and session"));
+  auto* box = withTitle(new QGroupBox, [] { return tr("Stand, sensor and session"); });
   auto* form = new QFormLayout(box);
   const QStringList ports = hw::availablePorts();
   standPort_ = new QComboBox;
@@ -126,13 +129,15 @@ QWidget* SetupPage::buildConnections() {
   standPort_->setEditable(true);
   standPort_->addItem("sim");
   standPort_->addItems(ports);
-  standPort_->setToolTip(tr("\"sim\" is the built-in simulated stand; else a serial port"));
+  bindToolTip(standPort_,
+              [] { return tr("\"sim\" is the built-in simulated stand; else a serial port"); });
   sensorPort_ = new QComboBox;
   sensorPort_->setObjectName("sensorPort");
   sensorPort_->setEditable(true);
   sensorPort_->addItem("sim");
   sensorPort_->addItems(ports);
-  sensorPort_->setToolTip(tr("\"sim\" is the built-in simulated sensor; else a serial port"));
+  bindToolTip(sensorPort_,
+              [] { return tr("\"sim\" is the built-in simulated sensor; else a serial port"); });
   sensorFormat_ = new QComboBox;
   sensorFormat_->setObjectName("sensorFormat");
   sensorFormat_->addItems({"tss1", "phtro", "ptnthpr", "prdid", "pashr", "psxn23", "xdr", "ascii"});
@@ -141,34 +146,34 @@ QWidget* SetupPage::buildConnections() {
   for (const auto& name : hw::sensorPresetNames())
     sensorPreset_->addItem(QString::fromStdString(name));
   sensorPreset_->setCurrentText("inclinometer");
-  sensorRate_ = makeSpin(1, 2000, 100, 0, tr(" Hz"));
+  sensorRate_ = makeSpin(1, 2000, 100, 0, [] { return tr(" Hz"); });
   sensorRate_->setObjectName("sensorRate");
-  feedbackRate_ = makeSpin(1, 2000, 100, 0, tr(" Hz"));
+  feedbackRate_ = makeSpin(1, 2000, 100, 0, [] { return tr(" Hz"); });
   feedbackRate_->setObjectName("feedbackRate");
   speed_ = makeSpin(1, 1000, 1, 0, " ×");
   speed_->setObjectName("speed");
-  speed_->setToolTip(tr("Simulators only: device time runs this much faster"));
-  auto* standSettings = new QPushButton(tr("Stand settings…"));
-  auto* sensorSettings = new QPushButton(tr("Sensor settings…"));
+  bindToolTip(speed_, [] { return tr("Simulators only: device time runs this much faster"); });
+  auto* standSettings = withText(new QPushButton, [] { return tr("Stand settings…"); });
+  auto* sensorSettings = withText(new QPushButton, [] { return tr("Sensor settings…"); });
   connect(standSettings, &QPushButton::clicked, this, [this] { editSettings(true); });
   connect(sensorSettings, &QPushButton::clicked, this, [this] { editSettings(false); });
-  auto* test = new QPushButton(tr("&Test connection"));
+  auto* test = withText(new QPushButton, [] { return tr("&Test connection"); });
   test->setObjectName("testConnection");
   connect(test, &QPushButton::clicked, this, &SetupPage::testConnection);
   connectionStatus_ = new QLabel;
   connectionStatus_->setObjectName("connectionStatus");
   connectionStatus_->setWordWrap(true);
   folder_ = line("sessionFolder");
-  auto* folderLabel = label(tr("Session folder"));
-  form->addRow(tr("Stand"), standPort_);
+  auto* folderLabel = boundLabel([] { return tr("Session folder"); });
+  form->addRow(boundLabel([] { return tr("Stand"); }), standPort_);
   form->addRow(QString(), standSettings);
-  form->addRow(tr("Sensor"), sensorPort_);
-  form->addRow(tr("Sensor format"), sensorFormat_);
-  form->addRow(tr("Simulated sensor"), sensorPreset_);
-  form->addRow(tr("Sensor rate"), sensorRate_);
+  form->addRow(boundLabel([] { return tr("Sensor"); }), sensorPort_);
+  form->addRow(boundLabel([] { return tr("Sensor format"); }), sensorFormat_);
+  form->addRow(boundLabel([] { return tr("Simulated sensor"); }), sensorPreset_);
+  form->addRow(boundLabel([] { return tr("Sensor rate"); }), sensorRate_);
   form->addRow(QString(), sensorSettings);
-  form->addRow(tr("Stand feedback rate"), feedbackRate_);
-  form->addRow(tr("Time compression"), speed_);
+  form->addRow(boundLabel([] { return tr("Stand feedback rate"); }), feedbackRate_);
+  form->addRow(boundLabel([] { return tr("Time compression"); }), speed_);
   form->addRow(test, connectionStatus_);
   form->addRow(folderLabel, folder_);
   require(folderLabel, folder_);

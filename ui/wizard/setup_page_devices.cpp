@@ -3,6 +3,7 @@
 #include <QDialogButtonBox>
 #include <QVBoxLayout>
 
+#include "common/retranslate.h"
 #include "common/settings_form.h"
 #include "wizard/connection_check.h"
 #include "wizard/run_controller.h"
@@ -12,15 +13,17 @@ namespace rb::ui {
 
 void SetupPage::testConnection() {
   collect();
-  connectionStatus_->setText(tr("Connecting…"));
+  bindText(connectionStatus_, [] { return tr("Connecting…"); });
   auto* check = new ConnectionCheck(this);
   connect(check, &ConnectionCheck::finished, this, [this, check](bool ok, const QString& report) {
-    connectionStatus_->setText((ok ? tr("Connected.") : tr("Not connected.")) + "\n" + report);
+    bindText(connectionStatus_, [ok, report] {
+      return (ok ? tr("Connected.") : tr("Not connected.")) + "\n" + report;
+    });
     check->deleteLater();
   });
   const bool started = attempt(tr("Test connection"), [&] { check->start(context_.connections); });
   if (!started) {
-    connectionStatus_->setText(tr("Not connected."));
+    bindText(connectionStatus_, [] { return tr("Not connected."); });
     check->deleteLater();
   }
 }

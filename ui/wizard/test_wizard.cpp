@@ -6,6 +6,7 @@
 #include <QShortcut>
 #include <QTimer>
 
+#include "common/retranslate.h"
 #include "recorder/test_lifecycle.h"
 #include "wizard/conditions_page.h"
 #include "wizard/linearity_page.h"
@@ -21,7 +22,7 @@ TestWizard::TestWizard(hw::TestLifecycle& test, const LabSettings& lab,
                        const QString& sessionFolder, QWidget* parent)
     : QWizard(parent), context_(std::make_unique<TestContext>()), test_(test) {
   setObjectName("testWizard");
-  setWindowTitle(tr("New test"));
+  retranslate(this, [this] { setWindowTitle(tr("New test")); });
   setWizardStyle(QWizard::ModernStyle);
   setOption(QWizard::NoBackButtonOnLastPage);
   setOption(QWizard::HaveHelpButton, false);
@@ -93,18 +94,41 @@ void TestWizard::updateBackButton() {
   if (runLive()) button(BackButton)->setEnabled(false);
 }
 
-bool TestWizard::stopRunThen(const QString& action, std::function<void()> then) {
+QString TestWizard::stopQuestion(StopFor purpose) {
+  const QString after =
+      tr("The stand ramps down under control and the session keeps what was recorded.");
+  switch (purpose) {
+    case StopFor::Back:
+      return tr("A run of the stand is live. Stop it and go back? %1").arg(after);
+    case StopFor::Cancel:
+      return tr("A run of the stand is live. Stop it and cancel the test? %1").arg(after);
+    case StopFor::Close:
+      break;
+  }
+  return tr("A run of the stand is live. Stop it and close RollBench? %1").arg(after);
+}
+
+// The reason recorded in the session (in the interface language, as the operator saw it).
+QString TestWizard::stopReason(StopFor purpose) {
+  switch (purpose) {
+    case StopFor::Back:
+      return tr("stopped by the operator (go back)");
+    case StopFor::Cancel:
+      return tr("stopped by the operator (cancel the test)");
+    case StopFor::Close:
+      break;
+  }
+  return tr("stopped by the operator (close RollBench)");
+}
+
+bool TestWizard::stopRunThen(StopFor purpose, std::function<void()> then) {
   if (!runLive()) {
     then();
     return true;
   }
-  const QString text =
-      tr("A run of the stand is live. Stop it and %1? The stand ramps down under control and "
-         "the session keeps what was recorded.")
-          .arg(action);
-  if (!question_ || !question_(tr("Stop the run"), text)) return false;
+  if (!question_ || !question_(tr("Stop the run"), stopQuestion(purpose))) return false;
   afterStop_ = std::move(then);
-  const QString reason = tr("stopped by the operator (%1)").arg(action);
+  const QString reason = stopReason(purpose);
   // Each page stops its own run (the linearity grid and the trial loop drop what follows).
   if (linearity_->running())
     linearity_->abort(reason);
@@ -126,20 +150,15 @@ void TestWizard::onRunFinished() {
 
 void TestWizard::requestBack() {
   if (afterStop_) return;  // already stopping
-  stopRunThen(tr("go back"), [this] { back(); });
+  stopRunThen(StopFor::Back, [this] { back(); });
 }
 
 void TestWizard::reject() {
   if (afterStop_) return;  // already stopping: closes when the stand has stopped
-  stopRunThen(tr("cancel the test"), [this] {
+  stopRunThen(StopFor::Cancel, [this] {
     test_.session().close();
     QWizard::reject();
   });
-}
-
-void TestWizard::changeEvent(QEvent* event) {
-  if (event->type() == QEvent::LanguageChange) setWindowTitle(tr("New test"));
-  QWizard::changeEvent(event);
 }
 
 }  // namespace rb::ui

@@ -13,7 +13,6 @@
 #include "common/app_settings.h"
 #include "wizard/test_context.h"
 
-namespace rb::ui {}  // namespace rb::ui
 namespace rb::hw {
 class TestLifecycle;
 }
@@ -44,10 +43,12 @@ class TestWizard : public QWizard {
   void setQuestion(Question question) { question_ = std::move(question); }
   // A run of this test is live (trial, linearity point or the dynamic recording).
   bool runLive() const;
-  // Asks whether to stop the live run (`action` says what follows), and if so stops it under
-  // control and calls `then` once the stand has stopped. Without a live run, calls `then` now.
+  // What follows stopping a live run (each its own question and recorded reason).
+  enum class StopFor { Back, Cancel, Close };
+  // Asks whether to stop the live run for `purpose`, and if so stops it under control and calls
+  // `then` once the stand has stopped. Without a live run, calls `then` now.
   // Returns false when the operator declined.
-  bool stopRunThen(const QString& action, std::function<void()> then);
+  bool stopRunThen(StopFor purpose, std::function<void()> then);
   // Back, as the Back button and Alt+Left do it: while a run is live, asks and stops first.
   void requestBack();
   // Cancel: with a run live, asks and stops it first; then seals the session and closes.
@@ -66,15 +67,14 @@ class TestWizard : public QWizard {
  signals:
   void sessionSaved(const QString& path);
 
- protected:
-  void changeEvent(QEvent* event) override;
-
  private:
   template <typename Page>
   Page* add(PageId id, Page* page);
 
   std::unique_ptr<TestContext> context_;
   void updateBackButton();
+  static QString stopQuestion(StopFor purpose);
+  static QString stopReason(StopFor purpose);
   void onRunFinished();
 
   hw::TestLifecycle& test_;

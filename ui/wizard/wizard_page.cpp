@@ -5,6 +5,8 @@
 #include <QLineEdit>
 #include <QPlainTextEdit>
 
+#include "common/retranslate.h"
+
 namespace rb::ui {
 
 namespace {
@@ -42,8 +44,12 @@ void WizardPage::addProblemLine() {
 }
 
 void WizardPage::require(QLabel* label, QWidget* field) {
-  label->setText(label->text() + QStringLiteral(" *"));
-  label->setToolTip(tr("Required"));
+  // After the label's own text binding, so the asterisk comes back in every language.
+  retranslate(label, "required", [label] {
+    if (!label->text().endsWith(QStringLiteral(" *")))
+      label->setText(label->text() + QStringLiteral(" *"));
+    label->setToolTip(tr("Required"));
+  });
   required_.append({label, field});
   if (auto* line = qobject_cast<QLineEdit*>(field)) {
     connect(line, &QLineEdit::textChanged, this, &QWizardPage::completeChanged);
