@@ -47,14 +47,17 @@ SessionMatch matchSession(const ProtocolRecords& stated, const session::SessionR
   m.recomputedSha256 = session.recomputeContentDigest(stated.analysesThrough);
   m.sameData = m.sameSession && m.recomputedSha256 == stated.contentSha256;
   if (!m.sameSession)
-    m.reason =
-        dataDiffersText() + QCoreApplication::translate(
-                                "rb::report", ": it is another session (%1; the protocol names %2)")
-                                .arg(id, stated.sessionId);
+    m.reason = QCoreApplication::translate(
+                   "rb::report",
+                   "the session's data differs from the data this protocol was computed from: it "
+                   "is another session (%1; the protocol names %2)")
+                   .arg(id, stated.sessionId);
   else if (!m.sameData)
-    m.reason = dataDiffersText() + QCoreApplication::translate(
-                                       "rb::report", " (content digest %1, the protocol states %2)")
-                                       .arg(m.recomputedSha256, stated.contentSha256);
+    m.reason = QCoreApplication::translate(
+                   "rb::report",
+                   "the session's data differs from the data this protocol was computed from "
+                   "(content digest %1, the protocol states %2)")
+                   .arg(m.recomputedSha256, stated.contentSha256);
   return m;
 }
 

@@ -52,8 +52,7 @@ IssuedProtocol issueProtocol(const QString& sessionPath, const QString& outputPd
                              const IssueOptions& o) {
   if (session::LiveLock::isHeld(sessionPath))
     throw rb::Error(
-        session::LiveLock::liveMessage(
-            sessionPath, QCoreApplication::translate("rb::report", "issue a protocol of"))
+        session::LiveLock::liveMessage(sessionPath, session::LiveLock::Operation::IssueProtocol)
             .toStdString());
   ProtocolOptions protocol = o.protocol;
   CertificateStore store(o.nssDirectory);

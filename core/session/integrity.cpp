@@ -20,31 +20,36 @@ using Severity = IntegrityIssue::Severity;
 void checkPages(const FileHeader& h, IntegrityReport& report) {
   if (h.pageSize < 512 || (h.pageSize & (h.pageSize - 1)) != 0) {
     report.add(Severity::Error, "file",
-               QStringLiteral("the header's page size %1 is invalid").arg(h.pageSize));
+               QCoreApplication::translate("rb::session::Integrity",
+                                           "the header's page size %1 is invalid")
+                   .arg(h.pageSize));
     return;
   }
   if (h.size % h.pageSize != 0)
-    report.add(
-        Severity::Error, "file",
-        QStringLiteral("truncated or extended: %1 bytes is not a whole number of %2-byte pages")
-            .arg(h.size)
-            .arg(h.pageSize));
+    report.add(Severity::Error, "file",
+               QCoreApplication::translate(
+                   "rb::session::Integrity",
+                   "truncated or extended: %1 bytes is not a whole number of %2-byte pages")
+                   .arg(h.size)
+                   .arg(h.pageSize));
   else if (h.headerPages > 0 && h.headerPages * h.pageSize > h.size)
-    report.add(
-        Severity::Error, "file",
-        QStringLiteral("truncated: the header says %1 pages (%2 bytes), the file has %3 bytes")
-            .arg(h.headerPages)
-            .arg(h.headerPages * h.pageSize)
-            .arg(h.size));
+    report.add(Severity::Error, "file",
+               QCoreApplication::translate(
+                   "rb::session::Integrity",
+                   "truncated: the header says %1 pages (%2 bytes), the file has %3 bytes")
+                   .arg(h.headerPages)
+                   .arg(h.headerPages * h.pageSize)
+                   .arg(h.size));
 }
 
 void checkChunk(const StoredChunk& chunk, std::map<qint64, qint64>& nextSeq,
                 IntegrityReport& report) {
   ++report.chunksTotal;
-  const QString where = QStringLiteral("chunk %1 (stream %2, seq %3)")
-                            .arg(chunk.id)
-                            .arg(chunk.streamId)
-                            .arg(chunk.seq);
+  const QString where =
+      QCoreApplication::translate("rb::session::Integrity", "chunk %1 (stream %2, seq %3)")
+          .arg(chunk.id)
+          .arg(chunk.streamId)
+          .arg(chunk.seq);
   DecodedChunk decoded;
   QString why;
   if (!validateChunk(chunk, decoded, &why)) {
@@ -54,7 +59,8 @@ void checkChunk(const StoredChunk& chunk, std::map<qint64, qint64>& nextSeq,
   qint64& expected = nextSeq[chunk.streamId];
   if (chunk.seq != expected)
     report.add(Severity::Error, where,
-               QStringLiteral("sequence jumps from %1 to %2: chunks are missing")
+               QCoreApplication::translate("rb::session::Integrity",
+                                           "sequence jumps from %1 to %2: chunks are missing")
                    .arg(expected)
                    .arg(chunk.seq));
   expected = chunk.seq + 1;
@@ -69,8 +75,11 @@ void checkAnalyses(sql::Connection& c, IntegrityReport& report) {
   }
   while (q.next())
     if (sha256Hex(q.value(1).toString().toUtf8()) != q.value(2).toString().toLatin1())
-      report.add(Severity::Error, QStringLiteral("analysis %1").arg(q.value(0).toLongLong()),
-                 QStringLiteral("the stored result does not match its SHA-256"));
+      report.add(Severity::Error,
+                 QCoreApplication::translate("rb::session::Integrity", "analysis %1")
+                     .arg(q.value(0).toLongLong()),
+                 QCoreApplication::translate("rb::session::Integrity",
+                                             "the stored result does not match its SHA-256"));
   if (q.lastError().isValid()) report.add(Severity::Error, "analyses", q.lastError().text());
 }
 
@@ -94,14 +103,19 @@ void checkCloseDigest(sql::Connection& c, const std::vector<AuditEntry>& audit,
     }
     if (differs)
       report.add(
-          Severity::Error, QStringLiteral("audit entry %1").arg(it->id),
-          QStringLiteral("the samples, runs, analyses or metadata differ from those recorded when"
-                         " the session was closed (%1 chunks then, %2 now)")
+          Severity::Error,
+          QCoreApplication::translate("rb::session::Integrity", "audit entry %1").arg(it->id),
+          QCoreApplication::translate(
+              "rb::session::Integrity",
+              "the samples, runs, analyses or metadata differ from those recorded when"
+              " the session was closed (%1 chunks then, %2 now)")
               .arg(then.chunks)
               .arg(now.chunks));
     return;
   }
-  report.add(Severity::Error, "audit", QStringLiteral("closed, but no session.close entry"));
+  report.add(
+      Severity::Error, "audit",
+      QCoreApplication::translate("rb::session::Integrity", "closed, but no session.close entry"));
 }
 
 }  // namespace
@@ -122,10 +136,11 @@ void checkFileLevel(const QString& path, IntegrityReport& report) {
   // With a write-ahead log, the newest pages (the header's page 1 too) may live in the log.
   if (QFileInfo(path + "-wal").size() > 0) {
     if (!report.live)
-      report.add(
-          Severity::Warning, "file",
-          QStringLiteral("has a write-ahead log: the file was not closed; its last commits are"
-                         " read from the log"));
+      report.add(Severity::Warning, "file",
+                 QCoreApplication::translate(
+                     "rb::session::Integrity",
+                     "has a write-ahead log: the file was not closed; its last commits are"
+                     " read from the log"));
     return;
   }
   if (header->applicationId != kApplicationId)
@@ -137,12 +152,14 @@ void checkFileLevel(const QString& path, IntegrityReport& report) {
   const auto crc = computeSeal(path);
   report.sealMatches = crc && *crc == header->seal;
   if (!report.sealMatches)
-    report.add(
-        Severity::Error, "file",
-        QStringLiteral("whole-file CRC-32 is %1 but the seal says %2: the file was changed or"
-                       " damaged after it was closed")
-            .arg(crc ? QString::number(*crc, 16) : QStringLiteral("unreadable"))
-            .arg(QString::number(header->seal, 16)));
+    report.add(Severity::Error, "file",
+               QCoreApplication::translate(
+                   "rb::session::Integrity",
+                   "whole-file CRC-32 is %1 but the seal says %2: the file was changed or"
+                   " damaged after it was closed")
+                   .arg(crc ? QString::number(*crc, 16)
+                            : QCoreApplication::translate("rb::session::Integrity", "unreadable"))
+                   .arg(QString::number(header->seal, 16)));
 }
 
 void checkApplicationId(sql::Connection& c) {
@@ -186,16 +203,22 @@ void checkSealState(const QString& state, IntegrityReport& report) {
                                     "a review is in progress: the session is open for append"));
   else if (state == QLatin1String("recording"))
     report.add(Severity::Warning, "session",
-               QStringLiteral("recording was interrupted (kill, crash or power loss): runs left"
-                              " running read as interrupted"));
+               QCoreApplication::translate(
+                   "rb::session::Integrity",
+                   "recording was interrupted (kill, crash or power loss): runs left"
+                   " running read as interrupted"));
   else if (state == QLatin1String("reviewing"))
     report.add(Severity::Warning, "session",
-               QStringLiteral("a review was interrupted before it was closed"));
+               QCoreApplication::translate("rb::session::Integrity",
+                                           "a review was interrupted before it was closed"));
   else if (state != QLatin1String("closed"))
-    report.add(Severity::Error, "session", QStringLiteral("unknown state '%1'").arg(state));
+    report.add(
+        Severity::Error, "session",
+        QCoreApplication::translate("rb::session::Integrity", "unknown state '%1'").arg(state));
   else if (!report.sealed && QFileInfo(report.path + "-wal").size() == 0)
     report.add(Severity::Error, "file",
-               QStringLiteral("closed, but its whole-file seal is missing"));
+               QCoreApplication::translate("rb::session::Integrity",
+                                           "closed, but its whole-file seal is missing"));
 }
 
 void checkContent(sql::Connection& c, IntegrityReport& report) {

@@ -35,11 +35,27 @@ bool tryLock(int fd, int operation) {
 
 }  // namespace
 
-QString LiveLock::liveMessage(const QString& path, const QString& operation) {
+QString LiveLock::liveMessage(const QString& path, Operation operation) {
+  switch (operation) {
+    case Operation::Reanalyse:
+      return QCoreApplication::translate(
+                 "rb::session::LiveLock",
+                 "%1: recording in progress (a writer holds the session open); re-analyse it "
+                 "after the recording has closed")
+          .arg(path);
+    case Operation::IssueProtocol:
+      return QCoreApplication::translate(
+                 "rb::session::LiveLock",
+                 "%1: recording in progress (a writer holds the session open); issue a protocol "
+                 "of it after the recording has closed")
+          .arg(path);
+    case Operation::Change:
+      break;
+  }
   return QCoreApplication::translate("rb::session::LiveLock",
                                      "%1: recording in progress (a writer holds the session open);"
-                                     " %2 it after the recording has closed")
-      .arg(path, operation);
+                                     " change it after the recording has closed")
+      .arg(path);
 }
 
 LiveLock LiveLock::claimNew(const QString& path) {
@@ -65,9 +81,7 @@ LiveLock LiveLock::acquire(const QString& path) {
     const int error = errno;
     ::close(fd);
     if (error == EWOULDBLOCK)
-      throw SessionError(
-          liveMessage(path, QCoreApplication::translate("rb::session::LiveLock", "change"))
-              .toStdString());
+      throw SessionError(liveMessage(path, Operation::Change).toStdString());
     throw SessionError(path.toStdString() + ": cannot lock (" + systemError(error).toStdString() +
                        ")");
   }

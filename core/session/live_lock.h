@@ -19,8 +19,10 @@ class LiveLock {
   static LiveLock acquire(const QString& path);
   // True while a writer, in any process, holds the session open.
   static bool isHeld(const QString& path);
-  // The message for an operation refused on a live session, e.g. "re-analyse".
-  static QString liveMessage(const QString& path, const QString& operation);
+  // What a live session refuses, each with its own whole sentence (translatable).
+  enum class Operation { Change, Reanalyse, IssueProtocol };
+  // The message for an operation refused on a live session.
+  static QString liveMessage(const QString& path, Operation operation);
 
   LiveLock() = default;
   ~LiveLock();

@@ -87,9 +87,7 @@ AnalysisRecord reanalyze(const QString& path, qint64 runId, const DynamicParamet
                          const QString& actor, const QString& reason, RunStreams streams) {
   // Refused before any work; openForAppend refuses a writer that starts in between too.
   if (LiveLock::isHeld(path))
-    throw SessionError(LiveLock::liveMessage(
-                           path, QCoreApplication::translate("rb::session::LiveLock", "re-analyse"))
-                           .toStdString());
+    throw SessionError(LiveLock::liveMessage(path, LiveLock::Operation::Reanalyse).toStdString());
   NewAnalysis analysis;
   {
     const SessionReader reader(path);

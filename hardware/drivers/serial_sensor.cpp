@@ -103,7 +103,7 @@ void SerialSensor::onReadyRead() {
 
 // QSerialPort on a pty reports a vanished peer as ReadError, in a tight loop: close at once.
 void SerialSensor::onError(QSerialPort::SerialPortError error) {
-  if (meansLinkLoss(error)) loseLink(port_ ? port_->errorString() : QString("serial error"));
+  if (meansLinkLoss(error)) loseLink(port_ ? port_->errorString() : tr("serial error"));
 }
 
 void SerialSensor::loseLink(const QString& reason) {

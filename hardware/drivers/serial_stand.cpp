@@ -74,7 +74,7 @@ void SerialStand::open() {
   });
   send("LIM?", [this](bool ok, const QString& r) {
     const auto limits = ok ? wire::parseLimits(r.toStdString()) : std::nullopt;
-    if (!limits) return emit opened(false, "the stand answered LIM? with '" + r + "'");
+    if (!limits) return emit opened(false, tr("the stand answered LIM? with '%1'").arg(r));
     limits_ = limits;
     setState(StandState::Idle);
     emit opened(true, identity_.vendor + " " + identity_.model + " " + identity_.serial);
@@ -147,7 +147,7 @@ void SerialStand::pump() {
 void SerialStand::uploadProgram(const program::StandProgram& p) {
   const QStringList violations = checkProgram(p);
   if (!violations.isEmpty())
-    return emit programUploaded(false, "program refused: " + violations.join("; "));
+    return emit programUploaded(false, tr("program refused: %1").arg(violations.join("; ")));
   auto failure = std::make_shared<QString>();
   const auto lines = wire::programCommands(p);
   for (std::size_t i = 0; i < lines.size(); ++i) {
@@ -158,7 +158,8 @@ void SerialStand::uploadProgram(const program::StandProgram& p) {
         *failure = QString::fromLatin1(line) + ": " + r;
       if (!last) return;
       if (failure->isEmpty()) setState(StandState::Ready);
-      emit programUploaded(failure->isEmpty(), failure->isEmpty() ? "program uploaded" : *failure);
+      emit programUploaded(failure->isEmpty(),
+                           failure->isEmpty() ? tr("program uploaded") : *failure);
     });
   }
 }
@@ -304,7 +305,7 @@ void SerialStand::checkTimeouts() {
     if (timedOut_.size() > kRememberedTimeouts) timedOut_.erase(timedOut_.begin());
   }
   for (auto& late : expired) {
-    emit commandFailed("no reply to " + QString::fromLatin1(late.line));
+    emit commandFailed(tr("no reply to %1").arg(QString::fromLatin1(late.line)));
     if (late.reply) late.reply(false, "no reply");
     if (!port_) return;  // a handler closed the link
   }

@@ -1,5 +1,6 @@
 #include "drivers/sim_sensor.h"
 
+#include <QLocale>
 #include <algorithm>
 #include <cmath>
 
@@ -61,10 +62,21 @@ double SimSensor::nominalRate_hz() const {
   return settings().value("rate").toDouble();
 }
 
+// The simulated sensor's preset (an id in settings), as the operator reads it.
+QString SimSensor::presetText(const QString& preset) {
+  if (preset == "ideal") return tr("ideal sensor");
+  if (preset == "inclinometer") return tr("inclinometer");
+  if (preset == "paper-inclinometer") return tr("paper-inclinometer");
+  if (preset == "mems-vg") return tr("MEMS gyro vertical");
+  if (preset == "mru") return tr("motion reference unit");
+  return preset;
+}
+
 QString SimSensor::description() const {
-  return "simulated " + settings().value("preset").toString() + " (" +
-         settings().value("format").toString().toUpper() + ", " +
-         settings().value("rate").toString() + " Hz)";
+  return tr("simulated %1 (%2, %3 Hz)")
+      .arg(presetText(settings().value("preset").toString()),
+           settings().value("format").toString().toUpper(),
+           QLocale().toString(settings().value("rate").toDouble()));
 }
 
 void SimSensor::open() {

@@ -24,6 +24,8 @@ class SimSensor : public AngleSensor {
   SettingsSchema settingsSchema() const override;
   double nominalRate_hz() const override;
   QString description() const override;
+  // A preset id ("paper-inclinometer") in the interface language.
+  static QString presetText(const QString& preset);
   // Not owned; must outlive the sensor. nullptr: the sensor is at rest (angle 0).
   void setMotionSource(const MotionSource* source) { source_ = source; }
 

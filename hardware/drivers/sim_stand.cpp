@@ -1,5 +1,7 @@
 #include "drivers/sim_stand.h"
 
+#include <QLocale>
+
 #include "stand/stand_wire.h"
 #include "timing/host_clock.h"
 
@@ -70,7 +72,8 @@ SettingsSchema SimStand::settingsSchema() const {
 }
 
 QString SimStand::description() const {
-  return "simulated stand (speed " + settings().value("speed").toString() + ")";
+  return tr("simulated stand (speed %1)")
+      .arg(QLocale().toString(settings().value("speed").toDouble()));
 }
 
 void SimStand::open() {
@@ -112,16 +115,16 @@ void SimStand::close() {
 void SimStand::uploadProgram(const program::StandProgram& p) {
   const QStringList violations = checkProgram(p);
   if (!violations.isEmpty())
-    return emit programUploaded(false, "program refused: " + violations.join("; "));
+    return emit programUploaded(false, tr("program refused: %1").arg(violations.join("; ")));
   model_->setProgram(p);
   setState(StandState::Ready);
-  emit programUploaded(true, "program uploaded");
+  emit programUploaded(true, tr("program uploaded"));
 }
 
 void SimStand::run() {
-  if (!model_) return emit commandFailed("RUN: not connected");
+  if (!model_) return emit commandFailed(tr("RUN: not connected"));
   if (const auto why = model_->start())
-    return emit commandFailed("RUN: " + QString::fromStdString(*why));
+    return emit commandFailed(tr("RUN: %1").arg(QString::fromStdString(*why)));
   setState(StandState::Running);
   emit eventReceived(wire::kRunStarted, "run started");
 }

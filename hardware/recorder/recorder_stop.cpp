@@ -46,7 +46,7 @@ void RecorderWorker::checkStop() {
   if (phase_ == Phase::EmergencyStop) {
     if (now - estopSent_ > config_.stoppingTimeout_s)
       finish(RunOutcome::Interrupted,
-             faultReason_ + tr(" (the stand did not confirm the emergency stop)"));
+             tr("%1 (the stand did not confirm the emergency stop)").arg(faultReason_));
     return;
   }
   if (stand_->state() == StandState::Stopping) stoppingSeen_ = true;
@@ -60,8 +60,8 @@ void RecorderWorker::checkStop() {
 }
 
 void RecorderWorker::escalate(const QString& why) {
-  note("fault", why + tr(": ESTOP"));
-  faultReason_ += "; " + why + tr(": emergency stop");
+  note("fault", tr("%1: ESTOP").arg(why));
+  faultReason_ = tr("%1; %2: emergency stop").arg(faultReason_, why);
   phase_ = Phase::EmergencyStop;
   estopSent_ = lastPoll_ = hostNow_s();
   stand_->emergencyStop();

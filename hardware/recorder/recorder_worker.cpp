@@ -65,9 +65,9 @@ void RecorderWorker::connectDrivers() {
   connect(stand_.get(), &Stand::feedbackReady, this, &RecorderWorker::onFeedback);
   connect(sensor_.get(), &AngleSensor::samplesReady, this, &RecorderWorker::onSamples);
   connect(stand_.get(), &Stand::linkLost, this,
-          [this](const QString& why) { fault("link", "stand link lost: " + why); });
+          [this](const QString& why) { fault("link", tr("stand link lost: %1").arg(why)); });
   connect(sensor_.get(), &AngleSensor::linkLost, this,
-          [this](const QString& why) { fault("link", "sensor link lost: " + why); });
+          [this](const QString& why) { fault("link", tr("sensor link lost: %1").arg(why)); });
   connect(stand_.get(), &Stand::statusReceived, this, &RecorderWorker::onStandStatus);
   connect(stand_.get(), &Stand::commandFailed, this, [this](const QString& why) {
     if (phase_ >= Phase::Starting && phase_ <= Phase::Running)
@@ -166,7 +166,7 @@ void RecorderWorker::onFeedback(const FeedbackBlockPtr& block) {
   for (auto& s : samples) s.t_s = recordTime(s.t_s), s.arrival_s = recordTime(s.arrival_s);
   progress_.referenceSamples += samples.size();
   progress_.feedbackGaps += block->seqGaps;
-  if (block->seqGaps) note("health", QString("%1 feedback line(s) lost").arg(block->seqGaps));
+  if (block->seqGaps) note("health", tr("feedback lines lost: %1").arg(block->seqGaps));
   if (!samples.empty()) progress_.lastReference_deg = samples.back().angle_deg;
   sink_->appendReference(samples);
   live_->reference.insert(live_->reference.end(), samples.begin(), samples.end());

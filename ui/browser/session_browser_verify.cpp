@@ -43,8 +43,9 @@ QString pdfVerdict(const QString& pdf, const report::CertificateStore& nss) {
 QString dataVerdict(const QString& pdf, const session::SessionReader& reader) {
   const auto stated = report::readProtocolRecords(pdf);
   if (!stated)
-    return report::dataDiffersText() +
-           SessionBrowser::tr(": the protocol names no session data (an older protocol)");
+    return SessionBrowser::tr(
+        "the session's data differs from the data this protocol was computed from: the protocol "
+        "names no session data (an older protocol)");
   const auto match = report::matchSession(*stated, reader);
   return match.ok() ? SessionBrowser::tr(
                           "the data this protocol was computed from (content digest %1 through "
