@@ -58,7 +58,7 @@ target_link_libraries(rollbench_ui PUBLIC
   QCustomPlotQt6::QCustomPlotQt6)
 rollbench_apply_warnings(rollbench_ui)
 
-# The application icon and the translations, compiled into the library (resources /icons, /i18n).
+# The application icon, compiled into the library (resource /icons); the translations below.
 qt_add_resources(rollbench_ui rollbench_icons
   PREFIX /icons
   BASE ${PROJECT_SOURCE_DIR}/resources/icons
@@ -83,11 +83,16 @@ endfunction()
 rollbench_translatable_sources(rollbench_lupdate_sources
   rollbench_ui rollbench_hardware rollbench_archive rollbench_report rollbench_session
   rollbench_program rollbench_dsp rollbench_io rollbench_json rollbench_noise)
-qt_add_translations(rollbench_ui
+# Compiled into rollbench_report (resource /i18n), which every executable links: the protocol is
+# translated in its own language (core/report/protocol_texts.cpp), also from the command line.
+qt_add_translations(rollbench_report
   TS_FILES
     ${PROJECT_SOURCE_DIR}/resources/translations/rollbench_en.ts
     ${PROJECT_SOURCE_DIR}/resources/translations/rollbench_ru.ts
   SOURCES ${rollbench_lupdate_sources}
+  # lupdate finds the classes' namespaces (the contexts, rb::ui::SetupPage) in the layers' headers.
+  INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/ui ${PROJECT_SOURCE_DIR}/hardware
+    ${PROJECT_SOURCE_DIR}/core
   RESOURCE_PREFIX /i18n
   LUPDATE_OPTIONS -locations relative -no-obsolete)
 # Also installed as files, for the package and for translators' checks (the GUI uses the embedded copy).

@@ -68,8 +68,8 @@
     </message>
     <message>
         <location filename="../../hardware/recorder/recorder_stop.cpp" line="+49"/>
-        <source> (the stand did not confirm the emergency stop)</source>
-        <translation> (the stand did not confirm the emergency stop)</translation>
+        <source>%1 (the stand did not confirm the emergency stop)</source>
+        <translation>%1 (the stand did not confirm the emergency stop)</translation>
     </message>
     <message>
         <location line="+7"/>
@@ -83,13 +83,13 @@
     </message>
     <message>
         <location line="+4"/>
-        <source>: ESTOP</source>
-        <translation>: ESTOP</translation>
+        <source>%1: ESTOP</source>
+        <translation>%1: ESTOP</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>: emergency stop</source>
-        <translation>: emergency stop</translation>
+        <source>%1; %2: emergency stop</source>
+        <translation>%1; %2: emergency stop</translation>
     </message>
     <message>
         <location line="+12"/>
@@ -112,7 +112,17 @@
         <translation>the recorder was closed during the test</translation>
     </message>
     <message>
-        <location line="+51"/>
+        <location line="+39"/>
+        <source>stand link lost: %1</source>
+        <translation>stand link lost: %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>sensor link lost: %1</source>
+        <translation>sensor link lost: %1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>a late reply to %1 was ignored: %2</source>
         <translation>a late reply to %1 was ignored: %2</translation>
     </message>
@@ -120,6 +130,103 @@
         <location line="+49"/>
         <source>both streams are live after %1 s</source>
         <translation>both streams are live after %1 s</translation>
+    </message>
+    <message>
+        <location line="+40"/>
+        <source>feedback lines lost: %1</source>
+        <translation>feedback lines lost: %1</translation>
+    </message>
+</context>
+<context>
+    <name>rb::hw::SerialSensor</name>
+    <message>
+        <location filename="../../hardware/drivers/serial_sensor.cpp" line="+106"/>
+        <source>serial error</source>
+        <translation>serial error</translation>
+    </message>
+</context>
+<context>
+    <name>rb::hw::SerialStand</name>
+    <message>
+        <location filename="../../hardware/drivers/serial_stand.cpp" line="+77"/>
+        <source>the stand answered LIM? with &apos;%1&apos;</source>
+        <translation>the stand answered LIM? with &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location line="+73"/>
+        <source>program refused: %1</source>
+        <translation>program refused: %1</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>program uploaded</source>
+        <translation>program uploaded</translation>
+    </message>
+    <message>
+        <location line="+146"/>
+        <source>no reply to %1</source>
+        <translation>no reply to %1</translation>
+    </message>
+</context>
+<context>
+    <name>rb::hw::SimSensor</name>
+    <message>
+        <location filename="../../hardware/drivers/sim_sensor.cpp" line="+67"/>
+        <source>ideal sensor</source>
+        <translation>ideal sensor</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>inclinometer</source>
+        <translation>inclinometer</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>paper-inclinometer</source>
+        <translation>paper-inclinometer</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>MEMS gyro vertical</source>
+        <translation>MEMS gyro vertical</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>motion reference unit</source>
+        <translation>motion reference unit</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>simulated %1 (%2, %3 Hz)</source>
+        <translation>simulated %1 (%2, %3 Hz)</translation>
+    </message>
+</context>
+<context>
+    <name>rb::hw::SimStand</name>
+    <message>
+        <location filename="../../hardware/drivers/sim_stand.cpp" line="+75"/>
+        <source>simulated stand (speed %1)</source>
+        <translation>simulated stand (speed %1)</translation>
+    </message>
+    <message>
+        <location line="+43"/>
+        <source>program refused: %1</source>
+        <translation>program refused: %1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>program uploaded</source>
+        <translation>program uploaded</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>RUN: not connected</source>
+        <translation>RUN: not connected</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>RUN: %1</source>
+        <translation>RUN: %1</translation>
     </message>
 </context>
 <context>
@@ -156,19 +263,14 @@
         <translation>the session&apos;s data differs from the data this protocol was computed from</translation>
     </message>
     <message>
-        <location line="+12"/>
-        <source>: it is another session (%1; the protocol names %2)</source>
-        <translation>: it is another session (%1; the protocol names %2)</translation>
+        <location line="+11"/>
+        <source>the session&apos;s data differs from the data this protocol was computed from: it is another session (%1; the protocol names %2)</source>
+        <translation>the session&apos;s data differs from the data this protocol was computed from: it is another session (%1; the protocol names %2)</translation>
     </message>
     <message>
-        <location line="+4"/>
-        <source> (content digest %1, the protocol states %2)</source>
-        <translation> (content digest %1, the protocol states %2)</translation>
-    </message>
-    <message>
-        <location filename="../../core/report/protocol_issue.cpp" line="+56"/>
-        <source>issue a protocol of</source>
-        <translation>issue a protocol of</translation>
+        <location line="+6"/>
+        <source>the session&apos;s data differs from the data this protocol was computed from (content digest %1, the protocol states %2)</source>
+        <translation>the session&apos;s data differs from the data this protocol was computed from (content digest %1, the protocol states %2)</translation>
     </message>
     <message>
         <location filename="../../core/report/sign_verify.cpp" line="+88"/>
@@ -207,14 +309,557 @@
     </message>
 </context>
 <context>
+    <name>rb::report::ProtocolTextSource</name>
+    <message>
+        <location filename="../../core/report/protocol_texts.cpp" line="+38"/>
+        <source>Test report: dynamic error of a navigation sensor under ship roll motion</source>
+        <translation>Test report: dynamic error of a navigation sensor under ship roll motion</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Protocol</source>
+        <translation>Protocol</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Page %1 of %2</source>
+        <translation>Page %1 of %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>End of report</source>
+        <translation>End of report</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Amended protocol: it replaces protocol %1. Reason: %2</source>
+        <translation>Amended protocol: it replaces protocol %1. Reason: %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>ISO/IEC 17025:2017 7.8.2.1</source>
+        <translation>ISO/IEC 17025:2017 7.8.2.1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>1. Laboratory</source>
+        <translation>1. Laboratory</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>2. Customer</source>
+        <translation>2. Customer</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>3. Item tested</source>
+        <translation>3. Item tested</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>4. Dates and sampling</source>
+        <translation>4. Dates and sampling</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>5. Method and conditions</source>
+        <translation>5. Method and conditions</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>6. Results</source>
+        <translation>6. Results</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>7. Deviations from the method</source>
+        <translation>7. Deviations from the method</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>8. Decision rule and statement of conformity</source>
+        <translation>8. Decision rule and statement of conformity</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>9. Authorisation</source>
+        <translation>9. Authorisation</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Address</source>
+        <translation>Address</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Contact</source>
+        <translation>Contact</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Location of the work</source>
+        <translation>Location of the work</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>not stated</source>
+        <translation>not stated</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Type</source>
+        <translation>Type</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Model</source>
+        <translation>Model</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Manufacturer</source>
+        <translation>Manufacturer</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Serial number</source>
+        <translation>Serial number</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Firmware</source>
+        <translation>Firmware</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Description</source>
+        <translation>Description</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Condition on receipt</source>
+        <translation>Condition on receipt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Date received</source>
+        <translation>Date received</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Date(s) tested</source>
+        <translation>Date(s) tested</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Date of issue</source>
+        <translation>Date of issue</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sampling</source>
+        <translation>Sampling</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Not applicable: the item was submitted by the customer; the laboratory did no sampling.</source>
+        <translation>Not applicable: the item was submitted by the customer; the laboratory did no sampling.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Method</source>
+        <translation>Method</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Dynamic error by the correlation and spectral method of D. G. Gryazin and O. O. Belova, &quot;Experimental method for estimating the dynamic error of devices and sensors under their operating conditions&quot;, Sci. Tech. J. Inf. Technol. Mech. Opt. 23(3), 2023, 652–658, doi:10.17586/2226-1494-2023-23-3-652-658.</source>
+        <translation>Dynamic error by the correlation and spectral method of D. G. Gryazin and O. O. Belova, &quot;Experimental method for estimating the dynamic error of devices and sensors under their operating conditions&quot;, Sci. Tech. J. Inf. Technol. Mech. Opt. 23(3), 2023, 652–658, doi:10.17586/2226-1494-2023-23-3-652-658.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Software</source>
+        <translation>Software</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Analysis parameters</source>
+        <translation>Analysis parameters</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Motion stand</source>
+        <translation>Motion stand</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stand calibration</source>
+        <translation>Stand calibration</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reference angle standard uncertainty</source>
+        <translation>Reference angle standard uncertainty</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Environment</source>
+        <translation>Environment</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Test profile</source>
+        <translation>Test profile</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Operator</source>
+        <translation>Operator</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Dynamic error (stage 2)</source>
+        <translation>Dynamic error (stage 2)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Dynamic error RMS σ</source>
+        <translation>Dynamic error RMS σ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>95 % confidence interval of σ</source>
+        <translation>95 % confidence interval of σ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Equivalent degrees of freedom</source>
+        <translation>Equivalent degrees of freedom</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Bias (static error, removed)</source>
+        <translation>Bias (static error, removed)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>expanded uncertainty U (k = 2)</source>
+        <translation>expanded uncertainty U (k = 2)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>RMS in the working band</source>
+        <translation>RMS in the working band</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Record</source>
+        <translation>Record</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Correlation interval M, lag window</source>
+        <translation>Correlation interval M, lag window</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Apparent latency</source>
+        <translation>Apparent latency</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Share of the variance explained by the motion</source>
+        <translation>Share of the variance explained by the motion</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cross-checks (sample RMS, Welch RMS)</source>
+        <translation>Cross-checks (sample RMS, Welch RMS)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Low-frequency drift share</source>
+        <translation>Low-frequency drift share</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>High-frequency noise share</source>
+        <translation>High-frequency noise share</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Flags</source>
+        <translation>Flags</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Error peaks</source>
+        <translation>Error peaks</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Linearity (stage 1): gain K(T, A)</source>
+        <translation>Linearity (stage 1): gain K(T, A)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>T, s|A, deg|K|phase, deg|residual, deg|THD|pass</source>
+        <translation>T, s|A, deg|K|phase, deg|residual, deg|THD|pass</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Mean K = %1 ± %2 (tolerance ±%3): %4</source>
+        <translation>Mean K = %1 ± %2 (tolerance ±%3): %4</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>yes</source>
+        <translation>yes</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>no</source>
+        <translation>no</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Diagnostics</source>
+        <translation>Diagnostics</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The results relate only to the item tested.</source>
+        <translation>The results relate only to the item tested.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>No results in this protocol come from external providers.</source>
+        <translation>No results in this protocol come from external providers.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The records analysed were supplied as files and not recorded on this laboratory&apos;s stand: %1.</source>
+        <translation>The records analysed were supplied as files and not recorded on this laboratory&apos;s stand: %1.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Decision rule (ISO/IEC 17025:2017 7.8.6; ILAC-G8:09/2019, guarded acceptance with guard band w = U): the item conforms when σ + U does not exceed the specified tolerance T, U being the expanded uncertainty of σ (JCGM 100:2008) with coverage factor k for about 95 %; it does not conform when σ − U exceeds T; otherwise no statement of conformity is possible.</source>
+        <translation>Decision rule (ISO/IEC 17025:2017 7.8.6; ILAC-G8:09/2019, guarded acceptance with guard band w = U): the item conforms when σ + U does not exceed the specified tolerance T, U being the expanded uncertainty of σ (JCGM 100:2008) with coverage factor k for about 95 %; it does not conform when σ − U exceeds T; otherwise no statement of conformity is possible.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>CONFORMS: σ = %1° with U = %2° (k = %3); σ + U does not exceed T = %4°.</source>
+        <translation>CONFORMS: σ = %1° with U = %2° (k = %3); σ + U does not exceed T = %4°.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>DOES NOT CONFORM: σ = %1° exceeds T = %4° by more than U = %2° (k = %3).</source>
+        <translation>DOES NOT CONFORM: σ = %1° exceeds T = %4° by more than U = %2° (k = %3).</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>NO STATEMENT OF CONFORMITY: T = %4° lies within σ ± U = %1° ± %2° (k = %3).</source>
+        <translation>NO STATEMENT OF CONFORMITY: T = %4° lies within σ ± U = %1° ± %2° (k = %3).</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Expanded uncertainty of σ (JCGM 100:2008)</source>
+        <translation>Expanded uncertainty of σ (JCGM 100:2008)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>U = %1, k = %2 (ν_eff = %3), u_c = %4</source>
+        <translation>U = %1, k = %2 (ν_eff = %3), u_c = %4</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The dynamic run did not complete: no statement of conformity is made.</source>
+        <translation>The dynamic run did not complete: no statement of conformity is made.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>No tolerance is specified for the item: no statement of conformity is made.</source>
+        <translation>No tolerance is specified for the item: no statement of conformity is made.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>DOES NOT CONFORM: the linearity stage failed, so the channel is not linear.</source>
+        <translation>DOES NOT CONFORM: the linearity stage failed, so the channel is not linear.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>No linearity stage (stage 1 of the method) is recorded in the session.</source>
+        <translation>No linearity stage (stage 1 of the method) is recorded in the session.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The dynamic run ended as %1: %2.</source>
+        <translation>The dynamic run ended as %1: %2.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>No stand program with harmonics is recorded: the target spectrum cannot be shown.</source>
+        <translation>No stand program with harmonics is recorded: the target spectrum cannot be shown.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The results are from analysis revision %1 (%2); the original revision is kept in the session.</source>
+        <translation>The results are from analysis revision %1 (%2); the original revision is kept in the session.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The session file reports integrity issues: %1.</source>
+        <translation>The session file reports integrity issues: %1.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>No dynamic-error result is recorded in the session.</source>
+        <translation>No dynamic-error result is recorded in the session.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>None.</source>
+        <translation>None.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Authorised by</source>
+        <translation>Authorised by</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>This protocol is signed electronically (embedded PDF signature, CMS, SHA-256) with the certificate: %1.</source>
+        <translation>This protocol is signed electronically (embedded PDF signature, CMS, SHA-256) with the certificate: %1.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>WARNING: signed with a SELF-SIGNED TEST CERTIFICATE that no certification authority issued to the laboratory. The signature shows that the document is unchanged, not who issued it.</source>
+        <translation>WARNING: signed with a SELF-SIGNED TEST CERTIFICATE that no certification authority issued to the laboratory. The signature shows that the document is unchanged, not who issued it.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>This protocol is not signed electronically.</source>
+        <translation>This protocol is not signed electronically.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Error power spectral density G(f)</source>
+        <translation>Error power spectral density G(f)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Frequency, Hz</source>
+        <translation>Frequency, Hz</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>G, deg²/Hz</source>
+        <translation>G, deg²/Hz</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Amplitude spectra: target (program) and reproduced (stand)</source>
+        <translation>Amplitude spectra: target (program) and reproduced (stand)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Amplitude, deg</source>
+        <translation>Amplitude, deg</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>target</source>
+        <translation>target</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>reproduced</source>
+        <translation>reproduced</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>working band</source>
+        <translation>working band</translation>
+    </message>
+</context>
+<context>
     <name>rb::session::Integrity</name>
     <message>
-        <location filename="../../core/session/integrity.cpp" line="+117"/>
+        <location filename="../../core/session/integrity.cpp" line="+23"/>
+        <source>the header&apos;s page size %1 is invalid</source>
+        <translation>the header&apos;s page size %1 is invalid</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>truncated or extended: %1 bytes is not a whole number of %2-byte pages</source>
+        <translation>truncated or extended: %1 bytes is not a whole number of %2-byte pages</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>truncated: the header says %1 pages (%2 bytes), the file has %3 bytes</source>
+        <translation>truncated: the header says %1 pages (%2 bytes), the file has %3 bytes</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>chunk %1 (stream %2, seq %3)</source>
+        <translation>chunk %1 (stream %2, seq %3)</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>sequence jumps from %1 to %2: chunks are missing</source>
+        <translation>sequence jumps from %1 to %2: chunks are missing</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>analysis %1</source>
+        <translation>analysis %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the stored result does not match its SHA-256</source>
+        <translation>the stored result does not match its SHA-256</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>audit entry %1</source>
+        <translation>audit entry %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the samples, runs, analyses or metadata differ from those recorded when the session was closed (%1 chunks then, %2 now)</source>
+        <translation>the samples, runs, analyses or metadata differ from those recorded when the session was closed (%1 chunks then, %2 now)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>closed, but no session.close entry</source>
+        <translation>closed, but no session.close entry</translation>
+    </message>
+    <message>
+        <location line="+13"/>
         <source>%1: recording in progress: nothing committed yet</source>
         <translation>%1: recording in progress: nothing committed yet</translation>
     </message>
     <message>
-        <location line="+62"/>
+        <location line="+9"/>
+        <source>has a write-ahead log: the file was not closed; its last commits are read from the log</source>
+        <translation>has a write-ahead log: the file was not closed; its last commits are read from the log</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>whole-file CRC-32 is %1 but the seal says %2: the file was changed or damaged after it was closed</source>
+        <translation>whole-file CRC-32 is %1 but the seal says %2: the file was changed or damaged after it was closed</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>unreadable</source>
+        <translation>unreadable</translation>
+    </message>
+    <message>
+        <location line="+35"/>
         <source>recording in progress: this is a snapshot of what the writer has committed so far</source>
         <translation>recording in progress: this is a snapshot of what the writer has committed so far</translation>
     </message>
@@ -223,49 +868,84 @@
         <source>a review is in progress: the session is open for append</source>
         <translation>a review is in progress: the session is open for append</translation>
     </message>
+    <message>
+        <location line="+4"/>
+        <source>recording was interrupted (kill, crash or power loss): runs left running read as interrupted</source>
+        <translation>recording was interrupted (kill, crash or power loss): runs left running read as interrupted</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>a review was interrupted before it was closed</source>
+        <translation>a review was interrupted before it was closed</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>unknown state &apos;%1&apos;</source>
+        <translation>unknown state &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>closed, but its whole-file seal is missing</source>
+        <translation>closed, but its whole-file seal is missing</translation>
+    </message>
 </context>
 <context>
     <name>rb::session::LiveLock</name>
     <message>
-        <location filename="../../core/session/live_lock.cpp" line="+39"/>
-        <source>%1: recording in progress (a writer holds the session open); %2 it after the recording has closed</source>
-        <translation>%1: recording in progress (a writer holds the session open); %2 it after the recording has closed</translation>
+        <location filename="../../core/session/live_lock.cpp" line="+41"/>
+        <source>%1: recording in progress (a writer holds the session open); re-analyse it after the recording has closed</source>
+        <translation>%1: recording in progress (a writer holds the session open); re-analyse it after the recording has closed</translation>
     </message>
     <message>
-        <location line="+30"/>
-        <source>change</source>
-        <translation>change</translation>
+        <location line="+6"/>
+        <source>%1: recording in progress (a writer holds the session open); issue a protocol of it after the recording has closed</source>
+        <translation>%1: recording in progress (a writer holds the session open); issue a protocol of it after the recording has closed</translation>
     </message>
     <message>
-        <location filename="../../core/session/session_review.cpp" line="+91"/>
-        <source>re-analyse</source>
-        <translation>re-analyse</translation>
+        <location line="+8"/>
+        <source>%1: recording in progress (a writer holds the session open); change it after the recording has closed</source>
+        <translation>%1: recording in progress (a writer holds the session open); change it after the recording has closed</translation>
     </message>
 </context>
 <context>
     <name>rb::ui::ArchivePanel</name>
     <message>
-        <location filename="../../ui/browser/archive_panel.cpp" line="+22"/>
+        <location filename="../../ui/browser/archive_panel.cpp" line="+24"/>
         <source>serial</source>
         <translation>serial</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>model</source>
         <translation>model</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>since YYYY-MM-DD</source>
         <translation>since YYYY-MM-DD</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+6"/>
         <source>any verdict</source>
         <translation>any verdict</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+0"/>
+        <source>pass</source>
+        <translation>pass</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>fail</source>
+        <translation>fail</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>no verdict</source>
+        <translation>no verdict</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>&amp;Refresh</source>
         <translation>&amp;Refresh</translation>
     </message>
@@ -300,7 +980,7 @@
         <translation>Type the model whose trend to show.</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>Queue: empty</source>
         <translation>Queue: empty</translation>
     </message>
@@ -310,13 +990,13 @@
         <translation>Queue: %1 waiting</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Pushes wait here while the archive is unreachable</source>
         <translation>Pushes wait here while the archive is unreachable</translation>
     </message>
     <message>
-        <location line="+7"/>
-        <location line="+24"/>
+        <location line="+8"/>
+        <location line="+25"/>
         <source>Archive connection</source>
         <translation>Archive connection</translation>
     </message>
@@ -363,7 +1043,7 @@
 <context>
     <name>rb::ui::ArchiveTableModel</name>
     <message>
-        <location filename="../../ui/browser/archive_table_model.cpp" line="+38"/>
+        <location filename="../../ui/browser/archive_table_model.cpp" line="+42"/>
         <source>%1, content %2</source>
         <translation>%1, content %2</translation>
     </message>
@@ -464,7 +1144,7 @@
 <context>
     <name>rb::ui::ConditionsPage</name>
     <message>
-        <location filename="../../ui/wizard/conditions_page.cpp" line="+20"/>
+        <location filename="../../ui/wizard/conditions_page.cpp" line="+21"/>
         <source>Operating conditions</source>
         <translation>Operating conditions</translation>
     </message>
@@ -474,7 +1154,7 @@
         <translation>The ship roll the stand is to reproduce: load a field record, measure it now with the connected sensor, or model it from a sea state and the ship.</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <location line="+3"/>
         <source>frequency, Hz</source>
         <translation>frequency, Hz</translation>
@@ -500,7 +1180,7 @@
         <translation>&amp;Field record (CSV)</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>&amp;Measure now with the sensor</source>
         <translation>&amp;Measure now with the sensor</translation>
     </message>
@@ -553,17 +1233,17 @@
         <translation>&amp;Compute spectrum</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+17"/>
         <source>JONSWAP</source>
         <translation>JONSWAP</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>Pierson–Moskowitz (ITTC)</source>
         <translation>Pierson–Moskowitz (ITTC)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source> m</source>
         <translation> m</translation>
     </message>
@@ -613,27 +1293,27 @@
         <translation>Sea model</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>%1, Hs %2 m, Tp %3 s; roll period %4 s, damping %5</source>
         <translation>%1, Hs %2 m, Tp %3 s; roll period %4 s, damping %5</translation>
     </message>
     <message>
-        <location filename="../../ui/wizard/conditions_page_show.cpp" line="+14"/>
+        <location filename="../../ui/wizard/conditions_page_show.cpp" line="+16"/>
         <source>amplitude</source>
         <translation>amplitude</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>PSD</source>
         <translation>PSD</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+10"/>
         <source>%1 — significant amplitude 2√m0 = %2°, σ = %3°, peak period %4 s, mean period %5 s, 95 % of the variance in %6–%7 Hz</source>
         <translation>%1 — significant amplitude 2√m0 = %2°, σ = %3°, peak period %4 s, mean period %5 s, 95 % of the variance in %6–%7 Hz</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+14"/>
         <location line="+21"/>
         <source>Measure now</source>
         <translation>Measure now</translation>
@@ -667,7 +1347,7 @@
         <translation>Stand limits: ±%1°, %2°/s, %3°/s²</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+7"/>
         <source>Sensor: %1</source>
         <translation>Sensor: %1</translation>
     </message>
@@ -695,7 +1375,7 @@
 <context>
     <name>rb::ui::DeviceSettingsDialog</name>
     <message>
-        <location filename="../../ui/main/device_settings_dialog.cpp" line="+24"/>
+        <location filename="../../ui/main/device_settings_dialog.cpp" line="+25"/>
         <source>Device settings</source>
         <translation>Device settings</translation>
     </message>
@@ -748,7 +1428,7 @@
 <context>
     <name>rb::ui::LabSettingsDialog</name>
     <message>
-        <location filename="../../ui/main/lab_settings_dialog.cpp" line="+15"/>
+        <location filename="../../ui/main/lab_settings_dialog.cpp" line="+17"/>
         <source>Lab settings</source>
         <translation>Lab settings</translation>
     </message>
@@ -758,12 +1438,12 @@
         <translation>One person per line</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>empty: a self-signed test certificate</source>
         <translation>empty: a self-signed test certificate</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Browse…</source>
         <translation>Browse…</translation>
     </message>
@@ -826,12 +1506,12 @@
 <context>
     <name>rb::ui::LinearityChart</name>
     <message>
-        <location filename="../../ui/plots/linearity_chart.cpp" line="+30"/>
+        <location filename="../../ui/plots/linearity_chart.cpp" line="+32"/>
         <source>Gain K against period</source>
         <translation>Gain K against period</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+19"/>
         <source>fail</source>
         <translation>fail</translation>
     </message>
@@ -864,8 +1544,8 @@
 <context>
     <name>rb::ui::LinearityPage</name>
     <message>
-        <location filename="../../ui/wizard/linearity_page.cpp" line="+28"/>
-        <location filename="../../ui/wizard/linearity_page_run.cpp" line="+49"/>
+        <location filename="../../ui/wizard/linearity_page.cpp" line="+30"/>
+        <location filename="../../ui/wizard/linearity_page_run.cpp" line="+55"/>
         <location line="+58"/>
         <source>Linearity</source>
         <translation>Linearity</translation>
@@ -876,12 +1556,12 @@
         <translation>Stage 1: harmonic motion over a grid of periods and amplitudes. The gain K = |Y|/|X| of each point from a least-squares sine fit; the channel is linear when every |K − 1| is within the tolerance.</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>Grid</source>
         <translation>Grid</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+14"/>
         <source>Skip stage 1 (stated as a deviation in the protocol)</source>
         <translation>Skip stage 1 (stated as a deviation in the protocol)</translation>
     </message>
@@ -911,7 +1591,7 @@
         <translation>Tolerance on |K − 1|</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+18"/>
         <source>time, s</source>
         <translation>time, s</translation>
     </message>
@@ -941,17 +1621,18 @@
         <translation>Periods and amplitudes must be lists of positive numbers, e.g. 3, 5, 7, 10.</translation>
     </message>
     <message>
-        <location filename="../../ui/wizard/linearity_page_run.cpp" line="-62"/>
+        <location filename="../../ui/wizard/linearity_page_run.cpp" line="-67"/>
+        <location line="+4"/>
         <source>linearity T = %1 s, A = %2°</source>
         <translation>linearity T = %1 s, A = %2°</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-1"/>
         <source>Running %1…</source>
         <translation>Running %1…</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+47"/>
         <source>Linearity fit</source>
         <translation>Linearity fit</translation>
     </message>
@@ -976,22 +1657,17 @@
         <translation>stage 1 of the test</translation>
     </message>
     <message>
-        <location line="+5"/>
-        <source>K = %1 ± %2 over %3 points: %4</source>
-        <translation>K = %1 ± %2 over %3 points: %4</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>linear within the tolerance</source>
-        <translation>linear within the tolerance</translation>
+        <location line="+8"/>
+        <source>K = %1 ± %2 over %3 points: linear within the tolerance</source>
+        <translation>K = %1 ± %2 over %3 points: linear within the tolerance</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>NOT linear within the tolerance</source>
-        <translation>NOT linear within the tolerance</translation>
+        <source>K = %1 ± %2 over %3 points: NOT linear within the tolerance</source>
+        <translation>K = %1 ± %2 over %3 points: NOT linear within the tolerance</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+23"/>
         <source>T = %1 s</source>
         <translation>T = %1 s</translation>
     </message>
@@ -1009,7 +1685,7 @@
 <context>
     <name>rb::ui::MainWindow</name>
     <message>
-        <location filename="../../ui/main/main_window.cpp" line="+41"/>
+        <location filename="../../ui/main/main_window.cpp" line="+43"/>
         <source>RollBench — dynamic error of navigation sensors</source>
         <translation>RollBench — dynamic error of navigation sensors</translation>
     </message>
@@ -1029,26 +1705,26 @@
         <translation>&lt;h2&gt;RollBench&lt;/h2&gt;&lt;p&gt;Tests the dynamic error of inclinometers, gyro verticals and other navigation sensors under ship roll reproduced on a motion stand (Gryazin &amp;amp; Belova, 2023).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location line="+4"/>
-        <location filename="../../ui/main/main_window_menus.cpp" line="+17"/>
+        <location line="+7"/>
+        <location filename="../../ui/main/main_window_menus.cpp" line="+26"/>
         <source>&amp;New test…</source>
         <translation>&amp;New test…</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location filename="../../ui/main/main_window_menus.cpp" line="+1"/>
+        <location filename="../../ui/main/main_window_menus.cpp" line="+2"/>
         <source>&amp;Open session…</source>
         <translation>&amp;Open session…</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location filename="../../ui/main/main_window_menus.cpp" line="+2"/>
+        <location filename="../../ui/main/main_window_menus.cpp" line="+4"/>
         <source>Session &amp;browser</source>
         <translation>Session &amp;browser</translation>
     </message>
     <message>
         <location line="+9"/>
-        <location filename="../../ui/main/main_window_menus.cpp" line="-1"/>
+        <location filename="../../ui/main/main_window_menus.cpp" line="-3"/>
         <source>&amp;Recent sessions</source>
         <translation>&amp;Recent sessions</translation>
     </message>
@@ -1058,7 +1734,7 @@
         <translation>A test is open; finish or cancel it before a new one.</translation>
     </message>
     <message>
-        <location line="+50"/>
+        <location line="+33"/>
         <source>Open session</source>
         <translation>Open session</translation>
     </message>
@@ -1068,62 +1744,57 @@
         <translation>RollBench sessions (*.rbsession)</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+12"/>
         <source>RollBench — %1 (read-only)</source>
         <translation>RollBench — %1 (read-only)</translation>
     </message>
     <message>
-        <location line="+19"/>
-        <source>close RollBench</source>
-        <translation>close RollBench</translation>
-    </message>
-    <message>
-        <location filename="../../ui/main/main_window_menus.cpp" line="-3"/>
+        <location filename="../../ui/main/main_window_menus.cpp" line="-5"/>
         <source>&amp;File</source>
         <translation>&amp;File</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+11"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quit</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>&amp;Settings</source>
         <translation>&amp;Settings</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>&amp;Devices…</source>
         <translation>&amp;Devices…</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>&amp;Lab…</source>
         <translation>&amp;Lab…</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Lan&amp;guage</source>
         <translation>Lan&amp;guage</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>Follow the system</source>
         <translation>Follow the system</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>&amp;Help</source>
         <translation>&amp;Help</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+8"/>
         <source>&amp;About RollBench</source>
         <translation>&amp;About RollBench</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-6"/>
         <source>About RollBench</source>
         <translation>About RollBench</translation>
     </message>
@@ -1132,16 +1803,11 @@
         <source>&lt;p&gt;&lt;b&gt;RollBench %1&lt;/b&gt; (git %2)&lt;/p&gt;&lt;p&gt;Measures the dynamic error of navigation sensors under ship motion reproduced on a motion stand, by the method of D. G. Gryazin and O. O. Belova (2023).&lt;/p&gt;</source>
         <translation>&lt;p&gt;&lt;b&gt;RollBench %1&lt;/b&gt; (git %2)&lt;/p&gt;&lt;p&gt;Measures the dynamic error of navigation sensors under ship motion reproduced on a motion stand, by the method of D. G. Gryazin and O. O. Belova (2023).&lt;/p&gt;</translation>
     </message>
-    <message>
-        <location line="+15"/>
-        <source>switch the language</source>
-        <translation>switch the language</translation>
-    </message>
 </context>
 <context>
     <name>rb::ui::PlotView</name>
     <message>
-        <location filename="../../ui/plots/plot_view.cpp" line="+145"/>
+        <location filename="../../ui/plots/plot_view.cpp" line="+167"/>
         <source>Fit to data</source>
         <translation>Fit to data</translation>
     </message>
@@ -1175,24 +1841,24 @@
 <context>
     <name>rb::ui::ProgramPage</name>
     <message>
-        <location filename="../../ui/wizard/program_page.cpp" line="+30"/>
-        <location line="+169"/>
+        <location filename="../../ui/wizard/program_page.cpp" line="+31"/>
+        <location line="+177"/>
         <source>Stand program</source>
         <translation>Stand program</translation>
     </message>
     <message>
-        <location line="-167"/>
+        <location line="-175"/>
         <source>A multisine whose spectrum matches the target in every band, on whole cycles, within the stand&apos;s limits. Edit the harmonics if needed; a trial run equalises the program to what the stand really does.</source>
         <translation>A multisine whose spectrum matches the target in every band, on whole cycles, within the stand&apos;s limits. Edit the harmonics if needed; a trial run equalises the program to what the stand really does.</translation>
     </message>
     <message>
-        <location line="+5"/>
-        <location line="+9"/>
+        <location line="+7"/>
+        <location line="+10"/>
         <source>frequency, Hz</source>
         <translation>frequency, Hz</translation>
     </message>
     <message>
-        <location line="-9"/>
+        <location line="-10"/>
         <source>amplitude, °</source>
         <translation>amplitude, °</translation>
     </message>
@@ -1202,7 +1868,7 @@
         <translation>phase, rad</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>time, s</source>
         <translation>time, s</translation>
     </message>
@@ -1222,7 +1888,7 @@
         <translation>PSD, °²/Hz</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+6"/>
         <source>Waveform</source>
         <translation>Waveform</translation>
     </message>
@@ -1232,33 +1898,33 @@
         <translation>Predicted vs target</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>Synthesis</source>
         <translation>Synthesis</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>multisine</source>
         <translation>multisine</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>waveform (replay the field record)</source>
         <translation>waveform (replay the field record)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <location line="+2"/>
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>minimum crest factor</source>
         <translation>minimum crest factor</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+0"/>
         <source>random</source>
         <translation>random</translation>
     </message>
@@ -1308,7 +1974,17 @@
         <translation>Stand limits</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+4"/>
+        <source> °/s</source>
+        <translation> °/s</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> °/s²</source>
+        <translation> °/s²</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <location line="+1"/>
         <source> Hz</source>
         <translation> Hz</translation>
@@ -1350,7 +2026,7 @@
     </message>
     <message>
         <location line="+3"/>
-        <location line="+50"/>
+        <location line="+51"/>
         <source>Equalisation</source>
         <translation>Equalisation</translation>
     </message>
@@ -1400,47 +2076,42 @@
         <translation>✘ not within ±1 dB after %1 trial runs</translation>
     </message>
     <message>
-        <location filename="../../ui/wizard/program_page_view.cpp" line="+29"/>
+        <location filename="../../ui/wizard/program_page_view.cpp" line="+30"/>
         <source>target</source>
         <translation>target</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>predicted</source>
         <translation>predicted</translation>
     </message>
     <message>
-        <location line="+31"/>
-        <source>Row %1: &apos;%2&apos; is not a valid %3.</source>
-        <translation>Row %1: &apos;%2&apos; is not a valid %3.</translation>
+        <location line="+34"/>
+        <source>Row %1: &apos;%2&apos; is not a valid amplitude.</source>
+        <translation>Row %1: &apos;%2&apos; is not a valid amplitude.</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>amplitude</source>
-        <translation>amplitude</translation>
+        <location line="+1"/>
+        <source>Row %1: &apos;%2&apos; is not a valid phase.</source>
+        <translation>Row %1: &apos;%2&apos; is not a valid phase.</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <source>phase</source>
-        <translation>phase</translation>
-    </message>
-    <message>
-        <location line="+45"/>
+        <location line="+59"/>
         <source>angle %1° of ±%2° (%3 %)</source>
         <translation>angle %1° of ±%2° (%3 %)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
         <source>rate %1°/s of %2°/s (%3 %)</source>
         <translation>rate %1°/s of %2°/s (%3 %)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
         <source>acceleration %1°/s² of %2°/s² (%3 %)</source>
         <translation>acceleration %1°/s² of %2°/s² (%3 %)</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+5"/>
         <source>band variances within %1 dB of the target</source>
         <translation>band variances within %1 dB of the target</translation>
     </message>
@@ -1458,7 +2129,7 @@
 <context>
     <name>rb::ui::ProtocolPage</name>
     <message>
-        <location filename="../../ui/wizard/protocol_page.cpp" line="+31"/>
+        <location filename="../../ui/wizard/protocol_page.cpp" line="+32"/>
         <source>Sign the protocol</source>
         <translation>Sign the protocol</translation>
     </message>
@@ -1473,18 +2144,18 @@
         <translation>Wrong password. Password of the lab&apos;s certificate database (%1):</translation>
     </message>
     <message>
-        <location line="+16"/>
-        <location line="+140"/>
+        <location line="+17"/>
+        <location line="+141"/>
         <source>Protocol</source>
         <translation>Protocol</translation>
     </message>
     <message>
-        <location line="-138"/>
+        <location line="-139"/>
         <source>The test protocol from the session: preview it, sign it with the lab&apos;s certificate and export it. Finish saves the session.</source>
         <translation>The test protocol from the session: preview it, sign it with the lab&apos;s certificate and export it. Finish saves the session.</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source>Sign with the lab&apos;s certificate</source>
         <translation>Sign with the lab&apos;s certificate</translation>
     </message>
@@ -1539,12 +2210,12 @@
         <translation>Password of the lab&apos;s certificate %1:</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Not issued: the password of the lab&apos;s certificate was not given.</source>
         <translation>Not issued: the password of the lab&apos;s certificate was not given.</translation>
     </message>
     <message>
-        <location filename="../../ui/wizard/protocol_page_preview.cpp" line="+17"/>
+        <location filename="../../ui/wizard/protocol_page_preview.cpp" line="+18"/>
         <source>conforms</source>
         <translation>conforms</translation>
     </message>
@@ -1564,7 +2235,7 @@
         <translation>no statement</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+28"/>
         <source>Protocol %1, %2 pages: %3</source>
         <translation>Protocol %1, %2 pages: %3</translation>
     </message>
@@ -1579,7 +2250,7 @@
         <translation>Deviation: %1</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+2"/>
         <source>Not signed.</source>
         <translation>Not signed.</translation>
     </message>
@@ -1599,7 +2270,7 @@
         <translation>✘ Signature NOT valid: %1</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <location line="+32"/>
         <location line="+4"/>
         <source>Export protocol</source>
@@ -1624,12 +2295,12 @@
 <context>
     <name>rb::ui::QaSummaryChart</name>
     <message>
-        <location filename="../../ui/plots/qa_summary_chart.cpp" line="+14"/>
+        <location filename="../../ui/plots/qa_summary_chart.cpp" line="+16"/>
         <source>Dynamic error σ of the listed sessions</source>
         <translation>Dynamic error σ of the listed sessions</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+15"/>
         <location line="+14"/>
         <source>σ, °</source>
         <translation>σ, °</translation>
@@ -1638,8 +2309,8 @@
 <context>
     <name>rb::ui::RecordingPage</name>
     <message>
-        <location filename="../../ui/wizard/recording_page.cpp" line="+23"/>
-        <location filename="../../ui/wizard/recording_page_run.cpp" line="+55"/>
+        <location filename="../../ui/wizard/recording_page.cpp" line="+25"/>
+        <location filename="../../ui/wizard/recording_page_run.cpp" line="+99"/>
         <source>Recording</source>
         <translation>Recording</translation>
     </message>
@@ -1649,18 +2320,18 @@
         <translation>Stage 2: the stand reproduces the program while the sensor records on the same clock. The error PSD and σ are estimated live as the record grows.</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+23"/>
         <source>&amp;Start</source>
         <translation>&amp;Start</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location line="+115"/>
+        <location line="+124"/>
         <source>&amp;Pause view</source>
         <translation>&amp;Pause view</translation>
     </message>
     <message>
-        <location line="-112"/>
+        <location line="-121"/>
         <source>Freezes the live plots; the recording goes on</source>
         <translation>Freezes the live plots; the recording goes on</translation>
     </message>
@@ -1727,7 +2398,7 @@
         <translation>record length, s</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>σ and 95 % CI, °</source>
         <translation>σ and 95 % CI, °</translation>
     </message>
@@ -1747,7 +2418,7 @@
         <translation>CI high</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+11"/>
         <source>Estimate and link health</source>
         <translation>Estimate and link health</translation>
     </message>
@@ -1782,12 +2453,13 @@
         <translation>aborted by the operator</translation>
     </message>
     <message>
-        <location filename="../../ui/wizard/recording_page_run.cpp" line="-35"/>
+        <location filename="../../ui/wizard/recording_page_run.cpp" line="-78"/>
+        <location line="+42"/>
         <source>opening</source>
         <translation>opening</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-41"/>
         <source>uploading the program</source>
         <translation>uploading the program</translation>
     </message>
@@ -1812,7 +2484,77 @@
         <translation>done</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+12"/>
+        <source>the stand started the run</source>
+        <translation>the stand started the run</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the program finished</source>
+        <translation>the program finished</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the stand is at rest after a controlled stop</source>
+        <translation>the stand is at rest after a controlled stop</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the servo met an angle, rate or acceleration limit</source>
+        <translation>the servo met an angle, rate or acceleration limit</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the stand&apos;s watchdog: no command for over 1 s, ramping down</source>
+        <translation>the stand&apos;s watchdog: no command for over 1 s, ramping down</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>emergency stop</source>
+        <translation>emergency stop</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>drive fault, ramping down</source>
+        <translation>drive fault, ramping down</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>stand event %1: %2</source>
+        <translation>stand event %1: %2</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>stand</source>
+        <translation>stand</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>health</source>
+        <translation>health</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>link</source>
+        <translation>link</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>fault</source>
+        <translation>fault</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>abort</source>
+        <translation>abort</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>%1 s  %2: %3</source>
+        <translation>%1 s  %2: %3</translation>
+    </message>
+    <message>
+        <location line="+22"/>
         <source>dynamic error</source>
         <translation>dynamic error</translation>
     </message>
@@ -1822,22 +2564,22 @@
         <translation>The recording cannot start: %1.</translation>
     </message>
     <message>
-        <location line="+68"/>
+        <location line="+72"/>
         <source>elapsed %1, remaining %2</source>
         <translation>elapsed %1, remaining %2</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>sensor %1 Hz: %2 good, %3 bad, %4 missing frames; stand %5 Hz, %6 gaps</source>
         <translation>sensor %1 Hz: %2 good, %3 bad, %4 missing frames; stand %5 Hz, %6 gaps</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+18"/>
         <source>σ = %1° (95 % CI %2–%3°), bias %4°, after %5 s</source>
         <translation>σ = %1° (95 % CI %2–%3°), bias %4°, after %5 s</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+8"/>
         <source>error PSD</source>
         <translation>error PSD</translation>
     </message>
@@ -1852,17 +2594,17 @@
         <translation>reproduced</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>The CI is within ±%1 %: stopping.</source>
         <translation>The CI is within ±%1 %: stopping.</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>stopped automatically: the 95 % CI of σ is within ±%1 %</source>
         <translation>stopped automatically: the 95 % CI of σ is within ±%1 %</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+20"/>
         <source>completed</source>
         <translation>completed</translation>
     </message>
@@ -1895,7 +2637,7 @@
 <context>
     <name>rb::ui::ResultsPage</name>
     <message>
-        <location filename="../../ui/wizard/results_page.cpp" line="+19"/>
+        <location filename="../../ui/wizard/results_page.cpp" line="+21"/>
         <source>Results</source>
         <translation>Results</translation>
     </message>
@@ -1905,7 +2647,7 @@
         <translation>The dynamic error from the session&apos;s raw data: its PSD, RMS σ with the 95 % confidence interval, bias, where it comes from, and the diagnostics.</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>frequency, Hz</source>
         <translation>frequency, Hz</translation>
     </message>
@@ -1915,7 +2657,7 @@
         <translation>error PSD, °²/Hz</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+25"/>
         <source>none</source>
         <translation>none</translation>
     </message>
@@ -1950,7 +2692,7 @@
         <translation>Analysis</translation>
     </message>
     <message>
-        <location filename="../../ui/wizard/results_page_show.cpp" line="+16"/>
+        <location filename="../../ui/wizard/results_page_show.cpp" line="+17"/>
         <source>low-frequency drift</source>
         <translation>low-frequency drift</translation>
     </message>
@@ -1970,12 +2712,12 @@
         <translation>Welch cross-check</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+8"/>
         <source>σ = %1°  (95 % CI %2–%3°)</source>
         <translation>σ = %1°  (95 % CI %2–%3°)</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+4"/>
         <source>Bias (static error, removed): %1°</source>
         <translation>Bias (static error, removed): %1°</translation>
     </message>
@@ -2035,7 +2777,7 @@
         <translation>Enter the σ of a sea trial to compare (the paper: 0.36° on the stand, 0.28° at sea against a fibre-optic INS).</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+9"/>
         <source>Stand σ %1° against sea-trial σ %2°: ratio %3 (the paper: 0.36 / 0.28 = 1.29)</source>
         <translation>Stand σ %1° against sea-trial σ %2°: ratio %3 (the paper: 0.36 / 0.28 = 1.29)</translation>
     </message>
@@ -2051,7 +2793,7 @@
 <context>
     <name>rb::ui::SessionBrowser</name>
     <message>
-        <location filename="../../ui/browser/session_browser.cpp" line="+37"/>
+        <location filename="../../ui/browser/session_browser.cpp" line="+38"/>
         <source>Folder…</source>
         <translation>Folder…</translation>
     </message>
@@ -2061,7 +2803,7 @@
         <translation>Session folder</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>Filter: device, serial, verdict…</source>
         <translation>Filter: device, serial, verdict…</translation>
     </message>
@@ -2166,22 +2908,22 @@
     </message>
     <message>
         <location line="+4"/>
-        <location line="+42"/>
+        <location line="+43"/>
         <source>carries no signature of the lab (keyless checks only)</source>
         <translation>carries no signature of the lab (keyless checks only)</translation>
     </message>
     <message>
-        <location line="-35"/>
+        <location line="-36"/>
         <source>signature valid (%1; %2)</source>
         <translation>signature valid (%1; %2)</translation>
     </message>
     <message>
-        <location line="+8"/>
-        <source>: the protocol names no session data (an older protocol)</source>
-        <translation>: the protocol names no session data (an older protocol)</translation>
+        <location line="+7"/>
+        <source>the session&apos;s data differs from the data this protocol was computed from: the protocol names no session data (an older protocol)</source>
+        <translation>the session&apos;s data differs from the data this protocol was computed from: the protocol names no session data (an older protocol)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>the data this protocol was computed from (content digest %1 through analysis %2)</source>
         <translation>the data this protocol was computed from (content digest %1 through analysis %2)</translation>
     </message>
@@ -2197,7 +2939,7 @@
         <translation>Select the sessions to verify.</translation>
     </message>
     <message>
-        <location line="-57"/>
+        <location line="-58"/>
         <source>session DAMAGED</source>
         <translation>session DAMAGED</translation>
     </message>
@@ -2220,7 +2962,7 @@
 <context>
     <name>rb::ui::SessionTableModel</name>
     <message>
-        <location filename="../../ui/browser/session_table_model.cpp" line="+68"/>
+        <location filename="../../ui/browser/session_table_model.cpp" line="+71"/>
         <source>unreadable</source>
         <translation>unreadable</translation>
     </message>
@@ -2308,7 +3050,47 @@
 <context>
     <name>rb::ui::SessionView</name>
     <message>
-        <location filename="../../ui/browser/session_view.cpp" line="+40"/>
+        <location filename="../../ui/browser/session_view.cpp" line="+41"/>
+        <source>linearity</source>
+        <translation>linearity</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>dynamic</source>
+        <translation>dynamic</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>trial</source>
+        <translation>trial</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>other</source>
+        <translation>other</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>running</source>
+        <translation>running</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>completed</source>
+        <translation>completed</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>interrupted</source>
+        <translation>interrupted</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>failed</source>
+        <translation>failed</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>frequency, Hz</source>
         <translation>frequency, Hz</translation>
     </message>
@@ -2323,7 +3105,7 @@
         <translation> s</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <location filename="../../ui/browser/session_view_actions.cpp" line="+22"/>
         <source>by the rule</source>
         <translation>by the rule</translation>
@@ -2349,12 +3131,12 @@
         <translation>Maximum lag</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+25"/>
         <source>Reading %1…</source>
         <translation>Reading %1…</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+25"/>
         <source>Open session</source>
         <translation>Open session</translation>
     </message>
@@ -2379,7 +3161,12 @@
         <translation>Runs</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+2"/>
+        <source>%1 — %2 (%3) %4</source>
+        <translation>%1 — %2 (%3) %4</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>σ = %1° (95 % CI %2–%3°), bias %4°, revision %5</source>
         <translation>σ = %1° (95 % CI %2–%3°), bias %4°, revision %5</translation>
     </message>
@@ -2460,7 +3247,7 @@
 <context>
     <name>rb::ui::SetupPage</name>
     <message>
-        <location filename="../../ui/wizard/setup_page.cpp" line="+41"/>
+        <location filename="../../ui/wizard/setup_page.cpp" line="+38"/>
         <source>Test setup</source>
         <translation>Test setup</translation>
     </message>
@@ -2470,12 +3257,12 @@
         <translation>The device under test, who tests it for whom, the conditions, and where the stand and the sensor are connected. Fields marked * are required.</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+15"/>
         <source>Device under test</source>
         <translation>Device under test</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>electronic inclinometer</source>
         <translation>electronic inclinometer</translation>
     </message>
@@ -2495,27 +3282,27 @@
         <translation>inertial measurement unit</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>no visible damage</source>
         <translation>no visible damage</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <location line="+5"/>
-        <location line="+1"/>
+        <location line="+4"/>
+        <location line="+6"/>
+        <location line="+2"/>
         <source>not specified</source>
         <translation>not specified</translation>
     </message>
     <message>
-        <location line="-5"/>
+        <location line="-7"/>
         <location line="+1"/>
-        <location line="+70"/>
+        <location line="+74"/>
         <location line="+2"/>
         <source> Hz</source>
         <translation> Hz</translation>
     </message>
     <message>
-        <location line="-67"/>
+        <location line="-69"/>
         <source>Model</source>
         <translation>Model</translation>
     </message>
@@ -2595,12 +3382,12 @@
         <translation>Stand, sensor and session</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>&quot;sim&quot; is the built-in simulated stand; else a serial port</source>
         <translation>&quot;sim&quot; is the built-in simulated stand; else a serial port</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>&quot;sim&quot; is the built-in simulated sensor; else a serial port</source>
         <translation>&quot;sim&quot; is the built-in simulated sensor; else a serial port</translation>
     </message>
@@ -2711,18 +3498,18 @@
         <translation>Creating the session file…</translation>
     </message>
     <message>
-        <location filename="../../ui/wizard/setup_page_devices.cpp" line="+15"/>
+        <location filename="../../ui/wizard/setup_page_devices.cpp" line="+16"/>
         <source>Connecting…</source>
         <translation>Connecting…</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>Connected.</source>
         <translation>Connected.</translation>
     </message>
     <message>
         <location line="+0"/>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>Not connected.</source>
         <translation>Not connected.</translation>
     </message>
@@ -2750,7 +3537,7 @@
 <context>
     <name>rb::ui::StripChart</name>
     <message>
-        <location filename="../../ui/plots/strip_chart.cpp" line="+12"/>
+        <location filename="../../ui/plots/strip_chart.cpp" line="+14"/>
         <source>time, s</source>
         <translation>time, s</translation>
     </message>
@@ -2758,13 +3545,12 @@
 <context>
     <name>rb::ui::TestWizard</name>
     <message>
-        <location filename="../../ui/wizard/test_wizard.cpp" line="+24"/>
-        <location line="+117"/>
+        <location filename="../../ui/wizard/test_wizard.cpp" line="+25"/>
         <source>New test</source>
         <translation>New test</translation>
     </message>
     <message>
-        <location line="-85"/>
+        <location line="+32"/>
         <source>Test stopped</source>
         <translation>Test stopped</translation>
     </message>
@@ -2774,40 +3560,55 @@
         <translation>the test&apos;s window was closed</translation>
     </message>
     <message>
-        <location line="+35"/>
-        <source>A run of the stand is live. Stop it and %1? The stand ramps down under control and the session keeps what was recorded.</source>
-        <translation>A run of the stand is live. Stop it and %1? The stand ramps down under control and the session keeps what was recorded.</translation>
+        <location line="+31"/>
+        <source>The stand ramps down under control and the session keeps what was recorded.</source>
+        <translation>The stand ramps down under control and the session keeps what was recorded.</translation>
     </message>
     <message>
         <location line="+3"/>
-        <source>Stop the run</source>
-        <translation>Stop the run</translation>
+        <source>A run of the stand is live. Stop it and go back? %1</source>
+        <translation>A run of the stand is live. Stop it and go back? %1</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>stopped by the operator (%1)</source>
-        <translation>stopped by the operator (%1)</translation>
+        <source>A run of the stand is live. Stop it and cancel the test? %1</source>
+        <translation>A run of the stand is live. Stop it and cancel the test? %1</translation>
     </message>
     <message>
-        <location line="+22"/>
-        <source>go back</source>
-        <translation>go back</translation>
+        <location line="+4"/>
+        <source>A run of the stand is live. Stop it and close RollBench? %1</source>
+        <translation>A run of the stand is live. Stop it and close RollBench? %1</translation>
     </message>
     <message>
-        <location line="+5"/>
-        <source>cancel the test</source>
-        <translation>cancel the test</translation>
+        <location line="+7"/>
+        <source>stopped by the operator (go back)</source>
+        <translation>stopped by the operator (go back)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>stopped by the operator (cancel the test)</source>
+        <translation>stopped by the operator (cancel the test)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>stopped by the operator (close RollBench)</source>
+        <translation>stopped by the operator (close RollBench)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Stop the run</source>
+        <translation>Stop the run</translation>
     </message>
 </context>
 <context>
     <name>rb::ui::WizardPage</name>
     <message>
-        <location filename="../../ui/wizard/wizard_page.cpp" line="+46"/>
+        <location filename="../../ui/wizard/wizard_page.cpp" line="+51"/>
         <source>Required</source>
         <translation>Required</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+19"/>
         <source>Please fill in the required fields: %1.</source>
         <translation>Please fill in the required fields: %1.</translation>
     </message>

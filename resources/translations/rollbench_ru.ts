@@ -68,8 +68,8 @@
     </message>
     <message>
         <location filename="../../hardware/recorder/recorder_stop.cpp" line="+49"/>
-        <source> (the stand did not confirm the emergency stop)</source>
-        <translation> (стенд не подтвердил аварийный останов)</translation>
+        <source>%1 (the stand did not confirm the emergency stop)</source>
+        <translation>%1 (стенд не подтвердил аварийную остановку)</translation>
     </message>
     <message>
         <location line="+7"/>
@@ -83,13 +83,13 @@
     </message>
     <message>
         <location line="+4"/>
-        <source>: ESTOP</source>
-        <translation>: ESTOP</translation>
+        <source>%1: ESTOP</source>
+        <translation>%1: ESTOP</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>: emergency stop</source>
-        <translation>: аварийный останов</translation>
+        <source>%1; %2: emergency stop</source>
+        <translation>%1; %2: аварийная остановка</translation>
     </message>
     <message>
         <location line="+12"/>
@@ -112,7 +112,17 @@
         <translation>регистратор закрыт во время испытания</translation>
     </message>
     <message>
-        <location line="+51"/>
+        <location line="+39"/>
+        <source>stand link lost: %1</source>
+        <translation>потеряна связь со стендом: %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>sensor link lost: %1</source>
+        <translation>потеряна связь с датчиком: %1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>a late reply to %1 was ignored: %2</source>
         <translation>запоздалый ответ на %1 проигнорирован: %2</translation>
     </message>
@@ -120,6 +130,103 @@
         <location line="+49"/>
         <source>both streams are live after %1 s</source>
         <translation>оба потока данных поступают через %1 с</translation>
+    </message>
+    <message>
+        <location line="+40"/>
+        <source>feedback lines lost: %1</source>
+        <translation>потеряно строк обратной связи: %1</translation>
+    </message>
+</context>
+<context>
+    <name>rb::hw::SerialSensor</name>
+    <message>
+        <location filename="../../hardware/drivers/serial_sensor.cpp" line="+106"/>
+        <source>serial error</source>
+        <translation>ошибка последовательного порта</translation>
+    </message>
+</context>
+<context>
+    <name>rb::hw::SerialStand</name>
+    <message>
+        <location filename="../../hardware/drivers/serial_stand.cpp" line="+77"/>
+        <source>the stand answered LIM? with &apos;%1&apos;</source>
+        <translation>стенд ответил на LIM? строкой «%1»</translation>
+    </message>
+    <message>
+        <location line="+73"/>
+        <source>program refused: %1</source>
+        <translation>программа отклонена: %1</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>program uploaded</source>
+        <translation>программа загружена</translation>
+    </message>
+    <message>
+        <location line="+146"/>
+        <source>no reply to %1</source>
+        <translation>нет ответа на %1</translation>
+    </message>
+</context>
+<context>
+    <name>rb::hw::SimSensor</name>
+    <message>
+        <location filename="../../hardware/drivers/sim_sensor.cpp" line="+67"/>
+        <source>ideal sensor</source>
+        <translation>идеальный датчик</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>inclinometer</source>
+        <translation>инклинометр</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>paper-inclinometer</source>
+        <translation>инклинометр из статьи</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>MEMS gyro vertical</source>
+        <translation>МЭМС-гировертикаль</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>motion reference unit</source>
+        <translation>датчик параметров движения (MRU)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>simulated %1 (%2, %3 Hz)</source>
+        <translation>симулятор: %1 (%2, %3 Гц)</translation>
+    </message>
+</context>
+<context>
+    <name>rb::hw::SimStand</name>
+    <message>
+        <location filename="../../hardware/drivers/sim_stand.cpp" line="+75"/>
+        <source>simulated stand (speed %1)</source>
+        <translation>симулятор стенда (ускорение %1)</translation>
+    </message>
+    <message>
+        <location line="+43"/>
+        <source>program refused: %1</source>
+        <translation>программа отклонена: %1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>program uploaded</source>
+        <translation>программа загружена</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>RUN: not connected</source>
+        <translation>RUN: нет соединения</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>RUN: %1</source>
+        <translation>RUN: %1</translation>
     </message>
 </context>
 <context>
@@ -156,19 +263,14 @@
         <translation>данные сеанса отличаются от данных, по которым составлен этот протокол</translation>
     </message>
     <message>
-        <location line="+12"/>
-        <source>: it is another session (%1; the protocol names %2)</source>
-        <translation>: это другой сеанс (%1; в протоколе указан %2)</translation>
+        <location line="+11"/>
+        <source>the session&apos;s data differs from the data this protocol was computed from: it is another session (%1; the protocol names %2)</source>
+        <translation>данные сеанса отличаются от данных, по которым рассчитан этот протокол: это другой сеанс (%1; в протоколе указан %2)</translation>
     </message>
     <message>
-        <location line="+4"/>
-        <source> (content digest %1, the protocol states %2)</source>
-        <translation> (дайджест содержимого %1, в протоколе указан %2)</translation>
-    </message>
-    <message>
-        <location filename="../../core/report/protocol_issue.cpp" line="+56"/>
-        <source>issue a protocol of</source>
-        <translation>выпуск протокола</translation>
+        <location line="+6"/>
+        <source>the session&apos;s data differs from the data this protocol was computed from (content digest %1, the protocol states %2)</source>
+        <translation>данные сеанса отличаются от данных, по которым рассчитан этот протокол (дайджест содержимого %1, в протоколе указан %2)</translation>
     </message>
     <message>
         <location filename="../../core/report/sign_verify.cpp" line="+88"/>
@@ -207,14 +309,557 @@
     </message>
 </context>
 <context>
+    <name>rb::report::ProtocolTextSource</name>
+    <message>
+        <location filename="../../core/report/protocol_texts.cpp" line="+38"/>
+        <source>Test report: dynamic error of a navigation sensor under ship roll motion</source>
+        <translation>Протокол испытаний: динамическая погрешность навигационного датчика при качке судна</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Protocol</source>
+        <translation>Протокол</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Page %1 of %2</source>
+        <translation>Страница %1 из %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>End of report</source>
+        <translation>Конец протокола</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Amended protocol: it replaces protocol %1. Reason: %2</source>
+        <translation>Изменённый протокол: заменяет протокол %1. Причина: %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>ISO/IEC 17025:2017 7.8.2.1</source>
+        <translation>ISO/IEC 17025:2017 7.8.2.1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>1. Laboratory</source>
+        <translation>1. Лаборатория</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>2. Customer</source>
+        <translation>2. Заказчик</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>3. Item tested</source>
+        <translation>3. Объект испытаний</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>4. Dates and sampling</source>
+        <translation>4. Даты и отбор образцов</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>5. Method and conditions</source>
+        <translation>5. Методика и условия</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>6. Results</source>
+        <translation>6. Результаты</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>7. Deviations from the method</source>
+        <translation>7. Отступления от методики</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>8. Decision rule and statement of conformity</source>
+        <translation>8. Правило принятия решения и заключение о соответствии</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>9. Authorisation</source>
+        <translation>9. Утверждение</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Name</source>
+        <translation>Наименование</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Address</source>
+        <translation>Адрес</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Contact</source>
+        <translation>Контакты</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Location of the work</source>
+        <translation>Место проведения работ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>not stated</source>
+        <translation>не указано</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Type</source>
+        <translation>Тип</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Model</source>
+        <translation>Модель</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Manufacturer</source>
+        <translation>Изготовитель</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Serial number</source>
+        <translation>Заводской номер</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Firmware</source>
+        <translation>Версия ПО прибора</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Description</source>
+        <translation>Описание</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Condition on receipt</source>
+        <translation>Состояние при поступлении</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Date received</source>
+        <translation>Дата поступления</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Date(s) tested</source>
+        <translation>Дата(ы) испытаний</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Date of issue</source>
+        <translation>Дата выпуска</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sampling</source>
+        <translation>Отбор образцов</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Not applicable: the item was submitted by the customer; the laboratory did no sampling.</source>
+        <translation>Не применимо: объект представлен заказчиком; лаборатория отбор образцов не проводила.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Method</source>
+        <translation>Методика</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Dynamic error by the correlation and spectral method of D. G. Gryazin and O. O. Belova, &quot;Experimental method for estimating the dynamic error of devices and sensors under their operating conditions&quot;, Sci. Tech. J. Inf. Technol. Mech. Opt. 23(3), 2023, 652–658, doi:10.17586/2226-1494-2023-23-3-652-658.</source>
+        <translation>Динамическая погрешность определена корреляционно-спектральным методом Д. Г. Грязина и О. О. Беловой: «Экспериментальный метод оценки динамической погрешности приборов и датчиков в условиях их эксплуатации», Научно-технический вестник информационных технологий, механики и оптики, 23(3), 2023, с. 652–658, doi:10.17586/2226-1494-2023-23-3-652-658.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Software</source>
+        <translation>Программное обеспечение</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Analysis parameters</source>
+        <translation>Параметры обработки</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Motion stand</source>
+        <translation>Стенд</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stand calibration</source>
+        <translation>Калибровка стенда</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reference angle standard uncertainty</source>
+        <translation>Стандартная неопределённость опорного угла</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Environment</source>
+        <translation>Условия окружающей среды</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Test profile</source>
+        <translation>Программа испытаний</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Operator</source>
+        <translation>Оператор</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Dynamic error (stage 2)</source>
+        <translation>Динамическая погрешность (этап 2)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Dynamic error RMS σ</source>
+        <translation>СКО динамической погрешности σ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>95 % confidence interval of σ</source>
+        <translation>95 % доверительный интервал σ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Equivalent degrees of freedom</source>
+        <translation>Эквивалентное число степеней свободы</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Bias (static error, removed)</source>
+        <translation>Систематическая составляющая (исключена)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>expanded uncertainty U (k = 2)</source>
+        <translation>расширенная неопределённость U (k = 2)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>RMS in the working band</source>
+        <translation>СКО в рабочей полосе</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Record</source>
+        <translation>Запись</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Correlation interval M, lag window</source>
+        <translation>Интервал корреляции M, корреляционное окно</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Apparent latency</source>
+        <translation>Кажущееся запаздывание</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Share of the variance explained by the motion</source>
+        <translation>Доля дисперсии, объяснённая движением</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cross-checks (sample RMS, Welch RMS)</source>
+        <translation>Контроль (СКО выборки, СКО по Уэлчу)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Low-frequency drift share</source>
+        <translation>Доля низкочастотного дрейфа</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>High-frequency noise share</source>
+        <translation>Доля высокочастотного шума</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Flags</source>
+        <translation>Признаки</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Error peaks</source>
+        <translation>Пики погрешности</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Linearity (stage 1): gain K(T, A)</source>
+        <translation>Линейность (этап 1): коэффициент передачи K(T, A)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>T, s|A, deg|K|phase, deg|residual, deg|THD|pass</source>
+        <translation>T, с|A, град|K|фаза, град|остаток, град|КНИ|годен</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Mean K = %1 ± %2 (tolerance ±%3): %4</source>
+        <translation>Среднее K = %1 ± %2 (допуск ±%3): %4</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>yes</source>
+        <translation>да</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>no</source>
+        <translation>нет</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Diagnostics</source>
+        <translation>Диагностика</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The results relate only to the item tested.</source>
+        <translation>Результаты относятся только к испытанному объекту.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>No results in this protocol come from external providers.</source>
+        <translation>Результаты внешних поставщиков в протоколе не использованы.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The records analysed were supplied as files and not recorded on this laboratory&apos;s stand: %1.</source>
+        <translation>Обработаны записи, представленные в виде файлов, а не записанные на стенде лаборатории: %1.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Decision rule (ISO/IEC 17025:2017 7.8.6; ILAC-G8:09/2019, guarded acceptance with guard band w = U): the item conforms when σ + U does not exceed the specified tolerance T, U being the expanded uncertainty of σ (JCGM 100:2008) with coverage factor k for about 95 %; it does not conform when σ − U exceeds T; otherwise no statement of conformity is possible.</source>
+        <translation>Правило принятия решения (ISO/IEC 17025:2017 7.8.6; ILAC-G8:09/2019, защищённая приёмка с защитной полосой w = U): объект соответствует, если σ + U не превышает установленный допуск T, где U — расширенная неопределённость σ (JCGM 100:2008) с коэффициентом охвата k для вероятности около 95 %; не соответствует, если σ − U превышает T; иначе заключение о соответствии невозможно.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>CONFORMS: σ = %1° with U = %2° (k = %3); σ + U does not exceed T = %4°.</source>
+        <translation>СООТВЕТСТВУЕТ: σ = %1° при U = %2° (k = %3); σ + U не превышает T = %4°.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>DOES NOT CONFORM: σ = %1° exceeds T = %4° by more than U = %2° (k = %3).</source>
+        <translation>НЕ СООТВЕТСТВУЕТ: σ = %1° превышает T = %4° более чем на U = %2° (k = %3).</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>NO STATEMENT OF CONFORMITY: T = %4° lies within σ ± U = %1° ± %2° (k = %3).</source>
+        <translation>ЗАКЛЮЧЕНИЕ О СООТВЕТСТВИИ НЕВОЗМОЖНО: T = %4° лежит в пределах σ ± U = %1° ± %2° (k = %3).</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Expanded uncertainty of σ (JCGM 100:2008)</source>
+        <translation>Расширенная неопределённость σ (JCGM 100:2008)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>U = %1, k = %2 (ν_eff = %3), u_c = %4</source>
+        <translation>U = %1, k = %2 (ν_eff = %3), u_c = %4</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The dynamic run did not complete: no statement of conformity is made.</source>
+        <translation>Динамический прогон не завершён: заключение о соответствии не делается.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>No tolerance is specified for the item: no statement of conformity is made.</source>
+        <translation>Допуск для объекта не установлен: заключение о соответствии не делается.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>DOES NOT CONFORM: the linearity stage failed, so the channel is not linear.</source>
+        <translation>НЕ СООТВЕТСТВУЕТ: этап линейности не пройден, канал нелинеен.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>No linearity stage (stage 1 of the method) is recorded in the session.</source>
+        <translation>Этап линейности (этап 1 методики) в сеансе не записан.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The dynamic run ended as %1: %2.</source>
+        <translation>Динамический прогон завершён со статусом %1: %2.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>No stand program with harmonics is recorded: the target spectrum cannot be shown.</source>
+        <translation>Программа стенда с гармониками не записана: целевой спектр показать нельзя.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The results are from analysis revision %1 (%2); the original revision is kept in the session.</source>
+        <translation>Результаты взяты из редакции обработки %1 (%2); исходная редакция сохранена в сеансе.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The session file reports integrity issues: %1.</source>
+        <translation>Файл сеанса сообщает о нарушениях целостности: %1.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>No dynamic-error result is recorded in the session.</source>
+        <translation>Результат определения динамической погрешности в сеансе отсутствует.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>None.</source>
+        <translation>Нет.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Authorised by</source>
+        <translation>Утвердил</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>This protocol is signed electronically (embedded PDF signature, CMS, SHA-256) with the certificate: %1.</source>
+        <translation>Протокол подписан электронной подписью (встроенная подпись PDF, CMS, SHA-256) сертификатом: %1.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>WARNING: signed with a SELF-SIGNED TEST CERTIFICATE that no certification authority issued to the laboratory. The signature shows that the document is unchanged, not who issued it.</source>
+        <translation>ВНИМАНИЕ: подписано САМОПОДПИСАННЫМ ТЕСТОВЫМ СЕРТИФИКАТОМ, который не выдан лаборатории удостоверяющим центром. Подпись подтверждает неизменность документа, но не его издателя.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>This protocol is not signed electronically.</source>
+        <translation>Протокол не подписан электронной подписью.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Error power spectral density G(f)</source>
+        <translation>Спектральная плотность мощности погрешности G(f)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Frequency, Hz</source>
+        <translation>Частота, Гц</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>G, deg²/Hz</source>
+        <translation>G, град²/Гц</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Amplitude spectra: target (program) and reproduced (stand)</source>
+        <translation>Амплитудные спектры: целевой (программа) и воспроизведённый (стенд)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Amplitude, deg</source>
+        <translation>Амплитуда, град</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>target</source>
+        <translation>целевой</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>reproduced</source>
+        <translation>воспроизведённый</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>working band</source>
+        <translation>рабочая полоса</translation>
+    </message>
+</context>
+<context>
     <name>rb::session::Integrity</name>
     <message>
-        <location filename="../../core/session/integrity.cpp" line="+117"/>
+        <location filename="../../core/session/integrity.cpp" line="+23"/>
+        <source>the header&apos;s page size %1 is invalid</source>
+        <translation>недопустимый размер страницы в заголовке: %1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>truncated or extended: %1 bytes is not a whole number of %2-byte pages</source>
+        <translation>файл усечён или дополнен: %1 байт — не целое число страниц по %2 байт</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>truncated: the header says %1 pages (%2 bytes), the file has %3 bytes</source>
+        <translation>файл усечён: по заголовку %1 страниц (%2 байт), в файле %3 байт</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>chunk %1 (stream %2, seq %3)</source>
+        <translation>блок %1 (поток %2, номер %3)</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>sequence jumps from %1 to %2: chunks are missing</source>
+        <translation>нумерация переходит с %1 на %2: блоки отсутствуют</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>analysis %1</source>
+        <translation>анализ %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the stored result does not match its SHA-256</source>
+        <translation>сохранённый результат не совпадает со своим SHA-256</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>audit entry %1</source>
+        <translation>запись журнала аудита %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the samples, runs, analyses or metadata differ from those recorded when the session was closed (%1 chunks then, %2 now)</source>
+        <translation>отсчёты, прогоны, анализы или метаданные отличаются от зафиксированных при закрытии сеанса (тогда %1 блоков, сейчас %2)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>closed, but no session.close entry</source>
+        <translation>сеанс закрыт, но записи session.close нет</translation>
+    </message>
+    <message>
+        <location line="+13"/>
         <source>%1: recording in progress: nothing committed yet</source>
         <translation>%1: идёт запись: ещё ничего не зафиксировано</translation>
     </message>
     <message>
-        <location line="+62"/>
+        <location line="+9"/>
+        <source>has a write-ahead log: the file was not closed; its last commits are read from the log</source>
+        <translation>есть журнал упреждающей записи: файл не был закрыт; последние фиксации читаются из журнала</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>whole-file CRC-32 is %1 but the seal says %2: the file was changed or damaged after it was closed</source>
+        <translation>CRC-32 всего файла равна %1, а в печати указано %2: файл изменён или повреждён после закрытия</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>unreadable</source>
+        <translation>не читается</translation>
+    </message>
+    <message>
+        <location line="+35"/>
         <source>recording in progress: this is a snapshot of what the writer has committed so far</source>
         <translation>идёт запись: это снимок того, что записывающий процесс успел зафиксировать</translation>
     </message>
@@ -223,49 +868,84 @@
         <source>a review is in progress: the session is open for append</source>
         <translation>идёт просмотр: сеанс открыт для дополнения</translation>
     </message>
+    <message>
+        <location line="+4"/>
+        <source>recording was interrupted (kill, crash or power loss): runs left running read as interrupted</source>
+        <translation>запись была прервана (принудительное завершение, сбой или отключение питания): незавершённые прогоны считаются прерванными</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>a review was interrupted before it was closed</source>
+        <translation>проверка была прервана до закрытия</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>unknown state &apos;%1&apos;</source>
+        <translation>неизвестное состояние «%1»</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>closed, but its whole-file seal is missing</source>
+        <translation>сеанс закрыт, но печать всего файла отсутствует</translation>
+    </message>
 </context>
 <context>
     <name>rb::session::LiveLock</name>
     <message>
-        <location filename="../../core/session/live_lock.cpp" line="+39"/>
-        <source>%1: recording in progress (a writer holds the session open); %2 it after the recording has closed</source>
-        <translation>%1: идёт запись (сеанс удерживается записывающим процессом); операция «%2» возможна только после окончания записи</translation>
+        <location filename="../../core/session/live_lock.cpp" line="+41"/>
+        <source>%1: recording in progress (a writer holds the session open); re-analyse it after the recording has closed</source>
+        <translation>%1: идёт запись (сеанс удерживается записывающим процессом); повторный анализ возможен только после окончания записи</translation>
     </message>
     <message>
-        <location line="+30"/>
-        <source>change</source>
-        <translation>изменение</translation>
+        <location line="+6"/>
+        <source>%1: recording in progress (a writer holds the session open); issue a protocol of it after the recording has closed</source>
+        <translation>%1: идёт запись (сеанс удерживается записывающим процессом); протокол можно выпустить только после окончания записи</translation>
     </message>
     <message>
-        <location filename="../../core/session/session_review.cpp" line="+91"/>
-        <source>re-analyse</source>
-        <translation>повторный анализ</translation>
+        <location line="+8"/>
+        <source>%1: recording in progress (a writer holds the session open); change it after the recording has closed</source>
+        <translation>%1: идёт запись (сеанс удерживается записывающим процессом); изменить его можно только после окончания записи</translation>
     </message>
 </context>
 <context>
     <name>rb::ui::ArchivePanel</name>
     <message>
-        <location filename="../../ui/browser/archive_panel.cpp" line="+22"/>
+        <location filename="../../ui/browser/archive_panel.cpp" line="+24"/>
         <source>serial</source>
         <translation>зав. №</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>model</source>
         <translation>модель</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>since YYYY-MM-DD</source>
         <translation>с ГГГГ-ММ-ДД</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+6"/>
         <source>any verdict</source>
         <translation>любое заключение</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+0"/>
+        <source>pass</source>
+        <translation>соответствует</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>fail</source>
+        <translation>не соответствует</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>no verdict</source>
+        <translation>без заключения</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>&amp;Refresh</source>
         <translation>О&amp;бновить</translation>
     </message>
@@ -300,7 +980,7 @@
         <translation>Введите модель, тренд которой нужно показать.</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>Queue: empty</source>
         <translation>Очередь: пусто</translation>
     </message>
@@ -310,13 +990,13 @@
         <translation>Очередь: ожидают отправки: %1</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Pushes wait here while the archive is unreachable</source>
         <translation>Здесь ждут отправки, пока архив недоступен</translation>
     </message>
     <message>
-        <location line="+7"/>
-        <location line="+24"/>
+        <location line="+8"/>
+        <location line="+25"/>
         <source>Archive connection</source>
         <translation>Подключение к архиву</translation>
     </message>
@@ -363,7 +1043,7 @@
 <context>
     <name>rb::ui::ArchiveTableModel</name>
     <message>
-        <location filename="../../ui/browser/archive_table_model.cpp" line="+38"/>
+        <location filename="../../ui/browser/archive_table_model.cpp" line="+42"/>
         <source>%1, content %2</source>
         <translation>%1, содержимое %2</translation>
     </message>
@@ -464,7 +1144,7 @@
 <context>
     <name>rb::ui::ConditionsPage</name>
     <message>
-        <location filename="../../ui/wizard/conditions_page.cpp" line="+20"/>
+        <location filename="../../ui/wizard/conditions_page.cpp" line="+21"/>
         <source>Operating conditions</source>
         <translation>Условия эксплуатации</translation>
     </message>
@@ -474,7 +1154,7 @@
         <translation>Качка судна, которую воспроизводит стенд: загрузите натурную запись, измерьте её сейчас подключённым датчиком или рассчитайте по модели волнения и судна.</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <location line="+3"/>
         <source>frequency, Hz</source>
         <translation>частота, Гц</translation>
@@ -500,7 +1180,7 @@
         <translation>&amp;Натурная запись (CSV)</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>&amp;Measure now with the sensor</source>
         <translation>&amp;Измерить сейчас датчиком</translation>
     </message>
@@ -553,17 +1233,17 @@
         <translation>&amp;Рассчитать спектр</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+17"/>
         <source>JONSWAP</source>
         <translation>JONSWAP</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>Pierson–Moskowitz (ITTC)</source>
         <translation>Пирсон–Московиц (МКОБ)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source> m</source>
         <translation> м</translation>
     </message>
@@ -613,27 +1293,27 @@
         <translation>Модель волнения</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>%1, Hs %2 m, Tp %3 s; roll period %4 s, damping %5</source>
         <translation>%1, Hs %2 м, Tp %3 с; период качки %4 с, демпфирование %5</translation>
     </message>
     <message>
-        <location filename="../../ui/wizard/conditions_page_show.cpp" line="+14"/>
+        <location filename="../../ui/wizard/conditions_page_show.cpp" line="+16"/>
         <source>amplitude</source>
         <translation>амплитуда</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>PSD</source>
         <translation>СПМ</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+10"/>
         <source>%1 — significant amplitude 2√m0 = %2°, σ = %3°, peak period %4 s, mean period %5 s, 95 % of the variance in %6–%7 Hz</source>
         <translation>%1 — значительная амплитуда 2√m0 = %2°, σ = %3°, период пика %4 с, средний период %5 с, 95 % дисперсии в полосе %6–%7 Гц</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+14"/>
         <location line="+21"/>
         <source>Measure now</source>
         <translation>Измерить сейчас</translation>
@@ -667,7 +1347,7 @@
         <translation>Пределы стенда: ±%1°, %2°/с, %3°/с²</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+7"/>
         <source>Sensor: %1</source>
         <translation>Датчик: %1</translation>
     </message>
@@ -695,7 +1375,7 @@
 <context>
     <name>rb::ui::DeviceSettingsDialog</name>
     <message>
-        <location filename="../../ui/main/device_settings_dialog.cpp" line="+24"/>
+        <location filename="../../ui/main/device_settings_dialog.cpp" line="+25"/>
         <source>Device settings</source>
         <translation>Настройки устройств</translation>
     </message>
@@ -748,7 +1428,7 @@
 <context>
     <name>rb::ui::LabSettingsDialog</name>
     <message>
-        <location filename="../../ui/main/lab_settings_dialog.cpp" line="+15"/>
+        <location filename="../../ui/main/lab_settings_dialog.cpp" line="+17"/>
         <source>Lab settings</source>
         <translation>Настройки лаборатории</translation>
     </message>
@@ -758,12 +1438,12 @@
         <translation>По одному человеку в строке</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>empty: a self-signed test certificate</source>
         <translation>пусто: самоподписанный тестовый сертификат</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Browse…</source>
         <translation>Обзор…</translation>
     </message>
@@ -826,12 +1506,12 @@
 <context>
     <name>rb::ui::LinearityChart</name>
     <message>
-        <location filename="../../ui/plots/linearity_chart.cpp" line="+30"/>
+        <location filename="../../ui/plots/linearity_chart.cpp" line="+32"/>
         <source>Gain K against period</source>
         <translation>Коэффициент передачи K в зависимости от периода</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+19"/>
         <source>fail</source>
         <translation>не соответствует</translation>
     </message>
@@ -864,8 +1544,8 @@
 <context>
     <name>rb::ui::LinearityPage</name>
     <message>
-        <location filename="../../ui/wizard/linearity_page.cpp" line="+28"/>
-        <location filename="../../ui/wizard/linearity_page_run.cpp" line="+49"/>
+        <location filename="../../ui/wizard/linearity_page.cpp" line="+30"/>
+        <location filename="../../ui/wizard/linearity_page_run.cpp" line="+55"/>
         <location line="+58"/>
         <source>Linearity</source>
         <translation>Линейность</translation>
@@ -876,12 +1556,12 @@
         <translation>Этап 1: гармоническое движение на сетке периодов и амплитуд. Коэффициент передачи K = |Y|/|X| в каждой точке — по МНК-аппроксимации синусоидой; канал линеен, если каждое |K − 1| не превышает допуска.</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>Grid</source>
         <translation>Сетка</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+14"/>
         <source>Skip stage 1 (stated as a deviation in the protocol)</source>
         <translation>Пропустить этап 1 (указывается в протоколе как отступление)</translation>
     </message>
@@ -911,7 +1591,7 @@
         <translation>Допуск на |K − 1|</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+18"/>
         <source>time, s</source>
         <translation>время, с</translation>
     </message>
@@ -941,17 +1621,18 @@
         <translation>Периоды и амплитуды должны быть списками положительных чисел, например 3, 5, 7, 10.</translation>
     </message>
     <message>
-        <location filename="../../ui/wizard/linearity_page_run.cpp" line="-62"/>
+        <location filename="../../ui/wizard/linearity_page_run.cpp" line="-67"/>
+        <location line="+4"/>
         <source>linearity T = %1 s, A = %2°</source>
         <translation>линейность T = %1 с, A = %2°</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-1"/>
         <source>Running %1…</source>
         <translation>Выполняется %1…</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+47"/>
         <source>Linearity fit</source>
         <translation>Аппроксимация линейности</translation>
     </message>
@@ -976,22 +1657,17 @@
         <translation>этап 1 испытания</translation>
     </message>
     <message>
-        <location line="+5"/>
-        <source>K = %1 ± %2 over %3 points: %4</source>
-        <translation>K = %1 ± %2 по %3 точкам: %4</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>linear within the tolerance</source>
-        <translation>линеен в пределах допуска</translation>
+        <location line="+8"/>
+        <source>K = %1 ± %2 over %3 points: linear within the tolerance</source>
+        <translation>K = %1 ± %2 по %3 точкам: линеен в пределах допуска</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>NOT linear within the tolerance</source>
-        <translation>НЕ линеен в пределах допуска</translation>
+        <source>K = %1 ± %2 over %3 points: NOT linear within the tolerance</source>
+        <translation>K = %1 ± %2 по %3 точкам: НЕ линеен в пределах допуска</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+23"/>
         <source>T = %1 s</source>
         <translation>T = %1 с</translation>
     </message>
@@ -1009,7 +1685,7 @@
 <context>
     <name>rb::ui::MainWindow</name>
     <message>
-        <location filename="../../ui/main/main_window.cpp" line="+41"/>
+        <location filename="../../ui/main/main_window.cpp" line="+43"/>
         <source>RollBench — dynamic error of navigation sensors</source>
         <translation>RollBench — динамическая погрешность навигационных датчиков</translation>
     </message>
@@ -1029,26 +1705,26 @@
         <translation>&lt;h2&gt;RollBench&lt;/h2&gt;&lt;p&gt;Испытание динамической погрешности инклинометров, гировертикалей и других навигационных датчиков при качке судна, воспроизводимой на стенде (Грязин и Белова, 2023).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location line="+4"/>
-        <location filename="../../ui/main/main_window_menus.cpp" line="+17"/>
+        <location line="+7"/>
+        <location filename="../../ui/main/main_window_menus.cpp" line="+26"/>
         <source>&amp;New test…</source>
         <translation>&amp;Новое испытание…</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location filename="../../ui/main/main_window_menus.cpp" line="+1"/>
+        <location filename="../../ui/main/main_window_menus.cpp" line="+2"/>
         <source>&amp;Open session…</source>
         <translation>&amp;Открыть сеанс…</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location filename="../../ui/main/main_window_menus.cpp" line="+2"/>
+        <location filename="../../ui/main/main_window_menus.cpp" line="+4"/>
         <source>Session &amp;browser</source>
         <translation>&amp;Обозреватель сеансов</translation>
     </message>
     <message>
         <location line="+9"/>
-        <location filename="../../ui/main/main_window_menus.cpp" line="-1"/>
+        <location filename="../../ui/main/main_window_menus.cpp" line="-3"/>
         <source>&amp;Recent sessions</source>
         <translation>&amp;Недавние сеансы</translation>
     </message>
@@ -1058,7 +1734,7 @@
         <translation>Испытание уже открыто; завершите или отмените его, прежде чем начать новое.</translation>
     </message>
     <message>
-        <location line="+50"/>
+        <location line="+33"/>
         <source>Open session</source>
         <translation>Открыть сеанс</translation>
     </message>
@@ -1068,62 +1744,57 @@
         <translation>Сеансы RollBench (*.rbsession)</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+12"/>
         <source>RollBench — %1 (read-only)</source>
         <translation>RollBench — %1 (только чтение)</translation>
     </message>
     <message>
-        <location line="+19"/>
-        <source>close RollBench</source>
-        <translation>закрыть RollBench</translation>
-    </message>
-    <message>
-        <location filename="../../ui/main/main_window_menus.cpp" line="-3"/>
+        <location filename="../../ui/main/main_window_menus.cpp" line="-5"/>
         <source>&amp;File</source>
         <translation>&amp;Файл</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+11"/>
         <source>&amp;Quit</source>
         <translation>В&amp;ыход</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>&amp;Settings</source>
         <translation>&amp;Настройки</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>&amp;Devices…</source>
         <translation>&amp;Устройства…</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>&amp;Lab…</source>
         <translation>&amp;Лаборатория…</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Lan&amp;guage</source>
         <translation>&amp;Язык</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>Follow the system</source>
         <translation>Как в системе</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>&amp;Help</source>
         <translation>&amp;Справка</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+8"/>
         <source>&amp;About RollBench</source>
         <translation>&amp;О программе RollBench</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-6"/>
         <source>About RollBench</source>
         <translation>О программе RollBench</translation>
     </message>
@@ -1132,16 +1803,11 @@
         <source>&lt;p&gt;&lt;b&gt;RollBench %1&lt;/b&gt; (git %2)&lt;/p&gt;&lt;p&gt;Measures the dynamic error of navigation sensors under ship motion reproduced on a motion stand, by the method of D. G. Gryazin and O. O. Belova (2023).&lt;/p&gt;</source>
         <translation>&lt;p&gt;&lt;b&gt;RollBench %1&lt;/b&gt; (git %2)&lt;/p&gt;&lt;p&gt;Измеряет динамическую погрешность навигационных датчиков при движении судна, воспроизводимом на стенде, по методике Д. Г. Грязина и О. О. Беловой (2023).&lt;/p&gt;</translation>
     </message>
-    <message>
-        <location line="+15"/>
-        <source>switch the language</source>
-        <translation>сменить язык</translation>
-    </message>
 </context>
 <context>
     <name>rb::ui::PlotView</name>
     <message>
-        <location filename="../../ui/plots/plot_view.cpp" line="+145"/>
+        <location filename="../../ui/plots/plot_view.cpp" line="+167"/>
         <source>Fit to data</source>
         <translation>Вписать данные</translation>
     </message>
@@ -1175,24 +1841,24 @@
 <context>
     <name>rb::ui::ProgramPage</name>
     <message>
-        <location filename="../../ui/wizard/program_page.cpp" line="+30"/>
-        <location line="+169"/>
+        <location filename="../../ui/wizard/program_page.cpp" line="+31"/>
+        <location line="+177"/>
         <source>Stand program</source>
         <translation>Программа стенда</translation>
     </message>
     <message>
-        <location line="-167"/>
+        <location line="-175"/>
         <source>A multisine whose spectrum matches the target in every band, on whole cycles, within the stand&apos;s limits. Edit the harmonics if needed; a trial run equalises the program to what the stand really does.</source>
         <translation>Полигармонический сигнал, спектр которого совпадает с целевым в каждой полосе, на целом числе периодов и в пределах возможностей стенда. При необходимости отредактируйте гармоники; пробный прогон выравнивает программу по фактическому движению стенда.</translation>
     </message>
     <message>
-        <location line="+5"/>
-        <location line="+9"/>
+        <location line="+7"/>
+        <location line="+10"/>
         <source>frequency, Hz</source>
         <translation>частота, Гц</translation>
     </message>
     <message>
-        <location line="-9"/>
+        <location line="-10"/>
         <source>amplitude, °</source>
         <translation>амплитуда, °</translation>
     </message>
@@ -1202,7 +1868,7 @@
         <translation>фаза, рад</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>time, s</source>
         <translation>время, с</translation>
     </message>
@@ -1222,7 +1888,7 @@
         <translation>СПМ, °²/Гц</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+6"/>
         <source>Waveform</source>
         <translation>Форма сигнала</translation>
     </message>
@@ -1232,33 +1898,33 @@
         <translation>Прогноз и цель</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>Synthesis</source>
         <translation>Синтез</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>multisine</source>
         <translation>полигармоника</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>waveform (replay the field record)</source>
         <translation>форма сигнала (воспроизведение натурной записи)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <location line="+2"/>
         <source> s</source>
         <translation> с</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>minimum crest factor</source>
         <translation>минимальный пик-фактор</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+0"/>
         <source>random</source>
         <translation>случайные</translation>
     </message>
@@ -1308,7 +1974,17 @@
         <translation>Пределы стенда</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+4"/>
+        <source> °/s</source>
+        <translation> °/с</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> °/s²</source>
+        <translation> °/с²</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <location line="+1"/>
         <source> Hz</source>
         <translation> Гц</translation>
@@ -1350,7 +2026,7 @@
     </message>
     <message>
         <location line="+3"/>
-        <location line="+50"/>
+        <location line="+51"/>
         <source>Equalisation</source>
         <translation>Выравнивание</translation>
     </message>
@@ -1400,47 +2076,42 @@
         <translation>✘ не в пределах ±1 дБ после %1 пробных прогонов</translation>
     </message>
     <message>
-        <location filename="../../ui/wizard/program_page_view.cpp" line="+29"/>
+        <location filename="../../ui/wizard/program_page_view.cpp" line="+30"/>
         <source>target</source>
         <translation>цель</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>predicted</source>
         <translation>прогноз</translation>
     </message>
     <message>
-        <location line="+31"/>
-        <source>Row %1: &apos;%2&apos; is not a valid %3.</source>
-        <translation>Строка %1: «%2» — недопустимое значение (%3).</translation>
+        <location line="+34"/>
+        <source>Row %1: &apos;%2&apos; is not a valid amplitude.</source>
+        <translation>Строка %1: «%2» — недопустимое значение амплитуды.</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>amplitude</source>
-        <translation>амплитуда</translation>
+        <location line="+1"/>
+        <source>Row %1: &apos;%2&apos; is not a valid phase.</source>
+        <translation>Строка %1: «%2» — недопустимое значение фазы.</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <source>phase</source>
-        <translation>фаза</translation>
-    </message>
-    <message>
-        <location line="+45"/>
+        <location line="+59"/>
         <source>angle %1° of ±%2° (%3 %)</source>
         <translation>угол %1° из ±%2° (%3 %)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
         <source>rate %1°/s of %2°/s (%3 %)</source>
         <translation>скорость %1°/с из %2°/с (%3 %)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
         <source>acceleration %1°/s² of %2°/s² (%3 %)</source>
         <translation>ускорение %1°/с² из %2°/с² (%3 %)</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+5"/>
         <source>band variances within %1 dB of the target</source>
         <translation>дисперсии в полосах в пределах %1 дБ от цели</translation>
     </message>
@@ -1458,7 +2129,7 @@
 <context>
     <name>rb::ui::ProtocolPage</name>
     <message>
-        <location filename="../../ui/wizard/protocol_page.cpp" line="+31"/>
+        <location filename="../../ui/wizard/protocol_page.cpp" line="+32"/>
         <source>Sign the protocol</source>
         <translation>Подписание протокола</translation>
     </message>
@@ -1473,18 +2144,18 @@
         <translation>Неверный пароль. Пароль базы сертификатов лаборатории (%1):</translation>
     </message>
     <message>
-        <location line="+16"/>
-        <location line="+140"/>
+        <location line="+17"/>
+        <location line="+141"/>
         <source>Protocol</source>
         <translation>Протокол</translation>
     </message>
     <message>
-        <location line="-138"/>
+        <location line="-139"/>
         <source>The test protocol from the session: preview it, sign it with the lab&apos;s certificate and export it. Finish saves the session.</source>
         <translation>Протокол испытаний по данным сеанса: просмотрите его, подпишите сертификатом лаборатории и экспортируйте. «Готово» сохраняет сеанс.</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source>Sign with the lab&apos;s certificate</source>
         <translation>Подписать сертификатом лаборатории</translation>
     </message>
@@ -1539,12 +2210,12 @@
         <translation>Пароль сертификата лаборатории %1:</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Not issued: the password of the lab&apos;s certificate was not given.</source>
         <translation>Протокол не выпущен: пароль сертификата лаборатории не введён.</translation>
     </message>
     <message>
-        <location filename="../../ui/wizard/protocol_page_preview.cpp" line="+17"/>
+        <location filename="../../ui/wizard/protocol_page_preview.cpp" line="+18"/>
         <source>conforms</source>
         <translation>соответствует</translation>
     </message>
@@ -1564,7 +2235,7 @@
         <translation>без заключения</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+28"/>
         <source>Protocol %1, %2 pages: %3</source>
         <translation>Протокол %1 (%2 стр.): %3</translation>
     </message>
@@ -1579,7 +2250,7 @@
         <translation>Отступление: %1</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+2"/>
         <source>Not signed.</source>
         <translation>Не подписан.</translation>
     </message>
@@ -1599,7 +2270,7 @@
         <translation>✘ Подпись НЕдействительна: %1</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <location line="+32"/>
         <location line="+4"/>
         <source>Export protocol</source>
@@ -1624,12 +2295,12 @@
 <context>
     <name>rb::ui::QaSummaryChart</name>
     <message>
-        <location filename="../../ui/plots/qa_summary_chart.cpp" line="+14"/>
+        <location filename="../../ui/plots/qa_summary_chart.cpp" line="+16"/>
         <source>Dynamic error σ of the listed sessions</source>
         <translation>Динамическая погрешность σ в списке сеансов</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+15"/>
         <location line="+14"/>
         <source>σ, °</source>
         <translation>σ, °</translation>
@@ -1638,8 +2309,8 @@
 <context>
     <name>rb::ui::RecordingPage</name>
     <message>
-        <location filename="../../ui/wizard/recording_page.cpp" line="+23"/>
-        <location filename="../../ui/wizard/recording_page_run.cpp" line="+55"/>
+        <location filename="../../ui/wizard/recording_page.cpp" line="+25"/>
+        <location filename="../../ui/wizard/recording_page_run.cpp" line="+99"/>
         <source>Recording</source>
         <translation>Запись</translation>
     </message>
@@ -1649,18 +2320,18 @@
         <translation>Этап 2: стенд воспроизводит программу, датчик записывается по тем же часам. СПМ погрешности и σ оцениваются по мере записи.</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+23"/>
         <source>&amp;Start</source>
         <translation>&amp;Пуск</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location line="+115"/>
+        <location line="+124"/>
         <source>&amp;Pause view</source>
         <translation>&amp;Пауза графиков</translation>
     </message>
     <message>
-        <location line="-112"/>
+        <location line="-121"/>
         <source>Freezes the live plots; the recording goes on</source>
         <translation>Останавливает обновление графиков; запись продолжается</translation>
     </message>
@@ -1727,7 +2398,7 @@
         <translation>длина записи, с</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>σ and 95 % CI, °</source>
         <translation>σ и 95 % ДИ, °</translation>
     </message>
@@ -1747,7 +2418,7 @@
         <translation>верхняя граница ДИ</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+11"/>
         <source>Estimate and link health</source>
         <translation>Оценка и состояние связи</translation>
     </message>
@@ -1782,12 +2453,13 @@
         <translation>прервано оператором</translation>
     </message>
     <message>
-        <location filename="../../ui/wizard/recording_page_run.cpp" line="-35"/>
+        <location filename="../../ui/wizard/recording_page_run.cpp" line="-78"/>
+        <location line="+42"/>
         <source>opening</source>
         <translation>подключение</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-41"/>
         <source>uploading the program</source>
         <translation>загрузка программы</translation>
     </message>
@@ -1812,7 +2484,77 @@
         <translation>готово</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+12"/>
+        <source>the stand started the run</source>
+        <translation>стенд начал прогон</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the program finished</source>
+        <translation>программа завершена</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the stand is at rest after a controlled stop</source>
+        <translation>стенд остановлен после управляемой остановки</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the servo met an angle, rate or acceleration limit</source>
+        <translation>сервопривод достиг ограничения по углу, скорости или ускорению</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the stand&apos;s watchdog: no command for over 1 s, ramping down</source>
+        <translation>сторожевой таймер стенда: нет команд более 1 с, плавная остановка</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>emergency stop</source>
+        <translation>аварийная остановка</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>drive fault, ramping down</source>
+        <translation>неисправность привода, плавная остановка</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>stand event %1: %2</source>
+        <translation>событие стенда %1: %2</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>stand</source>
+        <translation>стенд</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>health</source>
+        <translation>состояние</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>link</source>
+        <translation>связь</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>fault</source>
+        <translation>неисправность</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>abort</source>
+        <translation>прерывание</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>%1 s  %2: %3</source>
+        <translation>%1 с  %2: %3</translation>
+    </message>
+    <message>
+        <location line="+22"/>
         <source>dynamic error</source>
         <translation>динамическая погрешность</translation>
     </message>
@@ -1822,22 +2564,22 @@
         <translation>Запись нельзя запустить: %1.</translation>
     </message>
     <message>
-        <location line="+68"/>
+        <location line="+72"/>
         <source>elapsed %1, remaining %2</source>
         <translation>прошло %1, осталось %2</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>sensor %1 Hz: %2 good, %3 bad, %4 missing frames; stand %5 Hz, %6 gaps</source>
         <translation>датчик %1 Гц: кадров %2 верных, %3 ошибочных, %4 пропущенных; стенд %5 Гц, пропусков %6</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+18"/>
         <source>σ = %1° (95 % CI %2–%3°), bias %4°, after %5 s</source>
         <translation>σ = %1° (95 % ДИ %2–%3°), смещение %4°, через %5 с</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+8"/>
         <source>error PSD</source>
         <translation>СПМ погрешности</translation>
     </message>
@@ -1852,17 +2594,17 @@
         <translation>воспроизведено</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>The CI is within ±%1 %: stopping.</source>
         <translation>ДИ в пределах ±%1 %: остановка.</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>stopped automatically: the 95 % CI of σ is within ±%1 %</source>
         <translation>остановлено автоматически: 95 % ДИ для σ в пределах ±%1 %</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+20"/>
         <source>completed</source>
         <translation>завершён</translation>
     </message>
@@ -1895,7 +2637,7 @@
 <context>
     <name>rb::ui::ResultsPage</name>
     <message>
-        <location filename="../../ui/wizard/results_page.cpp" line="+19"/>
+        <location filename="../../ui/wizard/results_page.cpp" line="+21"/>
         <source>Results</source>
         <translation>Результаты</translation>
     </message>
@@ -1905,7 +2647,7 @@
         <translation>Динамическая погрешность по исходным данным сеанса: её СПМ, СКО σ с 95 % доверительным интервалом, смещение, источники и диагностика.</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>frequency, Hz</source>
         <translation>частота, Гц</translation>
     </message>
@@ -1915,7 +2657,7 @@
         <translation>СПМ погрешности, °²/Гц</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+25"/>
         <source>none</source>
         <translation>нет</translation>
     </message>
@@ -1950,7 +2692,7 @@
         <translation>Анализ</translation>
     </message>
     <message>
-        <location filename="../../ui/wizard/results_page_show.cpp" line="+16"/>
+        <location filename="../../ui/wizard/results_page_show.cpp" line="+17"/>
         <source>low-frequency drift</source>
         <translation>низкочастотный дрейф</translation>
     </message>
@@ -1970,12 +2712,12 @@
         <translation>Контроль по Уэлчу</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+8"/>
         <source>σ = %1°  (95 % CI %2–%3°)</source>
         <translation>σ = %1°  (95 % ДИ %2–%3°)</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+4"/>
         <source>Bias (static error, removed): %1°</source>
         <translation>Смещение (статическая погрешность, исключена): %1°</translation>
     </message>
@@ -2035,7 +2777,7 @@
         <translation>Введите σ натурных испытаний для сравнения (в статье: 0,36° на стенде, 0,28° в море относительно волоконно-оптической ИНС).</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+9"/>
         <source>Stand σ %1° against sea-trial σ %2°: ratio %3 (the paper: 0.36 / 0.28 = 1.29)</source>
         <translation>σ на стенде %1° против σ в море %2°: отношение %3 (в статье: 0,36 / 0,28 = 1,29)</translation>
     </message>
@@ -2051,7 +2793,7 @@
 <context>
     <name>rb::ui::SessionBrowser</name>
     <message>
-        <location filename="../../ui/browser/session_browser.cpp" line="+37"/>
+        <location filename="../../ui/browser/session_browser.cpp" line="+38"/>
         <source>Folder…</source>
         <translation>Папка…</translation>
     </message>
@@ -2061,7 +2803,7 @@
         <translation>Папка сеансов</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>Filter: device, serial, verdict…</source>
         <translation>Фильтр: устройство, номер, заключение…</translation>
     </message>
@@ -2166,22 +2908,22 @@
     </message>
     <message>
         <location line="+4"/>
-        <location line="+42"/>
+        <location line="+43"/>
         <source>carries no signature of the lab (keyless checks only)</source>
         <translation>подписи лаборатории нет (выполнены только проверки без ключа)</translation>
     </message>
     <message>
-        <location line="-35"/>
+        <location line="-36"/>
         <source>signature valid (%1; %2)</source>
         <translation>подпись действительна (%1; %2)</translation>
     </message>
     <message>
-        <location line="+8"/>
-        <source>: the protocol names no session data (an older protocol)</source>
-        <translation>: в протоколе не указаны данные сеанса (протокол прежней версии)</translation>
+        <location line="+7"/>
+        <source>the session&apos;s data differs from the data this protocol was computed from: the protocol names no session data (an older protocol)</source>
+        <translation>данные сеанса отличаются от данных, по которым рассчитан этот протокол: протокол не указывает данные сеанса (протокол прежней версии)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>the data this protocol was computed from (content digest %1 through analysis %2)</source>
         <translation>данные, по которым составлен этот протокол (дайджест содержимого %1 с учётом анализов по № %2 включительно)</translation>
     </message>
@@ -2197,7 +2939,7 @@
         <translation>Выберите сеансы для проверки.</translation>
     </message>
     <message>
-        <location line="-57"/>
+        <location line="-58"/>
         <source>session DAMAGED</source>
         <translation>сеанс ПОВРЕЖДЁН</translation>
     </message>
@@ -2220,7 +2962,7 @@
 <context>
     <name>rb::ui::SessionTableModel</name>
     <message>
-        <location filename="../../ui/browser/session_table_model.cpp" line="+68"/>
+        <location filename="../../ui/browser/session_table_model.cpp" line="+71"/>
         <source>unreadable</source>
         <translation>не читается</translation>
     </message>
@@ -2308,7 +3050,47 @@
 <context>
     <name>rb::ui::SessionView</name>
     <message>
-        <location filename="../../ui/browser/session_view.cpp" line="+40"/>
+        <location filename="../../ui/browser/session_view.cpp" line="+41"/>
+        <source>linearity</source>
+        <translation>линейность</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>dynamic</source>
+        <translation>динамический</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>trial</source>
+        <translation>пробный</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>other</source>
+        <translation>другой</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>running</source>
+        <translation>идёт</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>completed</source>
+        <translation>завершён</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>interrupted</source>
+        <translation>прерван</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>failed</source>
+        <translation>сбой</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>frequency, Hz</source>
         <translation>частота, Гц</translation>
     </message>
@@ -2323,7 +3105,7 @@
         <translation> с</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <location filename="../../ui/browser/session_view_actions.cpp" line="+22"/>
         <source>by the rule</source>
         <translation>по правилу</translation>
@@ -2349,12 +3131,12 @@
         <translation>Максимальный сдвиг</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+25"/>
         <source>Reading %1…</source>
         <translation>Чтение %1…</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+25"/>
         <source>Open session</source>
         <translation>Открыть сеанс</translation>
     </message>
@@ -2379,7 +3161,12 @@
         <translation>Прогоны</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+2"/>
+        <source>%1 — %2 (%3) %4</source>
+        <translation>%1 — %2 (%3) %4</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>σ = %1° (95 % CI %2–%3°), bias %4°, revision %5</source>
         <translation>σ = %1° (95 % ДИ %2–%3°), смещение %4°, редакция %5</translation>
     </message>
@@ -2460,7 +3247,7 @@
 <context>
     <name>rb::ui::SetupPage</name>
     <message>
-        <location filename="../../ui/wizard/setup_page.cpp" line="+41"/>
+        <location filename="../../ui/wizard/setup_page.cpp" line="+38"/>
         <source>Test setup</source>
         <translation>Подготовка испытания</translation>
     </message>
@@ -2470,12 +3257,12 @@
         <translation>Испытуемое изделие, кто испытывает и для кого, условия, подключение стенда и датчика. Поля, отмеченные *, обязательны.</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+15"/>
         <source>Device under test</source>
         <translation>Испытуемое изделие</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>electronic inclinometer</source>
         <translation>электронный инклинометр</translation>
     </message>
@@ -2495,27 +3282,27 @@
         <translation>инерциальный измерительный блок</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>no visible damage</source>
         <translation>видимых повреждений нет</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <location line="+5"/>
-        <location line="+1"/>
+        <location line="+4"/>
+        <location line="+6"/>
+        <location line="+2"/>
         <source>not specified</source>
         <translation>не задан</translation>
     </message>
     <message>
-        <location line="-5"/>
+        <location line="-7"/>
         <location line="+1"/>
-        <location line="+70"/>
+        <location line="+74"/>
         <location line="+2"/>
         <source> Hz</source>
         <translation> Гц</translation>
     </message>
     <message>
-        <location line="-67"/>
+        <location line="-69"/>
         <source>Model</source>
         <translation>Модель</translation>
     </message>
@@ -2595,12 +3382,12 @@
         <translation>Стенд, датчик и сеанс</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>&quot;sim&quot; is the built-in simulated stand; else a serial port</source>
         <translation>«sim» — встроенный симулятор стенда; иначе последовательный порт</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>&quot;sim&quot; is the built-in simulated sensor; else a serial port</source>
         <translation>«sim» — встроенный симулятор датчика; иначе последовательный порт</translation>
     </message>
@@ -2711,18 +3498,18 @@
         <translation>Создание файла сеанса…</translation>
     </message>
     <message>
-        <location filename="../../ui/wizard/setup_page_devices.cpp" line="+15"/>
+        <location filename="../../ui/wizard/setup_page_devices.cpp" line="+16"/>
         <source>Connecting…</source>
         <translation>Подключение…</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>Connected.</source>
         <translation>Подключено.</translation>
     </message>
     <message>
         <location line="+0"/>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>Not connected.</source>
         <translation>Не подключено.</translation>
     </message>
@@ -2750,7 +3537,7 @@
 <context>
     <name>rb::ui::StripChart</name>
     <message>
-        <location filename="../../ui/plots/strip_chart.cpp" line="+12"/>
+        <location filename="../../ui/plots/strip_chart.cpp" line="+14"/>
         <source>time, s</source>
         <translation>время, с</translation>
     </message>
@@ -2758,13 +3545,12 @@
 <context>
     <name>rb::ui::TestWizard</name>
     <message>
-        <location filename="../../ui/wizard/test_wizard.cpp" line="+24"/>
-        <location line="+117"/>
+        <location filename="../../ui/wizard/test_wizard.cpp" line="+25"/>
         <source>New test</source>
         <translation>Новое испытание</translation>
     </message>
     <message>
-        <location line="-85"/>
+        <location line="+32"/>
         <source>Test stopped</source>
         <translation>Испытание остановлено</translation>
     </message>
@@ -2774,40 +3560,55 @@
         <translation>окно испытания закрыто</translation>
     </message>
     <message>
-        <location line="+35"/>
-        <source>A run of the stand is live. Stop it and %1? The stand ramps down under control and the session keeps what was recorded.</source>
-        <translation>Стенд выполняет прогон. Остановить его и %1? Стенд плавно остановится под контролем, а сеанс сохранит записанное.</translation>
+        <location line="+31"/>
+        <source>The stand ramps down under control and the session keeps what was recorded.</source>
+        <translation>Стенд плавно останавливается под контролем, а в сеансе сохраняется всё записанное.</translation>
     </message>
     <message>
         <location line="+3"/>
-        <source>Stop the run</source>
-        <translation>Остановка прогона</translation>
+        <source>A run of the stand is live. Stop it and go back? %1</source>
+        <translation>Идёт прогон стенда. Остановить его и вернуться назад? %1</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>stopped by the operator (%1)</source>
-        <translation>остановлено оператором (%1)</translation>
+        <source>A run of the stand is live. Stop it and cancel the test? %1</source>
+        <translation>Идёт прогон стенда. Остановить его и отменить испытание? %1</translation>
     </message>
     <message>
-        <location line="+22"/>
-        <source>go back</source>
-        <translation>вернуться назад</translation>
+        <location line="+4"/>
+        <source>A run of the stand is live. Stop it and close RollBench? %1</source>
+        <translation>Идёт прогон стенда. Остановить его и закрыть RollBench? %1</translation>
     </message>
     <message>
-        <location line="+5"/>
-        <source>cancel the test</source>
-        <translation>отменить испытание</translation>
+        <location line="+7"/>
+        <source>stopped by the operator (go back)</source>
+        <translation>остановлено оператором (возврат назад)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>stopped by the operator (cancel the test)</source>
+        <translation>остановлено оператором (отмена испытания)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>stopped by the operator (close RollBench)</source>
+        <translation>остановлено оператором (закрытие RollBench)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Stop the run</source>
+        <translation>Остановка прогона</translation>
     </message>
 </context>
 <context>
     <name>rb::ui::WizardPage</name>
     <message>
-        <location filename="../../ui/wizard/wizard_page.cpp" line="+46"/>
+        <location filename="../../ui/wizard/wizard_page.cpp" line="+51"/>
         <source>Required</source>
         <translation>Обязательное поле</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+19"/>
         <source>Please fill in the required fields: %1.</source>
         <translation>Заполните обязательные поля: %1.</translation>
     </message>

@@ -20,7 +20,7 @@ target_compile_definitions(tst_ui_translations PRIVATE
   ROLLBENCH_CMAKE="${CMAKE_COMMAND}"
   ROLLBENCH_LUPDATE="$<TARGET_FILE:Qt6::lupdate>"
   ROLLBENCH_LUPDATE_SCRIPT="${Qt6LinguistTools_DIR}/GenerateLUpdateProject.cmake"
-  ROLLBENCH_LUPDATE_PROJECT="${PROJECT_BINARY_DIR}/ui/.lupdate/rollbench_ui_project.cmake")
+  ROLLBENCH_LUPDATE_PROJECT="${PROJECT_BINARY_DIR}/ui/.lupdate/rollbench_report_project.cmake")
 rollbench_add_test(ui_wizard_settings SOURCES tst_wizard_settings.cpp ui_test_support.h
   LIBS rollbench_ui TIMEOUT 600)
 rollbench_add_test(wizard_end_to_end SOURCES tst_wizard_end_to_end.cpp ui_test_support.h

@@ -5,6 +5,7 @@
 #include <QProcess>
 #include <QRegularExpression>
 #include <QTemporaryDir>
+#include <QTranslator>
 #include <QtTest>
 #include <cmath>
 
@@ -27,6 +28,7 @@ class ProtocolTest : public QObject {
   void initTestCase();
   void containsEvery17025Item();
   void russianRendersCyrillic();
+  void languageIsIndependentOfTheInterface();
   void signedProtocolVerifies();
   void oneChangedByteIsRejected();
   void amendedProtocolReferencesTheReplaced();
@@ -180,6 +182,28 @@ void ProtocolTest::russianRendersCyrillic() {
   for (int y = page.height() * 6 / 100; y < page.height() * 12 / 100; ++y)
     for (int x = 0; x < page.width(); ++x) dark += qGray(page.pixel(x, y)) < 100;
   QVERIFY2(dark > 200, "the title was not drawn");
+}
+
+// The protocol's language is its own: a Russian interface (its translator installed) leaves an
+// English protocol English, and a Russian protocol leaves the interface's translation untouched.
+void ProtocolTest::languageIsIndependentOfTheInterface() {
+  const session::SessionReader reader(session_);
+  QTranslator interface;
+  QVERIFY(interface.load(QStringLiteral(":/i18n/rollbench_ru.qm")));
+  QCoreApplication::installTranslator(&interface);
+  report::ProtocolOptions o;
+  o.language = report::Language::English;
+  const QString english = report::pageTexts(report::renderProtocol(reader, o).pdf).join('\n');
+  QCoreApplication::removeTranslator(&interface);
+  QVERIFY(english.contains(QStringLiteral("Test report")));
+  QVERIFY(!english.contains(QStringLiteral("Протокол испытаний")));
+  o.language = report::Language::Russian;
+  const QString russian =
+      report::pageTexts(report::renderProtocol(reader, o).pdf).join('\n').simplified();
+  QVERIFY(russian.contains(QStringLiteral("Правило принятия решения")));
+  QVERIFY(!russian.contains(QStringLiteral("Decision rule")));
+  QCOMPARE(QCoreApplication::translate("rb::report::ProtocolTextSource", "End of report"),
+           QStringLiteral("End of report"));
 }
 
 void ProtocolTest::signedProtocolVerifies() {
