@@ -3,46 +3,10 @@
 #include <QCoreApplication>
 #include <QFileInfo>
 
+#include "report/protocol_texts.h"
+
 namespace rb::report {
 namespace {
-
-struct RecordsTexts {
-  QString heading, intro, sessionId, file, digest, through, reported, dynamic, linearity, none,
-      check;
-};
-
-RecordsTexts recordsTexts(Language language) {
-  if (language == Language::Russian)
-    return {
-        QString::fromUtf8("10. Технические записи"),
-        QString::fromUtf8(
-            "Результаты вычислены из данных сеанса, указанного ниже. Дайджест SHA-256 "
-            "охватывает все отсчёты, прогоны и их программы, метаданные и анализы до "
-            "указанного включительно (docs/session-format.md)."),
-        QString::fromUtf8("Идентификатор сеанса"),
-        QString::fromUtf8("Файл сеанса"),
-        QString::fromUtf8("Дайджест содержимого (SHA-256)"),
-        QString::fromUtf8("Охватывает анализы"),
-        QString::fromUtf8("Представленные анализы"),
-        QString::fromUtf8("динамический"),
-        QString::fromUtf8("линейность"),
-        QString::fromUtf8("нет"),
-        QString::fromUtf8("Проверка: rollbench-cli verify ПРОТОКОЛ.pdf --session ФАЙЛ.rbsession")};
-  return {QStringLiteral("10. Technical records"),
-          QStringLiteral(
-              "The results were computed from the session below. The SHA-256 content digest "
-              "covers every sample, the runs and their programs, the metadata and the analyses "
-              "up to the one named (docs/session-format.md)."),
-          QStringLiteral("Session id"),
-          QStringLiteral("Session file"),
-          QStringLiteral("Content digest (SHA-256)"),
-          QStringLiteral("Covers analyses"),
-          QStringLiteral("Analyses reported"),
-          QStringLiteral("dynamic"),
-          QStringLiteral("linearity"),
-          QStringLiteral("none"),
-          QStringLiteral("Check: rollbench-cli verify PROTOCOL.pdf --session FILE.rbsession")};
-}
 
 // The analyses the results section reports: the newest revision of the last run of each kind.
 std::optional<session::AnalysisRecord> reported(const session::SessionReader& s,
@@ -55,13 +19,10 @@ std::optional<session::AnalysisRecord> reported(const session::SessionReader& s,
   return best;
 }
 
-QString describe(const std::optional<session::AnalysisRecord>& a, const QString& kind) {
+QString describe(const std::optional<session::AnalysisRecord>& a, const QString& kind,
+                 const ProtocolTexts& t) {
   if (!a) return {};
-  return QStringLiteral("%1: run %2, revision %3 (analysis %4)")
-      .arg(kind)
-      .arg(a->runId)
-      .arg(a->revision)
-      .arg(a->id);
+  return t.recDescribe.arg(kind).arg(a->runId).arg(a->revision).arg(a->id);
 }
 
 // 64 hex digits in four groups of 16, so that the line wraps between groups only.
@@ -89,21 +50,21 @@ ProtocolRecords technicalRecords(const session::SessionReader& s, const QString&
 
 Section recordsSection(const ProtocolRecords& r, const session::SessionReader& s,
                        Language language) {
-  const RecordsTexts t = recordsTexts(language);
+  const ProtocolTexts& t = protocolTexts(language);
   QStringList analyses;
-  for (const auto& line : {describe(reported(s, "dynamic"), t.dynamic),
-                           describe(reported(s, "linearity"), t.linearity)})
+  for (const auto& line : {describe(reported(s, "dynamic"), t.recDynamic, t),
+                           describe(reported(s, "linearity"), t.recLinearity, t)})
     if (!line.isEmpty()) analyses << line;
-  return {t.heading + "  (ISO/IEC 17025 7.5)",
-          {paragraph(t.intro),
-           fields({{t.sessionId, r.sessionId},
-                   {t.file, r.sessionFile},
-                   {t.digest, grouped(r.contentSha256)},
-                   {t.through, r.analysesThrough > 0
-                                   ? QStringLiteral("1 \u2013 %1").arg(r.analysesThrough)
-                                   : t.none},
-                   {t.reported, analyses.isEmpty() ? t.none : analyses.join('\n')}}),
-           paragraph(t.check)}};
+  return {t.recHeading + "  (ISO/IEC 17025 7.5)",
+          {paragraph(t.recIntro),
+           fields({{t.recSessionId, r.sessionId},
+                   {t.recFile, r.sessionFile},
+                   {t.recDigest, grouped(r.contentSha256)},
+                   {t.recThrough, r.analysesThrough > 0
+                                      ? QStringLiteral("1 \u2013 %1").arg(r.analysesThrough)
+                                      : t.recNone},
+                   {t.recReported, analyses.isEmpty() ? t.recNone : analyses.join('\n')}}),
+           paragraph(t.recCheck)}};
 }
 
 QByteArray recordsXmp(const ProtocolRecords& r, const QString& title) {

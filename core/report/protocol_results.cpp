@@ -135,20 +135,17 @@ std::vector<std::pair<QString, QString>> resultFields(const QJsonObject& r,
                    .arg(deg(r["bias_deg"].toDouble()), t.biasUncertainty, deg(biasU))}};
   if (r.contains("band_rms_deg")) {
     const QJsonArray b = r["band_hz"].toArray();
-    f.push_back({t.bandRms, QStringLiteral("%1 (%2\u2013%3 Hz)")
-                                .arg(deg(r["band_rms_deg"].toDouble()))
+    f.push_back({t.bandRms, t.bandValue.arg(deg(r["band_rms_deg"].toDouble()))
                                 .arg(b[0].toDouble())
                                 .arg(b[1].toDouble())});
   }
-  f.push_back({t.record, QStringLiteral("%1 samples, %2 Hz, %3 s")
-                             .arg(r["samples"].toInteger())
+  f.push_back({t.record, t.recordValue.arg(r["samples"].toInteger())
                              .arg(r["sample_rate_hz"].toDouble(), 0, 'g', 6)
                              .arg(r["duration_s"].toDouble(), 0, 'f', 1)});
-  f.push_back({t.lag, QStringLiteral("%1 s (%2), %3")
-                          .arg(r["max_lag_s"].toDouble(), 0, 'g', 4)
+  f.push_back({t.lag, t.lagValue.arg(r["max_lag_s"].toDouble(), 0, 'g', 4)
                           .arg(r["max_lag_samples"].toInteger())
                           .arg(r["window"].toString())});
-  f.push_back({t.latency, QStringLiteral("%1 s").arg(r["latency_s"].toDouble(), 0, 'f', 4)});
+  f.push_back({t.latency, t.secondsValue.arg(r["latency_s"].toDouble(), 0, 'f', 4)});
   f.push_back({t.motionShare, QStringLiteral("%1 %").arg(
                                   100 * r["motion_correlated_share"].toDouble(), 0, 'f', 1)});
   f.push_back({t.checks, QStringLiteral("%1, %2").arg(deg(r["sample_rms_deg"].toDouble()),
@@ -159,10 +156,15 @@ std::vector<std::pair<QString, QString>> resultFields(const QJsonObject& r,
 Block diagnosticsFields(const QJsonObject& r, const ProtocolTexts& t) {
   const QJsonObject d = r["diagnostics"].toObject();
   QStringList flags, peaks;
-  for (const auto& f : d["flags"].toArray()) flags << f.toString();
+  // The engine's flags (stored in English) in the protocol's language.
+  for (const auto& f : d["flags"].toArray()) {
+    const QString flag = f.toString();
+    flags << (flag == QLatin1String("low-frequency drift")    ? t.flagDrift
+              : flag == QLatin1String("high-frequency noise") ? t.flagNoise
+                                                              : flag);
+  }
   for (const auto& p : d["peaks"].toArray())
-    peaks << QStringLiteral("%1 Hz (%2 %)")
-                 .arg(p.toObject()["frequency_hz"].toDouble(), 0, 'f', 4)
+    peaks << t.peakValue.arg(p.toObject()["frequency_hz"].toDouble(), 0, 'f', 4)
                  .arg(100 * p.toObject()["share"].toDouble(), 0, 'f', 1);
   return fields(
       {{t.drift, QStringLiteral("%1 %").arg(100 * d["drift_share"].toDouble(), 0, 'f', 1)},

@@ -163,6 +163,29 @@ ProtocolTexts ProtocolTextSource::texts() const {
   t.target = tx(QT_TR_NOOP("target"));
   t.reproduced = tx(QT_TR_NOOP("reproduced"));
   t.band = tx(QT_TR_NOOP("working band"));
+  // The technical records section and the values with units.
+  t.recHeading = tx(QT_TR_NOOP("10. Technical records"));
+  t.recIntro =
+      tx(QT_TR_NOOP("The results were computed from the session below. The SHA-256 content digest "
+                    "covers every sample, the runs and their programs, the metadata and the "
+                    "analyses up to the one named (docs/session-format.md)."));
+  t.recSessionId = tx(QT_TR_NOOP("Session id"));
+  t.recFile = tx(QT_TR_NOOP("Session file"));
+  t.recDigest = tx(QT_TR_NOOP("Content digest (SHA-256)"));
+  t.recThrough = tx(QT_TR_NOOP("Covers analyses"));
+  t.recReported = tx(QT_TR_NOOP("Analyses reported"));
+  t.recDynamic = tx(QT_TR_NOOP("dynamic"));
+  t.recLinearity = tx(QT_TR_NOOP("linearity"));
+  t.recNone = tx(QT_TR_NOOP("none"));
+  t.recCheck = tx(QT_TR_NOOP("Check: rollbench-cli verify PROTOCOL.pdf --session FILE.rbsession"));
+  t.recDescribe = tx(QT_TR_NOOP("%1: run %2, revision %3 (analysis %4)"));
+  t.recordValue = tx(QT_TR_NOOP("%1 samples, %2 Hz, %3 s"));
+  t.bandValue = tx(QT_TR_NOOP("%1 (%2–%3 Hz)"));
+  t.lagValue = tx(QT_TR_NOOP("%1 s (%2), %3"));
+  t.secondsValue = tx(QT_TR_NOOP("%1 s"));
+  t.peakValue = tx(QT_TR_NOOP("%1 Hz (%2 %)"));
+  t.flagDrift = tx(QT_TR_NOOP("low-frequency drift"));
+  t.flagNoise = tx(QT_TR_NOOP("high-frequency noise"));
   return t;
 }
 

@@ -24,6 +24,9 @@ struct ProtocolTexts {
   QString noLinearity, runStatus, noProgram, revision, integrity, noDynamic, none;
   QString authorisedBy, signedWith, testCertificate, notSigned;
   QString psdTitle, frequency, psdUnit, amplitudeTitle, amplitudeUnit, target, reproduced, band;
+  QString recHeading, recIntro, recSessionId, recFile, recDigest, recThrough, recReported,
+      recDynamic, recLinearity, recNone, recCheck, recDescribe;
+  QString recordValue, bandValue, lagValue, secondsValue, peakValue, flagDrift, flagNoise;
 };
 
 const ProtocolTexts& protocolTexts(Language language);

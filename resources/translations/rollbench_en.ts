@@ -785,6 +785,101 @@
         <source>working band</source>
         <translation>working band</translation>
     </message>
+    <message>
+        <location line="+2"/>
+        <source>10. Technical records</source>
+        <translation>10. Technical records</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The results were computed from the session below. The SHA-256 content digest covers every sample, the runs and their programs, the metadata and the analyses up to the one named (docs/session-format.md).</source>
+        <translation>The results were computed from the session below. The SHA-256 content digest covers every sample, the runs and their programs, the metadata and the analyses up to the one named (docs/session-format.md).</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Session id</source>
+        <translation>Session id</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Session file</source>
+        <translation>Session file</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Content digest (SHA-256)</source>
+        <translation>Content digest (SHA-256)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Covers analyses</source>
+        <translation>Covers analyses</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Analyses reported</source>
+        <translation>Analyses reported</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>dynamic</source>
+        <translation>dynamic</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>linearity</source>
+        <translation>linearity</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>none</source>
+        <translation>none</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Check: rollbench-cli verify PROTOCOL.pdf --session FILE.rbsession</source>
+        <translation>Check: rollbench-cli verify PROTOCOL.pdf --session FILE.rbsession</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1: run %2, revision %3 (analysis %4)</source>
+        <translation>%1: run %2, revision %3 (analysis %4)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 samples, %2 Hz, %3 s</source>
+        <translation>%1 samples, %2 Hz, %3 s</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 (%2–%3 Hz)</source>
+        <translation>%1 (%2–%3 Hz)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 s (%2), %3</source>
+        <translation>%1 s (%2), %3</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 Hz (%2 %)</source>
+        <translation>%1 Hz (%2 %)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>low-frequency drift</source>
+        <translation>low-frequency drift</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>high-frequency noise</source>
+        <translation>high-frequency noise</translation>
+    </message>
 </context>
 <context>
     <name>rb::session::Integrity</name>

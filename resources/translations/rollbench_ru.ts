@@ -785,6 +785,101 @@
         <source>working band</source>
         <translation>рабочая полоса</translation>
     </message>
+    <message>
+        <location line="+2"/>
+        <source>10. Technical records</source>
+        <translation>10. Технические записи</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The results were computed from the session below. The SHA-256 content digest covers every sample, the runs and their programs, the metadata and the analyses up to the one named (docs/session-format.md).</source>
+        <translation>Результаты вычислены из данных сеанса, указанного ниже. Дайджест SHA-256 охватывает все отсчёты, прогоны и их программы, метаданные и анализы до указанного включительно (docs/session-format.md).</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Session id</source>
+        <translation>Идентификатор сеанса</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Session file</source>
+        <translation>Файл сеанса</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Content digest (SHA-256)</source>
+        <translation>Дайджест содержимого (SHA-256)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Covers analyses</source>
+        <translation>Охватывает анализы</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Analyses reported</source>
+        <translation>Представленные анализы</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>dynamic</source>
+        <translation>динамический</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>linearity</source>
+        <translation>линейность</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>none</source>
+        <translation>нет</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Check: rollbench-cli verify PROTOCOL.pdf --session FILE.rbsession</source>
+        <translation>Проверка: rollbench-cli verify ПРОТОКОЛ.pdf --session ФАЙЛ.rbsession</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1: run %2, revision %3 (analysis %4)</source>
+        <translation>%1: прогон %2, редакция %3 (анализ %4)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 samples, %2 Hz, %3 s</source>
+        <translation>%1 отсчётов, %2 Гц, %3 с</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 (%2–%3 Hz)</source>
+        <translation>%1 (%2–%3 Гц)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 s (%2), %3</source>
+        <translation>%1 с (%2), %3</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 s</source>
+        <translation>%1 с</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 Hz (%2 %)</source>
+        <translation>%1 Гц (%2 %)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>low-frequency drift</source>
+        <translation>низкочастотный дрейф</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>high-frequency noise</source>
+        <translation>высокочастотный шум</translation>
+    </message>
 </context>
 <context>
     <name>rb::session::Integrity</name>

@@ -167,6 +167,11 @@ void ProtocolTest::russianRendersCyrillic() {
   QVERIFY(all.contains(QStringLiteral("Протокол испытаний")));
   QVERIFY(all.contains(QStringLiteral("Результаты относятся только к испытанному объекту")));
   QVERIFY(all.contains(QStringLiteral("Страница 1 из")));
+  // No English left in the fixed texts, the values' units or the technical records.
+  QVERIFY(all.contains(QStringLiteral("отсчётов")));
+  QVERIFY(all.contains(QStringLiteral("Технические записи")));
+  for (const char* english : {"samples", " Hz", "Technical records", "Session id", "revision"})
+    QVERIFY2(!all.contains(QLatin1String(english)), english);
   const QString pdf = dir_.filePath("ru.pdf");
   QFile f(pdf);
   QVERIFY(f.open(QIODevice::WriteOnly));
