@@ -100,7 +100,16 @@ ProtocolTexts ProtocolTextSource::texts() const {
   t.flags = tx(QT_TR_NOOP("Flags"));
   t.peaks = tx(QT_TR_NOOP("Error peaks"));
   t.linearity = tx(QT_TR_NOOP("Linearity (stage 1): gain K(T, A)"));
-  t.linearityHeaders = tx(QT_TR_NOOP("T, s|A, deg|K|phase, deg|residual, deg|THD|pass"));
+  t.linearityHeaders =
+      tx(QT_TR_NOOP("T, s|A, deg|K|U(K)|phase, deg|U(φ), deg|resid., deg|THD|pass|decision"));
+  t.linearityNote = tx(QT_TR_NOOP(
+      "U(K), U(φ): expanded uncertainties U = k u with k = 2 (about 95 %; JCGM 100:2008), "
+      "from the least-squares covariance of the sine fits of reference and device and the "
+      "residuals' spectra at the period; — where the stored point carries none. A point "
+      "passes when |K − 1| does not exceed the tolerance; its decision by guarded acceptance "
+      "(guard band w = U) is yes when |K − 1| + U does not exceed it, no when "
+      "|K − 1| − U does, otherwise undecided (no statement possible)."));
+  t.noStatement = tx(QT_TR_NOOP("undecided"));
   t.linearitySummary = tx(QT_TR_NOOP("Mean K = %1 ± %2 (tolerance ±%3): %4"));
   t.yes = tx(QT_TR_NOOP("yes"));
   t.no = tx(QT_TR_NOOP("no"));

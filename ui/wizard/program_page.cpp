@@ -83,8 +83,14 @@ QWidget* ProgramPage::buildOptions() {
   phases_->addItem(QString(), static_cast<int>(program::PhaseMethod::MinimumCrest));
   phases_->addItem(QString(), static_cast<int>(program::PhaseMethod::Random));
   bindItems(phases_, [] { return QStringList{tr("minimum crest factor"), tr("random")}; });
+  // Random phases by default: a Gaussian sea's crest factor; the seed goes into the program.
+  phases_->setCurrentIndex(phases_->findData(static_cast<int>(program::PhaseMethod::Random)));
   seed_ = new QSpinBox;
   seed_->setRange(1, 1'000'000);
+  connect(phases_, &QComboBox::currentIndexChanged, this, [this] {
+    seed_->setEnabled(phases_->currentData().toInt() ==
+                      static_cast<int>(program::PhaseMethod::Random));
+  });
   synthesise_ = withText(new QPushButton, [] { return tr("&Synthesise"); });
   synthesise_->setObjectName("synthesise");
   connect(synthesise_, &QPushButton::clicked, this, &ProgramPage::synthesise);

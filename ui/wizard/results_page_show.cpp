@@ -36,7 +36,23 @@ void ResultsPage::show(const dsp::AnalysisResult& r) {
         .arg(l.toString(sigma, 'f', 4), l.toString(low, 'f', 4), l.toString(high, 'f', 4));
   });
   QStringList lines;
-  lines << tr("Bias (static error, removed): %1°").arg(QLocale().toString(r.bias_deg, 'f', 4));
+  const QLocale l;
+  const auto& u = r.uncertainty;
+  if (u.expanded_deg > 0)
+    lines << tr("Expanded uncertainty of σ: U = %1° (k = %2 for 95 %, ν_eff = %3; u_c = %4°)")
+                 .arg(l.toString(u.expanded_deg, 'f', 4), l.toString(u.coverageFactor, 'f', 2),
+                      l.toString(u.effectiveDof, 'f', 0), l.toString(u.combined_deg, 'f', 4));
+  lines << tr("Bias (static error, removed): %1°").arg(l.toString(r.bias_deg, 'f', 4));
+  if (r.staticOffset)
+    lines << tr("Offset at rest %1° (u = %2°, %3 s of rest); dynamic bias b = %4° (u = %5°)")
+                 .arg(l.toString(r.staticOffset->offset_deg, 'f', 4),
+                      l.toString(r.staticOffset->uncertainty_deg, 'f', 4),
+                      l.toString(r.staticOffset->duration_s, 'f', 1),
+                      l.toString(r.dynamicBias_deg, 'f', 4),
+                      l.toString(r.dynamicBiasUncertainty_deg, 'f', 4));
+  lines << tr("Total error √(b² + σ²) = %1° (u = %2°)")
+               .arg(l.toString(r.totalError_deg, 'f', 4),
+                    l.toString(r.totalErrorUncertainty_deg, 'f', 4));
   lines << tr("Error variance %1 °², %2 samples at %3 Hz over %4 s, M = %5 s (%6)")
                .arg(QLocale().toString(r.errorVariance_deg2, 'g', 4))
                .arg(QLocale().toString(qlonglong(r.samples)))
