@@ -37,7 +37,7 @@
 <context>
     <name>rb::hw::RecorderWorker</name>
     <message>
-        <location filename="../../hardware/recorder/recorder_health.cpp" line="+29"/>
+        <location filename="../../hardware/recorder/recorder_health.cpp" line="+30"/>
         <source>RUN sent at %1 s of the recording</source>
         <translation>команда RUN отправлена на %1 с записи</translation>
     </message>
@@ -606,9 +606,19 @@
         <translation>Линейность (этап 1): коэффициент передачи K(T, A)</translation>
     </message>
     <message>
+        <location line="+2"/>
+        <source>T, s|A, deg|K|U(K)|phase, deg|U(φ), deg|resid., deg|THD|pass|decision</source>
+        <translation>T, с|A, град|K|U(K)|фаза, град|U(φ), град|ост., град|КНИ|годен|решение</translation>
+    </message>
+    <message>
         <location line="+1"/>
-        <source>T, s|A, deg|K|phase, deg|residual, deg|THD|pass</source>
-        <translation>T, с|A, град|K|фаза, град|остаток, град|КНИ|годен</translation>
+        <source>U(K), U(φ): expanded uncertainties U = k u with k = 2 (about 95 %; JCGM 100:2008), from the least-squares covariance of the sine fits of reference and device and the residuals&apos; spectra at the period; — where the stored point carries none. A point passes when |K − 1| does not exceed the tolerance; its decision by guarded acceptance (guard band w = U) is yes when |K − 1| + U does not exceed it, no when |K − 1| − U does, otherwise undecided (no statement possible).</source>
+        <translation>U(K), U(φ): расширенные неопределённости U = k u при k = 2 (около 95 %; JCGM 100:2008), по ковариации оценок метода наименьших квадратов для синусоид эталона и прибора и спектрам их остатков на данном периоде; «—», если для точки они не сохранены. Точка годна, если |K − 1| не превышает допуск; решение по защищённой приёмке (защитная полоса w = U): «да», если |K − 1| + U не превышает допуск, «нет», если его превышает |K − 1| − U, иначе «не решено» (заключение невозможно).</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>undecided</source>
+        <translation>не решено</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1937,12 +1947,12 @@
     <name>rb::ui::ProgramPage</name>
     <message>
         <location filename="../../ui/wizard/program_page.cpp" line="+31"/>
-        <location line="+177"/>
+        <location line="+183"/>
         <source>Stand program</source>
         <translation>Программа стенда</translation>
     </message>
     <message>
-        <location line="-175"/>
+        <location line="-181"/>
         <source>A multisine whose spectrum matches the target in every band, on whole cycles, within the stand&apos;s limits. Edit the harmonics if needed; a trial run equalises the program to what the stand really does.</source>
         <translation>Полигармонический сигнал, спектр которого совпадает с целевым в каждой полосе, на целом числе периодов и в пределах возможностей стенда. При необходимости отредактируйте гармоники; пробный прогон выравнивает программу по фактическому движению стенда.</translation>
     </message>
@@ -2024,7 +2034,7 @@
         <translation>случайные</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+9"/>
         <source>&amp;Synthesise</source>
         <translation>&amp;Синтезировать</translation>
     </message>
@@ -2405,7 +2415,7 @@
     <name>rb::ui::RecordingPage</name>
     <message>
         <location filename="../../ui/wizard/recording_page.cpp" line="+25"/>
-        <location filename="../../ui/wizard/recording_page_run.cpp" line="+99"/>
+        <location filename="../../ui/wizard/recording_page_run.cpp" line="+101"/>
         <source>Recording</source>
         <translation>Запись</translation>
     </message>
@@ -2437,8 +2447,8 @@
     </message>
     <message>
         <location line="+7"/>
-        <source>Stop when the 95 % CI of σ is within ±</source>
-        <translation>Остановить, когда 95 % ДИ для σ в пределах ±</translation>
+        <source>Stop when U(σ) is within ±</source>
+        <translation>Остановить, когда U(σ) в пределах ±</translation>
     </message>
     <message>
         <location line="+32"/>
@@ -2548,7 +2558,7 @@
         <translation>прервано оператором</translation>
     </message>
     <message>
-        <location filename="../../ui/wizard/recording_page_run.cpp" line="-78"/>
+        <location filename="../../ui/wizard/recording_page_run.cpp" line="-80"/>
         <location line="+42"/>
         <source>opening</source>
         <translation>подключение</translation>
@@ -2649,7 +2659,7 @@
         <translation>%1 с  %2: %3</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+24"/>
         <source>dynamic error</source>
         <translation>динамическая погрешность</translation>
     </message>
@@ -2690,16 +2700,16 @@
     </message>
     <message>
         <location line="+11"/>
-        <source>The CI is within ±%1 %: stopping.</source>
-        <translation>ДИ в пределах ±%1 %: остановка.</translation>
+        <source>U(σ) is within ±%1 % of σ: stopping.</source>
+        <translation>U(σ) в пределах ±%1 % от σ: остановка.</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>stopped automatically: the 95 % CI of σ is within ±%1 %</source>
-        <translation>остановлено автоматически: 95 % ДИ для σ в пределах ±%1 %</translation>
+        <source>stopped automatically: the expanded uncertainty U(σ) is within ±%1 % of σ</source>
+        <translation>остановлено автоматически: расширенная неопределённость U(σ) в пределах ±%1 % от σ</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+24"/>
         <source>completed</source>
         <translation>завершён</translation>
     </message>
@@ -2812,12 +2822,27 @@
         <translation>σ = %1°  (95 % ДИ %2–%3°)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+7"/>
+        <source>Expanded uncertainty of σ: U = %1° (k = %2 for 95 %, ν_eff = %3; u_c = %4°)</source>
+        <translation>Расширенная неопределённость σ: U = %1° (коэффициент охвата k = %2 для 95 %, ν_eff = %3; u_c = %4°)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Bias (static error, removed): %1°</source>
         <translation>Смещение (статическая погрешность, исключена): %1°</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
+        <source>Offset at rest %1° (u = %2°, %3 s of rest); dynamic bias b = %4° (u = %5°)</source>
+        <translation>Смещение в покое %1° (u = %2°, %3 с покоя); динамическое смещение b = %4° (u = %5°)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Total error √(b² + σ²) = %1° (u = %2°)</source>
+        <translation>Полная погрешность √(b² + σ²) = %1° (u = %2°)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Error variance %1 °², %2 samples at %3 Hz over %4 s, M = %5 s (%6)</source>
         <translation>Дисперсия погрешности %1 °², %2 отсчётов при %3 Гц за %4 с, M = %5 с (%6)</translation>
     </message>
