@@ -3,6 +3,7 @@
 // what was typed, its page and a live run, and its texts, the menus and the number format change
 // language both ways. The expected Russian texts come from the compiled translation itself, and
 // differ from the English sources, so a text left untranslated fails.
+#include <qcustomplot.h>
 #include <QMenuBar>
 #include <QPushButton>
 #include <QtTest>
@@ -56,6 +57,22 @@ QString fileMenuTitle(ui::MainWindow& window) {
   return window.menuBar()->actions().value(0)->text();
 }
 
+// A plot under `page` with a curve (legend) and an x axis titled so.
+bool hasPlot(QWidget* page, const QString& curve, const QString& xAxis) {
+  for (QCustomPlot* plot : page->findChildren<QCustomPlot*>()) {
+    for (int i = 0; i < plot->graphCount(); ++i)
+      if (plot->graph(i)->name() == curve && plot->xAxis->label() == xAxis) return true;
+  }
+  return false;
+}
+
+// An action of a menu (a non-widget object, retranslated through its menu).
+bool hasAction(ui::MainWindow& window, const QString& text) {
+  for (QAction* a : window.menuBar()->findChildren<QAction*>())
+    if (a->text() == text) return true;
+  return false;
+}
+
 }  // namespace
 
 class TestLanguageSwitch : public QObject {
@@ -98,6 +115,10 @@ void TestLanguageSwitch::theWizardKeepsWhatWasTypedAndChangesLanguage() {
   QCOMPARE(testButton->text(), translated("rb::ui::SetupPage", "&Test connection"));
   QCOMPARE(deviceType->itemText(0), translated("rb::ui::SetupPage", "electronic inclinometer"));
   QCOMPARE(fileMenuTitle(app.window), translated("rb::ui::MainWindow", "&File"));
+  QVERIFY(hasAction(app.window, translated("rb::ui::MainWindow", "&Quit")));
+  QVERIFY(!hasAction(app.window, "&Quit"));
+  QVERIFY(hasPlot(wizard->programPage(), translated("rb::ui::ProgramPage", "program"),
+                  translated("rb::ui::ProgramPage", "time, s")));
   QCOMPARE(wizard->windowTitle(), translated("rb::ui::TestWizard", "New test"));
   QCOMPARE(wizard->programPage()->title(), translated("rb::ui::ProgramPage", "Stand program"));
   QVERIFY2(wizard->buttonText(QWizard::NextButton) != englishNext,
@@ -115,6 +136,8 @@ void TestLanguageSwitch::theWizardKeepsWhatWasTypedAndChangesLanguage() {
   QCOMPARE(setup->title(), QStringLiteral("Test setup"));
   QCOMPARE(testButton->text(), QStringLiteral("&Test connection"));
   QCOMPARE(fileMenuTitle(app.window), QStringLiteral("&File"));
+  QVERIFY(hasAction(app.window, "&Quit"));
+  QVERIFY(hasPlot(wizard->programPage(), "program", "time, s"));
   QCOMPARE(wizard->buttonText(QWizard::NextButton), englishNext);
   QVERIFY2(tolerance->text().startsWith("0.700"), qPrintable(tolerance->text()));
   QCOMPARE(model->text(), QStringLiteral("INC-7"));
