@@ -2981,12 +2981,12 @@
     </message>
     <message>
         <location filename="../../ui/browser/session_browser_actions.cpp" line="+39"/>
-        <location line="+33"/>
+        <location line="+36"/>
         <source>Compare</source>
         <translation>Compare</translation>
     </message>
     <message>
-        <location line="-33"/>
+        <location line="-36"/>
         <source>Select exactly two sessions to compare.</source>
         <translation>Select exactly two sessions to compare.</translation>
     </message>
@@ -3006,8 +3006,7 @@
         <translation>error PSD, °²/Hz</translation>
     </message>
     <message>
-        <location line="+4"/>
-        <location line="+2"/>
+        <location line="+6"/>
         <source>%1: σ %2°</source>
         <translation>%1: σ %2°</translation>
     </message>
@@ -3226,7 +3225,6 @@
     </message>
     <message>
         <location line="+2"/>
-        <location filename="../../ui/browser/session_view_actions.cpp" line="+22"/>
         <source>by the rule</source>
         <translation>by the rule</translation>
     </message>
@@ -3326,28 +3324,33 @@
         <translation>unsigned</translation>
     </message>
     <message>
-        <location filename="../../ui/browser/session_view_actions.cpp" line="-11"/>
-        <location line="+37"/>
+        <location filename="../../ui/browser/session_view_actions.cpp" line="+11"/>
+        <location line="+38"/>
         <source>Re-analyse</source>
         <translation>Re-analyse</translation>
     </message>
     <message>
-        <location line="-37"/>
+        <location line="-38"/>
         <source>The session has no dynamic run to re-analyse.</source>
         <translation>The session has no dynamic run to re-analyse.</translation>
     </message>
     <message>
         <location line="+9"/>
-        <source>QA re-analysis: %1 window, M %2</source>
-        <translation>QA re-analysis: %1 window, M %2</translation>
+        <source>QA re-analysis: %1 window, M %2 s</source>
+        <translation>QA re-analysis: %1 window, M %2 s</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+2"/>
+        <source>QA re-analysis: %1 window, M by the rule</source>
+        <translation>QA re-analysis: %1 window, M by the rule</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Re-analysing…</source>
         <translation>Re-analysing…</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+18"/>
         <source>Revision %1: σ = %2°</source>
         <translation>Revision %1: σ = %2°</translation>
     </message>

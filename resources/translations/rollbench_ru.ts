@@ -2981,12 +2981,12 @@
     </message>
     <message>
         <location filename="../../ui/browser/session_browser_actions.cpp" line="+39"/>
-        <location line="+33"/>
+        <location line="+36"/>
         <source>Compare</source>
         <translation>Сравнение</translation>
     </message>
     <message>
-        <location line="-33"/>
+        <location line="-36"/>
         <source>Select exactly two sessions to compare.</source>
         <translation>Выберите ровно два сеанса для сравнения.</translation>
     </message>
@@ -3006,8 +3006,7 @@
         <translation>СПМ погрешности, °²/Гц</translation>
     </message>
     <message>
-        <location line="+4"/>
-        <location line="+2"/>
+        <location line="+6"/>
         <source>%1: σ %2°</source>
         <translation>%1: σ %2°</translation>
     </message>
@@ -3226,7 +3225,6 @@
     </message>
     <message>
         <location line="+2"/>
-        <location filename="../../ui/browser/session_view_actions.cpp" line="+22"/>
         <source>by the rule</source>
         <translation>по правилу</translation>
     </message>
@@ -3326,28 +3324,33 @@
         <translation>не подписан</translation>
     </message>
     <message>
-        <location filename="../../ui/browser/session_view_actions.cpp" line="-11"/>
-        <location line="+37"/>
+        <location filename="../../ui/browser/session_view_actions.cpp" line="+11"/>
+        <location line="+38"/>
         <source>Re-analyse</source>
         <translation>Повторный анализ</translation>
     </message>
     <message>
-        <location line="-37"/>
+        <location line="-38"/>
         <source>The session has no dynamic run to re-analyse.</source>
         <translation>В сеансе нет динамического прогона для повторного анализа.</translation>
     </message>
     <message>
         <location line="+9"/>
-        <source>QA re-analysis: %1 window, M %2</source>
-        <translation>Повторный анализ ОТК: окно %1, M %2</translation>
+        <source>QA re-analysis: %1 window, M %2 s</source>
+        <translation>Повторный анализ ОТК: окно %1, M %2 с</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+2"/>
+        <source>QA re-analysis: %1 window, M by the rule</source>
+        <translation>Повторный анализ ОТК: окно %1, M по правилу</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Re-analysing…</source>
         <translation>Повторный анализ…</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+18"/>
         <source>Revision %1: σ = %2°</source>
         <translation>Редакция %1: σ = %2°</translation>
     </message>

@@ -59,10 +59,13 @@ void SessionBrowser::compare(const QStringList& paths) {
         plot->setLogY(true);
         plot->setLogX(true);
         const auto& [a, b] = pair;
-        plot->setCurve(tr("%1: σ %2°").arg(a.label).arg(a.sigma_deg, 0, 'f', 4),
-                       QColor(31, 119, 180), a.psd);
-        plot->setCurve(tr("%1: σ %2°").arg(b.label).arg(b.sigma_deg, 0, 'f', 4),
-                       QColor(214, 39, 40), b.psd);
+        auto name = [](const auto& s) {
+          return [label = s.label, sigma = s.sigma_deg] {
+            return tr("%1: σ %2°").arg(label, QLocale().toString(sigma, 'f', 4));
+          };
+        };
+        plot->setCurve(name(a), QColor(31, 119, 180), a.psd);
+        plot->setCurve(name(b), QColor(214, 39, 40), b.psd);
         plot->fitToData();
         auto* layout = new QVBoxLayout(dialog);
         layout->addWidget(plot);

@@ -17,9 +17,9 @@ void SessionView::reanalyse() {
   std::optional<double> maxLag;
   if (maxLag_->value() > 0) maxLag = maxLag_->value();
   const QString reason =
-      tr("QA re-analysis: %1 window, M %2")
-          .arg(window_->currentText())
-          .arg(maxLag_->value() > 0 ? QString::number(maxLag_->value()) + " s" : tr("by the rule"));
+      maxLag ? tr("QA re-analysis: %1 window, M %2 s")
+                   .arg(window_->currentText(), QLocale().toString(*maxLag))
+             : tr("QA re-analysis: %1 window, M by the rule").arg(window_->currentText());
   const QString path = path_;
   const qint64 run = *dynamicRun_;
   log_->addItem(tr("Re-analysing…"));
@@ -39,7 +39,8 @@ void SessionView::reanalyse() {
       },
       [this](session::AnalysisRecord record) {
         const double sigma = record.result.value("error_rms_deg").toDouble();
-        log_->addItem(tr("Revision %1: σ = %2°").arg(record.revision).arg(sigma, 0, 'f', 4));
+        log_->addItem(
+            tr("Revision %1: σ = %2°").arg(record.revision).arg(QLocale().toString(sigma, 'f', 4)));
         emit reanalysed(sigma);
         open(path_);
       },
