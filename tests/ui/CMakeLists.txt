@@ -8,6 +8,9 @@ rollbench_add_test(ui_session_browser SOURCES tst_session_browser.cpp ui_test_su
   LIBS rollbench_ui)
 rollbench_add_test(ui_test_lifecycle SOURCES tst_test_lifecycle.cpp ui_test_support.h
   LIBS rollbench_ui TIMEOUT 600)
+# A language switch retranslates in place: typed values, the page and a live run are kept.
+rollbench_add_test(ui_language_switch SOURCES tst_language_switch.cpp ui_test_support.h
+  LIBS rollbench_ui TIMEOUT 600)
 # rollbench_ru.ts complete (no unfinished/empty message, same %N and & as the source); the
 # embedded .qm translates ui, hardware and core strings ...
 rollbench_add_test(ui_translations SOURCES tst_translations.cpp LIBS rollbench_ui)
@@ -17,7 +20,7 @@ target_compile_definitions(tst_ui_translations PRIVATE
   ROLLBENCH_CMAKE="${CMAKE_COMMAND}"
   ROLLBENCH_LUPDATE="$<TARGET_FILE:Qt6::lupdate>"
   ROLLBENCH_LUPDATE_SCRIPT="${Qt6LinguistTools_DIR}/GenerateLUpdateProject.cmake"
-  ROLLBENCH_LUPDATE_PROJECT="${PROJECT_BINARY_DIR}/ui/.lupdate/rollbench_ui_project.cmake")
+  ROLLBENCH_LUPDATE_PROJECT="${PROJECT_BINARY_DIR}/ui/.lupdate/rollbench_report_project.cmake")
 rollbench_add_test(ui_wizard_settings SOURCES tst_wizard_settings.cpp ui_test_support.h
   LIBS rollbench_ui TIMEOUT 600)
 rollbench_add_test(wizard_end_to_end SOURCES tst_wizard_end_to_end.cpp ui_test_support.h
