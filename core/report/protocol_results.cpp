@@ -123,6 +123,24 @@ Block psdPlot(const QJsonObject& r, const ProtocolTexts& t, std::optional<dsp::B
   return {Block::Kind::Plot, {}, {}, {}, p};
 }
 
+// The offset at rest, the dynamic bias and the total error, each with U at k = 2 (results stored
+// before they existed have none of these keys).
+void addDynamicBias(std::vector<std::pair<QString, QString>>& f, const QJsonObject& r,
+                    const ProtocolTexts& t) {
+  if (!r.contains("total_error_deg")) return;
+  const QString u = QStringLiteral("%1; %2 = %3");
+  if (r.contains("static_offset")) {
+    const QJsonObject o = r["static_offset"].toObject();
+    f.push_back({t.staticOffset, t.staticOffsetValue.arg(deg(o["offset_deg"].toDouble()))
+                                     .arg(o["rest_s"].toDouble(), 0, 'f', 1)
+                                     .arg(deg(2.0 * o["uncertainty_deg"].toDouble()))});
+    f.push_back({t.dynamicBias, u.arg(deg(r["dynamic_bias_deg"].toDouble()), t.biasUncertainty,
+                                      deg(2.0 * r["dynamic_bias_uncertainty_deg"].toDouble()))});
+  }
+  f.push_back({t.totalError, u.arg(deg(r["total_error_deg"].toDouble()), t.biasUncertainty,
+                                   deg(2.0 * r["total_error_uncertainty_deg"].toDouble()))});
+}
+
 std::vector<std::pair<QString, QString>> resultFields(const QJsonObject& r,
                                                       const session::SessionMetadata& m,
                                                       const ProtocolTexts& t) {
@@ -146,6 +164,7 @@ std::vector<std::pair<QString, QString>> resultFields(const QJsonObject& r,
                                        .arg(deg(unc["combined_deg"].toDouble(), 5))},
       {t.bias, QStringLiteral("%1; %2 = %3")
                    .arg(deg(r["bias_deg"].toDouble()), t.biasUncertainty, deg(biasU))}};
+  addDynamicBias(f, r, t);
   if (r.contains("band_rms_deg")) {
     const QJsonArray b = r["band_hz"].toArray();
     f.push_back({t.bandRms, t.bandValue.arg(deg(r["band_rms_deg"].toDouble()))

@@ -89,6 +89,10 @@ ProtocolTexts ProtocolTextSource::texts() const {
   t.dof = tx(QT_TR_NOOP("Equivalent degrees of freedom"));
   t.bias = tx(QT_TR_NOOP("Bias (static error, removed)"));
   t.biasUncertainty = tx(QT_TR_NOOP("expanded uncertainty U (k = 2)"));
+  t.staticOffset = tx(QT_TR_NOOP("Offset at rest"));
+  t.staticOffsetValue = tx(QT_TR_NOOP("%1 over %2 s of rest; U (k = 2) = %3"));
+  t.dynamicBias = tx(QT_TR_NOOP("Dynamic bias b (in motion minus at rest)"));
+  t.totalError = tx(QT_TR_NOOP("Total error √(b² + σ²)"));
   t.bandRms = tx(QT_TR_NOOP("RMS in the working band"));
   t.record = tx(QT_TR_NOOP("Record"));
   t.lag = tx(QT_TR_NOOP("Correlation interval M, lag window"));

@@ -15,6 +15,7 @@ struct ProtocolTexts {
   QString received, tested, issued, sampling, samplingText;
   QString method, methodText, software, parameters, stand, calibration, encoderUncertainty,
       environment, profile, operatorName;
+  QString staticOffset, staticOffsetValue, dynamicBias, totalError;
   QString results, sigma, ci, dof, bias, biasUncertainty, bandRms, record, lag, latency,
       motionShare, checks, drift, hfNoise, flags, peaks, linearity, linearityHeaders, linearityNote,
       linearitySummary, yes, no, noStatement, diagnostics;

@@ -552,6 +552,26 @@
     </message>
     <message>
         <location line="+1"/>
+        <source>Offset at rest</source>
+        <translation>Offset at rest</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 over %2 s of rest; U (k = 2) = %3</source>
+        <translation>%1 over %2 s of rest; U (k = 2) = %3</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Dynamic bias b (in motion minus at rest)</source>
+        <translation>Dynamic bias b (in motion minus at rest)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Total error √(b² + σ²)</source>
+        <translation>Total error √(b² + σ²)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>RMS in the working band</source>
         <translation>RMS in the working band</translation>
     </message>

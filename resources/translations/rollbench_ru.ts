@@ -552,6 +552,26 @@
     </message>
     <message>
         <location line="+1"/>
+        <source>Offset at rest</source>
+        <translation>Смещение в покое</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 over %2 s of rest; U (k = 2) = %3</source>
+        <translation>%1 по %2 с покоя; U (k = 2) = %3</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Dynamic bias b (in motion minus at rest)</source>
+        <translation>Динамическая систематическая погрешность b (в движении минус в покое)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Total error √(b² + σ²)</source>
+        <translation>Полная погрешность √(b² + σ²)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>RMS in the working band</source>
         <translation>СКО в рабочей полосе</translation>
     </message>

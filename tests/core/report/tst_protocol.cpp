@@ -144,6 +144,7 @@ void ProtocolTest::containsEvery17025Item() {
                              "with k = 2",
                              "confidence interval",
                              "Bias",
+                             "Total error",  // issue 11: sqrt(b^2 + sigma^2) with its U
                              "Error power spectral density",
                              "Amplitude spectra",           // m)
                              "Deviations from the method",  // n)
