@@ -28,6 +28,7 @@ void declare(QCommandLineParser& p) {
       {"speed", "device seconds per real second", "X", "1"},
       {"rate", "sensor output rate", "HZ", "100"},
       {"preset", "sensor model: ideal, inclinometer, mems-vg, mru", "NAME", "inclinometer"},
+      {"compression", "sensor gain compression X tanh(x / X), X in deg (0: none)", "DEG", "0"},
       {"max-angle", "stand angle limit", "DEG", "30"},
       {"max-rate", "stand rate limit", "DEG/S", "30"},
       {"max-acc", "stand acceleration limit", "DEG/S2", "60"},
@@ -78,6 +79,8 @@ EmulatorOptions optionsFrom(const QCommandLineParser& p) {
   if (!(o.speed > 0) || !(o.sensorRate_hz > 0))
     throw rb::Error("--speed and --rate must be positive");
   o.sensorPreset = p.value("preset").toStdString();
+  o.sensorCompression_deg = number(p, "compression");
+  if (o.sensorCompression_deg < 0) throw rb::Error("--compression must not be negative");
   o.limits = {number(p, "max-angle"), number(p, "max-rate"), number(p, "max-acc"), 0.0,
               number(p, "max-frequency")};
   auto& f = o.faults;

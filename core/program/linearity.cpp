@@ -125,11 +125,12 @@ std::vector<LinearityPoint> measureMultisineLinearity(const dsp::UniformSeries& 
                                                       const dsp::UniformSeries& device,
                                                       const std::vector<double>& periods,
                                                       const std::vector<double>& toneAmplitudes,
-                                                      const SineFitOptions& o, double tolerance) {
+                                                      const SineFitOptions& o, double tolerance,
+                                                      double commonPeriod_s) {
   checkPair(reference, device);
   if (!toneAmplitudes.empty() && toneAmplitudes.size() != periods.size())
     throw Error("measureMultisineLinearity(): one nominal amplitude per period, or none");
-  const MultisineTones tones = linearityMultisineTones(periods);
+  const MultisineTones tones = linearityMultisineTones(periods, commonPeriod_s);
   const double common = tones.commonPeriod_s;
   const auto first = static_cast<std::size_t>(std::ceil(o.settling_s * reference.rate_hz - 1e-9));
   const double end = o.until_s > 0.0 ? std::min(o.until_s * reference.rate_hz,

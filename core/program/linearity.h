@@ -78,7 +78,7 @@ LinearityPoint measureLinearity(const dsp::UniformSeries& reference,
 std::vector<LinearityPoint> measureMultisineLinearity(
     const dsp::UniformSeries& reference, const dsp::UniformSeries& device,
     const std::vector<double>& periods_s, const std::vector<double>& toneAmplitudes_deg = {},
-    const SineFitOptions& options = {}, double tolerance = 0.01);
+    const SineFitOptions& options = {}, double tolerance = 0.01, double commonPeriod_s = 0.0);
 
 // The steady part of a harmonic run whose RUN went at runStart_s (recording time): after the
 // ramp in and settle_s more, whole periods up to the start of the ramp out. A fit over the ramps
@@ -105,7 +105,8 @@ StandProgram makeHarmonicProgram(double period_s, double amplitude_deg, std::siz
 // `repeats` common periods plus the ramps. Throws rb::Error when the periods have no common
 // period within 3600 s, or limits.
 StandProgram makeLinearityMultisine(const std::vector<double>& periods_s, double peakAmplitude_deg,
-                                    std::size_t repeats, double ramp_s, const StandLimits& limits);
+                                    std::size_t repeats, double ramp_s, const StandLimits& limits,
+                                    double commonPeriod_s = 0.0);
 // The least common multiple of periods given to 1 ms, in s.
 double commonPeriod(const std::vector<double>& periods_s);
 
@@ -114,10 +115,16 @@ double commonPeriod(const std::vector<double>& periods_s);
 // harmonic (h m = g m_i, h, g in 1..3) moves by the fewest grid steps (down first) until none
 // does. For 3, 5, 7, 10 s (T_c = 210 s, m = 70, 42, 30, 21) the 5 s tone, m = 42 = 2 x 21, moves
 // to m = 41 (5.122 s). frequencies_hz is in the order of periods_s.
+// commonPeriod_s > 0 sets a shorter grid than the least common multiple (every tone then lies
+// within half a grid step of its period's frequency, or moves as above): 70 s puts 3, 5, 7, 10 s
+// on m = 23, 13, 10, 7 (3.043, 5.385, 7, 10 s; the 5 s tone's m = 14 = 2 x 7 moves down), a
+// third of the 210 s run. It must be at least the longest period. makeLinearityMultisine and
+// measureMultisineLinearity take it too; both must be given the same.
 struct MultisineTones {
   double commonPeriod_s = 0.0;
   std::vector<double> frequencies_hz;
 };
-MultisineTones linearityMultisineTones(const std::vector<double>& periods_s);
+MultisineTones linearityMultisineTones(const std::vector<double>& periods_s,
+                                       double commonPeriod_s = 0.0);
 
 }  // namespace rb::program

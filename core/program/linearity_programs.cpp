@@ -59,9 +59,12 @@ double commonPeriod(const std::vector<double>& periods) {
   return static_cast<double>(lcm) / 1000.0;
 }
 
-MultisineTones linearityMultisineTones(const std::vector<double>& periods) {
+MultisineTones linearityMultisineTones(const std::vector<double>& periods, double common) {
   MultisineTones tones;
-  tones.commonPeriod_s = commonPeriod(periods);
+  tones.commonPeriod_s = common > 0.0 ? common : commonPeriod(periods);
+  for (double t : periods)
+    if (!(t > 0.0) || t > tones.commonPeriod_s * (1.0 + 1e-9))
+      throw Error("linearityMultisineTones(): every period must be within (0, common period]");
   std::vector<std::size_t> order(periods.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::sort(order.begin(), order.end(),
@@ -98,11 +101,12 @@ StandProgram makeHarmonicProgram(double period, double amplitude, std::size_t cy
 }
 
 StandProgram makeLinearityMultisine(const std::vector<double>& periods, double peak,
-                                    std::size_t repeats, double ramp, const StandLimits& limits) {
+                                    std::size_t repeats, double ramp, const StandLimits& limits,
+                                    double commonPeriod_s) {
   validateLimits(limits);
   if (!(peak > 0.0) || repeats < 1 || !(ramp >= 0.0))
     throw Error("makeLinearityMultisine(): need peak > 0, repeats >= 1, ramp >= 0");
-  const MultisineTones tones = linearityMultisineTones(periods);
+  const MultisineTones tones = linearityMultisineTones(periods, commonPeriod_s);
   const double common = tones.commonPeriod_s;
   StandProgram p;
   for (double f : tones.frequencies_hz) p.harmonics.push_back({f, 1.0, 0.0});

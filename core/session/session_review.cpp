@@ -42,7 +42,9 @@ NewAnalysis makeAnalysis(const SessionReader& reader, qint64 runId, DynamicParam
 QJsonObject parametersToJson(const DynamicParameters& p) {
   QJsonObject align{{"gap_factor", p.align.gapFactor}};
   if (p.align.rateHz) align["rate_hz"] = *p.align.rateHz;
-  return {{"align", align}, {"analysis", json::optionsToJson(p.analysis)}, {"span", p.span}};
+  QJsonObject j{{"align", align}, {"analysis", json::optionsToJson(p.analysis)}, {"span", p.span}};
+  if (p.steadyUntil_s > 0.0) j["steady_until_s"] = p.steadyUntil_s;
+  return j;
 }
 
 DynamicParameters parametersFromJson(const QJsonObject& j) {
@@ -55,6 +57,7 @@ DynamicParameters parametersFromJson(const QJsonObject& j) {
   if (p.span != "steady" && p.span != "run")
     throw SessionError("analysis parameters: span must be \"steady\" or \"run\", not \"" +
                        p.span.toStdString() + "\"");
+  p.steadyUntil_s = j["steady_until_s"].toDouble(0.0);
   return p;
 }
 
@@ -68,6 +71,13 @@ TimeWindow analysedWindow(const RunInfo& run, const QString& span) {
   const double to = run.start_s + duration - ramp;
   // An interrupted run keeps what it has of its steady part.
   return {from, std::min(to, end)};
+}
+
+TimeWindow analysedWindow(const RunInfo& run, const DynamicParameters& p) {
+  TimeWindow w = analysedWindow(run, p.span);
+  if (p.span == "steady" && p.steadyUntil_s > 0.0)
+    w.end_s = std::min(w.end_s, w.start_s + p.steadyUntil_s);
+  return w;
 }
 
 std::vector<TimeWindow> restWindows(const std::vector<RunInfo>& runs, const RunInfo& run) {
@@ -106,7 +116,7 @@ dsp::RecordAnalysis analyzeRun(const SessionReader& reader, qint64 runId,
   const RunStreams wanted = streams ? *streams : RunStreams{};
   const StreamInfo ref = pickStream(reader, wanted.reference, StreamRole::Reference);
   const StreamInfo dev = pickStream(reader, wanted.device, StreamRole::Device);
-  const TimeWindow window = analysedWindow(*run, parameters.span);
+  const TimeWindow window = analysedWindow(*run, parameters);
   if (streams) *streams = {ref.spec.name, dev.spec.name};
   auto rest = restOffsetAround(reader, *run, ref.id, dev.id, parameters.analysis);
   return dsp::analyzeRecords(reader.readStream(ref.id, window), reader.readStream(dev.id, window),

@@ -23,6 +23,9 @@ struct DynamicParameters {
   // start of its ramp out (whole periods of a periodic program), "steady". "run" is the whole
   // run's window, ramps included: what analyses stored before "span" existed used.
   QString span = QStringLiteral("steady");
+  // > 0: the steady span ends this long after the end of the ramp in ("steady_until_s"): the
+  // whole program periods before an adaptive stop, not the stop's ramp down after them.
+  double steadyUntil_s = 0.0;
 };
 QJsonObject parametersToJson(const DynamicParameters& parameters);
 DynamicParameters parametersFromJson(const QJsonObject& json);
@@ -31,6 +34,8 @@ DynamicParameters parametersFromJson(const QJsonObject& json);
 // from the run's start, or the whole run (also when the run's program has no duration_s and
 // ramp_s, as an imported record's may not).
 TimeWindow analysedWindow(const RunInfo& run, const QString& span);
+// The same, the steady span cut at parameters.steadyUntil_s when it is set.
+TimeWindow analysedWindow(const RunInfo& run, const DynamicParameters& parameters);
 
 // Where the stand rests around a run: from the end of the previous run (or the recording's
 // start) to the run's start, and from the run's end to the next run. The device's static offset

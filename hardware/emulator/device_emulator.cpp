@@ -78,6 +78,7 @@ void DeviceEmulator::start() {
     openLink(sensor_, options_.sensorPort);
     auto p = sensorPreset(options_.sensorPreset);
     p.rate_hz = options_.sensorRate_hz;
+    if (options_.sensorCompression_deg > 0) p.compression_deg = options_.sensorCompression_deg;
     sensorModel_ = std::make_unique<SensorModel>(p);
   }
   if (options_.autorun) {

@@ -42,6 +42,7 @@ struct EmulatorOptions {
   double speed = 1.0;
   double sensorRate_hz = 100.0;
   std::string sensorPreset = "inclinometer";
+  double sensorCompression_deg = 0.0;  // the preset's gain compression replaced (0: the preset's)
   program::StandLimits limits;
   ServoParams servo;
   FaultPlan faults;

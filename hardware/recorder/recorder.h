@@ -41,6 +41,7 @@ struct RecorderProgress {
   // "emergency stop", "done"
   QString phase;
   double runTime_s = 0.0, duration_s = 0.0;
+  double runStart_s = 0.0;  // recording time at which RUN went, once running (0 before)
   std::uint64_t deviceSamples = 0, referenceSamples = 0;
   SensorCounters sensor;
   std::uint64_t feedbackGaps = 0;

@@ -91,6 +91,7 @@ void RecorderWorker::flushLive() {
   const double now = deviceNow();
   progress_.phase = phaseName();
   progress_.runTime_s = phase_ >= Phase::Running ? now - runStartRecord_ : 0.0;
+  progress_.runStart_s = phase_ >= Phase::Running ? runStartRecord_ : 0.0;
   progress_.sensor = sensor_->counters();
   if (now - rateWindowStart_ >= 1.0) {  // measured rates over about a second of device time
     const double span = now - rateWindowStart_;

@@ -50,6 +50,9 @@ void TestLifecycle::stopRun(const QString& reason) {
 }
 
 void TestLifecycle::onLiveData(const LiveBlockPtr& block) {
+  // When RUN went is known live from the first block after it (an adaptive stop cuts whole
+  // periods from there).
+  if (block->progress.runStart_s > 0.0) record_.runStart_s = block->progress.runStart_s;
   record_.reference.insert(record_.reference.end(), block->reference.begin(),
                            block->reference.end());
   record_.device.insert(record_.device.end(), block->device.begin(), block->device.end());

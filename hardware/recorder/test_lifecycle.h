@@ -29,7 +29,7 @@ struct RunRequest {
 struct RunRecord {
   session::RunKind kind = session::RunKind::Dynamic;
   QString name;
-  double runStart_s = 0.0;  // recording time of RUN: the pre-roll while live, then when it went
+  double runStart_s = 0.0;  // recording time of RUN: the pre-roll until RUN went, then when it went
   std::vector<FeedbackSample> reference;
   std::vector<SensorSample> device;
   std::vector<RunEvent> events;

@@ -48,8 +48,11 @@ SensorModel::SensorModel(SensorModelParams p) : p_(p), bias_(p.bias_deg), rng_(p
   if (p_.lagOrder < 0 || p_.lagOrder > 2) throw Error("SensorModel(): lag order must be 0, 1 or 2");
   if (p_.lagOrder > 0 && !(p_.bandwidth_hz > 0))
     throw Error("SensorModel(): bandwidth must be positive");
-  if (p_.latency_s < 0 || p_.noise_deg < 0 || p_.resolution_deg < 0 || p_.randomWalk_deg_rtHz < 0)
-    throw Error("SensorModel(): latency, noise, resolution and random walk must not be negative");
+  if (p_.latency_s < 0 || p_.noise_deg < 0 || p_.resolution_deg < 0 || p_.randomWalk_deg_rtHz < 0 ||
+      p_.compression_deg < 0)
+    throw Error(
+        "SensorModel(): latency, noise, resolution, random walk and compression must not be "
+        "negative");
 }
 
 double SensorModel::internalStep_s() const {
@@ -58,6 +61,7 @@ double SensorModel::internalStep_s() const {
 }
 
 void SensorModel::advance(double x, double dt) {
+  if (p_.compression_deg > 0) x = p_.compression_deg * std::tanh(x / p_.compression_deg);
   const double w = 2 * std::numbers::pi * p_.bandwidth_hz;
   if (p_.lagOrder == 0) {
     y1_ = x;
