@@ -1,4 +1,5 @@
 // rollbench-cli demo: the complete simulated test from one command.
+#include <QCoreApplication>
 #include <QJsonArray>
 #include <cstdio>
 
@@ -11,7 +12,9 @@
 namespace rb::cli {
 namespace {
 
-const char* kSynopsis = "rollbench-cli demo --out DIR [--speed X] [--json] [--language en|ru]";
+const char* kSynopsis =
+    "rollbench-cli demo --out DIR [--plan quick|paper] [--speed X] [--json] [--language en|ru] "
+    "[--compression DEG]";
 
 QJsonArray linearityJson(const program::LinearityTable& table) {
   QJsonArray points;
@@ -46,7 +49,14 @@ QJsonObject outcomeJson(const DemoOutcome& o) {
           {"field_peak_period_s", o.field.peakPeriod_s},
           {"program_harmonics", static_cast<int>(o.program.program.harmonics.size())},
           {"program_band_error_db_max", o.program.program.fidelity.bandErrorDbMax},
-          {"wall_time_s", o.wallTime_s}};
+          {"wall_time_s", o.wallTime_s},
+          {"plan", demoPlanName(o.plan)},
+          {"stand_time_s", o.standTime_s},
+          {"uncertainty", d["uncertainty"]},
+          {"dynamic_period_s", o.stage2.period_s},
+          {"dynamic_periods_planned", static_cast<int>(o.stage2.periods)},
+          {"dynamic_periods_analysed", static_cast<int>(o.stage2.analysedPeriods)},
+          {"adaptive_stop", o.stage2.stopReason}};
 }
 
 void printOutcome(const DemoOutcome& o) {
@@ -54,6 +64,13 @@ void printOutcome(const DemoOutcome& o) {
   const auto ci = d["error_rms_ci95_deg"].toArray();
   std::printf("\nDynamic error RMS  %.4f deg   95%% CI [%.4f, %.4f] deg\n",
               d["error_rms_deg"].toDouble(), ci.at(0).toDouble(), ci.at(1).toDouble());
+  const auto u = d["uncertainty"].toObject();
+  std::printf("%s\n", qPrintable(QCoreApplication::translate(
+                           "rb::cli::Demo", "U(sigma)           %1 deg (k = %2), %3 % of sigma")
+                           .arg(u["expanded_deg"].toDouble(), 0, 'f', 4)
+                           .arg(u["coverage_factor"].toDouble(), 0, 'f', 2)
+                           .arg(100 * u["expanded_deg"].toDouble() / d["error_rms_deg"].toDouble(),
+                                0, 'f', 1)));
   std::printf("Bias               %+.4f deg   latency %.4f s   motion-correlated %.0f %%\n",
               d["bias_deg"].toDouble(), d["latency_s"].toDouble(),
               100 * d["motion_correlated_share"].toDouble());
@@ -63,6 +80,11 @@ void printOutcome(const DemoOutcome& o) {
   std::printf("Session            %s\n", qPrintable(o.sessionPath));
   std::printf("Protocol           %s%s\n", qPrintable(o.protocolPath),
               o.selfSignedCertificate ? "  (signed with a self-signed TEST certificate)" : "");
+  std::printf("%s\n", qPrintable(QCoreApplication::translate(
+                           "rb::cli::Demo", "Plan               %1: stand time %2 s (%3 min)")
+                           .arg(demoPlanName(o.plan))
+                           .arg(o.standTime_s, 0, 'f', 0)
+                           .arg(o.standTime_s / 60.0, 0, 'f', 1)));
   std::printf("Wall time          %.1f s\n", o.wallTime_s);
 }
 
@@ -73,6 +95,11 @@ int runDemo(const QStringList& args) {
   cl.addValue("out", "DIR", "folder for the session and the protocol");
   cl.addValue("speed", "X", "time acceleration (default 20; 1 = real time)");
   cl.addValue("language", "en|ru", "language of the protocol (default en)");
+  cl.addValue("plan", "quick|paper",
+              "test plan: quick (default; linearity multisines, whole-period dynamic run with an "
+              "adaptive stop on U) or paper (12 harmonic runs and a 15-min dynamic run)");
+  cl.addValue("compression", "DEG",
+              "the emulated sensor's gain compression X tanh(x / X) (default: none)");
   cl.addFlag("json", "print one JSON object");
   if (!cl.parse(args)) return kOk;
   DemoOptions options;
@@ -83,6 +110,12 @@ int runDemo(const QStringList& args) {
   options.language = cl.isSet("language") ? cl.value("language") : "en";
   if (options.language != "en" && options.language != "ru")
     throw CliError("--language must be en or ru");
+  const auto plan = parseDemoPlan(cl.isSet("plan") ? cl.value("plan") : "quick");
+  if (!plan) throw CliError("--plan must be quick or paper");
+  options.plan = *plan;
+  options.sensorCompression_deg = cl.number("compression").value_or(0.0);
+  if (!(options.sensorCompression_deg >= 0.0))
+    throw CliError("--compression must not be negative");
   const bool json = cl.isSet("json");
   DemoOutcome outcome;
   try {

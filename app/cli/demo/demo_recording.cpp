@@ -2,6 +2,7 @@
 
 #include <QEventLoop>
 #include <QTimer>
+#include <algorithm>
 
 #include "drivers/driver_factory.h"
 #include "dsp/error.h"
@@ -13,7 +14,7 @@ namespace rb::cli {
 RecordedRun recordOnEmulator(hw::TestLifecycle& test, const hw::DeviceEmulator& emulator,
                              const program::StandProgram& program, double speed,
                              const QString& sensorFormat, session::RunKind kind,
-                             const QString& name) {
+                             const QString& name, const RunWatcher& watcher) {
   hw::RunRequest request;
   request.kind = kind;
   request.name = name;
@@ -30,6 +31,15 @@ RecordedRun recordOnEmulator(hw::TestLifecycle& test, const hw::DeviceEmulator& 
   hw::StopSignals stopSignals;  // Ctrl-C: the stand stops under control, as in record
   QObject::connect(&stopSignals, &hw::StopSignals::stopRequested, &test,
                    [&](int, const QString& reason) { test.stopRun(reason); });
+  QString plannedStop;
+  if (watcher)
+    QObject::connect(&test, &hw::TestLifecycle::liveData, &loop, [&](const hw::LiveBlockPtr&) {
+      if (!plannedStop.isEmpty() || !test.runLive()) return;
+      if (auto reason = watcher(test.lastRun())) {
+        plannedStop = *reason;
+        test.stopRun(plannedStop);
+      }
+    });
   QString refused;
   if (!test.startRun(std::move(request), &refused))
     throw rb::Error("demo: " + refused.toStdString());
@@ -43,7 +53,10 @@ RecordedRun recordOnEmulator(hw::TestLifecycle& test, const hw::DeviceEmulator& 
   settle.exec();
   const RecordedRun& run = test.lastRun();
   const hw::RecorderResult& result = run.result;
-  if (result.outcome != hw::RunOutcome::Completed) {
+  const bool stoppedByPlan = !plannedStop.isEmpty() &&
+                             result.outcome == hw::RunOutcome::Interrupted &&
+                             result.reason == plannedStop;
+  if (result.outcome != hw::RunOutcome::Completed && !stoppedByPlan) {
     QString detail = result.reason;
     for (const auto& e : run.events)
       detail += QString("; %1 at %2 s: %3").arg(e.kind).arg(e.t_s).arg(e.text);
@@ -52,6 +65,13 @@ RecordedRun recordOnEmulator(hw::TestLifecycle& test, const hw::DeviceEmulator& 
                     "): " + detail.toStdString());
   }
   return run;
+}
+
+double standTime_s(const RecordedRun& run) {
+  if (run.reference.empty() || run.device.empty()) return 0.0;
+  const double first = std::min(run.reference.front().t_s, run.device.front().t_s);
+  const double last = std::max(run.reference.back().t_s, run.device.back().t_s);
+  return last - first;
 }
 
 }  // namespace rb::cli

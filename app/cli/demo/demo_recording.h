@@ -3,6 +3,8 @@
 // serial drivers on the emulator's pseudo-terminals, driven by the test's owner (TestLifecycle)
 // into the test's session, the samples kept for the fits.
 #include <QString>
+#include <functional>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -52,12 +54,22 @@ struct DemoStopped : std::runtime_error {
   int signo;
 };
 
+// Looks at the run while it is live (after every live block): a reason to stop it under control
+// now (an adaptive stop), or nothing.
+using RunWatcher = std::function<std::optional<QString>(const RecordedRun& live)>;
+
 // Blocks (running an event loop) until the run ends; throws rb::Error if it does not complete,
-// DemoStopped when a signal stopped it.
+// DemoStopped when a signal stopped it. A run the watcher stopped ends "interrupted" with the
+// watcher's reason: that is accepted (the stop was the plan's, and the session says so); any
+// other end than "completed" is not (an escalation to ESTOP adds to the reason).
 // The test's session must be open: the run is recorded into it as `kind` named `name`.
 RecordedRun recordOnEmulator(hw::TestLifecycle& test, const hw::DeviceEmulator& emulator,
                              const program::StandProgram& program, double speed,
                              const QString& sensorFormat, session::RunKind kind,
-                             const QString& name);
+                             const QString& name, const RunWatcher& watcher = {});
+
+// Device time the stand spent on the run: from its first recorded sample (the pre-roll) to its
+// last (after the ramp out or the stop), both streams.
+double standTime_s(const RecordedRun& run);
 
 }  // namespace rb::cli

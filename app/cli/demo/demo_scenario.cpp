@@ -6,6 +6,7 @@
 #include <QEventLoop>
 #include <QFileInfo>
 
+#include "demo/demo_dynamic.h"
 #include "demo/demo_linearity.h"
 #include "demo/demo_protocol.h"
 #include "demo/demo_session.h"
@@ -52,9 +53,33 @@ program::SynthesisResult standProgram(const program::RecordSpectrum& field,
   return result;
 }
 
-std::vector<LinearityRun> linearityStage(hw::TestLifecycle& test,
-                                         const hw::DeviceEmulator& emulator, const DemoOptions& o,
-                                         const program::StandLimits& limits, const DemoLog& log) {
+// The quick plan's stage 2 program: kMaxDynamicPeriods whole periods of the period the target's
+// resolution asks for (dynamicPeriod_s).
+program::SynthesisResult quickProgram(const program::RecordSpectrum& field,
+                                      const program::StandLimits& limits,
+                                      DynamicStageFacts& stage, const DemoLog& log) {
+  stage.period_s = dynamicPeriod_s(field);
+  stage.periods = kMaxDynamicPeriods;
+  auto result = repeatedProgram(field, limits, stage.period_s, stage.periods);
+  result.program.description = "multisine from the LMG1903 roll spectrum, whole periods";
+  const auto& f = result.program.fidelity;
+  log(QCoreApplication::translate("rb::cli::Demo",
+                                  "Stand program: %1 harmonics on a %2 s period (95 % band "
+                                  "%3-%4 Hz), up to %5 periods, crest factor %6, band error <= "
+                                  "%7 dB")
+          .arg(result.program.harmonics.size())
+          .arg(stage.period_s)
+          .arg(field.varianceBand.low_hz, 0, 'f', 4)
+          .arg(field.varianceBand.high_hz, 0, 'f', 4)
+          .arg(stage.periods)
+          .arg(f.crestFactor, 0, 'f', 2)
+          .arg(f.bandErrorDbMax, 0, 'f', 2));
+  return result;
+}
+
+std::vector<LinearityRun> harmonicStage(hw::TestLifecycle& test,
+                                        const hw::DeviceEmulator& emulator, const DemoOptions& o,
+                                        const program::StandLimits& limits, const DemoLog& log) {
   std::vector<LinearityRun> runs;
   for (double a : o.amplitudes_deg) {
     for (double t : o.periods_s) {
@@ -64,18 +89,84 @@ std::vector<LinearityRun> linearityStage(hw::TestLifecycle& test,
       const QString name = QString("linearity T=%1 s A=%2 deg").arg(t).arg(a);
       run.recording = recordOnEmulator(test, emulator, run.program, o.speed, "tss1",
                                        session::RunKind::Linearity, name);
-      run.point = fitLinearityRun(run.recording, run.program, t, a, kLinearityTolerance);
+      const auto point = fitLinearityRun(run.recording, run.program, t, a, kLinearityTolerance);
       log(QString("Linearity T = %1 s, A = %2 deg: K = %3, phase %4 deg (%5 + %6 samples)")
               .arg(t, 4)
               .arg(a, 4)
-              .arg(run.point.gain, 0, 'f', 4)
-              .arg(run.point.phase_deg, 0, 'f', 2)
+              .arg(point.gain, 0, 'f', 4)
+              .arg(point.phase_deg, 0, 'f', 2)
               .arg(run.recording.reference.size())
               .arg(run.recording.device.size()));
+      run.points = {point};
       runs.push_back(std::move(run));
     }
   }
   return runs;
+}
+
+// One multisine per level (its peak angle), each carrying every period of the grid.
+std::vector<LinearityRun> multisineStage(hw::TestLifecycle& test,
+                                         const hw::DeviceEmulator& emulator, const DemoOptions& o,
+                                         const program::StandLimits& limits, const DemoLog& log) {
+  std::vector<LinearityRun> runs;
+  for (double peak : o.amplitudes_deg) {
+    LinearityRun run;
+    run.program = multisineLinearityProgram(o.periods_s, peak, limits);
+    const QString name = QString("linearity multisine peak %1 deg").arg(peak);
+    run.program.description = name.toStdString();
+    run.recording = recordOnEmulator(test, emulator, run.program, o.speed, "tss1",
+                                     session::RunKind::Linearity, name);
+    run.points = fitMultisineRun(run.recording, run.program, o.periods_s, kLinearityTolerance);
+    for (const auto& p : run.points)
+      log(QCoreApplication::translate("rb::cli::Demo",
+                                      "Linearity multisine, peak %1 deg: T = %2 s, A = %3 deg: "
+                                      "K = %4 +- %5, phase %6 deg")
+              .arg(peak, 4)
+              .arg(p.period_s, 0, 'f', 3)
+              .arg(p.amplitude_deg, 0, 'f', 3)
+              .arg(p.gain, 0, 'f', 4)
+              .arg(p.uGain, 0, 'f', 4)
+              .arg(p.phase_deg, 0, 'f', 2));
+    runs.push_back(std::move(run));
+  }
+  return runs;
+}
+
+// The options the session's analysis will use (session::reanalyze): the working band, and the
+// stand's calibration as the reference standard.
+dsp::AnalysisOptions analysisOptions(const session::SessionMetadata& metadata) {
+  dsp::AnalysisOptions a;
+  a.workingBand = metadata.device.workingBand;
+  a.referenceUncertainty_deg = metadata.stand.encoderUncertainty_deg;
+  return a;
+}
+
+// Stage 2: the paper's 15-min run, or the quick plan's whole periods with the adaptive stop.
+RecordedRun dynamicStage(hw::TestLifecycle& test, const hw::DeviceEmulator& emulator,
+                         const DemoOptions& o, DemoOutcome& out,
+                         const dsp::AnalysisOptions& analysis, const DemoLog& log) {
+  const auto& program = out.program.program;
+  auto& stage = out.stage2;
+  if (o.plan == DemoPlan::Paper) {
+    log(QString("Dynamic run: %1 s of the program ...").arg(o.duration_s));
+    stage.analysedPeriods = 1;
+    return recordOnEmulator(test, emulator, program, o.speed, "tss1", session::RunKind::Dynamic,
+                            "dynamic");
+  }
+  log(QCoreApplication::translate("rb::cli::Demo",
+                                  "Dynamic run: up to %1 periods of %2 s, stopping at the first "
+                                  "whole period where U(sigma) <= %3 % of sigma ...")
+          .arg(stage.periods)
+          .arg(stage.period_s)
+          .arg(100.0 * o.uncertaintyTolerance, 0, 'g', 3));
+  PeriodBoundaryStop stop(program, stage.period_s, stage.periods, analysis,
+                          o.uncertaintyTolerance, log);
+  auto run = recordOnEmulator(test, emulator, program, o.speed, "tss1",
+                              session::RunKind::Dynamic, "dynamic",
+                              [&](const RecordedRun& live) { return stop(live); });
+  stage.analysedPeriods = stop.stoppedAfter() > 0 ? stop.stoppedAfter() : stage.periods;
+  if (stop.stoppedAfter() > 0) stage.stopReason = run.result.reason;
+  return run;
 }
 
 QString outputPath(const DemoOptions& o, const QString& id, const char* suffix) {
@@ -131,6 +222,7 @@ DemoOutcome runDemoScenario(const DemoOptions& o, const DemoLog& log) {
   clock.start();
   if (!QDir().mkpath(o.outDir)) throw rb::Error("demo: cannot create " + o.outDir.toStdString());
   DemoOutcome out;
+  out.plan = o.plan;
   out.field = fieldSpectrum(log);
 
   hw::EmulatorOptions emu;
@@ -138,26 +230,44 @@ DemoOutcome runDemoScenario(const DemoOptions& o, const DemoLog& log) {
   emu.sensorRate_hz = kSensorRate_hz;
   emu.sensorFormat = hw::SensorFormat::Tss1;
   emu.sensorPreset = "paper-inclinometer";
+  emu.sensorCompression_deg = o.sensorCompression_deg;
   hw::DeviceEmulator emulator(emu);
   emulator.start();
   log(QString("Emulator: stand on %1, inclinometer (TSS1, 50 Hz) on %2, %3x real time")
           .arg(emulator.standPath(), emulator.sensorPath())
           .arg(o.speed));
 
-  out.program = standProgram(out.field, emu.limits, o.duration_s, log);
-  const auto metadata = demoMetadata(o.tolerance_deg, kLinearityTolerance);
+  if (o.plan == DemoPlan::Paper) {
+    out.program = standProgram(out.field, emu.limits, o.duration_s, log);
+    out.stage2.period_s = program::steadyPeriod(out.program.program);
+  } else {
+    out.program = quickProgram(out.field, emu.limits, out.stage2, log);
+  }
+  auto metadata = demoMetadata(o.tolerance_deg, kLinearityTolerance);
+  if (o.sensorCompression_deg > 0)
+    metadata.device.model = QString("SIM-INCL (paper-like preset, gain compression X = %1 deg)")
+                                .arg(o.sensorCompression_deg);
+  metadata.profile = o.plan == DemoPlan::Paper
+                         ? "demo, paper plan: LMG1903 roll spectrum, paper linearity grid, 15 min "
+                           "dynamic run"
+                         : "demo, quick plan: LMG1903 roll spectrum, three linearity multisines, "
+                           "whole-period dynamic run with an adaptive stop on U(sigma)";
   const QString tmpPath = QDir(o.outDir).filePath("demo-in-progress.rbsession");
   QFile::remove(tmpPath);
   hw::TestLifecycle test;
   out.sessionId = openSession(test, tmpPath, metadata);
-  const auto linearity = linearityStage(test, emulator, o, emu.limits, log);
+  const auto linearity = o.plan == DemoPlan::Paper
+                             ? harmonicStage(test, emulator, o, emu.limits, log)
+                             : multisineStage(test, emulator, o, emu.limits, log);
   std::vector<program::LinearityPoint> points;
-  for (const auto& r : linearity) points.push_back(r.point);
+  for (const auto& r : linearity) {
+    points.insert(points.end(), r.points.begin(), r.points.end());
+    out.standTime_s += standTime_s(r.recording);
+  }
   out.linearity = program::makeLinearityTable(points, kLinearityTolerance);
 
-  log(QString("Dynamic run: %1 s of the program ...").arg(o.duration_s));
-  const auto dynamic = recordOnEmulator(test, emulator, out.program.program, o.speed, "tss1",
-                                        session::RunKind::Dynamic, "dynamic");
+  const auto dynamic = dynamicStage(test, emulator, o, out, analysisOptions(metadata), log);
+  out.standTime_s += standTime_s(dynamic);
   emulator.stopEmulation();
   closeSession(test);
   if (!dynamic.runId) throw rb::Error("demo: the dynamic run is not in the session");
@@ -169,6 +279,9 @@ DemoOutcome runDemoScenario(const DemoOptions& o, const DemoLog& log) {
 
   session::DynamicParameters parameters;
   parameters.analysis.workingBand = metadata.device.workingBand;
+  // An adaptive stop's whole periods, not the stand's stop ramp after them.
+  if (!out.stage2.stopReason.isEmpty())
+    parameters.steadyUntil_s = static_cast<double>(out.stage2.analysedPeriods) * out.stage2.period_s;
   out.dynamic = session::reanalyze(out.sessionPath, dynamicRun, parameters, "demo",
                                    "analysis after recording")
                     .result;
@@ -177,7 +290,9 @@ DemoOutcome runDemoScenario(const DemoOptions& o, const DemoLog& log) {
     session::NewAnalysis lin;
     lin.runId = dynamicRun;
     lin.kind = "linearity";
-    lin.reason = "stage 1: harmonic runs on the paper's grid";
+    lin.reason = o.plan == DemoPlan::Paper
+                     ? "stage 1: harmonic runs on the paper's grid"
+                     : "stage 1: one multisine per amplitude level carrying the grid's periods";
     lin.referenceStream = "stand";
     lin.deviceStream = "sensor";
     lin.result = json::linearityTableToJson(out.linearity);
