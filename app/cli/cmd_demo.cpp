@@ -65,12 +65,14 @@ void printOutcome(const DemoOutcome& o) {
   std::printf("\nDynamic error RMS  %.4f deg   95%% CI [%.4f, %.4f] deg\n",
               d["error_rms_deg"].toDouble(), ci.at(0).toDouble(), ci.at(1).toDouble());
   const auto u = d["uncertainty"].toObject();
-  std::printf("%s\n", qPrintable(QCoreApplication::translate(
-                           "rb::cli::Demo", "U(sigma)           %1 deg (k = %2), %3 % of sigma")
-                           .arg(u["expanded_deg"].toDouble(), 0, 'f', 4)
-                           .arg(u["coverage_factor"].toDouble(), 0, 'f', 2)
-                           .arg(100 * u["expanded_deg"].toDouble() / d["error_rms_deg"].toDouble(),
-                                0, 'f', 1)));
+  std::printf(
+      "%s\n",
+      qPrintable(
+          QCoreApplication::translate("rb::cli::Demo",
+                                      "U(sigma)           %1 deg (k = %2), %3 % of sigma")
+              .arg(u["expanded_deg"].toDouble(), 0, 'f', 4)
+              .arg(u["coverage_factor"].toDouble(), 0, 'f', 2)
+              .arg(100 * u["expanded_deg"].toDouble() / d["error_rms_deg"].toDouble(), 0, 'f', 1)));
   std::printf("Bias               %+.4f deg   latency %.4f s   motion-correlated %.0f %%\n",
               d["bias_deg"].toDouble(), d["latency_s"].toDouble(),
               100 * d["motion_correlated_share"].toDouble());
@@ -80,11 +82,12 @@ void printOutcome(const DemoOutcome& o) {
   std::printf("Session            %s\n", qPrintable(o.sessionPath));
   std::printf("Protocol           %s%s\n", qPrintable(o.protocolPath),
               o.selfSignedCertificate ? "  (signed with a self-signed TEST certificate)" : "");
-  std::printf("%s\n", qPrintable(QCoreApplication::translate(
-                           "rb::cli::Demo", "Plan               %1: stand time %2 s (%3 min)")
-                           .arg(demoPlanName(o.plan))
-                           .arg(o.standTime_s, 0, 'f', 0)
-                           .arg(o.standTime_s / 60.0, 0, 'f', 1)));
+  std::printf("%s\n",
+              qPrintable(QCoreApplication::translate(
+                             "rb::cli::Demo", "Plan               %1: stand time %2 s (%3 min)")
+                             .arg(demoPlanName(o.plan))
+                             .arg(o.standTime_s, 0, 'f', 0)
+                             .arg(o.standTime_s / 60.0, 0, 'f', 1)));
   std::printf("Wall time          %.1f s\n", o.wallTime_s);
 }
 
@@ -114,8 +117,7 @@ int runDemo(const QStringList& args) {
   if (!plan) throw CliError("--plan must be quick or paper");
   options.plan = *plan;
   options.sensorCompression_deg = cl.number("compression").value_or(0.0);
-  if (!(options.sensorCompression_deg >= 0.0))
-    throw CliError("--compression must not be negative");
+  if (!(options.sensorCompression_deg >= 0.0)) throw CliError("--compression must not be negative");
   const bool json = cl.isSet("json");
   DemoOutcome outcome;
   try {

@@ -3,7 +3,8 @@
 // outputs when its case is at angle x(t). y = gain * lag(c(x)(t - latency)) + bias(t) + noise,
 // quantised; sampled at the output rate. c is a soft gain compression, c(x) = X tanh(x / X) with
 // X = compression_deg (none when 0): a harmonic of amplitude A reads K ~ gain (1 - A^2 / (4 X^2)),
-// so K falls with amplitude (X = 50 deg: -0.04 % at 2 deg, -1 % at 10 deg). Plain C++; deterministic for a given seed.
+// so K falls with amplitude (X = 50 deg: -0.04 % at 2 deg, -1 % at 10 deg). Plain C++;
+// deterministic for a given seed.
 #include <cstdint>
 #include <deque>
 #include <random>
@@ -40,7 +41,8 @@ class SensorModel {
   // Advance the dynamics by dt with the true angle x at the end of the step. Use steps of at
   // most internalStep_s() for the lag to be accurate.
   void advance(double x_deg, double dt_s);
-  // The sensor's reading now: gain * lagged, delayed (compressed) angle + bias + white noise, quantised.
+  // The sensor's reading now: gain * lagged, delayed (compressed) angle + bias + white noise,
+  // quantised.
   double output();
   double internalStep_s() const;
   double bias_deg() const { return bias_ + walk_; }

@@ -45,7 +45,39 @@ class TestRecorder : public QObject {
   void sensorLinkLossStopsTheStand();
   void simulatedInclinometerTest();
   void abortedRunIsAnInterruptedSession();
+  void gainCompressionLowersKWithAmplitude();
 };
+
+// The sensor model's gain compression X tanh(x / X): the fundamental of a sine of amplitude A
+// reads K = 1 - A^2 / (4 X^2) + (A / X)^4 / 12 - ... (tanh's describing function: u - u^3 / 3 +
+// 2 u^5 / 15, times 3/4 and 5/8 on the fundamental). X = 50 deg: 0.99960 at 2 deg, 0.99013 at
+// 10 deg; without compression exactly 1.
+void TestRecorder::gainCompressionLowersKWithAmplitude() {
+  for (const double x : {0.0, 50.0}) {
+    for (const double a : {2.0, 10.0}) {
+      SensorModelParams p;  // no lag, latency, noise or quantisation
+      p.compression_deg = x;
+      SensorModel model(p);
+      const double f = 0.1, dt = 1e-3;
+      double re = 0.0, im = 0.0;
+      const int steps = 100'000;  // 10 whole cycles
+      for (int k = 1; k <= steps; ++k) {
+        const double t = k * dt, phase = 2.0 * std::numbers::pi * f * t;
+        model.advance(a * std::sin(phase), dt);
+        const double y = model.output();
+        re += y * std::sin(phase), im += y * std::cos(phase);
+      }
+      const double k = 2.0 * std::hypot(re, im) / steps / a;
+      const double u = x > 0.0 ? a / x : 0.0;
+      const double expected = 1.0 - u * u / 4.0 + u * u * u * u / 12.0;
+      QVERIFY2(std::abs(k - expected) < 1e-5, qPrintable(QString("X %1 A %2: K %3, expected %4")
+                                                             .arg(x)
+                                                             .arg(a)
+                                                             .arg(k, 0, 'f', 6)
+                                                             .arg(expected, 0, 'f', 6)));
+    }
+  }
+}
 
 // The sensor's pty closes 2 s into the run: the stand gets STOP within 200 ms of the loss
 // (measured on the emulator's device clock), the journal keeps both streams and says interrupted.

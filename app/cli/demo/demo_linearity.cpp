@@ -47,8 +47,8 @@ std::vector<program::LinearityPoint> fitMultisineRun(const RecordedRun& run,
   const double to = run.runStart_s + program.duration_s - program.ramp_s;
   const auto [rt, rv] = referenceColumns(run);
   const auto [dt, dv] = deviceColumns(run);
-  const auto aligned = dsp::alignRecords(dsp::timeWindow({rt, rv}, from, to),
-                                         dsp::timeWindow({dt, dv}, from, to));
+  const auto aligned =
+      dsp::alignRecords(dsp::timeWindow({rt, rv}, from, to), dsp::timeWindow({dt, dv}, from, to));
   std::vector<double> amplitudes;  // the program's harmonics are in the order of periods_s
   for (const auto& h : program.harmonics) amplitudes.push_back(h.amplitude_deg);
   return program::measureMultisineLinearity(aligned.reference, aligned.device, periods_s,

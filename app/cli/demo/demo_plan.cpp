@@ -13,7 +13,9 @@ std::optional<DemoPlan> parseDemoPlan(const QString& name) {
   return std::nullopt;
 }
 
-QString demoPlanName(DemoPlan plan) { return plan == DemoPlan::Quick ? "quick" : "paper"; }
+QString demoPlanName(DemoPlan plan) {
+  return plan == DemoPlan::Quick ? "quick" : "paper";
+}
 
 double dynamicPeriod_s(const program::RecordSpectrum& target) {
   const double width = target.varianceBand.high_hz - target.varianceBand.low_hz;

@@ -21,8 +21,10 @@ QString demoPlanName(DemoPlan plan);
 // shortest whole second T whose line spacing 1/T is at most 1/kLinesAcrossBand of the width of
 // the band holding 95 % of the target's variance, i.e. the peak region carries at least that many
 // lines; never finer than the target's own resolution (its Welch segment), beyond which the
-// target says nothing more. LMG1903: band 0.0487-0.0943 Hz, 8 lines: T = 176 s.
-inline constexpr double kLinesAcrossBand = 8.0;
+// target says nothing more. LMG1903: band 0.0487-0.0943 Hz, 6 lines: T = 132 s. (8 lines, 176 s,
+// left too coarse a stop: U's floor is 9.3 % of sigma, one period often just missed 10 %, and a
+// second made 660 s of stand time; at 132 s the second period still ends within 10 minutes.)
+inline constexpr double kLinesAcrossBand = 6.0;
 double dynamicPeriod_s(const program::RecordSpectrum& target);
 
 // The quick plan's stage 2 stops after the first whole period where U(sigma) <= kUncertainty-

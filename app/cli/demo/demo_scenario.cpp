@@ -56,8 +56,8 @@ program::SynthesisResult standProgram(const program::RecordSpectrum& field,
 // The quick plan's stage 2 program: kMaxDynamicPeriods whole periods of the period the target's
 // resolution asks for (dynamicPeriod_s).
 program::SynthesisResult quickProgram(const program::RecordSpectrum& field,
-                                      const program::StandLimits& limits,
-                                      DynamicStageFacts& stage, const DemoLog& log) {
+                                      const program::StandLimits& limits, DynamicStageFacts& stage,
+                                      const DemoLog& log) {
   stage.period_s = dynamicPeriod_s(field);
   stage.periods = kMaxDynamicPeriods;
   auto result = repeatedProgram(field, limits, stage.period_s, stage.periods);
@@ -77,9 +77,9 @@ program::SynthesisResult quickProgram(const program::RecordSpectrum& field,
   return result;
 }
 
-std::vector<LinearityRun> harmonicStage(hw::TestLifecycle& test,
-                                        const hw::DeviceEmulator& emulator, const DemoOptions& o,
-                                        const program::StandLimits& limits, const DemoLog& log) {
+std::vector<LinearityRun> harmonicStage(hw::TestLifecycle& test, const hw::DeviceEmulator& emulator,
+                                        const DemoOptions& o, const program::StandLimits& limits,
+                                        const DemoLog& log) {
   std::vector<LinearityRun> runs;
   for (double a : o.amplitudes_deg) {
     for (double t : o.periods_s) {
@@ -159,11 +159,10 @@ RecordedRun dynamicStage(hw::TestLifecycle& test, const hw::DeviceEmulator& emul
           .arg(stage.periods)
           .arg(stage.period_s)
           .arg(100.0 * o.uncertaintyTolerance, 0, 'g', 3));
-  PeriodBoundaryStop stop(program, stage.period_s, stage.periods, analysis,
-                          o.uncertaintyTolerance, log);
-  auto run = recordOnEmulator(test, emulator, program, o.speed, "tss1",
-                              session::RunKind::Dynamic, "dynamic",
-                              [&](const RecordedRun& live) { return stop(live); });
+  PeriodBoundaryStop stop(program, stage.period_s, stage.periods, analysis, o.uncertaintyTolerance,
+                          log);
+  auto run = recordOnEmulator(test, emulator, program, o.speed, "tss1", session::RunKind::Dynamic,
+                              "dynamic", [&](const RecordedRun& live) { return stop(live); });
   stage.analysedPeriods = stop.stoppedAfter() > 0 ? stop.stoppedAfter() : stage.periods;
   if (stop.stoppedAfter() > 0) stage.stopReason = run.result.reason;
   return run;
@@ -281,7 +280,8 @@ DemoOutcome runDemoScenario(const DemoOptions& o, const DemoLog& log) {
   parameters.analysis.workingBand = metadata.device.workingBand;
   // An adaptive stop's whole periods, not the stand's stop ramp after them.
   if (!out.stage2.stopReason.isEmpty())
-    parameters.steadyUntil_s = static_cast<double>(out.stage2.analysedPeriods) * out.stage2.period_s;
+    parameters.steadyUntil_s =
+        static_cast<double>(out.stage2.analysedPeriods) * out.stage2.period_s;
   out.dynamic = session::reanalyze(out.sessionPath, dynamicRun, parameters, "demo",
                                    "analysis after recording")
                     .result;

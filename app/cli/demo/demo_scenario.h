@@ -18,11 +18,11 @@ namespace rb::cli {
 struct DemoOptions {
   QString outDir;
   DemoPlan plan = DemoPlan::Quick;
-  double speed = 20.0;                         // device time / wall time; 1 = real time
-  QString language = "en";                     // of the protocol
-  double tolerance_deg = 0.5;                  // the inclinometer's specified dynamic-error RMS
-  double duration_s = 900.0;                   // the paper plan's dynamic run (about 15 minutes)
-  std::vector<double> periods_s{3, 5, 7, 10};  // linearity grid (the paper's)
+  double speed = 20.0;                           // device time / wall time; 1 = real time
+  QString language = "en";                       // of the protocol
+  double tolerance_deg = 0.5;                    // the inclinometer's specified dynamic-error RMS
+  double duration_s = 900.0;                     // the paper plan's dynamic run (about 15 minutes)
+  std::vector<double> periods_s{3, 5, 7, 10};    // linearity grid (the paper's)
   std::vector<double> amplitudes_deg{2, 5, 10};  // quick plan: the multisines' peak angles
   double uncertaintyTolerance = kUncertaintyTolerance;  // quick plan: stop when U <= this x sigma
   double sensorCompression_deg = 0.0;  // the emulated sensor's gain compression (0: the preset's)
@@ -30,10 +30,10 @@ struct DemoOptions {
 
 // Stage 2 as planned and as run.
 struct DynamicStageFacts {
-  double period_s = 0.0;         // the program's period (paper: the whole steady part)
-  std::size_t periods = 1;       // planned whole periods
+  double period_s = 0.0;            // the program's period (paper: the whole steady part)
+  std::size_t periods = 1;          // planned whole periods
   std::size_t analysedPeriods = 0;  // whole periods analysed (all of them unless stopped early)
-  QString stopReason;            // the adaptive stop's, empty when the program ran to its end
+  QString stopReason;               // the adaptive stop's, empty when the program ran to its end
 };
 
 struct DemoOutcome {
@@ -44,8 +44,8 @@ struct DemoOutcome {
   program::LinearityTable linearity;
   DynamicStageFacts stage2;
   double standTime_s = 0.0;  // device time of every run, pre-roll, settling, ramps and stops
-  QJsonObject dynamic;  // the stored analysis (rb::json::analysisToJson), revision 1
-  QString verdict;      // "pass", "fail" or "inconclusive" (decision rule of the protocol)
+  QJsonObject dynamic;       // the stored analysis (rb::json::analysisToJson), revision 1
+  QString verdict;           // "pass", "fail" or "inconclusive" (decision rule of the protocol)
   bool selfSignedCertificate = false;
   double wallTime_s = 0.0;
 };

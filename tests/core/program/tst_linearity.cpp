@@ -22,6 +22,15 @@ struct Run {
   dsp::UniformSeries reference, device;
 };
 
+// No tone's 1st..3rd harmonic on another's 1st..3rd (grid indices m).
+void verifyHarmonicsApart(const std::vector<double>& m) {
+  for (std::size_t i = 0; i < m.size(); ++i)
+    for (std::size_t j = 0; j < m.size(); ++j)
+      for (double h : {1.0, 2.0, 3.0})
+        for (double g : {1.0, 2.0, 3.0})
+          if (i != j) QVERIFY(std::abs(h * m[i] - g * m[j]) >= 1.0);
+}
+
 // x = A sin(w t), y = K A sin(w t + phase) + drift t + noise; rate 100 Hz.
 Run harmonicRun(double period, double amplitude, double gain, double phaseDeg, double noise,
                 double duration, std::uint64_t seed, double drift = 0.0,
@@ -222,14 +231,41 @@ class TestLinearity : public QObject {
     const std::vector<double> m{70.0, 41.0, 30.0, 21.0};
     for (std::size_t k = 0; k < m.size(); ++k)
       QVERIFY(std::abs(tones.frequencies_hz[k] * 210.0 - m[k]) < 1e-9);
-    for (std::size_t i = 0; i < m.size(); ++i)
-      for (std::size_t j = 0; j < m.size(); ++j)
-        for (double h : {1.0, 2.0, 3.0})
-          for (double g : {1.0, 2.0, 3.0})
-            if (i != j) QVERIFY(std::abs(h * m[i] - g * m[j]) >= 1.0);
+    verifyHarmonicsApart(m);
     const auto p = makeLinearityMultisine(kLinearityPeriods_s, 5.0, 2, 10.0, {});
     for (std::size_t k = 0; k < m.size(); ++k)
       QCOMPARE(p.harmonics[k].frequency_hz, tones.frequencies_hz[k]);
+  }
+
+  void shorterCommonPeriodKeepsHarmonicsApart() {
+    // T_c = 70 s (the demo's quick plan): 3, 5, 7, 10 s are m = 23 (70/3 = 23.3), 14, 10, 7, and
+    // 14 = 2 x 7: the 5 s tone moves down to m = 13; then no h m_i = g m_j (i != j).
+    const MultisineTones tones = linearityMultisineTones(kLinearityPeriods_s, 70.0);
+    QCOMPARE(tones.commonPeriod_s, 70.0);
+    const std::vector<double> m{23.0, 13.0, 10.0, 7.0};
+    for (std::size_t k = 0; k < m.size(); ++k)
+      QVERIFY(std::abs(tones.frequencies_hz[k] * 70.0 - m[k]) < 1e-9);
+    verifyHarmonicsApart(m);
+    // A period longer than the common period has no place on its grid.
+    QVERIFY_THROWS_EXCEPTION(rb::Error, linearityMultisineTones(kLinearityPeriods_s, 8.0));
+    // One common period of the program through K = 0.99 gives 0.99 at every tone's own period.
+    const auto p = makeLinearityMultisine(kLinearityPeriods_s, 5.0, 1, 5.0, {}, 70.0);
+    QCOMPARE(p.duration_s, 80.0);
+    const double rate = 20.0;
+    dsp::UniformSeries x{0.0, rate, {}}, y{0.0, rate, {}};
+    for (std::size_t i = 0; i < static_cast<std::size_t>(70.0 * rate); ++i) {
+      const double t = static_cast<double>(i) / rate;
+      double v = 0.0;
+      for (const auto& h : p.harmonics)
+        v += h.amplitude_deg * std::sin(2 * kPi * h.frequency_hz * t);
+      x.value.push_back(v), y.value.push_back(0.99 * v);
+    }
+    const auto points = measureMultisineLinearity(x, y, kLinearityPeriods_s, {}, {}, 0.01, 70.0);
+    QCOMPARE(points.size(), std::size_t{4});
+    for (std::size_t k = 0; k < m.size(); ++k) {
+      QVERIFY(std::abs(points[k].period_s - 70.0 / m[k]) < 1e-9);
+      QVERIFY(std::abs(points[k].gain - 0.99) < 1e-9);
+    }
   }
 
   void multisinePointsCarryTheirTonesAmplitudeAndThd() {

@@ -231,6 +231,17 @@ void SessionStoreTest::analysesTheSteadyPartOnly() {
   QCOMPARE(parametersFromJson(old).span, QString("run"));
   old["span"] = "ramps";
   QVERIFY_THROWS_EXCEPTION(SessionError, parametersFromJson(old));
+  // An adaptive stop's whole periods: the steady part cut 40 s after the ramp in, kept through
+  // the stored parameters; it never reaches past the steady part's end.
+  DynamicParameters cut;
+  cut.steadyUntil_s = 40.0;
+  const DynamicParameters cutAgain = parametersFromJson(parametersToJson(cut));
+  QCOMPARE(cutAgain.steadyUntil_s, 40.0);
+  QCOMPARE(analysedWindow(*info, cutAgain).start_s, 120.0);
+  QCOMPARE(analysedWindow(*info, cutAgain).end_s, 160.0);
+  cut.steadyUntil_s = 500.0;
+  QCOMPARE(analysedWindow(*info, cut).end_s, 220.0);
+  QVERIFY(!parametersToJson({}).contains("steady_until_s"));
 }
 
 void SessionStoreTest::refusesMisuse() {
