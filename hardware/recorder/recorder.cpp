@@ -83,4 +83,10 @@ void Recorder::abort(const QString& reason) {
       worker, [worker, reason] { worker->abort(reason); }, Qt::QueuedConnection);
 }
 
+void Recorder::endProgram(const QString& reason) {
+  RecorderWorker* worker = worker_;
+  QMetaObject::invokeMethod(
+      worker, [worker, reason] { worker->endProgram(reason); }, Qt::QueuedConnection);
+}
+
 }  // namespace rb::hw

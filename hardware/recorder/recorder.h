@@ -60,7 +60,7 @@ using LiveBlockPtr = std::shared_ptr<const LiveBlock>;
 
 struct RecorderResult {
   RunOutcome outcome = RunOutcome::Failed;
-  QString reason;  // empty when completed
+  QString reason;  // empty when completed, unless the program was ended early as planned
   RecorderProgress progress;
   QString location;
   // Recording time at which RUN was sent: the health tick sends it, so it comes up to one tick
@@ -82,6 +82,9 @@ class Recorder : public QObject {
  public slots:
   void start(const rb::hw::RecorderConfig& config);
   void abort(const QString& reason = "aborted by the operator");  // controlled stop, Interrupted
+  // The program's planned end before its own: the same controlled stop, Completed with `reason`
+  // when the stand comes to rest without escalation (RecorderWorker::endProgram).
+  void endProgram(const QString& reason);
 
  signals:
   void progress(const rb::hw::RecorderProgress& progress);

@@ -24,6 +24,18 @@ void RecorderWorker::fault(const QString& kind, const QString& reason) {
   beginStop();
 }
 
+void RecorderWorker::endProgram(const QString& reason) {
+  if (phase_ != Phase::Running) return;
+  note("stand", tr("planned end of the program: %1").arg(reason));
+  plannedEnd_ = true;
+  faultReason_ = reason;
+  beginStop();
+}
+
+void RecorderWorker::stoppedAtRest() {
+  finish(plannedEnd_ ? RunOutcome::Completed : RunOutcome::Interrupted, faultReason_);
+}
+
 void RecorderWorker::beginStop() {
   phase_ = Phase::Stopping;
   stopSent_ = hostNow_s();

@@ -135,6 +135,8 @@ void RecorderWorker::onStandEvent(int code, const QString& text) {
   if (code == wire::kRunFinished && phase_ == Phase::Running) {
     phase_ = Phase::Finishing;
     phaseDeadline_ = deviceNow() + kSettle_s;
+  } else if (phase_ == Phase::Stopping && code == wire::kStopped) {
+    stoppedAtRest();
   } else if (stopping && (code == wire::kStopped || code == wire::kEmergencyStop)) {
     finish(RunOutcome::Interrupted, faultReason_);
   } else if (code == wire::kLimitHit || code == wire::kFault || code == wire::kWatchdog ||
@@ -149,7 +151,7 @@ void RecorderWorker::onStandStatus(const StandStatus& status) {
                       status.state == StandState::Fault;
   if (phase_ == Phase::Stopping) {
     if (status.state == StandState::Stopping) stoppingSeen_ = true;
-    if (atRest) finish(RunOutcome::Interrupted, faultReason_);
+    if (atRest) stoppedAtRest();
   } else if (phase_ == Phase::EmergencyStop && status.state == StandState::Fault) {
     finish(RunOutcome::Interrupted, faultReason_);
   }

@@ -16,6 +16,10 @@ class RecorderWorker : public QObject {
   ~RecorderWorker() override;
   void start(const RecorderConfig& config);
   void abort(const QString& reason) { fault("abort", reason); }
+  // A planned end of the program before its own (an adaptive stop at a period boundary): the
+  // same controlled stop as abort, but a stand that comes to rest without escalation ends the run
+  // Completed with `reason`; an escalation to ESTOP still ends it Interrupted. Only while running.
+  void endProgram(const QString& reason);
   void shutdown();
 
  signals:
@@ -76,6 +80,8 @@ class RecorderWorker : public QObject {
   std::uint64_t rateDevice0_ = 0, rateReference0_ = 0;
   RecorderProgress progress_;
   QString faultReason_;
+  bool plannedEnd_ = false;   // the stop under way is endProgram's
+  void stoppedAtRest();       // Stopping and at rest: Completed when planned, else Interrupted
   QTimer healthTimer_{this};  // a child: it moves with the worker
   std::shared_ptr<LiveBlock> live_;
 };

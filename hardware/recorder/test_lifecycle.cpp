@@ -49,6 +49,10 @@ void TestLifecycle::stopRun(const QString& reason) {
   if (live_) recorder_->abort(reason);
 }
 
+void TestLifecycle::endRunEarly(const QString& reason) {
+  if (live_) recorder_->endProgram(reason);
+}
+
 void TestLifecycle::onLiveData(const LiveBlockPtr& block) {
   // When RUN went is known live from the first block after it (an adaptive stop cuts whole
   // periods from there).

@@ -49,6 +49,10 @@ class TestLifecycle : public QObject {
   bool startRun(RunRequest request, QString* why = nullptr);
   // A controlled stop of the live run (outcome Interrupted with `reason`); no-op when idle.
   void stopRun(const QString& reason);
+  // A planned end of the live run before its program's end (an adaptive stop at a period
+  // boundary): the stand stops under control as for stopRun, but the run is Completed, with
+  // `reason` as its result's reason, when the stand came to rest without escalation.
+  void endRunEarly(const QString& reason);
   bool runLive() const { return live_; }
   // A test is open: its session is open or a run is live.
   bool testOpen() const { return live_ || store_->isOpen(); }

@@ -46,6 +46,7 @@ class TestRecorder : public QObject {
   void simulatedInclinometerTest();
   void abortedRunIsAnInterruptedSession();
   void gainCompressionLowersKWithAmplitude();
+  void plannedEarlyEndIsACompletedRun();
 };
 
 // The sensor model's gain compression X tanh(x / X): the fundamental of a sine of amplitude A
@@ -204,6 +205,50 @@ void TestRecorder::abortedRunIsAnInterruptedSession() {
   const auto dev = reader.readStream(reader.streamByRole(rb::session::StreamRole::Device)->id);
   QVERIFY(ref.size() >= 300);  // 0.5 s pre-roll + 3 s run at 100 Hz, then the stop ramp
   QVERIFY(dev.size() >= 300);
+}
+
+// An adaptive stop ends the program early as planned (TestLifecycle::endRunEarly): the stand
+// stops under control, the run is completed with the reason as its status detail, and the stand
+// is at rest well before the 60 s program's end.
+void TestRecorder::plannedEarlyEndIsACompletedRun() {
+  QTemporaryDir dir;
+  const QString path = dir.filePath("planned.rbsession");
+  RecorderConfig config;
+  config.program = test::rollProgram(60, 3);
+  config.speed = 10;
+  auto stand = makeStand("sim", {{"speed", 10}});
+  auto sensor = makeSensor("sim", "psxn23", {{"speed", 10}, {"rate", 100}});
+  attachSimSensor(*sensor, *stand);
+  const QString reason = "adaptive stop at a period boundary";
+  {
+    TestLifecycle test;
+    QSignalSpy created(&test.session(), &SessionStore::created);
+    test.session().create(path, {});
+    QVERIFY(created.wait(5000));
+    QSignalSpy finished(&test, &TestLifecycle::runFinished);
+    connect(&test, &TestLifecycle::progress, &test, [&](const RecorderProgress& p) {
+      if (p.runTime_s > 3.0 && p.phase == "running") test.endRunEarly(reason);
+    });
+    RunRequest run;
+    run.config = config;
+    run.stand = std::move(stand);
+    run.sensor = std::move(sensor);
+    QVERIFY(test.startRun(std::move(run)));
+    QVERIFY(finished.wait(20000));
+    const auto result = finished.first().first().value<RecorderResult>();
+    QCOMPARE(int(result.outcome), int(RunOutcome::Completed));
+    QCOMPARE(result.reason, reason);
+    QVERIFY2(result.progress.runTime_s < 30.0,
+             qPrintable(QString::number(result.progress.runTime_s)));
+    QSignalSpy closed(&test.session(), &SessionStore::closed);
+    test.session().close();
+    QVERIFY(closed.wait(5000));
+  }
+  rb::session::SessionReader reader(path);
+  const auto run = reader.lastRun(rb::session::RunKind::Dynamic);
+  QVERIFY(run.has_value());
+  QCOMPARE(int(run->status), int(rb::session::RunStatus::Completed));
+  QCOMPARE(run->statusDetail, reason);
 }
 
 QTEST_MAIN(TestRecorder)

@@ -5,10 +5,12 @@
 // boundary with a planned ramp out, so the demo watches the live run: once both streams have
 // passed the end of the k-th whole period after the ramp in, it analyses those k periods (as the
 // session's analysis will: dsp::analyzeRecords, the same options) and, when U <= tolerance x
-// sigma, stops the stand under control (TestLifecycle::stopRun, the recorder's stop ramp). The run
-// then ends "interrupted" with that reason, in the session and in the protocol's deviations, and
-// its analysis is cut at those k whole periods (DynamicParameters::steadyUntil_s), never over the
-// stop's ramp down. A run that never meets it ends with its program, "completed".
+// sigma, ends the program there as planned (TestLifecycle::endRunEarly): the stand stops under
+// control with the recorder's stop ramp, as for any stop, and escalates to ESTOP as for any stop;
+// the run is "completed" only when it came to rest without escalation, with the stop's reason as
+// its status detail in the session. Its analysis is cut at those k whole periods
+// (DynamicParameters::steadyUntil_s), never over the stop's ramp down. A run that never meets
+// the criterion ends with its program.
 #include <optional>
 
 #include "demo/demo_recording.h"

@@ -37,7 +37,7 @@ RecordedRun recordOnEmulator(hw::TestLifecycle& test, const hw::DeviceEmulator& 
       if (!plannedStop.isEmpty() || !test.runLive()) return;
       if (auto reason = watcher(test.lastRun())) {
         plannedStop = *reason;
-        test.stopRun(plannedStop);
+        test.endRunEarly(plannedStop);
       }
     });
   QString refused;
@@ -53,10 +53,7 @@ RecordedRun recordOnEmulator(hw::TestLifecycle& test, const hw::DeviceEmulator& 
   settle.exec();
   const RecordedRun& run = test.lastRun();
   const hw::RecorderResult& result = run.result;
-  const bool stoppedByPlan = !plannedStop.isEmpty() &&
-                             result.outcome == hw::RunOutcome::Interrupted &&
-                             result.reason == plannedStop;
-  if (result.outcome != hw::RunOutcome::Completed && !stoppedByPlan) {
+  if (result.outcome != hw::RunOutcome::Completed) {
     QString detail = result.reason;
     for (const auto& e : run.events)
       detail += QString("; %1 at %2 s: %3").arg(e.kind).arg(e.t_s).arg(e.text);

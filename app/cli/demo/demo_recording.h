@@ -59,9 +59,9 @@ struct DemoStopped : std::runtime_error {
 using RunWatcher = std::function<std::optional<QString>(const RecordedRun& live)>;
 
 // Blocks (running an event loop) until the run ends; throws rb::Error if it does not complete,
-// DemoStopped when a signal stopped it. A run the watcher stopped ends "interrupted" with the
-// watcher's reason: that is accepted (the stop was the plan's, and the session says so); any
-// other end than "completed" is not (an escalation to ESTOP adds to the reason).
+// DemoStopped when a signal stopped it. A run the watcher ends early is a planned end
+// (TestLifecycle::endRunEarly): "completed" with the watcher's reason when the stand came to rest
+// under control, "interrupted" (and refused here) when the stop escalated.
 // The test's session must be open: the run is recorded into it as `kind` named `name`.
 RecordedRun recordOnEmulator(hw::TestLifecycle& test, const hw::DeviceEmulator& emulator,
                              const program::StandProgram& program, double speed,
