@@ -54,11 +54,10 @@ void checkCommon(const QJsonObject& o, const QByteArray& out, const QString& nss
           1e-12);
   QVERIFY(!u["budget"].toArray().isEmpty());
 
-  // Only "pass", "fail" and "inconclusive" (a guarded linearity point) can come out; a failed
-  // linearity fails it.
+  // Only "pass" and "fail" can come out of a complete run (an adaptive stop is a planned end: the
+  // run is complete); a failed linearity fails it.
   const QString verdict = o["verdict"].toString();
-  QVERIFY2(verdict == "pass" || verdict == "fail" || verdict == "inconclusive",
-           qPrintable(verdict));
+  QVERIFY2(verdict == "pass" || verdict == "fail", qPrintable(verdict));
   if (!o["linearity_pass"].toBool()) QCOMPARE(verdict, QString("fail"));
 
   const QString session = o["session"].toString(), protocol = o["protocol"].toString();
