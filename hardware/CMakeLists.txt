@@ -19,6 +19,7 @@ add_library(rollbench_hardware STATIC
   frames/hrm.cpp
   frames/nmea.cpp
   frames/sensor_format.cpp
+  recorder/flat_line.cpp
   recorder/journal_codec.cpp
   recorder/journal_read.cpp
   recorder/journal_sink.cpp

@@ -13,6 +13,8 @@ add_library(rollbench_ui STATIC
   common/app_settings.cpp
   common/language.cpp
   common/settings_form.cpp
+  common/user_message.cpp
+  common/verdict_banner.cpp
   wizard/wizard_page.cpp
   wizard/run_controller.cpp
   wizard/connection_check.cpp

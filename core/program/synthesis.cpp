@@ -66,12 +66,15 @@ void fitWithinLimits(StandProgram& p, const StandLimits& limits, const FitOption
   const std::string what =
       std::string("the peak ") + kQuantity[q] + " is " +
       detail::formatText("%.3g x the stand's limit (%.2f dB over)", peak, loss_db);
+  const auto quantity = static_cast<SynthesisRefused::Quantity>(q);
   if (!o.allowScaling)
-    throw SynthesisRefused("synthesizeProgram(): " + what + "; scaling is not allowed");
+    throw SynthesisRefused(what + "; scaling is not allowed", quantity, peak, loss_db,
+                           std::nullopt);
   if (loss_db > o.maxScaleLoss_db)
-    throw SynthesisRefused("synthesizeProgram(): " + what + ", more than the " +
-                           detail::formatText("%.1f dB", o.maxScaleLoss_db) +
-                           " that scaling may take off; the target is beyond this stand");
+    throw SynthesisRefused(what + ", more than the " +
+                               detail::formatText("%.1f dB", o.maxScaleLoss_db) +
+                               " that scaling may take off; the target is beyond this stand",
+                           quantity, peak, loss_db, o.maxScaleLoss_db);
   scaleAmplitudes(p, 1.0 / use.worst());
   p.fidelity.scaled = true;
   p.fidelity.warnings.push_back(what + detail::formatText("; amplitudes scaled by %.4f (%.2f dB)",

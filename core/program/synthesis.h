@@ -22,6 +22,7 @@
 //     10 log10(predicted / target). Peaks are those of the whole program, ramps included.
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "dsp/error.h"
@@ -69,10 +70,22 @@ struct SynthesisResult {
   std::vector<double> bandEdges_hz;  // N + 1 edges of the synthesis bands
 };
 
-// A refusal: the target cannot be reproduced within the stand's limits; what() says why.
+// A refusal: the target cannot be reproduced within the stand's limits; what() says why, and
+// the figures let a GUI state it in the operator's language.
 class SynthesisRefused : public rb::Error {
  public:
-  using rb::Error::Error;
+  enum class Quantity { Angle, Rate, Acceleration };
+  SynthesisRefused(const std::string& what, Quantity quantity, double peakRatio, double over_db,
+                   std::optional<double> maxScaleLoss_db)
+      : rb::Error(what),
+        quantity(quantity),
+        peakRatio(peakRatio),
+        over_db(over_db),
+        maxScaleLoss_db(maxScaleLoss_db) {}
+  Quantity quantity;
+  double peakRatio;  // the binding peak over its limit
+  double over_db;
+  std::optional<double> maxScaleLoss_db;  // nullopt: scaling was not allowed at all
 };
 
 // target: one-sided PSD in deg^2/Hz (e.g. RecordSpectrum::psd or rollSpectrum()).

@@ -1,6 +1,8 @@
 #include "drivers/settings.h"
 
+#include <QCoreApplication>
 #include <QSerialPortInfo>
+#include <cmath>
 
 #include "dsp/error.h"
 
@@ -34,13 +36,46 @@ QVariant convert(const SettingDescriptor& d, const QVariant& value) {
     throw Error("setting '" + d.key.toStdString() + "': " + out.toString().toStdString() +
                 " is outside [" + QString::number(d.minimum).toStdString() + ", " +
                 QString::number(d.maximum).toStdString() + "]");
+  if (d.type == SettingType::Integer || d.type == SettingType::Real) {
+    const QString problem = settingValueProblem(d, out.toDouble());
+    if (!problem.isEmpty()) throw Error(problem.toStdString());
+  }
   if (d.type == SettingType::Choice && !d.choices.contains(out.toString()))
     throw Error("setting '" + d.key.toStdString() + "': '" + out.toString().toStdString() +
                 "' is not one of " + d.choices.join(", ").toStdString());
   return out;
 }
 
+QString signProblem(const SettingDescriptor& d, double value) {
+  const char* context = "rb::hw::Settings";
+  switch (d.sign) {
+    case SettingSign::Positive:
+      if (!(value > 0))
+        return QCoreApplication::translate(context, "%1 must be greater than 0.").arg(d.label);
+      break;
+    case SettingSign::NonNegative:
+      if (!(value >= 0))
+        return QCoreApplication::translate(context, "%1 must not be negative.").arg(d.label);
+      break;
+    case SettingSign::NonZero:
+      if (value == 0) return QCoreApplication::translate(context, "%1 must not be 0.").arg(d.label);
+      break;
+    case SettingSign::Any:
+      break;
+  }
+  return {};
+}
+
 }  // namespace
+
+QString settingValueProblem(const SettingDescriptor& d, double value) {
+  if (!std::isfinite(value))
+    return QCoreApplication::translate("rb::hw::Settings", "%1 is not a number.").arg(d.label);
+  if (d.maximum > d.minimum && (value < d.minimum || value > d.maximum))
+    return QCoreApplication::translate("rb::hw::Settings", "%1 must be between %2 and %3.")
+        .arg(d.label, QString::number(d.minimum), QString::number(d.maximum));
+  return signProblem(d, value);
+}
 
 QVariantMap resolveSettings(const SettingsSchema& schema, const QVariantMap& overrides) {
   QVariantMap values;

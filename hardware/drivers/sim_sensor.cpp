@@ -19,6 +19,7 @@ SimSensor::~SimSensor() = default;
 
 SettingsSchema SimSensor::settingsSchema() const {
   using T = SettingType;
+  using N = SettingSign;
   QStringList presets;
   for (const auto& n : sensorPresetNames()) presets << QString::fromStdString(n);
   const auto p = sensorPreset("inclinometer");
@@ -27,15 +28,44 @@ SettingsSchema SimSensor::settingsSchema() const {
        "the values below override it when set"},
       {"speed", "Time compression", T::Real, 1.0, {}, "x", 0.01, 1000, ""},
       {"rate", "Output rate", T::Real, p.rate_hz, {}, "Hz", 0.1, 10000, ""},
-      {"gain", "Gain", T::Real, QVariant(), {}, "", 0, 0, ""},
+      {"gain", "Gain", T::Real, QVariant(), {}, "", 0, 0, "", N::NonZero},
       {"lag_order", "Lag order", T::Choice, QVariant(), {"0", "1", "2"}, "", 0, 0, ""},
-      {"bandwidth", "Bandwidth", T::Real, QVariant(), {}, "Hz", 0, 0, ""},
-      {"latency", "Latency", T::Real, QVariant(), {}, "s", 0, 0, ""},
-      {"noise", "White noise", T::Real, QVariant(), {}, "deg", 0, 0, "sigma per sample"},
+      {"bandwidth", "Bandwidth", T::Real, QVariant(), {}, "Hz", 0, 0, "", N::Positive},
+      {"latency", "Latency", T::Real, QVariant(), {}, "s", 0, 0, "", N::NonNegative},
+      {"noise",
+       "White noise",
+       T::Real,
+       QVariant(),
+       {},
+       "deg",
+       0,
+       0,
+       "sigma per sample",
+       N::NonNegative},
       {"drift", "Bias drift", T::Real, QVariant(), {}, "deg/s", 0, 0, ""},
-      {"random_walk", "Bias random walk", T::Real, QVariant(), {}, "deg/sqrt(s)", 0, 0, ""},
-      {"resolution", "Resolution", T::Real, QVariant(), {}, "deg", 0, 0, ""},
+      {"random_walk",
+       "Bias random walk",
+       T::Real,
+       QVariant(),
+       {},
+       "deg/sqrt(s)",
+       0,
+       0,
+       "",
+       N::NonNegative},
+      {"resolution", "Resolution", T::Real, QVariant(), {}, "deg", 0, 0, "", N::NonNegative},
       {"seed", "Noise seed", T::Integer, 1, {}, "", 0, 0, ""},
+      {"freeze_at_s",
+       "Freeze the output at",
+       T::Real,
+       -1.0,
+       {},
+       "s",
+       0,
+       0,
+       "seconds after the sensor opens; < 0: never",
+       N::Any,
+       true},
   };
   return s + formatSettings("tss1");
 }
@@ -71,6 +101,8 @@ void SimSensor::open() {
   model_ = std::make_unique<SensorModel>(modelParams());
   reader_ = std::make_unique<FrameReader>(parserOptionsFrom(settings()));
   speed_ = settings()["speed"].toDouble();
+  freezeAt_ = settings()["freeze_at_s"].toDouble();
+  frozen_.reset();
   hostStart_ = hostNow_s();
   simTime_ = nextSample_ = 0.0;
   index_ = 0;
@@ -94,6 +126,13 @@ void SimSensor::catchUp() {
   if (model_ && timer_.isActive()) tick();
 }
 
+// The model's output, or from freeze_at_s on the value it had then: a stuck sensor.
+double SimSensor::output() {
+  if (freezeAt_ < 0 || simTime_ < freezeAt_) return model_->output();
+  if (!frozen_) frozen_ = model_->output();
+  return *frozen_;
+}
+
 void SimSensor::tick() {
   const double known = source_ ? source_->simulatedUntil_s() : hostNow_s();
   const double target = (std::min(hostNow_s(), known) - hostStart_) * speed_;
@@ -107,7 +146,7 @@ void SimSensor::tick() {
     if (simTime_ + 1e-12 < nextSample_) continue;
     nextSample_ += period;
     SensorFrame f;
-    f.roll_deg = model_->output();
+    f.roll_deg = output();
     f.pitch_deg = 0.0;
     reader_->feed(encodeSensorFrame(f, encode, std::fmod(simTime_, 86400.0)),
                   [&](const SensorFrame& parsed, std::size_t) {

@@ -4,9 +4,10 @@
 // through the chosen output format's encoder and parser, so their resolution is the format's.
 // It samples no later than the source has simulated (MotionSource::simulatedUntil_s()).
 // Settings: preset, rate, gain, lag_order, bandwidth, latency, noise, drift, random_walk,
-// resolution, format, speed, seed.
+// resolution, format, speed, seed; freeze_at_s (developer: a stuck sensor from then on).
 #include <QTimer>
 #include <memory>
+#include <optional>
 
 #include "drivers/angle_sensor.h"
 #include "frames/frame_reader.h"
@@ -34,12 +35,15 @@ class SimSensor : public AngleSensor {
 
  private:
   void tick();
+  double output();
   SensorModelParams modelParams() const;
   const MotionSource* source_ = nullptr;
   std::unique_ptr<SensorModel> model_;
   std::unique_ptr<FrameReader> reader_;
   QTimer timer_{this};  // a child: it moves with the object
   double speed_ = 1.0, hostStart_ = 0.0, simTime_ = 0.0, nextSample_ = 0.0;
+  double freezeAt_ = -1.0;  // sensor time from which the output stays put (< 0: never)
+  std::optional<double> frozen_;
   std::uint64_t index_ = 0;
 };
 

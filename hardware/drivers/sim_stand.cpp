@@ -65,7 +65,9 @@ SettingsSchema SimStand::settingsSchema() const {
        "s",
        0,
        0,
-       "run time; < 0: never"},
+       "run time; < 0: never",
+       SettingSign::Any,
+       true},
   };
 }
 

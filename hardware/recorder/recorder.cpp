@@ -1,5 +1,6 @@
 #include "recorder/recorder.h"
 
+#include "dsp/error_reason.h"
 #include "recorder/recorder_worker.h"
 
 namespace rb::hw {
@@ -71,7 +72,7 @@ void Recorder::start(const RecorderConfig& config) {
         try {
           worker->start(config);
         } catch (const std::exception& e) {
-          worker->abort(QString::fromUtf8(e.what()));
+          worker->abort(QString::fromStdString(reasonOnly(e.what())));
         }
       },
       Qt::QueuedConnection);

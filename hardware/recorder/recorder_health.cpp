@@ -78,7 +78,20 @@ void RecorderWorker::checkStreams() {
     return fault("health", tr("no stand feedback for %1 s").arg(now - lastFeedback_, 0, 'f', 3));
   const auto c = sensor_->counters();
   if (c.good + c.bad >= 100 && c.bad > config_.maxBadFrameShare * (c.good + c.bad))
-    fault("health", tr("%1 bad frames of %2").arg(c.bad).arg(c.good + c.bad));
+    return fault("health", tr("%1 bad frames of %2").arg(c.bad).arg(c.good + c.bad));
+  if (phase_ == Phase::Running) checkFlatLine();
+}
+
+// A sensor that stays put while the stand moves records nothing of the motion: the run stops
+// (outcome Interrupted) with an alarm that the session's events keep.
+void RecorderWorker::checkFlatLine() {
+  const auto flat = flatLine_.check();
+  if (!flat) return;
+  fault("alarm", tr("flat-lined sensor: its output has stayed at %1° for %2 s while the stand "
+                    "moved through %3°; the record of this run is worthless")
+                     .arg(flat->value_deg, 0, 'f', 2)
+                     .arg(flat->duration_s, 0, 'f', 1)
+                     .arg(flat->standTravel_deg, 0, 'f', 1));
 }
 
 void RecorderWorker::flushLive() {

@@ -124,6 +124,7 @@ void RecorderWorker::onStreamStarted() {
   if (phase_ != Phase::Starting || !sensorStarted_ || !feedbackStarted_) return;
   recordStart_ = hostNow_s();
   lastSensorSample_ = lastFeedback_ = 0;
+  flatLine_.reset();
   phase_ = Phase::PreRoll;
   note("health",
        tr("both streams are live after %1 s").arg(recordStart_ - startingSince_, 0, 'f', 3));
@@ -167,6 +168,7 @@ void RecorderWorker::onFeedback(const FeedbackBlockPtr& block) {
   progress_.referenceSamples += samples.size();
   progress_.feedbackGaps += block->seqGaps;
   if (block->seqGaps) note("health", QString("%1 feedback line(s) lost").arg(block->seqGaps));
+  for (const auto& s : samples) flatLine_.addReference(s.t_s, s.angle_deg);
   if (!samples.empty()) progress_.lastReference_deg = samples.back().angle_deg;
   sink_->appendReference(samples);
   live_->reference.insert(live_->reference.end(), samples.begin(), samples.end());
@@ -183,6 +185,7 @@ void RecorderWorker::onSamples(const SensorBlockPtr& block) {
   progress_.deviceSamples += samples.size();
   progress_.sensor = sensor_->counters();
   lastSensorSample_ = deviceNow();
+  for (const auto& s : samples) flatLine_.addDevice(s.t_s, s.roll_deg);
   if (!samples.empty()) progress_.lastDevice_deg = samples.back().roll_deg;
   sink_->appendDevice(samples);
   live_->device.insert(live_->device.end(), samples.begin(), samples.end());

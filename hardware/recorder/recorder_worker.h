@@ -4,6 +4,7 @@
 #include <QTimer>
 #include <memory>
 
+#include "recorder/flat_line.h"
 #include "recorder/recorder.h"
 
 namespace rb::hw {
@@ -50,6 +51,7 @@ class RecorderWorker : public QObject {
   void onHealthTick();
   void checkStartup();
   void checkStreams();
+  void checkFlatLine();
   void keepAlive();
   void fault(const QString& kind, const QString& reason);
   void beginStop();
@@ -78,6 +80,7 @@ class RecorderWorker : public QObject {
   QString faultReason_;
   QTimer healthTimer_{this};  // a child: it moves with the worker
   std::shared_ptr<LiveBlock> live_;
+  FlatLineDetector flatLine_;
 };
 
 }  // namespace rb::hw

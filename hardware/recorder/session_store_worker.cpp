@@ -3,6 +3,7 @@
 #include <cmath>
 #include <exception>
 
+#include "dsp/error_reason.h"
 #include "json/program_json.h"
 
 namespace rb::hw {
@@ -30,7 +31,7 @@ session::RunStatus statusOf(RunOutcome outcome) {
 // An exception here would end the process (it cannot cross the event loop): it becomes a
 // reported failure, and the writer is left alone from then on.
 template <typename Work>
-bool SessionStoreWorker::guarded(const char* what, Work work, bool afterFailure) {
+bool SessionStoreWorker::guarded(const QString& doing, Work work, bool afterFailure) {
   if (failed_ && !afterFailure) return false;
   if (failed_ && writer_ && writer_->failed()) return false;
   QString reason;
@@ -39,11 +40,11 @@ bool SessionStoreWorker::guarded(const char* what, Work work, bool afterFailure)
     if (!writer_ || !writer_->failed()) return true;
     reason = writer_->failure();
   } catch (const std::exception& e) {
-    reason = QString::fromUtf8(e.what());
+    reason = QString::fromStdString(reasonOnly(e.what()));
   } catch (...) {
     reason = QStringLiteral("unknown error");
   }
-  if (!failed_) emit failed(QString("session file, %1: %2").arg(QLatin1String(what), reason));
+  if (!failed_) emit failed(tr("The session file failed while %1: %2").arg(doing, reason));
   failed_ = true;
   return false;
 }
@@ -57,7 +58,7 @@ QString SessionStoreWorker::create(const QString& path, const session::SessionMe
   lastReference_ = lastDevice_ = -1e300;
   anyRun_ = failed_ = false;
   lastRun_ = 0;
-  guarded("create", [&] {
+  guarded(tr("creating it"), [&] {
     metadata_ = metadata;
     writer_ = session::SessionWriter::create(path, metadata);
     id = writer_->sessionId();
@@ -66,7 +67,7 @@ QString SessionStoreWorker::create(const QString& path, const session::SessionMe
 }
 
 void SessionStoreWorker::updateMetadata(const session::SessionMetadata& metadata) {
-  guarded("metadata", [&] {
+  guarded(tr("storing the test's details"), [&] {
     if (!writer_) return;
     metadata_ = metadata;
     writer_->updateMetadata(metadata);
@@ -95,7 +96,7 @@ void SessionStoreWorker::ensureStreams(const RunHeader& h) {
 
 void SessionStoreWorker::beginRun(session::RunKind kind, const QString& name,
                                   const RunHeader& header) {
-  guarded("begin run", [&] {
+  guarded(tr("starting a run"), [&] {
     if (!writer_) throw session::SessionError("no session is open");
     ensureStreams(header);
     // The first run keeps its own times; later ones follow on the session's time line.
@@ -113,7 +114,7 @@ void SessionStoreWorker::beginRun(session::RunKind kind, const QString& name,
 void SessionStoreWorker::append(session::StreamId stream, double& last,
                                 const std::vector<double>& t, const std::vector<double>& v) {
   if (!writer_ || !run_) return;
-  guarded("append", [&] {
+  guarded(tr("recording samples"), [&] {
     std::vector<double> times, values;
     times.reserve(t.size());
     values.reserve(t.size());
@@ -141,7 +142,7 @@ void SessionStoreWorker::appendDevice(const std::vector<double>& t, const std::v
 }
 
 void SessionStoreWorker::note(const QString& action, const QString& detail) {
-  guarded("audit", [&] {
+  guarded(tr("writing the audit trail"), [&] {
     if (writer_) writer_->audit(action, detail);
   });
 }
@@ -165,7 +166,7 @@ void SessionStoreWorker::endRun(RunOutcome outcome, const QString& reason) {
 }
 
 void SessionStoreWorker::injectFailure(const QString& what) {
-  guarded("injected", [&] { throw session::SessionError(what.toStdString()); });
+  guarded(tr("a fault was injected"), [&] { throw session::SessionError(what.toStdString()); });
 }
 
 std::optional<qint64> SessionStoreWorker::lastRunId() const {
@@ -176,7 +177,7 @@ std::optional<qint64> SessionStoreWorker::lastRunId() const {
 
 std::optional<qint64> SessionStoreWorker::storeAnalysis(const session::NewAnalysis& analysis) {
   std::optional<qint64> id;
-  guarded("store analysis", [&] {
+  guarded(tr("storing an analysis"), [&] {
     if (!writer_) throw session::SessionError("no session is open");
     id = writer_->storeAnalysis(analysis);
     writer_->flush();
@@ -190,7 +191,9 @@ void SessionStoreWorker::close() {
   try {
     writer_->close();
   } catch (const std::exception& e) {
-    if (!failed_) emit failed(QString("session file, close: %1").arg(QString::fromUtf8(e.what())));
+    if (!failed_)
+      emit failed(tr("The session file failed while %1: %2")
+                      .arg(tr("closing it"), QString::fromStdString(reasonOnly(e.what()))));
     failed_ = true;
   }
   writer_.reset();

@@ -35,7 +35,8 @@ class SessionStoreWorker : public QObject {
 
  private:
   template <typename Work>
-  bool guarded(const char* what, Work work, bool afterFailure = false);
+  // `doing`: what the store was doing, for the operator ("recording samples"), translated.
+  bool guarded(const QString& doing, Work work, bool afterFailure = false);
   void ensureStreams(const RunHeader& header);
   void append(session::StreamId stream, double& last, const std::vector<double>& t,
               const std::vector<double>& v);

@@ -4,6 +4,7 @@
 // given sigma (tests/core/session/session_fixture.h), so the archived sigma is a real result.
 #include <QDir>
 #include <QFile>
+#include <QJsonArray>
 #include <QSqlDatabase>
 #include <QSqlQuery>
 #include <QString>
@@ -50,6 +51,37 @@ inline QString writeSampleSession(const QString& path, const SampleSession& s) {
   w->close();
   reanalyze(path, run, {}, QStringLiteral("A. Operator"), QStringLiteral("initial analysis"));
   return path;
+}
+
+// Adds a stage-1 table to a closed session, as the linearity page stores it: K = 0.996 at ±5°
+// over four periods when the stage passed, K = 0.93 (|K − 1| beyond the 0.01 tolerance) when not.
+inline void addLinearityTable(const QString& path, bool pass) {
+  using namespace rb::session;
+  const qint64 run = SessionReader(path).lastRun(RunKind::Dynamic)->id;
+  const double gain = pass ? 0.996 : 0.93;
+  QJsonArray points;
+  for (double period : {3.0, 5.0, 7.0, 10.0})
+    points.append(QJsonObject{{"period_s", period},
+                              {"amplitude_deg", 5.0},
+                              {"gain", gain},
+                              {"phase_deg", -1.0},
+                              {"residual_deg", 0.01},
+                              {"thd", 0.002},
+                              {"pass", pass}});
+  auto w = SessionWriter::openForAppend(path);
+  w->storeAnalysis({run,
+                    "linearity",
+                    {},
+                    "stage 1",
+                    "stand",
+                    "sensor",
+                    {},
+                    QJsonObject{{"tolerance", 0.01},
+                                {"gain_mean", gain},
+                                {"gain_std", 0.0},
+                                {"pass", pass},
+                                {"points", points}}});
+  w->close();
 }
 
 // A session whose recording never closed (state "recording", no seal) but whose last commits

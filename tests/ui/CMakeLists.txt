@@ -1,8 +1,21 @@
 # GUI tests (offscreen): plots, wizard pages, the wizard end to end on simulators, abort, browser.
 set(CMAKE_AUTOMOC ON)
 rollbench_add_test(ui_plots SOURCES tst_plots.cpp LIBS rollbench_ui)
+rollbench_add_test(ui_device_settings SOURCES tst_device_settings.cpp ui_test_support.h
+  LIBS rollbench_ui)
 rollbench_add_test(ui_wizard_pages SOURCES tst_wizard_pages.cpp ui_test_support.h LIBS rollbench_ui)
 rollbench_add_test(ui_recording_abort SOURCES tst_recording_abort.cpp ui_test_support.h
+  LIBS rollbench_ui TIMEOUT 600)
+rollbench_add_test(ui_run_alarms SOURCES tst_run_alarms.cpp ui_test_support.h
+  LIBS rollbench_ui TIMEOUT 600)
+rollbench_add_test(ui_verdict_banner SOURCES tst_verdict_banner.cpp ui_test_support.h
+  LIBS rollbench_ui)
+rollbench_add_test(ui_session_view_open SOURCES tst_session_view_open.cpp ui_test_support.h
+  LIBS rollbench_ui)
+rollbench_add_test(ui_linearity_stage SOURCES tst_linearity_stage.cpp ui_test_support.h
+  LIBS rollbench_ui TIMEOUT 600)
+rollbench_add_test(ui_export SOURCES tst_export.cpp ui_test_support.h LIBS rollbench_ui)
+rollbench_add_test(ui_user_messages SOURCES tst_user_messages.cpp ui_test_support.h
   LIBS rollbench_ui TIMEOUT 600)
 rollbench_add_test(ui_session_browser SOURCES tst_session_browser.cpp ui_test_support.h
   LIBS rollbench_ui)

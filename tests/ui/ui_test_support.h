@@ -38,6 +38,17 @@ struct ErrorLog {
   }
 };
 
+// A wizard on its own test lifecycle (the simulators), its errors collected, shown.
+struct ShownWizard {
+  hw::TestLifecycle test;
+  ui::TestWizard wizard;
+  ErrorLog errors;
+  explicit ShownWizard(const QString& sessionFolder) : wizard(test, {}, sessionFolder) {
+    wizard.setErrorHandler(errors.handler());
+    wizard.show();
+  }
+};
+
 template <typename T>
 T* child(QWidget* parent, const char* name) {
   T* widget = parent->findChild<T*>(QString::fromLatin1(name));

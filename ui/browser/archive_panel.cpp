@@ -11,6 +11,7 @@
 
 #include "browser/archive_settings.h"
 #include "browser/archive_trend_chart.h"
+#include "common/user_message.h"
 
 namespace rb::ui {
 
@@ -120,7 +121,7 @@ void ArchivePanel::editSettings() {
   try {
     s.save();
   } catch (const std::exception& e) {
-    QMessageBox::warning(this, tr("Archive connection"), QString::fromUtf8(e.what()));
+    QMessageBox::warning(this, tr("Archive connection"), userMessage(e));
     return;
   }
   source_->setUrl(s.url);

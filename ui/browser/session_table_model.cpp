@@ -4,6 +4,7 @@
 #include <QFileInfo>
 
 #include "common/background.h"
+#include "common/verdict_banner.h"
 
 namespace rb::ui {
 
@@ -14,6 +15,7 @@ SessionRow readSessionRow(const QString& path) {
     row.summary = session::summarizeSession(path);
     session::SessionReader reader(path);
     row.tolerance_deg = reader.metadata().device.tolerance_deg;
+    row.verdictInputs = session::verdictInputs(reader);
     if (const auto run = reader.lastRun(session::RunKind::Dynamic)) {
       row.runStatus = session::statusName(run->status);
     }
@@ -25,7 +27,7 @@ SessionRow readSessionRow(const QString& path) {
     const QString pdf = info.dir().filePath(info.completeBaseName() + ".pdf");
     if (QFileInfo::exists(pdf)) row.protocolPath = pdf;
   } catch (const std::exception& e) {
-    row.error = QString::fromUtf8(e.what());
+    row.error = userMessage(e);
   }
   return row;
 }
@@ -66,11 +68,15 @@ int SessionTableModel::columnCount(const QModelIndex& parent) const {
 
 QString SessionTableModel::verdict(const SessionRow& r) {
   if (!r.error.isEmpty()) return tr("unreadable");
-  if (!r.summary.integrityOk) return tr("integrity problem");
-  if (!r.summary.errorRms_deg) return tr("no result");
-  if (r.runStatus == "interrupted") return tr("interrupted");
-  if (!r.tolerance_deg) return tr("no limit specified");
-  return *r.summary.errorRms_deg <= *r.tolerance_deg ? tr("pass") : tr("fail");
+  switch (session::decideVerdict(r.verdictInputs).decision) {
+    case dsp::Decision::Pass:
+      return tr("pass");
+    case dsp::Decision::Fail:
+      return tr("fail");
+    case dsp::Decision::NoStatement:
+      break;
+  }
+  return tr("no statement");
 }
 
 QVariant SessionTableModel::data(const QModelIndex& index, int role) const {
@@ -82,6 +88,8 @@ QVariant SessionTableModel::data(const QModelIndex& index, int role) const {
     if (index.column() == Sigma) return s.errorRms_deg ? QVariant(*s.errorRms_deg) : QVariant(-1.0);
     role = Qt::DisplayRole;
   }
+  if (role == Qt::ToolTipRole && index.column() == Verdict && r.error.isEmpty())
+    return verdictReasons(session::decideVerdict(r.verdictInputs), r.verdictInputs).join('\n');
   if (role == Qt::ToolTipRole) return r.error.isEmpty() ? s.path : r.error;
   if (role != Qt::DisplayRole) return {};
   switch (index.column()) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "session/session_review.h"
+#include "session/session_verdict.h"
 
 namespace rb::ui {
 
@@ -13,6 +14,7 @@ struct SessionRow {
   session::SessionSummary summary;
   QString runStatus;  // of the last dynamic run: completed, interrupted, ...
   std::optional<double> tolerance_deg;
+  session::VerdictInputs verdictInputs;  // the session's one verdict (session_verdict.h)
   int protocols = 0, signedProtocols = 0;
   QString protocolPath;  // the PDF beside the session, if any
   QString error;         // when the file could not be read
@@ -38,6 +40,8 @@ class SessionTableModel : public QAbstractTableModel {
   QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
   QVariant headerData(int section, Qt::Orientation orientation, int role) const override;
 
+  // The session's one verdict, as the protocol and the results page state it: pass, fail, no
+  // statement (its reasons are the cell's tooltip), or unreadable.
   static QString verdict(const SessionRow& row);
 
  signals:

@@ -20,6 +20,7 @@ struct SessionView::Loaded {
   std::optional<session::AnalysisRecord> dynamic, linearity;
   session::IntegrityReport integrity;
   std::vector<session::ProtocolRecord> protocols;
+  session::VerdictInputs verdictInputs;
 };
 
 dsp::Spectrum psdFromJson(const QJsonObject& result) {
@@ -34,6 +35,7 @@ dsp::Spectrum psdFromJson(const QJsonObject& result) {
 
 SessionView::SessionView(QWidget* parent)
     : QWidget(parent), nssDirectory_(report::defaultNssDirectory()) {
+  verdict_ = new VerdictBanner;
   summary_ = new QTextBrowser;
   summary_->setObjectName("sessionSummary");
   psd_ = new SpectrumPlot;
@@ -50,22 +52,23 @@ SessionView::SessionView(QWidget* parent)
   maxLag_->setRange(0, 3600);
   maxLag_->setSuffix(tr(" s"));
   maxLag_->setSpecialValueText(tr("by the rule"));
-  auto* reanalyse = new QPushButton(tr("&Re-analyse"));
-  reanalyse->setObjectName("reanalyse");
-  connect(reanalyse, &QPushButton::clicked, this, &SessionView::reanalyse);
-  auto* verify = new QPushButton(tr("&Verify"));
-  verify->setObjectName("verify");
-  connect(verify, &QPushButton::clicked, this, &SessionView::verify);
+  reanalyse_ = new QPushButton(tr("&Re-analyse"));
+  reanalyse_->setObjectName("reanalyse");
+  connect(reanalyse_, &QPushButton::clicked, this, &SessionView::reanalyse);
+  verify_ = new QPushButton(tr("&Verify"));
+  verify_->setObjectName("verify");
+  connect(verify_, &QPushButton::clicked, this, &SessionView::verify);
   log_ = new QListWidget;
   log_->setObjectName("reviewLog");
   auto* controls = new QFormLayout;
   controls->addRow(tr("Lag window"), window_);
   controls->addRow(tr("Maximum lag"), maxLag_);
   auto* buttons = new QHBoxLayout;
-  buttons->addWidget(reanalyse);
-  buttons->addWidget(verify);
+  buttons->addWidget(reanalyse_);
+  buttons->addWidget(verify_);
   controls->addRow(buttons);
   auto* left = new QVBoxLayout;
+  left->addWidget(verdict_);
   left->addWidget(summary_, 1);
   left->addLayout(controls);
   left->addWidget(log_);
@@ -75,6 +78,7 @@ SessionView::SessionView(QWidget* parent)
   auto* layout = new QHBoxLayout(this);
   layout->addLayout(left, 2);
   layout->addLayout(right, 3);
+  clearView(false);
 }
 
 QString SessionView::summaryText() const {
@@ -82,7 +86,25 @@ QString SessionView::summaryText() const {
 }
 
 void SessionView::open(const QString& path) {
+  load(path, false);
+}
+
+void SessionView::clearView(bool keepLog) {
+  dynamicRun_.reset();
+  verdict_->clearVerdict();
+  summary_->clear();
+  psd_->removeCurves();
+  psd_->replot();
+  linearity_->setTable({});
+  if (!keepLog) log_->clear();
+  reanalyse_->setEnabled(false);
+  verify_->setEnabled(false);
+}
+
+// keepLog: the same session read again after a re-analysis keeps what the log says about it.
+void SessionView::load(const QString& path, bool keepLog) {
   path_ = path;
+  clearView(keepLog);
   summary_->setPlainText(tr("Reading %1…").arg(QFileInfo(path).fileName()));
   runInBackground(
       this,
@@ -93,6 +115,7 @@ void SessionView::open(const QString& path) {
         data.runs = reader.runs();
         data.integrity = reader.openReport();
         data.protocols = reader.protocols();
+        data.verdictInputs = session::verdictInputs(reader);
         if (const auto run = reader.lastRun(session::RunKind::Dynamic)) {
           data.dynamic = reader.latestAnalysis(run->id, "dynamic");
         }
@@ -101,12 +124,17 @@ void SessionView::open(const QString& path) {
         }
         return data;
       },
-      [this](Loaded data) {
+      [this, path](Loaded data) {
+        if (path != path_) return;  // another session was opened meanwhile
         show(data);
+        reanalyse_->setEnabled(dynamicRun_.has_value());
+        verify_->setEnabled(true);
         emit loaded(path_);
       },
-      [this](const QString& error) {
+      [this, path](const QString& error) {
+        if (path != path_) return;
         summary_->setPlainText(error);
+        emit openFailed(path, error);
         emit failed(tr("Open session"), error);
       });
 }
@@ -115,18 +143,26 @@ void SessionView::show(const Loaded& d) {
   const auto& m = d.metadata;
   QStringList html;
   html << "<h3>" + (m.device.type + " " + m.device.model).toHtmlEscaped() + "</h3>";
-  html << tr("Serial %1, firmware %2").arg(m.device.serial, m.device.firmware).toHtmlEscaped();
-  html << tr("Operator %1; customer %2; lab %3")
-              .arg(m.operatorName, m.customer.name, m.lab.name)
-              .toHtmlEscaped();
+  // Only the fields that were filled in: an empty one printed "firmware" with nothing after it.
+  QStringList item, people;
+  if (!m.device.serial.isEmpty()) item << tr("serial %1").arg(m.device.serial);
+  if (!m.device.firmware.isEmpty()) item << tr("firmware %1").arg(m.device.firmware);
+  if (!m.operatorName.isEmpty()) people << tr("operator %1").arg(m.operatorName);
+  if (!m.customer.name.isEmpty()) people << tr("customer %1").arg(m.customer.name);
+  if (!m.lab.name.isEmpty()) people << tr("lab %1").arg(m.lab.name);
+  if (!item.isEmpty()) html << item.join(", ").toHtmlEscaped();
+  if (!people.isEmpty()) html << people.join("; ").toHtmlEscaped();
   html << tr("Created %1 with RollBench %2 (%3)")
               .arg(m.createdUtc, m.softwareVersion, m.gitHash)
               .toHtmlEscaped();
   html << "<b>" + tr("Runs") + "</b>";
   for (const auto& r : d.runs) {
-    html << QString("%1 — %2 (%3) %4")
-                .arg(session::kindName(r.kind), r.name, session::statusName(r.status),
-                     r.statusDetail)
+    // "linearity — linearity" said nothing twice: the kind only when the name is the kind.
+    const QString kind = session::kindName(r.kind);
+    const QString what = r.name.isEmpty() || r.name == kind ? kind : kind + " — " + r.name;
+    html << QString("%1 (%2) %3")
+                .arg(what, session::statusName(r.status), r.statusDetail)
+                .trimmed()
                 .toHtmlEscaped();
   }
   dynamicRun_.reset();
@@ -159,6 +195,7 @@ void SessionView::show(const Loaded& d) {
                 .toHtmlEscaped();
   }
   summary_->setHtml(html.join("<br>"));
+  verdict_->setVerdict(session::decideVerdict(d.verdictInputs), d.verdictInputs);
 }
 
 }  // namespace rb::ui

@@ -7,9 +7,11 @@
 #include <QDoubleSpinBox>
 #include <QJsonObject>
 #include <QListWidget>
+#include <QPushButton>
 #include <QTextBrowser>
 #include <QWidget>
 
+#include "common/verdict_banner.h"
 #include "plots/linearity_chart.h"
 #include "plots/spectrum_plot.h"
 
@@ -19,10 +21,14 @@ class SessionView : public QWidget {
   Q_OBJECT
  public:
   explicit SessionView(QWidget* parent = nullptr);
-  // Reads the file in the background; loaded() or failed() follows.
+  // Clears the view (nothing of the previous session stays: PSD, K chart, log, verdict; Re-analyse
+  // and Verify disabled), then reads the file in the background; loaded() follows, or
+  // openFailed() and failed() with the view left empty but for the error.
   void open(const QString& path);
   QString path() const { return path_; }
   QString summaryText() const;
+  // The session's one verdict, as the banner above the summary shows it.
+  const VerdictBanner* verdictBanner() const { return verdict_; }
   void reanalyse();
   // Verify checks the lab's signatures against this NSS database (default: the lab's).
   void setNssDirectory(const QString& directory) { nssDirectory_ = directory; }
@@ -30,21 +36,26 @@ class SessionView : public QWidget {
 
  signals:
   void loaded(const QString& path);
+  void openFailed(const QString& path, const QString& error);
   void failed(const QString& title, const QString& message);
   void reanalysed(double sigma_deg);
   void verified(bool ok, const QString& report);
 
  private:
   struct Loaded;
+  void load(const QString& path, bool keepLog);
+  void clearView(bool keepLog);
   void show(const Loaded& data);
 
   QString path_;
+  VerdictBanner* verdict_;
   QTextBrowser* summary_;
   SpectrumPlot* psd_;
   LinearityChart* linearity_;
   QComboBox* window_;
   QDoubleSpinBox* maxLag_;
   QListWidget* log_;
+  QPushButton *reanalyse_, *verify_;
   std::optional<qint64> dynamicRun_;
   QString nssDirectory_;
 };

@@ -41,7 +41,7 @@ void SessionView::reanalyse() {
         const double sigma = record.result.value("error_rms_deg").toDouble();
         log_->addItem(tr("Revision %1: σ = %2°").arg(record.revision).arg(sigma, 0, 'f', 4));
         emit reanalysed(sigma);
-        open(path_);
+        load(path_, true);
       },
       [this](const QString& error) {
         log_->addItem(error);

@@ -55,6 +55,12 @@ void AppSettings::addRecentSession(const QString& path) {
   settings_.setValue("sessions/recent", list);
 }
 
+void AppSettings::removeRecentSession(const QString& path) {
+  QStringList list = recentSessions();
+  list.removeAll(QFileInfo(path).absoluteFilePath());
+  settings_.setValue("sessions/recent", list);
+}
+
 QVariantMap AppSettings::deviceSettings(const QString& driverId) const {
   return settings_.value("devices/" + driverId).toMap();
 }

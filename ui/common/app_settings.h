@@ -30,6 +30,8 @@ class AppSettings {
   QStringList recentSessions() const;
   // Puts the path first, drops missing files, keeps at most kRecentLimit.
   void addRecentSession(const QString& path);
+  // A file that failed to open leaves the list.
+  void removeRecentSession(const QString& path);
   static constexpr int kRecentLimit = 8;
 
   // Values of a driver's self-describing settings, by driver id ("stand/serial", ...).

@@ -1,11 +1,14 @@
 #pragma once
 // Heavy work off the GUI thread: runs `work` on the thread pool and calls `done(result)` or
-// `fail(message)` back on the owner's thread. An exception in `work` becomes `fail`'s message.
+// `fail(message)` back on the owner's thread. An exception in `work` becomes `fail`'s message
+// (userMessage(): its reason, without the code location core's messages start with).
 // The watcher is parented to `owner`, so nothing is delivered to a destroyed owner.
 #include <QFutureWatcher>
 #include <QtConcurrent>
 #include <optional>
 #include <utility>
+
+#include "common/user_message.h"
 
 namespace rb::ui {
 
@@ -33,7 +36,7 @@ void runInBackground(QObject* owner, Work work, Done done, Fail fail) {
     try {
       outcome.value = work();
     } catch (const std::exception& e) {
-      outcome.error = QString::fromUtf8(e.what());
+      outcome.error = userMessage(e);
     }
     return outcome;
   }));

@@ -5,6 +5,7 @@
 #include <QScrollArea>
 #include <QVBoxLayout>
 
+#include "common/user_message.h"
 #include "drivers/driver_factory.h"
 #include "wizard/connection_check.h"
 
@@ -48,6 +49,7 @@ DeviceSettingsDialog::DeviceSettingsDialog(AppSettings& settings, QWidget* paren
 void DeviceSettingsDialog::addDriver(const QString& id, const QString& title,
                                      const hw::SettingsSchema& schema) {
   auto* form = new SettingsForm(schema, settings_.deviceSettings(id));
+  form->setObjectName(id);
   auto* scroll = new QScrollArea;
   scroll->setWidget(form);
   scroll->setWidgetResizable(true);
@@ -55,7 +57,17 @@ void DeviceSettingsDialog::addDriver(const QString& id, const QString& title,
   forms_.append({id, form});
 }
 
+// Saves exactly what the tabs show, or nothing while one of them holds a value no device can
+// take (the message names the field; its tab comes to the front).
 void DeviceSettingsDialog::accept() {
+  for (int i = 0; i < forms_.size(); ++i) {
+    const QString problem = forms_.at(i).form->validate();
+    if (problem.isEmpty()) continue;
+    tabs_->setCurrentIndex(i);
+    forms_.at(i).form->validate();  // the field focused on its now visible tab
+    status_->setText(tr("Nothing was saved. %1 (tab \"%2\")").arg(problem, tabs_->tabText(i)));
+    return;
+  }
   for (const DriverForm& f : forms_) settings_.setDeviceSettings(f.id, f.form->values());
   QDialog::accept();
 }
@@ -80,7 +92,7 @@ void DeviceSettingsDialog::testConnection() {
   try {
     check->start(c);
   } catch (const std::exception& e) {
-    status_->setText(tr("Not connected: %1").arg(QString::fromUtf8(e.what())));
+    status_->setText(tr("Not connected: %1").arg(userMessage(e)));
     check->deleteLater();
   }
 }

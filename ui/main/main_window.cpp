@@ -53,6 +53,15 @@ MainWindow::MainWindow(AppSettings& settings, hw::TestLifecycle& test, QWidget* 
     QMessageBox::information(this, tr("Verification"), report);
   });
   connect(view_, &SessionView::failed, this, &MainWindow::showError);
+  // Only a session that opened goes to Recent; one that failed leaves it.
+  connect(view_, &SessionView::loaded, this, [this](const QString& path) {
+    settings_.addRecentSession(path);
+    refreshRecent();
+  });
+  connect(view_, &SessionView::openFailed, this, [this](const QString& path) {
+    settings_.removeRecentSession(path);
+    refreshRecent();
+  });
   connect(view_, &SessionView::verified, this,
           [this](bool, const QString& report) { statusBar()->showMessage(report, 10000); });
   buildMenus();
@@ -177,8 +186,6 @@ void MainWindow::openSession(const QString& path) {
   pages_->setCurrentIndex(ViewPage);
   view_->setNssDirectory(labNssDirectory(settings_.lab()));
   view_->open(path);
-  settings_.addRecentSession(path);
-  refreshRecent();
   setWindowTitle(tr("RollBench — %1 (read-only)").arg(QFileInfo(path).fileName()));
 }
 

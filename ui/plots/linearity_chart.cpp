@@ -3,7 +3,6 @@
 #include <QJsonArray>
 #include <QLineSeries>
 #include <QScatterSeries>
-#include <QValueAxis>
 #include <map>
 
 namespace rb::ui {
@@ -29,6 +28,18 @@ LinearityChart::LinearityChart(QWidget* parent) : QChartView(parent) {
   setMinimumSize(320, 220);
   chart()->setTitle(tr("Gain K against period"));
   chart()->legend()->setAlignment(Qt::AlignBottom);
+  xAxis_ = new QValueAxis;
+  xAxis_->setTitleText(tr("period T, s"));
+  yAxis_ = new QValueAxis;
+  yAxis_->setTitleText(tr("gain K"));
+  chart()->addAxis(xAxis_, Qt::AlignBottom);
+  chart()->addAxis(yAxis_, Qt::AlignLeft);
+  xAxis_->setVisible(false);
+  yAxis_->setVisible(false);
+}
+
+int LinearityChart::axisCount() const {
+  return static_cast<int>(chart()->axes().size());
 }
 
 int LinearityChart::seriesCount() const {
@@ -38,7 +49,10 @@ int LinearityChart::seriesCount() const {
 void LinearityChart::setTable(const QJsonObject& linearity) {
   QChart* c = chart();
   c->removeAllSeries();
-  for (QAbstractAxis* axis : c->axes()) c->removeAxis(axis);
+  const bool any = !linearity.value("points").toArray().isEmpty();
+  xAxis_->setVisible(any);
+  yAxis_->setVisible(any);
+  if (!any) return;  // nothing to show: an empty chart
   const double tolerance = linearity.value("tolerance").toDouble(0.01);
   std::map<double, QLineSeries*> byAmplitude;
   auto* failed = new QScatterSeries;
@@ -67,16 +81,9 @@ void LinearityChart::setTable(const QJsonObject& linearity) {
     minK = qMin(minK, gain);
     maxK = qMax(maxK, gain);
   }
-  if (byAmplitude.empty()) return;
-  auto* xAxis = new QValueAxis;
-  xAxis->setTitleText(tr("period T, s"));
-  xAxis->setRange(qMax(0.0, minT - 0.5), maxT + 0.5);
-  auto* yAxis = new QValueAxis;
-  yAxis->setTitleText(tr("gain K"));
+  xAxis_->setRange(qMax(0.0, minT - 0.5), maxT + 0.5);
   const double margin = 0.1 * (maxK - minK);
-  yAxis->setRange(minK - margin, maxK + margin);
-  c->addAxis(xAxis, Qt::AlignBottom);
-  c->addAxis(yAxis, Qt::AlignLeft);
+  yAxis_->setRange(minK - margin, maxK + margin);
   QList<QAbstractSeries*> all;
   for (auto& [amplitude, line] : byAmplitude) all.append(line);
   all.append(horizontalLine(tr("1 − tolerance"), 1 - tolerance, minT - 0.5, maxT + 0.5));
@@ -87,8 +94,8 @@ void LinearityChart::setTable(const QJsonObject& linearity) {
     delete failed;
   for (QAbstractSeries* s : all) {
     c->addSeries(s);
-    s->attachAxis(xAxis);
-    s->attachAxis(yAxis);
+    s->attachAxis(xAxis_);
+    s->attachAxis(yAxis_);
   }
 }
 

@@ -5,6 +5,7 @@
 // "gain", "phase_deg", "residual_deg", "thd", "pass"}], "gain_mean", "gain_std", "pass"}.
 #include <QChartView>
 #include <QJsonObject>
+#include <QValueAxis>
 
 namespace rb::ui {
 
@@ -14,6 +15,12 @@ class LinearityChart : public QChartView {
   explicit LinearityChart(QWidget* parent = nullptr);
   void setTable(const QJsonObject& linearity);
   int seriesCount() const;
+  int axisCount() const;
+
+ private:
+  // Made once and kept: axes removed and made anew on every point were drawn twice until the
+  // removed ones' items were deleted later.
+  QValueAxis *xAxis_, *yAxis_;
 };
 
 }  // namespace rb::ui

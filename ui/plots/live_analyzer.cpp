@@ -3,6 +3,7 @@
 #include <QElapsedTimer>
 #include <QtConcurrent>
 
+#include "common/user_message.h"
 #include "dsp/welch.h"
 
 namespace rb::ui {
@@ -42,7 +43,7 @@ std::shared_ptr<const LiveResult> analyse(std::vector<ChunkPtr> reference,
     out->referencePsd =
         dsp::welchPsd(ref.value, ref.rate_hz, dsp::welchSegmentLength(ref.value.size(), 4));
   } catch (const std::exception& e) {
-    *error = QString::fromUtf8(e.what());
+    *error = userMessage(e);
     return nullptr;
   }
   out->computeTime_ms = static_cast<double>(clock.nsecsElapsed()) / 1e6;

@@ -3,6 +3,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMenu>
+#include <QRegularExpression>
 #include <QSvgGenerator>
 
 namespace rb::ui {
@@ -104,6 +105,24 @@ void PlotView::fitToData() {
 }
 
 bool PlotView::exportTo(const QString& path, int width, int height) {
+  const bool cursor = cursorLabel_->visible();
+  cursorLabel_->setVisible(false);
+  cursorLine_->setVisible(false);
+  const bool written = exportByType(path, width, height);
+  cursorLabel_->setVisible(cursor);
+  cursorLine_->setVisible(cursor);
+  return written;
+}
+
+QString PlotView::exportPath(const QString& chosen, const QString& selectedFilter) {
+  static const QStringList kSuffixes{"png", "svg", "pdf"};
+  if (kSuffixes.contains(QFileInfo(chosen).suffix().toLower())) return chosen;
+  static const QRegularExpression pattern(QStringLiteral("\\*\\.([a-z]+)"));
+  const auto match = pattern.match(selectedFilter);
+  return chosen + "." + (match.hasMatch() ? match.captured(1) : QStringLiteral("png"));
+}
+
+bool PlotView::exportByType(const QString& path, int width, int height) {
   const QString suffix = QFileInfo(path).suffix().toLower();
   if (suffix == "png") return savePng(path, width, height);
   if (suffix == "pdf") return savePdf(path, width, height);
@@ -155,10 +174,12 @@ void PlotView::contextMenuEvent(QContextMenuEvent* event) {
 }
 
 void PlotView::askExport() {
-  const QString path = QFileDialog::getSaveFileName(
+  QString filter;
+  const QString chosen = QFileDialog::getSaveFileName(
       this, tr("Export plot"), QString(),
-      tr("PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)"));
-  if (path.isEmpty()) return;
+      tr("PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)"), &filter);
+  if (chosen.isEmpty()) return;
+  const QString path = exportPath(chosen, filter);
   if (!exportTo(path)) {
     QMessageBox::warning(this, tr("Export plot"),
                          tr("The plot could not be written to %1.").arg(path));

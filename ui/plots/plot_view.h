@@ -32,8 +32,13 @@ class PlotView : public QCustomPlot {
   void requestReplot() { throttle_.request(); }
   const ReplotThrottle& throttle() const { return throttle_; }
 
-  // By the file's suffix: .png, .svg or .pdf. Returns false when it could not be written.
+  // By the file's suffix: .png, .svg or .pdf. Returns false when it could not be written. The
+  // image is the plot alone: the cursor read-out the mouse left is not drawn into it.
   bool exportTo(const QString& path, int width = 1200, int height = 700);
+  // The path to write for a name chosen in the export dialog: with the selected filter's suffix
+  // ("*.png") appended when the name has none of .png, .svg, .pdf.
+  static QString exportPath(const QString& chosen, const QString& selectedFilter);
+  bool cursorShown() const { return cursorLabel_->visible(); }
 
  protected:
   void mouseMoveEvent(QMouseEvent* event) override;
@@ -42,6 +47,7 @@ class PlotView : public QCustomPlot {
  private:
   void askExport();
   bool exportSvg(const QString& path, int width, int height);
+  bool exportByType(const QString& path, int width, int height);
 
   ReplotThrottle throttle_;
   QCPItemText* cursorLabel_ = nullptr;

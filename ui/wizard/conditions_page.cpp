@@ -10,6 +10,7 @@
 
 #include "common/background.h"
 #include "common/widgets.h"
+#include "dsp/error.h"
 #include "io/csv_reader.h"
 #include "program/roll_response.h"
 
@@ -138,6 +139,24 @@ void ConditionsPage::compute() {
   }
 }
 
+// The spectrum of a field record, or why the file cannot give one, naming it.
+program::RecordSpectrum ConditionsPage::recordSpectrum(const dsp::TimedSeries& record,
+                                                       const QString& file) {
+  constexpr std::size_t kMinimum = 16;  // analyzeRecordSpectrum's
+  if (record.size() < kMinimum)
+    throw Error(tr("The field record %1 holds %2 samples; its spectrum needs at least %3.")
+                    .arg(file)
+                    .arg(record.size())
+                    .arg(kMinimum)
+                    .toStdString());
+  try {
+    return program::analyzeRecordSpectrum(record);
+  } catch (const std::exception& e) {
+    throw Error(
+        tr("The field record %1 cannot be analysed: %2").arg(file, userMessage(e)).toStdString());
+  }
+}
+
 void ConditionsPage::computeRecord() {
   const QString path = path_->text().trimmed();
   if (path.isEmpty()) {
@@ -155,7 +174,7 @@ void ConditionsPage::computeRecord() {
         const io::AngleRecord record = io::readAngleRecord(path.toStdString(), options);
         OperatingConditions c;
         c.source = QFileInfo(path).fileName();
-        c.spectrum = program::analyzeRecordSpectrum(record.series);
+        c.spectrum = recordSpectrum(record.series, c.source);
         c.record = record.series;
         return c;
       },

@@ -28,6 +28,9 @@ class ConditionsPage : public WizardPage {
   bool busy() const { return busy_; }
 
  private:
+  // The spectrum of a record, or an error that names the file (or the record) and says why.
+  static program::RecordSpectrum recordSpectrum(const dsp::TimedSeries& record,
+                                                const QString& file);
   QWidget* buildSources();
   QWidget* buildModel();
   void computeRecord();

@@ -62,7 +62,7 @@ void ConditionsPage::measureNow() {
               attempt(tr("Measure now"), [&] {
                 OperatingConditions c;
                 c.source = tr("measured now with %1").arg(sensor->description());
-                c.spectrum = program::analyzeRecordSpectrum(*record);
+                c.spectrum = recordSpectrum(*record, tr("measured now"));
                 c.record = *record;
                 show(std::move(c));
               });

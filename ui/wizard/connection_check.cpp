@@ -26,7 +26,8 @@ void ConnectionCheck::start(const Connections& connections, int timeout_ms) {
     lines_ << (ok ? tr("Stand: %1 %2, serial %3").arg(id.vendor, id.model, id.serial)
                   : tr("Stand: %1").arg(message));
     if (ok && stand_->limits()) {
-      const auto& l = *stand_->limits();
+      // By value: limits() returns an optional by value, a reference to its content dangled.
+      const program::StandLimits l = *stand_->limits();
       lines_ << tr("Stand limits: ±%1°, %2°/s, %3°/s²")
                     .arg(l.maxAngle_deg)
                     .arg(l.maxRate_dps)

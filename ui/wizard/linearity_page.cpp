@@ -6,7 +6,10 @@
 #include <QHeaderView>
 #include <QRegularExpression>
 #include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
 
+#include "program/program_eval.h"
 #include "wizard/run_controller.h"
 
 namespace rb::ui {
@@ -49,6 +52,17 @@ LinearityPage::LinearityPage(TestContext& context, hw::TestLifecycle& test, QWid
   run_ = new QPushButton(tr("&Run linearity"));
   run_->setObjectName("runLinearity");
   connect(run_, &QPushButton::clicked, this, &LinearityPage::run);
+  stop_ = new QPushButton(tr("&Stop"));
+  stop_->setObjectName("stopLinearity");
+  stop_->setEnabled(false);
+  connect(stop_, &QPushButton::clicked, this,
+          [this] { abort(tr("the linearity grid was stopped by the operator")); });
+  progress_ = new QProgressBar;
+  progress_->setObjectName("linearityProgress");
+  progress_->setRange(0, 1);
+  progress_->setValue(0);
+  eta_ = new QLabel;
+  eta_->setObjectName("linearityEta");
   auto* periodsLabel = new QLabel(tr("Periods, s"));
   auto* amplitudesLabel = new QLabel(tr("Amplitudes, °"));
   form->addRow(periodsLabel, periods_);
@@ -56,7 +70,12 @@ LinearityPage::LinearityPage(TestContext& context, hw::TestLifecycle& test, QWid
   form->addRow(tr("Cycles per point"), cycles_);
   form->addRow(tr("Tolerance on |K − 1|"), tolerance_);
   form->addRow(skip_);
-  form->addRow(run_);
+  auto* runRow = new QHBoxLayout;
+  runRow->addWidget(run_);
+  runRow->addWidget(stop_);
+  runRow->addWidget(progress_, 1);
+  form->addRow(runRow);
+  form->addRow(eta_);
   require(periodsLabel, periods_);
   require(amplitudesLabel, amplitudes_);
   grid_ = new QTableWidget;
@@ -124,14 +143,84 @@ bool LinearityPage::parseGrid(std::vector<GridPoint>& grid) {
   return true;
 }
 
+// The same motion as makeHarmonicProgram's (a ramp of one period at each end), so that what
+// passes here is what the point's program will be refused for, never halfway through the grid.
+QString LinearityPage::gridProblem(const std::vector<GridPoint>& grid) const {
+  const auto limits = context_.program ? context_.program->limits : program::StandLimits{};
+  for (const GridPoint& g : grid) {
+    program::StandProgram p;
+    p.harmonics = {{1.0 / g.period_s, g.amplitude_deg, 0.0}};
+    p.duration_s = pointDuration_s(g);
+    p.ramp_s = g.period_s;
+    const program::MotionPeaks peaks = program::programPeaks(p);
+    const double f = 1.0 / g.period_s;
+    if (f < limits.minFrequency_hz || f > limits.maxFrequency_hz)
+      return tr("The grid point T = %1 s, A = ±%2° lies outside the stand's frequency band "
+                "%3–%4 Hz. Nothing was run.")
+          .arg(g.period_s)
+          .arg(g.amplitude_deg)
+          .arg(limits.minFrequency_hz)
+          .arg(limits.maxFrequency_hz);
+    // A hair over the limit is within the limit (the peak search is numeric).
+    const struct {
+      double need, limit;
+      const char* text;
+    } checks[] = {
+        {peaks.angle_deg, limits.maxAngle_deg,
+         QT_TR_NOOP("The grid point T = %1 s, A = ±%2° needs ±%3° of angle; the stand allows "
+                    "±%4°. Nothing was run.")},
+        {peaks.rate_dps, limits.maxRate_dps,
+         QT_TR_NOOP("The grid point T = %1 s, A = ±%2° needs %3°/s of rate; the stand allows "
+                    "%4°/s. Nothing was run.")},
+        {peaks.acc_dps2, limits.maxAcc_dps2,
+         QT_TR_NOOP("The grid point T = %1 s, A = ±%2° needs %3°/s² of acceleration; the stand "
+                    "allows %4°/s². Nothing was run.")}};
+    for (const auto& c : checks) {
+      if (c.need <= c.limit * (1 + 1e-9)) continue;
+      return tr(c.text).arg(g.period_s).arg(g.amplitude_deg).arg(c.need, 0, 'f', 1).arg(c.limit);
+    }
+  }
+  return {};
+}
+
+double LinearityPage::pointDuration_s(const GridPoint& point) const {
+  return point.period_s * cycles_->value() + 2.0 * point.period_s;
+}
+
+// Points done of the grid, and the device time the remaining ones take, in host time.
+void LinearityPage::showProgress() {
+  progress_->setRange(0, static_cast<int>(std::max<std::size_t>(gridSize_, 1)));
+  progress_->setValue(static_cast<int>(points_.size()));
+  if (!running_) {
+    eta_->clear();
+    return;
+  }
+  double left = 0;
+  for (const GridPoint& g : pending_) left += pointDuration_s(g);
+  const double speed = context_.connections.simulated() ? context_.connections.speed : 1.0;
+  const int seconds = static_cast<int>(std::ceil(left / std::max(speed, 1e-9)));
+  eta_->setText(tr("Point %1 of %2; about %3:%4 left")
+                    .arg(std::min(points_.size() + 1, gridSize_))
+                    .arg(gridSize_)
+                    .arg(seconds / 60)
+                    .arg(seconds % 60, 2, 10, QLatin1Char('0')));
+}
+
 void LinearityPage::run() {
   if (running_ || !parseGrid(pending_)) return;
+  if (const QString problem = gridProblem(pending_); !problem.isEmpty()) {
+    pending_.clear();
+    showProblem(problem);
+    return;
+  }
   showProblem({});
+  gridSize_ = pending_.size();
   points_.clear();
   done_ = false;
   stopRequested_ = false;
   running_ = true;
   run_->setEnabled(false);
+  stop_->setEnabled(true);
   emit completeChanged();
   showTable();
   runNext();

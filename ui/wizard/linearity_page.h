@@ -6,6 +6,7 @@
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QLineEdit>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QTableWidget>
@@ -46,6 +47,11 @@ class LinearityPage : public WizardPage {
     double period_s, amplitude_deg;
   };
   bool parseGrid(std::vector<GridPoint>& grid);
+  // What point of the grid the stand cannot move (angle, rate, acceleration or frequency beyond
+  // its limits), checked before the first point runs; empty when all fit.
+  QString gridProblem(const std::vector<GridPoint>& grid) const;
+  double pointDuration_s(const GridPoint& point) const;
+  void showProgress();
   void runNext();
   void onPointFinished(const hw::RecorderResult& result);
   void onPointFitted(const program::LinearityPoint& point);
@@ -59,7 +65,9 @@ class LinearityPage : public WizardPage {
   QSpinBox* cycles_;
   QDoubleSpinBox* tolerance_;
   QCheckBox* skip_;
-  QPushButton* run_;
+  QPushButton *run_, *stop_;
+  QProgressBar* progress_;
+  QLabel* eta_;
   QTableWidget* grid_;
   LinearityChart* chart_;
   StripChart* live_;
@@ -68,6 +76,7 @@ class LinearityPage : public WizardPage {
   std::vector<GridPoint> pending_;
   program::StandProgram pointProgram_;  // of the point running
   std::vector<program::LinearityPoint> points_;
+  std::size_t gridSize_ = 0;
   program::LinearityTable table_;
   std::optional<qint64> lastRun_;
   bool running_ = false, done_ = false, stopRequested_ = false;

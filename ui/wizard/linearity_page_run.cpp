@@ -32,6 +32,8 @@ void LinearityPage::stopGrid(const QString& problem) {
   pending_.clear();
   running_ = false;
   run_->setEnabled(true);
+  stop_->setEnabled(false);
+  showProgress();
   emit completeChanged();
 }
 
@@ -45,6 +47,7 @@ void LinearityPage::runNext() {
       tr("linearity T = %1 s, A = %2°").arg(point.period_s).arg(point.amplitude_deg);
   summary_->setText(tr("Running %1…").arg(name));
   live_->clearChannels();
+  showProgress();
   QString refused;
   const bool started = attempt(tr("Linearity"), [&] {
     const auto limits = context_.program ? context_.program->limits : program::StandLimits{};
@@ -103,6 +106,8 @@ void LinearityPage::onPointFitted(const program::LinearityPoint& fitted) {
 void LinearityPage::finish() {
   running_ = false;
   run_->setEnabled(true);
+  stop_->setEnabled(false);
+  showProgress();
   context_.linearity = json::linearityTableToJson(table_);
   done_ = attempt(tr("Linearity"), [this] {
     const auto run = controller_->runId();

@@ -6,6 +6,8 @@
 #include <QHeaderView>
 #include <QTabWidget>
 #include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
 
 #include "common/background.h"
 #include "common/widgets.h"
@@ -82,6 +84,25 @@ QWidget* ProgramPage::buildOptions() {
   trial_ = new QPushButton(tr("&Trial run and equalise"));
   trial_->setObjectName("trial");
   connect(trial_, &QPushButton::clicked, this, &ProgramPage::startTrial);
+  stopTrial_ = new QPushButton(tr("Sto&p"));
+  stopTrial_->setObjectName("stopTrial");
+  stopTrial_->setEnabled(false);
+  connect(stopTrial_, &QPushButton::clicked, this,
+          [this] { abortTrial(tr("the trial run was stopped by the operator")); });
+  trialProgress_ = new QProgressBar;
+  trialProgress_->setObjectName("trialProgress");
+  trialProgress_->setRange(0, 1000);
+  trialProgress_->setValue(0);
+  // The live trial run's share and the host time it still takes (device time / compression).
+  connect(trialRun_.get(), &RunController::progressed, this, [this](const hw::RecorderProgress& p) {
+    const double share = p.duration_s > 0 ? std::clamp(p.runTime_s / p.duration_s, 0.0, 1.0) : 0;
+    const double speed = context_.connections.simulated() ? context_.connections.speed : 1.0;
+    const int left = static_cast<int>(std::ceil(std::max(0.0, p.duration_s - p.runTime_s) / speed));
+    trialProgress_->setValue(static_cast<int>(1000 * share));
+    trialProgress_->setFormat(tr("%p% — about %1:%2 left in this trial run")
+                                  .arg(left / 60)
+                                  .arg(left % 60, 2, 10, QLatin1Char('0')));
+  });
   form->addRow(tr("Program"), kind_);
   form->addRow(tr("Harmonics"), harmonics_);
   form->addRow(tr("Duration"), duration_);
@@ -91,7 +112,9 @@ QWidget* ProgramPage::buildOptions() {
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(synthesise_);
   buttons->addWidget(trial_);
+  buttons->addWidget(stopTrial_);
   form->addRow(buttons);
+  form->addRow(trialProgress_);
   return box;
 }
 
@@ -100,6 +123,7 @@ QWidget* ProgramPage::buildLimits() {
   auto* form = new QFormLayout(box);
   const program::StandLimits defaults;
   maxAngle_ = makeSpin(0.1, 90, defaults.maxAngle_deg, 1, " °");
+  maxAngle_->setObjectName("maxAngle");
   maxRate_ = makeSpin(0.1, 500, defaults.maxRate_dps, 1, " °/s");
   maxAcc_ = makeSpin(0.1, 5000, defaults.maxAcc_dps2, 1, " °/s²");
   minF_ = makeSpin(0, 5, defaults.minFrequency_hz, 3, tr(" Hz"));
@@ -150,6 +174,8 @@ void ProgramPage::setBusy(bool busy) {
   busy_ = busy;
   synthesise_->setEnabled(!busy);
   trial_->setEnabled(!busy);
+  stopTrial_->setEnabled(busy && trialRunning());
+  if (!busy) trialProgress_->setFormat(QStringLiteral("%p%"));
   table_->setEnabled(!busy);
   emit completeChanged();
 }

@@ -7,6 +7,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QListWidget>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QTableWidget>
@@ -61,7 +62,8 @@ class ProgramPage : public WizardPage {
   QSpinBox *harmonics_, *seed_;
   QDoubleSpinBox *duration_, *ramp_, *maxAngle_, *maxRate_, *maxAcc_, *minF_, *maxF_;
   QComboBox *phases_, *kind_;
-  QPushButton *synthesise_, *trial_;
+  QPushButton *synthesise_, *trial_, *stopTrial_;
+  QProgressBar* trialProgress_;
   QTableWidget* table_;
   QListWidget* checks_;
   PlotView* preview_;

@@ -45,7 +45,9 @@ void ProgramPage::runTrialIteration() {
       showProblem(tr("The trial run cannot start: %1.").arg(refused));
     }
   });
-  if (!started || !trialRun_->running()) setBusy(false);
+  if (!started || !trialRun_->running()) return setBusy(false);
+  trialProgress_->setValue(0);
+  stopTrial_->setEnabled(true);
 }
 
 // The measured motion, resampled, against the command: on a pool thread (it may be long).

@@ -88,6 +88,10 @@ ProtocolPage::ProtocolPage(TestContext& context, const LabSettings& lab, QWidget
   buttons->addWidget(export_);
   form->addRow(buttons);
   form->addRow(status_);
+  exported_ = new QLabel;
+  exported_->setObjectName("exportStatus");
+  exported_->setWordWrap(true);
+  form->addRow(exported_);
   require(authorisedLabel, authorisedBy_);
   auto* pages = new QWidget;
   pagesLayout_ = new QVBoxLayout(pages);

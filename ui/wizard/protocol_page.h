@@ -33,6 +33,8 @@ class ProtocolPage : public WizardPage {
   bool isComplete() const override;
   bool validatePage() override;
   void issue();
+  // Copies the protocol to `path` (".pdf" appended when it has another or no suffix); exported()
+  // and a line on the page confirm it.
   void exportTo(const QString& path);
   bool busy() const { return busy_; }
   bool signatureValid() const { return signatureValid_; }
@@ -43,6 +45,7 @@ class ProtocolPage : public WizardPage {
 
  signals:
   void sessionSaved(const QString& path);
+  void exported(const QString& path);
 
  private:
   struct Issued {
@@ -66,6 +69,7 @@ class ProtocolPage : public WizardPage {
   QCheckBox* sign_;
   QPushButton *issue_, *export_;
   QLabel* status_;
+  QLabel* exported_;
   QVBoxLayout* pagesLayout_;
   QString lastProtocolId_;
   int previewPages_ = 0;

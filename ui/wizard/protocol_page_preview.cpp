@@ -1,4 +1,5 @@
 // The protocol page's read-out: the preview pages, the signature's verification, export.
+#include <QDir>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -72,9 +73,13 @@ void ProtocolPage::askExport() {
 // On a pool thread: the copy goes to a temporary file beside the target and is renamed into
 // place, so a failed export leaves the target as it was. Exporting onto the protocol's own path
 // (however it is spelled) is refused with a message: the copy would first remove the protocol.
-void ProtocolPage::exportTo(const QString& path) {
+void ProtocolPage::exportTo(const QString& chosen) {
   enum class Export { Copied, OwnPath, Failed };
   const QString source = context_.protocolPath;
+  const bool pdf =
+      QFileInfo(chosen).suffix().compare(QLatin1String("pdf"), Qt::CaseInsensitive) == 0;
+  const QString path = pdf ? chosen : chosen + QStringLiteral(".pdf");
+  exported_->clear();
   runInBackground(
       this,
       [source, path] {
@@ -90,7 +95,12 @@ void ProtocolPage::exportTo(const QString& path) {
         return Export::Failed;
       },
       [this, path](Export result) {
-        if (result == Export::Copied) return showProblem({});
+        if (result == Export::Copied) {
+          showProblem({});
+          exported_->setText(tr("Exported to %1.").arg(QDir::toNativeSeparators(path)));
+          emit exported(path);
+          return;
+        }
         if (result == Export::OwnPath)
           return showProblem(
               tr("Not exported: %1 is the protocol itself; choose another file.").arg(path));

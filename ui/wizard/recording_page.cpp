@@ -108,10 +108,18 @@ QWidget* RecordingPage::buildPlots() {
   convergence_->addLine(tr("σ"), QColor(214, 39, 40));
   convergence_->addLine(tr("CI low"), QColor(150, 150, 150));
   convergence_->addLine(tr("CI high"), QColor(150, 150, 150));
+  alarm_ = new QLabel;
+  alarm_->setObjectName("alarm");
+  alarm_->setWordWrap(true);
+  alarm_->setStyleSheet(
+      "QLabel { background: #c62828; color: white; font-weight: bold; "
+      "padding: 6px; }");
+  alarm_->hide();
   events_ = new QListWidget;
   events_->setObjectName("events");
   auto* status = new QGroupBox(tr("Estimate and link health"));
   auto* statusLayout = new QVBoxLayout(status);
+  statusLayout->addWidget(alarm_);
   statusLayout->addWidget(sigma_);
   statusLayout->addWidget(health_);
   statusLayout->addWidget(events_, 1);

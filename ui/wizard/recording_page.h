@@ -72,6 +72,7 @@ class RecordingPage : public WizardPage {
   PlotView* convergence_;
   QProgressBar* progress_;
   QLabel *elapsed_, *sigma_, *health_;
+  QLabel* alarm_;  // a run-time alarm (a flat-lined sensor): the run was stopped on it
   QListWidget* events_;
   QPushButton *start_, *pause_, *abort_;
   QCheckBox* autoStop_;

@@ -42,6 +42,8 @@ void RecordingPage::start() {
   finished_ = false;
   context_.dynamicRunId.reset();
   events_->clear();
+  alarm_->clear();
+  alarm_->hide();
   angles_->clearChannels();
   error_->clearChannels();
   recentReference_.clear();
@@ -141,6 +143,10 @@ void RecordingPage::onProgress(const hw::RecorderProgress& p) {
 void RecordingPage::onHealth(const hw::RunEvent& event) {
   events_->addItem(QString("%1 s  %2: %3").arg(event.t_s, 0, 'f', 1).arg(event.kind, event.text));
   events_->scrollToBottom();
+  if (event.kind == QLatin1String("alarm")) {
+    alarm_->setText(tr("ALARM at %1 s: %2").arg(event.t_s, 0, 'f', 1).arg(event.text));
+    alarm_->show();
+  }
 }
 
 void RecordingPage::onAnalysed(const std::shared_ptr<const LiveResult>& live) {
@@ -194,6 +200,8 @@ void RecordingPage::onFinished(const hw::RecorderResult& result) {
   pause_->setEnabled(false);
   abort_->setEnabled(false);
   finished_ = true;
+  // No "remaining" once the run is over, however it ended.
+  elapsed_->setText(tr("elapsed %1; the run has ended").arg(clockText(clock_.elapsed() / 1000.0)));
   context_.recordingInterrupted = result.outcome != hw::RunOutcome::Completed;
   context_.recordingDetail = result.reason;
   const QString outcome = result.outcome == hw::RunOutcome::Completed     ? tr("completed")

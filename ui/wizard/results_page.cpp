@@ -47,7 +47,9 @@ ResultsPage::ResultsPage(TestContext& context, QWidget* parent) : WizardPage(con
   comparison_ = new QLabel;
   comparison_->setObjectName("comparison");
   comparison_->setWordWrap(true);
+  verdict_ = new VerdictBanner;
   auto* side = new QVBoxLayout;
+  side->addWidget(verdict_);
   side->addWidget(sigma_);
   side->addWidget(details_);
   auto* field = new QGroupBox(tr("Field trial"));
@@ -75,6 +77,7 @@ void ResultsPage::initializePage() {
 void ResultsPage::analyse() {
   if (!context_.dynamicRunId) return;
   busy_ = true;
+  verdict_->clearVerdict();
   sigma_->setText(tr("Analysing…"));
   emit completeChanged();
   session::DynamicParameters parameters;
@@ -83,18 +86,25 @@ void ResultsPage::analyse() {
   const qint64 run = *context_.dynamicRunId;
   const QString actor = context_.metadata.operatorName;
   // Stored first as revision 1 of the run's analysis (the session library reseals the file);
-  // the figures shown are then computed from the same raw data by the same call QA uses.
+  // the figures shown are then computed from the same raw data by the same call QA uses, and
+  // the verdict is the session's, as the protocol and the browser state it.
+  struct Analysed {
+    dsp::AnalysisResult result;
+    session::VerdictInputs inputs;
+  };
   runInBackground(
       this,
       [path, run, parameters, actor] {
         session::reanalyze(path, run, parameters, actor, "analysis after recording");
         const session::SessionReader reader(path);
-        return session::analyzeRun(reader, run, parameters).result;
+        return Analysed{session::analyzeRun(reader, run, parameters).result,
+                        session::verdictInputs(reader)};
       },
-      [this](dsp::AnalysisResult r) {
+      [this](Analysed o) {
         busy_ = false;
-        context_.result = r;
-        show(r);
+        context_.result = o.result;
+        show(o.result);
+        verdict_->setVerdict(session::decideVerdict(o.inputs), o.inputs);
         emit completeChanged();
       },
       [this](const QString& error) {

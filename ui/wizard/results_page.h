@@ -7,6 +7,7 @@
 #include <QDoubleSpinBox>
 #include <QListWidget>
 
+#include "common/verdict_banner.h"
 #include "plots/spectrum_plot.h"
 #include "wizard/wizard_page.h"
 
@@ -22,6 +23,8 @@ class ResultsPage : public WizardPage {
   bool busy() const { return busy_; }
   // The σ on the page, as shown (deg), for checks against the core.
   QString shownSigma() const;
+  // The session's one verdict as the banner shows it (PASS / FAIL / NO STATEMENT, translated).
+  const VerdictBanner* verdictBanner() const { return verdict_; }
   void setFieldTrialSigma(double sigma_deg) { fieldSigma_->setValue(sigma_deg); }
 
  private:
@@ -31,6 +34,7 @@ class ResultsPage : public WizardPage {
 
   SpectrumPlot* psd_;
   QLabel *sigma_, *details_, *comparison_;
+  VerdictBanner* verdict_;
   QListWidget* flags_;
   QDoubleSpinBox* fieldSigma_;
   bool busy_ = false;

@@ -62,12 +62,6 @@ void ResultsPage::show(const dsp::AnalysisResult& r) {
     lines << tr("The run was interrupted (%1): the result covers what was recorded.")
                  .arg(context_.recordingDetail);
   }
-  const auto& tolerance = context_.metadata.device.tolerance_deg;
-  if (tolerance) {
-    lines << (r.errorRms_deg <= *tolerance ? tr("Within the specified limit σ ≤ %1°.")
-                                           : tr("EXCEEDS the specified limit σ ≤ %1°."))
-                 .arg(*tolerance);
-  }
   details_->setText(lines.join('\n'));
   flags_->clear();
   for (const auto& flag : r.diagnostics.flags) flags_->addItem("⚑ " + flagText(flag));

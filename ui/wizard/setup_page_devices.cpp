@@ -1,6 +1,7 @@
 // The setup page's device actions: test the connection, edit a driver's settings.
 #include <QDialog>
 #include <QDialogButtonBox>
+#include <QLabel>
 #include <QVBoxLayout>
 
 #include "common/settings_form.h"
@@ -45,10 +46,17 @@ void SetupPage::editSettings(bool stand) {
   dialog.setWindowTitle(stand ? tr("Stand settings") : tr("Sensor settings"));
   auto* form = new SettingsForm(schema, stand ? standSettings_ : sensorSettings_, &dialog);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
-  connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+  auto* problem = new QLabel;
+  problem->setObjectName("settingsProblem");
+  problem->setWordWrap(true);
+  connect(buttons, &QDialogButtonBox::accepted, &dialog, [&dialog, form, problem] {
+    problem->setText(form->validate());
+    if (problem->text().isEmpty()) dialog.accept();
+  });
   connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
   auto* layout = new QVBoxLayout(&dialog);
   layout->addWidget(form);
+  layout->addWidget(problem);
   layout->addWidget(buttons);
   if (dialog.exec() != QDialog::Accepted) return;
   (stand ? standSettings_ : sensorSettings_) = form->values();

@@ -47,7 +47,19 @@ void WizardPage::require(QLabel* label, QWidget* field) {
   required_.append({label, field});
   if (auto* line = qobject_cast<QLineEdit*>(field)) {
     connect(line, &QLineEdit::textChanged, this, &QWizardPage::completeChanged);
+    connect(line, &QLineEdit::textChanged, this, &WizardPage::refreshMissing);
+  } else if (auto* combo = qobject_cast<QComboBox*>(field)) {
+    connect(combo, &QComboBox::currentTextChanged, this, &WizardPage::refreshMissing);
+  } else if (auto* text = qobject_cast<QPlainTextEdit*>(field)) {
+    connect(text, &QPlainTextEdit::textChanged, this, &WizardPage::refreshMissing);
   }
+}
+
+// A "fill in the required fields" line follows the fields: it names fewer as they are filled
+// and goes when none is left, instead of staying up after the fields are fixed.
+void WizardPage::refreshMissing() {
+  if (lastMissing_.isEmpty() || problem_->text() != lastMissing_) return;
+  showProblem(missingMessage());
 }
 
 QStringList WizardPage::missingFields() const {
@@ -60,8 +72,10 @@ QStringList WizardPage::missingFields() const {
 
 QString WizardPage::missingMessage() const {
   const QStringList names = missingFields();
-  if (names.isEmpty()) return {};
-  return tr("Please fill in the required fields: %1.").arg(names.join(", "));
+  lastMissing_ = names.isEmpty()
+                     ? QString()
+                     : tr("Please fill in the required fields: %1.").arg(names.join(", "));
+  return lastMissing_;
 }
 
 void WizardPage::showProblem(const QString& text) {

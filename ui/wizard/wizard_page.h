@@ -7,6 +7,7 @@
 #include <QVBoxLayout>
 #include <QWizardPage>
 
+#include "common/user_message.h"
 #include "wizard/test_context.h"
 
 namespace rb::ui {
@@ -48,7 +49,9 @@ class WizardPage : public QWizardPage {
     QWidget* field;
   };
   QList<Required> required_;
+  void refreshMissing();
   QLabel* problem_ = nullptr;
+  mutable QString lastMissing_;  // the last "fill in the required fields" message given
 };
 
 namespace detail {
@@ -76,7 +79,7 @@ bool WizardPage::attempt(const QString& title, Work work) {
     work();
     return true;
   } catch (const std::exception& e) {
-    const QString message = QString::fromUtf8(e.what());
+    const QString message = userMessage(e);
     showProblem(message);
     emit failed(title, message);
     return false;

@@ -1,0 +1,80 @@
+// Run-time alarms (issue 13): a sensor that freezes mid-recording while the stand moves raises
+// an alarm on the recording page, the session's events keep it, and the run stops as
+// interrupted with the reason — its data is worthless.
+#include <QLabel>
+#include <QtTest>
+
+#include "session/session_reader.h"
+#include "ui_test_support.h"
+
+using namespace rb;
+
+class TestRunAlarms : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase();
+  void flatLinedSensorStopsTheRun();
+
+ private:
+  QTemporaryDir dir_;
+};
+
+void TestRunAlarms::initTestCase() {
+  QVERIFY(dir_.isValid());
+  test::isolateSettings(dir_);
+}
+
+void TestRunAlarms::flatLinedSensorStopsTheRun() {
+  test::ShownWizard shown(dir_.filePath("sessions"));
+  ui::TestWizard& wizard = shown.wizard;
+  // The simulated sensor's developer setting: its output stays put 20 s after it opens.
+  constexpr double kFreeze_s = 20.0;
+  wizard.setupPage()->setDeviceDefaults({{"sensor/sim", {{"freeze_at_s", kFreeze_s}}}});
+  QVERIFY(test::passSetup(wizard, 10, 50));
+  QVERIFY(test::passConditions(wizard, 1200, 24));
+  wizard.next();
+  wizard.linearityPage()->setSkipped(true);
+  wizard.next();
+  QCOMPARE(wizard.currentId(), int(ui::TestWizard::Recording));
+  ui::RecordingPage* page = wizard.recordingPage();
+  auto* alarm = test::child<QLabel>(page, "alarm");
+  QVERIFY(!alarm->isVisibleTo(page));
+  page->start();
+  QVERIFY(page->running());
+  QTRY_VERIFY_WITH_TIMEOUT(page->finished(), 120000);
+  // The alarm is up, names the fault, and came 3 s (the detector's window) after the freeze.
+  QVERIFY(alarm->isVisibleTo(page));
+  QVERIFY2(alarm->text().contains("flat-lined sensor"), qPrintable(alarm->text()));
+  QVERIFY(wizard.context().recordingInterrupted);
+  QVERIFY2(wizard.context().recordingDetail.contains("flat-lined sensor"),
+           qPrintable(wizard.context().recordingDetail));
+
+  QSignalSpy closed(&shown.test.session(), &hw::SessionStore::closed);
+  wizard.reject();
+  QVERIFY(closed.wait(10000));
+  session::SessionReader reader(wizard.context().sessionPath);
+  const auto run = reader.lastRun(session::RunKind::Dynamic);
+  QVERIFY(run);
+  QCOMPARE(run->status, session::RunStatus::Interrupted);
+  QVERIFY2(run->statusDetail.contains("flat-lined sensor"), qPrintable(run->statusDetail));
+  bool stored = false;
+  for (const auto& e : reader.audit())
+    stored = stored || (e.action == "alarm" && e.detail.contains("flat-lined sensor"));
+  QVERIFY(stored);
+  // The record ends on the frozen value held for at least the 3 s window, and soon after the
+  // freeze: the sensor opened before the recording began, so the freeze came before 20 s of
+  // record time; then the window, a health tick and the 2 s stop ramp.
+  const auto sensor = reader.streamByRole(session::StreamRole::Device);
+  QVERIFY(sensor);
+  const auto y = reader.readStream(sensor->id);
+  QVERIFY(y.size() > 100);
+  QVERIFY2(y.time_s.back() < kFreeze_s + 10.0, qPrintable(QString::number(y.time_s.back())));
+  std::size_t first = y.size() - 1;
+  while (first > 0 && y.value[first - 1] == y.value.back()) --first;
+  QVERIFY2(y.time_s.back() - y.time_s[first] >= 3.0,
+           qPrintable(QString::number(y.time_s.back() - y.time_s[first])));
+  QVERIFY2(shown.errors.messages.isEmpty(), qPrintable(shown.errors.messages.join('\n')));
+}
+
+QTEST_MAIN(TestRunAlarms)
+#include "tst_run_alarms.moc"
