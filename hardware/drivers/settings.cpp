@@ -36,10 +36,6 @@ QVariant convert(const SettingDescriptor& d, const QVariant& value) {
     throw Error("setting '" + d.key.toStdString() + "': " + out.toString().toStdString() +
                 " is outside [" + QString::number(d.minimum).toStdString() + ", " +
                 QString::number(d.maximum).toStdString() + "]");
-  if (d.type == SettingType::Integer || d.type == SettingType::Real) {
-    const QString problem = settingValueProblem(d, out.toDouble());
-    if (!problem.isEmpty()) throw Error(problem.toStdString());
-  }
   if (d.type == SettingType::Choice && !d.choices.contains(out.toString()))
     throw Error("setting '" + d.key.toStdString() + "': '" + out.toString().toStdString() +
                 "' is not one of " + d.choices.join(", ").toStdString());

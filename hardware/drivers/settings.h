@@ -35,6 +35,8 @@ QVariantMap resolveSettings(const SettingsSchema& schema, const QVariantMap& ove
 
 // What is wrong with `value` for the Integer/Real setting `d` (outside its range, or of a sign
 // it cannot have), naming the setting by its label, translated; empty when it is acceptable.
+// For forms (SettingsForm refuses to save such a value); resolveSettings checks the range only,
+// and the drivers and the command line keep their own checks and messages.
 QString settingValueProblem(const SettingDescriptor& d, double value);
 
 // Serial ports of this machine ("/dev/ttyUSB0", ...), for SerialPort settings and `devices`.
