@@ -92,7 +92,10 @@ Section methodSection(const session::SessionReader& s, const ProtocolTexts& t) {
                        .join(' ')
                        .simplified(),
                    t)},
-            {t.encoderUncertainty, QStringLiteral("%1\u00b0").arg(st.encoderUncertainty_deg)},
+            // 0 is what the metadata holds when it was never entered: not a perfect encoder.
+            {t.encoderUncertainty, st.encoderUncertainty_deg > 0
+                                       ? QStringLiteral("%1\u00b0").arg(st.encoderUncertainty_deg)
+                                       : t.notStated},
             {t.environment,
              QStringList{number(e.temperature_c, "\u00b0C", t), number(e.humidity_pct, "%", t),
                          number(e.pressure_hpa, "hPa", t), e.notes}
