@@ -43,18 +43,20 @@ QVariant convert(const SettingDescriptor& d, const QVariant& value) {
 }
 
 QString signProblem(const SettingDescriptor& d, double value) {
-  const char* context = "rb::hw::Settings";
   switch (d.sign) {
     case SettingSign::Positive:
       if (!(value > 0))
-        return QCoreApplication::translate(context, "%1 must be greater than 0.").arg(d.label);
+        return QCoreApplication::translate("rb::hw::Settings", "%1 must be greater than 0.")
+            .arg(d.label);
       break;
     case SettingSign::NonNegative:
       if (!(value >= 0))
-        return QCoreApplication::translate(context, "%1 must not be negative.").arg(d.label);
+        return QCoreApplication::translate("rb::hw::Settings", "%1 must not be negative.")
+            .arg(d.label);
       break;
     case SettingSign::NonZero:
-      if (value == 0) return QCoreApplication::translate(context, "%1 must not be 0.").arg(d.label);
+      if (value == 0)
+        return QCoreApplication::translate("rb::hw::Settings", "%1 must not be 0.").arg(d.label);
       break;
     case SettingSign::Any:
       break;
