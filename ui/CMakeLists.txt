@@ -14,6 +14,8 @@ add_library(rollbench_ui STATIC
   common/language.cpp
   common/retranslate.cpp
   common/settings_form.cpp
+  common/user_message.cpp
+  common/verdict_banner.cpp
   wizard/wizard_page.cpp
   wizard/run_controller.cpp
   wizard/connection_check.cpp

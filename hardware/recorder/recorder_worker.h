@@ -4,6 +4,7 @@
 #include <QTimer>
 #include <memory>
 
+#include "recorder/flat_line.h"
 #include "recorder/recorder.h"
 
 namespace rb::hw {
@@ -54,6 +55,7 @@ class RecorderWorker : public QObject {
   void onHealthTick();
   void checkStartup();
   void checkStreams();
+  void checkFlatLine();
   void keepAlive();
   void fault(const QString& kind, const QString& reason);
   void beginStop();
@@ -84,6 +86,7 @@ class RecorderWorker : public QObject {
   void stoppedAtRest();       // Stopping and at rest: Completed when planned, else Interrupted
   QTimer healthTimer_{this};  // a child: it moves with the worker
   std::shared_ptr<LiveBlock> live_;
+  FlatLineDetector flatLine_;
 };
 
 }  // namespace rb::hw

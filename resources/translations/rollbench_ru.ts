@@ -67,7 +67,17 @@
         <translation>ошибочных кадров: %1 из %2</translation>
     </message>
     <message>
-        <location filename="../../hardware/recorder/recorder_stop.cpp" line="+49"/>
+        <location line="+9"/>
+        <source>flat-lined sensor: its output has stayed at %1° for %2 s while the stand moved through %3°; the record of this run is worthless</source>
+        <translation>выход датчика застыл: он оставался на %1° в течение %2 с, пока стенд прошёл %3°; запись этого прогона непригодна</translation>
+    </message>
+    <message>
+        <location filename="../../hardware/recorder/recorder_stop.cpp" line="+29"/>
+        <source>planned end of the program: %1</source>
+        <translation>плановое окончание программы: %1</translation>
+    </message>
+    <message>
+        <location line="+32"/>
         <source>%1 (the stand did not confirm the emergency stop)</source>
         <translation>%1 (стенд не подтвердил аварийную остановку)</translation>
     </message>
@@ -127,12 +137,12 @@
         <translation>запоздалый ответ на %1 проигнорирован: %2</translation>
     </message>
     <message>
-        <location line="+49"/>
+        <location line="+50"/>
         <source>both streams are live after %1 s</source>
         <translation>оба потока данных поступают через %1 с</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+42"/>
         <source>feedback lines lost: %1</source>
         <translation>потеряно строк обратной связи: %1</translation>
     </message>
@@ -169,9 +179,86 @@
     </message>
 </context>
 <context>
+    <name>rb::hw::SessionStoreWorker</name>
+    <message>
+        <location filename="../../hardware/recorder/session_store_worker.cpp" line="+47"/>
+        <location line="+156"/>
+        <source>The session file failed while %1: %2</source>
+        <translation>Сбой файла сеанса при операции «%1»: %2</translation>
+    </message>
+    <message>
+        <location line="-142"/>
+        <source>creating it</source>
+        <translation>создание файла</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>storing the test&apos;s details</source>
+        <translation>запись сведений об испытании</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>starting a run</source>
+        <translation>начало прогона</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>recording samples</source>
+        <translation>запись отсчётов</translation>
+    </message>
+    <message>
+        <location line="+36"/>
+        <source>writing the audit trail</source>
+        <translation>запись журнала аудита</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>a fault was injected</source>
+        <translation>внесена имитация неисправности</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>storing an analysis</source>
+        <translation>запись результата анализа</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>closing it</source>
+        <translation>закрытие файла</translation>
+    </message>
+</context>
+<context>
+    <name>rb::hw::Settings</name>
+    <message>
+        <location filename="../../hardware/drivers/settings.cpp" line="+49"/>
+        <source>%1 must be greater than 0.</source>
+        <translation>%1 должно быть больше 0.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1 must not be negative.</source>
+        <translation>%1 не может быть отрицательным.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1 must not be 0.</source>
+        <translation>%1 не может быть равно 0.</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>%1 is not a number.</source>
+        <translation>%1 — не число.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 must be between %2 and %3.</source>
+        <translation>%1 должно быть в пределах от %2 до %3.</translation>
+    </message>
+</context>
+<context>
     <name>rb::hw::SimSensor</name>
     <message>
-        <location filename="../../hardware/drivers/sim_sensor.cpp" line="+67"/>
+        <location filename="../../hardware/drivers/sim_sensor.cpp" line="+97"/>
         <source>ideal sensor</source>
         <translation>идеальный датчик</translation>
     </message>
@@ -204,7 +291,7 @@
 <context>
     <name>rb::hw::SimStand</name>
     <message>
-        <location filename="../../hardware/drivers/sim_stand.cpp" line="+75"/>
+        <location filename="../../hardware/drivers/sim_stand.cpp" line="+77"/>
         <source>simulated stand (speed %1)</source>
         <translation>симулятор стенда (ускорение %1)</translation>
     </message>
@@ -1035,7 +1122,7 @@
 <context>
     <name>rb::ui::ArchivePanel</name>
     <message>
-        <location filename="../../ui/browser/archive_panel.cpp" line="+24"/>
+        <location filename="../../ui/browser/archive_panel.cpp" line="+25"/>
         <source>serial</source>
         <translation>зав. №</translation>
     </message>
@@ -1269,7 +1356,7 @@
 <context>
     <name>rb::ui::ConditionsPage</name>
     <message>
-        <location filename="../../ui/wizard/conditions_page.cpp" line="+21"/>
+        <location filename="../../ui/wizard/conditions_page.cpp" line="+22"/>
         <source>Operating conditions</source>
         <translation>Условия эксплуатации</translation>
     </message>
@@ -1321,12 +1408,12 @@
     </message>
     <message>
         <location line="+2"/>
-        <location line="+105"/>
+        <location line="+123"/>
         <source>Field record</source>
         <translation>Натурная запись</translation>
     </message>
     <message>
-        <location line="-104"/>
+        <location line="-122"/>
         <source>Records (*.csv *.txt);;All files (*)</source>
         <translation>Записи (*.csv *.txt);;Все файлы (*)</translation>
     </message>
@@ -1408,7 +1495,17 @@
         <translation>Сначала рассчитайте спектр условий эксплуатации.</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+24"/>
+        <source>The field record %1 holds %2 samples; its spectrum needs at least %3.</source>
+        <translation>Натурная запись %1 содержит %2 отсчётов; для расчёта спектра нужно не меньше %3.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>The field record %1 cannot be analysed: %2</source>
+        <translation>Натурную запись %1 нельзя проанализировать: %2</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>Choose the field record file.</source>
         <translation>Выберите файл натурной записи.</translation>
     </message>
@@ -1449,7 +1546,12 @@
         <translation>измерено сейчас: %1</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+1"/>
+        <source>measured now</source>
+        <translation>измерено сейчас</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>The sensor link was lost: %1</source>
         <translation>Связь с датчиком потеряна: %1</translation>
     </message>
@@ -1467,7 +1569,7 @@
         <translation>Стенд: %1</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>Stand limits: ±%1°, %2°/s, %3°/s²</source>
         <translation>Пределы стенда: ±%1°, %2°/с, %3°/с²</translation>
     </message>
@@ -1500,7 +1602,7 @@
 <context>
     <name>rb::ui::DeviceSettingsDialog</name>
     <message>
-        <location filename="../../ui/main/device_settings_dialog.cpp" line="+25"/>
+        <location filename="../../ui/main/device_settings_dialog.cpp" line="+26"/>
         <source>Device settings</source>
         <translation>Настройки устройств</translation>
     </message>
@@ -1530,7 +1632,12 @@
         <translation>&amp;Проверить связь</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+32"/>
+        <source>Nothing was saved. %1 (tab &quot;%2&quot;)</source>
+        <translation>Ничего не сохранено. %1 (вкладка «%2»)</translation>
+    </message>
+    <message>
+        <location line="+18"/>
         <source>Connecting…</source>
         <translation>Подключение…</translation>
     </message>
@@ -1631,12 +1738,12 @@
 <context>
     <name>rb::ui::LinearityChart</name>
     <message>
-        <location filename="../../ui/plots/linearity_chart.cpp" line="+32"/>
+        <location filename="../../ui/plots/linearity_chart.cpp" line="+35"/>
         <source>Gain K against period</source>
         <translation>Коэффициент передачи K в зависимости от периода</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+32"/>
         <source>fail</source>
         <translation>не соответствует</translation>
     </message>
@@ -1646,17 +1753,17 @@
         <translation>±%1°</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="-44"/>
         <source>period T, s</source>
         <translation>период T, с</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+1"/>
         <source>gain K</source>
         <translation>коэффициент K</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+60"/>
         <source>1 − tolerance</source>
         <translation>1 − допуск</translation>
     </message>
@@ -1669,9 +1776,9 @@
 <context>
     <name>rb::ui::LinearityPage</name>
     <message>
-        <location filename="../../ui/wizard/linearity_page.cpp" line="+30"/>
-        <location filename="../../ui/wizard/linearity_page_run.cpp" line="+55"/>
-        <location line="+58"/>
+        <location filename="../../ui/wizard/linearity_page.cpp" line="+33"/>
+        <location filename="../../ui/wizard/linearity_page_run.cpp" line="+58"/>
+        <location line="+60"/>
         <source>Linearity</source>
         <translation>Линейность</translation>
     </message>
@@ -1697,6 +1804,16 @@
     </message>
     <message>
         <location line="+3"/>
+        <source>&amp;Stop</source>
+        <translation>&amp;Стоп</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the linearity grid was stopped by the operator</source>
+        <translation>проверка линейности остановлена оператором</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>Periods, s</source>
         <translation>Периоды, с</translation>
     </message>
@@ -1716,7 +1833,7 @@
         <translation>Допуск на |K − 1|</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+23"/>
         <source>time, s</source>
         <translation>время, с</translation>
     </message>
@@ -1746,7 +1863,32 @@
         <translation>Периоды и амплитуды должны быть списками положительных чисел, например 3, 5, 7, 10.</translation>
     </message>
     <message>
-        <location filename="../../ui/wizard/linearity_page_run.cpp" line="-67"/>
+        <location line="+22"/>
+        <source>The grid point T = %1 s, A = ±%2° lies outside the stand&apos;s frequency band %3–%4 Hz. Nothing was run.</source>
+        <translation>Точка сетки T = %1 с, A = ±%2° лежит вне частотного диапазона стенда %3–%4 Гц. Ничего не выполнялось.</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>The grid point T = %1 s, A = ±%2° needs ±%3° of angle; the stand allows ±%4°. Nothing was run.</source>
+        <translation>Точке сетки T = %1 с, A = ±%2° нужен угол ±%3°; стенд допускает ±%4°. Ничего не выполнялось.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The grid point T = %1 s, A = ±%2° needs %3°/s of rate; the stand allows %4°/s. Nothing was run.</source>
+        <translation>Точке сетки T = %1 с, A = ±%2° нужна скорость %3°/с; стенд допускает %4°/с. Ничего не выполнялось.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The grid point T = %1 s, A = ±%2° needs %3°/s² of acceleration; the stand allows %4°/s². Nothing was run.</source>
+        <translation>Точке сетки T = %1 с, A = ±%2° нужно ускорение %3°/с²; стенд допускает %4°/с². Ничего не выполнялось.</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>Point %1 of %2; about %3:%4 left</source>
+        <translation>Точка %1 из %2; осталось около %3:%4</translation>
+    </message>
+    <message>
+        <location filename="../../ui/wizard/linearity_page_run.cpp" line="-70"/>
         <location line="+4"/>
         <source>linearity T = %1 s, A = %2°</source>
         <translation>линейность T = %1 с, A = %2°</translation>
@@ -1757,7 +1899,7 @@
         <translation>Выполняется %1…</translation>
     </message>
     <message>
-        <location line="+47"/>
+        <location line="+48"/>
         <source>Linearity fit</source>
         <translation>Аппроксимация линейности</translation>
     </message>
@@ -1777,7 +1919,7 @@
         <translation>Проверка линейности на сетке остановлена.</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+16"/>
         <source>stage 1 of the test</source>
         <translation>этап 1 испытания</translation>
     </message>
@@ -1820,7 +1962,7 @@
         <translation>Проверка</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+16"/>
         <source>RollBench %1 (git %2)</source>
         <translation>RollBench %1 (git %2)</translation>
     </message>
@@ -1869,7 +2011,7 @@
         <translation>Сеансы RollBench (*.rbsession)</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+10"/>
         <source>RollBench — %1 (read-only)</source>
         <translation>RollBench — %1 (только чтение)</translation>
     </message>
@@ -1932,7 +2074,7 @@
 <context>
     <name>rb::ui::PlotView</name>
     <message>
-        <location filename="../../ui/plots/plot_view.cpp" line="+167"/>
+        <location filename="../../ui/plots/plot_view.cpp" line="+186"/>
         <source>Fit to data</source>
         <translation>Вписать данные</translation>
     </message>
@@ -1947,18 +2089,18 @@
         <translation>Экспорт в PNG, SVG или PDF…</translation>
     </message>
     <message>
-        <location line="+6"/>
-        <location line="+4"/>
+        <location line="+7"/>
+        <location line="+5"/>
         <source>Export plot</source>
         <translation>Экспорт графика</translation>
     </message>
     <message>
-        <location line="-3"/>
+        <location line="-4"/>
         <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
         <translation>Изображение PNG (*.png);;Рисунок SVG (*.svg);;Документ PDF (*.pdf)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>The plot could not be written to %1.</source>
         <translation>Не удалось записать график в %1.</translation>
     </message>
@@ -1966,13 +2108,13 @@
 <context>
     <name>rb::ui::ProgramPage</name>
     <message>
-        <location filename="../../ui/wizard/program_page.cpp" line="+31"/>
-        <location line="+183"/>
+        <location filename="../../ui/wizard/program_page.cpp" line="+33"/>
+        <location line="+207"/>
         <source>Stand program</source>
         <translation>Программа стенда</translation>
     </message>
     <message>
-        <location line="-181"/>
+        <location line="-205"/>
         <source>A multisine whose spectrum matches the target in every band, on whole cycles, within the stand&apos;s limits. Edit the harmonics if needed; a trial run equalises the program to what the stand really does.</source>
         <translation>Полигармонический сигнал, спектр которого совпадает с целевым в каждой полосе, на целом числе периодов и в пределах возможностей стенда. При необходимости отредактируйте гармоники; пробный прогон выравнивает программу по фактическому движению стенда.</translation>
     </message>
@@ -2065,6 +2207,21 @@
     </message>
     <message>
         <location line="+3"/>
+        <source>Sto&amp;p</source>
+        <translation>Ст&amp;оп</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the trial run was stopped by the operator</source>
+        <translation>пробный прогон остановлен оператором</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>%p% — about %1:%2 left in this trial run</source>
+        <translation>%p% — до конца пробного прогона около %1:%2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Program</source>
         <translation>Программа</translation>
     </message>
@@ -2094,12 +2251,12 @@
         <translation>Начальное число</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+11"/>
         <source>Stand limits</source>
         <translation>Пределы стенда</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source> °/s</source>
         <translation> °/с</translation>
     </message>
@@ -2151,12 +2308,12 @@
     </message>
     <message>
         <location line="+3"/>
-        <location line="+51"/>
+        <location line="+53"/>
         <source>Equalisation</source>
         <translation>Выравнивание</translation>
     </message>
     <message>
-        <location line="-45"/>
+        <location line="-47"/>
         <source>Trial runs of %1 s each…</source>
         <translation>Пробные прогоны по %1 с…</translation>
     </message>
@@ -2176,7 +2333,7 @@
         <translation>Пробный прогон нельзя запустить: %1.</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+12"/>
         <source>The trial run did not complete: %1</source>
         <translation>Пробный прогон не завершён: %1</translation>
     </message>
@@ -2270,12 +2427,12 @@
     </message>
     <message>
         <location line="+17"/>
-        <location line="+141"/>
+        <location line="+145"/>
         <source>Protocol</source>
         <translation>Протокол</translation>
     </message>
     <message>
-        <location line="-139"/>
+        <location line="-143"/>
         <source>The test protocol from the session: preview it, sign it with the lab&apos;s certificate and export it. Finish saves the session.</source>
         <translation>Протокол испытаний по данным сеанса: просмотрите его, подпишите сертификатом лаборатории и экспортируйте. «Готово» сохраняет сеанс.</translation>
     </message>
@@ -2305,7 +2462,7 @@
         <translation>Язык</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+47"/>
         <source>Issue the protocol first.</source>
         <translation>Сначала выпустите протокол.</translation>
     </message>
@@ -2340,7 +2497,7 @@
         <translation>Протокол не выпущен: пароль сертификата лаборатории не введён.</translation>
     </message>
     <message>
-        <location filename="../../ui/wizard/protocol_page_preview.cpp" line="+18"/>
+        <location filename="../../ui/wizard/protocol_page_preview.cpp" line="+19"/>
         <source>conforms</source>
         <translation>соответствует</translation>
     </message>
@@ -2396,18 +2553,23 @@
     </message>
     <message>
         <location line="+8"/>
-        <location line="+32"/>
+        <location line="+41"/>
         <location line="+4"/>
         <source>Export protocol</source>
         <translation>Экспорт протокола</translation>
     </message>
     <message>
-        <location line="-35"/>
+        <location line="-44"/>
         <source>PDF (*.pdf)</source>
         <translation>PDF (*.pdf)</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+31"/>
+        <source>Exported to %1.</source>
+        <translation>Экспортировано в %1.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>Not exported: %1 is the protocol itself; choose another file.</source>
         <translation>Не экспортировано: %1 — это сам протокол; выберите другой файл.</translation>
     </message>
@@ -2435,7 +2597,7 @@
     <name>rb::ui::RecordingPage</name>
     <message>
         <location filename="../../ui/wizard/recording_page.cpp" line="+25"/>
-        <location filename="../../ui/wizard/recording_page_run.cpp" line="+101"/>
+        <location filename="../../ui/wizard/recording_page_run.cpp" line="+103"/>
         <source>Recording</source>
         <translation>Запись</translation>
     </message>
@@ -2451,12 +2613,12 @@
     </message>
     <message>
         <location line="+2"/>
-        <location line="+124"/>
+        <location line="+132"/>
         <source>&amp;Pause view</source>
         <translation>&amp;Пауза графиков</translation>
     </message>
     <message>
-        <location line="-121"/>
+        <location line="-129"/>
         <source>Freezes the live plots; the recording goes on</source>
         <translation>Останавливает обновление графиков; запись продолжается</translation>
     </message>
@@ -2543,12 +2705,12 @@
         <translation>верхняя граница ДИ</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+18"/>
         <source>Estimate and link health</source>
         <translation>Оценка и состояние связи</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location line="+34"/>
         <source>The recording is still running.</source>
         <translation>Запись ещё идёт.</translation>
     </message>
@@ -2578,7 +2740,7 @@
         <translation>прервано оператором</translation>
     </message>
     <message>
-        <location filename="../../ui/wizard/recording_page_run.cpp" line="-80"/>
+        <location filename="../../ui/wizard/recording_page_run.cpp" line="-82"/>
         <location line="+42"/>
         <source>opening</source>
         <translation>подключение</translation>
@@ -2679,7 +2841,7 @@
         <translation>%1 с  %2: %3</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+26"/>
         <source>dynamic error</source>
         <translation>динамическая погрешность</translation>
     </message>
@@ -2699,7 +2861,12 @@
         <translation>датчик %1 Гц: кадров %2 верных, %3 ошибочных, %4 пропущенных; стенд %5 Гц, пропусков %6</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+12"/>
+        <source>ALARM at %1 s: %2</source>
+        <translation>ТРЕВОГА на %1 с: %2</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>σ = %1° (95 % CI %2–%3°), bias %4°, after %5 s</source>
         <translation>σ = %1° (95 % ДИ %2–%3°), смещение %4°, через %5 с</translation>
     </message>
@@ -2729,7 +2896,12 @@
         <translation>остановлено автоматически: расширенная неопределённость U(σ) в пределах ±%1 % от σ</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+23"/>
+        <source>elapsed %1; the run has ended</source>
+        <translation>прошло %1; прогон завершён</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>completed</source>
         <translation>завершён</translation>
     </message>
@@ -2787,7 +2959,7 @@
         <translation>нет</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+10"/>
         <source>Field trial</source>
         <translation>Натурные испытания</translation>
     </message>
@@ -2802,12 +2974,12 @@
         <translation>Диагностика</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+21"/>
         <source>Analysing…</source>
         <translation>Анализ…</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+31"/>
         <source>No result</source>
         <translation>Нет результата</translation>
     </message>
@@ -2890,16 +3062,6 @@
         <location line="+4"/>
         <source>The run was interrupted (%1): the result covers what was recorded.</source>
         <translation>Прогон прерван (%1): результат относится к записанному.</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>Within the specified limit σ ≤ %1°.</source>
-        <translation>В пределах заданного допуска σ ≤ %1°.</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>EXCEEDS the specified limit σ ≤ %1°.</source>
-        <translation>ПРЕВЫШАЕТ заданный допуск σ ≤ %1°.</translation>
     </message>
     <message>
         <location line="+7"/>
@@ -3101,42 +3263,27 @@
 <context>
     <name>rb::ui::SessionTableModel</name>
     <message>
-        <location filename="../../ui/browser/session_table_model.cpp" line="+71"/>
+        <location filename="../../ui/browser/session_table_model.cpp" line="+73"/>
         <source>unreadable</source>
         <translation>не читается</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>integrity problem</source>
-        <translation>нарушена целостность</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>no result</source>
-        <translation>нет результата</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>interrupted</source>
-        <translation>прерван</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>no limit specified</source>
-        <translation>допуск не задан</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>pass</source>
         <translation>соответствует</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+2"/>
         <source>fail</source>
         <translation>не соответствует</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+4"/>
+        <source>no statement</source>
+        <translation>нет заключения</translation>
+    </message>
+    <message>
+        <location line="+28"/>
         <source>no protocol</source>
         <translation>нет протокола</translation>
     </message>
@@ -3189,7 +3336,7 @@
 <context>
     <name>rb::ui::SessionView</name>
     <message>
-        <location filename="../../ui/browser/session_view.cpp" line="+41"/>
+        <location filename="../../ui/browser/session_view.cpp" line="+42"/>
         <source>linearity</source>
         <translation>линейность</translation>
     </message>
@@ -3229,7 +3376,7 @@
         <translation>сбой</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source>frequency, Hz</source>
         <translation>частота, Гц</translation>
     </message>
@@ -3269,27 +3416,52 @@
         <translation>Максимальный сдвиг</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+45"/>
         <source>Reading %1…</source>
         <translation>Чтение %1…</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+31"/>
         <source>Open session</source>
         <translation>Открыть сеанс</translation>
     </message>
     <message>
-        <location line="+8"/>
-        <source>Serial %1, firmware %2</source>
-        <translation>Зав. № %1, прошивка %2</translation>
+        <location line="+10"/>
+        <source>serial %1</source>
+        <translation>зав. № %1</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>Operator %1; customer %2; lab %3</source>
-        <translation>Оператор %1; заказчик %2; лаборатория %3</translation>
+        <source>firmware %1</source>
+        <translation>прошивка %1</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+1"/>
+        <source>operator %1</source>
+        <translation>оператор %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>customer %1</source>
+        <translation>заказчик %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>lab %1</source>
+        <translation>лаборатория %1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>%1 — %2</source>
+        <translation>%1 — %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 (%2) %3</source>
+        <translation>%1 (%2) %3</translation>
+    </message>
+    <message>
+        <location line="-8"/>
         <source>Created %1 with RollBench %2 (%3)</source>
         <translation>Создан %1 в RollBench %2 (%3)</translation>
     </message>
@@ -3299,12 +3471,7 @@
         <translation>Прогоны</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>%1 — %2 (%3) %4</source>
-        <translation>%1 — %2 (%3) %4</translation>
-    </message>
-    <message>
-        <location line="+10"/>
+        <location line="+16"/>
         <source>σ = %1° (95 % CI %2–%3°), bias %4°, revision %5</source>
         <translation>σ = %1° (95 % ДИ %2–%3°), смещение %4°, редакция %5</translation>
     </message>
@@ -3385,6 +3552,39 @@
 %1</source>
         <translation>Сеанс повреждён:
 %1</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::SettingsForm</name>
+    <message>
+        <location filename="../../ui/common/settings_form.cpp" line="+48"/>
+        <source>(from the preset)</source>
+        <translation>(из предустановки)</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>from the preset</source>
+        <translation>из предустановки</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1, %2:</source>
+        <translation>%1, %2:</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>Developer settings</source>
+        <translation>Настройки разработчика</translation>
+    </message>
+    <message>
+        <location line="+45"/>
+        <source>%1 is empty: enter a number.</source>
+        <translation>%1 не заполнено: введите число.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1: &quot;%2&quot; is not a number.</source>
+        <translation>%1: «%2» — не число.</translation>
     </message>
 </context>
 <context>
@@ -3641,7 +3841,7 @@
         <translation>Создание файла сеанса…</translation>
     </message>
     <message>
-        <location filename="../../ui/wizard/setup_page_devices.cpp" line="+16"/>
+        <location filename="../../ui/wizard/setup_page_devices.cpp" line="+17"/>
         <source>Connecting…</source>
         <translation>Подключение…</translation>
     </message>
@@ -3744,6 +3944,107 @@
     </message>
 </context>
 <context>
+    <name>rb::ui::UserMessage</name>
+    <message>
+        <location filename="../../ui/common/user_message.cpp" line="+19"/>
+        <source>The program&apos;s peak angle is %1 times the stand&apos;s angle limit (%2 dB over).</source>
+        <translation>Пиковый угол программы в %1 раза больше предела стенда по углу (превышение %2 дБ).</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The program&apos;s peak rate is %1 times the stand&apos;s rate limit (%2 dB over).</source>
+        <translation>Пиковая скорость программы в %1 раза больше предела стенда по скорости (превышение %2 дБ).</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The program&apos;s peak acceleration is %1 times the stand&apos;s acceleration limit (%2 dB over).</source>
+        <translation>Пиковое ускорение программы в %1 раза больше предела стенда по ускорению (превышение %2 дБ).</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 Scaling the amplitudes down is not allowed: raise the stand&apos;s limits or allow scaling.</source>
+        <translation>%1 Уменьшение амплитуд запрещено: расширьте пределы стенда или разрешите масштабирование.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1 Scaling may take off at most %2 dB: the target is beyond this stand.</source>
+        <translation>%1 Масштабирование может снизить уровень не более чем на %2 дБ: цель недостижима для этого стенда.</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::VerdictBanner</name>
+    <message>
+        <location filename="../../ui/common/verdict_banner.cpp" line="+14"/>
+        <source>guarded acceptance, w = U</source>
+        <translation>приёмка с защитной полосой, w = U</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>simple acceptance, w = 0</source>
+        <translation>простая приёмка, w = 0</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>σ = %1° with U = %2° is within the tolerance T = %3° (%4).</source>
+        <translation>σ = %1° при U = %2° не выходит за допуск T = %3° (%4).</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>σ = %1° with U = %2° exceeds the tolerance T = %3° (%4).</source>
+        <translation>σ = %1° при U = %2° превышает допуск T = %3° (%4).</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The tolerance T = %3° lies within σ ± U = %1° ± %2° (%4).</source>
+        <translation>Допуск T = %3° лежит внутри σ ± U = %1° ± %2° (%4).</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>PASS</source>
+        <translation>СООТВЕТСТВУЕТ</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>FAIL</source>
+        <translation>НЕ СООТВЕТСТВУЕТ</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>NO STATEMENT</source>
+        <translation>НЕТ ЗАКЛЮЧЕНИЯ</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>The session file failed its integrity check.</source>
+        <translation>Файл сеанса не прошёл проверку целостности.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>No dynamic-error result is recorded.</source>
+        <translation>Результат по динамической погрешности не записан.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The linearity stage failed: the channel is not linear.</source>
+        <translation>Этап линейности не пройден: канал нелинеен.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The dynamic run did not complete.</source>
+        <translation>Динамический прогон не завершён.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>No tolerance is specified for the item.</source>
+        <translation>Допуск для объекта не задан.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>No linearity stage is recorded.</source>
+        <translation>Этап линейности не записан.</translation>
+    </message>
+</context>
+<context>
     <name>rb::ui::WizardPage</name>
     <message>
         <location filename="../../ui/wizard/wizard_page.cpp" line="+51"/>
@@ -3751,7 +4052,7 @@
         <translation>Обязательное поле</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+32"/>
         <source>Please fill in the required fields: %1.</source>
         <translation>Заполните обязательные поля: %1.</translation>
     </message>

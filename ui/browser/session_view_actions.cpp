@@ -42,7 +42,7 @@ void SessionView::reanalyse() {
         log_->addItem(
             tr("Revision %1: σ = %2°").arg(record.revision).arg(QLocale().toString(sigma, 'f', 4)));
         emit reanalysed(sigma);
-        open(path_);
+        load(path_, true);
       },
       [this](const QString& error) {
         log_->addItem(error);

@@ -3,7 +3,6 @@
 #include <QJsonArray>
 #include <QLineSeries>
 #include <QScatterSeries>
-#include <QValueAxis>
 #include <map>
 
 #include "common/retranslate.h"
@@ -29,8 +28,22 @@ QLineSeries* horizontalLine(const QString& name, double y, double x0, double x1)
 LinearityChart::LinearityChart(QWidget* parent) : QChartView(parent) {
   setRenderHint(QPainter::Antialiasing);
   setMinimumSize(320, 220);
-  retranslate(this, [this] { chart()->setTitle(tr("Gain K against period")); });
   chart()->legend()->setAlignment(Qt::AlignBottom);
+  xAxis_ = new QValueAxis;
+  yAxis_ = new QValueAxis;
+  retranslate(this, [this] {
+    chart()->setTitle(tr("Gain K against period"));
+    xAxis_->setTitleText(tr("period T, s"));
+    yAxis_->setTitleText(tr("gain K"));
+  });
+  chart()->addAxis(xAxis_, Qt::AlignBottom);
+  chart()->addAxis(yAxis_, Qt::AlignLeft);
+  xAxis_->setVisible(false);
+  yAxis_->setVisible(false);
+}
+
+int LinearityChart::axisCount() const {
+  return static_cast<int>(chart()->axes().size());
 }
 
 int LinearityChart::seriesCount() const {
@@ -44,7 +57,10 @@ void LinearityChart::setTable(const QJsonObject& linearity) {
 void LinearityChart::draw(const QJsonObject& linearity) {
   QChart* c = chart();
   c->removeAllSeries();
-  for (QAbstractAxis* axis : c->axes()) c->removeAxis(axis);
+  const bool any = !linearity.value("points").toArray().isEmpty();
+  xAxis_->setVisible(any);
+  yAxis_->setVisible(any);
+  if (!any) return;  // nothing to show: an empty chart
   const double tolerance = linearity.value("tolerance").toDouble(0.01);
   std::map<double, QLineSeries*> byAmplitude;
   auto* failed = new QScatterSeries;
@@ -73,16 +89,9 @@ void LinearityChart::draw(const QJsonObject& linearity) {
     minK = qMin(minK, gain);
     maxK = qMax(maxK, gain);
   }
-  if (byAmplitude.empty()) return;
-  auto* xAxis = new QValueAxis;
-  xAxis->setTitleText(tr("period T, s"));
-  xAxis->setRange(qMax(0.0, minT - 0.5), maxT + 0.5);
-  auto* yAxis = new QValueAxis;
-  yAxis->setTitleText(tr("gain K"));
+  xAxis_->setRange(qMax(0.0, minT - 0.5), maxT + 0.5);
   const double margin = 0.1 * (maxK - minK);
-  yAxis->setRange(minK - margin, maxK + margin);
-  c->addAxis(xAxis, Qt::AlignBottom);
-  c->addAxis(yAxis, Qt::AlignLeft);
+  yAxis_->setRange(minK - margin, maxK + margin);
   QList<QAbstractSeries*> all;
   for (auto& [amplitude, line] : byAmplitude) all.append(line);
   all.append(horizontalLine(tr("1 − tolerance"), 1 - tolerance, minT - 0.5, maxT + 0.5));
@@ -93,8 +102,8 @@ void LinearityChart::draw(const QJsonObject& linearity) {
     delete failed;
   for (QAbstractSeries* s : all) {
     c->addSeries(s);
-    s->attachAxis(xAxis);
-    s->attachAxis(yAxis);
+    s->attachAxis(xAxis_);
+    s->attachAxis(yAxis_);
   }
 }
 

@@ -33,6 +33,8 @@ void LinearityPage::stopGrid(const QString& problem) {
   pending_.clear();
   running_ = false;
   run_->setEnabled(true);
+  stop_->setEnabled(false);
+  showProgress();
   emit completeChanged();
 }
 
@@ -51,6 +53,7 @@ void LinearityPage::runNext() {
                  .arg(l.toString(point.period_s), l.toString(point.amplitude_deg)));
   });
   live_->clearChannels();
+  showProgress();
   QString refused;
   const bool started = attempt(tr("Linearity"), [&] {
     const auto limits = context_.program ? context_.program->limits : program::StandLimits{};
@@ -109,6 +112,8 @@ void LinearityPage::onPointFitted(const program::LinearityPoint& fitted) {
 void LinearityPage::finish() {
   running_ = false;
   run_->setEnabled(true);
+  stop_->setEnabled(false);
+  showProgress();
   context_.linearity = json::linearityTableToJson(table_);
   done_ = attempt(tr("Linearity"), [this] {
     const auto run = controller_->runId();

@@ -112,6 +112,13 @@ QWidget* RecordingPage::buildPlots() {
   convergence_->addLine([] { return tr("σ"); }, QColor(214, 39, 40));
   convergence_->addLine([] { return tr("CI low"); }, QColor(150, 150, 150));
   convergence_->addLine([] { return tr("CI high"); }, QColor(150, 150, 150));
+  alarm_ = new QLabel;
+  alarm_->setObjectName("alarm");
+  alarm_->setWordWrap(true);
+  alarm_->setStyleSheet(
+      "QLabel { background: #c62828; color: white; font-weight: bold; "
+      "padding: 6px; }");
+  alarm_->hide();
   events_ = new QListWidget;
   events_->setObjectName("events");
   // The recorder's events are kept with each line and shown again in the new language.
@@ -124,6 +131,7 @@ QWidget* RecordingPage::buildPlots() {
   });
   auto* status = withTitle(new QGroupBox, [] { return tr("Estimate and link health"); });
   auto* statusLayout = new QVBoxLayout(status);
+  statusLayout->addWidget(alarm_);
   statusLayout->addWidget(sigma_);
   statusLayout->addWidget(health_);
   statusLayout->addWidget(events_, 1);
