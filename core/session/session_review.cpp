@@ -112,17 +112,24 @@ std::optional<dsp::StaticOffset> restOffsetAround(const SessionReader& reader, c
 // The relative RMS error of the motion's spectrum against the target: the stand's reproduction
 // of its program's lines over the whole steady part (measured on the reference), and the
 // program's own band error against the target as it was made (fidelity.band_error_db_max, a
-// bound: uniform within it). nullopt for a run without a multisine or with its steady part cut.
+// bound: uniform within it). nullopt for a run without a multisine, or when the analysed steady
+// window (an adaptive stop's whole periods, say) does not hold whole cycles of every line.
 std::optional<double> reproductionError(const SessionReader& reader, const RunInfo& run,
-                                        qint64 ref) {
+                                        const DynamicParameters& parameters, qint64 ref) {
   const QJsonArray harmonics = run.program["harmonics"].toArray();
-  const TimeWindow steady = analysedWindow(run, QStringLiteral("steady"));
-  const double period = run.program["duration_s"].toDouble() - 2 * run.program["ramp_s"].toDouble();
-  if (harmonics.isEmpty() || !(steady.end_s - steady.start_s >= 0.999 * period)) return {};
+  DynamicParameters steadyPart = parameters;
+  steadyPart.span = QStringLiteral("steady");
+  const TimeWindow steady = analysedWindow(run, steadyPart);
+  const double length = steady.end_s - steady.start_s;
+  if (harmonics.isEmpty() || !std::isfinite(length)) return {};
   std::vector<dsp::Line> lines;
-  for (const auto& h : harmonics)
-    lines.push_back(
-        {h.toObject()["frequency_hz"].toDouble(), h.toObject()["amplitude_deg"].toDouble()});
+  for (const auto& h : harmonics) {
+    const dsp::Line line{h.toObject()["frequency_hz"].toDouble(),
+                         h.toObject()["amplitude_deg"].toDouble()};
+    const double cycles = line.frequency_hz * length;
+    if (!(cycles >= 1.0) || std::fabs(cycles - std::round(cycles)) > 0.01) return {};
+    lines.push_back(line);
+  }
   const auto stand =
       dsp::lineReproductionError(reader.readStream(ref, steady), steady.start_s, lines);
   if (!stand) return {};
@@ -145,7 +152,7 @@ dsp::RecordAnalysis analyzeRun(const SessionReader& reader, qint64 runId,
   auto rest = restOffsetAround(reader, *run, ref.id, dev.id, parameters.analysis);
   dsp::AnalysisOptions analysis = parameters.analysis;
   if (!analysis.targetReproduction)
-    analysis.targetReproduction = reproductionError(reader, *run, ref.id);
+    analysis.targetReproduction = reproductionError(reader, *run, parameters, ref.id);
   auto reference = reader.readStream(ref.id, window);
   auto device = reader.readStream(dev.id, window);
   // No timing uncertainty given: each stream's clock line, from its stamps' residuals.
