@@ -1,11 +1,13 @@
 #include "common/verdict_banner.h"
 
+#include <QLocale>
+
 namespace rb::ui {
 
 namespace {
 
 QString fixed(double x) {
-  return QString::number(x, 'f', 4);
+  return QLocale().toString(x, 'f', 4);  // the interface's decimal separator, as everywhere
 }
 
 // The measured case: σ and U against T, under the rule.
@@ -14,7 +16,7 @@ QString decisionReason(const session::Verdict& v, const session::VerdictInputs& 
                            ? VerdictBanner::tr("guarded acceptance, w = U")
                            : VerdictBanner::tr("simple acceptance, w = 0");
   const QString s = fixed(*in.sigma_deg), u = fixed(v.expanded_deg),
-                t = QString::number(*in.tolerance_deg, 'g', 6);
+                t = QLocale().toString(*in.tolerance_deg, 'g', 6);
   switch (v.decision) {
     case dsp::Decision::Pass:
       return VerdictBanner::tr("σ = %1° with U = %2° is within the tolerance T = %3° (%4).")
@@ -88,7 +90,8 @@ void VerdictBanner::setVerdict(const session::Verdict& verdict,
   reasons_ = verdictReasons(verdict, inputs).join('\n');
   setStyleSheet(QStringLiteral("QLabel { background: %1; color: white; padding: 8px; }")
                     .arg(QLatin1String(colour(verdict.decision))));
-  setText(QStringLiteral("<div style='font-size: 200%; font-weight: bold;'>%1</div>%2")
+  // Qt's rich text takes named font sizes, not percentages; the word on a line of its own.
+  setText(QStringLiteral("<span style='font-size: xx-large; font-weight: bold;'>%1</span><br>%2")
               .arg(word_.toHtmlEscaped(), reasons_.toHtmlEscaped().replace('\n', "<br>")));
   show();
 }
