@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "dsp/error.h"
+#include "dsp/statistics.h"
 
 namespace rb::dsp {
 namespace {
@@ -106,15 +107,8 @@ std::optional<double> clockLineUncertainty(const TimedSeries& record) {
   const double step = medianOf(steps);
   for (double& d : steps) d = std::fabs(d - step);
   if (!(step > 0) || medianOf(steps) > 0.25 * step) return std::nullopt;
-  const std::vector<double> res = clockResiduals(record, step);
-  double s2 = 0.0, c1 = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    s2 += res[i] * res[i];
-    if (i > 0) c1 += res[i] * res[i - 1];
-  }
-  const double r1 = s2 > 0 ? std::clamp(c1 / s2, 0.0, 1.0) : 0.0;
-  const double nEff = std::max(1.0, static_cast<double>(n) * (1.0 - r1) / (1.0 + r1));
-  return std::sqrt(s2 / static_cast<double>(n) / nEff);
+  const EffectiveCount c = ar1EffectiveCount(clockResiduals(record, step));
+  return std::sqrt(c.sumSquares / static_cast<double>(n) / c.count);
 }
 
 }  // namespace rb::dsp

@@ -1,5 +1,7 @@
 #include "dsp/static_offset.h"
 
+#include "dsp/statistics.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -51,21 +53,16 @@ std::vector<RestSpan> findRestSpans(const TimedSeries& reference, const RestOpti
 std::optional<StaticOffset> measureStaticOffset(const TimedSeries& reference,
                                                 const TimedSeries& device, const RestOptions& o) {
   const auto spans = findRestSpans(reference, o);
-  const std::vector<double> e = restErrors(reference, device, spans);
+  std::vector<double> e = restErrors(reference, device, spans);
   if (e.size() < 8) return std::nullopt;
   const double n = static_cast<double>(e.size());
   double mean = 0.0;
   for (double v : e) mean += v / n;
-  double s2 = 0.0, c1 = 0.0;
-  for (std::size_t k = 0; k < e.size(); ++k) {
-    s2 += (e[k] - mean) * (e[k] - mean);
-    if (k > 0) c1 += (e[k] - mean) * (e[k - 1] - mean);
-  }
-  const double r1 = s2 > 0 ? std::clamp(c1 / s2, 0.0, 0.99) : 0.0;
-  const double nEff = std::max(1.0, n * (1.0 - r1) / (1.0 + r1));
+  for (double& v : e) v -= mean;
+  const EffectiveCount c = ar1EffectiveCount(e, 0.99);
   StaticOffset out;
   out.offset_deg = mean;
-  out.uncertainty_deg = std::sqrt(s2 / std::max(1.0, n - 1.0) / nEff);
+  out.uncertainty_deg = std::sqrt(c.sumSquares / std::max(1.0, n - 1.0) / c.count);
   for (const auto& s : spans) out.duration_s += s.to_s - s.from_s;
   out.samples = e.size();
   out.spans = spans;

@@ -1,5 +1,6 @@
 #include "dsp/statistics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -74,6 +75,17 @@ double chiSquareQuantile(double nu, double p) {
     (regularizedGammaP(a, mid / 2.0) < p ? lo : hi) = mid;
   }
   return 0.5 * (lo + hi);
+}
+
+EffectiveCount ar1EffectiveCount(std::span<const double> e, double maxLag1) {
+  double s2 = 0.0, c1 = 0.0;
+  for (std::size_t k = 0; k < e.size(); ++k) {
+    s2 += e[k] * e[k];
+    if (k > 0) c1 += e[k] * e[k - 1];
+  }
+  const double r1 = s2 > 0 ? std::clamp(c1 / s2, 0.0, maxLag1) : 0.0;
+  const double n = static_cast<double>(e.size());
+  return {s2, std::max(1.0, n * (1.0 - r1) / (1.0 + r1))};
 }
 
 }  // namespace rb::dsp

@@ -114,8 +114,10 @@ std::optional<dsp::StaticOffset> restOffsetAround(const SessionReader& reader, c
 // program's own band error against the target as it was made (fidelity.band_error_db_max, a
 // bound: uniform within it). nullopt for a run without a multisine, or when the analysed steady
 // window (an adaptive stop's whole periods, say) does not hold whole cycles of every line.
+// analysed: the reference over that window when the analysis reads it anyway (span "steady").
 std::optional<double> reproductionError(const SessionReader& reader, const RunInfo& run,
-                                        const DynamicParameters& parameters, qint64 ref) {
+                                        const DynamicParameters& parameters, qint64 ref,
+                                        const dsp::TimedSeries* analysed) {
   const QJsonArray harmonics = run.program["harmonics"].toArray();
   DynamicParameters steadyPart = parameters;
   steadyPart.span = QStringLiteral("steady");
@@ -130,8 +132,8 @@ std::optional<double> reproductionError(const SessionReader& reader, const RunIn
     if (!(cycles >= 1.0) || std::fabs(cycles - std::round(cycles)) > 0.01) return {};
     lines.push_back(line);
   }
-  const auto stand =
-      dsp::lineReproductionError(reader.readStream(ref, steady), steady.start_s, lines);
+  const auto stand = dsp::lineReproductionError(
+      analysed ? *analysed : reader.readStream(ref, steady), steady.start_s, lines);
   if (!stand) return {};
   const double db = run.program["fidelity"].toObject()["band_error_db_max"].toDouble(0.0);
   const double program = (std::pow(10.0, std::fabs(db) / 10.0) - 1.0) / std::sqrt(3.0);
@@ -150,11 +152,12 @@ dsp::RecordAnalysis analyzeRun(const SessionReader& reader, qint64 runId,
   const TimeWindow window = analysedWindow(*run, parameters);
   if (streams) *streams = {ref.spec.name, dev.spec.name};
   auto rest = restOffsetAround(reader, *run, ref.id, dev.id, parameters.analysis);
-  dsp::AnalysisOptions analysis = parameters.analysis;
-  if (!analysis.targetReproduction)
-    analysis.targetReproduction = reproductionError(reader, *run, parameters, ref.id);
   auto reference = reader.readStream(ref.id, window);
   auto device = reader.readStream(dev.id, window);
+  dsp::AnalysisOptions analysis = parameters.analysis;
+  if (!analysis.targetReproduction)
+    analysis.targetReproduction = reproductionError(
+        reader, *run, parameters, ref.id, parameters.span == "steady" ? &reference : nullptr);
   // No timing uncertainty given: each stream's clock line, from its stamps' residuals.
   if (analysis.timeUncertainty_s == 0.0)
     analysis.timeUncertainty_s = std::hypot(dsp::clockLineUncertainty(reference).value_or(0.0),
