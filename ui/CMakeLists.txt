@@ -30,6 +30,7 @@ add_library(rollbench_ui STATIC
   wizard/program_page.cpp
   wizard/program_page_view.cpp
   wizard/program_page_trial.cpp
+  wizard/stand_limits_box.cpp
   wizard/linearity_page.cpp
   wizard/linearity_page_run.cpp
   wizard/recording_page.cpp

@@ -167,13 +167,22 @@ void staticReadings(const ImoProfileParams& p, const ImoRunData& run, double del
   }
 }
 
-// Period: two peak times, each from a parabola through three encoder samples dt apart whose
-// values carry the encoder's quantisation u_q: u(t_peak) = u_q / (sqrt 2 kappa dt), kappa the
-// curvature A (2 pi / P)^2 at the peak. The calibration of the angle moves no peak in time.
+// Period: two peak times, each the vertex of the least-squares parabola through the crest
+// (roll_cycles.h): N samples dt apart over +-w, w = sqrt(2 c) / (2 pi / P) for the crest share c,
+// whose values carry the encoder's quantisation u_q. Then u(t_peak) = u_q / (kappa sqrt(S)),
+// kappa = A (2 pi / P)^2 the curvature at the peak, S = sum u_i^2 = 2 w^3 / (3 dt) times N_eff / N:
+// quantisation errors are independent only across distinct levels, about 2 c A / q of them. At
+// least the three samples around the largest (S = 2 dt^2). The calibration of the angle moves no
+// peak in time.
 double periodExpanded(double period, double amplitude, const Resolutions& q) {
-  const double kappa = std::max(amplitude, 0.1) * std::pow(2 * kPi / period, 2);
-  const double uPeak =
-      q.encoderStep_s > 0 ? q.encoder / (std::sqrt(2.0) * kappa * q.encoderStep_s) : 0.0;
+  const double omega = 2 * kPi / period, a = std::max(amplitude, 0.1);
+  const double kappa = a * omega * omega, dt = q.encoderStep_s;
+  if (!(dt > 0) || !(q.encoder > 0)) return 2 * q.period;
+  const double share = RollCycleOptions{}.crestShare;
+  const double w = std::sqrt(2 * share) / omega, n = 2 * w / dt;
+  const double levels = 2 * share * a / (q.encoder * std::sqrt(12.0));
+  const double sum = std::max(2 * w * w * w / (3 * dt) * std::min(1.0, levels / n), 2 * dt * dt);
+  const double uPeak = q.encoder / (kappa * std::sqrt(sum));
   return 2 * std::hypot(std::sqrt(2.0) * uPeak, q.period);
 }
 

@@ -4,7 +4,10 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <string>
+
+#include <Eigen/Dense>
 
 #include "dsp/error.h"
 
@@ -37,25 +40,48 @@ double hysteresisOf(const std::vector<double>& x, double mean, const RollCycleOp
   return std::max(o.hysteresis_deg, o.hysteresisShare * halfRange);
 }
 
-// The extreme of samples [first, last] on one side, refined by a parabola through its neighbours.
-RollPeak extremeOf(const dsp::TimedSeries& s, std::size_t first, std::size_t last, bool starboard) {
+// The least-squares parabola through samples [lo, hi], centred on t_c: its vertex, or nothing
+// when it opens the wrong way or its vertex lies outside the samples.
+std::optional<RollPeak> vertexOf(const dsp::TimedSeries& s, std::size_t lo, std::size_t hi,
+                                 double tc, bool starboard) {
+  // Normal equations of y = c0 + c1 u + c2 u^2, u = t - t_c.
+  double m[5] = {0, 0, 0, 0, 0}, r[3] = {0, 0, 0};
+  for (std::size_t i = lo; i <= hi; ++i) {
+    const double u = s.time_s[i] - tc, y = s.value[i];
+    double p = 1;
+    for (int k = 0; k < 5; ++k) {
+      m[k] += p;
+      if (k < 3) r[k] += p * y;
+      p *= u;
+    }
+  }
+  const Eigen::Matrix3d a{{m[0], m[1], m[2]}, {m[1], m[2], m[3]}, {m[2], m[3], m[4]}};
+  const Eigen::Vector3d c = a.ldlt().solve(Eigen::Vector3d(r[0], r[1], r[2]));
+  if (!c.allFinite() || (starboard ? c[2] >= 0 : c[2] <= 0)) return std::nullopt;
+  const double uv = -c[1] / (2 * c[2]);
+  if (uv < s.time_s[lo] - tc || uv > s.time_s[hi] - tc) return std::nullopt;
+  return RollPeak{tc + uv, c[0] + c[1] * uv + c[2] * uv * uv, starboard};
+}
+
+// The extreme of samples [first, last] on one side: the vertex of the least-squares parabola
+// through the crest around the largest sample, the contiguous samples within crestShare of the
+// excursion's height above the mean (noise averages out over many samples; at least the three
+// around the largest), else that sample itself.
+RollPeak extremeOf(const dsp::TimedSeries& s, std::size_t first, std::size_t last, bool starboard,
+                   double mean, double crestShare) {
   std::size_t best = first;
   for (std::size_t i = first; i <= last; ++i)
     if (starboard ? s.value[i] > s.value[best] : s.value[i] < s.value[best]) best = i;
-  RollPeak p{s.time_s[best], s.value[best], starboard};
-  if (best == 0 || best + 1 >= s.size()) return p;
-  const double y0 = s.value[best - 1], y1 = s.value[best], y2 = s.value[best + 1];
-  const double t0 = s.time_s[best - 1], t1 = s.time_s[best], t2 = s.time_s[best + 1];
-  // Parabola through three points with possibly uneven spacing.
-  const double d1 = (y1 - y0) / (t1 - t0), d2 = (y2 - y1) / (t2 - t1);
-  const double a = (d2 - d1) / (t2 - t0);
-  if (a == 0) return p;
-  const double b = d1 - a * (t0 + t1);
-  const double tv = -b / (2 * a);
-  if (tv < t0 || tv > t2) return p;
-  p.time_s = tv;
-  p.heel_deg = y1 + d1 * (tv - t1) + a * (tv - t0) * (tv - t1);
-  return p;
+  const RollPeak sample{s.time_s[best], s.value[best], starboard};
+  const double sign = starboard ? 1.0 : -1.0;
+  const double floor = sign * s.value[best] - crestShare * sign * (s.value[best] - mean);
+  std::size_t lo = best, hi = best;
+  while (lo > first && sign * s.value[lo - 1] >= floor) --lo;
+  while (hi < last && sign * s.value[hi + 1] >= floor) ++hi;
+  lo = std::min(lo, best > 0 ? best - 1 : best);
+  hi = std::max(hi, std::min(best + 1, s.size() - 1));
+  if (hi - lo < 2) return sample;
+  return vertexOf(s, lo, hi, s.time_s[best], starboard).value_or(sample);
 }
 
 }  // namespace
@@ -75,7 +101,8 @@ RollCycles rollCycles(const dsp::TimedSeries& heel, const RollCycleOptions& opti
     const int now = v > up ? 1 : v < down ? -1 : side;
     if (now != side) {
       if (side != 0) {
-        c.peaks.push_back(extremeOf(heel, start, i - 1, side > 0));
+        c.peaks.push_back(
+            extremeOf(heel, start, i - 1, side > 0, c.meanHeel_deg, options.crestShare));
         c.peaks.back().endTime_s = heel.time_s[i];
       }
       side = now;

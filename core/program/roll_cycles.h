@@ -9,8 +9,12 @@
 // Peak rule, robust to noise and small ripples: the record is split into excursions by the
 // crossings of the mean heel with a hysteresis of h = max(hysteresis_deg, share x the typical
 // half-range); an excursion to starboard runs from an upward crossing of mean + h to the next
-// downward crossing of mean - h, and its maximum (refined by a parabola through the three samples
-// around it) is one starboard peak; likewise to port. Ripple smaller than 2h never makes a peak.
+// downward crossing of mean - h, and its maximum is one starboard peak; likewise to port. Ripple
+// smaller than 2h never makes a peak. The maximum is the vertex of the least-squares parabola
+// through the crest: the contiguous samples around the largest one within crestShare (5 %) of
+// its height above the mean. On a sine that is +-18 deg of phase, where the parabola's vertex
+// errs by 4e-5 of the amplitude; a noisy instrument's maximum is placed from many samples,
+// not from the one its noise lifted highest.
 #include <vector>
 
 #include "dsp/series.h"
@@ -33,6 +37,7 @@ struct RollPeriod {
 struct RollCycleOptions {
   double hysteresis_deg = 0.2;   // floor of h
   double hysteresisShare = 0.1;  // h is at least this share of the median half-range
+  double crestShare = 0.05;      // the crest fitted for a maximum (share of its height)
 };
 
 struct RollCycles {

@@ -8,17 +8,6 @@
 namespace rb::report {
 namespace {
 
-// The analyses the results section reports: the newest revision of the last run of each kind.
-std::optional<session::AnalysisRecord> reported(const session::SessionReader& s,
-                                                const QString& kind) {
-  std::optional<session::AnalysisRecord> best;
-  for (auto& a : s.analyses())
-    if (a.kind == kind &&
-        (!best || std::pair(a.runId, a.revision) > std::pair(best->runId, best->revision)))
-      best = a;
-  return best;
-}
-
 QString describe(const std::optional<session::AnalysisRecord>& a, const QString& kind,
                  const ProtocolTexts& t) {
   if (!a) return {};
@@ -52,8 +41,8 @@ Section recordsSection(const ProtocolRecords& r, const session::SessionReader& s
                        Language language) {
   const ProtocolTexts& t = protocolTexts(language);
   QStringList analyses;
-  for (const auto& line : {describe(reported(s, "dynamic"), t.recDynamic, t),
-                           describe(reported(s, "linearity"), t.recLinearity, t)})
+  for (const auto& line : {describe(s.latestAnalysisOfKind("dynamic"), t.recDynamic, t),
+                           describe(s.latestAnalysisOfKind("linearity"), t.recLinearity, t)})
     if (!line.isEmpty()) analyses << line;
   return {t.recHeading + "  (ISO/IEC 17025 7.5)",
           {paragraph(t.recIntro),

@@ -29,16 +29,6 @@ std::vector<double> numbers(const QJsonArray& a) {
   return out;
 }
 
-std::optional<session::AnalysisRecord> latestOfKind(const session::SessionReader& s,
-                                                    const QString& kind) {
-  std::optional<session::AnalysisRecord> best;
-  for (auto& a : s.analyses())
-    if (a.kind == kind &&
-        (!best || a.runId > best->runId || (a.runId == best->runId && a.revision > best->revision)))
-      best = a;
-  return best;
-}
-
 // An expanded uncertainty k u of a stored standard uncertainty, a dash where none is stored.
 QString expandedOrDash(const QJsonObject& p, const char* key, int decimals) {
   if (!p.contains(key) || !(p["u_dof"].toDouble() > 0.0)) return QString::fromUtf8("\u2014");
@@ -289,7 +279,7 @@ Section buildResults(const session::SessionReader& s, const ProtocolTexts& t,
   Section sec{t.secResults + "  (7.8.2.1 m; 7.8.3.1 c)", {}};
   const auto m = s.metadata();
   if (!s.openReport().ok()) deviations << t.integrity.arg(s.openReport().issues.front().what);
-  if (const auto lin = latestOfKind(s, QStringLiteral("linearity"))) {
+  if (const auto lin = s.latestAnalysisOfKind(QStringLiteral("linearity"))) {
     sec.blocks.push_back(emphasis(t.linearity));
     sec.blocks.push_back(linearityTable(lin->result, t));
     sec.blocks.push_back(paragraph(t.linearityNote));

@@ -164,6 +164,16 @@ std::optional<AnalysisRecord> SessionReader::latestAnalysis(qint64 runId,
   return rowToAnalysis(q);
 }
 
+std::optional<AnalysisRecord> SessionReader::latestAnalysisOfKind(const QString& kind) const {
+  QSqlQuery q =
+      sql::run(d_->db(),
+               analysisColumns(d_->utf8Text) +
+                   QStringLiteral(" WHERE kind = ? ORDER BY run_id DESC, revision DESC LIMIT 1"),
+               {kind});
+  if (!q.next()) return std::nullopt;
+  return rowToAnalysis(q);
+}
+
 std::optional<AnalysisRecord> SessionReader::analysis(qint64 id) const {
   QSqlQuery q =
       sql::run(d_->db(), analysisColumns(d_->utf8Text) + QStringLiteral(" WHERE id = ?"), {id});

@@ -61,6 +61,8 @@ class SessionReader {
 
   std::vector<AnalysisRecord> analyses() const;  // all revisions, by id
   std::optional<AnalysisRecord> latestAnalysis(qint64 runId, const QString& kind) const;
+  // Of any run: the newest revision of the last run (by id) with an analysis of this kind.
+  std::optional<AnalysisRecord> latestAnalysisOfKind(const QString& kind) const;
   std::optional<AnalysisRecord> analysis(qint64 id) const;
 
   // The content digest of the evidence (content_digest.h; docs/session-format.md defines it byte

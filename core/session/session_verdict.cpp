@@ -16,15 +16,6 @@ Verdict noStatement(const QString& reason) {
   return v;
 }
 
-std::optional<AnalysisRecord> latestOfKind(const SessionReader& s, const QString& kind) {
-  std::optional<AnalysisRecord> best;
-  for (auto& a : s.analyses())
-    if (a.kind == kind &&
-        (!best || a.runId > best->runId || (a.runId == best->runId && a.revision > best->revision)))
-      best = a;
-  return best;
-}
-
 QString ruleName(dsp::DecisionRule rule) {
   return rule == dsp::DecisionRule::Guarded ? QStringLiteral("guarded acceptance, w = U")
                                             : QStringLiteral("simple acceptance, w = 0");
@@ -160,7 +151,7 @@ VerdictInputs verdictInputs(const SessionReader& s, dsp::DecisionRule rule) {
   in.rule = rule;
   in.integrityOk = s.openReport().ok();
   in.tolerance_deg = s.metadata().device.tolerance_deg;
-  if (const auto lin = latestOfKind(s, QStringLiteral("linearity")))
+  if (const auto lin = s.latestAnalysisOfKind(QStringLiteral("linearity")))
     in.linearityPass = lin->result["pass"].toBool();
   if (in.integrityOk && s.metadata().profile == program::kImoProfileName) in.profile = imoInputs(s);
   const auto run = s.lastRun(RunKind::Dynamic);

@@ -1,8 +1,8 @@
 // rollbench-cli demo --profile imo-msc363 on the emulator, with the three simulated
 // inclinometers, then `profile imo-msc363` on the session it left. The presets' errors decide:
 //  - paper-inclinometer: every criterion passes with a margin;
-//  - hrm-period-3pct (3 % period bias): 0.03 P <= 0.36 s at 12 s, under the 1 s limit: every
-//    regular-roll reading passes;
+//  - hrm-period-3pct (3 % period bias): 0.03 P against max(0.05 P, 1 s): every reading passes,
+//    the regular roll's and the irregular roll's (periods up to ~28 s);
 //  - hrm-amplitude-15pct: the error 0.15 x 0.996 A crosses the 1 deg limit at A = 6.7 deg:
 //    each regular-roll reading fails above 8 deg and passes below 6 deg (irregular: above 9 and
 //    below 4.5 deg; between, U decides or withholds).
@@ -49,16 +49,18 @@ class TestDemoImo : public QObject {
   void amplitudeScaleFailsAboveSevenDegrees();
 
  private:
-  QJsonObject demo(const QString& preset, const QByteArray& tag);
+  QJsonObject demo(const QString& preset, const QByteArray& tag, int speed);
   QTemporaryDir nss_, out_;
 };
 
-// At 20x, not the demo's 40x: the reports take the host's arrival stamps, and on a loaded
+// At 10x or 20x, not the demo's 40x: the reports take the host's arrival stamps, and on a loaded
 // machine a 25 ms stall is a second of device time at 40x, enough to line a report up with the
-// wrong cycle of an irregular roll (a lab's instrument runs at 1x).
-QJsonObject TestDemoImo::demo(const QString& preset, const QByteArray& tag) {
-  const auto r = run({"demo", "--profile", "imo-msc363", "--preset", preset, "--speed", "20",
-                      "--out", out_.filePath(tag), "--json"},
+// wrong cycle (the alignment guard is 0.25 s; a lab's instrument runs at 1x). The two presets
+// whose margins are asserted run at 10x: at 20x and a load of 7-9 (three builds beside) one
+// regular-roll period reading came within U of its limit.
+QJsonObject TestDemoImo::demo(const QString& preset, const QByteArray& tag, int speed) {
+  const auto r = run({"demo", "--profile", "imo-msc363", "--preset", preset, "--speed",
+                      QString::number(speed), "--out", out_.filePath(tag), "--json"},
                      nss_.path(), 600000);
   if (r.exitCode != 0) qWarning("%s", r.err.constData());
   QJsonParseError e;
@@ -70,7 +72,7 @@ QJsonObject TestDemoImo::demo(const QString& preset, const QByteArray& tag) {
 }
 
 void TestDemoImo::paperInclinometerPassesWithMargins() {
-  const auto o = demo("paper-inclinometer", "paper");
+  const auto o = demo("paper-inclinometer", "paper", 10);
   QCOMPARE(o["exit"].toInt(), 0);
   QCOMPARE(o["criteria"].toArray().size(), 4);
   QCOMPARE(o["verdict"].toString(), QString("pass"));  // the protocol's: the criteria's
@@ -80,13 +82,13 @@ void TestDemoImo::paperInclinometerPassesWithMargins() {
     QVERIFY2(c["readings"].toInt() >= 30, qPrintable(c["name"].toString()));
     // Every reading passes with its U (guarded acceptance). The margins: angles, the largest
     // error at most 65 % of its limit (gain 0.996, 0.01 deg steps, 0.1 deg reports); periods,
-    // whose maxima the noisy instrument places within about +-0.15 s at a 2 deg roll (up to
-    // 0.5 s seen over many runs), the RMS error at most 25 % of the 1 s floor and the largest
-    // at most 80 % of its limit.
+    // whose maxima both the instrument and the reference place by fitting the crest (0.1 s
+    // reports), the largest at most 40 % of its limit and the RMS error under 0.1 s (seen:
+    // 0.11 s and 0.03 s).
     const bool period = c["name"].toString() == "roll_period";
-    QVERIFY2(c["measured"].toDouble() < (period ? 0.8 : 0.65) * c["limit"].toDouble(),
+    QVERIFY2(c["measured"].toDouble() < (period ? 0.4 : 0.65) * c["limit"].toDouble(),
              qPrintable(QJsonDocument(c).toJson()));
-    if (period) QVERIFY2(c["rms_error"].toDouble() < 0.25, qPrintable(QJsonDocument(c).toJson()));
+    if (period) QVERIFY2(c["rms_error"].toDouble() < 0.1, qPrintable(QJsonDocument(c).toJson()));
     for (const char* key : {"measured", "limit", "expanded_uncertainty"})
       QVERIFY(c[key].toDouble() >= 0 && std::isfinite(c[key].toDouble()));
   }
@@ -106,31 +108,39 @@ void TestDemoImo::paperInclinometerPassesWithMargins() {
   QVERIFY(QFileInfo(o["protocol"].toString()).size() > 10000);
 }
 
-// Regular roll: 0.03 P (at most 0.36 s) plus the instrument's own timing (sd 0.1-0.15 s) under
-// 1 s: every reading passes, and the 3 % shows. Irregular roll (5 deg RMS): at its long periods
-// (20-28 s) 0.03 P stays 2 % of P under the 5 % limit, but the flat maxima of a 24 s cycle are
-// placed up to ~0.5 s off by the noisy instrument, so a reading can come within U of the limit
-// (no statement): not asserted here.
+// 0.03 P against max(0.05 P, 1 s): regular roll 0.36 s at most (12 s), irregular roll (5 deg
+// RMS, periods up to ~28 s) 2 % of P under its limit. Both the instrument and the reference place
+// a maximum by fitting its crest (roll_cycles.h), so the instrument's noise moves it by a few
+// hundredths of a second (irregular roll: 0.03 s RMS, 0.06 s at most, besides the 3 %): every
+// reading passes, the criterion passes, and the bias shows in both parts.
 void TestDemoImo::periodBiasPasses() {
-  const auto o = demo("hrm-period-3pct", "period");
+  const auto o = demo("hrm-period-3pct", "period", 10);
   QCOMPARE(o["exit"].toInt(), 0);
   const auto c = criterion(o, "roll_period");
-  int regular = 0;
-  double bias = 0;
-  for (const auto& v : c["reading_list"].toArray()) {
-    const auto r = v.toObject();
-    if (r["part"].toString() != "regular roll") continue;
-    ++regular;
-    QVERIFY2(r["decision"].toString() == "pass", qPrintable(QJsonDocument(r).toJson()));
-    bias += r["error"].toDouble() / r["reference"].toDouble();
+  QVERIFY2(c["pass"].toBool(), qPrintable(QJsonDocument(c).toJson()));
+  for (const char* part : {"regular roll", "irregular roll"}) {
+    int n = 0;
+    double bias = 0, worst = 0;
+    for (const auto& v : c["reading_list"].toArray()) {
+      const auto r = v.toObject();
+      if (r["part"].toString() != part) continue;
+      ++n;
+      QVERIFY2(r["decision"].toString() == "pass", qPrintable(QJsonDocument(r).toJson()));
+      bias += r["error"].toDouble() / r["reference"].toDouble();
+      // Beside the bias, the instrument's timing (reports rounded to 0.1 s, the host's stamps at
+      // 20x, the ramp cycles' moving maxima): seen up to 0.06 s in the irregular roll and 0.23 s
+      // in the regular one; before the crest fit up to 0.5 s.
+      worst = std::max(worst, std::fabs(r["error"].toDouble() - 0.03 * r["reference"].toDouble()));
+    }
+    QVERIFY2(n >= (part == QLatin1String("regular roll") ? 300 : 100), part);
+    // The bias shows: the mean relative error is 3 % (+-0.5 %).
+    QVERIFY2(std::fabs(bias / n - 0.03) < 0.005, qPrintable(QString::number(bias / n)));
+    QVERIFY2(worst < 0.35, qPrintable(QString("%1: %2 s").arg(part).arg(worst)));
   }
-  QVERIFY(regular >= 300);
-  // The bias shows: the mean relative error of the regular readings is 3 % (+-0.5 %).
-  QVERIFY2(std::fabs(bias / regular - 0.03) < 0.005, qPrintable(QString::number(bias / regular)));
 }
 
 void TestDemoImo::amplitudeScaleFailsAboveSevenDegrees() {
-  const auto o = demo("hrm-amplitude-15pct", "amplitude");
+  const auto o = demo("hrm-amplitude-15pct", "amplitude", 20);
   QCOMPARE(o["exit"].toInt(), 0);
   for (const char* name : {"roll_amplitude_port", "roll_amplitude_starboard"}) {
     const auto c = criterion(o, name);

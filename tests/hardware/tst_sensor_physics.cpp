@@ -1,15 +1,20 @@
 // The simulated sensors' physics against analytic truth (a pendulum's second-order response, the
 // lever arm's apparent gain 1 + h omega^2 / g, pitch cross-coupling), and the service prediction
 // for a SensorModel: H from a stand multisine, then the same model driven by the real LMG1903
-// roll record itself.
+// roll record itself; and over 20 stand runs, the equalised multisine's sigma and the prediction
+// from its H against the field's sigma.
 #include <QTest>
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <span>
 
 #include "dsp/fft.h"
 #include "io/csv_reader.h"
+#include "program/program_eval.h"
+#include "program/record_spectrum.h"
 #include "program/service_prediction.h"
+#include "program/synthesis.h"
 #include "sim/sensor_model.h"
 #include "test_data.h"
 
@@ -104,6 +109,31 @@ double errorRms(const std::vector<double>& x, const std::vector<double>& y, std:
   return std::sqrt(s / n);
 }
 
+// One stand run of the equalised multisine: the field record's Welch spectrum synthesised with
+// random phases (seed), `duration_s` with 10 s ramps, sampled at fs over its steady part.
+std::vector<double> equalisedMultisine(const dsp::Spectrum& psd, double fs, double duration_s,
+                                       std::uint64_t seed) {
+  program::SynthesisOptions o;
+  o.duration_s = duration_s;
+  o.seed = seed;
+  const auto program = program::synthesizeProgram(psd, program::StandLimits{}, o).program;
+  std::vector<double> x;
+  for (double t = o.ramp_s; t < duration_s - o.ramp_s; t += 1.0 / fs)
+    x.push_back(program::evaluate(program, t).angle_deg);
+  return x;
+}
+
+struct Measured {
+  double sigma, expanded;
+};
+
+Measured analysed(const std::vector<double>& x, const std::vector<double>& y, std::size_t from,
+                  double fs) {
+  const std::span<const double> xs(x.begin() + from, x.end()), ys(y.begin() + from, y.end());
+  const auto r = dsp::analyzeDynamicError(xs, ys, fs);
+  return {r.errorRms_deg, r.uncertainty.expanded_deg};
+}
+
 }  // namespace
 
 class TestSensorPhysics : public QObject {
@@ -181,6 +211,63 @@ class TestSensorPhysics : public QObject {
           100 * (p.predictedRms_deg / truth - 1), p.uncoveredShare);
     QVERIFY2(diff < 0.05 * truth, qPrintable(QString::number(p.predictedRms_deg)));
     QVERIFY(diff <= p.uncertainty.expanded_deg);
+  }
+
+  // Many stand runs against one field: for each linear preset, 20 runs of the equalised
+  // multisine (phases and sensor noise drawn anew, 900 s each, the demo's kind of run) against
+  // the same sensor driven by the whole LMG1903 record (2000 s). The targets, per run:
+  // the stand's sigma within 5 % of the field's with E_n <= 1, and the prediction from the
+  // run's H within 5 % of the field's. Claimed for at least 19 of the 20 runs each (a 95 %
+  // statement); the stand's mean ratio within 2 %. The prediction's within 5 % only: it leaves
+  // out the 0.8 % of the roll's variance outside the run's coherent band (periods under 7 s,
+  // 0.096 deg RMS), reported as uncovered_share, not extrapolated; for the paper preset, whose
+  // error goes with the roll rate, that part weighs most (seen: 0.954 mean, pendulous 0.988).
+  void standAgreesWithTheFieldOverManyRuns() {
+    const QString path =
+        test::dataPath("field/openrvdas_LMG1903_seapath/psxn23_roll_pitch_heading_heave.csv");
+    RB_REQUIRE_DATA(path);
+    io::CsvOptions csv;
+    csv.valueColumn = "roll_deg";
+    csv.timeColumn = "t_rel_s";
+    RB_LOAD(record, io::readAngleRecord(path.toStdString(), csv));
+    const double fs = 10.0;
+    const std::size_t settle = 200;
+    const auto roll = upsample(record.series.value, 10);
+    dsp::UniformSeries u{0.0, fs, std::vector<double>(roll.begin() + settle, roll.end())};
+    const auto condition = program::recordCondition(u);
+    const auto psd = program::analyzeRecordSpectrum(record.series).psd;
+    for (const char* preset : {"paper-inclinometer", "pendulous"}) {
+      hw::SensorModel fieldSensor(hw::sensorPreset(preset));
+      const auto field = analysed(roll, drive(fieldSensor, roll, fs), settle, fs);
+      int standWithin = 0, standEn = 0, predictedWithin = 0, runs = 0;
+      double standRatio = 0, predictedRatio = 0;
+      for (std::uint64_t seed = 1; seed <= 20; ++seed, ++runs) {
+        auto params = hw::sensorPreset(preset);
+        params.seed = static_cast<std::uint32_t>(100 + seed);
+        hw::SensorModel sensor(params);
+        const auto x = equalisedMultisine(psd, fs, 900.0, seed);
+        const auto y = drive(sensor, x, fs);
+        const auto stand = analysed(x, y, settle, fs);
+        const auto h =
+            program::estimateStandResponse(std::span<const double>(x).subspan(settle),
+                                           std::span<const double>(y).subspan(settle), fs);
+        const double predicted = program::predictInService(h, condition).predictedRms_deg;
+        standRatio += stand.sigma / field.sigma;
+        predictedRatio += predicted / field.sigma;
+        standWithin += std::abs(stand.sigma / field.sigma - 1) <= 0.05;
+        predictedWithin += std::abs(predicted / field.sigma - 1) <= 0.05;
+        standEn += program::normalisedError(stand.sigma, stand.expanded, field.sigma,
+                                            field.expanded) <= 1.0;
+      }
+      qInfo(
+          "%s: field sigma %.4f deg (U %.4f); stand / field mean %.4f, within 5 %% %d/20, "
+          "E_n <= 1 %d/20; predicted / field mean %.4f, within 5 %% %d/20",
+          preset, field.sigma, field.expanded, standRatio / runs, standWithin, standEn,
+          predictedRatio / runs, predictedWithin);
+      QVERIFY2(standWithin >= 19 && standEn >= 19 && predictedWithin >= 19, preset);
+      QVERIFY2(std::abs(standRatio / runs - 1) < 0.02, preset);
+      QVERIFY2(std::abs(predictedRatio / runs - 1) < 0.05, preset);
+    }
   }
 
   // The pendulous sensor 0.2 m above the axis on the stand and 3 m above it on the ship: the

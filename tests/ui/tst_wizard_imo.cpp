@@ -13,6 +13,7 @@
 
 #include "common/language.h"
 #include "json/imo_profile_json.h"
+#include "program/program_eval.h"
 #include "report/preview.h"
 #include "session/imo_session.h"
 #include "session/session_reader.h"
@@ -131,11 +132,24 @@ void TestWizardImo::imoProfileOnSimulators() {
   const QString plan = test::child<QLabel>(page, "imoPlan")->text();
   QVERIFY2(plan.contains("static heel 75 s") && plan.contains("irregular roll 120 s"),
            qPrintable(plan));
+  // The stand's limits are the lab's too: a 10 deg roll does not fit within 8 deg.
+  auto* maxAngle = test::child<QDoubleSpinBox>(page, "maxAngle");
+  maxAngle->setValue(8);
+  QVERIFY2(test::child<QLabel>(page, "imoPlan")->text().contains("Not a profile yet"),
+           qPrintable(test::child<QLabel>(page, "imoPlan")->text()));
+  maxAngle->setValue(25);
+  test::child<QDoubleSpinBox>(page, "maxRate")->setValue(20);
   wizard.next();  // the programs are built on a pool thread, then the wizard moves on
   QTRY_COMPARE_WITH_TIMEOUT(wizard.currentId(), int(ui::TestWizard::Recording), 60000);
   QVERIFY2(errors.messages.isEmpty(), qPrintable(errors.messages.join('\n')));
   QCOMPARE(int(wizard.context().imoRuns.size()), 3);
   QCOMPARE(wizard.context().imoRuns[2].program.duration_s, 120.0);
+  for (const auto& run : wizard.context().imoRuns) {  // made inside the limits set here
+    QCOMPARE(run.program.limits.maxAngle_deg, 25.0);
+    QCOMPARE(run.program.limits.maxRate_dps, 20.0);
+    const auto peaks = program::programPeaks(run.program);
+    QVERIFY2(peaks.angle_deg <= 25.0 && peaks.rate_dps <= 20.0, qPrintable(run.name));
+  }
 
   // 4: the three parts, one after the other.
   wizard.recordingPage()->start();

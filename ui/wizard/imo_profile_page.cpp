@@ -11,6 +11,7 @@
 #include "dsp/error.h"
 #include "json/imo_profile_json.h"
 #include "recorder/test_lifecycle.h"
+#include "wizard/stand_limits_box.h"
 
 namespace rb::ui {
 
@@ -64,6 +65,8 @@ ImoProfilePage::ImoProfilePage(TestContext& context, hw::TestLifecycle& test, QW
   auto* left = new QVBoxLayout;
   left->addWidget(buildStatic());
   left->addWidget(buildRegular());
+  limits_ = new StandLimitsBox;  // its spin boxes update the plan with the others below
+  left->addWidget(limits_);
   left->addStretch(1);
   auto* right = new QVBoxLayout;
   right->addWidget(buildIrregular());
@@ -180,7 +183,7 @@ void ImoProfilePage::updatePlan() {
     return;
   }
   try {
-    const program::StandLimits limits;
+    const program::StandLimits limits = limits_->limits();
     const std::array<double, 3> d{program::imoStaticProgram(p, limits).program.duration_s,
                                   program::imoRegularProgram(p, limits).program.duration_s,
                                   p.irregularDuration_s};
@@ -266,8 +269,7 @@ void ImoProfilePage::build(const program::ImoProfileParams& p) {
   showProblem(tr("Building the profile's stand programs…"));
   emit completeChanged();
   const dsp::Spectrum psd = context_.conditions->spectrum.psd;
-  // The stand's default limits, those the simulated stand keeps and the program page starts at.
-  const program::StandLimits limits;
+  const program::StandLimits limits = limits_->limits();
   runInBackground(
       this,
       [p, psd, limits] {

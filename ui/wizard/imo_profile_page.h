@@ -3,8 +3,9 @@
 // paper's stand program and linearity steps): its parameters with their defaults, editable,
 // checked by program::checkImoParams; Next builds the three stand runs (static heel, regular
 // roll, and the irregular roll synthesised from the operating conditions' spectrum scaled to the
-// profile's RMS roll) on a pool thread and stores the parameters with the session (metadata
-// profile / profile.json, as `rollbench-cli demo --profile imo-msc363` does).
+// profile's RMS roll) inside the stand limits edited here, on a pool thread and stores the
+// parameters with the session (metadata profile / profile.json, as `rollbench-cli demo --profile
+// imo-msc363` does).
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLineEdit>
@@ -17,6 +18,8 @@ class TestLifecycle;
 }
 
 namespace rb::ui {
+
+class StandLimitsBox;
 
 class ImoProfilePage : public WizardPage {
   Q_OBJECT
@@ -48,6 +51,7 @@ class ImoProfilePage : public WizardPage {
   QSpinBox* rollCycles_;
   QComboBox* rule_;
   QLabel* plan_;
+  StandLimitsBox* limits_;
   bool busy_ = false, built_ = false, filling_ = false;
 };
 

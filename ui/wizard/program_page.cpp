@@ -14,6 +14,7 @@
 #include "plots/plot_tools.h"
 #include "program/waveform_program.h"
 #include "wizard/run_controller.h"
+#include "wizard/stand_limits_box.h"
 
 namespace rb::ui {
 
@@ -64,7 +65,8 @@ ProgramPage::ProgramPage(TestContext& context, hw::TestLifecycle& test, QWidget*
   right->addWidget(checks_, 1);
   auto* left = new QVBoxLayout;
   left->addWidget(buildOptions());
-  left->addWidget(buildLimits());
+  limits_ = new StandLimitsBox;
+  left->addWidget(limits_);
   left->addWidget(table_, 1);
   layOutColumns(left, 2, right, 3);
 }
@@ -134,34 +136,8 @@ QWidget* ProgramPage::buildOptions() {
   return box;
 }
 
-QWidget* ProgramPage::buildLimits() {
-  auto* box = withTitle(new QGroupBox, [] { return tr("Stand limits"); });
-  auto* form = new QFormLayout(box);
-  const program::StandLimits defaults;
-  maxAngle_ = makeSpin(0.1, 90, defaults.maxAngle_deg, 1, " °");
-  maxAngle_->setObjectName("maxAngle");
-  maxRate_ = makeSpin(0.1, 500, defaults.maxRate_dps, 1, [] { return tr(" °/s"); });
-  maxAcc_ = makeSpin(0.1, 5000, defaults.maxAcc_dps2, 1, [] { return tr(" °/s²"); });
-  minF_ = makeSpin(0, 5, defaults.minFrequency_hz, 3, [] { return tr(" Hz"); });
-  maxF_ = makeSpin(0.01, 50, defaults.maxFrequency_hz, 3, [] { return tr(" Hz"); });
-  form->addRow(boundLabel([] { return tr("Angle"); }), maxAngle_);
-  form->addRow(boundLabel([] { return tr("Rate"); }), maxRate_);
-  form->addRow(boundLabel([] { return tr("Acceleration"); }), maxAcc_);
-  auto* band = new QHBoxLayout;
-  band->addWidget(minF_);
-  band->addWidget(maxF_);
-  form->addRow(boundLabel([] { return tr("Band"); }), band);
-  return box;
-}
-
 program::StandLimits ProgramPage::limits() const {
-  program::StandLimits l;
-  l.maxAngle_deg = maxAngle_->value();
-  l.maxRate_dps = maxRate_->value();
-  l.maxAcc_dps2 = maxAcc_->value();
-  l.minFrequency_hz = minF_->value();
-  l.maxFrequency_hz = maxF_->value();
-  return l;
+  return limits_->limits();
 }
 
 void ProgramPage::initializePage() {

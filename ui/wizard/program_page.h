@@ -25,6 +25,8 @@ class TestLifecycle;
 
 namespace rb::ui {
 
+class StandLimitsBox;
+
 class RunController;
 
 class ProgramPage : public WizardPage {
@@ -48,7 +50,6 @@ class ProgramPage : public WizardPage {
 
  private:
   QWidget* buildOptions();
-  QWidget* buildLimits();
   void showProgram(const program::StandProgram& p, const program::Prediction& prediction);
   void fillTable(const program::StandProgram& p);
   void onTableEdited(int row, int column);
@@ -61,7 +62,8 @@ class ProgramPage : public WizardPage {
   void setBusy(bool busy);
 
   QSpinBox *harmonics_, *seed_;
-  QDoubleSpinBox *duration_, *ramp_, *maxAngle_, *maxRate_, *maxAcc_, *minF_, *maxF_;
+  QDoubleSpinBox *duration_, *ramp_;
+  StandLimitsBox* limits_;
   QComboBox *phases_, *kind_;
   QPushButton *synthesise_, *trial_, *stopTrial_;
   QProgressBar* trialProgress_;

@@ -4,6 +4,7 @@
 #include <QJsonDocument>
 #include <QTest>
 #include <cmath>
+#include <numbers>
 
 #include "dsp/error.h"
 #include "json/imo_profile_json.h"
@@ -105,13 +106,17 @@ void TestImoProfile::amplitudeScaleFailsAboveSevenDegrees() {
     QCOMPARE(c.decision, rb::dsp::Decision::Fail);
     for (const auto& r : c.readings) {
       const double a = r.measured / 1.15;
-      QVERIFY2(std::fabs(r.reference - a) < 1e-3, qPrintable(QString::number(r.reference)));
-      QVERIFY(std::fabs(r.error - 0.15 * a) < 1e-3);
+      // The reference samples the 20 Hz program linearly interpolated: its chords sag by up to
+      // A w^2 dt^2 / 8 below the sine (7.7e-4 A at 4 s), and the crest fit averages over them.
+      const double sag = a * std::pow(2 * std::numbers::pi / 4 / 20, 2) / 8 + 1e-4;
+      QVERIFY2(std::fabs(r.reference - a) < sag, qPrintable(QString::number(r.reference)));
+      QVERIFY(std::fabs(r.error - 0.15 * a) < sag);
       QCOMPARE(r.limit, std::max(0.05 * r.measured, 1.0));
       QVERIFY(std::fabs(r.expanded - 0.01) < 1e-9);  // 2 x 0.005: nothing quantised here
       QCOMPARE(r.decision, a > 7 ? rb::dsp::Decision::Fail : rb::dsp::Decision::Pass);
     }
-    QVERIFY(std::fabs(c.maxError - 0.15 * 15) < 1e-3);
+    QVERIFY(std::fabs(c.maxError - 0.15 * 15) <
+            15 * std::pow(2 * std::numbers::pi / 4 / 20, 2) / 8 + 1e-4);
   }
   const auto& period = criterion(e, "roll_period");
   QCOMPARE(period.decision, rb::dsp::Decision::Pass);

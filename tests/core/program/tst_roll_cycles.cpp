@@ -82,9 +82,11 @@ class TestRollCycles : public QObject {
     QVERIFY2(std::fabs(mean - 9) < 0.1, qPrintable(QString::number(mean)));
   }
 
-  // The same ripple without noise: each detected peak is the excursion's true maximum, found by
-  // brute force on the continuous signal at 0.1 ms steps; times to 5e-3 s, values to 2e-3 deg
-  // (three samples at 20 Hz around a rippled top are close to, not exactly, a parabola).
+  // The same ripple without noise: each detected peak is near the excursion's true maximum, found
+  // by brute force on the continuous signal at 0.1 ms steps. The ripple's curvature (0.15 x
+  // (2 pi 1.3)^2 = 10 deg/s^2) dominates the roll's at the top, so the fitted crest (within 5 % of
+  // the height: +-0.17 s, a fifth of the ripple's period) is not quite a parabola: times to
+  // 0.015 s, values to 6e-3 deg, against limits of 1 s and 1 deg.
   void rippleAgainstTheTrueMaxima() {
     auto x = [](double t) {
       return 3 * std::sin(2 * pi * t / 9) + 0.15 * std::sin(2 * pi * 1.3 * t);
@@ -95,14 +97,14 @@ class TestRollCycles : public QObject {
       double best = p.time_s;
       for (double t = p.time_s - 1.5; t <= p.time_s + 1.5; t += 1e-4)
         if (p.starboard ? x(t) > x(best) : x(t) < x(best)) best = t;
-      QVERIFY2(std::fabs(p.time_s - best) < 5e-3,
+      QVERIFY2(std::fabs(p.time_s - best) < 0.015,
                qPrintable(QString("%1 vs %2").arg(p.time_s).arg(best)));
-      QVERIFY(std::fabs(p.heel_deg - x(best)) < 2e-3);
+      QVERIFY(std::fabs(p.heel_deg - x(best)) < 6e-3);
     }
   }
 
   // Irregular roll, x = 4 sin(2 pi t/10) + 2.5 sin(2 pi t/14 + 1): each excursion's maximum is a
-  // root of x'(t) found by bisection on the continuous signal; periods to 2e-3 s.
+  // root of x'(t) found by bisection on the continuous signal.
   void irregularRollAgainstTheAnalyticMaxima() {
     auto x = [](double t) {
       return 4 * std::sin(2 * pi * t / 10) + 2.5 * std::sin(2 * pi * t / 14 + 1);
@@ -110,6 +112,14 @@ class TestRollCycles : public QObject {
     auto dx = [](double t) {
       return 4 * 2 * pi / 10 * std::cos(2 * pi * t / 10) +
              2.5 * 2 * pi / 14 * std::cos(2 * pi * t / 14 + 1);
+    };
+    auto ddx = [](double t) {
+      return -4 * std::pow(2 * pi / 10, 2) * std::sin(2 * pi * t / 10) -
+             2.5 * std::pow(2 * pi / 14, 2) * std::sin(2 * pi * t / 14 + 1);
+    };
+    auto dddx = [](double t) {
+      return -4 * std::pow(2 * pi / 10, 3) * std::cos(2 * pi * t / 10) -
+             2.5 * std::pow(2 * pi / 14, 3) * std::cos(2 * pi * t / 14 + 1);
     };
     const auto s = sample(x, 10, 300);
     const auto c = program::rollCycles(s);
@@ -120,8 +130,13 @@ class TestRollCycles : public QObject {
       for (int i = 0; i < 60; ++i)
         ((dx(lo) > 0) == (dx(0.5 * (lo + hi)) > 0) ? lo : hi) = 0.5 * (lo + hi);
       const double root = 0.5 * (lo + hi);
-      QVERIFY2(std::fabs(p.time_s - root) < 1e-3,
-               qPrintable(QString("%1 vs %2").arg(p.time_s).arg(root)));
+      // The crest is not symmetric: over +-w (x within 5 % of its height h: w = sqrt(0.1 h / k),
+      // k = |x''|) the cubic term x''' u^3 / 6 projects onto u as (3/5) w^2 u, which moves the
+      // least-squares vertex by (3/5) |x'''| w^2 / (6 k); plus 1e-3 s for the 10 Hz sampling.
+      const double k = std::fabs(ddx(root)), w2 = 0.1 * std::fabs(x(root)) / k;
+      const double shift = 0.6 * std::fabs(dddx(root)) / 6 * w2 / k;
+      QVERIFY2(std::fabs(p.time_s - root) < shift + 1e-3,
+               qPrintable(QString("%1 vs %2 (%3)").arg(p.time_s).arg(root).arg(shift)));
       QVERIFY(std::fabs(p.heel_deg - x(root)) < 1e-3);
     }
     // Periods vary from cycle to cycle, as at sea.
