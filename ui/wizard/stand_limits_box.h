@@ -14,7 +14,7 @@ class QDoubleSpinBox;
 namespace rb::ui {
 
 class StandLimitsBox : public QGroupBox {
-  Q_DECLARE_TR_FUNCTIONS(StandLimitsBox)
+  Q_DECLARE_TR_FUNCTIONS(rb::ui::StandLimitsBox)
 
  public:
   explicit StandLimitsBox(QWidget* parent = nullptr);
