@@ -15,13 +15,13 @@ function(rollbench_add_test name)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
-  # Sanitized code runs a few times slower: the test and each Qt Test function get 3x the time
-  # (QTEST_FUNCTION_TIMEOUT is Qt Test's own 5-minute limit per function, in ms).
-  set(qtest_timeout_ms 300000)
+  # Sanitized code runs a few times slower: the test gets 3x the time. Qt Test's own watchdog
+  # (QTEST_FUNCTION_TIMEOUT, ms; 5 minutes by default) gets the test's whole time: Qt 6.4's
+  # watchdog fired in a test's third function once the functions together passed 5 minutes.
   if(ROLLBENCH_SANITIZE)
     math(EXPR T_TIMEOUT "${T_TIMEOUT} * 3")
-    set(qtest_timeout_ms 900000)
   endif()
+  math(EXPR qtest_timeout_ms "${T_TIMEOUT} * 1000")
   # The label is the layer folder (core, hardware, app, ui): CI runs core and hardware under the
   # sanitizers with `ctest -L "core|hardware"`, built alone by the target tests-core-hardware.
   file(RELATIVE_PATH folder "${PROJECT_SOURCE_DIR}/tests" "${CMAKE_CURRENT_SOURCE_DIR}")
