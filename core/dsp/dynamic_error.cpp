@@ -324,9 +324,17 @@ AnalysisResult analyzeDynamicError(std::span<const double> x, std::span<const do
   // Welch's cross spectra on the other core while this one correlates: independent inputs and
   // outputs, so the result does not depend on the scheduling. Each segment's own mean is
   // removed and segments with a gap are left out, so the records need no centring for it.
+  // The records' resolutions (for the budget) go there too: two more passes over them.
   const std::size_t segment = welchSegmentFor(nValid, r.maxLag);
-  auto welch = std::async(std::launch::async, [x, y, fs, segment, valid] {
-    return gapFreeSpectra(x, y, fs, segment, valid);
+  struct Beside {
+    CrossSpectra spectra;
+    double stepX = 0.0, stepY = 0.0;
+  };
+  auto beside = std::async(std::launch::async, [x, y, yRaw, fs, segment, valid] {
+    Beside b{gapFreeSpectra(x, y, fs, segment, valid)};
+    b.stepX = quantisationStep(x);
+    b.stepY = quantisationStep(yRaw);
+    return b;
   });
   const Correlations c = correlateAndSplit(x, y, meanX, meanY, valid, fs, r.maxLag);
   r.errorCorrelation = c.re;
@@ -339,11 +347,11 @@ AnalysisResult analyzeDynamicError(std::span<const double> x, std::span<const do
   r.sampleRms_deg = std::sqrt(sumSquares / static_cast<double>(nValid));
   setBand(r, o);
   setConfidenceInterval(r, c.split, o.confidence);
-  setSpectralCrossChecks(r, welch.get(), c);
+  const Beside b = beside.get();
+  setSpectralCrossChecks(r, b.spectra, c);
   r.diagnostics = diagnose(r.psd, r.errorVariance_deg2, o);
   const UncertaintyInputs inputs{
-      o.referenceUncertainty_deg, o.timeUncertainty_s,    0.0,
-      quantisationStep(x),        quantisationStep(yRaw), o.targetReproduction};
+      o.referenceUncertainty_deg, o.timeUncertainty_s, 0.0, b.stepX, b.stepY, o.targetReproduction};
   r.uncertainty = makeBudget(r, inputs, o.confidence);
   r.dynamicBias_deg = r.bias_deg;
   r.dynamicBiasUncertainty_deg = r.biasUncertainty_deg;

@@ -1,5 +1,7 @@
 #include "dsp/record_analysis.h"
 
+#include <future>
+
 #include "dsp/uncertainty.h"
 
 namespace rb::dsp {
@@ -67,30 +69,57 @@ std::optional<StaticOffset> restOffsetOf(const TimedSeries& reference, const Tim
   return measureStaticOffset(reference, calibrated);
 }
 
+namespace {
+
+// What analyzeAligned needs of the raw records besides their alignment: their resolutions and,
+// without a given one, the rest offset inside them.
+struct RecordFacts {
+  double referenceStep = 0.0, deviceStep = 0.0;
+  std::optional<StaticOffset> rest;
+};
+
+// The facts on a second thread while this one aligns the records (read-only on both, so the
+// result does not depend on the scheduling).
+RecordAnalysis alignBeside(const TimedSeries& reference, const TimedSeries& device,
+                           const AlignOptions& align, const AnalysisOptions& analysis,
+                           bool restInside, RecordFacts& facts) {
+  auto beside = std::async(std::launch::async, [&] {
+    RecordFacts f;
+    if (restInside) f.rest = restOffsetOf(reference, device, analysis);
+    f.referenceStep = quantisationStep(reference.value);
+    f.deviceStep = quantisationStep(device.value);
+    return f;
+  });
+  RecordAnalysis out;
+  out.aligned = alignRecords(reference, device, align);  // on a throw, ~future waits for beside
+  const RecordFacts f = beside.get();
+  facts.referenceStep = f.referenceStep;
+  facts.deviceStep = f.deviceStep;
+  if (restInside) facts.rest = f.rest;
+  return out;
+}
+
+}  // namespace
+
 RecordAnalysis analyzeRecords(const TimedSeries& reference, const TimedSeries& device,
                               const AlignOptions& align, const AnalysisOptions& analysis,
                               std::optional<StaticOffset> rest) {
-  RecordAnalysis out;
   const bool restInside = !rest;
-  if (restInside) rest = restOffsetOf(reference, device, analysis);
-  out.aligned = alignRecords(reference, device, align);
-  analyzeAligned(out, analysis, quantisationStep(reference.value), quantisationStep(device.value),
-                 rest, restInside);
+  RecordFacts facts{0.0, 0.0, rest};
+  RecordAnalysis out = alignBeside(reference, device, align, analysis, restInside, facts);
+  analyzeAligned(out, analysis, facts.referenceStep, facts.deviceStep, facts.rest, restInside);
   return out;
 }
 
 RecordAnalysis analyzeRecords(TimedSeries&& reference, TimedSeries&& device,
                               const AlignOptions& align, const AnalysisOptions& analysis,
                               std::optional<StaticOffset> rest) {
-  RecordAnalysis out;
   const bool restInside = !rest;
-  if (restInside) rest = restOffsetOf(reference, device, analysis);
-  out.aligned = alignRecords(reference, device, align);
-  const double referenceStep = quantisationStep(reference.value);
-  const double deviceStep = quantisationStep(device.value);
+  RecordFacts facts{0.0, 0.0, rest};
+  RecordAnalysis out = alignBeside(reference, device, align, analysis, restInside, facts);
   reference = {};
   device = {};
-  analyzeAligned(out, analysis, referenceStep, deviceStep, rest, restInside);
+  analyzeAligned(out, analysis, facts.referenceStep, facts.deviceStep, facts.rest, restInside);
   return out;
 }
 

@@ -1,8 +1,12 @@
 #include "dsp/resample.h"
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "dsp/error.h"
@@ -37,7 +41,45 @@ void checkRecord(const TimedSeries& r, const char* name) {
   }
 }
 
+// The k-th smallest of the steps of t (what nth_element would select) when they are positive and
+// take at most a few dozen distinct values, as a logger's stamps do (a fixed step and its
+// rounding: 19 values in a 1 kHz record of "%.3f" stamps): counted by value in one pass through a
+// small hash table, without a copy and selection of every step (19 ms of 900 000). nullopt
+// otherwise.
+std::optional<double> kthStepOfFewValues(const std::vector<double>& t, std::size_t k) {
+  constexpr std::size_t kSlots = 128, kMostValues = 48;
+  struct Slot {
+    std::uint64_t bits = 0;  // 0: empty (a positive double is never all zero bits)
+    std::size_t count = 0;
+  };
+  std::array<Slot, kSlots> table{};
+  std::size_t values = 0;
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    const double d = t[i] - t[i - 1];
+    if (!(d > 0)) return std::nullopt;  // not a checked record: nth_element decides
+    const auto bits = std::bit_cast<std::uint64_t>(d);
+    std::size_t slot = (bits * 0x9E3779B97F4A7C15ull) >> 57;  // Fibonacci hashing, 7 bits
+    while (table[slot].bits != bits && table[slot].bits != 0) slot = (slot + 1) % kSlots;
+    if (table[slot].bits == 0) {
+      if (++values > kMostValues) return std::nullopt;
+      table[slot].bits = bits;
+    }
+    ++table[slot].count;
+  }
+  std::vector<std::pair<double, std::size_t>> counts;
+  for (const Slot& s : table)
+    if (s.bits != 0) counts.push_back({std::bit_cast<double>(s.bits), s.count});
+  std::sort(counts.begin(), counts.end());
+  std::size_t below = 0;
+  for (const auto& [value, n] : counts) {
+    below += n;
+    if (below > k) return value;
+  }
+  return std::nullopt;
+}
+
 double medianStep(const TimedSeries& r) {
+  if (const auto few = kthStepOfFewValues(r.time_s, (r.size() - 1) / 2)) return *few;
   std::vector<double> steps(r.size() - 1);
   for (std::size_t i = 1; i < r.size(); ++i) steps[i - 1] = r.time_s[i] - r.time_s[i - 1];
   auto mid = steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2);

@@ -4,6 +4,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <functional>
 #include <optional>
@@ -58,23 +59,68 @@ std::vector<std::string_view> splitFields(std::string_view line, char delimiter)
   return fields;
 }
 
-std::optional<double> parseNumber(std::string_view s, bool decimalComma) {
-  if (s.empty()) return std::nullopt;
+// Plain decimals ([-]digits[.digits], the loggers' usual form) without from_chars: with at most
+// 2^53 as the digits' integer m and at most 22 decimals k, m and 10^k are exact doubles and one
+// IEEE division rounds m / 10^k correctly, i.e. to the value from_chars gives (Clinger, "How to
+// read floating point numbers accurately", PLDI 1990, the fast path). Anything else: nullopt,
+// and from_chars decides. A bool and an out-parameter, not an optional: the optional's 16 bytes,
+// stored at once and read back by halves, stalled store forwarding on every field.
+bool plainDecimal(std::string_view s, bool decimalComma, double& out) {
+  static constexpr double kPowers[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                       1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                       1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  const char* p = s.data();
+  const char* const end = p + s.size();
+  const bool negative = p != end && *p == '-';
+  if (negative) ++p;
+  std::uint64_t m = 0;
+  int digits = 0, decimals = 0;
+  const auto take = [&](bool fraction) {
+    const char* first = p;
+    for (; p != end && static_cast<unsigned>(*p - '0') < 10; ++p, ++digits) {
+      if (digits >= 18) return false;  // m may exceed 2^53 beyond 15 digits: checked below
+      m = m * 10 + static_cast<unsigned>(*p - '0');
+    }
+    if (fraction) decimals = static_cast<int>(p - first);
+    return p != first;
+  };
+  if (!take(false)) return false;
+  if (p != end) {
+    if (!(*p == '.' || (decimalComma && *p == ','))) return false;
+    ++p;
+    if (!take(true) || p != end) return false;
+  }
+  if (m > (std::uint64_t{1} << 53) || decimals > 22) return false;
+  const double v = static_cast<double>(m) / kPowers[decimals];
+  out = negative ? -v : v;
+  return true;
+}
+
+// The number in s (a decimal comma accepted when decimalComma), else false.
+bool parseNumber(std::string_view s, bool decimalComma, double& value) {
+  if (s.empty()) return false;
+  if (plainDecimal(s, decimalComma, value)) return true;
   if (s.front() == '+') {
     s.remove_prefix(1);
-    if (!s.empty() && (s.front() == '+' || s.front() == '-')) return std::nullopt;  // "+-5"
+    if (!s.empty() && (s.front() == '+' || s.front() == '-')) return false;  // "+-5"
   }
   std::array<char, 64> buffer;  // filled only for a decimal comma
   if (decimalComma && s.find(',') != std::string_view::npos) {
-    if (s.size() >= buffer.size()) return std::nullopt;
+    if (s.size() >= buffer.size()) return false;
     std::copy(s.begin(), s.end(), buffer.begin());
     std::replace(buffer.begin(), buffer.begin() + static_cast<std::ptrdiff_t>(s.size()), ',', '.');
     s = std::string_view(buffer.data(), s.size());
   }
-  double value = 0.0;
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
-  if (ec != std::errc() || ptr != s.data() + s.size()) return std::nullopt;
-  return value;
+  double parsed = 0.0;
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), parsed);
+  if (ec != std::errc() || ptr != s.data() + s.size()) return false;
+  value = parsed;
+  return true;
+}
+
+bool isNumber(std::string_view s, bool decimalComma) {
+  double unused = 0.0;
+  return parseNumber(s, decimalComma, unused);
 }
 
 // Called with the count of leading bytes the parser has passed and will not read again.
@@ -136,8 +182,9 @@ class Parser {
   bool nextLine() {
     if (pos_ >= text_.size()) return false;
     lineStart_ = pos_;
-    const std::size_t end = text_.find('\n', pos_);
-    const std::size_t stop = end == std::string_view::npos ? text_.size() : end;
+    const char* const data = text_.data();
+    std::size_t stop = pos_;
+    while (stop < text_.size() && data[stop] != '\n') ++stop;  // rows of a few dozen bytes
     line_ = text_.substr(pos_, stop - pos_);
     if (!line_.empty() && line_.back() == '\r') line_.remove_suffix(1);
     pos_ = stop + 1;
@@ -158,7 +205,7 @@ class Parser {
     record_.decimalComma = record_.delimiter != ',';
     for (auto name : splitFields(line_, record_.delimiter)) header_.emplace_back(name);
     const bool allNumeric = std::all_of(header_.begin(), header_.end(), [&](const std::string& h) {
-      return parseNumber(h, record_.decimalComma).has_value();
+      return isNumber(h, record_.decimalComma);
     });
     if (allNumeric) fail(lineNo_, "expected a header row of column names, found numbers");
     if (header_.size() < 2) fail(lineNo_, "the header names fewer than 2 columns (time and angle)");
@@ -193,7 +240,7 @@ class Parser {
 
   std::size_t detectValueColumn(const std::vector<std::string_view>& first) const {
     for (std::size_t i = timeIndex_ + 1; i < first.size(); ++i)
-      if (!isTimeLikeName(header_[i]) && parseNumber(first[i], record_.decimalComma)) return i;
+      if (!isTimeLikeName(header_[i]) && isNumber(first[i], record_.decimalComma)) return i;
     fail(lineNo_, "no numeric angle column after the time column '" + header_[timeIndex_] + "'");
   }
 
@@ -214,9 +261,10 @@ class Parser {
   }
 
   double parseFinite(std::string_view field, std::size_t column) const {
-    const auto v = parseNumber(field, record_.decimalComma);
-    if (!v || !std::isfinite(*v)) numberError(field, column, v.has_value());
-    return *v;
+    double v = 0.0;
+    const bool parsed = parseNumber(field, record_.decimalComma, v);
+    if (!parsed || !std::isfinite(v)) numberError(field, column, parsed);
+    return v;
   }
 
   [[noreturn]] void numberError(std::string_view field, std::size_t column, bool parsed) const {
@@ -227,18 +275,22 @@ class Parser {
   }
 
   // Splits in place: only the time and angle fields are kept, the others only counted.
+  // Fields of a few bytes: a plain loop finds their ends faster than a call of memchr each.
   void parseRow() {
     std::string_view timeField, valueField;
-    std::size_t count = 0, start = 0;
-    while (true) {
-      const std::size_t end = line_.find(record_.delimiter, start);
-      const auto field = line_.substr(start, end == std::string_view::npos ? end : end - start);
+    std::size_t count = 0;
+    const char* const last = line_.data() + line_.size();
+    const char delimiter = record_.delimiter;
+    for (const char* start = line_.data();; ++count) {
+      const char* end = start;
+      while (end != last && *end != delimiter) ++end;
+      const std::string_view field(start, static_cast<std::size_t>(end - start));
       if (count == timeIndex_) timeField = field;
       if (count == valueIndex_) valueField = field;
-      ++count;
-      if (end == std::string_view::npos) break;
+      if (end == last) break;
       start = end + 1;
     }
+    ++count;
     if (count != header_.size()) fieldCountError(count);
     const double t = parseTime(trim(timeField));
     const double v = parseFinite(trim(valueField), valueIndex_);

@@ -2,6 +2,11 @@
 #include <sys/stat.h>
 #include <QtTest>
 
+#include <algorithm>
+#include <bit>
+#include <charconv>
+#include <cmath>
+#include <random>
 #include <thread>
 
 #include "io/csv_reader.h"
@@ -157,6 +162,61 @@ class TestCsvReader : public QObject {
       QFAIL("no exception");
     } catch (const io::CsvError& e) {
       QCOMPARE(std::string(e.what()), path.toStdString() + ": the file is empty");
+    }
+  }
+
+  // The reader's own path for plain decimals must give the correctly rounded double, bit for bit
+  // what std::from_chars (correctly rounded, IEEE 754) gives: random digit strings around the
+  // path's limits (15-18 digits, 2^53, 22 decimals), signs, a decimal comma, and the forms it
+  // leaves to from_chars (exponents, '+', no digit before or after the point).
+  void plainDecimalsAreCorrectlyRounded() {
+    std::mt19937_64 random(20261221);
+    std::vector<std::string> numbers = {"9007199254740992",
+                                        "9007199254740993",
+                                        "-0.0",
+                                        "0.9007199254740993",
+                                        "0.0000000000000000000001",
+                                        "0.00000000000000000000001",
+                                        "123456789012345678",
+                                        "1.",
+                                        ".5",
+                                        "-.25",
+                                        "+2.5",
+                                        "1e-3",
+                                        "6.02E23",
+                                        "0"};
+    for (int i = 0; i < 200000; ++i) {
+      std::string s = random() % 2 ? "-" : "";
+      const int whole = 1 + static_cast<int>(random() % 10), decimals = random() % 24;
+      for (int k = 0; k < whole; ++k) s += static_cast<char>('0' + random() % 10);
+      if (decimals > 0) s += '.';
+      for (int k = 0; k < decimals; ++k) s += static_cast<char>('0' + random() % 10);
+      numbers.push_back(s);
+    }
+    for (const bool comma : {false, true}) {
+      std::string text = comma ? "t;roll\n" : "t,roll\n";
+      for (std::size_t i = 0; i < numbers.size(); ++i) {
+        std::string v = numbers[i];
+        if (comma) std::replace(v.begin(), v.end(), '.', ',');
+        text += std::to_string(i) + (comma ? ";" : ",") + v + "\n";
+      }
+      io::CsvOptions options;
+      options.maxAbsValue = INFINITY;
+      const auto r = io::parseAngleRecord(text, "digits.csv", options);
+      QCOMPARE(r.series.size(), numbers.size());
+      for (std::size_t i = 0; i < numbers.size(); ++i) {
+        const std::string& s = numbers[i];
+        const auto* first = s.data() + (s.front() == '+' ? 1 : 0);
+        double expected = 0.0;
+        const auto [end, ec] = std::from_chars(first, s.data() + s.size(), expected);
+        QVERIFY2(ec == std::errc() && end == s.data() + s.size(), s.c_str());
+        if (std::bit_cast<std::uint64_t>(r.series.value[i]) !=
+            std::bit_cast<std::uint64_t>(expected))
+          QFAIL(qPrintable(QString("%1: %2, from_chars %3")
+                               .arg(QString::fromStdString(s))
+                               .arg(r.series.value[i], 0, 'g', 17)
+                               .arg(expected, 0, 'g', 17)));
+      }
     }
   }
 

@@ -3,6 +3,7 @@
 // missing (steps below the gap threshold), come out within stated bounds of their known values.
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -165,6 +166,30 @@ class TestResample : public QObject {
     QCOMPARE(a.gaps[0].record, std::string("reference"));
     QCOMPARE(a.gaps[0].index, std::size_t(50));
     QCOMPARE(a.gaps[0].length_s, 8.0);
+  }
+
+  // The median step, by its count of few distinct values or by selection, is the middle one of
+  // the sorted steps: stamps written as "%.3f" (a handful of rounded values of 1 ms, the
+  // counted path), the same with one step in 50 doubled (the median stays 1 ms), and jittered
+  // stamps (every step distinct, the selection).
+  void medianRateIsTheMiddleStep() {
+    std::mt19937 random(7);
+    std::normal_distribution<double> jitter(0.0, 1e-5);
+    for (int kind = 0; kind < 3; ++kind) {
+      dsp::TimedSeries r;
+      double t = 0.0;
+      for (int i = 0; i < 20001; ++i) {
+        r.time_s.push_back(kind == 2 ? t + jitter(random) : std::round(t * 1000.0) / 1000.0);
+        r.value.push_back(0.0);
+        t += kind == 1 && i % 50 == 49 ? 0.002 : 0.001;
+      }
+      std::vector<double> steps;
+      for (std::size_t i = 1; i < r.time_s.size(); ++i)
+        steps.push_back(r.time_s[i] - r.time_s[i - 1]);
+      std::sort(steps.begin(), steps.end());
+      QCOMPARE(dsp::medianRate(r), 1.0 / steps[steps.size() / 2]);
+      QVERIFY(std::fabs(dsp::medianRate(r) - 1000.0) < 1.0);
+    }
   }
 
   void rejectsUnusableRecords_data() {
