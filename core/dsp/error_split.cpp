@@ -1,6 +1,7 @@
 #include "dsp/error_split.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <vector>
 
@@ -17,26 +18,33 @@ bool isValid(std::span<const std::uint8_t> valid, std::size_t i) {
 // Sums of d[j] = term(j) over the window [j - half, j + half] (clipped to [0, bins)), for
 // j = 0, 1, 2, ... in turn: a Daniell window by running sums c[hi] - c[lo] of the prefix sums
 // c[k] = d[0] + ... + d[k-1], of which only the window's span is kept (no bin-sized arrays).
+// The ring's size is a power of two, so that its index is a mask, not a division (three per bin
+// and sum were a third of the split's time).
 template <typename T, typename Term>
 class WindowSums {
  public:
   WindowSums(std::size_t bins, std::size_t half, Term term)
-      : bins_(bins), half_(half), term_(term), ring_(2 * half + 2, T{}) {}
+      : bins_(bins),
+        half_(half),
+        term_(term),
+        ring_(std::bit_ceil(2 * half + 2), T{}),
+        mask_(ring_.size() - 1) {}
   T next() {
     const std::size_t j = j_++;
     const std::size_t lo = j > half_ ? j - half_ : 0, hi = std::min(bins_, j + half_ + 1);
     while (done_ < hi) {
       prefix_ = prefix_ + term_(done_);
       ++done_;
-      ring_[done_ % ring_.size()] = prefix_;
+      ring_[done_ & mask_] = prefix_;
     }
-    return ring_[hi % ring_.size()] - ring_[lo % ring_.size()];
+    return ring_[hi & mask_] - ring_[lo & mask_];
   }
 
  private:
   std::size_t bins_, half_;
   Term term_;
-  std::vector<T> ring_;  // c[k] at k % size, for k within the current window
+  std::vector<T> ring_;  // c[k] at k & mask_, for k within the current window
+  std::size_t mask_;
   T prefix_{};
   std::size_t j_ = 0, done_ = 0;
 };

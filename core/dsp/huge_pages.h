@@ -12,4 +12,11 @@ void adviseHugePages(void* p, std::size_t bytes);
 
 inline constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
 
+// v.reserve(n), its storage offered huge pages before anything is written to it.
+template <typename Vector>
+void reserveHuge(Vector& v, std::size_t n) {
+  v.reserve(n);
+  adviseHugePages(v.data(), v.capacity() * sizeof(*v.data()));
+}
+
 }  // namespace rb::dsp

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "dsp/error.h"
+#include "dsp/huge_pages.h"
 #include "dsp/interpolation.h"
 
 namespace rb::dsp {
@@ -261,6 +262,7 @@ TimedSeries deskewed(const TimedSeries& r, double skew) {
 void finish(AlignedPair& out, double start, double rate, std::vector<double>& x,
             std::vector<double>& y) {
   if (x.size() < 2) throw Error("alignRecords(): the overlap holds fewer than 2 grid samples");
+  reserveHuge(out.valid, x.size());
   out.valid.assign(x.size(), 1);
   fillInvalid(x, out.valid);
   fillInvalid(y, out.valid);
@@ -285,7 +287,11 @@ void alignUniform(AlignedPair& out, const TimedSeries& ref, const TimedSeries& d
   const double steps = std::floor((end - start) * rate + 1e-9);
   checkGridSize(steps, end - start, rate);
   const auto count = static_cast<std::size_t>(steps) + 1;
-  std::vector<double> x(count), y(count);
+  std::vector<double> x, y;
+  reserveHuge(x, count);
+  reserveHuge(y, count);
+  x.resize(count);
+  y.resize(count);
   for (std::size_t k = 0; k < count; ++k) {
     const double t = start + static_cast<double>(k) / rate;
     x[k] = er.at(t, false);
@@ -364,8 +370,8 @@ AlignedPair alignRecords(const TimedSeries& reference, const TimedSeries& device
 
   const double step = 1.0 / gridRate, gapLimit = options.gapFactor * step;
   std::vector<double> g, f;  // the grid record's values and the faster one's
-  g.reserve(static_cast<std::size_t>((end - start) * gridRate) + 2);
-  f.reserve(g.capacity());
+  reserveHuge(g, static_cast<std::size_t>((end - start) * gridRate) + 2);
+  reserveHuge(f, g.capacity());
   double previous = kNaN, first = kNaN;
   for (std::size_t i = 0; i < grid.size(); ++i) {
     const double t = grid.time_s[i];
