@@ -138,10 +138,13 @@ class Parser {
     if (!nextDataLine()) fail(lineNo_ + 1, "no data rows after the header");
     chooseColumns(splitFields(line_, record_.delimiter));
     reserveRows();
-    do {
-      parseRow();
+    parseRow();
+    while (true) {
       if (consumed_ && pos_ - reported_ >= kReportEvery) consumed_(reported_ = lineStart_);
-    } while (nextDataLine());
+      if (fastRow()) continue;
+      if (!nextDataLine()) break;
+      parseRow();
+    }
     record_.rows = record_.series.size();
     return std::move(record_);
   }
@@ -275,6 +278,40 @@ class Parser {
   }
 
   // Splits in place: only the time and angle fields are kept, the others only counted.
+  // The usual row in one pass: the time and angle fields plain decimals (plainDecimal), the other
+  // fields skipped, the row's end found on the way. False, with nothing changed, for anything else
+  // (a blank line, blanks or quotes, ISO time, an exponent, a wrong field count, a value the checks
+  // refuse): parseRow then reads the row and names what is wrong with it.
+  bool fastRow() {
+    if (record_.isoTime || pos_ >= text_.size()) return false;
+    const char* const data = text_.data();
+    const char* const stop = data + text_.size();
+    const char delimiter = record_.delimiter;
+    const std::size_t fields = header_.size();
+    double t = 0.0, v = 0.0;
+    const char* p = data + pos_;
+    for (std::size_t field = 0; field < fields; ++field) {
+      const char* const start = p;
+      while (p != stop && *p != delimiter && *p != '\n' && *p != '\r') ++p;
+      const bool last = field + 1 == fields;
+      if (last ? p != stop && *p == delimiter : p == stop || *p != delimiter) return false;
+      const std::string_view text(start, static_cast<std::size_t>(p - start));
+      if (field == timeIndex_ && !plainDecimal(text, record_.decimalComma, t)) return false;
+      if (field == valueIndex_ && !plainDecimal(text, record_.decimalComma, v)) return false;
+      if (!last) ++p;
+    }
+    if (p != stop && *p == '\r') ++p;
+    if (p != stop && *p != '\n') return false;
+    auto& s = record_.series;
+    if (!(t > s.time_s.back()) || !(std::fabs(v) <= options_.maxAbsValue)) return false;
+    s.time_s.push_back(t);
+    s.value.push_back(v);
+    lineStart_ = pos_;
+    pos_ = static_cast<std::size_t>(p - data) + 1;
+    ++lineNo_;
+    return true;
+  }
+
   // Fields of a few bytes: a plain loop finds their ends faster than a call of memchr each.
   void parseRow() {
     std::string_view timeField, valueField;
