@@ -26,6 +26,7 @@ add_library(rollbench_ui STATIC
   wizard/setup_page_devices.cpp
   wizard/conditions_page.cpp
   wizard/conditions_page_show.cpp
+  wizard/conditions_page_lever.cpp
   wizard/imo_profile_page.cpp
   wizard/program_page.cpp
   wizard/program_page_view.cpp
@@ -37,6 +38,7 @@ add_library(rollbench_ui STATIC
   wizard/results_page.cpp
   wizard/results_page_show.cpp
   wizard/results_page_imo.cpp
+  wizard/results_page_prediction.cpp
   wizard/protocol_page.cpp
   wizard/protocol_page_preview.cpp
   wizard/test_wizard.cpp

@@ -7,10 +7,8 @@
 
 #include "cli_records.h"
 #include "dsp/error.h"
-#include "json/linearity_json.h"
 #include "program/roll_response.h"
 #include "session/session_reader.h"
-#include "session/session_review.h"
 
 namespace rb::cli {
 namespace {
@@ -18,16 +16,6 @@ namespace {
 double requiredNumber(const CommandLine& cl, const QString& name) {
   cl.required(name);
   return *cl.number(name);
-}
-
-std::optional<program::LinearityTable> latestLinearity(const session::SessionReader& reader,
-                                                       const QString& path) {
-  std::optional<program::LinearityTable> table;
-  for (const auto& a : reader.analyses())
-    if (a.kind == "linearity")
-      table = json::linearityTableFromJson(
-          a.result, path.toStdString() + " analysis " + std::to_string(a.id));
-  return table;
 }
 
 // frequency_hz,density_deg2_per_hz with a header row; '#' comments and blank lines skipped.
@@ -123,41 +111,11 @@ StandRun standFromFiles(const CommandLine& cl) {
 }
 
 StandRun standFromSession(const QString& path, std::optional<qint64> runId) {
-  const session::SessionReader reader(path);
-  const auto last = reader.lastRun(session::RunKind::Dynamic);
-  const qint64 id = runId ? *runId : last ? last->id : 0;
-  const auto run = reader.run(id);
-  if (!run)
-    throw CliError(path.toStdString() + ": no run " + std::to_string(id) +
-                   (runId ? "" : " (the session has no dynamic run; name one with --run)"));
-  session::DynamicParameters parameters;
-  if (const auto a = reader.latestAnalysis(id, "dynamic"))
-    parameters = session::parametersFromJson(a->parameters);
-  const auto ref = reader.streamByRole(session::StreamRole::Reference);
-  const auto dev = reader.streamByRole(session::StreamRole::Device);
-  if (!ref || !dev) throw CliError(path.toStdString() + ": no reference or no device stream");
-  const auto window = session::analysedWindow(*run, parameters);
-  StandRun out;
-  out.runId = id;
-  out.source = path.toStdString() + " run " + std::to_string(id);
-  try {
-    out.aligned = dsp::alignRecords(reader.readStream(ref->id, window),
-                                    reader.readStream(dev->id, window), parameters.align);
-  } catch (const rb::Error& e) {
-    throw CliError(out.source + ": " + e.what());
-  }
-  out.linearity = latestLinearity(reader, path);
-  return out;
+  return session::standRunOf(session::SessionReader(path), runId);
 }
 
 program::StandResponse responseOf(const StandRun& run) {
-  try {
-    const auto& a = run.aligned;
-    return program::estimateStandResponse(a.reference.value, a.device.value, a.reference.rate_hz,
-                                          a.valid);
-  } catch (const rb::Error& e) {
-    throw CliError(run.source + ": " + e.what());
-  }
+  return session::standResponseOf(run);
 }
 
 Condition fieldCondition(const std::string& path, const std::string& column,

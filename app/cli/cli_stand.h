@@ -10,15 +10,11 @@
 #include "dsp/resample.h"
 #include "program/linearity.h"
 #include "program/service_prediction.h"
+#include "session/session_prediction.h"
 
 namespace rb::cli {
 
-struct StandRun {
-  dsp::AlignedPair aligned;
-  std::string source;  // the files, or "SESSION run N"
-  qint64 runId = 0;    // 0 for files
-  std::optional<program::LinearityTable> linearity;
-};
+using StandRun = session::StandRun;  // session/session_prediction.h
 
 // --reference/--device (with --reference-column/--device-column) on one grid.
 StandRun standFromFiles(const CommandLine& cl);
@@ -29,11 +25,7 @@ StandRun standFromSession(const QString& path, std::optional<qint64> runId);
 program::StandResponse responseOf(const StandRun& run);
 
 // The condition named on the command line: --field, --spectrum or --model (exactly one).
-struct Condition {
-  program::ConditionSpectrum spectrum;
-  QString kind;    // "field", "spectrum", "model"
-  QString source;  // the file, or the model's parameters
-};
+using Condition = session::Condition;
 Condition conditionFrom(const CommandLine& cl);
 // A field record as a condition (its periodogram, duration and Welch peak period).
 Condition fieldCondition(const std::string& path, const std::string& column,

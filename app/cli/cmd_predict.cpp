@@ -10,6 +10,7 @@
 #include "json/uncertainty_json.h"
 #include "predict_report.h"
 #include "program/roll_response.h"
+#include "session/session_reader.h"
 
 namespace rb::cli {
 namespace {
@@ -72,6 +73,24 @@ SeaStateGrid gridFrom(const CommandLine& cl) {
   return g;
 }
 
+// --stand-lever-arm with --ship-lever-arm; without them, a session's own lever arms (metadata).
+session::LeverArms leverArmsFrom(const CommandLine& cl) {
+  if (cl.isSet("stand-lever-arm") != cl.isSet("ship-lever-arm"))
+    throw CliError("--stand-lever-arm and --ship-lever-arm go together");
+  if (!cl.isSet("stand-lever-arm"))
+    return cl.isSet("session")
+               ? session::leverArmsOf(session::SessionReader(cl.value("session")).metadata())
+               : session::LeverArms{};
+  const auto a = cl.number("stand-lever-arm"), b = cl.number("ship-lever-arm");
+  if (!a || !b || !session::validLeverArm(*a) || !session::validLeverArm(*b))
+    throw CliError("--stand-lever-arm and --ship-lever-arm are heights in m, within +-100");
+  return {*a, *b};
+}
+
+QJsonValue optional(const std::optional<double>& v) {
+  return v ? QJsonValue(*v) : QJsonValue();
+}
+
 }  // namespace
 
 int runPredict(const QStringList& args) {
@@ -81,19 +100,8 @@ int runPredict(const QStringList& args) {
   const StandRun stand = standFrom(cl);
   const Condition condition = conditionFrom(cl);
   program::StandResponse response = responseOf(stand);
-  if (cl.isSet("stand-lever-arm") != cl.isSet("ship-lever-arm"))
-    throw CliError("--stand-lever-arm and --ship-lever-arm go together");
-  if (cl.isSet("stand-lever-arm")) {
-    const auto a = cl.number("stand-lever-arm"), b = cl.number("ship-lever-arm");
-    if (!a || !b || !std::isfinite(*a) || !std::isfinite(*b) || std::fabs(*a) > 100 ||
-        std::fabs(*b) > 100)
-      throw CliError("--stand-lever-arm and --ship-lever-arm are heights in m, within +-100");
-    try {
-      program::moveLeverArm(response, *a, *b);
-    } catch (const rb::Error& e) {
-      throw CliError(stand.source + ": " + e.what());
-    }
-  }
+  const auto arms = leverArmsFrom(cl);
+  const bool moved = session::applyLeverArms(response, arms, stand.source);
   PredictionReport report;
   try {
     report = makePredictionReport(response, condition, stand.linearity);
@@ -109,10 +117,19 @@ int runPredict(const QStringList& args) {
   if (cl.isSet("json")) {
     QJsonObject o = predictionJson(report);
     o["stand"] = standJson(stand, response);
+    o["lever_arm"] = QJsonObject{{"stand_m", optional(arms.stand_m)},
+                                 {"ship_m", optional(arms.ship_m)},
+                                 {"applied", moved},
+                                 {"from", cl.isSet("stand-lever-arm") ? "options"
+                                          : cl.isSet("session")        ? "session"
+                                                                       : "none"}};
     if (table) o["sea_states"] = seaStatesJson(*grid, *table);
     printJson(o);
   } else {
     printStand(stand, response);
+    if (moved)
+      std::printf("Lever arm  H moved from %.3f m above the roll axis (stand) to %.3f m (ship)\n",
+                  *arms.stand_m, *arms.ship_m);
     printPrediction(report);
     if (table) printSeaStates(*grid, *table);
   }

@@ -35,6 +35,14 @@ void readPart(const char* part, QJsonArray& unreadable, Read&& read) {
   }
 }
 
+QJsonValue optionalNumber(const std::optional<double>& v) {
+  return v ? QJsonValue(*v) : QJsonValue();
+}
+
+QString leverArmText(const QJsonValue& v) {
+  return v.isDouble() ? QString("%1 m").arg(v.toDouble()) : QString("not given");
+}
+
 }  // namespace
 
 QJsonObject sessionInfoJson(const session::SessionReader& reader,
@@ -118,6 +126,8 @@ QJsonObject sessionInfoJson(const session::SessionReader& reader,
                                  {"serial", m.device.serial},
                                  {"firmware", m.device.firmware}}},
           {"operator", m.operatorName},
+          {"lever_arm", QJsonObject{{"stand_m", optionalNumber(m.standLeverArm_m)},
+                                    {"ship_m", optionalNumber(m.shipLeverArm_m)}}},
           {"customer", m.customer.name},
           {"lab", m.lab.name},
           {"streams", streams},
@@ -145,6 +155,9 @@ void printSessionInfo(const QJsonObject& o) {
               static_cast<long long>(o["content_analyses_through"].toInteger()));
   std::printf("Device     %s %s, serial %s\n", qPrintable(d["type"].toString()),
               qPrintable(d["model"].toString()), qPrintable(d["serial"].toString()));
+  const QJsonObject arm = o["lever_arm"].toObject();
+  std::printf("Lever arm  on the stand %s, on the ship %s (height above the roll axis)\n",
+              qPrintable(leverArmText(arm["stand_m"])), qPrintable(leverArmText(arm["ship_m"])));
   for (const auto& v : o["streams"].toArray()) {
     const QJsonObject s = v.toObject();
     std::printf("Stream     %-10s %-9s %lld samples in %lld chunks (%s)\n",

@@ -9,68 +9,6 @@
 #include "session/session_review.h"
 
 namespace rb::cli {
-namespace {
-
-QJsonArray strings(const std::vector<std::string>& v) {
-  QJsonArray a;
-  for (const auto& s : v) a.append(QString::fromStdString(s));
-  return a;
-}
-
-std::string caveatNote(const program::LinearityCaveat& c, double sigma) {
-  char text[400];
-  std::snprintf(text, sizeof text,
-                "the linearity table shows K changing with amplitude beyond its uncertainty "
-                "(at %.3g s: K spread %.4f, E_n %.1f): the linear prediction is approximate, "
-                "by up to about %.3f deg (K spread x roll RMS; %.0f %% of the predicted sigma)",
-                c.period_s, c.gainSpread, c.normalisedSpread, c.effect_deg,
-                sigma > 0 ? 100.0 * c.effect_deg / sigma : 0.0);
-  return text;
-}
-
-}  // namespace
-
-PredictionReport makePredictionReport(const program::StandResponse& response,
-                                      const Condition& condition,
-                                      const std::optional<program::LinearityTable>& linearity) {
-  PredictionReport r;
-  r.prediction = program::predictInService(response, condition.spectrum);
-  r.conditionKind = condition.kind;
-  r.conditionSource = condition.source;
-  r.conditionDuration_s = condition.spectrum.duration_s;
-  if (linearity) {
-    r.linearity = program::linearityCaveat(*linearity, r.prediction.rollRms_deg);
-    if (r.linearity && r.linearity->amplitudeDependent)
-      r.prediction.notes.push_back(caveatNote(*r.linearity, r.prediction.predictedRms_deg));
-  }
-  return r;
-}
-
-QJsonObject predictionJson(const PredictionReport& r) {
-  const auto& p = r.prediction;
-  QJsonObject o{{"predicted_error_rms_deg", p.predictedRms_deg},
-                {"uncertainty", json::budgetToJson(p.uncertainty)},
-                {"motion_deg", p.motion_deg},
-                {"noise_deg", p.noise_deg},
-                {"uncovered_share", p.uncoveredShare},
-                {"uncovered_rms_deg", p.uncoveredRms_deg},
-                {"covered_band_hz", QJsonArray{p.band.low_hz, p.band.high_hz}},
-                {"roll_rms_deg", p.rollRms_deg},
-                {"roll_peak_period_s", p.rollPeakPeriod_s},
-                {"condition", QJsonObject{{"kind", r.conditionKind},
-                                          {"source", r.conditionSource},
-                                          {"duration_s", r.conditionDuration_s}}},
-                {"notes", strings(p.notes)}};
-  if (r.linearity)
-    o["linearity"] = QJsonObject{{"amplitude_dependent", r.linearity->amplitudeDependent},
-                                 {"period_s", r.linearity->period_s},
-                                 {"gain_spread", r.linearity->gainSpread},
-                                 {"normalised_spread", r.linearity->normalisedSpread},
-                                 {"effect_deg", r.linearity->effect_deg}};
-  else
-    o["linearity"] = QJsonValue::Null;
-  return o;
-}
 
 QJsonObject standJson(const StandRun& stand, const program::StandResponse& s) {
   return {{"source", QString::fromStdString(stand.source)},

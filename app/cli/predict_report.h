@@ -11,19 +11,11 @@
 
 namespace rb::cli {
 
-struct PredictionReport {
-  program::ServicePrediction prediction;
-  std::optional<program::LinearityCaveat> linearity;
-  QString conditionKind, conditionSource;
-  double conditionDuration_s = 0.0;
-};
+// The prediction, its report and JSON: session/session_prediction.h (shared with the GUI).
+using session::makePredictionReport;
+using session::predictionJson;
+using session::PredictionReport;
 
-// Throws rb::Error from the prediction.
-PredictionReport makePredictionReport(const program::StandResponse& response,
-                                      const Condition& condition,
-                                      const std::optional<program::LinearityTable>& linearity);
-
-QJsonObject predictionJson(const PredictionReport& report);
 QJsonObject standJson(const StandRun& stand, const program::StandResponse& response);
 void printStand(const StandRun& stand, const program::StandResponse& response);
 void printPrediction(const PredictionReport& report);

@@ -77,6 +77,13 @@ QString analysisParameters(const session::SessionReader& s) {
       .arg(a->softwareVersion, a->gitHash);
 }
 
+QString leverArmText(const session::SessionMetadata& m, const ProtocolTexts& t) {
+  auto metres = [&t](const std::optional<double>& v) {
+    return v ? t.leverArmMetres.arg(*v) : t.notGiven;
+  };
+  return t.leverArmValue.arg(metres(m.standLeverArm_m), metres(m.shipLeverArm_m));
+}
+
 Section methodSection(const session::SessionReader& s, const ProtocolTexts& t) {
   const auto m = s.metadata();
   const auto& st = m.stand;
@@ -103,6 +110,7 @@ Section methodSection(const session::SessionReader& s, const ProtocolTexts& t) {
              QStringList{number(e.temperature_c, "\u00b0C", t), number(e.humidity_pct, "%", t),
                          number(e.pressure_hpa, "hPa", t), e.notes}
                  .join("; ")},
+            {t.leverArm, leverArmText(m, t)},
             {t.profile, orNot(m.profile, t)},
             {t.operatorName, orNot(m.operatorName, t)}})}};
 }

@@ -2,7 +2,9 @@
 // Private to core/report: the protocol's opinions and interpretations (ISO/IEC 17025:2017
 // 7.8.7), from the session's latest stored "validation" analysis (the stand against the field:
 // sigma predicted in service from the dynamic run's H, beside the multisine's and the field
-// replay's measured sigma, with E_n). Marked as opinion, not a result of the measurement.
+// replay's measured sigma, with E_n) and its latest "prediction" (the wizard's results page: sigma
+// predicted for the chosen operating condition beside the stand's and a sea trial's, the lever
+// arms). Marked as opinion, not a result of the measurement.
 #include <optional>
 
 #include "report/protocol_content.h"

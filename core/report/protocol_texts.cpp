@@ -312,6 +312,24 @@ ProtocolTexts ProtocolTextSource::texts() const {
       "estimate and the sampling of the roll spectrum (JCGM 100:2008). E_n ≤ 1 means the two "
       "agree within their uncertainties. The prediction assumes the item linear and mounted as "
       "on the stand; a different lever arm on the ship changes it (docs/method.md)."));
+  t.leverArm = tx(QT_TR_NOOP("Lever arm (the item's height above the roll axis)"));
+  t.leverArmValue = tx(QT_TR_NOOP("on the stand %1, on the ship %2"));
+  t.leverArmMetres = tx(QT_TR_NOOP("%1 m"));
+  t.notGiven = tx(QT_TR_NOOP("not given"));
+  t.opinionBasisPrediction = tx(QT_TR_NOOP(
+      "Basis: the frequency response H(f) and the noise of the item estimated from the dynamic "
+      "run %1, applied to the operating condition below."));
+  t.opinionCondition = tx(QT_TR_NOOP("Operating condition"));
+  t.opinionStand = tx(QT_TR_NOOP("Measured σ on the stand"));
+  t.opinionFieldTrial = tx(QT_TR_NOOP("σ of the sea trial (as entered)"));
+  t.opinionFieldTrialValue = tx(QT_TR_NOOP("%1, U not given (0 in E_n)"));
+  t.opinionEnPredictionValue =
+      tx(QT_TR_NOOP("stand–prediction %1, prediction–sea trial %2, stand–sea trial %3"));
+  t.opinionLeverArmApplied =
+      tx(QT_TR_NOOP("H moved from the stand's lever arm to the ship's before the prediction."));
+  t.opinionLeverArmNotApplied = tx(QT_TR_NOOP(
+      "H not moved between lever arms (both are needed): the prediction assumes the item "
+      "mounted on the ship as on the stand."));
   return t;
 }
 

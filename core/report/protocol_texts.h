@@ -40,6 +40,10 @@ struct ProtocolTexts {
   QString secOpinion, opinionMarked, opinionBasis, opinionPredicted, opinionPredictedValue,
       opinionSplit, opinionSplitValue, opinionRoll, opinionRollValue, opinionUncovered,
       opinionMultisine, opinionReplay, opinionWithU, opinionEn, opinionEnValue, opinionMethod;
+  // The lever arms (method section and 8.1) and the results page's prediction in 8.1.
+  QString leverArm, leverArmValue, leverArmMetres, notGiven, opinionBasisPrediction,
+      opinionCondition, opinionStand, opinionFieldTrial, opinionFieldTrialValue,
+      opinionEnPredictionValue, opinionLeverArmApplied, opinionLeverArmNotApplied;
 };
 
 const ProtocolTexts& protocolTexts(Language language);

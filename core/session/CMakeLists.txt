@@ -11,6 +11,7 @@ add_library(rollbench_session STATIC
   metadata_store.cpp
   schema.cpp
   session_import.cpp
+  session_prediction.cpp
   reader_evidence.cpp
   reader_records.cpp
   session_compare.cpp

@@ -63,6 +63,10 @@ const std::vector<std::pair<QString, NumberField>>& numberFields() {
        [](SessionMetadata& m) -> std::optional<double>& { return m.environment.humidity_pct; }},
       {"environment.pressure_hpa",
        [](SessionMetadata& m) -> std::optional<double>& { return m.environment.pressure_hpa; }},
+      {"stand.lever_arm_m",
+       [](SessionMetadata& m) -> std::optional<double>& { return m.standLeverArm_m; }},
+      {"ship.lever_arm_m",
+       [](SessionMetadata& m) -> std::optional<double>& { return m.shipLeverArm_m; }},
   };
   return fields;
 }

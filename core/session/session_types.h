@@ -67,6 +67,10 @@ struct SessionMetadata {
   Stand stand;
   Environment environment;
   QString profile;               // name of the test profile
+  // The sensor's height above the roll axis, m (negative below it): on the stand, as mounted for
+  // this test, and on the ship, from the operating condition; absent = not given. Both together
+  // move the stand's H to the ship's mounting (program::moveLeverArm).
+  std::optional<double> standLeverArm_m, shipLeverArm_m;
   QJsonObject profileJson;       // its parameters
   QMap<QString, QString> extra;  // further keys, stored as "x.<key>"
 };

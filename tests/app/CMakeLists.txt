@@ -47,3 +47,8 @@ add_dependencies(tst_demo_imo rollbench-cli)
 # At 20x real time a host stall of 25 ms is half a second of device time: never beside another
 # whole-test run (tests/ui: wizard_end_to_end, wizard_imo).
 set_tests_properties(demo demo_imo PROPERTIES RESOURCE_LOCK simulators_at_speed)
+
+# The lever arms stored with a session: session info, the protocol, predict --session (issue 15).
+rollbench_add_test(cli_lever_arm SOURCES tst_cli_lever_arm.cpp LIBS rollbench_session)
+target_compile_definitions(tst_cli_lever_arm PRIVATE ROLLBENCH_CLI="$<TARGET_FILE:rollbench-cli>")
+add_dependencies(tst_cli_lever_arm rollbench-cli)

@@ -19,6 +19,7 @@ struct SampleSession {
   double noise_deg = 0.1, tolerance_deg = 0.5, duration_s = 120, rate_hz = 50;
   unsigned seed = 1;
   bool signedProtocol = false;
+  std::optional<double> standLeverArm_m, shipLeverArm_m;  // metadata; absent = not given
 };
 
 inline QString writeSampleSession(const QString& path, const SampleSession& s) {
@@ -27,6 +28,8 @@ inline QString writeSampleSession(const QString& path, const SampleSession& s) {
   meta.device.serial = s.serial;
   meta.device.model = s.model;
   meta.device.tolerance_deg = s.tolerance_deg;
+  meta.standLeverArm_m = s.standLeverArm_m;
+  meta.shipLeverArm_m = s.shipLeverArm_m;
   const auto rec = testing::makeRecording(s.duration_s, s.rate_hz, s.noise_deg, s.seed);
   auto w = SessionWriter::create(path, meta);
   const StreamId ref =

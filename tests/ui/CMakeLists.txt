@@ -38,6 +38,9 @@ target_compile_definitions(tst_ui_translations PRIVATE
   ROLLBENCH_LUPDATE_PROJECT="${PROJECT_BINARY_DIR}/ui/.lupdate/rollbench_report_project.cmake")
 rollbench_add_test(ui_wizard_settings SOURCES tst_wizard_settings.cpp ui_test_support.h
   LIBS rollbench_ui TIMEOUT 600)
+# The results page's prediction in service on a stored session (issue 15).
+rollbench_add_test(ui_results_prediction SOURCES tst_results_prediction.cpp ui_test_support.h
+  LIBS rollbench_ui)
 rollbench_add_test(wizard_end_to_end SOURCES tst_wizard_end_to_end.cpp ui_test_support.h
   LIBS rollbench_ui TIMEOUT 900)
 # The wizard with the imo-msc363 test type, shortened, on the simulators (issue 17).

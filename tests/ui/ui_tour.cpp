@@ -5,6 +5,7 @@
 // Not a test: it asserts nothing; the screenshots are looked at by people.
 #include <QApplication>
 #include <QDir>
+#include <QTabWidget>
 #include <cstdio>
 
 #include "browser/session_browser.h"
@@ -47,6 +48,7 @@ void tour(const QString& out, const QString& language, const QTemporaryDir& tmp)
   wizard.next();
   wizard.conditionsPage()->compute();
   wait([&] { return wizard.conditionsPage()->isComplete(); });
+  wizard.conditionsPage()->setLeverArms("0.3", "8");  // an inclinometer high on the bridge
   save(wizard, out, "wizard-2-conditions", language);
   wizard.programPage()->setDuration(300);
   wizard.programPage()->setHarmonics(40);
@@ -69,6 +71,10 @@ void tour(const QString& out, const QString& language, const QTemporaryDir& tmp)
   wait([&] { return wizard.resultsPage()->isComplete(); });
   wizard.resultsPage()->setFieldTrialSigma(0.28);
   save(wizard, out, "wizard-6-results", language);
+  auto* plots = test::child<QTabWidget>(wizard.resultsPage(), "resultPlots");
+  plots->setCurrentWidget(test::child<QWidget>(wizard.resultsPage(), "predictionTab"));
+  save(wizard, out, "wizard-6-results-prediction", language);
+  plots->setCurrentIndex(0);
   wizard.next();
   wizard.protocolPage()->setLanguage(language);
   wizard.protocolPage()->issue();

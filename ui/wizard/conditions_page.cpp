@@ -17,8 +17,8 @@
 
 namespace rb::ui {
 
-ConditionsPage::ConditionsPage(TestContext& context, QWidget* parent)
-    : WizardPage(context, parent) {
+ConditionsPage::ConditionsPage(TestContext& context, hw::TestLifecycle& test, QWidget* parent)
+    : WizardPage(context, parent), test_(test) {
   retranslate(this, [this] {
     setTitle(tr("Operating conditions"));
     setSubTitle(
@@ -43,6 +43,7 @@ ConditionsPage::ConditionsPage(TestContext& context, QWidget* parent)
   layout->addWidget(buildSources());
   layout->addLayout(plots, 1);
   layout->addWidget(figures_);
+  layout->addWidget(buildLeverArms());
   addProblemLine();
 }
 
@@ -124,9 +125,11 @@ bool ConditionsPage::isComplete() const {
 }
 
 bool ConditionsPage::validatePage() {
-  if (context_.conditions) return true;
-  showProblem(tr("Compute the spectrum of the operating conditions first."));
-  return false;
+  if (!context_.conditions) {
+    showProblem(tr("Compute the spectrum of the operating conditions first."));
+    return false;
+  }
+  return collectLeverArms();
 }
 
 void ConditionsPage::compute() {

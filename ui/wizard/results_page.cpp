@@ -81,12 +81,14 @@ ResultsPage::ResultsPage(TestContext& context, QWidget* parent) : WizardPage(con
     plots->setTabText(0, tr("Error PSD"));
     plots->setTabText(1, tr("Transfer function"));
   });
+  plots->addTab(buildPredictionTab(), QString());
+  retranslate(plots, "predictionTab", [plots] { plots->setTabText(2, tr("In service")); });
   buildCriteriaTab();
   layOutColumns(plots, 3, side, 2);
 }
 
 bool ResultsPage::isComplete() const {
-  return !busy_ && context_.result.has_value();
+  return !busy_ && !predicting_ && context_.result.has_value();
 }
 
 QString ResultsPage::shownSigma() const {
@@ -151,6 +153,7 @@ void ResultsPage::analyse() {
         if (context_.imo) showCriteria(o.imo, o.imoProblem);
         verdict_->setVerdict(session::decideVerdict(o.inputs), o.inputs);
         emit completeChanged();
+        predict();
       },
       [this](const QString& error) {
         busy_ = false;

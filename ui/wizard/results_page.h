@@ -12,6 +12,7 @@
 
 #include "common/verdict_banner.h"
 #include "plots/spectrum_plot.h"
+#include "session/session_prediction.h"
 #include "wizard/wizard_page.h"
 
 namespace rb::ui {
@@ -31,11 +32,26 @@ class ResultsPage : public WizardPage {
   // The session's one verdict as the banner shows it (PASS / FAIL / NO STATEMENT, translated).
   const VerdictBanner* verdictBanner() const { return verdict_; }
   void setFieldTrialSigma(double sigma_deg) { fieldSigma_->setValue(sigma_deg); }
+  bool predicting() const { return predicting_; }
+  // The prediction the page shows (nullopt before it, or when there is none).
+  const std::optional<session::SessionPrediction>& prediction() const { return prediction_; }
+  // What the prediction tab shows, as plain text (tests, screenshots).
+  QString predictionText() const;
+  // How a condition of the conditions page enters the prediction.
+  static session::Condition conditionOf(const OperatingConditions& conditions);
+
+  bool validatePage() override;
 
  private:
   void analyse();
   void show(const dsp::AnalysisResult& r);
   void updateComparison();
+  QWidget* buildPredictionTab();
+  void predict();
+  void showPrediction();
+  QString predictionComparison() const;
+  // Stores the prediction with the sea trial's σ as entered, if that changed since it was stored.
+  bool storePredictionIfChanged();
   void buildCriteriaTab();
   // The imo-msc363 criteria (or why there are none) in their tab.
   void showCriteria(const std::optional<session::ImoSessionResult>& result, const QString& problem);
@@ -51,7 +67,10 @@ class ResultsPage : public WizardPage {
   QLabel* criteriaNote_;
   QString criteriaProblem_;
   QDoubleSpinBox* fieldSigma_;
-  bool busy_ = false;
+  QLabel* predictionLabel_;
+  std::optional<session::SessionPrediction> prediction_;
+  std::optional<std::optional<double>> storedFieldTrial_;  // what the stored prediction holds
+  bool busy_ = false, predicting_ = false;
 };
 
 // How σ is written on the results page and in tests: 4 decimals, in degrees.

@@ -102,23 +102,34 @@ void ResultsPage::show(const dsp::AnalysisResult& r) {
 
 void ResultsPage::updateComparison() {
   const double field = fieldSigma_->value();
-  if (field <= 0 || !context_.result) {
+  const bool entered = field > 0 && context_.result;
+  if (entered)
+    context_.fieldTrialSigma_deg = field;
+  else
     context_.fieldTrialSigma_deg.reset();
-    bindText(comparison_, [] {
-      return tr(
-          "Enter the σ of a sea trial to compare (the paper: 0.36° on the stand, "
-          "0.28° at sea against a fibre-optic INS).");
+  if (prediction_) session::setFieldTrial(*prediction_, context_.fieldTrialSigma_deg);
+  showPrediction();
+  const QString predicted = predictionComparison();
+  if (!entered) {
+    bindText(comparison_, [predicted] {
+      return QStringList{tr("Enter the σ of a sea trial to compare (the paper: 0.36° on the "
+                            "stand, 0.28° at sea against a fibre-optic INS)."),
+                         predicted}
+          .join('\n')
+          .trimmed();
     });
     return;
   }
-  context_.fieldTrialSigma_deg = field;
   const double stand = context_.result->errorRms_deg;
-  bindText(comparison_, [stand, field] {
-    return tr("Stand σ %1° against sea-trial σ %2°: ratio %3 (the paper: 0.36 / 0.28 "
-              "= 1.29)")
-        .arg(QLocale().toString(stand, 'f', 3))
-        .arg(QLocale().toString(field, 'f', 3))
-        .arg(QLocale().toString(stand / field, 'f', 2));
+  bindText(comparison_, [stand, field, predicted] {
+    return QStringList{tr("Stand σ %1° against sea-trial σ %2°: ratio %3 (the paper: 0.36 / 0.28 "
+                          "= 1.29)")
+                           .arg(QLocale().toString(stand, 'f', 3))
+                           .arg(QLocale().toString(field, 'f', 3))
+                           .arg(QLocale().toString(stand / field, 'f', 2)),
+                       predicted}
+        .join('\n')
+        .trimmed();
   });
 }
 

@@ -40,7 +40,7 @@ TestWizard::TestWizard(hw::TestLifecycle& test, const LabSettings& lab,
   };
   setup_ = add(Setup, new SetupPage(*context_, test_));
   setup_->setSessionFolder(sessionFolder);
-  conditions_ = add(Conditions, new ConditionsPage(*context_));
+  conditions_ = add(Conditions, new ConditionsPage(*context_, test_));
   program_ = add(Program, new ProgramPage(*context_, test_));
   linearity_ = add(Linearity, new LinearityPage(*context_, test_));
   recording_ = add(Recording, new RecordingPage(*context_, test_));
