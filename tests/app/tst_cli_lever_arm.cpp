@@ -8,7 +8,9 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "program/roll_response.h"
 #include "sample_sessions.h"
+#include "session/session_prediction.h"
 
 namespace {
 
@@ -115,10 +117,40 @@ class TestCliLeverArm : public QObject {
     QCOMPARE(cli({"protocol", withArms_, "--out", pdf}).exitCode, 0);
     QCOMPARE(cli({"protocol", without_, "--out", oldPdf}).exitCode, 0);
     const QString text = pdfText(pdf);
-    QVERIFY2(text.contains("Lever arm (the item's height above the roll axis) on the stand "
-                           "0.5 m, on the ship 12 m"),
-             qPrintable(text.left(3000)));
+    // The label wraps in its column: its first words, then the value.
+    QVERIFY2(text.contains("Lever arm (the item's height above on the stand 0.5 m, on the ship 12 m"),
+             qPrintable(text.mid(text.indexOf("Lever") - 200, 600)));
     QVERIFY(pdfText(oldPdf).contains("on the stand not given, on the ship not given"));
+    QVERIFY(!text.contains("8.1 Opinions"));  // no prediction stored yet
+  }
+
+  // A prediction stored as the results page stores it: the protocol's 8.1 shows its figures.
+  void protocolShowsTheStoredPrediction() {
+    rb::program::SeaState sea;
+    sea.significantHeight_m = 3.0;
+    sea.peakPeriod_s = 9.0;
+    rb::session::Condition c;
+    c.kind = "model";
+    c.source = "JONSWAP Hs 3 m Tp 9 s, roll period 7 s";
+    c.spectrum.psd =
+        rb::program::rollSpectrum(rb::program::SeaSpectrum(sea), {7.0, 0.1, 1.0}, 1.0, 0.0005);
+    auto p = rb::session::predictForSession(withArms_, std::nullopt, c);
+    rb::session::setFieldTrial(p, 0.2);
+    rb::session::storePrediction(withArms_, p, "A. Operator");
+    // The same numbers as the CLI's for the same condition and lever arms.
+    const QJsonObject cli = json(QStringList{"predict", "--session", withArms_} + kSea);
+    QCOMPARE(p.report.prediction.predictedRms_deg, cli["predicted_error_rms_deg"].toDouble());
+    const QString pdf = dir_.filePath("prediction.pdf");
+    QCOMPARE(::cli({"protocol", withArms_, "--out", pdf}).exitCode, 0);
+    const QString text = pdfText(pdf);
+    QVERIFY(text.contains("8.1 Opinions and interpretations (7.8.7)"));
+    const auto& r = p.report.prediction;
+    const QString predicted = QString::number(r.predictedRms_deg, 'f', 4) + "°, U = " +
+                              QString::number(r.uncertainty.expanded_deg, 'f', 4) + "°";
+    QVERIFY2(text.contains(predicted),
+             qPrintable(predicted + " | " + text.mid(text.indexOf("8.1 Opinions"), 1500)));
+    QVERIFY(text.contains("H moved from the stand's lever arm to the ship's"));
+    QVERIFY(text.contains("0.2000°, U not given"));
   }
 };
 

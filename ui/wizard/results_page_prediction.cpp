@@ -107,11 +107,11 @@ void ResultsPage::predict() {
 void ResultsPage::showPrediction() {
   if (!prediction_) return;
   const auto p = *prediction_;
-  const auto& r = p.report.prediction;
-  predictionLabel_->setProperty("predictedSigma", r.predictedRms_deg);
-  predictionLabel_->setProperty("predictedU", r.uncertainty.expanded_deg);
-  predictionLabel_->setProperty("uncoveredShare", r.uncoveredShare);
-  bindText(predictionLabel_, [p, conditionKind = p.report.conditionKind] {
+  const auto& shown = p.report.prediction;
+  predictionLabel_->setProperty("predictedSigma", shown.predictedRms_deg);
+  predictionLabel_->setProperty("predictedU", shown.uncertainty.expanded_deg);
+  predictionLabel_->setProperty("uncoveredShare", shown.uncoveredShare);
+  bindText(predictionLabel_, [p] {
     const auto& r = p.report.prediction;
     const QLocale l;
     QStringList lines;
