@@ -121,8 +121,8 @@ int runPredict(const QStringList& args) {
                                  {"ship_m", optional(arms.ship_m)},
                                  {"applied", moved},
                                  {"from", cl.isSet("stand-lever-arm") ? "options"
-                                          : cl.isSet("session")        ? "session"
-                                                                       : "none"}};
+                                          : cl.isSet("session")       ? "session"
+                                                                      : "none"}};
     if (table) o["sea_states"] = seaStatesJson(*grid, *table);
     printJson(o);
   } else {

@@ -16,8 +16,7 @@ QString withU(const QJsonObject& o, const char* value, const char* expanded,
   return t.opinionWithU.arg(deg(o[value].toDouble()), deg(o[expanded].toDouble()));
 }
 
-std::optional<session::AnalysisRecord> latestOf(const session::SessionReader& s,
-                                                const char* kind) {
+std::optional<session::AnalysisRecord> latestOf(const session::SessionReader& s, const char* kind) {
   std::optional<session::AnalysisRecord> latest;
   for (auto& a : s.analyses())
     if (a.kind == QLatin1String(kind) && (!latest || a.id > latest->id)) latest = a;
@@ -65,7 +64,8 @@ void addValidation(Section& sec, const QJsonObject& v, const ProtocolTexts& t) {
 void addPrediction(Section& sec, const QJsonObject& v, const ProtocolTexts& t) {
   const QJsonObject p = v["prediction"].toObject(), en = v["e_n"].toObject();
   const QJsonObject field = v["field_trial"].toObject(), arm = v["lever_arm"].toObject();
-  sec.blocks.push_back(paragraph(t.opinionBasisPrediction.arg(v["stand"].toObject()["run"].toInt())));
+  sec.blocks.push_back(
+      paragraph(t.opinionBasisPrediction.arg(v["stand"].toObject()["run"].toInt())));
   auto metres = [&t](const QJsonValue& x) {
     return x.isDouble() ? t.leverArmMetres.arg(x.toDouble()) : t.notGiven;
   };
@@ -78,16 +78,15 @@ void addPrediction(Section& sec, const QJsonObject& v, const ProtocolTexts& t) {
   for (auto& row : predictionRows(p, t)) rows.push_back(std::move(row));
   rows.push_back(
       {t.opinionStand, withU(v["stand"].toObject(), "error_rms_deg", "expanded_deg", t)});
-  rows.push_back({t.opinionFieldTrial,
-                  field.isEmpty() ? t.notGiven
-                                  : t.opinionFieldTrialValue.arg(
-                                        deg(field["error_rms_deg"].toDouble()))});
-  rows.push_back({t.opinionEn, t.opinionEnPredictionValue.arg(
-                                   enText(en["stand_prediction"]), enText(en["prediction_field"]),
-                                   enText(en["stand_field"]))});
+  rows.push_back({t.opinionFieldTrial, field.isEmpty() ? t.notGiven
+                                                       : t.opinionFieldTrialValue.arg(deg(
+                                                             field["error_rms_deg"].toDouble()))});
+  rows.push_back({t.opinionEn, t.opinionEnPredictionValue.arg(enText(en["stand_prediction"]),
+                                                              enText(en["prediction_field"]),
+                                                              enText(en["stand_field"]))});
   sec.blocks.push_back(fields(std::move(rows)));
-  sec.blocks.push_back(paragraph(arm["applied"].toBool() ? t.opinionLeverArmApplied
-                                                         : t.opinionLeverArmNotApplied));
+  sec.blocks.push_back(
+      paragraph(arm["applied"].toBool() ? t.opinionLeverArmApplied : t.opinionLeverArmNotApplied));
   addNotes(sec, p);
 }
 

@@ -182,21 +182,21 @@ void setFieldTrial(SessionPrediction& p, std::optional<double> sigma_deg) {
 }
 
 QJsonObject sessionPredictionJson(const SessionPrediction& p) {
-  return {{"stand", QJsonObject{{"run", p.run},
-                                {"error_rms_deg", p.stand_deg},
-                                {"expanded_deg", p.standU_deg}}},
-          {"prediction", predictionJson(p.report)},
-          {"predicted_error_rms_deg", p.report.prediction.predictedRms_deg},
-          {"field_trial", p.fieldTrial_deg
-                              ? QJsonValue(QJsonObject{{"error_rms_deg", *p.fieldTrial_deg},
-                                                       {"expanded_deg", QJsonValue()}})
-                              : QJsonValue()},
-          {"lever_arm", QJsonObject{{"stand_m", optionalNumber(p.leverArms.stand_m)},
-                                    {"ship_m", optionalNumber(p.leverArms.ship_m)},
-                                    {"applied", p.leverArmsApplied}}},
-          {"e_n", QJsonObject{{"stand_prediction", p.enStandPrediction},
-                              {"prediction_field", optionalNumber(p.enPredictionField)},
-                              {"stand_field", optionalNumber(p.enStandField)}}}};
+  return {
+      {"stand",
+       QJsonObject{{"run", p.run}, {"error_rms_deg", p.stand_deg}, {"expanded_deg", p.standU_deg}}},
+      {"prediction", predictionJson(p.report)},
+      {"predicted_error_rms_deg", p.report.prediction.predictedRms_deg},
+      {"field_trial", p.fieldTrial_deg
+                          ? QJsonValue(QJsonObject{{"error_rms_deg", *p.fieldTrial_deg},
+                                                   {"expanded_deg", QJsonValue()}})
+                          : QJsonValue()},
+      {"lever_arm", QJsonObject{{"stand_m", optionalNumber(p.leverArms.stand_m)},
+                                {"ship_m", optionalNumber(p.leverArms.ship_m)},
+                                {"applied", p.leverArmsApplied}}},
+      {"e_n", QJsonObject{{"stand_prediction", p.enStandPrediction},
+                          {"prediction_field", optionalNumber(p.enPredictionField)},
+                          {"stand_field", optionalNumber(p.enStandField)}}}};
 }
 
 AnalysisRecord storePrediction(const QString& path, const SessionPrediction& p,

@@ -66,7 +66,7 @@ struct SessionMetadata {
   QString testSite;  // where the work was done, if not at the lab's address
   Stand stand;
   Environment environment;
-  QString profile;               // name of the test profile
+  QString profile;  // name of the test profile
   // The sensor's height above the roll axis, m (negative below it): on the stand, as mounted for
   // this test, and on the ship, from the operating condition; absent = not given. Both together
   // move the stand's H to the ship's mounting (program::moveLeverArm).

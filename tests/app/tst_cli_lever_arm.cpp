@@ -40,8 +40,8 @@ QString pdfText(const QString& pdf) {
 }
 
 // A JONSWAP sea with the ship's roll: power at periods the stand's two tones (9 s, 5 s) bracket.
-const QStringList kSea{"--model", "jonswap", "--hs",          "3",  "--tp",
-                       "9",       "--roll-period", "7", "--roll-damping", "0.1"};
+const QStringList kSea{"--model",       "jonswap", "--hs",           "3",  "--tp", "9",
+                       "--roll-period", "7",       "--roll-damping", "0.1"};
 
 }  // namespace
 
@@ -92,8 +92,8 @@ class TestCliLeverArm : public QObject {
     QCOMPARE(fromOptions["lever_arm"].toObject()["from"].toString(), QString("options"));
     QVERIFY(!none["lever_arm"].toObject()["applied"].toBool());
     // The two sessions hold the same run (same seed): the numbers are the same bit for bit.
-    for (const char* key : {"predicted_error_rms_deg", "motion_deg", "noise_deg",
-                            "uncovered_share", "roll_rms_deg"})
+    for (const char* key :
+         {"predicted_error_rms_deg", "motion_deg", "noise_deg", "uncovered_share", "roll_rms_deg"})
       QCOMPARE(fromSession[key].toDouble(), fromOptions[key].toDouble());
     QCOMPARE(fromSession["uncertainty"].toObject()["expanded_deg"].toDouble(),
              fromOptions["uncertainty"].toObject()["expanded_deg"].toDouble());
@@ -118,8 +118,9 @@ class TestCliLeverArm : public QObject {
     QCOMPARE(cli({"protocol", without_, "--out", oldPdf}).exitCode, 0);
     const QString text = pdfText(pdf);
     // The label wraps in its column: its first words, then the value.
-    QVERIFY2(text.contains("Lever arm (the item's height above on the stand 0.5 m, on the ship 12 m"),
-             qPrintable(text.mid(text.indexOf("Lever") - 200, 600)));
+    QVERIFY2(
+        text.contains("Lever arm (the item's height above on the stand 0.5 m, on the ship 12 m"),
+        qPrintable(text.mid(text.indexOf("Lever") - 200, 600)));
     QVERIFY(pdfText(oldPdf).contains("on the stand not given, on the ship not given"));
     QVERIFY(!text.contains("8.1 Opinions"));  // no prediction stored yet
   }
@@ -145,8 +146,8 @@ class TestCliLeverArm : public QObject {
     const QString text = pdfText(pdf);
     QVERIFY(text.contains("8.1 Opinions and interpretations (7.8.7)"));
     const auto& r = p.report.prediction;
-    const QString predicted = QString::number(r.predictedRms_deg, 'f', 4) + "°, U = " +
-                              QString::number(r.uncertainty.expanded_deg, 'f', 4) + "°";
+    const QString predicted = QString::number(r.predictedRms_deg, 'f', 4) +
+                              "°, U = " + QString::number(r.uncertainty.expanded_deg, 'f', 4) + "°";
     QVERIFY2(text.contains(predicted),
              qPrintable(predicted + " | " + text.mid(text.indexOf("8.1 Opinions"), 1500)));
     QVERIFY(text.contains("H moved from the stand's lever arm to the ship's"));

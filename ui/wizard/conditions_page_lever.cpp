@@ -16,7 +16,8 @@ QLineEdit* leverField(const char* name) {
   auto* edit = new QLineEdit;
   edit->setObjectName(name);
   edit->setMaximumWidth(120);
-  retranslate(edit, "placeholder", [edit] { edit->setPlaceholderText(ConditionsPage::tr("not given")); });
+  retranslate(edit, "placeholder",
+              [edit] { edit->setPlaceholderText(ConditionsPage::tr("not given")); });
   return edit;
 }
 

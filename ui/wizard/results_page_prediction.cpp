@@ -58,8 +58,9 @@ void ResultsPage::predict() {
   storedFieldTrial_.reset();
   if (!context_.conditions || !context_.dynamicRunId) {
     bindText(predictionLabel_, [] {
-      return tr("No prediction in service: no operating condition was chosen on the conditions "
-                "page.");
+      return tr(
+          "No prediction in service: no operating condition was chosen on the conditions "
+          "page.");
     });
     return;
   }
@@ -115,8 +116,9 @@ void ResultsPage::showPrediction() {
     const auto& r = p.report.prediction;
     const QLocale l;
     QStringList lines;
-    lines << tr("Prediction in service — an opinion and interpretation (ISO/IEC 17025 7.8.7), "
-                "not a measurement result.");
+    lines << tr(
+        "Prediction in service — an opinion and interpretation (ISO/IEC 17025 7.8.7), "
+        "not a measurement result.");
     lines << tr("Operating condition: %1").arg(p.report.conditionSource);
     lines << tr("Its roll: RMS %1, peak period %2 s")
                  .arg(deg(r.rollRms_deg), l.toString(r.rollPeakPeriod_s, 'f', 1));
