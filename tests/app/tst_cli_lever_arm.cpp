@@ -53,10 +53,7 @@ class TestCliLeverArm : public QObject {
  private slots:
   void initTestCase() {
     QVERIFY(dir_.isValid());
-    rb::test::SampleSession s;
-    s.standLeverArm_m = 0.5;
-    s.shipLeverArm_m = 12.0;
-    withArms_ = rb::test::writeSampleSession(dir_.filePath("arms.rbsession"), s);
+    withArms_ = rb::test::writeSampleSession(dir_.filePath("arms.rbsession"), {}, 0.5, 12.0);
     without_ = rb::test::writeSampleSession(dir_.filePath("old.rbsession"), {});
   }
 
@@ -91,6 +88,10 @@ class TestCliLeverArm : public QObject {
     QVERIFY(fromSession["lever_arm"].toObject()["applied"].toBool());
     QCOMPARE(fromOptions["lever_arm"].toObject()["from"].toString(), QString("options"));
     QVERIFY(!none["lever_arm"].toObject()["applied"].toBool());
+    qInfo("predicted sigma: session's lever arms %.5f deg, the same as options %.5f, none %.5f",
+          fromSession["predicted_error_rms_deg"].toDouble(),
+          fromOptions["predicted_error_rms_deg"].toDouble(),
+          none["predicted_error_rms_deg"].toDouble());
     // The two sessions hold the same run (same seed): the numbers are the same bit for bit.
     for (const char* key :
          {"predicted_error_rms_deg", "motion_deg", "noise_deg", "uncovered_share", "roll_rms_deg"})

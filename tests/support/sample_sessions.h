@@ -19,17 +19,19 @@ struct SampleSession {
   double noise_deg = 0.1, tolerance_deg = 0.5, duration_s = 120, rate_hz = 50;
   unsigned seed = 1;
   bool signedProtocol = false;
-  std::optional<double> standLeverArm_m, shipLeverArm_m;  // metadata; absent = not given
 };
 
-inline QString writeSampleSession(const QString& path, const SampleSession& s) {
+// standLeverArm_m, shipLeverArm_m: the metadata's lever arms (absent = not given).
+inline QString writeSampleSession(const QString& path, const SampleSession& s,
+                                  std::optional<double> standLeverArm_m = {},
+                                  std::optional<double> shipLeverArm_m = {}) {
   using namespace rb::session;
   SessionMetadata meta = testing::exampleMetadata();
   meta.device.serial = s.serial;
   meta.device.model = s.model;
   meta.device.tolerance_deg = s.tolerance_deg;
-  meta.standLeverArm_m = s.standLeverArm_m;
-  meta.shipLeverArm_m = s.shipLeverArm_m;
+  meta.standLeverArm_m = standLeverArm_m;
+  meta.shipLeverArm_m = shipLeverArm_m;
   const auto rec = testing::makeRecording(s.duration_s, s.rate_hz, s.noise_deg, s.seed);
   auto w = SessionWriter::create(path, meta);
   const StreamId ref =

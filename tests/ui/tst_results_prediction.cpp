@@ -55,10 +55,7 @@ class TestResultsPrediction : public QObject {
 
   // A fresh session per test: each stores its own predictions.
   QString session(const char* name) {
-    test::SampleSession s;
-    s.standLeverArm_m = kStandArm_m;
-    s.shipLeverArm_m = kShipArm_m;
-    return test::writeSampleSession(dir_.filePath(name), s);
+    return test::writeSampleSession(dir_.filePath(name), {}, kStandArm_m, kShipArm_m);
   }
 
   static void open(ui::TestContext& context, const QString& path) {

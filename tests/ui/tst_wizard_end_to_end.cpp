@@ -137,9 +137,12 @@ void TestWizardEndToEnd::wholeWizardOnSimulators() {
     for (const auto& a : reader.analyses()) linearityStored |= a.kind == "linearity";
     QVERIFY(linearityStored);
   }
+  // The prediction in service for the field record (tst_results_prediction checks its numbers).
+  QVERIFY2(wizard.resultsPage()->prediction(), qPrintable(wizard.resultsPage()->predictionText()));
   wizard.resultsPage()->setFieldTrialSigma(0.28);
   QCOMPARE(*wizard.context().fieldTrialSigma_deg, 0.28);
-  wizard.next();
+  QCOMPARE(*wizard.resultsPage()->prediction()->fieldTrial_deg, 0.28);
+  wizard.next();  // stores the prediction again, with the sea trial
   QCOMPARE(wizard.currentId(), int(ui::TestWizard::Protocol));
 
   // 7: the signed protocol exists, verifies, and is recorded in the session.
@@ -157,6 +160,12 @@ void TestWizardEndToEnd::wholeWizardOnSimulators() {
   QVERIFY(pdf.open(QIODevice::ReadOnly));
   const QString text = report::pageTexts(pdf.readAll()).join('\n');
   QVERIFY(text.contains("SN-0042"));
+  // Its 8.1 states the results page's prediction as an opinion, with the sea trial entered.
+  const auto& predicted = wizard.resultsPage()->prediction()->report.prediction;
+  QVERIFY2(text.contains(QString::number(predicted.predictedRms_deg, 'f', 4) + "°, U = " +
+                         QString::number(predicted.uncertainty.expanded_deg, 'f', 4) + "°"),
+           qPrintable(text.mid(text.indexOf("8.1"), 1200)));
+  QVERIFY(text.contains("0.2800°"));  // the sea trial as entered
   QSignalSpy saved(&wizard, &ui::TestWizard::sessionSaved);
   wizard.next();  // Finish
   QCOMPARE(saved.count(), 1);

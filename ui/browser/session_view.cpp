@@ -251,6 +251,14 @@ void SessionView::show(const Loaded& d) {
   if (!m.lab.name.isEmpty()) people << tr("lab %1").arg(m.lab.name);
   if (!item.isEmpty()) html << item.join(", ").toHtmlEscaped();
   if (!people.isEmpty()) html << people.join("; ").toHtmlEscaped();
+  if (m.standLeverArm_m || m.shipLeverArm_m) {
+    const auto metres = [](const std::optional<double>& v) {
+      return v ? tr("%1 m").arg(QLocale().toString(*v)) : tr("not given");
+    };
+    html << tr("Lever arm (height above the roll axis): on the stand %1, on the ship %2")
+                .arg(metres(m.standLeverArm_m), metres(m.shipLeverArm_m))
+                .toHtmlEscaped();
+  }
   html << tr("Created %1 with RollBench %2 (%3)")
               .arg(m.createdUtc, m.softwareVersion, m.gitHash)
               .toHtmlEscaped();
