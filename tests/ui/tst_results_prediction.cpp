@@ -162,6 +162,27 @@ class TestResultsPrediction : public QObject {
     QVERIFY(page.predictionText().contains("not extrapolated"));
   }
 
+  // The conditions page takes each lever arm or none, and refuses what is not a height.
+  void leverArmsEntered() {
+    hw::TestLifecycle test;
+    ui::TestContext context;
+    context.conditions = ui::OperatingConditions{};
+    ui::ConditionsPage page(context, test);
+    page.setLeverArms("high", "");
+    QVERIFY(!page.validatePage());
+    page.setLeverArms("", "150");  // beyond +-100 m, as the CLI refuses it
+    QVERIFY(!page.validatePage());
+    QVERIFY(!context.metadata.standLeverArm_m && !context.metadata.shipLeverArm_m);
+    page.setLeverArms("0.5", "");
+    QVERIFY(page.validatePage());
+    QCOMPARE(*context.metadata.standLeverArm_m, 0.5);
+    QVERIFY(!context.metadata.shipLeverArm_m);  // not given
+    page.setLeverArms("-1.25", "12");
+    QVERIFY(page.validatePage());
+    QCOMPARE(*context.metadata.standLeverArm_m, -1.25);
+    QCOMPARE(*context.metadata.shipLeverArm_m, 12.0);
+  }
+
   void noConditionNoPrediction() {
     const QString path = session("none.rbsession");
     ui::TestContext context;
