@@ -21,12 +21,17 @@ struct SampleSession {
   bool signedProtocol = false;
 };
 
-inline QString writeSampleSession(const QString& path, const SampleSession& s) {
+// standLeverArm_m, shipLeverArm_m: the metadata's lever arms (absent = not given).
+inline QString writeSampleSession(const QString& path, const SampleSession& s,
+                                  std::optional<double> standLeverArm_m = {},
+                                  std::optional<double> shipLeverArm_m = {}) {
   using namespace rb::session;
   SessionMetadata meta = testing::exampleMetadata();
   meta.device.serial = s.serial;
   meta.device.model = s.model;
   meta.device.tolerance_deg = s.tolerance_deg;
+  meta.standLeverArm_m = standLeverArm_m;
+  meta.shipLeverArm_m = shipLeverArm_m;
   const auto rec = testing::makeRecording(s.duration_s, s.rate_hz, s.noise_deg, s.seed);
   auto w = SessionWriter::create(path, meta);
   const StreamId ref =
