@@ -1,7 +1,6 @@
 // rollbench-cli allan: a sensor's noise at rest — Allan and related deviations with Stable32's
 // noise identification and 68.3 % intervals, and the IEEE Std 952 noise model.
 #include <QFile>
-#include <QJsonArray>
 #include <QRegularExpression>
 #include <algorithm>
 #include <cmath>
@@ -11,6 +10,7 @@
 #include "cli_records.h"
 #include "commands.h"
 #include "io/column_text.h"
+#include "json/noise_json.h"
 #include "noise/stability.h"
 
 namespace rb::cli {
@@ -126,65 +126,6 @@ noise::StabilityOptions parseOptions(const CommandLine& cl, double rate_hz) {
   return o;
 }
 
-QJsonValue number(double v) {
-  return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
-}
-
-QJsonValue term(const std::optional<double>& v, const QString& unit, const QString& meaning) {
-  if (!v) return QJsonValue();
-  return QJsonObject{{"value", *v}, {"unit", unit}, {"meaning", meaning}};
-}
-
-QJsonObject noiseJson(const noise::NoiseModel& m, const QString& unit) {
-  QJsonObject bias;
-  if (m.biasInstability)
-    bias = {{"value", *m.biasInstability},
-            {"unit", unit},
-            {"tau_s", m.biasInstabilityTau_s},
-            {"meaning", "flicker floor: sigma_min = 0.664 B"}};
-  return {{"model",
-           "IEEE Std 952-1997 annex C / IEEE Std 1554-2005: "
-           "sigma^2 = N^2/tau + (2 ln2/pi) B^2 + K^2 tau/3"},
-          {"white_noise", term(m.white, unit + "*s^0.5",
-                               "white angle noise (angle random walk for rate data): N")},
-          {"bias_instability", m.biasInstability ? QJsonValue(bias) : QJsonValue()},
-          {"random_walk", term(m.randomWalk, unit + "/s^0.5",
-                               "random walk of the angle (rate random walk for rate data): K")},
-          {"minimum_deviation",
-           QJsonObject{{"sigma", m.minimumSigma}, {"tau_s", m.biasInstabilityTau_s}}},
-          {"points_fitted", static_cast<qint64>(m.pointsFitted)}};
-}
-
-QJsonObject resultJson(const noise::StabilityResult& r, const noise::StabilityOptions& o,
-                       const Input& in, const QString& unit) {
-  QJsonArray tau, sigma, n, alpha, edf, id, lower, upper;
-  for (const auto& p : r.points) {
-    tau.append(p.tau_s);
-    sigma.append(p.sigma);
-    n.append(static_cast<qint64>(p.n));
-    alpha.append(p.alpha);
-    edf.append(number(p.edf));
-    id.append(noise::noiseIdMethodName(p.noiseId));
-    lower.append(number(p.lower));
-    upper.append(number(p.upper));
-  }
-  return {{"input", QJsonObject{{"file", QString::fromStdString(in.source)},
-                                {"column", QString::fromStdString(in.column)},
-                                {"samples", static_cast<qint64>(r.samples)}}},
-          {"deviation", noise::deviationName(o.deviation)},
-          {"data", o.data == noise::DataKind::Phase ? "phase" : "frequency"},
-          {"rate_hz", in.rate_hz},
-          {"unit", unit},
-          {"tau_s", tau},
-          {"sigma", sigma},
-          {"n", n},
-          {"alpha", alpha},
-          {"edf", edf},
-          {"noise_id", id},
-          {"ci68", QJsonObject{{"confidence", o.confidence}, {"lower", lower}, {"upper", upper}}},
-          {"noise", noiseJson(r.model, unit)}};
-}
-
 void printTable(const noise::StabilityResult& r, const noise::StabilityOptions& o, const Input& in,
                 const QString& unit) {
   std::printf("Record     %s (%zu samples at %.6g Hz, %s data)\n", in.source.c_str(), r.samples,
@@ -220,7 +161,7 @@ int runAllan(const QStringList& args) {
     throw CliError(in.source + ": " + e.what());
   }
   if (cl.isSet("json"))
-    printJson(resultJson(r, options, in, unit));
+    printJson(json::stabilityToJson(r, options, {in.source, in.column, in.rate_hz, unit}));
   else
     printTable(r, options, in, unit);
   return kOk;

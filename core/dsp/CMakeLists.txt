@@ -16,6 +16,7 @@ add_library(rollbench_dsp STATIC
   static_offset.cpp
   statistics.cpp
   transfer.cpp
+  rest_drift.cpp
   uncertainty.cpp
   welch.cpp
 )

@@ -342,8 +342,8 @@ AnalysisResult analyzeDynamicError(std::span<const double> x, std::span<const do
   setSpectralCrossChecks(r, welch.get(), c);
   r.diagnostics = diagnose(r.psd, r.errorVariance_deg2, o);
   const UncertaintyInputs inputs{
-      o.referenceUncertainty_deg, o.timeUncertainty_s,    0.0,
-      quantisationStep(x),        quantisationStep(yRaw), o.targetReproduction};
+      o.referenceUncertainty_deg, o.timeUncertainty_s,  0.0,        quantisationStep(x),
+      quantisationStep(yRaw),     o.targetReproduction, o.restNoise};
   r.uncertainty = makeBudget(r, inputs, o.confidence);
   r.dynamicBias_deg = r.bias_deg;
   r.dynamicBiasUncertainty_deg = r.biasUncertainty_deg;

@@ -38,6 +38,8 @@ struct AnalysisOptions {
   double referenceUncertainty_deg = 0.0;     // standard uncertainty of the reference angle
   double timeUncertainty_s = 0.0;            // standard uncertainty of the timing between streams
   std::optional<double> targetReproduction;  // relative RMS error of the reproduced spectrum
+  // The sensor's noise at rest (a session's rest run): adds "sensor drift (at rest)".
+  std::optional<RestNoise> restNoise;
 };
 
 struct ErrorPeak {

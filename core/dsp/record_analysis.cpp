@@ -45,7 +45,8 @@ void analyzeAligned(RecordAnalysis& out, const AnalysisOptions& analysis, double
                                  out.aligned.interpolationPassbandHz,
                                  referenceStep,
                                  deviceStep,
-                                 analysis.targetReproduction};
+                                 analysis.targetReproduction,
+                                 analysis.restNoise};
   out.result.uncertainty = makeBudget(out.result, inputs, analysis.confidence);
   if (rest) {
     applyStaticOffset(

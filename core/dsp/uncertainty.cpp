@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "dsp/error.h"
@@ -87,6 +88,21 @@ MotionMoments motionMoments(const Spectrum& s, double above_hz) {
   return m;
 }
 
+// The sensor's bias wander within the record, read from its noise at rest: the analysis removes
+// the record's mean error, so a wander slower than the record is left out and one within it is
+// counted; sigma_A(T/2) is the RMS difference of means over halves of the record.
+void addRestDrift(UncertaintyBudget& b, const RestNoise& noise, double duration_s) {
+  const RestDrift d = restDrift(noise, duration_s);
+  b.budget.push_back({"sensor drift (at rest)", 'B', d.u_deg, kTypeBDof});
+  if (!d.extrapolated) return;
+  char text[240];
+  std::snprintf(text, sizeof text,
+                "sensor drift (at rest): the Allan deviation at tau = %.4g s is extrapolated "
+                "with the fitted noise model (the rest record of %.4g s reaches tau = %.4g s)",
+                d.tau_s, noise.record_s, noise.tau_s.empty() ? 0.0 : noise.tau_s.back());
+  b.notes.push_back(text);
+}
+
 }  // namespace
 
 double studentCoverageFactor(double nu, double confidence) {
@@ -144,6 +160,7 @@ UncertaintyBudget makeBudget(const AnalysisResult& r, const UncertaintyInputs& i
     b.budget.push_back(
         {"target reproduction", 'B',
          0.5 * std::fabs(*in.targetReproduction) * std::sqrt(r.coherentVariance_deg2), kTypeBDof});
+  if (in.restNoise && r.duration_s > 0) addRestDrift(b, *in.restNoise, r.duration_s);
   b.combined_deg = rootSumOfSquares(b.budget);
   b.effectiveDof = effectiveDof(b.budget, b.combined_deg);
   b.coverageFactor = studentCoverageFactor(b.effectiveDof, confidence);

@@ -11,6 +11,9 @@
 //   quantisation of each record      q / sqrt(12), q its resolution (estimated from the data)
 //   reproduction of the target       0.5 * (relative RMS error of the reproduced spectrum)
 //                                    * the motion-coherent sigma, when a target exists
+//   sensor drift (at rest)           the overlapping Allan deviation of the sensor at rest at
+//                                    tau = T/2, T the analysed record's duration, when a rest
+//                                    run was recorded (restDrift; docs/method.md, "Budget")
 // The inputs are independent, so u_c is their root sum of squares; nu_eff by
 // Welch-Satterthwaite (GUM G.4.1); k the Student t quantile for 95 % at nu_eff; U = k u_c.
 // Type B components carry nu = 50 (GUM G.4.2: their u is reliable to about 10 %).
@@ -31,7 +34,22 @@ struct UncertaintyInputs {
   double referenceResolution_deg = 0.0;   // quantisation steps (quantisationStep())
   double deviceResolution_deg = 0.0;
   std::optional<double> targetReproduction;  // relative RMS error of the reproduced spectrum
+  std::optional<RestNoise> restNoise;        // the sensor at rest, when a rest run exists
 };
+
+// The sensor's slow wander within a record of duration_s that the analysis, removing the mean
+// error and treating the rest as stationary, counts as dynamic error: the rest record's
+// overlapping Allan deviation at tau = duration_s / 2, interpolated log-log between its taus;
+// outside them (tau beyond the rest record's largest, or below its smallest), the fitted model.
+struct RestDrift {
+  double u_deg = 0.0;
+  double tau_s = 0.0;
+  bool extrapolated = false;  // from the model, outside the measured taus
+};
+// Throws rb::Error when the noise holds no points or the duration is not positive.
+RestDrift restDrift(const RestNoise& noise, double duration_s);
+// The fitted model's deviation at tau: sqrt(N^2/tau + (2 ln 2/pi) B^2 + K^2 tau/3).
+double restNoiseModelSigma(const RestNoise& noise, double tau_s);
 
 UncertaintyBudget makeBudget(const AnalysisResult& result, const UncertaintyInputs& inputs,
                              double confidence = 0.95);

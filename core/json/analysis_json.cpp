@@ -134,6 +134,7 @@ QJsonObject optionsToJson(const dsp::AnalysisOptions& o) {
   if (o.calibration)
     j["calibration"] =
         QJsonObject{{"offset_deg", o.calibration->offset_deg}, {"scale", o.calibration->scale}};
+  if (o.restNoise) j["rest_noise"] = restNoiseToJson(*o.restNoise);
   return j;
 }
 
@@ -157,6 +158,7 @@ dsp::AnalysisOptions optionsFromJson(const QJsonObject& j) {
     const auto c = j["calibration"].toObject();
     o.calibration = dsp::StaticCalibration{c["offset_deg"].toDouble(), c["scale"].toDouble(1.0)};
   }
+  if (j.contains("rest_noise")) o.restNoise = restNoiseFromJson(j["rest_noise"].toObject());
   return o;
 }
 

@@ -7,6 +7,7 @@
 #include "dsp/clock_skew.h"
 #include "dsp/line_reproduction.h"
 #include "json/analysis_json.h"
+#include "json/noise_json.h"
 
 namespace rb::session {
 namespace {
@@ -26,6 +27,8 @@ NewAnalysis makeAnalysis(const SessionReader& reader, qint64 runId, DynamicParam
   // is stored with the parameters so that the result reproduces.
   if (p.analysis.referenceUncertainty_deg == 0.0)
     p.analysis.referenceUncertainty_deg = reader.metadata().stand.encoderUncertainty_deg;
+  // So is the sensor's noise at rest, when the session recorded one.
+  if (!p.analysis.restNoise) p.analysis.restNoise = restNoiseOf(reader);
   const dsp::RecordAnalysis analysis = analyzeRun(reader, runId, p, &streams);
   NewAnalysis a;
   a.runId = runId;
@@ -142,6 +145,14 @@ std::optional<double> reproductionError(const SessionReader& reader, const RunIn
 
 }  // namespace
 
+std::optional<dsp::RestNoise> restNoiseOf(const SessionReader& reader) {
+  const auto rest = reader.lastRun(RunKind::Rest);
+  if (!rest) return std::nullopt;
+  const auto noise = reader.latestAnalysis(rest->id, QStringLiteral("noise"));
+  if (!noise) return std::nullopt;
+  return json::restNoiseFromStability(noise->result);
+}
+
 dsp::RecordAnalysis analyzeRun(const SessionReader& reader, qint64 runId,
                                const DynamicParameters& parameters, RunStreams* streams) {
   const auto run = reader.run(runId);
@@ -155,6 +166,7 @@ dsp::RecordAnalysis analyzeRun(const SessionReader& reader, qint64 runId,
   auto reference = reader.readStream(ref.id, window);
   auto device = reader.readStream(dev.id, window);
   dsp::AnalysisOptions analysis = parameters.analysis;
+  if (!analysis.restNoise) analysis.restNoise = restNoiseOf(reader);
   if (!analysis.targetReproduction)
     analysis.targetReproduction = reproductionError(
         reader, *run, parameters, ref.id, parameters.span == "steady" ? &reference : nullptr);

@@ -47,7 +47,13 @@ struct RunStreams {
   QString reference, device;
 };
 
-// Analyses a dynamic run from the stored streams, restricted to the run's time window.
+// The sensor's noise at rest that enters the budget ("sensor drift (at rest)"): the latest
+// "noise" analysis of the session's last rest run (kind "rest"); nullopt without one, or when it
+// is not an Allan deviation of the angle (json::restNoiseFromStability).
+std::optional<dsp::RestNoise> restNoiseOf(const SessionReader& reader);
+
+// Analyses a dynamic run from the stored streams, restricted to the run's time window. Without
+// a rest noise in the parameters, the session's (restNoiseOf) is used.
 // Throws SessionError (no such run, no streams) or rb::Error (unusable data).
 dsp::RecordAnalysis analyzeRun(const SessionReader& reader, qint64 runId,
                                const DynamicParameters& parameters, RunStreams* streams = nullptr);

@@ -30,11 +30,12 @@ constexpr std::array<std::pair<StreamRole, const char*>, 5> kRoles{{
     {StreamRole::Other, "other"},
 }};
 
-constexpr std::array<std::pair<RunKind, const char*>, 4> kKinds{{
+constexpr std::array<std::pair<RunKind, const char*>, 5> kKinds{{
     {RunKind::Linearity, "linearity"},
     {RunKind::Dynamic, "dynamic"},
     {RunKind::Trial, "trial"},
     {RunKind::Other, "other"},
+    {RunKind::Rest, "rest"},
 }};
 
 constexpr std::array<std::pair<RunStatus, const char*>, 4> kStatuses{{

@@ -104,9 +104,10 @@ struct StreamInfo {
   double first_s = NAN, last_s = NAN;
 };
 
-enum class RunKind { Linearity, Dynamic, Trial, Other };
+// Rest: the sensor recorded with the stand held still at 0 deg (its noise at rest, issue 15).
+enum class RunKind { Linearity, Dynamic, Trial, Other, Rest };
 enum class RunStatus { Running, Completed, Interrupted, Failed };
-QString kindName(RunKind kind);  // "linearity", "dynamic", "trial", "other"
+QString kindName(RunKind kind);  // "linearity", "dynamic", "trial", "other", "rest"
 std::optional<RunKind> parseKind(const QString& name);
 QString statusName(RunStatus status);  // "running", "completed", "interrupted", "failed"
 std::optional<RunStatus> parseStatus(const QString& name);
