@@ -35,6 +35,20 @@ void readPart(const char* part, QJsonArray& unreadable, Read&& read) {
   }
 }
 
+// "N 0.002 deg*s^0.5, B -, K 1e-05 deg/s^0.5": the fitted terms, "-" where the data gave none.
+QString noiseFigure(const QJsonObject& model) {
+  auto term = [&](const char* key, const char* name) {
+    const QJsonObject t = model[key].toObject();
+    return t.isEmpty() ? QString("%1 -").arg(name)
+                       : QString("%1 %2 %3")
+                             .arg(name)
+                             .arg(t["value"].toDouble(), 0, 'g', 4)
+                             .arg(t["unit"].toString());
+  };
+  return term("white_noise", "N") + ", " + term("bias_instability", "B") + ", " +
+         term("random_walk", "K");
+}
+
 }  // namespace
 
 QJsonObject sessionInfoJson(const session::SessionReader& reader,
@@ -80,7 +94,8 @@ QJsonObject sessionInfoJson(const session::SessionReader& reader,
                                   {"pass", a.result.value("pass")},
                                   {"uncertainty", a.result.value("uncertainty")},
                                   {"dynamic_bias_deg", a.result.value("dynamic_bias_deg")},
-                                  {"total_error_deg", a.result.value("total_error_deg")}});
+                                  {"total_error_deg", a.result.value("total_error_deg")},
+                                  {"noise", a.result.value("noise")}});
   });
   QJsonObject verdict;
   readPart("verdict", unreadable, [&] {
@@ -161,11 +176,13 @@ void printSessionInfo(const QJsonObject& o) {
   }
   for (const auto& v : o["analyses"].toArray()) {
     const QJsonObject a = v.toObject();
-    // A dynamic analysis is summed up by sigma, a linearity table by its mean gain.
+    // A dynamic analysis is summed up by sigma, a linearity table by its mean gain, the noise at
+    // rest by its IEEE 952 terms.
     const QString figure =
-        a["kind"].toString() == "linearity" ? QString("K mean %1, %2")
-                                                  .arg(a["gain_mean"].toDouble(), 0, 'f', 4)
-                                                  .arg(a["pass"].toBool() ? "pass" : "fail")
+        a["kind"].toString() == "noise"       ? noiseFigure(a["noise"].toObject())
+        : a["kind"].toString() == "linearity" ? QString("K mean %1, %2")
+                                                    .arg(a["gain_mean"].toDouble(), 0, 'f', 4)
+                                                    .arg(a["pass"].toBool() ? "pass" : "fail")
         : a["error_rms_deg"].isDouble()
             ? QString("sigma %1 deg, U %2 deg (k %3)")
                   .arg(a["error_rms_deg"].toDouble(), 0, 'f', 4)

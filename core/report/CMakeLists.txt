@@ -15,6 +15,7 @@ add_library(rollbench_report STATIC
   protocol_issue.cpp
   protocol_pdf.cpp
   protocol_records.cpp
+  protocol_rest.cpp
   protocol_results.cpp
   protocol_texts.cpp
   session_signature.cpp

@@ -61,6 +61,10 @@ Block fields(std::vector<std::pair<QString, QString>> rows);
 
 ProtocolContent buildContent(const session::SessionReader& session, const ProtocolOptions& options,
                              const ProtocolTexts& texts);
+// The subsection "Sensor noise at rest" (protocol_rest.cpp) when the session holds a rest run's
+// noise analysis; dynamicResult: the dynamic analysis whose budget may carry its drift.
+void addRestNoise(const session::SessionReader& session, const ProtocolTexts& t, Section& sec,
+                  const QJsonObject* dynamicResult);
 // The results section (7.8.2.1 m) with its tables and plots; adds deviations it finds.
 Section buildResults(const session::SessionReader& session, const ProtocolTexts& t,
                      QStringList& deviations, QString& conformity, QString& conformityText);

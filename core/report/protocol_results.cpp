@@ -304,6 +304,7 @@ Section buildResults(const session::SessionReader& s, const ProtocolTexts& t,
   }
   const auto run = s.lastRun(session::RunKind::Dynamic);
   const auto a = run ? s.latestAnalysis(run->id, QStringLiteral("dynamic")) : std::nullopt;
+  addRestNoise(s, t, sec, a ? &a->result : nullptr);
   if (!a) {
     deviations << t.noDynamic;
     decide(s, t, conformity, conformityText);

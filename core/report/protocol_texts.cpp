@@ -118,6 +118,27 @@ ProtocolTexts ProtocolTextSource::texts() const {
   t.yes = tx(QT_TR_NOOP("yes"));
   t.no = tx(QT_TR_NOOP("no"));
   t.diagnostics = tx(QT_TR_NOOP("Diagnostics"));
+  t.restHeading = tx(QT_TR_NOOP("Sensor noise at rest"));
+  t.restRecordValue = tx(QT_TR_NOOP("%1 samples at %2 Hz (%3 s), the stand held still at 0°"));
+  t.restWhite = tx(QT_TR_NOOP("White angle noise N"));
+  t.restBias = tx(QT_TR_NOOP("Bias instability B"));
+  t.restBiasValue = tx(QT_TR_NOOP("%1 (lowest deviation at τ = %2 s)"));
+  t.restWalk = tx(QT_TR_NOOP("Random walk K"));
+  t.restMinimum = tx(QT_TR_NOOP("Lowest Allan deviation"));
+  t.restMinimumValue = tx(QT_TR_NOOP("%1° at τ = %2 s"));
+  t.restBudget = tx(QT_TR_NOOP("Sensor drift in the budget of σ"));
+  t.restBudgetValue = tx(QT_TR_NOOP("u = %1° (the Allan deviation at τ = T/2 = %2 s)"));
+  t.restNotFitted = tx(QT_TR_NOOP("not supported by the data"));
+  t.restPlotTitle = tx(QT_TR_NOOP("Overlapping Allan deviation of the angle at rest"));
+  t.restTau = tx(QT_TR_NOOP("τ, s"));
+  t.restSigma = tx(QT_TR_NOOP("σ(τ), deg"));
+  t.restSeries = tx(QT_TR_NOOP("σ(τ)"));
+  t.restMethod = tx(QT_TR_NOOP(
+      "The angle recorded at rest is treated as frequency-like data; its overlapping Allan "
+      "deviation over octave τ (NIST SP 1065, Riley 2008) is fitted with the model "
+      "σ²(τ) = N²/τ + (2 ln 2/π) B² + K² τ/3 (IEEE Std 952-1997 annex C; IEEE Std 1554-2005). "
+      "The analysis of σ removes the mean error of its record, so the sensor's wander within "
+      "a record of length T enters the budget of σ as the Allan deviation at τ = T/2."));
   t.relateOnly = tx(QT_TR_NOOP("The results relate only to the item tested."));
   t.external = tx(QT_TR_NOOP("No results in this protocol come from external providers."));
   t.externalImported = tx(QT_TR_NOOP(

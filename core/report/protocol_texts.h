@@ -36,6 +36,10 @@ struct ProtocolTexts {
       imoBindingValue, imoDecision, imoSigma, imoSigmaValue, imoNoSigma, imoFailed, imoRule,
       imoPass, imoFail, imoNoStatement, imoVerdictRule, imoConforms, imoNotConforms,
       imoInconclusive, ruleGuarded, ruleSimple, imoSecond;
+  // The sensor's noise at rest (protocol_rest.cpp).
+  QString restHeading, restRecordValue, restWhite, restBias, restBiasValue, restWalk, restMinimum,
+      restMinimumValue, restBudget, restBudgetValue, restNotFitted, restPlotTitle, restTau,
+      restSigma, restSeries, restMethod;
   // Opinions and interpretations (protocol_opinion.cpp).
   QString secOpinion, opinionMarked, opinionBasis, opinionPredicted, opinionPredictedValue,
       opinionSplit, opinionSplitValue, opinionRoll, opinionRollValue, opinionUncovered,

@@ -1,2 +1,3 @@
 rollbench_add_test(allan_stable32 SOURCES tst_allan_stable32.cpp LIBS rollbench_noise rollbench_io)
 rollbench_add_test(allan_model SOURCES tst_allan_model.cpp LIBS rollbench_noise)
+rollbench_add_test(rest_drift SOURCES tst_rest_drift.cpp LIBS rollbench_noise rollbench_json)
