@@ -10,6 +10,7 @@ add_library(rollbench_ui STATIC
   plots/spectrum_plot.cpp
   plots/strip_chart.cpp
   plots/linearity_chart.cpp
+  plots/allan_plot.cpp
   plots/qa_summary_chart.cpp
   plots/live_analyzer.cpp
   common/app_settings.cpp
@@ -30,6 +31,8 @@ add_library(rollbench_ui STATIC
   wizard/program_page.cpp
   wizard/program_page_view.cpp
   wizard/program_page_trial.cpp
+  wizard/rest_page.cpp
+  wizard/rest_page_run.cpp
   wizard/linearity_page.cpp
   wizard/linearity_page_run.cpp
   wizard/recording_page.cpp

@@ -95,6 +95,11 @@ LinearityTable makeLinearityTable(std::vector<LinearityPoint> points, double tol
 // The decisions alone, of each point and of the table, at the table's tolerance.
 void decideLinearity(LinearityTable& table);
 
+// The rest step before stage 1 (issue 15): the stand holds still at 0 deg for duration_s > 0,
+// a waveform of zeros at 1 Hz (no motion; the drivers' safety - stop ramp on abort, alarm or
+// exit - applies to it as to any run). Throws rb::Error on a duration that is not positive.
+StandProgram makeRestProgram(double duration_s, const StandLimits& limits);
+
 // A harmonic run: amplitude_deg at 1/period_s for `cycles` whole cycles in the steady part
 // between the ramps.
 // Throws rb::Error when it exceeds the limits.

@@ -79,6 +79,19 @@ MultisineTones linearityMultisineTones(const std::vector<double>& periods, doubl
   return tones;
 }
 
+StandProgram makeRestProgram(double duration_s, const StandLimits& limits) {
+  validateLimits(limits);
+  if (!(duration_s > 0.0) || !std::isfinite(duration_s))
+    throw Error("makeRestProgram(): need a positive duration");
+  StandProgram p;
+  const auto samples = static_cast<std::size_t>(std::ceil(duration_s)) + 1;
+  p.waveform = Waveform{1.0, std::vector<double>(samples, 0.0)};
+  p.duration_s = static_cast<double>(samples - 1);
+  p.limits = limits;
+  p.description = detail::formatText("rest: the stand held at 0 deg for %.4g s", p.duration_s);
+  return p;
+}
+
 StandProgram makeHarmonicProgram(double period, double amplitude, std::size_t cycles, double ramp,
                                  const StandLimits& limits) {
   validateLimits(limits);

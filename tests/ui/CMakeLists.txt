@@ -14,6 +14,9 @@ rollbench_add_test(ui_session_view_open SOURCES tst_session_view_open.cpp ui_tes
   LIBS rollbench_ui)
 rollbench_add_test(ui_linearity_stage SOURCES tst_linearity_stage.cpp ui_test_support.h
   LIBS rollbench_ui TIMEOUT 600)
+# The sensor-at-rest step (issue 15): recorded, analysed, stored; skip; stop.
+rollbench_add_test(ui_rest_step SOURCES tst_rest_step.cpp ui_test_support.h
+  LIBS rollbench_ui TIMEOUT 600)
 rollbench_add_test(ui_export SOURCES tst_export.cpp ui_test_support.h LIBS rollbench_ui)
 rollbench_add_test(ui_user_messages SOURCES tst_user_messages.cpp ui_test_support.h
   LIBS rollbench_ui TIMEOUT 600)

@@ -71,7 +71,7 @@ void TestLinearityStage::progressEtaAndStop() {
   ui::TestWizard& wizard = shown.wizard;
   QVERIFY(test::passSetup(wizard, 5, 50));
   QVERIFY(test::passConditions(wizard, 120, 8));
-  wizard.next();
+  QVERIFY(test::passRest(wizard));
   QCOMPARE(wizard.currentId(), int(ui::TestWizard::Linearity));
   ui::LinearityPage* page = wizard.linearityPage();
   auto* progress = test::child<QProgressBar>(page, "linearityProgress");

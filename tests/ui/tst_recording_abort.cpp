@@ -32,7 +32,7 @@ void TestRecordingAbort::abortKeepsTheSessionInterrupted() {
   QVERIFY(test::passSetup(wizard, 10, 50));
   // A program long enough that the abort certainly lands in the middle of it.
   QVERIFY(test::passConditions(wizard, 1200, 24));
-  wizard.next();
+  QVERIFY(test::passRest(wizard));
   QCOMPARE(wizard.currentId(), int(ui::TestWizard::Linearity));
   wizard.linearityPage()->setSkipped(true);
   wizard.next();

@@ -37,7 +37,7 @@ void TestRunAlarms::flatLinedSensorStopsTheRun() {
   wizard.setupPage()->setDeviceDefaults({{"sensor/sim", {{"freeze_at_s", kFreeze_s}}}});
   QVERIFY(test::passSetup(wizard, 10, 50));
   QVERIFY(test::passConditions(wizard, 1200, 24));
-  wizard.next();
+  QVERIFY(test::passRest(wizard));
   wizard.linearityPage()->setSkipped(true);
   wizard.next();
   QCOMPARE(wizard.currentId(), int(ui::TestWizard::Recording));
@@ -143,7 +143,7 @@ void TestRunAlarms::nearingALimitWarnsWithoutStopping() {
   QVERIFY(test::passSetup(wizard, 10, 50));
   test::child<QDoubleSpinBox>(wizard.programPage(), "maxAngle")->setValue(1.5);
   QVERIFY(test::passConditions(wizard, 1200, 24));
-  wizard.next();
+  QVERIFY(test::passRest(wizard));
   wizard.linearityPage()->setSkipped(true);
   wizard.next();
   QCOMPARE(wizard.currentId(), int(ui::TestWizard::Recording));

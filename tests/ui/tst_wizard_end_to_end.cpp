@@ -78,7 +78,7 @@ void TestWizardEndToEnd::wholeWizardOnSimulators() {
   wizard.programPage()->startTrial();
   QTRY_VERIFY_WITH_TIMEOUT(!wizard.programPage()->busy(), 120000);
   QVERIFY2(errors.messages.isEmpty(), qPrintable(errors.messages.join('\n')));
-  wizard.next();
+  QVERIFY(test::passRest(wizard));
   QCOMPARE(wizard.currentId(), int(ui::TestWizard::Linearity));
 
   // 4: linearity on a 3 x 2 grid; K against the simulated sensor's own gain.

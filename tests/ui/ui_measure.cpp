@@ -80,7 +80,7 @@ int measureFrames(double speed) {
   test::child<QDoubleSpinBox>(wizard.setupPage(), "feedbackRate")->setValue(1000);
   if (!test::passSetup(wizard, speed, 1000)) return 1;
   if (!test::passConditions(wizard, 930, 48)) return 1;
-  wizard.next();
+  if (!test::passRest(wizard)) return 1;
   wizard.linearityPage()->setSkipped(true);
   wizard.next();
   ui::RecordingPage* page = wizard.recordingPage();

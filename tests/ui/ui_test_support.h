@@ -12,6 +12,7 @@
 #include "wizard/linearity_page.h"
 #include "wizard/program_page.h"
 #include "wizard/recording_page.h"
+#include "wizard/rest_page.h"
 #include "wizard/results_page.h"
 #include "wizard/setup_page.h"
 #include "wizard/test_wizard.h"
@@ -81,6 +82,15 @@ inline bool passConditions(ui::TestWizard& wizard, double programDuration_s, int
   return wizard.currentId() == ui::TestWizard::Program;
 }
 
+// From the program page over the sensor-at-rest step, skipped, to the linearity page.
+inline bool passRest(ui::TestWizard& wizard) {
+  wizard.next();
+  if (wizard.currentId() != ui::TestWizard::Rest) return false;
+  wizard.restPage()->setSkipped(true);
+  wizard.next();
+  return wizard.currentId() == ui::TestWizard::Linearity;
+}
+
 // The operator's answers to the wizard's questions, and how often it asked.
 struct Answers {
   bool yes = true;
@@ -97,7 +107,7 @@ struct Answers {
 inline bool reachRecording(ui::TestWizard& wizard) {
   if (!passSetup(wizard, 10, 50)) return false;
   if (!passConditions(wizard, 1200, 24)) return false;
-  wizard.next();
+  if (!passRest(wizard)) return false;
   wizard.linearityPage()->setSkipped(true);
   wizard.next();
   return wizard.currentId() == ui::TestWizard::Recording;

@@ -54,6 +54,12 @@ void tour(const QString& out, const QString& language, const QTemporaryDir& tmp)
   wait([&] { return wizard.programPage()->isComplete(); });
   save(wizard, out, "wizard-3-program", language);
   wizard.next();
+  // The sensor at rest: half a minute of device time, its Allan deviation.
+  wizard.restPage()->setDuration_min(0.5);
+  wizard.restPage()->run();
+  wait([&] { return !wizard.restPage()->busy(); });
+  save(wizard, out, "wizard-3b-rest", language);
+  wizard.next();
   wizard.linearityPage()->setGrid("3, 5, 7, 10", "2, 5, 10", 6);
   wizard.linearityPage()->run();
   wait([&] { return !wizard.linearityPage()->running(); });

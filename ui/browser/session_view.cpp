@@ -46,6 +46,8 @@ QString kindText(session::RunKind kind) {
       return SessionView::tr("dynamic");
     case session::RunKind::Trial:
       return SessionView::tr("trial");
+    case session::RunKind::Rest:
+      return SessionView::tr("at rest");
     default:
       return SessionView::tr("other");
   }

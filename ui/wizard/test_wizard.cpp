@@ -14,6 +14,7 @@
 #include "wizard/program_page.h"
 #include "wizard/protocol_page.h"
 #include "wizard/recording_page.h"
+#include "wizard/rest_page.h"
 #include "wizard/results_page.h"
 #include "wizard/setup_page.h"
 
@@ -42,6 +43,7 @@ TestWizard::TestWizard(hw::TestLifecycle& test, const LabSettings& lab,
   setup_->setSessionFolder(sessionFolder);
   conditions_ = add(Conditions, new ConditionsPage(*context_));
   program_ = add(Program, new ProgramPage(*context_, test_));
+  rest_ = add(Rest, new RestPage(*context_, test_));
   linearity_ = add(Linearity, new LinearityPage(*context_, test_));
   recording_ = add(Recording, new RecordingPage(*context_, test_));
   results_ = add(Results, new ResultsPage(*context_));
@@ -149,6 +151,8 @@ bool TestWizard::stopRunThen(StopFor purpose, std::function<void()> then) {
   // Each page stops its own run (the linearity grid and the trial loop drop what follows).
   if (linearity_->running())
     linearity_->abort(reason);
+  else if (rest_->running())
+    rest_->abort(reason);
   else if (program_->trialRunning())
     program_->abortTrial(reason);
   else if (recording_->running())

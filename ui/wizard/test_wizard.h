@@ -1,12 +1,12 @@
 #pragma once
 // The test wizard: one page per step of the method (DESIGN.md): setup, operating conditions,
-// stand program, linearity, recording, results, protocol. The imo-msc363 test type (issue 17)
-// goes from the conditions to its profile page instead of the program and linearity steps. Owns the
-// test's context; the test's devices, threads and session belong to the owner the composition root
-// made (hw::TestLifecycle). Errors reported by a page or by the owner go to the error handler (a
-// message box by default, collected in tests) and never lose the session.
-// While a run is live, Back is disabled, and Back (Alt+Left), Cancel or closing ask first, then
-// stop the stand under control and act once it has stopped.
+// stand program, the sensor at rest (optional), linearity, recording, results, protocol. The
+// imo-msc363 test type (issue 17) goes from the conditions to its profile page instead of the
+// program and linearity steps. Owns the test's context; the test's devices, threads and session
+// belong to the owner the composition root made (hw::TestLifecycle). Errors reported by a page or
+// by the owner go to the error handler (a message box by default, collected in tests) and never
+// lose the session. While a run is live, Back is disabled, and Back (Alt+Left), Cancel or closing
+// ask first, then stop the stand under control and act once it has stopped.
 #include <QWizard>
 #include <functional>
 #include <memory>
@@ -22,6 +22,7 @@ namespace rb::ui {
 class SetupPage;
 class ConditionsPage;
 class ProgramPage;
+class RestPage;
 class LinearityPage;
 class RecordingPage;
 class ResultsPage;
@@ -31,7 +32,18 @@ class ImoProfilePage;
 class TestWizard : public QWizard {
   Q_OBJECT
  public:
-  enum PageId { Setup, Conditions, Program, Linearity, Recording, Results, Protocol, ImoProfile };
+  // Rest: the optional sensor-at-rest step before stage 1 (issue 15).
+  enum PageId {
+    Setup,
+    Conditions,
+    Program,
+    Rest,
+    Linearity,
+    Recording,
+    Results,
+    Protocol,
+    ImoProfile
+  };
   using ErrorHandler = std::function<void(const QString& title, const QString& message)>;
   // Asks the operator a yes/no question (a message box by default; tests answer it).
   using Question = std::function<bool(const QString& title, const QString& text)>;
@@ -63,6 +75,7 @@ class TestWizard : public QWizard {
   SetupPage* setupPage() const { return setup_; }
   ConditionsPage* conditionsPage() const { return conditions_; }
   ProgramPage* programPage() const { return program_; }
+  RestPage* restPage() const { return rest_; }
   LinearityPage* linearityPage() const { return linearity_; }
   RecordingPage* recordingPage() const { return recording_; }
   ResultsPage* resultsPage() const { return results_; }
@@ -89,6 +102,7 @@ class TestWizard : public QWizard {
   SetupPage* setup_;
   ConditionsPage* conditions_;
   ProgramPage* program_;
+  RestPage* rest_;
   LinearityPage* linearity_;
   RecordingPage* recording_;
   ResultsPage* results_;
