@@ -107,28 +107,32 @@ void AllanPlot::draw() {
   setTerm(Walk, K > 0, walk);
   graph(Model)->setData(t, model, true);
   const QLocale l;
-  auto annotate = [&](double atTau, double atSigma, const QString& text, const QColor& color) {
+  // Each label where its line runs clear of the others: N above its line at the shortest tau,
+  // B above the floor there, K below its line a third of the way along.
+  auto annotate = [&](double atTau, double atSigma, Qt::Alignment align, const QString& text,
+                      const QColor& color) {
     auto* label = new QCPItemText(this);
     label->position->setCoords(atTau, atSigma);
-    label->setPositionAlignment(Qt::AlignLeft | Qt::AlignBottom);
+    label->setPositionAlignment(align);
     label->setText(text);
     label->setColor(color);
     labels_ << label;
   };
   if (!t.isEmpty()) {
+    const QJsonObject bias = noise["bias_instability"].toObject();
     if (N > 0)
-      annotate(t.front(), white.front(), tr("−½: N = %1 °·s^½").arg(l.toString(N, 'g', 3)),
-               graph(White)->pen().color());
+      annotate(t.front(), white.front(), Qt::AlignLeft | Qt::AlignBottom,
+               tr("−½: N = %1 °·s^½").arg(l.toString(N, 'g', 3)), graph(White)->pen().color());
     if (B > 0)
-      annotate(
-          noise["bias_instability"].toObject()["tau_s"].toDouble(t.front()), flicker,
-          tr("0: B = %1 ° at τ = %2 s")
-              .arg(l.toString(B, 'g', 3),
-                   l.toString(noise["bias_instability"].toObject()["tau_s"].toDouble(), 'g', 3)),
-          graph(Flicker)->pen().color());
-    if (K > 0)
-      annotate(t[t.size() * 2 / 3], walk[t.size() * 2 / 3],
+      annotate(t.front(), flicker, Qt::AlignLeft | Qt::AlignBottom,
+               tr("0: B = %1 ° at τ = %2 s")
+                   .arg(l.toString(B, 'g', 3), l.toString(bias["tau_s"].toDouble(), 'g', 3)),
+               graph(Flicker)->pen().color());
+    if (K > 0) {
+      const auto at = t.size() / 3;
+      annotate(t[at], walk[at], Qt::AlignLeft | Qt::AlignTop,
                tr("+½: K = %1 °/s^½").arg(l.toString(K, 'g', 3)), graph(Walk)->pen().color());
+    }
   }
   fitToData();
   requestReplot();

@@ -14,4 +14,5 @@ target_compile_definitions(tst_session_live PRIVATE SESSION_CRASH_CHILD="$<TARGE
 add_dependencies(tst_session_live session_crash_child)
 rollbench_add_test(session_evidence SOURCES tst_session_evidence.cpp LIBS rollbench_session)
 rollbench_add_test(session_verdict SOURCES tst_session_verdict.cpp LIBS rollbench_session)
-rollbench_add_test(session_rest_noise SOURCES tst_session_rest_noise.cpp LIBS rollbench_session)
+rollbench_add_test(session_rest_noise SOURCES tst_session_rest_noise.cpp
+  LIBS rollbench_session rollbench_report)

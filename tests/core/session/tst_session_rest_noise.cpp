@@ -3,7 +3,8 @@
 // run carry "sensor drift (at rest)" = restDrift(noise, T), stored with its parameters so that
 // `session verify` reproduces it; without one the budget is unchanged. The rest record is a random
 // walk of strength q per sample at 50 Hz, so sigma_A(tau) = K sqrt(tau/3) with K = q sqrt(50)
-// (NIST SP 1065); the component must be within the 68 % interval's reach of K sqrt(T/6).
+// (NIST SP 1065); the component must be within the 68 % interval's reach of K sqrt(T/6). The
+// protocol states the noise under "Sensor noise at rest".
 #include <QTemporaryDir>
 #include <QtTest>
 #include <random>
@@ -14,6 +15,8 @@
 #include "json/noise_json.h"
 #include "json/uncertainty_json.h"
 #include "noise/stability.h"
+#include "report/preview.h"
+#include "report/protocol.h"
 
 using namespace rb;
 
@@ -101,8 +104,20 @@ class TestSessionRestNoise : public QObject {
     const auto check = session::checkReproduction(reader, second);
     QVERIFY2(check.reproduces(), qPrintable(check.worstKey));
     QVERIFY(reader.verify().ok());
+
+    // The protocol's subsection, with the figures, their units, the record and the references.
+    report::ProtocolOptions o;
+    o.authorisedBy = "Dr. B. Head";
+    o.issued = QDateTime(QDate(2024, 5, 3), QTime(12, 0), Qt::UTC);
+    const QString text = report::pageTexts(report::renderProtocol(reader, o).pdf).join('\n');
+    const QString all = text.simplified();
+    for (const char* part :
+         {"Sensor noise at rest", "White angle noise N", "Random walk K", "°/s^½",
+          "60000 samples at 50 Hz (1200.0 s)", "Sensor drift in the budget of σ",
+          "IEEE Std 952-1997", "NIST SP 1065", "Overlapping Allan deviation of the angle at rest"})
+      QVERIFY2(all.contains(QString::fromUtf8(part)), part);
   }
 };
 
-QTEST_APPLESS_MAIN(TestSessionRestNoise)
+QTEST_MAIN(TestSessionRestNoise)
 #include "tst_session_rest_noise.moc"
