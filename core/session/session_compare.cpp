@@ -64,8 +64,10 @@ ReproductionCheck checkReproduction(const SessionReader& reader, const AnalysisR
                        " is of kind '" + stored.kind.toStdString() +
                        "'; only dynamic analyses are recomputed here");
   RunStreams streams{stored.referenceStream, stored.deviceStream};
-  const auto analysis =
-      analyzeRun(reader, stored.runId, parametersFromJson(stored.parameters), &streams);
+  // Exactly the stored parameters: a rest run recorded after this analysis is not read into it.
+  DynamicParameters parameters = parametersFromJson(stored.parameters);
+  parameters.sessionRestNoise = false;
+  const auto analysis = analyzeRun(reader, stored.runId, parameters, &streams);
   ReproductionCheck check;
   compareObjects(stored.result,
                  json::analysisToJson(analysis.result, stored.result.contains("transfer")),

@@ -28,7 +28,7 @@ NewAnalysis makeAnalysis(const SessionReader& reader, qint64 runId, DynamicParam
   if (p.analysis.referenceUncertainty_deg == 0.0)
     p.analysis.referenceUncertainty_deg = reader.metadata().stand.encoderUncertainty_deg;
   // So is the sensor's noise at rest, when the session recorded one.
-  if (!p.analysis.restNoise) p.analysis.restNoise = restNoiseOf(reader);
+  if (!p.analysis.restNoise && p.sessionRestNoise) p.analysis.restNoise = restNoiseOf(reader);
   const dsp::RecordAnalysis analysis = analyzeRun(reader, runId, p, &streams);
   NewAnalysis a;
   a.runId = runId;
@@ -166,7 +166,7 @@ dsp::RecordAnalysis analyzeRun(const SessionReader& reader, qint64 runId,
   auto reference = reader.readStream(ref.id, window);
   auto device = reader.readStream(dev.id, window);
   dsp::AnalysisOptions analysis = parameters.analysis;
-  if (!analysis.restNoise) analysis.restNoise = restNoiseOf(reader);
+  if (!analysis.restNoise && parameters.sessionRestNoise) analysis.restNoise = restNoiseOf(reader);
   if (!analysis.targetReproduction)
     analysis.targetReproduction = reproductionError(
         reader, *run, parameters, ref.id, parameters.span == "steady" ? &reference : nullptr);

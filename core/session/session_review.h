@@ -26,6 +26,10 @@ struct DynamicParameters {
   // > 0: the steady span ends this long after the end of the ramp in ("steady_until_s"): the
   // whole program periods before an adaptive stop, not the stop's ramp down after them.
   double steadyUntil_s = 0.0;
+  // Without analysis.restNoise, read the session's noise at rest (restNoiseOf) into the budget;
+  // false: only what the parameters hold (a stored analysis recomputed, checkReproduction).
+  // Not stored: the noise used is, as analysis.rest_noise.
+  bool sessionRestNoise = true;
 };
 QJsonObject parametersToJson(const DynamicParameters& parameters);
 DynamicParameters parametersFromJson(const QJsonObject& json);
@@ -53,7 +57,8 @@ struct RunStreams {
 std::optional<dsp::RestNoise> restNoiseOf(const SessionReader& reader);
 
 // Analyses a dynamic run from the stored streams, restricted to the run's time window. Without
-// a rest noise in the parameters, the session's (restNoiseOf) is used.
+// a rest noise in the parameters, the session's (restNoiseOf) is used unless
+// parameters.sessionRestNoise is false.
 // Throws SessionError (no such run, no streams) or rb::Error (unusable data).
 dsp::RecordAnalysis analyzeRun(const SessionReader& reader, qint64 runId,
                                const DynamicParameters& parameters, RunStreams* streams = nullptr);

@@ -103,6 +103,9 @@ class TestSessionRestNoise : public QObject {
     const session::SessionReader reader(path);
     const auto check = session::checkReproduction(reader, second);
     QVERIFY2(check.reproduces(), qPrintable(check.worstKey));
+    // The analysis stored before the rest run reproduces too: its parameters held no rest noise.
+    const auto before = session::checkReproduction(reader, first);
+    QVERIFY2(before.reproduces(), qPrintable(before.worstKey));
     QVERIFY(reader.verify().ok());
 
     // The protocol's subsection, with the figures, their units, the record and the references.
