@@ -1148,6 +1148,86 @@
     </message>
     <message>
         <location line="+1"/>
+        <source>Sensor noise at rest</source>
+        <translation>Sensor noise at rest</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 samples at %2 Hz (%3 s), the stand held still at 0°</source>
+        <translation>%1 samples at %2 Hz (%3 s), the stand held still at 0°</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>White angle noise N</source>
+        <translation>White angle noise N</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Bias instability B</source>
+        <translation>Bias instability B</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 (lowest deviation at τ = %2 s)</source>
+        <translation>%1 (lowest deviation at τ = %2 s)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Random walk K</source>
+        <translation>Random walk K</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Lowest Allan deviation</source>
+        <translation>Lowest Allan deviation</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1° at τ = %2 s</source>
+        <translation>%1° at τ = %2 s</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sensor drift in the budget of σ</source>
+        <translation>Sensor drift in the budget of σ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>u = %1° (the Allan deviation at τ = T/2 = %2 s)</source>
+        <translation>u = %1° (the Allan deviation at τ = T/2 = %2 s)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>not supported by the data</source>
+        <translation>not supported by the data</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Overlapping Allan deviation of the angle at rest</source>
+        <translation>Overlapping Allan deviation of the angle at rest</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>τ, s</source>
+        <translation>τ, s</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>σ(τ), deg</source>
+        <translation>σ(τ), deg</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>σ(τ)</source>
+        <translation>σ(τ)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The angle recorded at rest is treated as frequency-like data; its overlapping Allan deviation over octave τ (NIST SP 1065, Riley 2008) is fitted with the model σ²(τ) = N²/τ + (2 ln 2/π) B² + K² τ/3 (IEEE Std 952-1997 annex C; IEEE Std 1554-2005). The analysis of σ removes the mean error of its record, so the sensor&apos;s wander within a record of length T enters the budget of σ as the Allan deviation at τ = T/2.</source>
+        <translation>The angle recorded at rest is treated as frequency-like data; its overlapping Allan deviation over octave τ (NIST SP 1065, Riley 2008) is fitted with the model σ²(τ) = N²/τ + (2 ln 2/π) B² + K² τ/3 (IEEE Std 952-1997 annex C; IEEE Std 1554-2005). The analysis of σ removes the mean error of its record, so the sensor&apos;s wander within a record of length T enters the budget of σ as the Allan deviation at τ = T/2.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>The results relate only to the item tested.</source>
         <translation>The results relate only to the item tested.</translation>
     </message>
@@ -1677,7 +1757,67 @@
         <translation>Method: σ_pred² = ∫ |H(f) − 1|² S_roll(f) df + ∫ G_noise(f) df over the covered band (Bendat &amp; Piersol, Random Data, 4th ed., 2010); U from the random error of H, the noise estimate and the sampling of the roll spectrum (JCGM 100:2008). E_n ≤ 1 means the two agree within their uncertainties. The prediction assumes the item linear and mounted as on the stand; a different lever arm on the ship changes it (docs/method.md).</translation>
     </message>
     <message>
-        <location line="-45"/>
+        <location line="+6"/>
+        <source>Lever arm (the item&apos;s height above the roll axis)</source>
+        <translation>Lever arm (the item&apos;s height above the roll axis)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>on the stand %1, on the ship %2</source>
+        <translation>on the stand %1, on the ship %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 m</source>
+        <translation>%1 m</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>not given</source>
+        <translation>not given</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Basis: the frequency response H(f) and the noise of the item estimated from the dynamic run %1, applied to the operating condition below.</source>
+        <translation>Basis: the frequency response H(f) and the noise of the item estimated from the dynamic run %1, applied to the operating condition below.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Operating condition</source>
+        <translation>Operating condition</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Measured σ on the stand</source>
+        <translation>Measured σ on the stand</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>σ of the sea trial (as entered)</source>
+        <translation>σ of the sea trial (as entered)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1, U not given (0 in E_n)</source>
+        <translation>%1, U not given (0 in E_n)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>stand–prediction %1, prediction–sea trial %2, stand–sea trial %3</source>
+        <translation>stand–prediction %1, prediction–sea trial %2, stand–sea trial %3</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>H moved from the stand&apos;s lever arm to the ship&apos;s before the prediction.</source>
+        <translation>H moved from the stand&apos;s lever arm to the ship&apos;s before the prediction.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>H not moved between lever arms (both are needed): the prediction assumes the item mounted on the ship as on the stand.</source>
+        <translation>H not moved between lever arms (both are needed): the prediction assumes the item mounted on the ship as on the stand.</translation>
+    </message>
+    <message>
+        <location line="-66"/>
         <source>pass</source>
         <translation>pass</translation>
     </message>
@@ -1811,6 +1951,59 @@
         <location line="+8"/>
         <source>%1: recording in progress (a writer holds the session open); change it after the recording has closed</source>
         <translation>%1: recording in progress (a writer holds the session open); change it after the recording has closed</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::AllanPlot</name>
+    <message>
+        <location filename="../../ui/plots/allan_plot.cpp" line="+28"/>
+        <source>τ, s</source>
+        <translation>τ, s</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Allan deviation σ(τ), °</source>
+        <translation>Allan deviation σ(τ), °</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>σ(τ), 68 % interval</source>
+        <translation>σ(τ), 68 % interval</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>white angle noise (slope −½)</source>
+        <translation>white angle noise (slope −½)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>bias instability (slope 0)</source>
+        <translation>bias instability (slope 0)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>random walk (slope +½)</source>
+        <translation>random walk (slope +½)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>fitted model</source>
+        <translation>fitted model</translation>
+    </message>
+    <message>
+        <location line="+92"/>
+        <source>−½: N = %1 °·s^½</source>
+        <translation>−½: N = %1 °·s^½</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>0: B = %1 ° at τ = %2 s</source>
+        <translation>0: B = %1 ° at τ = %2 s</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>+½: K = %1 °/s^½</source>
+        <translation>+½: K = %1 °/s^½</translation>
     </message>
 </context>
 <context>
@@ -2076,7 +2269,7 @@
         <translation>PSD, °²/Hz</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+18"/>
         <source>Source</source>
         <translation>Source</translation>
     </message>
@@ -2102,12 +2295,12 @@
     </message>
     <message>
         <location line="+2"/>
-        <location line="+123"/>
+        <location line="+125"/>
         <source>Field record</source>
         <translation>Field record</translation>
     </message>
     <message>
-        <location line="-122"/>
+        <location line="-124"/>
         <source>Records (*.csv *.txt);;All files (*)</source>
         <translation>Records (*.csv *.txt);;All files (*)</translation>
     </message>
@@ -2189,7 +2382,7 @@
         <translation>Compute the spectrum of the operating conditions first.</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+26"/>
         <source>The field record %1 holds %2 samples; its spectrum needs at least %3.</source>
         <translation>The field record %1 holds %2 samples; its spectrum needs at least %3.</translation>
     </message>
@@ -2248,6 +2441,46 @@
         <location line="+11"/>
         <source>The sensor link was lost: %1</source>
         <translation>The sensor link was lost: %1</translation>
+    </message>
+    <message>
+        <location filename="../../ui/wizard/conditions_page_lever.cpp" line="+20"/>
+        <source>not given</source>
+        <translation>not given</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Lever arm: the sensor&apos;s height above the roll axis</source>
+        <translation>Lever arm: the sensor&apos;s height above the roll axis</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>on the stand, m</source>
+        <translation>on the stand, m</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>on the ship, m</source>
+        <translation>on the ship, m</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>(both given: the prediction moves H from the one to the other)</source>
+        <translation>(both given: the prediction moves H from the one to the other)</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>The lever arm %1 (%2) is not a height in m within ±%3 m.</source>
+        <translation>The lever arm %1 (%2) is not a height in m within ±%3 m.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>on the stand</source>
+        <translation>on the stand</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>on the ship</source>
+        <translation>on the ship</translation>
     </message>
 </context>
 <context>
@@ -2354,18 +2587,18 @@
 <context>
     <name>rb::ui::ImoProfilePage</name>
     <message>
-        <location filename="../../ui/wizard/imo_profile_page.cpp" line="+72"/>
-        <location line="+243"/>
+        <location filename="../../ui/wizard/imo_profile_page.cpp" line="+56"/>
+        <location line="+244"/>
         <source>IMO MSC.363(92) profile</source>
         <translation>IMO MSC.363(92) profile</translation>
     </message>
     <message>
-        <location line="-241"/>
+        <location line="-242"/>
         <source>The type test of an electronic inclinometer (imo-msc363): static heel, regular roll and irregular roll, the instrument&apos;s HRM readings against the stand. The defaults are RollBench&apos;s; set them from the laboratory&apos;s copy of the standard.</source>
         <translation>The type test of an electronic inclinometer (imo-msc363): static heel, regular roll and irregular roll, the instrument&apos;s HRM readings against the stand. The defaults are RollBench&apos;s; set them from the laboratory&apos;s copy of the standard.</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+27"/>
         <source>Static heel</source>
         <translation>Static heel</translation>
     </message>
@@ -3095,13 +3328,13 @@
 <context>
     <name>rb::ui::ProgramPage</name>
     <message>
-        <location filename="../../ui/wizard/program_page.cpp" line="+34"/>
-        <location line="+207"/>
+        <location filename="../../ui/wizard/program_page.cpp" line="+35"/>
+        <location line="+182"/>
         <source>Stand program</source>
         <translation>Stand program</translation>
     </message>
     <message>
-        <location line="-205"/>
+        <location line="-180"/>
         <source>A multisine whose spectrum matches the target in every band, on whole cycles, within the stand&apos;s limits. Edit the harmonics if needed; a trial run equalises the program to what the stand really does.</source>
         <translation>A multisine whose spectrum matches the target in every band, on whole cycles, within the stand&apos;s limits. Edit the harmonics if needed; a trial run equalises the program to what the stand really does.</translation>
     </message>
@@ -3153,7 +3386,7 @@
         <translation>Predicted vs target</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+14"/>
         <source>Synthesis</source>
         <translation>Synthesis</translation>
     </message>
@@ -3237,47 +3470,6 @@
         <location line="+1"/>
         <source>Seed</source>
         <translation>Seed</translation>
-    </message>
-    <message>
-        <location line="+11"/>
-        <source>Stand limits</source>
-        <translation>Stand limits</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source> °/s</source>
-        <translation> °/s</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source> °/s²</source>
-        <translation> °/s²</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <location line="+1"/>
-        <source> Hz</source>
-        <translation> Hz</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Angle</source>
-        <translation>Angle</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Rate</source>
-        <translation>Rate</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Acceleration</source>
-        <translation>Acceleration</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Band</source>
-        <translation>Band</translation>
     </message>
     <message>
         <location line="+26"/>
@@ -3980,6 +4172,193 @@
     </message>
 </context>
 <context>
+    <name>rb::ui::RestPage</name>
+    <message>
+        <location filename="../../ui/wizard/rest_page.cpp" line="+20"/>
+        <location filename="../../ui/wizard/rest_page_run.cpp" line="+73"/>
+        <location line="+57"/>
+        <source>Sensor at rest</source>
+        <translation>Sensor at rest</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Optional, before stage 1: the stand holds still at 0° while the sensor is recorded. Its Allan deviation gives the noise terms (IEEE Std 952), and its slow wander enters the uncertainty budget of σ.</source>
+        <translation>Optional, before stage 1: the stand holds still at 0° while the sensor is recorded. Its Allan deviation gives the noise terms (IEEE Std 952), and its slow wander enters the uncertainty budget of σ.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Rest record</source>
+        <translation>Rest record</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Skip the rest step</source>
+        <translation>Skip the rest step</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Record at rest</source>
+        <translation>&amp;Record at rest</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Stop</source>
+        <translation>&amp;Stop</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the rest record was stopped by the operator</source>
+        <translation>the rest record was stopped by the operator</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Duration, min (device time)</source>
+        <translation>Duration, min (device time)</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>time, s</source>
+        <translation>time, s</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>angle, °</source>
+        <translation>angle, °</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>sensor y</source>
+        <translation>sensor y</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Record the sensor at rest, or skip the rest step.</source>
+        <translation>Record the sensor at rest, or skip the rest step.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Noise term</source>
+        <translation>Noise term</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Value</source>
+        <translation>Value</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Unit</source>
+        <translation>Unit</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>not supported by the data</source>
+        <translation>not supported by the data</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>White angle noise N (slope −½)</source>
+        <translation>White angle noise N (slope −½)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>°·s^½</source>
+        <translation>°·s^½</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Bias instability B (slope 0)</source>
+        <translation>Bias instability B (slope 0)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+6"/>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <location line="-4"/>
+        <source>τ of the lowest deviation</source>
+        <translation>τ of the lowest deviation</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+6"/>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <location line="-5"/>
+        <source>Random walk K (slope +½)</source>
+        <translation>Random walk K (slope +½)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>°/s^½</source>
+        <translation>°/s^½</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Lowest Allan deviation</source>
+        <translation>Lowest Allan deviation</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Record</source>
+        <translation>Record</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sample rate</source>
+        <translation>Sample rate</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Hz</source>
+        <translation>Hz</translation>
+    </message>
+    <message>
+        <location filename="../../ui/wizard/rest_page_run.cpp" line="-54"/>
+        <source>sensor at rest</source>
+        <translation>sensor at rest</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The rest record cannot start: %1.</source>
+        <translation>The rest record cannot start: %1.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Recording the sensor at rest…</source>
+        <translation>Recording the sensor at rest…</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>The rest record did not complete: %1</source>
+        <translation>The rest record did not complete: %1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Computing the Allan deviation…</source>
+        <translation>Computing the Allan deviation…</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Allan deviation</source>
+        <translation>Allan deviation</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>the sensor at rest, before stage 1</source>
+        <translation>the sensor at rest, before stage 1</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Allan deviation of %1 samples at %2 Hz; stored with the session.</source>
+        <translation>Allan deviation of %1 samples at %2 Hz; stored with the session.</translation>
+    </message>
+</context>
+<context>
     <name>rb::ui::ResultsPage</name>
     <message>
         <location filename="../../ui/wizard/results_page.cpp" line="+24"/>
@@ -4032,7 +4411,12 @@
         <translation>Transfer function</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+3"/>
+        <source>In service</source>
+        <translation>In service</translation>
+    </message>
+    <message>
+        <location line="+18"/>
         <source>IMO MSC.363(92) criteria</source>
         <translation>IMO MSC.363(92) criteria</translation>
     </message>
@@ -4042,7 +4426,7 @@
         <translation>Analysing…</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+45"/>
         <source>No result</source>
         <translation>No result</translation>
     </message>
@@ -4142,12 +4526,12 @@
         <translation>no flags raised</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+16"/>
         <source>Enter the σ of a sea trial to compare (the paper: 0.36° on the stand, 0.28° at sea against a fibre-optic INS).</source>
         <translation>Enter the σ of a sea trial to compare (the paper: 0.36° on the stand, 0.28° at sea against a fibre-optic INS).</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>Stand σ %1° against sea-trial σ %2°: ratio %3 (the paper: 0.36 / 0.28 = 1.29)</source>
         <translation>Stand σ %1° against sea-trial σ %2°: ratio %3 (the paper: 0.36 / 0.28 = 1.29)</translation>
     </message>
@@ -4263,6 +4647,136 @@ error</translation>
         <location line="+1"/>
         <source>simple acceptance</source>
         <translation>simple acceptance</translation>
+    </message>
+    <message>
+        <location filename="../../ui/wizard/results_page_prediction.cpp" line="+20"/>
+        <source>%1 m</source>
+        <translation>%1 m</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>not given</source>
+        <translation>not given</translation>
+    </message>
+    <message>
+        <location line="+41"/>
+        <source>No prediction in service: no operating condition was chosen on the conditions page.</source>
+        <translation>No prediction in service: no operating condition was chosen on the conditions page.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Predicting the error in service…</source>
+        <translation>Predicting the error in service…</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <source>No prediction in service: %1</source>
+        <translation>No prediction in service: %1</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Prediction in service — an opinion and interpretation (ISO/IEC 17025 7.8.7), not a measurement result.</source>
+        <translation>Prediction in service — an opinion and interpretation (ISO/IEC 17025 7.8.7), not a measurement result.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Operating condition: %1</source>
+        <translation>Operating condition: %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Its roll: RMS %1, peak period %2 s</source>
+        <translation>Its roll: RMS %1, peak period %2 s</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Predicted σ in service = %1 ± %2 (U, k = %3)</source>
+        <translation>Predicted σ in service = %1 ± %2 (U, k = %3)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Of it: from the motion %1, from the noise %2</source>
+        <translation>Of it: from the motion %1, from the noise %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>H(f) of run %1 covers %2–%3 Hz</source>
+        <translation>H(f) of run %1 covers %2–%3 Hz</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>⚠ %1 % of the roll&apos;s variance lies outside that band: not extrapolated, not in the prediction.</source>
+        <translation>⚠ %1 % of the roll&apos;s variance lies outside that band: not extrapolated, not in the prediction.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>All of the roll&apos;s variance lies inside that band.</source>
+        <translation>All of the roll&apos;s variance lies inside that band.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>⚠ The linearity table shows K changing with amplitude beyond its uncertainty (at %1 s, K spread %2): the linear prediction is approximate, by up to about %3.</source>
+        <translation>⚠ The linearity table shows K changing with amplitude beyond its uncertainty (at %1 s, K spread %2): the linear prediction is approximate, by up to about %3.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Lever arm: on the stand %1, on the ship %2</source>
+        <translation>Lever arm: on the stand %1, on the ship %2</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>H moved from the stand&apos;s lever arm to the ship&apos;s.</source>
+        <translation>H moved from the stand&apos;s lever arm to the ship&apos;s.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>H not moved (both lever arms are needed): the sensor is assumed mounted on the ship as on the stand.</source>
+        <translation>H not moved (both lever arms are needed): the sensor is assumed mounted on the ship as on the stand.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The paper&apos;s comparison:</source>
+        <translation>The paper&apos;s comparison:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>σ on the stand %1 (U %2)</source>
+        <translation>σ on the stand %1 (U %2)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>σ predicted for the condition %1 (U %2)</source>
+        <translation>σ predicted for the condition %1 (U %2)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>σ of the sea trial %1 (U not given: 0 in E_n)</source>
+        <translation>σ of the sea trial %1 (U not given: 0 in E_n)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>σ of the sea trial: enter it beside, under Field trial.</source>
+        <translation>σ of the sea trial: enter it beside, under Field trial.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>E_n stand–prediction %1</source>
+        <translation>E_n stand–prediction %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>E_n prediction–sea trial %1, stand–sea trial %2</source>
+        <translation>E_n prediction–sea trial %1, stand–sea trial %2</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Predicted for the condition: σ %1° (U %2°)</source>
+        <translation>Predicted for the condition: σ %1° (U %2°)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Prediction in service</source>
+        <translation>Prediction in service</translation>
     </message>
 </context>
 <context>
@@ -4538,6 +5052,11 @@ error</translation>
     </message>
     <message>
         <location line="+2"/>
+        <source>at rest</source>
+        <translation>at rest</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>other</source>
         <translation>other</translation>
     </message>
@@ -4657,7 +5176,22 @@ error</translation>
         <translation>lab %1</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+5"/>
+        <source>%1 m</source>
+        <translation>%1 m</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>not given</source>
+        <translation>not given</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Lever arm (height above the roll axis): on the stand %1, on the ship %2</source>
+        <translation>Lever arm (height above the roll axis): on the stand %1, on the ship %2</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>%1 — %2</source>
         <translation>%1 — %2</translation>
     </message>
@@ -5099,6 +5633,50 @@ error</translation>
     </message>
 </context>
 <context>
+    <name>rb::ui::StandLimitsBox</name>
+    <message>
+        <location filename="../../ui/wizard/stand_limits_box.cpp" line="+12"/>
+        <source>Stand limits</source>
+        <translation>Stand limits</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source> °/s</source>
+        <translation> °/s</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source> °/s²</source>
+        <translation> °/s²</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+1"/>
+        <source> Hz</source>
+        <translation> Hz</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Angle</source>
+        <translation>Angle</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Rate</source>
+        <translation>Rate</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Acceleration</source>
+        <translation>Acceleration</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Band</source>
+        <translation>Band</translation>
+    </message>
+</context>
+<context>
     <name>rb::ui::StripChart</name>
     <message>
         <location filename="../../ui/plots/strip_chart.cpp" line="+14"/>
@@ -5109,12 +5687,12 @@ error</translation>
 <context>
     <name>rb::ui::TestWizard</name>
     <message>
-        <location filename="../../ui/wizard/test_wizard.cpp" line="+26"/>
+        <location filename="../../ui/wizard/test_wizard.cpp" line="+27"/>
         <source>New test</source>
         <translation>New test</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+36"/>
         <source>Test stopped</source>
         <translation>Test stopped</translation>
     </message>

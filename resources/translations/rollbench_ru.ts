@@ -1148,6 +1148,86 @@
     </message>
     <message>
         <location line="+1"/>
+        <source>Sensor noise at rest</source>
+        <translation>Шум датчика в покое</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 samples at %2 Hz (%3 s), the stand held still at 0°</source>
+        <translation>%1 отсчётов при %2 Гц (%3 с), стенд неподвижен в 0°</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>White angle noise N</source>
+        <translation>Белый шум угла N</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Bias instability B</source>
+        <translation>Нестабильность смещения B</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 (lowest deviation at τ = %2 s)</source>
+        <translation>%1 (наименьшее отклонение при τ = %2 с)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Random walk K</source>
+        <translation>Случайное блуждание K</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Lowest Allan deviation</source>
+        <translation>Наименьшее отклонение Аллана</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1° at τ = %2 s</source>
+        <translation>%1° при τ = %2 с</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sensor drift in the budget of σ</source>
+        <translation>Дрейф датчика в бюджете σ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>u = %1° (the Allan deviation at τ = T/2 = %2 s)</source>
+        <translation>u = %1° (отклонение Аллана при τ = T/2 = %2 с)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>not supported by the data</source>
+        <translation>данные не позволяют оценить</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Overlapping Allan deviation of the angle at rest</source>
+        <translation>Перекрывающееся отклонение Аллана угла в покое</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>τ, s</source>
+        <translation>τ, с</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>σ(τ), deg</source>
+        <translation>σ(τ), °</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>σ(τ)</source>
+        <translation>σ(τ)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The angle recorded at rest is treated as frequency-like data; its overlapping Allan deviation over octave τ (NIST SP 1065, Riley 2008) is fitted with the model σ²(τ) = N²/τ + (2 ln 2/π) B² + K² τ/3 (IEEE Std 952-1997 annex C; IEEE Std 1554-2005). The analysis of σ removes the mean error of its record, so the sensor&apos;s wander within a record of length T enters the budget of σ as the Allan deviation at τ = T/2.</source>
+        <translation>Угол, записанный в покое, обрабатывается как данные частотного типа; его перекрывающееся отклонение Аллана по октавным τ (NIST SP 1065, Riley 2008) аппроксимируется моделью σ²(τ) = N²/τ + (2 ln 2/π) B² + K² τ/3 (IEEE Std 952-1997, приложение C; IEEE Std 1554-2005). Анализ σ исключает среднюю погрешность своей записи, поэтому блуждание датчика в пределах записи длительностью T входит в бюджет σ как отклонение Аллана при τ = T/2.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>The results relate only to the item tested.</source>
         <translation>Результаты относятся только к испытанному объекту.</translation>
     </message>
@@ -1677,7 +1757,67 @@
         <translation>Метод: σ_pred² = ∫ |H(f) − 1|² S_roll(f) df + ∫ G_noise(f) df по охваченной полосе (Bendat &amp; Piersol, Random Data, 4-е изд., 2010); U — от случайной погрешности H, оценки шума и выборочности спектра качки (JCGM 100:2008). E_n ≤ 1 означает согласие двух значений в пределах их неопределённостей. Прогноз предполагает объект линейным и установленным так же, как на стенде; другое плечо установки на судне меняет его (docs/method.md).</translation>
     </message>
     <message>
-        <location line="-45"/>
+        <location line="+6"/>
+        <source>Lever arm (the item&apos;s height above the roll axis)</source>
+        <translation>Плечо (высота объекта над осью качки)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>on the stand %1, on the ship %2</source>
+        <translation>на стенде %1, на судне %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 m</source>
+        <translation>%1 м</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>not given</source>
+        <translation>не задано</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Basis: the frequency response H(f) and the noise of the item estimated from the dynamic run %1, applied to the operating condition below.</source>
+        <translation>Основа: частотная характеристика H(f) и шум объекта, оценённые по динамическому прогону %1 и применённые к условиям эксплуатации ниже.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Operating condition</source>
+        <translation>Условия эксплуатации</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Measured σ on the stand</source>
+        <translation>Измеренная σ на стенде</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>σ of the sea trial (as entered)</source>
+        <translation>σ морского испытания (как введено)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1, U not given (0 in E_n)</source>
+        <translation>%1, U не задана (0 в E_n)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>stand–prediction %1, prediction–sea trial %2, stand–sea trial %3</source>
+        <translation>стенд–прогноз %1, прогноз–морское испытание %2, стенд–морское испытание %3</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>H moved from the stand&apos;s lever arm to the ship&apos;s before the prediction.</source>
+        <translation>Перед прогнозом H пересчитана с плеча на стенде на плечо на судне.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>H not moved between lever arms (both are needed): the prediction assumes the item mounted on the ship as on the stand.</source>
+        <translation>H не пересчитана между плечами (нужны оба): прогноз предполагает установку объекта на судне так же, как на стенде.</translation>
+    </message>
+    <message>
+        <location line="-66"/>
         <source>pass</source>
         <translation>соответствует</translation>
     </message>
@@ -1811,6 +1951,59 @@
         <location line="+8"/>
         <source>%1: recording in progress (a writer holds the session open); change it after the recording has closed</source>
         <translation>%1: идёт запись (сеанс удерживается записывающим процессом); изменить его можно только после окончания записи</translation>
+    </message>
+</context>
+<context>
+    <name>rb::ui::AllanPlot</name>
+    <message>
+        <location filename="../../ui/plots/allan_plot.cpp" line="+28"/>
+        <source>τ, s</source>
+        <translation>τ, с</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Allan deviation σ(τ), °</source>
+        <translation>Отклонение Аллана σ(τ), °</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>σ(τ), 68 % interval</source>
+        <translation>σ(τ), интервал 68 %</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>white angle noise (slope −½)</source>
+        <translation>белый шум угла (наклон −½)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>bias instability (slope 0)</source>
+        <translation>нестабильность смещения (наклон 0)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>random walk (slope +½)</source>
+        <translation>случайное блуждание (наклон +½)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>fitted model</source>
+        <translation>подобранная модель</translation>
+    </message>
+    <message>
+        <location line="+92"/>
+        <source>−½: N = %1 °·s^½</source>
+        <translation>−½: N = %1 °·с^½</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>0: B = %1 ° at τ = %2 s</source>
+        <translation>0: B = %1 ° при τ = %2 с</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>+½: K = %1 °/s^½</source>
+        <translation>+½: K = %1 °/с^½</translation>
     </message>
 </context>
 <context>
@@ -2076,7 +2269,7 @@
         <translation>СПМ, °²/Гц</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+18"/>
         <source>Source</source>
         <translation>Источник</translation>
     </message>
@@ -2102,12 +2295,12 @@
     </message>
     <message>
         <location line="+2"/>
-        <location line="+123"/>
+        <location line="+125"/>
         <source>Field record</source>
         <translation>Натурная запись</translation>
     </message>
     <message>
-        <location line="-122"/>
+        <location line="-124"/>
         <source>Records (*.csv *.txt);;All files (*)</source>
         <translation>Записи (*.csv *.txt);;Все файлы (*)</translation>
     </message>
@@ -2189,7 +2382,7 @@
         <translation>Сначала рассчитайте спектр условий эксплуатации.</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+26"/>
         <source>The field record %1 holds %2 samples; its spectrum needs at least %3.</source>
         <translation>Натурная запись %1 содержит %2 отсчётов; для расчёта спектра нужно не меньше %3.</translation>
     </message>
@@ -2248,6 +2441,46 @@
         <location line="+11"/>
         <source>The sensor link was lost: %1</source>
         <translation>Связь с датчиком потеряна: %1</translation>
+    </message>
+    <message>
+        <location filename="../../ui/wizard/conditions_page_lever.cpp" line="+20"/>
+        <source>not given</source>
+        <translation>не задано</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Lever arm: the sensor&apos;s height above the roll axis</source>
+        <translation>Плечо: высота датчика над осью качки</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>on the stand, m</source>
+        <translation>на стенде, м</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>on the ship, m</source>
+        <translation>на судне, м</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>(both given: the prediction moves H from the one to the other)</source>
+        <translation>(если заданы оба, прогноз пересчитывает H с одного на другое)</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>The lever arm %1 (%2) is not a height in m within ±%3 m.</source>
+        <translation>Плечо %1 (%2) не является высотой в м в пределах ±%3 м.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>on the stand</source>
+        <translation>на стенде</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>on the ship</source>
+        <translation>на судне</translation>
     </message>
 </context>
 <context>
@@ -2354,18 +2587,18 @@
 <context>
     <name>rb::ui::ImoProfilePage</name>
     <message>
-        <location filename="../../ui/wizard/imo_profile_page.cpp" line="+72"/>
-        <location line="+243"/>
+        <location filename="../../ui/wizard/imo_profile_page.cpp" line="+56"/>
+        <location line="+244"/>
         <source>IMO MSC.363(92) profile</source>
         <translation>Профиль IMO MSC.363(92)</translation>
     </message>
     <message>
-        <location line="-241"/>
+        <location line="-242"/>
         <source>The type test of an electronic inclinometer (imo-msc363): static heel, regular roll and irregular roll, the instrument&apos;s HRM readings against the stand. The defaults are RollBench&apos;s; set them from the laboratory&apos;s copy of the standard.</source>
         <translation>Типовое испытание электронного креномера (imo-msc363): статический крен, регулярная и нерегулярная качка, показания HRM прибора против стенда. Значения по умолчанию — RollBench; установите их по экземпляру стандарта лаборатории.</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+27"/>
         <source>Static heel</source>
         <translation>Статический крен</translation>
     </message>
@@ -3095,13 +3328,13 @@
 <context>
     <name>rb::ui::ProgramPage</name>
     <message>
-        <location filename="../../ui/wizard/program_page.cpp" line="+34"/>
-        <location line="+207"/>
+        <location filename="../../ui/wizard/program_page.cpp" line="+35"/>
+        <location line="+182"/>
         <source>Stand program</source>
         <translation>Программа стенда</translation>
     </message>
     <message>
-        <location line="-205"/>
+        <location line="-180"/>
         <source>A multisine whose spectrum matches the target in every band, on whole cycles, within the stand&apos;s limits. Edit the harmonics if needed; a trial run equalises the program to what the stand really does.</source>
         <translation>Полигармонический сигнал, спектр которого совпадает с целевым в каждой полосе, на целом числе периодов и в пределах возможностей стенда. При необходимости отредактируйте гармоники; пробный прогон выравнивает программу по фактическому движению стенда.</translation>
     </message>
@@ -3153,7 +3386,7 @@
         <translation>Прогноз и цель</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+14"/>
         <source>Synthesis</source>
         <translation>Синтез</translation>
     </message>
@@ -3237,47 +3470,6 @@
         <location line="+1"/>
         <source>Seed</source>
         <translation>Начальное число</translation>
-    </message>
-    <message>
-        <location line="+11"/>
-        <source>Stand limits</source>
-        <translation>Пределы стенда</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source> °/s</source>
-        <translation> °/с</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source> °/s²</source>
-        <translation> °/с²</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <location line="+1"/>
-        <source> Hz</source>
-        <translation> Гц</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Angle</source>
-        <translation>Угол</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Rate</source>
-        <translation>Скорость</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Acceleration</source>
-        <translation>Ускорение</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Band</source>
-        <translation>Полоса</translation>
     </message>
     <message>
         <location line="+26"/>
@@ -3980,6 +4172,193 @@
     </message>
 </context>
 <context>
+    <name>rb::ui::RestPage</name>
+    <message>
+        <location filename="../../ui/wizard/rest_page.cpp" line="+20"/>
+        <location filename="../../ui/wizard/rest_page_run.cpp" line="+73"/>
+        <location line="+57"/>
+        <source>Sensor at rest</source>
+        <translation>Датчик в покое</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Optional, before stage 1: the stand holds still at 0° while the sensor is recorded. Its Allan deviation gives the noise terms (IEEE Std 952), and its slow wander enters the uncertainty budget of σ.</source>
+        <translation>Необязательно, перед этапом 1: стенд неподвижен в 0°, пока записывается датчик. Его отклонение Аллана даёт составляющие шума (IEEE Std 952), а его медленное блуждание входит в бюджет неопределённости σ.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Rest record</source>
+        <translation>Запись в покое</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Skip the rest step</source>
+        <translation>Пропустить шаг покоя</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Record at rest</source>
+        <translation>&amp;Записать в покое</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Stop</source>
+        <translation>&amp;Стоп</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the rest record was stopped by the operator</source>
+        <translation>запись в покое остановлена оператором</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Duration, min (device time)</source>
+        <translation>Длительность, мин (время прибора)</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>time, s</source>
+        <translation>время, с</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>angle, °</source>
+        <translation>угол, °</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>sensor y</source>
+        <translation>датчик y</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Record the sensor at rest, or skip the rest step.</source>
+        <translation>Запишите датчик в покое или пропустите шаг покоя.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Noise term</source>
+        <translation>Составляющая шума</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Value</source>
+        <translation>Значение</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Unit</source>
+        <translation>Единица</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>not supported by the data</source>
+        <translation>данные не позволяют оценить</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>White angle noise N (slope −½)</source>
+        <translation>Белый шум угла N (наклон −½)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>°·s^½</source>
+        <translation>°·с^½</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Bias instability B (slope 0)</source>
+        <translation>Нестабильность смещения B (наклон 0)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location line="+6"/>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <location line="-4"/>
+        <source>τ of the lowest deviation</source>
+        <translation>τ наименьшего отклонения</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+6"/>
+        <source>s</source>
+        <translation>с</translation>
+    </message>
+    <message>
+        <location line="-5"/>
+        <source>Random walk K (slope +½)</source>
+        <translation>Случайное блуждание K (наклон +½)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>°/s^½</source>
+        <translation>°/с^½</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Lowest Allan deviation</source>
+        <translation>Наименьшее отклонение Аллана</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Record</source>
+        <translation>Запись</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sample rate</source>
+        <translation>Частота отсчётов</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Hz</source>
+        <translation>Гц</translation>
+    </message>
+    <message>
+        <location filename="../../ui/wizard/rest_page_run.cpp" line="-54"/>
+        <source>sensor at rest</source>
+        <translation>датчик в покое</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The rest record cannot start: %1.</source>
+        <translation>Запись в покое не может начаться: %1.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Recording the sensor at rest…</source>
+        <translation>Запись датчика в покое…</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>The rest record did not complete: %1</source>
+        <translation>Запись в покое не завершена: %1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Computing the Allan deviation…</source>
+        <translation>Вычисление отклонения Аллана…</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Allan deviation</source>
+        <translation>Отклонение Аллана</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>the sensor at rest, before stage 1</source>
+        <translation>датчик в покое, перед этапом 1</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Allan deviation of %1 samples at %2 Hz; stored with the session.</source>
+        <translation>Отклонение Аллана по %1 отсчётам при %2 Гц; сохранено в сессии.</translation>
+    </message>
+</context>
+<context>
     <name>rb::ui::ResultsPage</name>
     <message>
         <location filename="../../ui/wizard/results_page.cpp" line="+24"/>
@@ -4032,7 +4411,12 @@
         <translation>Передаточная функция</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+3"/>
+        <source>In service</source>
+        <translation>В эксплуатации</translation>
+    </message>
+    <message>
+        <location line="+18"/>
         <source>IMO MSC.363(92) criteria</source>
         <translation>Критерии IMO MSC.363(92)</translation>
     </message>
@@ -4042,7 +4426,7 @@
         <translation>Анализ…</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+45"/>
         <source>No result</source>
         <translation>Нет результата</translation>
     </message>
@@ -4142,12 +4526,12 @@
         <translation>признаков нет</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+16"/>
         <source>Enter the σ of a sea trial to compare (the paper: 0.36° on the stand, 0.28° at sea against a fibre-optic INS).</source>
         <translation>Введите σ натурных испытаний для сравнения (в статье: 0,36° на стенде, 0,28° в море относительно волоконно-оптической ИНС).</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>Stand σ %1° against sea-trial σ %2°: ratio %3 (the paper: 0.36 / 0.28 = 1.29)</source>
         <translation>σ на стенде %1° против σ в море %2°: отношение %3 (в статье: 0,36 / 0,28 = 1,29)</translation>
     </message>
@@ -4263,6 +4647,136 @@ error</source>
         <location line="+1"/>
         <source>simple acceptance</source>
         <translation>простая приёмка</translation>
+    </message>
+    <message>
+        <location filename="../../ui/wizard/results_page_prediction.cpp" line="+20"/>
+        <source>%1 m</source>
+        <translation>%1 м</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>not given</source>
+        <translation>не задано</translation>
+    </message>
+    <message>
+        <location line="+41"/>
+        <source>No prediction in service: no operating condition was chosen on the conditions page.</source>
+        <translation>Прогноза в эксплуатации нет: на странице условий не выбраны условия эксплуатации.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Predicting the error in service…</source>
+        <translation>Прогноз погрешности в эксплуатации…</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <source>No prediction in service: %1</source>
+        <translation>Прогноза в эксплуатации нет: %1</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Prediction in service — an opinion and interpretation (ISO/IEC 17025 7.8.7), not a measurement result.</source>
+        <translation>Прогноз в эксплуатации — мнение и интерпретация (ISO/IEC 17025 7.8.7), а не результат измерения.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Operating condition: %1</source>
+        <translation>Условия эксплуатации: %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Its roll: RMS %1, peak period %2 s</source>
+        <translation>Их качка: СКЗ %1, пиковый период %2 с</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Predicted σ in service = %1 ± %2 (U, k = %3)</source>
+        <translation>Прогноз σ в эксплуатации = %1 ± %2 (U, k = %3)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Of it: from the motion %1, from the noise %2</source>
+        <translation>Из неё: от движения %1, от шума %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>H(f) of run %1 covers %2–%3 Hz</source>
+        <translation>H(f) прогона %1 охватывает %2–%3 Гц</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>⚠ %1 % of the roll&apos;s variance lies outside that band: not extrapolated, not in the prediction.</source>
+        <translation>⚠ %1 % дисперсии качки лежит вне этой полосы: не экстраполируется и не входит в прогноз.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>All of the roll&apos;s variance lies inside that band.</source>
+        <translation>Вся дисперсия качки лежит в этой полосе.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>⚠ The linearity table shows K changing with amplitude beyond its uncertainty (at %1 s, K spread %2): the linear prediction is approximate, by up to about %3.</source>
+        <translation>⚠ Таблица линейности показывает изменение K с амплитудой сверх его неопределённости (при %1 с, разброс K %2): линейный прогноз приближён, примерно до %3.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Lever arm: on the stand %1, on the ship %2</source>
+        <translation>Плечо: на стенде %1, на судне %2</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>H moved from the stand&apos;s lever arm to the ship&apos;s.</source>
+        <translation>H пересчитана с плеча на стенде на плечо на судне.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>H not moved (both lever arms are needed): the sensor is assumed mounted on the ship as on the stand.</source>
+        <translation>H не пересчитана (нужны оба плеча): предполагается, что датчик установлен на судне так же, как на стенде.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The paper&apos;s comparison:</source>
+        <translation>Сравнение, как в статье:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>σ on the stand %1 (U %2)</source>
+        <translation>σ на стенде %1 (U %2)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>σ predicted for the condition %1 (U %2)</source>
+        <translation>σ, прогнозируемая для условий, %1 (U %2)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>σ of the sea trial %1 (U not given: 0 in E_n)</source>
+        <translation>σ морского испытания %1 (U не задана: 0 в E_n)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>σ of the sea trial: enter it beside, under Field trial.</source>
+        <translation>σ морского испытания: введите её рядом, в разделе «Натурные испытания».</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>E_n stand–prediction %1</source>
+        <translation>E_n стенд–прогноз %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>E_n prediction–sea trial %1, stand–sea trial %2</source>
+        <translation>E_n прогноз–морское испытание %1, стенд–морское испытание %2</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Predicted for the condition: σ %1° (U %2°)</source>
+        <translation>Прогноз для условий: σ %1° (U %2°)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Prediction in service</source>
+        <translation>Прогноз в эксплуатации</translation>
     </message>
 </context>
 <context>
@@ -4538,6 +5052,11 @@ error</source>
     </message>
     <message>
         <location line="+2"/>
+        <source>at rest</source>
+        <translation>в покое</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>other</source>
         <translation>другой</translation>
     </message>
@@ -4657,7 +5176,22 @@ error</source>
         <translation>лаборатория %1</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+5"/>
+        <source>%1 m</source>
+        <translation>%1 м</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>not given</source>
+        <translation>не задано</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Lever arm (height above the roll axis): on the stand %1, on the ship %2</source>
+        <translation>Плечо (высота над осью качки): на стенде %1, на судне %2</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>%1 — %2</source>
         <translation>%1 — %2</translation>
     </message>
@@ -5099,6 +5633,50 @@ error</source>
     </message>
 </context>
 <context>
+    <name>rb::ui::StandLimitsBox</name>
+    <message>
+        <location filename="../../ui/wizard/stand_limits_box.cpp" line="+12"/>
+        <source>Stand limits</source>
+        <translation>Пределы стенда</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source> °/s</source>
+        <translation> °/с</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source> °/s²</source>
+        <translation> °/с²</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+1"/>
+        <source> Hz</source>
+        <translation> Гц</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Angle</source>
+        <translation>Угол</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Rate</source>
+        <translation>Скорость</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Acceleration</source>
+        <translation>Ускорение</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Band</source>
+        <translation>Полоса</translation>
+    </message>
+</context>
+<context>
     <name>rb::ui::StripChart</name>
     <message>
         <location filename="../../ui/plots/strip_chart.cpp" line="+14"/>
@@ -5109,12 +5687,12 @@ error</source>
 <context>
     <name>rb::ui::TestWizard</name>
     <message>
-        <location filename="../../ui/wizard/test_wizard.cpp" line="+26"/>
+        <location filename="../../ui/wizard/test_wizard.cpp" line="+27"/>
         <source>New test</source>
         <translation>Новое испытание</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+36"/>
         <source>Test stopped</source>
         <translation>Испытание остановлено</translation>
     </message>
