@@ -351,8 +351,8 @@ AnalysisResult analyzeDynamicError(std::span<const double> x, std::span<const do
   setSpectralCrossChecks(r, b.spectra, c);
   r.diagnostics = diagnose(r.psd, r.errorVariance_deg2, o);
   const UncertaintyInputs inputs{
-      o.referenceUncertainty_deg, o.timeUncertainty_s, 0.0, b.stepX, b.stepY, o.targetReproduction,
-      o.restNoise};
+      o.referenceUncertainty_deg, o.timeUncertainty_s, 0.0, b.stepX, b.stepY,
+      o.targetReproduction,       o.restNoise};
   r.uncertainty = makeBudget(r, inputs, o.confidence);
   r.dynamicBias_deg = r.bias_deg;
   r.dynamicBiasUncertainty_deg = r.biasUncertainty_deg;
