@@ -139,6 +139,18 @@ Measured analysed(const std::vector<double>& x, const std::vector<double>& y, st
 class TestSensorPhysics : public QObject {
   Q_OBJECT
  private slots:
+  // The LMG1903 roll record (1 Hz) the field comparisons drive the sensors with, read once.
+  void initTestCase() {
+    const QString path =
+        test::dataPath("field/openrvdas_LMG1903_seapath/psxn23_roll_pitch_heading_heave.csv");
+    RB_REQUIRE_DATA(path);
+    io::CsvOptions csv;
+    csv.valueColumn = "roll_deg";
+    csv.timeColumn = "t_rel_s";
+    RB_LOAD(record, io::readAngleRecord(path.toStdString(), csv));
+    field_ = std::move(record);
+  }
+
   void pendulumIsSecondOrder() {
     const auto p = quiet("pendulous");
     for (double f : {0.2, 1.0, 1.5}) {
@@ -185,13 +197,7 @@ class TestSensorPhysics : public QObject {
   // The pendulous preset, with its noise and quantisation, on a stand multisine; then the same
   // model driven by the LMG1903 roll record (band-limited to 10 Hz): prediction within 5 %.
   void predictionMatchesTheFieldRecord() {
-    const QString path =
-        test::dataPath("field/openrvdas_LMG1903_seapath/psxn23_roll_pitch_heading_heave.csv");
-    RB_REQUIRE_DATA(path);
-    io::CsvOptions csv;
-    csv.valueColumn = "roll_deg";
-    csv.timeColumn = "t_rel_s";
-    RB_LOAD(record, io::readAngleRecord(path.toStdString(), csv));
+    const auto& record = field_;
     const double fs = 10.0;
     const auto roll = upsample(record.series.value, 10);
     hw::SensorModel field(hw::sensorPreset("pendulous"));
@@ -223,13 +229,7 @@ class TestSensorPhysics : public QObject {
   // 0.096 deg RMS), reported as uncovered_share, not extrapolated; for the paper preset, whose
   // error goes with the roll rate, that part weighs most (seen: 0.954 mean, pendulous 0.988).
   void standAgreesWithTheFieldOverManyRuns() {
-    const QString path =
-        test::dataPath("field/openrvdas_LMG1903_seapath/psxn23_roll_pitch_heading_heave.csv");
-    RB_REQUIRE_DATA(path);
-    io::CsvOptions csv;
-    csv.valueColumn = "roll_deg";
-    csv.timeColumn = "t_rel_s";
-    RB_LOAD(record, io::readAngleRecord(path.toStdString(), csv));
+    const auto& record = field_;
     const double fs = 10.0;
     const std::size_t settle = 200;
     const auto roll = upsample(record.series.value, 10);
@@ -274,13 +274,7 @@ class TestSensorPhysics : public QObject {
   // stand's H alone misses the ship's tangential acceleration; moved to the ship's lever arm, the
   // prediction is within 5 % of the field again.
   void leverArmDifferenceIsCorrected() {
-    const QString path =
-        test::dataPath("field/openrvdas_LMG1903_seapath/psxn23_roll_pitch_heading_heave.csv");
-    RB_REQUIRE_DATA(path);
-    io::CsvOptions csv;
-    csv.valueColumn = "roll_deg";
-    csv.timeColumn = "t_rel_s";
-    RB_LOAD(record, io::readAngleRecord(path.toStdString(), csv));
+    const auto& record = field_;
     const double fs = 10.0;
     const auto roll = upsample(record.series.value, 10);
     auto ship = hw::sensorPreset("pendulous");
@@ -308,6 +302,9 @@ class TestSensorPhysics : public QObject {
     QVERIFY(std::abs(p.predictedRms_deg - truth) < 0.05 * truth);
     QVERIFY(std::abs(p.predictedRms_deg - truth) <= p.uncertainty.expanded_deg);
   }
+
+ private:
+  io::AngleRecord field_;
 };
 
 QTEST_APPLESS_MAIN(TestSensorPhysics)

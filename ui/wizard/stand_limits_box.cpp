@@ -39,9 +39,4 @@ program::StandLimits StandLimitsBox::limits() const {
   return l;
 }
 
-void StandLimitsBox::onChanged(std::function<void()> changed) {
-  for (auto* spin : {maxAngle_, maxRate_, maxAcc_, minF_, maxF_})
-    connect(spin, &QDoubleSpinBox::valueChanged, this, [changed] { changed(); });
-}
-
 }  // namespace rb::ui

@@ -5,7 +5,6 @@
 // against the stand's own limits before it is sent (hardware/stand/program_check.h).
 #include <QCoreApplication>
 #include <QGroupBox>
-#include <functional>
 
 #include "program/stand_program.h"
 
@@ -19,8 +18,6 @@ class StandLimitsBox : public QGroupBox {
  public:
   explicit StandLimitsBox(QWidget* parent = nullptr);
   program::StandLimits limits() const;
-  // Called after any of the limits is edited.
-  void onChanged(std::function<void()> changed);
 
  private:
   QDoubleSpinBox *maxAngle_, *maxRate_, *maxAcc_, *minF_, *maxF_;
