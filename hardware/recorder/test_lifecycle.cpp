@@ -1,6 +1,7 @@
 #include "recorder/test_lifecycle.h"
 
 #include <QTimer>
+#include <cmath>
 
 namespace rb::hw {
 
@@ -12,6 +13,22 @@ TestLifecycle::TestLifecycle(QObject* parent)
 TestLifecycle::~TestLifecycle() {
   recorder_.reset();  // stops a live run and joins the recorder's thread, the store still open
   store_.reset();     // seals the session and joins the store's thread
+}
+
+// The record grows on this (the GUI) thread block by block: a vector doubling past 2^19 samples
+// copies ~30 MB into fresh pages there, a 150-200 ms stall of every frame (measured). Room for
+// the whole run, made before it starts, is only address space until samples fill it.
+void TestLifecycle::reserveRecord(const RunRequest& request) {
+  const RecorderConfig& c = request.config;
+  // Device seconds: pre-roll, the program, the stop ramp, and a margin for a late stop.
+  const double seconds = 1.05 * (c.preRoll_s + c.program.duration_s + c.stopRamp_s) + 2.0;
+  auto count = [seconds](double rate_hz) {
+    // A rate or duration that makes no sense reserves nothing (the vectors grow as before).
+    const double n = seconds * rate_hz;
+    return std::isfinite(n) && n > 0 && n < 1e9 ? static_cast<std::size_t>(n) : 0;
+  };
+  record_.reference.reserve(count(c.feedbackRate_hz));
+  if (request.sensor) record_.device.reserve(count(1.05 * request.sensor->nominalRate_hz()));
 }
 
 bool TestLifecycle::startRun(RunRequest request, QString* why) {
@@ -29,6 +46,7 @@ bool TestLifecycle::startRun(RunRequest request, QString* why) {
   record_.kind = request.kind;
   record_.name = request.name;
   record_.runStart_s = request.config.preRoll_s;
+  reserveRecord(request);
   runBefore_ = store_->lastRunId();
   recorder_ = std::make_unique<Recorder>(std::move(request.stand), std::move(request.sensor),
                                          std::move(sink));

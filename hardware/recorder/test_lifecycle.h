@@ -70,6 +70,7 @@ class TestLifecycle : public QObject {
   void fault(const QString& reason);
 
  private:
+  void reserveRecord(const RunRequest& request);
   void onLiveData(const LiveBlockPtr& block);
   void onFinished(const RecorderResult& result);
   void onSessionFailed(const QString& reason);

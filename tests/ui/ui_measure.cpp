@@ -8,6 +8,11 @@
 //  rss PATH — in a fresh process, opens it in the main window's read-only view, then
 //            re-analyses it: the resident set size.
 // Usage: rollbench_ui_measure frames [speed] | make-session PATH | rss PATH
+#include <execinfo.h>
+#include <pthread.h>
+#include <signal.h>
+#include <time.h>
+
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QEventLoop>
@@ -15,7 +20,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <atomic>
 #include <map>
+#include <thread>
 
 #include "browser/session_view.h"
 #include "main/main_window.h"
@@ -57,6 +64,133 @@ class PaintTimer : public QObject {
   }
 };
 
+// Finds the GUI thread's stalls: every event delivered on it is timed (the outermost delivery
+// is what delays the next frame); a delivery over kSlow_ms is kept with its receiver, event type,
+// when it began in the recording and the thread's CPU time in it (CPU well below wall: the
+// thread waited or was not scheduled). A watchdog samples the GUI thread's stack once a
+// delivery has lasted kSample_ms, so that the stall's code shows, not only its event.
+constexpr double kSlow_ms = 20.0;
+constexpr double kSample_ms = 25.0;
+
+struct SlowDelivery {
+  double wall_ms, cpu_ms, at_s;
+  QString receiver;
+  int eventType;
+  QStringList stack;
+};
+
+// The calling thread's time waiting on the run queue (runnable, no core free), from the kernel.
+double threadRunQueueWait_ms() {
+  QFile stat(QString("/proc/thread-self/schedstat"));
+  if (!stat.open(QIODevice::ReadOnly)) return 0;
+  const QList<QByteArray> fields = stat.readAll().split(' ');
+  return fields.size() > 1 ? fields[1].toDouble() / 1e6 : 0;
+}
+
+double threadCpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) / 1e6;
+}
+
+// The sampled stack (written by the signal handler on the GUI thread itself).
+void* g_frames[48];
+std::atomic<int> g_frameCount{0};
+
+void sampleStack(int) {
+  g_frameCount.store(backtrace(g_frames, 48));
+}
+
+class TimingApp : public QApplication {
+ public:
+  TimingApp(int& argc, char** argv) : QApplication(argc, argv) {
+    gui_ = pthread_self();
+    void* warm[2];
+    backtrace(warm, 2);  // loads libgcc outside the signal handler
+    struct sigaction action {};
+    action.sa_handler = sampleStack;
+    action.sa_flags = SA_RESTART;  // the sampled thread's system calls go on
+    sigaction(SIGUSR2, &action, nullptr);
+  }
+  ~TimingApp() override { stopWatchdog(); }
+
+  // Starts timing deliveries (t = 0 for `at_s`) and the stack sampler.
+  void startTiming() {
+    clock_.start();
+    timing_ = true;
+    watchdog_ = std::thread([this] { watch(); });
+  }
+  void stopWatchdog() {
+    timing_ = false;
+    if (watchdog_.joinable()) watchdog_.join();
+  }
+
+  bool notify(QObject* receiver, QEvent* event) override {
+    if (!timing_ || depth_ > 0 || QThread::currentThread() != thread())
+      return QApplication::notify(receiver, event);
+    const qint64 begin = clock_.nsecsElapsed();
+    const double cpu = threadCpu_ms();
+    g_frameCount.store(0);
+    deliveryStart_ns_.store(begin);
+    ++depth_;
+    const bool done = QApplication::notify(receiver, event);
+    --depth_;
+    deliveryStart_ns_.store(-1);
+    const double wall = static_cast<double>(clock_.nsecsElapsed() - begin) / 1e6;
+    if (wall > kSlow_ms) {
+      SlowDelivery d{wall, threadCpu_ms() - cpu, static_cast<double>(begin) / 1e9,
+                     QString("%1 \"%2\"").arg(receiver->metaObject()->className(),
+                                              receiver->objectName()),
+                     static_cast<int>(event->type()),
+                     {}};
+      const int n = g_frameCount.load();
+      if (n > 0) {
+        char** names = backtrace_symbols(g_frames, n);
+        for (int i = 2; i < n; ++i) d.stack << QString::fromLocal8Bit(names[i]);
+        free(names);
+      }
+      slow_.push_back(std::move(d));
+    }
+    return done;
+  }
+
+  void printSlowest(std::size_t count) {
+    std::sort(slow_.begin(), slow_.end(),
+              [](const SlowDelivery& a, const SlowDelivery& b) { return a.wall_ms > b.wall_ms; });
+    std::printf("GUI-thread deliveries over %.0f ms: %zu; the slowest %zu:\n", kSlow_ms,
+                slow_.size(), std::min(count, slow_.size()));
+    for (std::size_t i = 0; i < std::min(count, slow_.size()); ++i) {
+      const SlowDelivery& d = slow_[i];
+      std::printf("  %7.2f ms (cpu %6.2f) at %6.2f s: event %d to %s\n", d.wall_ms, d.cpu_ms,
+                  d.at_s, d.eventType, qPrintable(d.receiver));
+      if (std::getenv("RB_MEASURE_STACKS"))
+        for (const QString& f : d.stack) std::printf("      %s\n", qPrintable(f));
+    }
+  }
+
+ private:
+  // Samples the GUI thread's stack once per delivery that passes kSample_ms.
+  void watch() {
+    qint64 sampled = -1;
+    while (timing_) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      const qint64 start = deliveryStart_ns_.load();
+      if (start < 0 || start == sampled) continue;
+      if (static_cast<double>(clock_.nsecsElapsed() - start) / 1e6 < kSample_ms) continue;
+      sampled = start;
+      pthread_kill(gui_, SIGUSR2);
+    }
+  }
+
+  QElapsedTimer clock_;
+  std::atomic<bool> timing_{false};
+  std::atomic<qint64> deliveryStart_ns_{-1};
+  int depth_ = 0;
+  pthread_t gui_{};
+  std::thread watchdog_;
+  std::vector<SlowDelivery> slow_;
+};
+
 long rssKb(const char* key) {
   QFile status("/proc/self/status");
   if (!status.open(QIODevice::ReadOnly)) return -1;
@@ -90,20 +224,42 @@ int measureFrames(double speed) {
   QElapsedTimer clock;
   QTimer ticker;
   ticker.setTimerType(Qt::PreciseTimer);
-  double last = 0;
+  double last = 0, lastWait = 0, lastCpu = 0;
+  // The late ticks (over 33 ms): when, and how much of the wait the GUI thread spent runnable
+  // on the run queue (no core free) or running, the rest it was blocked or idle.
+  struct LateTick {
+    double late_ms, at_s, queued_ms, cpu_ms;
+  };
+  std::vector<LateTick> lateTicks;
   QObject::connect(&ticker, &QTimer::timeout, [&] {
     const double now = static_cast<double>(clock.nsecsElapsed()) / 1e6;
-    if (last > 0) lateness.add(std::max(0.0, now - last - 16.0));
+    const double wait = threadRunQueueWait_ms(), cpu = threadCpu_ms();
+    const double late = std::max(0.0, now - last - 16.0);
+    if (last > 0) lateness.add(late);
+    if (last > 0 && late > 33.0)
+      lateTicks.push_back({late, now / 1000.0, wait - lastWait, cpu - lastCpu});
     last = now;
+    lastWait = wait;
+    lastCpu = cpu;
   });
   std::size_t samples = 0;
+  Stats refreshGaps;  // wall time between two live PSD results
+  double lastResult_ms = -1, firstResult_ms = -1;
+  QElapsedTimer starting;
+  starting.start();
   page->start();
+  const double start_ms = static_cast<double>(starting.nsecsElapsed()) / 1e6;
   QObject::connect(page->analyzer(), &ui::LiveAnalyzer::analysed,
                    [&](const std::shared_ptr<const ui::LiveResult>& r) {
+                     const double now = static_cast<double>(clock.nsecsElapsed()) / 1e6;
+                     if (lastResult_ms >= 0) refreshGaps.add(now - lastResult_ms);
+                     else firstResult_ms = now;
+                     lastResult_ms = now;
                      psd.add(r->computeTime_ms);
                      samples = std::min(r->referenceSamples, r->deviceSamples);
                    });
   clock.start();
+  static_cast<TimingApp*>(qApp)->startTiming();
   ticker.start(16);
   // A plain event loop (QTest::qWaitFor would sleep 10 ms between rounds and add lateness).
   Stats replots;
@@ -123,6 +279,7 @@ int measureFrames(double speed) {
   loop.exec();
   const bool filled = samples >= 900000;
   ticker.stop();
+  static_cast<TimingApp*>(qApp)->stopWatchdog();
   const int analyses = page->liveAnalyses();
   const double wall_s = static_cast<double>(clock.elapsed()) / 1000.0;
   page->abort();
@@ -130,6 +287,7 @@ int measureFrames(double speed) {
   if (!filled) std::printf("the record did not reach 900 000 samples\n");
   std::printf("recording 2 x 1 kHz at %.0fx: %zu samples per stream in %.1f s wall, %d live PSDs\n",
               speed, samples, wall_s, analyses);
+  std::printf("page start (outside the event loop): %.2f ms\n", start_ms);
   std::printf("longest live-block handling on the GUI thread: %.2f ms\n",
               page->longestBlockHandling_ms());
   replots.print("replot of a live plot");
@@ -137,16 +295,28 @@ int measureFrames(double speed) {
   painter.paints.print("paint of a recording-page widget");
   lateness.print("event-loop lateness (16 ms timer)");
   psd.print("live PSD compute (pool thread)");
+  refreshGaps.print("wall time between live PSDs");
+  std::printf("first live PSD %.0f ms after the recording started\n", firstResult_ms);
+  static_cast<TimingApp*>(qApp)->printSlowest(10);
+  std::sort(lateTicks.begin(), lateTicks.end(),
+            [](const LateTick& a, const LateTick& b) { return a.late_ms > b.late_ms; });
+  std::printf("16 ms ticks over 33 ms late: %zu; the latest 10:\n", lateTicks.size());
+  for (std::size_t i = 0; i < std::min<std::size_t>(10, lateTicks.size()); ++i)
+    std::printf("  %7.2f ms late at %6.2f s: GUI thread queued %6.2f ms, running %6.2f ms\n",
+                lateTicks[i].late_ms, lateTicks[i].at_s, lateTicks[i].queued_ms,
+                lateTicks[i].cpu_ms);
   // Issue 14, target 4 (reported, never asserted): frames within 16 ms at the 99.9th percentile
   // and 33 ms at worst, the live PSD refreshed at least once a second.
   const double frameP999 = std::max(painter.paints.quantile(0.999), lateness.quantile(0.999));
   const double frameMax = std::max(painter.paints.quantile(1.0), lateness.quantile(1.0));
   const double refresh = wall_s > 0 ? analyses / wall_s : 0.0;
+  // At least once a second: on average, and no wait between two results over 1 s either.
+  const double longestGap_ms = refreshGaps.quantile(1.0);
   std::printf(
       "target 4: frame p99.9 %.2f ms (<= 16: %s), worst %.2f ms (<= 33: %s), live PSD "
-      "%.2f per s (>= 1: %s)\n",
+      "%.2f per s, longest wait %.0f ms (>= 1 per s, every wait <= 1 s: %s)\n",
       frameP999, frameP999 <= 16 ? "met" : "not met", frameMax, frameMax <= 33 ? "met" : "not met",
-      refresh, refresh >= 1 ? "met" : "not met");
+      refresh, longestGap_ms, refresh >= 1 && longestGap_ms <= 1000 ? "met" : "not met");
   return 0;
 }
 
@@ -200,7 +370,7 @@ int measureRss(const QString& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  QApplication app(argc, argv);
+  TimingApp app(argc, argv);
   const QString mode = argc > 1 ? QString::fromLocal8Bit(argv[1]) : QString();
   if (mode == "frames") return measureFrames(argc > 2 ? std::atof(argv[2]) : 10.0);
   if (mode == "make-session" && argc > 2) return makeSession(QString::fromLocal8Bit(argv[2]));

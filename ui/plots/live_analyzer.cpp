@@ -4,6 +4,10 @@
 #include <QtConcurrent>
 #include <algorithm>
 #include <cmath>
+#ifdef Q_OS_LINUX
+#include <sys/resource.h>
+#include <unistd.h>
+#endif
 
 #include "common/user_message.h"
 #include "dsp/welch.h"
@@ -29,15 +33,36 @@ std::size_t referenceSegmentLength(std::size_t samples, double rate_hz, double s
   return std::max<std::size_t>(std::min<std::size_t>(8, samples), std::min(full, 2 * samples / 3));
 }
 
+int refreshDelay_ms(int period_ms, double lastCompute_ms) {
+  const double delay = period_ms - 1.5 * std::max(0.0, lastCompute_ms);
+  return delay > 0 ? static_cast<int>(delay) : 0;
+}
+
 namespace {
 
 // Too short a record gives no meaningful estimate; wait for a few slow periods first.
 constexpr std::size_t kMinimumSamples = 256;
+// Nice +5: about a third of a normal thread's share of a contended core, enough for the live
+// PSD (~150 ms a second at 900 k samples) and small enough to yield to every frame.
+[[maybe_unused]] constexpr int kAnalysisNice = 5;
+
+// On Linux QThread::LowPriority does nothing for a normal (SCHED_OTHER) thread, so the nice
+// value of this thread alone is raised: the GUI thread, the X server and the recorder then win
+// the 2 cores whenever they want them (a 16 ms frame otherwise waited behind 100+ ms of FFTs).
+void lowerThisThreadsPriority() {
+#ifdef Q_OS_LINUX
+  static thread_local bool lowered = false;
+  if (lowered) return;
+  lowered = true;
+  setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), kAnalysisNice);
+#endif
+}
 
 std::shared_ptr<const LiveResult> analyse(std::vector<ChunkPtr> reference,
                                           std::vector<ChunkPtr> device,
                                           dsp::AnalysisOptions options, double referenceStep_hz,
                                           QString* error) {
+  lowerThisThreadsPriority();
   QElapsedTimer clock;
   clock.start();
   auto out = std::make_shared<LiveResult>();
@@ -64,6 +89,11 @@ std::shared_ptr<const LiveResult> analyse(std::vector<ChunkPtr> reference,
 
 LiveAnalyzer::LiveAnalyzer(dsp::AnalysisOptions options, QObject* parent)
     : QObject(parent), options_(std::move(options)) {
+  pool_.setMaxThreadCount(1);
+  pool_.setThreadPriority(QThread::LowPriority);  // where QThread's priorities mean something
+  refresh_.setSingleShot(true);
+  refresh_.setTimerType(Qt::PreciseTimer);
+  connect(&refresh_, &QTimer::timeout, this, &LiveAnalyzer::request);
   connect(&watcher_, &QFutureWatcherBase::finished, this, &LiveAnalyzer::onFinished);
 }
 
@@ -74,11 +104,29 @@ LiveAnalyzer::~LiveAnalyzer() {
 void LiveAnalyzer::appendReference(ChunkPtr chunk) {
   referenceSamples_ += chunk->value.size();
   reference_.push_back(std::move(chunk));
+  requestFirst();
 }
 
 void LiveAnalyzer::appendDevice(ChunkPtr chunk) {
   deviceSamples_ += chunk->value.size();
   device_.push_back(std::move(chunk));
+  requestFirst();
+}
+
+// Refreshing: the first analysis starts with the first samples enough for one.
+void LiveAnalyzer::requestFirst() {
+  if (period_ms_ > 0 && completed_ == 0 && !watcher_.isRunning() && !refresh_.isActive())
+    request();
+}
+
+void LiveAnalyzer::setRefreshPeriod(int period_ms) {
+  period_ms_ = std::max(0, period_ms);
+  if (period_ms_ == 0) {
+    refresh_.stop();
+    return;
+  }
+  if (completed_ == 0) requestFirst();
+  else if (!watcher_.isRunning() && !refresh_.isActive()) request();
 }
 
 void LiveAnalyzer::reset() {
@@ -87,6 +135,7 @@ void LiveAnalyzer::reset() {
   device_.clear();
   referenceSamples_ = deviceSamples_ = 0;
   pending_ = false;
+  refresh_.stop();
 }
 
 void LiveAnalyzer::request() {
@@ -102,7 +151,7 @@ void LiveAnalyzer::start() {
   pending_ = false;
   lastError_.clear();
   // The chunk lists are copied as pointers only; the samples themselves are shared, immutable.
-  watcher_.setFuture(QtConcurrent::run(analyse, reference_, device_, options_,
+  watcher_.setFuture(QtConcurrent::run(&pool_, analyse, reference_, device_, options_,
                                        referenceResolution_hz_, &lastError_));
 }
 
@@ -110,11 +159,16 @@ void LiveAnalyzer::onFinished() {
   const auto result = watcher_.result();
   if (result) {
     ++completed_;
+    lastCompute_ms_ = result->computeTime_ms;
     emit analysed(result);
   } else {
     emit failed(lastError_);
   }
-  if (pending_) start();
+  if (pending_) {
+    start();
+  } else if (period_ms_ > 0) {
+    refresh_.start(refreshDelay_ms(period_ms_, lastCompute_ms_));
+  }
 }
 
 void LiveAnalyzer::waitForIdle() {

@@ -1,10 +1,14 @@
 #pragma once
 // The live error PSD during a recording. Samples arrive in immutable chunks and are only
-// referenced (no copy on the GUI thread); an analysis runs on a pool thread through
+// referenced (no copy on the GUI thread); an analysis runs on the analyzer's own pool thread
+// (at a lower priority than the GUI's, so frames are never starved of the CPU) through
 // QtConcurrent over a snapshot of the chunk lists, at most one at a time: a request made while
-// one runs is folded into a single re-run with the newest data.
+// one runs is folded into a single re-run with the newest data. With a refresh period the
+// analyzer schedules itself so that results come at least that often (see refreshDelay_ms).
 #include <QFutureWatcher>
 #include <QObject>
+#include <QThreadPool>
+#include <QTimer>
 #include <memory>
 #include <vector>
 
@@ -38,6 +42,10 @@ class LiveAnalyzer : public QObject {
   void setReferenceResolution(double step_hz) { referenceResolution_hz_ = step_hz; }
   // Starts an analysis, or remembers to run again when the running one finishes.
   void request();
+  // Refreshes on its own: the first analysis as soon as there are samples enough, each next one
+  // refreshDelay_ms after a result. 0 stops the refreshing (an analysis in flight still ends).
+  void setRefreshPeriod(int period_ms);
+  bool refreshScheduled() const { return refresh_.isActive(); }
   bool busy() const { return watcher_.isRunning(); }
   int completed() const { return completed_; }
   // Blocks until the running analysis (if any) has finished; used before shutdown.
@@ -50,12 +58,17 @@ class LiveAnalyzer : public QObject {
  private:
   void start();
   void onFinished();
+  void requestFirst();
 
   dsp::AnalysisOptions options_;
   double referenceResolution_hz_ = 0.0;
   std::vector<ChunkPtr> reference_, device_;
   std::size_t referenceSamples_ = 0, deviceSamples_ = 0;
+  QThreadPool pool_;  // one thread, below the GUI's priority
   QFutureWatcher<std::shared_ptr<const LiveResult>> watcher_;
+  QTimer refresh_;
+  int period_ms_ = 0;
+  double lastCompute_ms_ = 0.0;
   QString lastError_;
   bool pending_ = false;
   int completed_ = 0;
@@ -65,6 +78,12 @@ class LiveAnalyzer : public QObject {
 // 50 % overlap) until a segment spans 1 / step_hz, then that, so that the resolution grows with
 // the record up to the target's and the averages grow after. step_hz 0: four segments.
 std::size_t referenceSegmentLength(std::size_t samples, double rate_hz, double step_hz);
+
+// The wait after a result before the next analysis starts, so that the next result comes
+// period_ms after this one: the period less the compute time to expect, taken as 1.5 times the
+// last one's (the record, and so the work, grows between them); 0 once the analysis takes about
+// the period or longer (they then run back to back).
+int refreshDelay_ms(int period_ms, double lastCompute_ms);
 
 // Joins chunks into one series (exported for tests and the results page).
 dsp::TimedSeries joinChunks(const std::vector<ChunkPtr>& chunks);

@@ -15,7 +15,7 @@ namespace rb::ui {
 
 namespace {
 
-// The live error PSD is refreshed once a second (the issue asks for >= 1 Hz).
+// The live error PSD is refreshed at least once a second of wall time (issue 14 asks >= 1 Hz).
 constexpr int kAnalysisInterval_ms = 1000;
 
 }  // namespace
@@ -32,15 +32,10 @@ RecordingPage::RecordingPage(TestContext& context, hw::TestLifecycle& test, QWid
   layout->addWidget(buildControls());
   layout->addWidget(buildPlots(), 1);
   addProblemLine();
-  analysisTimer_.setInterval(kAnalysisInterval_ms);
-  connect(&analysisTimer_, &QTimer::timeout, this, [this] {
-    if (analyzer_) analyzer_->request();
-  });
   connectController();
 }
 
 RecordingPage::~RecordingPage() {
-  analysisTimer_.stop();
   if (analyzer_) analyzer_->waitForIdle();
 }
 
@@ -145,6 +140,10 @@ QWidget* RecordingPage::buildPlots() {
   for (int i = 0; i < 3; ++i) grid->setColumnStretch(i, 1);
   for (int i = 0; i < 2; ++i) grid->setRowStretch(i, 1);
   return widget;
+}
+
+int RecordingPage::analysisInterval_ms() {
+  return kAnalysisInterval_ms;
 }
 
 bool RecordingPage::running() const {

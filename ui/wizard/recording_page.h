@@ -46,6 +46,8 @@ class RecordingPage : public WizardPage {
   void setPaused(bool paused);
   void setAutoStop(bool enabled, double relativeHalfWidth);
   bool running() const;
+  // How often the live PSD is refreshed at the least.
+  static int analysisInterval_ms();
   bool finished() const { return finished_; }
   int liveAnalyses() const;
   const LiveAnalyzer* analyzer() const { return analyzer_.get(); }
@@ -74,7 +76,6 @@ class RecordingPage : public WizardPage {
   hw::TestLifecycle& test_;
   std::unique_ptr<RunController> controller_;
   std::unique_ptr<LiveAnalyzer> analyzer_;
-  QTimer analysisTimer_;
   StripChart *angles_, *error_;
   SpectrumPlot *amplitudes_, *errorPsd_;
   PlotView* convergence_;

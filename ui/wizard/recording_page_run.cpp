@@ -147,7 +147,7 @@ void RecordingPage::startPart() {
     return;
   }
   clock_.start();
-  analysisTimer_.start();
+  analyzer_->setRefreshPeriod(analysisInterval_ms());
   start_->setEnabled(false);
   pause_->setEnabled(true);
   abort_->setEnabled(true);
@@ -321,7 +321,7 @@ bool RecordingPage::autoStopDue(const dsp::AnalysisResult& r) const {
 // session is sealed on the store's thread and the page completes when it is. A profile's part
 // that completed is followed by the next.
 void RecordingPage::onFinished(const hw::RecorderResult& result) {
-  analysisTimer_.stop();
+  if (analyzer_) analyzer_->setRefreshPeriod(0);
   const QString outcome = result.outcome == hw::RunOutcome::Completed     ? tr("completed")
                           : result.outcome == hw::RunOutcome::Interrupted ? tr("interrupted")
                                                                           : tr("failed");
