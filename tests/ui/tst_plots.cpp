@@ -57,6 +57,8 @@ class TestPlots : public QObject {
   void decimationKeepsThePeaks();
   void liveAnalysisEqualsTheCore();
   void liveAnalysisFoldsRequestsWhileBusy();
+  void liveRefreshDelayLeavesRoomForTheCompute();
+  void liveAnalysisRefreshesItself();
   void liveReferenceResolutionGrowsWithTheRecord();
   void linearityChartFromJson();
   void cursorSnapsToTheTraces();
@@ -278,6 +280,47 @@ void TestPlots::liveAnalysisFoldsRequestsWhileBusy() {
   QTest::qWait(200);
   QCOMPARE(spy.count(), 2);
   QCOMPARE(analyzer.completed(), 2);
+}
+
+// The next analysis starts early enough for its result to come one period after the last one:
+// the period less 1.5 times the last compute time, never negative (then back to back).
+void TestPlots::liveRefreshDelayLeavesRoomForTheCompute() {
+  QCOMPARE(ui::refreshDelay_ms(1000, 0), 1000);
+  QCOMPARE(ui::refreshDelay_ms(1000, 100), 850);
+  QCOMPARE(ui::refreshDelay_ms(1000, 600), 100);
+  QCOMPARE(ui::refreshDelay_ms(1000, 700), 0);   // 1050 ms to expect: start at once
+  QCOMPARE(ui::refreshDelay_ms(1000, 5000), 0);  // slower than the period: back to back
+  QCOMPARE(ui::refreshDelay_ms(1000, -1), 1000);
+}
+
+// With a refresh period, no request is needed: the first analysis starts with the chunk that
+// brings samples enough, each result schedules the next, and period 0 stops the refreshing.
+void TestPlots::liveAnalysisRefreshesItself() {
+  const auto [x, y] = rollPair(4000);
+  ui::LiveAnalyzer analyzer({});
+  QSignalSpy spy(&analyzer, &ui::LiveAnalyzer::analysed);
+  analyzer.setRefreshPeriod(1);
+  analyzer.appendReference(chunkOf(x, 0, 100));
+  analyzer.appendDevice(chunkOf(y, 0, 100));
+  QVERIFY(!analyzer.busy());  // 100 samples: too few for an estimate, nothing started
+  QVERIFY(!analyzer.refreshScheduled());
+  analyzer.appendReference(chunkOf(x, 100, x.size()));
+  QVERIFY(!analyzer.busy());  // the sensor's stream is still short
+  analyzer.appendDevice(chunkOf(y, 100, y.size()));
+  QVERIFY(analyzer.busy());  // started by the chunk, no request()
+  QTRY_VERIFY_WITH_TIMEOUT(spy.count() >= 3, 60000);  // each result started the next
+  analyzer.setRefreshPeriod(0);
+  QVERIFY(!analyzer.refreshScheduled());
+  QTRY_VERIFY_WITH_TIMEOUT(!analyzer.busy(), 60000);
+  const int count = analyzer.completed();
+  QTest::qWait(100);
+  QVERIFY(!analyzer.busy());
+  QVERIFY(!analyzer.refreshScheduled());
+  QCOMPARE(analyzer.completed(), count);  // stopped: nothing more was started
+  // The last result is of the whole record.
+  const auto last = spy.last().at(0).value<std::shared_ptr<const ui::LiveResult>>();
+  QCOMPARE(last->referenceSamples, x.size());
+  QCOMPARE(last->deviceSamples, y.size());
 }
 
 // The live "reproduced" spectrum: its resolution follows the record (two thirds of it per

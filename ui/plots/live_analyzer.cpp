@@ -115,7 +115,7 @@ void LiveAnalyzer::appendDevice(ChunkPtr chunk) {
 
 // Refreshing: the first analysis starts with the first samples enough for one.
 void LiveAnalyzer::requestFirst() {
-  if (period_ms_ > 0 && completed_ == 0 && !watcher_.isRunning() && !refresh_.isActive())
+  if (period_ms_ > 0 && completed_ == 0 && !running_ && !refresh_.isActive())
     request();
 }
 
@@ -126,7 +126,7 @@ void LiveAnalyzer::setRefreshPeriod(int period_ms) {
     return;
   }
   if (completed_ == 0) requestFirst();
-  else if (!watcher_.isRunning() && !refresh_.isActive()) request();
+  else if (!running_ && !refresh_.isActive()) request();
 }
 
 void LiveAnalyzer::reset() {
@@ -140,7 +140,7 @@ void LiveAnalyzer::reset() {
 
 void LiveAnalyzer::request() {
   if (referenceSamples_ < kMinimumSamples || deviceSamples_ < kMinimumSamples) return;
-  if (watcher_.isRunning()) {
+  if (running_) {
     pending_ = true;
     return;
   }
@@ -149,6 +149,7 @@ void LiveAnalyzer::request() {
 
 void LiveAnalyzer::start() {
   pending_ = false;
+  running_ = true;
   lastError_.clear();
   // The chunk lists are copied as pointers only; the samples themselves are shared, immutable.
   watcher_.setFuture(QtConcurrent::run(&pool_, analyse, reference_, device_, options_,
@@ -156,6 +157,7 @@ void LiveAnalyzer::start() {
 }
 
 void LiveAnalyzer::onFinished() {
+  running_ = false;
   const auto result = watcher_.result();
   if (result) {
     ++completed_;

@@ -46,7 +46,8 @@ class LiveAnalyzer : public QObject {
   // refreshDelay_ms after a result. 0 stops the refreshing (an analysis in flight still ends).
   void setRefreshPeriod(int period_ms);
   bool refreshScheduled() const { return refresh_.isActive(); }
-  bool busy() const { return watcher_.isRunning(); }
+  // An analysis was started and its result not yet handed on.
+  bool busy() const { return running_; }
   int completed() const { return completed_; }
   // Blocks until the running analysis (if any) has finished; used before shutdown.
   void waitForIdle();
@@ -71,6 +72,7 @@ class LiveAnalyzer : public QObject {
   double lastCompute_ms_ = 0.0;
   QString lastError_;
   bool pending_ = false;
+  bool running_ = false;  // until onFinished: the watcher stops running before that
   int completed_ = 0;
 };
 
