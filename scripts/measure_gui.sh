@@ -18,11 +18,13 @@ esac
 HOME=$(mktemp -d)
 export HOME
 trap 'kill "$xvfb" 2>/dev/null || true; rm -rf "$HOME"' EXIT
-display=:$((90 + RANDOM % 9))
-Xvfb "$display" -screen 0 1400x900x24 >/dev/null 2>&1 &
+# The server picks a free display itself (another measurement may hold one).
+Xvfb -displayfd 1 -screen 0 1400x900x24 >"$HOME/display" 2>/dev/null &
 xvfb=$!
-sleep 1
-export DISPLAY=$display
+for _ in $(seq 100); do [[ -s $HOME/display ]] && break; sleep 0.1; done
+[[ -s $HOME/display ]] || { echo "measure_gui.sh: Xvfb did not start" >&2; exit 1; }
+DISPLAY=:$(head -n1 "$HOME/display")
+export DISPLAY
 load() { echo "load average: $(cut -d' ' -f1-3 /proc/loadavg)"; }
 if [[ $part == all || $part == start ]]; then
   echo "== cold start (process launch to the main window's first paint), 5 runs; $(load)"
