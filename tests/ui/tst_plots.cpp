@@ -282,15 +282,17 @@ void TestPlots::liveAnalysisFoldsRequestsWhileBusy() {
   QCOMPARE(analyzer.completed(), 2);
 }
 
-// The next analysis starts early enough for its result to come one period after the last one:
-// the period less 1.5 times the last compute time, never negative (then back to back).
+// The next analysis starts early enough for its result to come within a period of the last one:
+// the period less 1.25 times the longest recent compute time, never negative (back to back).
 void TestPlots::liveRefreshDelayLeavesRoomForTheCompute() {
   QCOMPARE(ui::refreshDelay_ms(1000, 0), 1000);
-  QCOMPARE(ui::refreshDelay_ms(1000, 100), 850);
-  QCOMPARE(ui::refreshDelay_ms(1000, 600), 100);
-  QCOMPARE(ui::refreshDelay_ms(1000, 700), 0);   // 1050 ms to expect: start at once
+  QCOMPARE(ui::refreshDelay_ms(1000, 100), 875);
+  QCOMPARE(ui::refreshDelay_ms(1000, 600), 250);
+  QCOMPARE(ui::refreshDelay_ms(1000, 800), 0);   // 1000 ms to expect: start at once
   QCOMPARE(ui::refreshDelay_ms(1000, 5000), 0);  // slower than the period: back to back
   QCOMPARE(ui::refreshDelay_ms(1000, -1), 1000);
+  QCOMPARE(ui::expectedCompute_ms({}), 0.0);
+  QCOMPARE(ui::expectedCompute_ms({120, 430, 140, 150}), 430.0);  // a slow one recurs
 }
 
 // With a refresh period, no request is needed: the first analysis starts with the chunk that
@@ -307,7 +309,7 @@ void TestPlots::liveAnalysisRefreshesItself() {
   analyzer.appendReference(chunkOf(x, 100, x.size()));
   QVERIFY(!analyzer.busy());  // the sensor's stream is still short
   analyzer.appendDevice(chunkOf(y, 100, y.size()));
-  QVERIFY(analyzer.busy());  // started by the chunk, no request()
+  QVERIFY(analyzer.busy());                           // started by the chunk, no request()
   QTRY_VERIFY_WITH_TIMEOUT(spy.count() >= 3, 60000);  // each result started the next
   analyzer.setRefreshPeriod(0);
   QVERIFY(!analyzer.refreshScheduled());

@@ -13,14 +13,17 @@
 #include <signal.h>
 #include <time.h>
 
+#include <unistd.h>
+
 #include <QApplication>
+#include <QDir>
 #include <QElapsedTimer>
 #include <QEventLoop>
 #include <QFile>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <atomic>
 #include <map>
 #include <thread>
 
@@ -138,11 +141,13 @@ class TimingApp : public QApplication {
     deliveryStart_ns_.store(-1);
     const double wall = static_cast<double>(clock_.nsecsElapsed() - begin) / 1e6;
     if (wall > kSlow_ms) {
-      SlowDelivery d{wall, threadCpu_ms() - cpu, static_cast<double>(begin) / 1e9,
-                     QString("%1 \"%2\"").arg(receiver->metaObject()->className(),
-                                              receiver->objectName()),
-                     static_cast<int>(event->type()),
-                     {}};
+      SlowDelivery d{
+          wall,
+          threadCpu_ms() - cpu,
+          static_cast<double>(begin) / 1e9,
+          QString("%1 \"%2\"").arg(receiver->metaObject()->className(), receiver->objectName()),
+          static_cast<int>(event->type()),
+          {}};
       const int n = g_frameCount.load();
       if (n > 0) {
         char** names = backtrace_symbols(g_frames, n);
@@ -190,6 +195,45 @@ class TimingApp : public QApplication {
   std::thread watchdog_;
   std::vector<SlowDelivery> slow_;
 };
+
+// CPU seconds of each of this process's threads (by id, with its name), from /proc.
+struct ThreadCpu {
+  QString name;
+  double cpu_s = 0;
+};
+std::map<int, ThreadCpu> threadCpu() {
+  std::map<int, ThreadCpu> out;
+  const double tick = static_cast<double>(sysconf(_SC_CLK_TCK));
+  for (const QString& tid : QDir("/proc/self/task").entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
+    QFile stat("/proc/self/task/" + tid + "/stat"), comm("/proc/self/task/" + tid + "/comm");
+    if (!stat.open(QIODevice::ReadOnly) || !comm.open(QIODevice::ReadOnly)) continue;
+    const QByteArray text = stat.readAll();
+    // The fields after the name in parentheses: state is the 3rd, utime and stime the 14th, 15th.
+    const QList<QByteArray> f = text.mid(text.lastIndexOf(')') + 2).split(' ');
+    if (f.size() < 13) continue;
+    out[tid.toInt()] = {QString::fromLocal8Bit(comm.readAll()).trimmed(),
+                        (f[11].toDouble() + f[12].toDouble()) / tick};
+  }
+  return out;
+}
+
+// Where the process's CPU went during the recording, busiest threads first.
+void printThreadCpu(const std::map<int, ThreadCpu>& before, const std::map<int, ThreadCpu>& after,
+                    double wall_s) {
+  std::vector<std::pair<double, QString>> used;
+  double total = 0;
+  for (const auto& [tid, now] : after) {
+    const auto was = before.find(tid);
+    const double cpu = now.cpu_s - (was != before.end() ? was->second.cpu_s : 0.0);
+    total += cpu;
+    used.emplace_back(cpu, QString("%1 (%2)").arg(now.name).arg(tid));
+  }
+  std::sort(used.rbegin(), used.rend());
+  std::printf("process CPU while recording: %.1f s in %.1f s wall (%.0f %% of a core); busiest:\n",
+              total, wall_s, 100 * total / wall_s);
+  for (std::size_t i = 0; i < std::min<std::size_t>(6, used.size()); ++i)
+    std::printf("  %6.1f s  %s\n", used[i].first, qPrintable(used[i].second));
+}
 
 long rssKb(const char* key) {
   QFile status("/proc/self/status");
@@ -252,12 +296,15 @@ int measureFrames(double speed) {
   QObject::connect(page->analyzer(), &ui::LiveAnalyzer::analysed,
                    [&](const std::shared_ptr<const ui::LiveResult>& r) {
                      const double now = static_cast<double>(clock.nsecsElapsed()) / 1e6;
-                     if (lastResult_ms >= 0) refreshGaps.add(now - lastResult_ms);
-                     else firstResult_ms = now;
+                     if (lastResult_ms >= 0)
+                       refreshGaps.add(now - lastResult_ms);
+                     else
+                       firstResult_ms = now;
                      lastResult_ms = now;
                      psd.add(r->computeTime_ms);
                      samples = std::min(r->referenceSamples, r->deviceSamples);
                    });
+  const auto cpuAtStart = threadCpu();
   clock.start();
   static_cast<TimingApp*>(qApp)->startTiming();
   ticker.start(16);
@@ -282,6 +329,7 @@ int measureFrames(double speed) {
   static_cast<TimingApp*>(qApp)->stopWatchdog();
   const int analyses = page->liveAnalyses();
   const double wall_s = static_cast<double>(clock.elapsed()) / 1000.0;
+  const auto cpuAtEnd = threadCpu();
   page->abort();
   if (!QTest::qWaitFor([&] { return page->finished(); }, 60000)) return 1;
   if (!filled) std::printf("the record did not reach 900 000 samples\n");
@@ -298,6 +346,7 @@ int measureFrames(double speed) {
   refreshGaps.print("wall time between live PSDs");
   std::printf("first live PSD %.0f ms after the recording started\n", firstResult_ms);
   static_cast<TimingApp*>(qApp)->printSlowest(10);
+  printThreadCpu(cpuAtStart, cpuAtEnd, wall_s);
   std::sort(lateTicks.begin(), lateTicks.end(),
             [](const LateTick& a, const LateTick& b) { return a.late_ms > b.late_ms; });
   std::printf("16 ms ticks over 33 ms late: %zu; the latest 10:\n", lateTicks.size());

@@ -33,15 +33,23 @@ std::size_t referenceSegmentLength(std::size_t samples, double rate_hz, double s
   return std::max<std::size_t>(std::min<std::size_t>(8, samples), std::min(full, 2 * samples / 3));
 }
 
-int refreshDelay_ms(int period_ms, double lastCompute_ms) {
-  const double delay = period_ms - 1.5 * std::max(0.0, lastCompute_ms);
+int refreshDelay_ms(int period_ms, double expectedCompute_ms) {
+  const double delay = period_ms - 1.25 * std::max(0.0, expectedCompute_ms);
   return delay > 0 ? static_cast<int>(delay) : 0;
+}
+
+double expectedCompute_ms(const std::deque<double>& recentCompute_ms) {
+  return recentCompute_ms.empty()
+             ? 0.0
+             : *std::max_element(recentCompute_ms.begin(), recentCompute_ms.end());
 }
 
 namespace {
 
 // Too short a record gives no meaningful estimate; wait for a few slow periods first.
 constexpr std::size_t kMinimumSamples = 256;
+// The compute times the refresh expects from (see expectedCompute_ms).
+constexpr std::size_t kRecentComputes = 4;
 // Nice +5: about a third of a normal thread's share of a contended core, enough for the live
 // PSD (~150 ms a second at 900 k samples) and small enough to yield to every frame.
 [[maybe_unused]] constexpr int kAnalysisNice = 5;
@@ -115,8 +123,7 @@ void LiveAnalyzer::appendDevice(ChunkPtr chunk) {
 
 // Refreshing: the first analysis starts with the first samples enough for one.
 void LiveAnalyzer::requestFirst() {
-  if (period_ms_ > 0 && completed_ == 0 && !running_ && !refresh_.isActive())
-    request();
+  if (period_ms_ > 0 && completed_ == 0 && !running_ && !refresh_.isActive()) request();
 }
 
 void LiveAnalyzer::setRefreshPeriod(int period_ms) {
@@ -125,8 +132,10 @@ void LiveAnalyzer::setRefreshPeriod(int period_ms) {
     refresh_.stop();
     return;
   }
-  if (completed_ == 0) requestFirst();
-  else if (!running_ && !refresh_.isActive()) request();
+  if (completed_ == 0)
+    requestFirst();
+  else if (!running_ && !refresh_.isActive())
+    request();
 }
 
 void LiveAnalyzer::reset() {
@@ -136,6 +145,7 @@ void LiveAnalyzer::reset() {
   referenceSamples_ = deviceSamples_ = 0;
   pending_ = false;
   refresh_.stop();
+  recentCompute_ms_.clear();
 }
 
 void LiveAnalyzer::request() {
@@ -161,7 +171,8 @@ void LiveAnalyzer::onFinished() {
   const auto result = watcher_.result();
   if (result) {
     ++completed_;
-    lastCompute_ms_ = result->computeTime_ms;
+    recentCompute_ms_.push_back(result->computeTime_ms);
+    if (recentCompute_ms_.size() > kRecentComputes) recentCompute_ms_.pop_front();
     emit analysed(result);
   } else {
     emit failed(lastError_);
@@ -169,7 +180,7 @@ void LiveAnalyzer::onFinished() {
   if (pending_) {
     start();
   } else if (period_ms_ > 0) {
-    refresh_.start(refreshDelay_ms(period_ms_, lastCompute_ms_));
+    refresh_.start(refreshDelay_ms(period_ms_, expectedCompute_ms(recentCompute_ms_)));
   }
 }
 

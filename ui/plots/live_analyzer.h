@@ -9,6 +9,7 @@
 #include <QObject>
 #include <QThreadPool>
 #include <QTimer>
+#include <deque>
 #include <memory>
 #include <vector>
 
@@ -69,7 +70,7 @@ class LiveAnalyzer : public QObject {
   QFutureWatcher<std::shared_ptr<const LiveResult>> watcher_;
   QTimer refresh_;
   int period_ms_ = 0;
-  double lastCompute_ms_ = 0.0;
+  std::deque<double> recentCompute_ms_;  // the last few analyses
   QString lastError_;
   bool pending_ = false;
   bool running_ = false;  // until onFinished: the watcher stops running before that
@@ -81,11 +82,13 @@ class LiveAnalyzer : public QObject {
 // the record up to the target's and the averages grow after. step_hz 0: four segments.
 std::size_t referenceSegmentLength(std::size_t samples, double rate_hz, double step_hz);
 
-// The wait after a result before the next analysis starts, so that the next result comes
-// period_ms after this one: the period less the compute time to expect, taken as 1.5 times the
-// last one's (the record, and so the work, grows between them); 0 once the analysis takes about
-// the period or longer (they then run back to back).
-int refreshDelay_ms(int period_ms, double lastCompute_ms);
+// The wait after a result before the next analysis starts, so that the next result comes within
+// period_ms of this one: the period less 1.25 times the compute time to expect (the record, and
+// so the work, grows between them); 0 once that is the period or longer (back to back).
+int refreshDelay_ms(int period_ms, double expectedCompute_ms);
+// The compute time to expect: the longest of the recent ones (a loaded machine's slow one
+// recurs), 0 for none.
+double expectedCompute_ms(const std::deque<double>& recentCompute_ms);
 
 // Joins chunks into one series (exported for tests and the results page).
 dsp::TimedSeries joinChunks(const std::vector<ChunkPtr>& chunks);
