@@ -189,9 +189,18 @@ void TestRecorder::abortedRunIsAnInterruptedSession() {
     run.stand = std::move(stand);
     run.sensor = std::move(sensor);
     QVERIFY(test.startRun(std::move(run)));
+    // Room for the whole run (0.5 s pre-roll, 60 s program, 2 s stop ramp at 100 Hz) is made at
+    // the start: the record never reallocates (a copy of it on the GUI thread stalled frames).
+    QVERIFY(test.lastRun().reference.capacity() >= 6250);
+    QVERIFY(test.lastRun().device.capacity() >= 6250);
+    const auto* reference = test.lastRun().reference.data();
+    const auto* device = test.lastRun().device.data();
     QVERIFY(finished.wait(20000));
     QCOMPARE(int(finished.first().first().value<RecorderResult>().outcome),
              int(RunOutcome::Interrupted));
+    QVERIFY(test.lastRun().reference.size() >= 300);
+    QCOMPARE(test.lastRun().reference.data(), reference);
+    QCOMPARE(test.lastRun().device.data(), device);
     QVERIFY(test.lastRun().runId.has_value());
     QSignalSpy closed(&test.session(), &SessionStore::closed);
     test.session().close();

@@ -15,8 +15,10 @@ namespace rb::ui {
 
 namespace {
 
-// The live error PSD is refreshed at least once a second of wall time (issue 14 asks >= 1 Hz).
-constexpr int kAnalysisInterval_ms = 1000;
+// The live error PSD is refreshed at least once a second of wall time (issue 14 asks >= 1 Hz):
+// aimed at every 750 ms, so that an analysis that takes ~0.3 s longer than the recent ones (they
+// jump from ~150 to ~400 ms at 900 k samples on an idle 2-core machine) still ends within 1 s.
+constexpr int kAnalysisInterval_ms = 750;
 
 }  // namespace
 
