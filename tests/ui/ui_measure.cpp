@@ -96,12 +96,28 @@ double threadCpu_ms() {
   return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) / 1e6;
 }
 
-// The sampled stack (written by the signal handler on the GUI thread itself).
+// The sampled stacks (written by the signal handler on the GUI thread itself): of a slow
+// delivery, or of a wait between two 16 ms ticks outside any delivery (g_sampleTick).
 void* g_frames[48];
 std::atomic<int> g_frameCount{0};
+void* g_tickFrames[48];
+std::atomic<int> g_tickFrameCount{0};
+std::atomic<bool> g_sampleTick{false};
 
 void sampleStack(int) {
-  g_frameCount.store(backtrace(g_frames, 48));
+  if (g_sampleTick.load())
+    g_tickFrameCount.store(backtrace(g_tickFrames, 48));
+  else
+    g_frameCount.store(backtrace(g_frames, 48));
+}
+
+QStringList symbolized(void* const* frames, int n) {
+  QStringList out;
+  if (n <= 0) return out;
+  char** names = backtrace_symbols(frames, n);
+  for (int i = 2; i < n; ++i) out << QString::fromLocal8Bit(names[i]);
+  free(names);
+  return out;
 }
 
 class TimingApp : public QApplication {
@@ -148,15 +164,17 @@ class TimingApp : public QApplication {
           QString("%1 \"%2\"").arg(receiver->metaObject()->className(), receiver->objectName()),
           static_cast<int>(event->type()),
           {}};
-      const int n = g_frameCount.load();
-      if (n > 0) {
-        char** names = backtrace_symbols(g_frames, n);
-        for (int i = 2; i < n; ++i) d.stack << QString::fromLocal8Bit(names[i]);
-        free(names);
-      }
+      d.stack = symbolized(g_frames, g_frameCount.load());
       slow_.push_back(std::move(d));
     }
     return done;
+  }
+
+  // A 16 ms tick came; the stack sampled since the previous one, if the wait was long.
+  QStringList tick() {
+    lastTick_ns_.store(clock_.nsecsElapsed());
+    const int n = g_tickFrameCount.exchange(0);
+    return symbolized(g_tickFrames, n);
   }
 
   void printSlowest(std::size_t count) {
@@ -174,18 +192,29 @@ class TimingApp : public QApplication {
   }
 
  private:
-  // Samples the GUI thread's stack once per delivery that passes kSample_ms.
+  // Samples the GUI thread's stack once per delivery that passes kSample_ms, and once per wait
+  // for a 16 ms tick that passes kTickSample_ms outside any delivery.
   void watch() {
-    qint64 sampled = -1;
+    qint64 sampled = -1, sampledTick = -1;
     while (timing_) {
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
-      const qint64 start = deliveryStart_ns_.load();
-      if (start < 0 || start == sampled) continue;
-      if (static_cast<double>(clock_.nsecsElapsed() - start) / 1e6 < kSample_ms) continue;
-      sampled = start;
-      pthread_kill(gui_, SIGUSR2);
+      const double now = static_cast<double>(clock_.nsecsElapsed());
+      const qint64 start = deliveryStart_ns_.load(), tick = lastTick_ns_.load();
+      if (start >= 0 && start != sampled &&
+          (now - static_cast<double>(start)) / 1e6 >= kSample_ms) {
+        sampled = start;
+        g_sampleTick.store(false);
+        pthread_kill(gui_, SIGUSR2);
+      } else if (start < 0 && tick > 0 && tick != sampledTick &&
+                 (now - static_cast<double>(tick)) / 1e6 >= kTickSample_ms) {
+        sampledTick = tick;
+        g_sampleTick.store(true);
+        pthread_kill(gui_, SIGUSR2);
+      }
     }
   }
+  static constexpr double kTickSample_ms = 45.0;
+  std::atomic<qint64> lastTick_ns_{-1};
 
   QElapsedTimer clock_;
   std::atomic<bool> timing_{false};
@@ -273,15 +302,17 @@ int measureFrames(double speed) {
   // on the run queue (no core free) or running, the rest it was blocked or idle.
   struct LateTick {
     double late_ms, at_s, queued_ms, cpu_ms;
+    QStringList stack;  // sampled while waiting, outside any delivery
   };
   std::vector<LateTick> lateTicks;
   QObject::connect(&ticker, &QTimer::timeout, [&] {
+    QStringList stack = static_cast<TimingApp*>(qApp)->tick();
     const double now = static_cast<double>(clock.nsecsElapsed()) / 1e6;
     const double wait = threadRunQueueWait_ms(), cpu = threadCpu_ms();
     const double late = std::max(0.0, now - last - 16.0);
     if (last > 0) lateness.add(late);
     if (last > 0 && late > 33.0)
-      lateTicks.push_back({late, now / 1000.0, wait - lastWait, cpu - lastCpu});
+      lateTicks.push_back({late, now / 1000.0, wait - lastWait, cpu - lastCpu, std::move(stack)});
     last = now;
     lastWait = wait;
     lastCpu = cpu;
@@ -350,10 +381,13 @@ int measureFrames(double speed) {
   std::sort(lateTicks.begin(), lateTicks.end(),
             [](const LateTick& a, const LateTick& b) { return a.late_ms > b.late_ms; });
   std::printf("16 ms ticks over 33 ms late: %zu; the latest 10:\n", lateTicks.size());
-  for (std::size_t i = 0; i < std::min<std::size_t>(10, lateTicks.size()); ++i)
+  for (std::size_t i = 0; i < std::min<std::size_t>(10, lateTicks.size()); ++i) {
     std::printf("  %7.2f ms late at %6.2f s: GUI thread queued %6.2f ms, running %6.2f ms\n",
                 lateTicks[i].late_ms, lateTicks[i].at_s, lateTicks[i].queued_ms,
                 lateTicks[i].cpu_ms);
+    if (std::getenv("RB_MEASURE_STACKS"))
+      for (const QString& f : lateTicks[i].stack) std::printf("      %s\n", qPrintable(f));
+  }
   // Issue 14, target 4 (reported, never asserted): frames within 16 ms at the 99.9th percentile
   // and 33 ms at worst, the live PSD refreshed at least once a second.
   const double frameP999 = std::max(painter.paints.quantile(0.999), lateness.quantile(0.999));
