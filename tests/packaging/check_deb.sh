@@ -38,6 +38,11 @@ if command -v desktop-file-validate >/dev/null; then
   desktop-file-validate "$root/usr/share/applications/rollbench.desktop" || fail "invalid .desktop"
 fi
 
+commands=$(find "$root/usr/libexec" -name 'rollbench-cli-commands' -type f | head -n 1)
+[ -n "$commands" ] || fail "rollbench-cli-commands is not installed under /usr/libexec"
+# Every command but analyze runs in rollbench-cli-commands, which rollbench-cli finds relative to
+# itself.
+"$root/usr/bin/rollbench-cli" spectrum --help >/dev/null || fail "rollbench-cli cannot run its commands"
 version=$("$root/usr/bin/rollbench-cli" --version) || fail "rollbench-cli --version failed"
 grep -q "^rollbench-cli [0-9]" <<<"$version" || fail "unexpected version output: $version"
 echo "from the scratch root: $version"
