@@ -3,26 +3,17 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <cmath>
 #include <random>
 
+#include "cli_run.h"
+
 namespace {
 
-struct Run {
-  int exitCode;
-  QByteArray out, err;
-};
-
-Run cli(const QStringList& args) {
-  QProcess p;
-  p.start(ROLLBENCH_CLI, args);
-  p.waitForFinished(60000);
-  return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
-          p.readAllStandardError()};
-}
+using Run = rb::test::ProcessRun;
+using rb::test::cli;
 
 const QString kPhaseDat =
     QStringLiteral(ROLLBENCH_TEST_DATA "/oracles/allantools_phasedat_stable32/PHASE.DAT");

@@ -7,22 +7,13 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "cli_run.h"
 #include "test_data.h"
 
 namespace {
 
-struct Run {
-  int exitCode;
-  QProcess::ExitStatus status;
-  QByteArray out, err;
-};
-
-Run cli(const QStringList& args) {
-  QProcess p;
-  p.start(ROLLBENCH_CLI, args);
-  p.waitForFinished(60000);
-  return {p.exitCode(), p.exitStatus(), p.readAllStandardOutput(), p.readAllStandardError()};
-}
+using Run = rb::test::ProcessRun;
+using rb::test::cli;
 
 QString seapath(const char* unit) {
   return rb::test::dataPath(

@@ -13,16 +13,13 @@
 #include <QtTest>
 
 #include "archive/archive_connection.h"
+#include "cli_run.h"
 #include "pg_cluster.h"
 #include "sample_sessions.h"
 
 namespace {
 
-struct Run {
-  int exitCode;
-  QByteArray out, err;
-  QJsonObject json() const { return QJsonDocument::fromJson(out).object(); }
-};
+using Run = rb::test::ProcessRun;
 
 QString sha256Of(const QString& path) {
   QFile f(path);
@@ -45,15 +42,11 @@ class TestCliArchive : public QObject {
   QString db(const QString& user = "rb_dba") const { return pg_.url(user, "postgres"); }
   Run cli(const QStringList& args, const QString& passfile = {}) {
     argumentsSeen_ << args;
-    QProcess p;
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.remove("PGPASSFILE");
     env.insert("HOME", dir_.path());  // no ~/.pgpass of the machine's user
     if (!passfile.isEmpty()) env.insert("PGPASSFILE", passfile);
-    p.setProcessEnvironment(env);
-    p.start(ROLLBENCH_CLI, args);
-    p.waitForFinished(120000);
-    return {p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
+    return rb::test::cli(args, env);
   }
 
  private slots:

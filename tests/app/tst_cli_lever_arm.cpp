@@ -8,23 +8,15 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "cli_run.h"
 #include "program/roll_response.h"
 #include "sample_sessions.h"
 #include "session/session_prediction.h"
 
 namespace {
 
-struct Run {
-  int exitCode;
-  QByteArray out, err;
-};
-
-Run cli(const QStringList& args) {
-  QProcess p;
-  p.start(ROLLBENCH_CLI, args);
-  p.waitForFinished(120000);
-  return {p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
-}
+using Run = rb::test::ProcessRun;
+using rb::test::cli;
 
 QJsonObject json(const QStringList& args) {
   const Run r = cli(args + QStringList{"--json"});

@@ -5,7 +5,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QTemporaryDir>
 #include <QTextStream>
 #include <QtTest>
@@ -13,19 +12,12 @@
 #include <numbers>
 #include <random>
 
+#include "cli_run.h"
+
 namespace {
 
-struct Run {
-  int exitCode;
-  QByteArray out, err;
-};
-
-Run cli(const QStringList& args) {
-  QProcess p;
-  p.start(ROLLBENCH_CLI, args);
-  p.waitForFinished(120000);
-  return {p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
-}
+using Run = rb::test::ProcessRun;
+using rb::test::cli;
 
 constexpr double kGain = 0.95, kNoise = 0.02, kRate = 4.0;
 

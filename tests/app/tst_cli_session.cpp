@@ -11,22 +11,14 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "cli_run.h"
+
 namespace {
 
-struct Run {
-  int exitCode;
-  QProcess::ExitStatus status;
-  QByteArray out, err;
-};
+using Run = rb::test::ProcessRun;
 
 Run cli(const QStringList& args, const QString& nssDir = {}) {
-  QProcess p;
-  auto env = QProcessEnvironment::systemEnvironment();
-  if (!nssDir.isEmpty()) env.insert("ROLLBENCH_NSS_DIR", nssDir);  // never the user's database
-  p.setProcessEnvironment(env);
-  p.start(ROLLBENCH_CLI, args);
-  p.waitForFinished(120000);
-  return {p.exitCode(), p.exitStatus(), p.readAllStandardOutput(), p.readAllStandardError()};
+  return rb::test::cli(args, rb::test::environmentWithNss(nssDir));
 }
 
 QJsonObject json(const Run& r) {

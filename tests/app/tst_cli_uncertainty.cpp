@@ -5,24 +5,16 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <cmath>
 
+#include "cli_run.h"
+
 namespace {
 
-struct Run {
-  int exitCode;
-  QByteArray out, err;
-};
-
-Run cli(const QStringList& args) {
-  QProcess p;
-  p.start(ROLLBENCH_CLI, args);
-  p.waitForFinished(60000);
-  return {p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
-}
+using Run = rb::test::ProcessRun;
+using rb::test::cli;
 
 QStringList seapathPair() {
   const QString base = QString(ROLLBENCH_TEST_DATA) + "/field/openrvdas_NBP1406_";

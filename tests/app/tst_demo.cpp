@@ -11,22 +11,15 @@
 #include <QtTest>
 #include <cmath>
 
+#include "cli_run.h"
+
 namespace {
 
-struct Run {
-  int exitCode;
-  QByteArray out, err;
-};
+using Run = rb::test::ProcessRun;
 
+// Never the user's own certificate database.
 Run run(const QString& program, const QStringList& args, const QString& nssDir, int timeout_ms) {
-  QProcess p;
-  auto env = QProcessEnvironment::systemEnvironment();
-  env.insert("ROLLBENCH_NSS_DIR", nssDir);  // never the user's own certificate database
-  p.setProcessEnvironment(env);
-  p.start(program, args);
-  p.waitForFinished(timeout_ms);
-  return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
-          p.readAllStandardError()};
+  return rb::test::runProcess(program, args, rb::test::environmentWithNss(nssDir), timeout_ms);
 }
 
 // The checks both plans share: sigma, the verdict, the session and the signed protocol.
