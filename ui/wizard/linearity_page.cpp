@@ -2,10 +2,8 @@
 
 #include <QFormLayout>
 #include <QGroupBox>
-#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QRegularExpression>
-#include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
 
@@ -74,11 +72,7 @@ LinearityPage::LinearityPage(TestContext& context, hw::TestLifecycle& test, QWid
   form->addRow(boundLabel([] { return tr("Cycles per point"); }), cycles_);
   form->addRow(boundLabel([] { return tr("Tolerance on |K − 1|"); }), tolerance_);
   form->addRow(skip_);
-  auto* runRow = new QHBoxLayout;
-  runRow->addWidget(run_);
-  runRow->addWidget(stop_);
-  runRow->addWidget(progress_, 1);
-  form->addRow(runRow);
+  form->addRow(runRow(run_, stop_, progress_));
   form->addRow(eta_);
   require(periodsLabel, periods_);
   require(amplitudesLabel, amplitudes_);
@@ -98,14 +92,7 @@ LinearityPage::LinearityPage(TestContext& context, hw::TestLifecycle& test, QWid
   live_->setLabels([] { return tr("time, s"); }, [] { return tr("angle, °"); });
   live_->addChannel([] { return tr("stand x"); }, QColor(31, 119, 180));
   live_->addChannel([] { return tr("sensor y"); }, QColor(255, 127, 14));
-  auto* left = new QVBoxLayout;
-  left->addWidget(box);
-  left->addWidget(grid_, 1);
-  left->addWidget(summary_);
-  auto* right = new QVBoxLayout;
-  right->addWidget(chart_, 3);
-  right->addWidget(live_, 2);
-  layOutColumns(left, 2, right, 3);
+  layOutRecordingStep(box, grid_, summary_, chart_, live_);
   connectController();
 }
 

@@ -2,10 +2,8 @@
 
 #include <QFormLayout>
 #include <QGroupBox>
-#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QJsonArray>
-#include <QVBoxLayout>
 
 #include "common/retranslate.h"
 #include "plots/allan_plot.h"
@@ -48,11 +46,7 @@ RestPage::RestPage(TestContext& context, hw::TestLifecycle& test, QWidget* paren
   progress_->setTextVisible(false);
   form->addRow(boundLabel([] { return tr("Duration, min (device time)"); }), duration_);
   form->addRow(skip_);
-  auto* runRow = new QHBoxLayout;
-  runRow->addWidget(run_);
-  runRow->addWidget(stop_);
-  runRow->addWidget(progress_, 1);
-  form->addRow(runRow);
+  form->addRow(runRow(run_, stop_, progress_));
   table_ = new QTableWidget(0, 3);
   table_->setObjectName("noiseTable");
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -66,14 +60,7 @@ RestPage::RestPage(TestContext& context, hw::TestLifecycle& test, QWidget* paren
   live_ = new StripChart;
   live_->setLabels([] { return tr("time, s"); }, [] { return tr("angle, °"); });
   live_->addChannel([] { return tr("sensor y"); }, QColor(255, 127, 14));
-  auto* left = new QVBoxLayout;
-  left->addWidget(box);
-  left->addWidget(table_, 1);
-  left->addWidget(summary_);
-  auto* right = new QVBoxLayout;
-  right->addWidget(plot_, 3);
-  right->addWidget(live_, 2);
-  layOutColumns(left, 2, right, 3);
+  layOutRecordingStep(box, table_, summary_, plot_, live_);
   connectController();
 }
 

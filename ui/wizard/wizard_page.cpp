@@ -43,6 +43,26 @@ void WizardPage::addProblemLine() {
   if (layout()) layout()->addWidget(problem_);
 }
 
+void WizardPage::layOutRecordingStep(QWidget* controls, QWidget* results, QWidget* summary,
+                                     QWidget* plot, QWidget* live) {
+  auto* left = new QVBoxLayout;
+  left->addWidget(controls);
+  left->addWidget(results, 1);
+  left->addWidget(summary);
+  auto* right = new QVBoxLayout;
+  right->addWidget(plot, 3);
+  right->addWidget(live, 2);
+  layOutColumns(left, 2, right, 3);
+}
+
+QHBoxLayout* WizardPage::runRow(QWidget* run, QWidget* stop, QWidget* progress) {
+  auto* row = new QHBoxLayout;
+  row->addWidget(run);
+  row->addWidget(stop);
+  row->addWidget(progress, 1);
+  return row;
+}
+
 void WizardPage::require(QLabel* label, QWidget* field) {
   // After the label's own text binding, so the asterisk comes back in every language.
   retranslate(label, "required", [label] {

@@ -40,6 +40,12 @@ class WizardPage : public QWizardPage {
   // problem line.
   template <typename Left, typename Right>
   void layOutColumns(Left* left, int leftStretch, Right* right, int rightStretch);
+  // A recording step's page (rest, linearity): its controls, the table of its results and a
+  // summary on the left; its plot over the live strip chart on the right.
+  void layOutRecordingStep(QWidget* controls, QWidget* results, QWidget* summary, QWidget* plot,
+                           QWidget* live);
+  // The row under a step's controls: run, stop, and the progress bar taking the rest.
+  static QHBoxLayout* runRow(QWidget* run, QWidget* stop, QWidget* progress);
 
   TestContext& context_;
 
