@@ -9,6 +9,7 @@ add_library(rollbench_dsp STATIC
   huge_pages.cpp
   lag_window.cpp
   line_reproduction.cpp
+  memory_policy.cpp
   record_analysis.cpp
   interpolation.cpp
   resample.cpp

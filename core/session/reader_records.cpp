@@ -56,12 +56,16 @@ AnalysisRecord rowToAnalysis(const QSqlQuery& q) {
 
 // A 1 kHz result is megabytes of JSON: in a UTF-8 file it is read as BLOB, its bytes as stored,
 // rather than converted to UTF-16 by SQLite and back to UTF-8 for the parser.
-QString analysisColumns(bool utf8) {
+// Without the result, its column reads as NULL (an empty object).
+QString analysisColumns(bool utf8, SessionReader::Part part = SessionReader::Part::Whole) {
+  const bool whole = part == SessionReader::Part::Whole;
   return QStringLiteral(
              "SELECT id, run_id, kind, revision, parent_id, created_utc, actor, reason,"
              " reference_stream, device_stream, %1, %2, software_version, git_hash FROM analyses")
       .arg(utf8 ? "CAST(parameters_json AS BLOB)" : "parameters_json",
-           utf8 ? "CAST(result_json AS BLOB)" : "result_json");
+           !whole ? "NULL"
+           : utf8 ? "CAST(result_json AS BLOB)"
+                  : "result_json");
 }
 
 }  // namespace
@@ -146,18 +150,19 @@ std::optional<RunInfo> SessionReader::lastRun(RunKind kind) const {
   return best;
 }
 
-std::vector<AnalysisRecord> SessionReader::analyses() const {
+std::vector<AnalysisRecord> SessionReader::analyses(Part part) const {
   std::vector<AnalysisRecord> out;
-  QSqlQuery q = sql::run(d_->db(), analysisColumns(d_->utf8Text) + QStringLiteral(" ORDER BY id"));
+  QSqlQuery q =
+      sql::run(d_->db(), analysisColumns(d_->utf8Text, part) + QStringLiteral(" ORDER BY id"));
   while (q.next()) out.push_back(rowToAnalysis(q));
   return out;
 }
 
-std::optional<AnalysisRecord> SessionReader::latestAnalysis(qint64 runId,
-                                                            const QString& kind) const {
+std::optional<AnalysisRecord> SessionReader::latestAnalysis(qint64 runId, const QString& kind,
+                                                            Part part) const {
   QSqlQuery q =
       sql::run(d_->db(),
-               analysisColumns(d_->utf8Text) +
+               analysisColumns(d_->utf8Text, part) +
                    QStringLiteral(" WHERE run_id = ? AND kind = ? ORDER BY revision DESC LIMIT 1"),
                {runId, kind});
   if (!q.next()) return std::nullopt;
@@ -174,9 +179,9 @@ std::optional<AnalysisRecord> SessionReader::latestAnalysisOfKind(const QString&
   return rowToAnalysis(q);
 }
 
-std::optional<AnalysisRecord> SessionReader::analysis(qint64 id) const {
-  QSqlQuery q =
-      sql::run(d_->db(), analysisColumns(d_->utf8Text) + QStringLiteral(" WHERE id = ?"), {id});
+std::optional<AnalysisRecord> SessionReader::analysis(qint64 id, Part part) const {
+  QSqlQuery q = sql::run(
+      d_->db(), analysisColumns(d_->utf8Text, part) + QStringLiteral(" WHERE id = ?"), {id});
   if (!q.next()) return std::nullopt;
   return rowToAnalysis(q);
 }

@@ -6,6 +6,9 @@
 #include "session/reader_state.h"
 #include "session/schema.h"
 
+#include <QSqlQuery>
+#include <limits>
+
 namespace rb::session {
 namespace {
 
@@ -27,6 +30,28 @@ void readSchema(SessionReader::Impl& d) {
   d.state = keys.value(schema::kStateKey);
   d.utf8Text =
       sql::scalar(d.db(), QStringLiteral("PRAGMA encoding")).toString() == QLatin1String("UTF-8");
+}
+
+// Room for the samples of the chunks that overlap the window (an upper bound): a 900 k-sample
+// stream grown by doubling held ~1.6x its size at its last reallocation. Advice only: a count
+// that cannot be read or allocated (a damaged chunk table) leaves the series to grow.
+void reserveFor(sql::Connection& c, qint64 streamId, const TimeWindow& window,
+                dsp::TimedSeries& out) {
+  QSqlQuery count(c.db());
+  count.prepare(
+      QStringLiteral("SELECT coalesce(sum(sample_count), 0) FROM chunks"
+                     " WHERE stream_id = ? AND last_s >= ? AND first_s <= ?"));
+  count.addBindValue(streamId);
+  count.addBindValue(std::max(window.start_s, -std::numeric_limits<double>::max()));
+  count.addBindValue(std::min(window.end_s, std::numeric_limits<double>::max()));
+  if (!count.exec() || !count.next()) return;
+  try {
+    const auto bound = static_cast<std::size_t>(std::max<qint64>(0, count.value(0).toLongLong()));
+    out.time_s.reserve(bound);
+    out.value.reserve(bound);
+  } catch (const std::exception&) {  // std::length_error, std::bad_alloc
+    out = {};
+  }
 }
 
 }  // namespace
@@ -83,6 +108,7 @@ dsp::TimedSeries SessionReader::readStream(qint64 streamId, const TimeWindow& wi
   ChunkReadStats local;
   ChunkReadStats& st = stats ? *stats : local;
   dsp::TimedSeries out;
+  reserveFor(d_->db(), streamId, window, out);
   double last = -INFINITY;
   qint64 nextSeq = 0;
   QStringList problems;

@@ -59,11 +59,15 @@ class SessionReader {
   std::optional<RunInfo> run(qint64 id) const;
   std::optional<RunInfo> lastRun(RunKind kind) const;  // latest by start time
 
-  std::vector<AnalysisRecord> analyses() const;  // all revisions, by id
-  std::optional<AnalysisRecord> latestAnalysis(qint64 runId, const QString& kind) const;
+  // What of an analysis is read: all of it, or all but its result (left empty): a 1 kHz
+  // result is ~20 MB of JSON, not worth parsing for its parameters or its revision.
+  enum class Part { Whole, WithoutResult };
+  std::vector<AnalysisRecord> analyses(Part part = Part::Whole) const;  // all revisions, by id
+  std::optional<AnalysisRecord> latestAnalysis(qint64 runId, const QString& kind,
+                                               Part part = Part::Whole) const;
   // Of any run: the newest revision of the last run (by id) with an analysis of this kind.
   std::optional<AnalysisRecord> latestAnalysisOfKind(const QString& kind) const;
-  std::optional<AnalysisRecord> analysis(qint64 id) const;
+  std::optional<AnalysisRecord> analysis(qint64 id, Part part = Part::Whole) const;
 
   // The content digest of the evidence (content_digest.h; docs/session-format.md defines it byte
   // for byte): as the last close stored it (64 lowercase hex; empty when the file was never

@@ -33,7 +33,8 @@ NewAnalysis makeAnalysis(const SessionReader& reader, qint64 runId, DynamicParam
   NewAnalysis a;
   a.runId = runId;
   a.kind = QStringLiteral("dynamic");
-  if (auto latest = reader.latestAnalysis(runId, a.kind)) a.parentId = latest->id;
+  if (auto latest = reader.latestAnalysis(runId, a.kind, SessionReader::Part::WithoutResult))
+    a.parentId = latest->id;
   a.reason = reason;
   a.referenceStream = streams.reference;
   a.deviceStream = streams.device;

@@ -81,8 +81,11 @@ void SessionWriter::setRunStart(RunId run, double start_s) {
 qint64 SessionWriter::storeAnalysis(const NewAnalysis& a) {
   requireUsable(*d_, "storeAnalysis()");
   qint64 id = 0;
-  const QString result = compact(a.result);
-  const QString hash = QString::fromLatin1(sha256Hex(result.toUtf8()));
+  // A 1 kHz result is ~20 MB of JSON: bound as its UTF-8 bytes and cast to TEXT in SQL (the
+  // same stored text), not as a UTF-16 QString that SQLite translates back (over 100 MB more at
+  // the peak of a re-analysis). A UTF-16 file (none is made) takes the string.
+  const QByteArray resultUtf8 = QJsonDocument(a.result).toJson(QJsonDocument::Compact);
+  const QString hash = QString::fromLatin1(sha256Hex(resultUtf8));
   d_->guarded([&] {
     d_->ensureTransaction();
     const int revision =
@@ -91,18 +94,22 @@ qint64 SessionWriter::storeAnalysis(const NewAnalysis& a) {
                                    " WHERE run_id = ? AND kind = ?"),
                     {a.runId, a.kind})
             .toInt();
+    const bool utf8 = sql::scalar(d_->db(), QStringLiteral("PRAGMA encoding")).toString() ==
+                      QLatin1String("UTF-8");
     QSqlQuery q =
         sql::run(d_->db(),
                  QStringLiteral(
                      "INSERT INTO analyses (run_id, kind, revision, parent_id, created_utc, actor,"
                      " reason, reference_stream, device_stream, parameters_json, result_json,"
                      " result_sha256, software_version, git_hash)"
-                     " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"),
+                     " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, %1, ?, ?, ?)")
+                     .arg(utf8 ? "CAST(? AS TEXT)" : "?"),
                  {a.runId, a.kind, revision,
                   a.parentId ? QVariant(*a.parentId) : QVariant(QMetaType::fromType<qint64>()),
                   sql::utcNow(), d_->actor, a.reason, a.referenceStream, a.deviceStream,
-                  compact(a.parameters), result, hash, QString::fromLatin1(rb::kVersion),
-                  QString::fromLatin1(rb::kGitHash)});
+                  compact(a.parameters),
+                  utf8 ? QVariant(resultUtf8) : QVariant(QString::fromUtf8(resultUtf8)), hash,
+                  QString::fromLatin1(rb::kVersion), QString::fromLatin1(rb::kGitHash)});
     id = q.lastInsertId().toLongLong();
     appendAudit(d_->db(), d_->actor, QStringLiteral("analysis.store"),
                 compact({{"id", id},

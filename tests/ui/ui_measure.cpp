@@ -18,6 +18,7 @@
 #include <map>
 
 #include "browser/session_view.h"
+#include "dsp/memory_policy.h"
 #include "main/main_window.h"
 #include "session/session_import.h"
 #include "ui_test_support.h"
@@ -170,7 +171,9 @@ int makeSession(const QString& path) {
 }
 
 // In a fresh process: the main window, then the session opened read-only, then re-analysed.
+// With the GUI's malloc policy (app/gui/main.cpp).
 int measureRss(const QString& path) {
+  dsp::returnLargeBlocksToSystem();
   QTemporaryDir tmp;
   test::isolateSettings(tmp);
   ui::AppSettings settings;

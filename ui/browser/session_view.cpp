@@ -7,7 +7,6 @@
 #include <QPushButton>
 #include <QSplitter>
 #include <QVBoxLayout>
-
 #include "common/background.h"
 #include "common/retranslate.h"
 #include "plots/plot_tools.h"
@@ -20,7 +19,7 @@ struct SessionView::Loaded {
   session::SessionMetadata metadata;
   std::vector<session::RunInfo> runs;
   std::optional<session::AnalysisRecord> dynamic, linearity;
-  std::vector<session::AnalysisRecord> revisions;  // of the dynamic run, oldest first
+  std::vector<Revision> revisions;  // of the dynamic run, oldest first
   session::IntegrityReport integrity;
   std::vector<session::ProtocolRecord> protocols;
   session::VerdictInputs verdictInputs;
@@ -37,6 +36,13 @@ dsp::Spectrum psdFromJson(const QJsonObject& result) {
 }
 
 namespace {
+
+// The result without its arrays (the PSD, Welch's PSD, the transfer function, the correlation).
+QJsonObject withoutArrays(QJsonObject result) {
+  for (const char* key : {"psd", "welch_psd", "transfer", "error_correlation_deg2"})
+    result.remove(QLatin1String(key));
+  return result;
+}
 
 QString kindText(session::RunKind kind) {
   switch (kind) {
@@ -163,17 +169,25 @@ void SessionView::load(const QString& path, bool keepLog) {
         data.protocols = reader.protocols();
         data.verdictInputs = session::verdictInputs(reader);
         const auto run = reader.lastRun(session::RunKind::Dynamic);
-        if (run) data.dynamic = reader.latestAnalysis(run->id, "dynamic");
-        for (const auto& a : reader.analyses()) {
-          if (a.kind == "linearity") data.linearity = a;
-          if (run && a.kind == "dynamic" && a.runId == run->id) data.revisions.push_back(a);
+        // One result parsed at a time, its arrays dropped before the next is read.
+        using Part = session::SessionReader::Part;
+        for (const auto& head : reader.analyses(Part::WithoutResult)) {
+          if (head.kind == "linearity") data.linearity = reader.analysis(head.id);
+          if (!run || head.kind != "dynamic" || head.runId != run->id) continue;
+          Revision r{*reader.analysis(head.id), {}};
+          r.psd = psdFromJson(r.record.result);
+          r.record.result = withoutArrays(std::move(r.record.result));
+          data.revisions.push_back(std::move(r));
         }
+        // The latest revision (as SessionReader::latestAnalysis picks it).
+        for (const auto& r : data.revisions)
+          if (!data.dynamic || r.record.revision > data.dynamic->revision) data.dynamic = r.record;
         return data;
       },
       [this, path](Loaded data) {
         if (path != path_) return;  // another session was opened meanwhile
-        retranslate(summary_, "summary", [this, data] { show(data); });
-        showRevisions(data.revisions);
+        showRevisions(std::move(data.revisions));
+        retranslate(summary_, "summary", [this, data = std::move(data)] { show(data); });
         reanalyse_->setEnabled(dynamicRun_.has_value());
         verify_->setEnabled(true);
         emit loaded(path_);
@@ -202,15 +216,16 @@ QString revisionText(const session::AnalysisRecord& a) {
 
 }  // namespace
 
-void SessionView::showRevisions(const std::vector<session::AnalysisRecord>& revisions) {
-  shownRevisions_ = revisions;
+void SessionView::showRevisions(std::vector<Revision> revisions) {
+  shownRevisions_ = std::move(revisions);
+  const std::size_t count = shownRevisions_.size();
   {
     const QSignalBlocker quiet(revisions_);
     revisions_->clear();
-    for (std::size_t i = 0; i < revisions.size(); ++i) {
+    for (std::size_t i = 0; i < count; ++i) {
       auto* item = new QListWidgetItem;
       item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
-      item->setCheckState(i + 1 == revisions.size() ? Qt::Checked : Qt::Unchecked);
+      item->setCheckState(i + 1 == count ? Qt::Checked : Qt::Unchecked);
       revisions_->addItem(item);
     }
   }
@@ -218,7 +233,8 @@ void SessionView::showRevisions(const std::vector<session::AnalysisRecord>& revi
   retranslate(revisions_, "revisions", [this] {
     const QSignalBlocker quiet(revisions_);
     for (int row = 0; row < revisions_->count(); ++row)
-      revisions_->item(row)->setText(revisionText(shownRevisions_[static_cast<std::size_t>(row)]));
+      revisions_->item(row)->setText(
+          revisionText(shownRevisions_[static_cast<std::size_t>(row)].record));
   });
   overlayRevisions();
 }
@@ -228,13 +244,13 @@ void SessionView::overlayRevisions() {
   psd_->removeCurves();
   for (int row = 0; row < revisions_->count(); ++row) {
     if (revisions_->item(row)->checkState() != Qt::Checked) continue;
-    const auto& a = shownRevisions_[static_cast<std::size_t>(row)];
+    const auto& [a, psd] = shownRevisions_[static_cast<std::size_t>(row)];
     const double sigma = a.result.value("error_rms_deg").toDouble();
     psd_->setCurve(
         [revision = a.revision, sigma] {
           return tr("rev. %1: σ %2°").arg(revision).arg(QLocale().toString(sigma, 'f', 4));
         },
-        kRevisionColors[row % 5], psdFromJson(a.result));
+        kRevisionColors[row % 5], psd);
   }
   psd_->fitToData();
   psd_->replot();

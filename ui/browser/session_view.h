@@ -46,10 +46,16 @@ class SessionView : public QWidget {
 
  private:
   struct Loaded;
+  // A revision as the view holds it: its result without the arrays, its PSD apart (a 1 kHz
+  // result's JSON holds ~10^6 numbers the view never shows).
+  struct Revision {
+    session::AnalysisRecord record;
+    dsp::Spectrum psd;
+  };
   void load(const QString& path, bool keepLog);
   void clearView(bool keepLog);
   void show(const Loaded& data);
-  void showRevisions(const std::vector<session::AnalysisRecord>& revisions);
+  void showRevisions(std::vector<Revision> revisions);
   void overlayRevisions();
 
   QString path_;
@@ -61,7 +67,7 @@ class SessionView : public QWidget {
   QDoubleSpinBox* maxLag_;
   QListWidget* log_;
   QListWidget* revisions_;
-  std::vector<session::AnalysisRecord> shownRevisions_;
+  std::vector<Revision> shownRevisions_;
   QPushButton *reanalyse_, *verify_;
   std::optional<qint64> dynamicRun_;
   QString nssDirectory_;

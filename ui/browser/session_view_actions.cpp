@@ -29,7 +29,8 @@ void SessionView::reanalyse() {
         session::DynamicParameters p;
         {
           session::SessionReader reader(path);
-          if (auto stored = reader.latestAnalysis(run, "dynamic")) {
+          if (auto stored = reader.latestAnalysis(run, "dynamic",
+                                                  session::SessionReader::Part::WithoutResult)) {
             p = session::parametersFromJson(stored->parameters);
           }
         }
