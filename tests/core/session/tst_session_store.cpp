@@ -1,6 +1,9 @@
 // Round trip, re-analysis with revisions, reproduction to 1e-12, comparison, import of the real
 // NBP1406 Seapath pair.
+#include <QCryptographicHash>
 #include <QJsonArray>
+#include <QJsonDocument>
+#include <QSqlQuery>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <cmath>
@@ -12,6 +15,7 @@
 #include "session/session_import.h"
 #include "session/session_reader.h"
 #include "session/session_review.h"
+#include "session/sql_util.h"
 #include "session_fixture.h"
 #include "test_data.h"
 #include "version/version.h"
@@ -30,6 +34,8 @@ class SessionStoreTest : public QObject {
   void roundTripIsExact();
   void metadataRoundTrip();
   void reanalysisKeepsOriginal();
+  void storesTheResultAsCompactText();
+  void readsAnalysesWithoutTheirResult();
   void reproductionTo1e12();
   void comparesSerialNumbers();
   void importsRealSeapathPair();
@@ -129,6 +135,54 @@ void SessionStoreTest::reanalysisKeepsOriginal() {
   const auto audit = reader.audit();
   QCOMPARE(audit.back().action, QStringLiteral("session.close"));
   QCOMPARE(audit.back().actor, QStringLiteral("QA: B. Reviewer"));
+}
+
+// The result is bound as UTF-8 bytes cast to TEXT (no UTF-16 copy): the column must still be
+// TEXT holding exactly QJsonDocument's compact text (what a QString binding stored), its SHA-256
+// the stored one, and a non-ASCII reason and result string must survive.
+void SessionStoreTest::storesTheResultAsCompactText() {
+  const auto rec = testing::makeRecording(60, 20, 0.1, 5);
+  const QString path = record("text.rbsession", rec, 20);
+  const qint64 run = SessionReader(path).runs().front().id;
+  NewAnalysis a;
+  a.runId = run;
+  a.kind = QStringLiteral("note");
+  a.reason = QStringLiteral("σ check, 5°");
+  a.result = QJsonObject{{"text", QStringLiteral("Крен ±0.1° — ok")}, {"value", 0.1 + 0.2}};
+  const AnalysisRecord stored = storeAnalysis(path, a, "QA");
+  QCOMPARE(stored.result, a.result);
+  QCOMPARE(stored.reason, a.reason);
+  const QByteArray expected = QJsonDocument(a.result).toJson(QJsonDocument::Compact);
+  sql::Connection c(path, true);
+  QSqlQuery q = sql::run(c,
+                         QStringLiteral("SELECT typeof(result_json), CAST(result_json AS BLOB),"
+                                        " result_sha256 FROM analyses WHERE id = ?"),
+                         {stored.id});
+  QVERIFY(q.next());
+  QCOMPARE(q.value(0).toString(), QStringLiteral("text"));
+  QCOMPARE(q.value(1).toByteArray(), expected);
+  QCOMPARE(q.value(2).toString().toLatin1(),
+           QCryptographicHash::hash(expected, QCryptographicHash::Sha256).toHex());
+  QVERIFY(SessionReader(path).verify().ok());
+}
+
+void SessionStoreTest::readsAnalysesWithoutTheirResult() {
+  const auto rec = testing::makeRecording(60, 20, 0.1, 6);
+  const QString path = record("heads.rbsession", rec, 20);
+  const SessionReader reader(path);
+  const qint64 run = reader.runs().front().id;
+  const AnalysisRecord whole = *reader.latestAnalysis(run, "dynamic");
+  QVERIFY(whole.result.contains("psd"));
+  using Part = SessionReader::Part;
+  for (const AnalysisRecord& head : {*reader.latestAnalysis(run, "dynamic", Part::WithoutResult),
+                                     *reader.analysis(whole.id, Part::WithoutResult),
+                                     reader.analyses(Part::WithoutResult).front()}) {
+    QCOMPARE(head.id, whole.id);
+    QCOMPARE(head.revision, whole.revision);
+    QCOMPARE(head.parameters, whole.parameters);
+    QCOMPARE(head.reason, whole.reason);
+    QVERIFY(head.result.isEmpty());
+  }
 }
 
 void SessionStoreTest::reproductionTo1e12() {
