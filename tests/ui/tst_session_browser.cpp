@@ -5,6 +5,7 @@
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <algorithm>
 
 #include "browser/session_browser.h"
 #include "browser/session_view.h"
@@ -125,6 +126,15 @@ void TestSessionBrowser::opensReanalysesAndVerifies() {
   QCOMPARE(revisions->item(1)->checkState(), Qt::Checked);
   auto* plot = view.findChild<ui::SpectrumPlot*>();
   QCOMPARE(plot->curveCount(), 1);
+  // The curve is the stored PSD of rev. 2 (the view keeps it apart from the result's JSON):
+  // decimated by peaks, so its largest density survives exactly.
+  const dsp::Spectrum stored = ui::psdFromJson(reader.latestAnalysis(run->id, "dynamic")->result);
+  double storedTop = 0.0, shownTop = 0.0;
+  for (std::size_t i = 0; i < stored.density.size(); ++i)
+    if (stored.frequency_hz[i] > 0.0) storedTop = std::max(storedTop, stored.density[i]);
+  for (const auto& point : *plot->graph(0)->data()) shownTop = std::max(shownTop, point.value);
+  QVERIFY(storedTop > 0.0);
+  QCOMPARE(shownTop, storedTop);
   revisions->item(0)->setCheckState(Qt::Checked);
   QCOMPARE(plot->curveCount(), 2);
   QVERIFY(plot->graph(0)->name().startsWith("rev. 1") &&
