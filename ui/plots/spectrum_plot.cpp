@@ -55,14 +55,30 @@ void SpectrumPlot::setCurve(const QString& name, const QColor& color,
   int index = indexOf(name);
   if (index < 0) index = addLine(name, color);
   // A log axis cannot show non-positive values; skip them rather than draw spikes.
+  const auto skipped = [this](double f, double v) {
+    return (logY() && (v <= 0.0 || f <= 0.0)) || (logX() && f <= 0.0);
+  };
+  const std::size_t n = std::min(values.size(), frequency_hz.size());
+  // Usually only leading bins (0 Hz) are skipped: then the spectrum is decimated in place, with
+  // no copy of its ~10^5 bins on the GUI thread (each a fresh mmap under the GUI's malloc policy).
+  std::size_t first = 0;
+  while (first < n && skipped(frequency_hz[first], values[first])) ++first;
+  std::size_t i = first;
+  while (i < n && !skipped(frequency_hz[i], values[i])) ++i;
+  if (i == n) {
+    const SpectrumPoints points =
+        peakDecimate(frequency_hz.subspan(first, n - first), values.subspan(first, n - first),
+                     kMaxPoints, logX());
+    setLineData(index, points.frequency_hz, points.value);
+    return;
+  }
   std::vector<double> keys, shown;
-  keys.reserve(values.size());
-  shown.reserve(values.size());
-  for (std::size_t i = 0; i < values.size() && i < frequency_hz.size(); ++i) {
-    if (logY() && (values[i] <= 0.0 || frequency_hz[i] <= 0.0)) continue;
-    if (logX() && frequency_hz[i] <= 0.0) continue;
-    keys.push_back(frequency_hz[i]);
-    shown.push_back(values[i]);
+  keys.reserve(n);
+  shown.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (skipped(frequency_hz[k], values[k])) continue;
+    keys.push_back(frequency_hz[k]);
+    shown.push_back(values[k]);
   }
   const SpectrumPoints points = peakDecimate(keys, shown, kMaxPoints, logX());
   setLineData(index, points.frequency_hz, points.value);
