@@ -13,7 +13,6 @@
 
 #include "common/app_settings.h"
 #include "common/language.h"
-#include "dsp/memory_policy.h"
 #include "main/main_window.h"
 #include "recorder/test_lifecycle.h"
 #include "version/version.h"
@@ -86,7 +85,6 @@ class Gui {
 int main(int argc, char** argv) {
   QElapsedTimer sinceStart;
   sinceStart.start();
-  rb::dsp::returnLargeBlocksToSystem();  // a long session: freed analyses go back to the system
   QApplication app(argc, argv);
   QApplication::setOrganizationName("RollBench");
   QApplication::setApplicationName("rollbench");

@@ -7,10 +7,9 @@
 
 namespace rb::dsp {
 
-void returnLargeBlocksToSystem() {
+void releaseFreedMemory() {
 #if defined(__GLIBC__)
-  // Setting the threshold also turns glibc's dynamic adjustment of it off.
-  mallopt(M_MMAP_THRESHOLD, 1 << 20);
+  malloc_trim(0);
 #endif
 }
 

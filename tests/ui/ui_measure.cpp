@@ -28,7 +28,6 @@
 #include <thread>
 
 #include "browser/session_view.h"
-#include "dsp/memory_policy.h"
 #include "main/main_window.h"
 #include "session/session_import.h"
 #include "ui_test_support.h"
@@ -275,9 +274,7 @@ long rssKb(const char* key) {
   return -1;
 }
 
-// With the GUI's malloc policy (app/gui/main.cpp), as rss below.
 int measureFrames(double speed) {
-  dsp::returnLargeBlocksToSystem();
   QTemporaryDir tmp;
   test::isolateSettings(tmp);
   hw::TestLifecycle test;
@@ -426,9 +423,7 @@ int makeSession(const QString& path) {
 }
 
 // In a fresh process: the main window, then the session opened read-only, then re-analysed.
-// With the GUI's malloc policy (app/gui/main.cpp).
 int measureRss(const QString& path) {
-  dsp::returnLargeBlocksToSystem();
   QTemporaryDir tmp;
   test::isolateSettings(tmp);
   ui::AppSettings settings;

@@ -9,6 +9,7 @@
 #include <QVBoxLayout>
 #include "common/background.h"
 #include "common/retranslate.h"
+#include "dsp/memory_policy.h"
 #include "plots/plot_tools.h"
 #include "report/signing.h"
 #include "session/session_review.h"
@@ -190,6 +191,7 @@ void SessionView::load(const QString& path, bool keepLog) {
         retranslate(summary_, "summary", [this, data = std::move(data)] { show(data); });
         reanalyse_->setEnabled(dynamicRun_.has_value());
         verify_->setEnabled(true);
+        dsp::releaseFreedMemory();  // the reading's and the replaced view's buffers
         emit loaded(path_);
       },
       [this, path](const QString& error) {
