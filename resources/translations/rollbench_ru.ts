@@ -726,7 +726,7 @@
 <context>
     <name>rb::hw::TestLifecycle</name>
     <message>
-        <location filename="../../hardware/recorder/test_lifecycle.cpp" line="+22"/>
+        <location filename="../../hardware/recorder/test_lifecycle.cpp" line="+39"/>
         <source>another run is live: %1</source>
         <translation>уже идёт другой прогон: %1</translation>
     </message>
@@ -2887,7 +2887,7 @@
 <context>
     <name>rb::ui::LinearityPage</name>
     <message>
-        <location filename="../../ui/wizard/linearity_page.cpp" line="+33"/>
+        <location filename="../../ui/wizard/linearity_page.cpp" line="+31"/>
         <location filename="../../ui/wizard/linearity_page_run.cpp" line="+58"/>
         <location line="+60"/>
         <source>Linearity</source>
@@ -2944,7 +2944,7 @@
         <translation>Допуск на |K − 1|</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+19"/>
         <source>time, s</source>
         <translation>время, с</translation>
     </message>
@@ -2964,7 +2964,7 @@
         <translation>датчик y</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+22"/>
         <source>Run the linearity grid, or skip stage 1.</source>
         <translation>Выполните проверку линейности или пропустите этап 1.</translation>
     </message>
@@ -3791,7 +3791,7 @@
 <context>
     <name>rb::ui::RecordingPage</name>
     <message>
-        <location filename="../../ui/wizard/recording_page.cpp" line="+26"/>
+        <location filename="../../ui/wizard/recording_page.cpp" line="+28"/>
         <location filename="../../ui/wizard/recording_page_run.cpp" line="+135"/>
         <source>Recording</source>
         <translation>Запись</translation>
@@ -3802,18 +3802,18 @@
         <translation>Этап 2: стенд воспроизводит программу, датчик записывается по тем же часам. СПМ погрешности и σ оцениваются по мере записи.</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+18"/>
         <source>&amp;Start</source>
         <translation>&amp;Пуск</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location line="+132"/>
+        <location line="+136"/>
         <source>&amp;Pause view</source>
         <translation>&amp;Пауза графиков</translation>
     </message>
     <message>
-        <location line="-129"/>
+        <location line="-133"/>
         <source>Freezes the live plots; the recording goes on</source>
         <translation>Останавливает обновление графиков; запись продолжается</translation>
     </message>
@@ -3905,7 +3905,7 @@
         <translation>Оценка и состояние связи</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+38"/>
         <source>The recording is still running.</source>
         <translation>Запись ещё идёт.</translation>
     </message>
@@ -4174,7 +4174,7 @@
 <context>
     <name>rb::ui::RestPage</name>
     <message>
-        <location filename="../../ui/wizard/rest_page.cpp" line="+20"/>
+        <location filename="../../ui/wizard/rest_page.cpp" line="+18"/>
         <location filename="../../ui/wizard/rest_page_run.cpp" line="+73"/>
         <location line="+57"/>
         <source>Sensor at rest</source>
@@ -4216,7 +4216,7 @@
         <translation>Длительность, мин (время прибора)</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+14"/>
         <source>time, s</source>
         <translation>время, с</translation>
     </message>
@@ -4231,7 +4231,7 @@
         <translation>датчик y</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+11"/>
         <source>Record the sensor at rest, or skip the rest step.</source>
         <translation>Запишите датчик в покое или пропустите шаг покоя.</translation>
     </message>
@@ -5036,7 +5036,7 @@ error</source>
 <context>
     <name>rb::ui::SessionView</name>
     <message>
-        <location filename="../../ui/browser/session_view.cpp" line="+44"/>
+        <location filename="../../ui/browser/session_view.cpp" line="+51"/>
         <source>linearity</source>
         <translation>линейность</translation>
     </message>
@@ -5131,7 +5131,7 @@ error</source>
         <translation>Чтение %1…</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+41"/>
         <source>Open session</source>
         <translation>Открыть сеанс</translation>
     </message>
@@ -5146,7 +5146,7 @@ error</source>
         <translation>первый анализ</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+37"/>
         <source>rev. %1: σ %2°</source>
         <translation>ред. %1: σ %2°</translation>
     </message>
@@ -5252,12 +5252,12 @@ error</source>
     </message>
     <message>
         <location filename="../../ui/browser/session_view_actions.cpp" line="+11"/>
-        <location line="+38"/>
+        <location line="+39"/>
         <source>Re-analyse</source>
         <translation>Повторный анализ</translation>
     </message>
     <message>
-        <location line="-38"/>
+        <location line="-39"/>
         <source>The session has no dynamic run to re-analyse.</source>
         <translation>В сеансе нет динамического прогона для повторного анализа.</translation>
     </message>
@@ -5277,7 +5277,7 @@ error</source>
         <translation>Повторный анализ…</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+19"/>
         <source>Revision %1: σ = %2°</source>
         <translation>Редакция %1: σ = %2°</translation>
     </message>
@@ -5925,7 +5925,7 @@ error</source>
 <context>
     <name>rb::ui::WizardPage</name>
     <message>
-        <location filename="../../ui/wizard/wizard_page.cpp" line="+51"/>
+        <location filename="../../ui/wizard/wizard_page.cpp" line="+71"/>
         <source>Required</source>
         <translation>Обязательное поле</translation>
     </message>
