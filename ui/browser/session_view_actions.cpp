@@ -2,6 +2,7 @@
 #include "browser/session_signatures.h"
 #include "browser/session_view.h"
 #include "common/background.h"
+#include "dsp/memory_policy.h"
 #include "session/session_review.h"
 
 namespace rb::ui {
@@ -43,6 +44,9 @@ void SessionView::reanalyse() {
         log_->addItem(
             tr("Revision %1: σ = %2°").arg(record.revision).arg(QLocale().toString(sigma, 'f', 4)));
         emit reanalysed(sigma);
+        // The analysis's freed buffers stay resident in its pool thread's heap, which the
+        // reload (on another pool thread) cannot reuse: given back first.
+        dsp::releaseFreedMemory();
         load(path_, true);
       },
       [this](const QString& error) {
