@@ -41,6 +41,22 @@ double relative(double a, double b) {
   return std::abs(a - b) / std::abs(b);
 }
 
+// The results page's "In service" tab for these conditions, computed and shown; its σ and U as
+// shown against `truth` to 1e-9 relative (callers stop on QTest::currentTestFailed()).
+void checkShownPrediction(ui::ResultsPage& page, const program::ServicePrediction& truth,
+                          const char* name) {
+  page.initializePage();
+  QTRY_VERIFY_WITH_TIMEOUT(page.isComplete(), 60000);
+  QVERIFY2(page.prediction(), qPrintable(page.predictionText()));
+  auto* label = test::child<QLabel>(&page, "prediction");
+  const double sigma = label->property("predictedSigma").toDouble();
+  const double U = label->property("predictedU").toDouble();
+  qInfo("%s: shown sigma %.6f U %.6f, independent %.6f %.6f, uncovered %.3f", name, sigma, U,
+        truth.predictedRms_deg, truth.uncertainty.expanded_deg, truth.uncoveredShare);
+  QVERIFY(relative(sigma, truth.predictedRms_deg) < 1e-9);
+  QVERIFY(relative(U, truth.uncertainty.expanded_deg) < 1e-9);
+}
+
 int storedPredictions(const QString& path) {
   int n = 0;
   for (const auto& a : session::SessionReader(path).analyses()) n += a.kind == "prediction";
@@ -84,17 +100,10 @@ class TestResultsPrediction : public QObject {
     c.spectrum.psd = program::rollSpectrum(program::SeaSpectrum(sea), roll);
     context.conditions = c;
     ui::ResultsPage page(context);
-    page.initializePage();
-    QTRY_VERIFY_WITH_TIMEOUT(page.isComplete(), 60000);
-    QVERIFY2(page.prediction(), qPrintable(page.predictionText()));
-    auto* label = test::child<QLabel>(&page, "prediction");
     const auto truth = independent(path, {c.spectrum.psd, 0.0, 0.0});
-    const double sigma = label->property("predictedSigma").toDouble();
-    const double U = label->property("predictedU").toDouble();
-    qInfo("sea model: shown sigma %.6f U %.6f, independent %.6f %.6f, uncovered %.3f", sigma, U,
-          truth.predictedRms_deg, truth.uncertainty.expanded_deg, truth.uncoveredShare);
-    QVERIFY(relative(sigma, truth.predictedRms_deg) < 1e-9);
-    QVERIFY(relative(U, truth.uncertainty.expanded_deg) < 1e-9);
+    checkShownPrediction(page, truth, "sea model");
+    if (QTest::currentTestFailed()) return;
+    auto* label = test::child<QLabel>(&page, "prediction");
     QVERIFY(page.prediction()->leverArmsApplied);
     // The text shows the same numbers, rounded as shown.
     const QString text = page.predictionText();
@@ -144,17 +153,9 @@ class TestResultsPrediction : public QObject {
     c.spectrum = program::analyzeRecordSpectrum(record.series);
     context.conditions = c;
     ui::ResultsPage page(context);
-    page.initializePage();
-    QTRY_VERIFY_WITH_TIMEOUT(page.isComplete(), 60000);
-    QVERIFY2(page.prediction(), qPrintable(page.predictionText()));
-    auto* label = test::child<QLabel>(&page, "prediction");
     const auto truth = independent(path, program::recordCondition(record.series));
-    const double sigma = label->property("predictedSigma").toDouble();
-    const double U = label->property("predictedU").toDouble();
-    qInfo("LMG1903: shown sigma %.6f U %.6f, independent %.6f %.6f, uncovered %.3f", sigma, U,
-          truth.predictedRms_deg, truth.uncertainty.expanded_deg, truth.uncoveredShare);
-    QVERIFY(relative(sigma, truth.predictedRms_deg) < 1e-9);
-    QVERIFY(relative(U, truth.uncertainty.expanded_deg) < 1e-9);
+    checkShownPrediction(page, truth, "LMG1903");
+    if (QTest::currentTestFailed()) return;
     // The record's sampling enters U (a field record is not exact like a model).
     QVERIFY(page.prediction()->report.conditionDuration_s > 1000);
     // LMG1903's roll peaks near 14.7 s, beyond the 9 s tone: part of it is uncovered.
