@@ -290,9 +290,13 @@ std::size_t chooseMaxLag(std::size_t samples, double sampleRateHz, double lowest
   return std::min(m, samples - 1);
 }
 
-AnalysisResult analyzeDynamicError(std::span<const double> x, std::span<const double> yRaw,
-                                   double fs, const AnalysisOptions& o,
-                                   std::span<const std::uint8_t> valid) {
+namespace {
+
+// records: null, or what aligned records know (RecordInputs); without it, the budget takes the
+// grid's own resolutions.
+AnalysisResult analyze(std::span<const double> x, std::span<const double> yRaw, double fs,
+                       const AnalysisOptions& o, std::span<const std::uint8_t> valid,
+                       const RecordInputs* records) {
   checkInputs(x, yRaw, fs);
   const std::size_t nValid = countValid(valid, x.size());
   if (nValid < kMinimumSamples) {
@@ -324,16 +328,19 @@ AnalysisResult analyzeDynamicError(std::span<const double> x, std::span<const do
   // Welch's cross spectra on the other core while this one correlates: independent inputs and
   // outputs, so the result does not depend on the scheduling. Each segment's own mean is
   // removed and segments with a gap are left out, so the records need no centring for it.
-  // The records' resolutions (for the budget) go there too: two more passes over them.
+  // The grid's resolutions (for the budget, unless the records gave theirs) go there too: two
+  // more passes over them.
   const std::size_t segment = welchSegmentFor(nValid, r.maxLag);
   struct Beside {
     CrossSpectra spectra;
     double stepX = 0.0, stepY = 0.0;
   };
-  auto beside = std::async(std::launch::async, [x, y, yRaw, fs, segment, valid] {
+  auto beside = std::async(std::launch::async, [x, y, yRaw, fs, segment, valid, records] {
     Beside b{gapFreeSpectra(x, y, fs, segment, valid)};
-    b.stepX = quantisationStep(x);
-    b.stepY = quantisationStep(yRaw);
+    if (!records) {
+      b.stepX = quantisationStep(x);
+      b.stepY = quantisationStep(yRaw);
+    }
     return b;
   });
   const Correlations c = correlateAndSplit(x, y, meanX, meanY, valid, fs, r.maxLag);
@@ -350,14 +357,35 @@ AnalysisResult analyzeDynamicError(std::span<const double> x, std::span<const do
   const Beside b = beside.get();
   setSpectralCrossChecks(r, b.spectra, c);
   r.diagnostics = diagnose(r.psd, r.errorVariance_deg2, o);
-  const UncertaintyInputs inputs{
-      o.referenceUncertainty_deg, o.timeUncertainty_s, 0.0, b.stepX, b.stepY,
-      o.targetReproduction,       o.restNoise};
+  const RecordInputs grid{0.0, b.stepX, b.stepY};
+  const RecordInputs& known = records ? *records : grid;
+  const UncertaintyInputs inputs{o.referenceUncertainty_deg,
+                                 o.timeUncertainty_s,
+                                 known.interpolationPassband_hz,
+                                 known.referenceResolution_deg,
+                                 known.deviceResolution_deg,
+                                 o.targetReproduction,
+                                 o.restNoise};
   r.uncertainty = makeBudget(r, inputs, o.confidence);
   r.dynamicBias_deg = r.bias_deg;
   r.dynamicBiasUncertainty_deg = r.biasUncertainty_deg;
   setTotalError(r);
   return r;
+}
+
+}  // namespace
+
+AnalysisResult analyzeDynamicError(std::span<const double> x, std::span<const double> y,
+                                   double sampleRateHz, const AnalysisOptions& options,
+                                   std::span<const std::uint8_t> valid) {
+  return analyze(x, y, sampleRateHz, options, valid, nullptr);
+}
+
+AnalysisResult analyzeDynamicError(std::span<const double> x, std::span<const double> y,
+                                   double sampleRateHz, const AnalysisOptions& options,
+                                   std::span<const std::uint8_t> valid,
+                                   const RecordInputs& records) {
+  return analyze(x, y, sampleRateHz, options, valid, &records);
 }
 
 void applyStaticOffset(AnalysisResult& r, const StaticOffset& rest,

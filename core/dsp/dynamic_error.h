@@ -123,6 +123,19 @@ AnalysisResult analyzeDynamicError(std::span<const double> x, std::span<const do
                                    double sampleRateHz, const AnalysisOptions& options = {},
                                    std::span<const std::uint8_t> valid = {});
 
+// What aligned records know and their grid does not, for the uncertainty budget: the
+// interpolator's passband and the raw records' own resolutions (quantisationStep of each).
+struct RecordInputs {
+  double interpolationPassband_hz = 0.0;
+  double referenceResolution_deg = 0.0, deviceResolution_deg = 0.0;
+};
+// As above, the budget made with `records` instead of the grid's resolutions (which are then
+// not measured: two passes over the records fewer).
+AnalysisResult analyzeDynamicError(std::span<const double> x, std::span<const double> y,
+                                   double sampleRateHz, const AnalysisOptions& options,
+                                   std::span<const std::uint8_t> valid,
+                                   const RecordInputs& records);
+
 // The dynamic bias against a static offset measured at rest, then the total error again:
 // b = motionMean - offset, motionMean the mean error in motion when the analysed records hold
 // the rest spans themselves (else the bias: the records are all motion).

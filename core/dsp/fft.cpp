@@ -207,18 +207,32 @@ RealFft::RealFft(std::size_t n) : n_(n), plans_(std::make_unique<Plans>()) {
     plans_->forward = cachedPlan(PlanKind::HalfForward, n, [&] {
       return fftw_plan_dft_1d(half, packed, spectrum(), FFTW_FORWARD, FFTW_ESTIMATE);
     });
-    plans_->inverse = cachedPlan(PlanKind::HalfBackward, n, [&] {
-      return fftw_plan_dft_1d(half, spectrum(), packed, FFTW_BACKWARD, FFTW_ESTIMATE);
-    });
   } else {
     plans_->forward = cachedPlan(PlanKind::Forward, n, [&] {
       return fftw_plan_dft_r2c_1d(len, real, spectrum(), FFTW_ESTIMATE);
     });
-    plans_->inverse = cachedPlan(PlanKind::Inverse, n, [&] {
-      return fftw_plan_dft_c2r_1d(len, spectrum(), real, FFTW_ESTIMATE | FFTW_DESTROY_INPUT);
+  }
+  if (!plans_->forward) throw Error("RealFft(): FFTW could not make a plan");
+}
+
+// Planned when first needed: Welch's segments and the PSD's cosine transform never invert, and
+// planning a few hundred thousand points of an awkward length takes milliseconds.
+void RealFft::planInverse() {
+  if (plans_->inverse) return;
+  double* real = plans_->real;
+  fftw_complex* spectrum = ownSpectrum();
+  if (plans_->twiddles) {
+    plans_->inverse = cachedPlan(PlanKind::HalfBackward, n_, [&] {
+      return fftw_plan_dft_1d(static_cast<int>(n_ / 2), spectrum,
+                              reinterpret_cast<fftw_complex*>(real), FFTW_BACKWARD, FFTW_ESTIMATE);
+    });
+  } else {
+    plans_->inverse = cachedPlan(PlanKind::Inverse, n_, [&] {
+      return fftw_plan_dft_c2r_1d(static_cast<int>(n_), spectrum, real,
+                                  FFTW_ESTIMATE | FFTW_DESTROY_INPUT);
     });
   }
-  if (!plans_->forward || !plans_->inverse) throw Error("RealFft(): FFTW could not make a plan");
+  if (!plans_->inverse) throw Error("RealFft: FFTW could not make an inverse plan");
 }
 
 fftw_complex* RealFft::ownSpectrum() {
@@ -286,13 +300,14 @@ std::span<Complex> RealFft::spectrumBuffer() {
 }
 
 void RealFft::executeInverse() {
+  planInverse();
+  const fftw_plan plan = plans_->inverse->plan;
   if (plans_->twiddles) {
     packInverse(reinterpret_cast<Complex*>(ownSpectrum()), n_ / 2, *plans_->twiddles);
-    fftw_execute_dft(plans_->inverse->plan, ownSpectrum(),
-                     reinterpret_cast<fftw_complex*>(plans_->real));
+    fftw_execute_dft(plan, ownSpectrum(), reinterpret_cast<fftw_complex*>(plans_->real));
     return;
   }
-  fftw_execute_dft_c2r(plans_->inverse->plan, ownSpectrum(), plans_->real);
+  fftw_execute_dft_c2r(plan, ownSpectrum(), plans_->real);
 }
 
 // The DCT-I of n+1 points is the real part of the DFT of their even extension to 2n points: FFTW's

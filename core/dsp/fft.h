@@ -67,6 +67,7 @@ class RealFft {
  private:
   struct Plans;
   void executeForward(double (*out)[2]);
+  void planInverse();
   double (*ownSpectrum())[2];
   std::size_t n_;
   std::unique_ptr<Plans> plans_;

@@ -38,18 +38,12 @@ std::optional<double> meanErrorInMotion(const AlignedPair& a, const std::vector<
 // left out of the mean error in motion.
 void analyzeAligned(RecordAnalysis& out, const AnalysisOptions& analysis, double referenceStep,
                     double deviceStep, const std::optional<StaticOffset>& rest, bool restInside) {
-  out.result = analyzeDynamicError(out.aligned.reference.value, out.aligned.device.value,
-                                   out.aligned.reference.rate_hz, analysis, out.aligned.valid);
-  // The budget again with what only the records know: their own resolution and the
-  // interpolator's passband.
-  const UncertaintyInputs inputs{analysis.referenceUncertainty_deg,
-                                 analysis.timeUncertainty_s,
-                                 out.aligned.interpolationPassbandHz,
-                                 referenceStep,
-                                 deviceStep,
-                                 analysis.targetReproduction,
-                                 analysis.restNoise};
-  out.result.uncertainty = makeBudget(out.result, inputs, analysis.confidence);
+  // The budget with what only the records know: their own resolutions and the interpolator's
+  // passband.
+  const RecordInputs records{out.aligned.interpolationPassbandHz, referenceStep, deviceStep};
+  out.result =
+      analyzeDynamicError(out.aligned.reference.value, out.aligned.device.value,
+                          out.aligned.reference.rate_hz, analysis, out.aligned.valid, records);
   if (rest) {
     applyStaticOffset(
         out.result, *rest,

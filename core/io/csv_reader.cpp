@@ -141,6 +141,7 @@ class Parser {
     parseRow();
     while (true) {
       if (consumed_ && pos_ - reported_ >= kReportEvery) consumed_(reported_ = lineStart_);
+      if (pos_ + kReportEvery > checkedTo_) checkForNul(pos_ + 2 * kReportEvery);
       if (fastRow()) continue;
       if (!nextDataLine()) break;
       parseRow();
@@ -160,12 +161,23 @@ class Parser {
 
   void checkNotBinary() {
     if (text_.empty()) fail(0, "the file is empty");
-    const void* nul = std::memchr(text_.data(), '\0', text_.size());
+    checkForNul(2 * kReportEvery);
+    if (text_.starts_with("\xEF\xBB\xBF")) pos_ = 3;  // UTF-8 byte-order mark
+  }
+
+  // A NUL byte anywhere makes the file binary. The text is searched a stretch ahead of the
+  // parser, not all at once before it: a whole-file search at the start faulted in the whole
+  // mapping page by page, before the reader maps each stretch in one call (file_text.h).
+  // Every row is searched before it is parsed, so a binary file is still named as one.
+  void checkForNul(std::size_t end) {
+    end = std::min(text_.size(), end);
+    if (end <= checkedTo_) return;
+    const void* nul = std::memchr(text_.data() + checkedTo_, '\0', end - checkedTo_);
     if (nul) {
       const auto offset = static_cast<const char*>(nul) - text_.data();
       fail(0, "not a text file (NUL byte at offset " + std::to_string(offset) + ")");
     }
-    if (text_.starts_with("\xEF\xBB\xBF")) pos_ = 3;  // UTF-8 byte-order mark
+    checkedTo_ = end;
   }
 
   static constexpr std::size_t kReportEvery = 2 << 20;
@@ -188,6 +200,7 @@ class Parser {
     const char* const data = text_.data();
     std::size_t stop = pos_;
     while (stop < text_.size() && data[stop] != '\n') ++stop;  // rows of a few dozen bytes
+    if (stop >= checkedTo_) checkForNul(stop + 1 + 2 * kReportEvery);
     line_ = text_.substr(pos_, stop - pos_);
     if (!line_.empty() && line_.back() == '\r') line_.remove_suffix(1);
     pos_ = stop + 1;
@@ -302,6 +315,7 @@ class Parser {
     }
     if (p != stop && *p == '\r') ++p;
     if (p != stop && *p != '\n') return false;
+    if (static_cast<std::size_t>(p - data) > checkedTo_) return false;  // nextLine checks it
     auto& s = record_.series;
     if (!(t > s.time_s.back()) || !(std::fabs(v) <= options_.maxAbsValue)) return false;
     s.time_s.push_back(t);
@@ -356,6 +370,7 @@ class Parser {
   std::size_t pos_ = 0;
   std::size_t lineStart_ = 0;  // where line_ begins in text_
   std::size_t reported_ = 0;   // bytes handed to consumed_
+  std::size_t checkedTo_ = 0;  // text_[0, checkedTo_) holds no NUL byte
   std::size_t lineNo_ = 0;
   std::size_t headerLine_ = 0;
   std::string_view line_;

@@ -139,6 +139,42 @@ class TestCsvReader : public QObject {
     }
   }
 
+  // The NUL search runs a stretch ahead of the parser: a NUL byte megabytes into the file, in a
+  // row of usual length or inside one row longer than the stretch, still makes the file binary,
+  // at its exact offset, whether the text is a mapped file or in memory.
+  void namesALateNulByteAsBinary_data() {
+    QTest::addColumn<bool>("longRow");
+    QTest::newRow("in a usual row") << false;
+    QTest::newRow("in a 9 MB row") << true;
+  }
+  void namesALateNulByteAsBinary() {
+    QFETCH(bool, longRow);
+    QByteArray text = "time_s,roll_deg\n";
+    for (int i = 0; i < 500000; ++i)  // about 7 MB
+      text += QByteArray::number(i * 0.001, 'f', 3) + ",0.25\n";
+    if (longRow) text += "500.000,\"" + QByteArray(9 << 20, 'x');
+    const qsizetype offset = text.size() + 3;
+    text += QByteArray("600,1", 5).insert(3, '\0') + "\n1000,1\n";
+    const std::string expected =
+        ": not a text file (NUL byte at offset " + std::to_string(offset) + ")";
+    QTemporaryDir dir;
+    const QString path = dir.filePath("late_nul.csv");
+    writeFile(path, text);
+    for (bool mapped : {true, false}) {
+      try {
+        if (mapped)
+          io::readAngleRecord(path.toStdString());
+        else
+          io::parseAngleRecord(std::string(text.constData(), static_cast<std::size_t>(text.size())),
+                               "late_nul.csv");
+        QFAIL("no exception");
+      } catch (const io::CsvError& e) {
+        const std::string source = mapped ? path.toStdString() : std::string("late_nul.csv");
+        QCOMPARE(std::string(e.what()), source + expected);
+      }
+    }
+  }
+
   // A pipe cannot be mapped: it is read to its end, with the same result as the file.
   void readsFromAPipe() {
     QTemporaryDir dir;
