@@ -62,15 +62,15 @@ std::vector<std::string_view> splitFields(std::string_view line, char delimiter)
 // Plain decimals ([-]digits[.digits], the loggers' usual form) without from_chars: with at most
 // 2^53 as the digits' integer m and at most 22 decimals k, m and 10^k are exact doubles and one
 // IEEE division rounds m / 10^k correctly, i.e. to the value from_chars gives (Clinger, "How to
-// read floating point numbers accurately", PLDI 1990, the fast path). Anything else: nullopt,
-// and from_chars decides. A bool and an out-parameter, not an optional: the optional's 16 bytes,
-// stored at once and read back by halves, stalled store forwarding on every field.
-bool plainDecimal(std::string_view s, bool decimalComma, double& out) {
+// read floating point numbers accurately", PLDI 1990, the fast path).
+// scanPlainDecimal reads one from p up to the first byte that cannot continue it and returns
+// where it stopped, or nullptr when what is there is not one (from_chars then decides). A value
+// through an out-parameter, not an optional: the optional's 16 bytes, stored at once and read back
+// by halves, stalled store forwarding on every field.
+const char* scanPlainDecimal(const char* p, const char* const end, bool decimalComma, double& out) {
   static constexpr double kPowers[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
                                        1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
                                        1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
-  const char* p = s.data();
-  const char* const end = p + s.size();
   const bool negative = p != end && *p == '-';
   if (negative) ++p;
   std::uint64_t m = 0;
@@ -84,15 +84,23 @@ bool plainDecimal(std::string_view s, bool decimalComma, double& out) {
     if (fraction) decimals = static_cast<int>(p - first);
     return p != first;
   };
-  if (!take(false)) return false;
-  if (p != end) {
-    if (!(*p == '.' || (decimalComma && *p == ','))) return false;
+  if (!take(false)) return nullptr;
+  if (p != end && (*p == '.' || (decimalComma && *p == ','))) {
     ++p;
-    if (!take(true) || p != end) return false;
+    if (!take(true)) return nullptr;
   }
-  if (m > (std::uint64_t{1} << 53) || decimals > 22) return false;
+  if (m > (std::uint64_t{1} << 53) || decimals > 22) return nullptr;
   const double v = static_cast<double>(m) / kPowers[decimals];
   out = negative ? -v : v;
+  return p;
+}
+
+// The whole of s a plain decimal.
+bool plainDecimal(std::string_view s, bool decimalComma, double& out) {
+  const char* const end = s.data() + s.size();
+  double v = 0.0;
+  if (scanPlainDecimal(s.data(), end, decimalComma, v) != end) return false;
+  out = v;
   return true;
 }
 
@@ -141,7 +149,6 @@ class Parser {
     parseRow();
     while (true) {
       if (consumed_ && pos_ - reported_ >= kReportEvery) consumed_(reported_ = lineStart_);
-      if (pos_ + kReportEvery > checkedTo_) checkForNul(pos_ + 2 * kReportEvery);
       if (fastRow()) continue;
       if (!nextDataLine()) break;
       parseRow();
@@ -161,23 +168,21 @@ class Parser {
 
   void checkNotBinary() {
     if (text_.empty()) fail(0, "the file is empty");
-    checkForNul(2 * kReportEvery);
+    failOnNul(0, std::min(text_.size(), kFirstNulSearch));
     if (text_.starts_with("\xEF\xBB\xBF")) pos_ = 3;  // UTF-8 byte-order mark
   }
 
-  // A NUL byte anywhere makes the file binary. The text is searched a stretch ahead of the
-  // parser, not all at once before it: a whole-file search at the start faulted in the whole
-  // mapping page by page, before the reader maps each stretch in one call (file_text.h).
-  // Every row is searched before it is parsed, so a binary file is still named as one.
-  void checkForNul(std::size_t end) {
-    end = std::min(text_.size(), end);
-    if (end <= checkedTo_) return;
-    const void* nul = std::memchr(text_.data() + checkedTo_, '\0', end - checkedTo_);
-    if (nul) {
-      const auto offset = static_cast<const char*>(nul) - text_.data();
-      fail(0, "not a text file (NUL byte at offset " + std::to_string(offset) + ")");
-    }
-    checkedTo_ = end;
+  // A NUL byte anywhere makes the file binary. The text's start is searched before anything
+  // is read, so that a binary file is named as one rather than by its first odd line; the rest
+  // as it is parsed: fastRow refuses a row with a NUL byte and nextLine searches each line it
+  // reads. One pass over the text instead of two (a whole-file search first also faulted the
+  // mapping in page by page, before the reader maps each stretch in one call: file_text.h).
+  static constexpr std::size_t kFirstNulSearch = 64 << 10;
+  void failOnNul(std::size_t from, std::size_t to) const {
+    const void* nul = std::memchr(text_.data() + from, '\0', to - from);
+    if (!nul) return;
+    const auto offset = static_cast<const char*>(nul) - text_.data();
+    fail(0, "not a text file (NUL byte at offset " + std::to_string(offset) + ")");
   }
 
   static constexpr std::size_t kReportEvery = 2 << 20;
@@ -200,7 +205,7 @@ class Parser {
     const char* const data = text_.data();
     std::size_t stop = pos_;
     while (stop < text_.size() && data[stop] != '\n') ++stop;  // rows of a few dozen bytes
-    if (stop >= checkedTo_) checkForNul(stop + 1 + 2 * kReportEvery);
+    failOnNul(pos_, stop);
     line_ = text_.substr(pos_, stop - pos_);
     if (!line_.empty() && line_.back() == '\r') line_.remove_suffix(1);
     pos_ = stop + 1;
@@ -291,10 +296,11 @@ class Parser {
   }
 
   // Splits in place: only the time and angle fields are kept, the others only counted.
-  // The usual row in one pass: the time and angle fields plain decimals (plainDecimal), the other
-  // fields skipped, the row's end found on the way. False, with nothing changed, for anything else
-  // (a blank line, blanks or quotes, ISO time, an exponent, a wrong field count, a value the checks
-  // refuse): parseRow then reads the row and names what is wrong with it.
+  // The usual row in one pass: the time and angle fields read as plain decimals where they stand
+  // (scanPlainDecimal), the other fields skipped, the row's end found on the way. False, with
+  // nothing changed, for anything else (a blank line, blanks or quotes, ISO time, an exponent, a
+  // wrong field count, a NUL byte, a value the checks refuse): parseRow then reads the row and
+  // names what is wrong with it.
   bool fastRow() {
     if (record_.isoTime || pos_ >= text_.size()) return false;
     const char* const data = text_.data();
@@ -304,18 +310,21 @@ class Parser {
     double t = 0.0, v = 0.0;
     const char* p = data + pos_;
     for (std::size_t field = 0; field < fields; ++field) {
-      const char* const start = p;
-      while (p != stop && *p != delimiter && *p != '\n' && *p != '\r') ++p;
-      const bool last = field + 1 == fields;
-      if (last ? p != stop && *p == delimiter : p == stop || *p != delimiter) return false;
-      const std::string_view text(start, static_cast<std::size_t>(p - start));
-      if (field == timeIndex_ && !plainDecimal(text, record_.decimalComma, t)) return false;
-      if (field == valueIndex_ && !plainDecimal(text, record_.decimalComma, v)) return false;
-      if (!last) ++p;
+      if (field == timeIndex_ || field == valueIndex_) {
+        double number = 0.0;
+        p = scanPlainDecimal(p, stop, record_.decimalComma, number);
+        if (!p) return false;
+        if (field == timeIndex_) t = number;
+        if (field == valueIndex_) v = number;
+      } else {
+        while (p != stop && *p != delimiter && *p != '\n' && *p != '\r' && *p != '\0') ++p;
+      }
+      if (field + 1 == fields) break;
+      if (p == stop || *p != delimiter) return false;
+      ++p;
     }
     if (p != stop && *p == '\r') ++p;
     if (p != stop && *p != '\n') return false;
-    if (static_cast<std::size_t>(p - data) > checkedTo_) return false;  // nextLine checks it
     auto& s = record_.series;
     if (!(t > s.time_s.back()) || !(std::fabs(v) <= options_.maxAbsValue)) return false;
     s.time_s.push_back(t);
@@ -370,7 +379,6 @@ class Parser {
   std::size_t pos_ = 0;
   std::size_t lineStart_ = 0;  // where line_ begins in text_
   std::size_t reported_ = 0;   // bytes handed to consumed_
-  std::size_t checkedTo_ = 0;  // text_[0, checkedTo_) holds no NUL byte
   std::size_t lineNo_ = 0;
   std::size_t headerLine_ = 0;
   std::string_view line_;

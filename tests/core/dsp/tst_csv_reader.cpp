@@ -139,24 +139,26 @@ class TestCsvReader : public QObject {
     }
   }
 
-  // The NUL search runs a stretch ahead of the parser: a NUL byte megabytes into the file, in a
-  // row of usual length or inside one row longer than the stretch, still makes the file binary,
-  // at its exact offset, whether the text is a mapped file or in memory.
+  // A NUL byte megabytes into the file, where the parser meets it (in a number, in a column it
+  // skips, or inside one row of 9 MB), still makes the file binary, at its exact offset, whether
+  // the text is a mapped file or in memory.
   void namesALateNulByteAsBinary_data() {
-    QTest::addColumn<bool>("longRow");
-    QTest::newRow("in a usual row") << false;
-    QTest::newRow("in a 9 MB row") << true;
+    QTest::addColumn<QByteArray>("before");  // the text before the NUL byte, after the rows
+    QTest::addColumn<QByteArray>("after");
+    QTest::newRow("in the time") << QByteArray("600") << QByteArray(",1,a\n1000,1,a\n");
+    QTest::newRow("in a skipped column") << QByteArray("600,1,a") << QByteArray("b\n1000,1,a\n");
+    QTest::newRow("in a 9 MB row") << "500.000,\"" + QByteArray(9 << 20, 'x') << QByteArray("\n");
   }
   void namesALateNulByteAsBinary() {
-    QFETCH(bool, longRow);
-    QByteArray text = "time_s,roll_deg\n";
-    for (int i = 0; i < 500000; ++i)  // about 7 MB
-      text += QByteArray::number(i * 0.001, 'f', 3) + ",0.25\n";
-    if (longRow) text += "500.000,\"" + QByteArray(9 << 20, 'x');
-    const qsizetype offset = text.size() + 3;
-    text += QByteArray("600,1", 5).insert(3, '\0') + "\n1000,1\n";
+    QFETCH(QByteArray, before);
+    QFETCH(QByteArray, after);
+    QByteArray text = "time_s,roll_deg,note\n";
+    for (int i = 0; i < 500000; ++i)  // about 8 MB
+      text += QByteArray::number(i * 0.001, 'f', 3) + ",0.25,a\n";
+    text += before;
     const std::string expected =
-        ": not a text file (NUL byte at offset " + std::to_string(offset) + ")";
+        ": not a text file (NUL byte at offset " + std::to_string(text.size()) + ")";
+    text += QByteArray(1, '\0') + after;
     QTemporaryDir dir;
     const QString path = dir.filePath("late_nul.csv");
     writeFile(path, text);
