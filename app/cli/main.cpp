@@ -7,7 +7,6 @@
 #include <cerrno>
 #include <climits>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -76,26 +75,6 @@ int runInCommandsExecutable(char** argv) {
   return rb::cli::kBadInput;
 }
 
-// glibc reads its tunables once, when a process starts; `analyze` therefore runs itself again,
-// once, with glibc.malloc.hugetlb=1 added. malloc then offers its heap transparent huge pages
-// (on the usual "madvise" THP setting nothing else does): a 15-min record's buffers fault in as
-// a few 2 MB pages, not thousands of 4 kB ones, whose faults were ~9 % of a whole analysis
-// (bench/README.md). A user's own setting of the tunable is kept; when the new run cannot be
-// started, this one goes on without it.
-void offerHeapHugePages(char** argv) {
-  static constexpr char kName[] = "GLIBC_TUNABLES", kTunable[] = "glibc.malloc.hugetlb";
-  const char* current = std::getenv(kName);
-  if (current && std::strstr(current, kTunable)) return;
-  const std::string before = current ? current : "";
-  const std::string with = (before.empty() ? "" : before + ":") + kTunable + "=1";
-  if (::setenv(kName, with.c_str(), 1) != 0) return;
-  ::execv("/proc/self/exe", argv);
-  if (current)
-    ::setenv(kName, before.c_str(), 1);
-  else
-    ::unsetenv(kName);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -111,7 +90,6 @@ int main(int argc, char** argv) {
   for (const auto& command : kCommands) {
     if (std::strcmp(argv[1], command.name) != 0) continue;
     if (!command.run) return runInCommandsExecutable(argv);
-    offerHeapHugePages(argv);
     return rb::cli::dispatchCommand(command.run, rb::cli::coreApplication, argc, argv);
   }
   std::fprintf(stderr, "rollbench-cli: unknown command '%s'\n", argv[1]);
