@@ -240,8 +240,11 @@ int runAnalyze(const QStringList& args) {
                                              ? analysis.result.uncertainty.expanded_deg
                                              : 0.0},
                       {"verdict", QString::fromStdString(dsp::decisionName(verdict->decision))}};
-    printJsonText(json::compactTextWith(
-        o, json::analysisArraysText(analysis.result, !cl.isSet("no-psd"), cl.isSet("detail"))));
+    if (!json::writeCompactWith(
+            stdout, o,
+            json::analysisArraysText(analysis.result, !cl.isSet("no-psd"), cl.isSet("detail"))) ||
+        std::fputc('\n', stdout) == EOF || std::fflush(stdout) != 0)
+      throw CliError("cannot write the JSON to the standard output");
   } else {
     printSummary(analysis, options, ref, dev);
     if (skew)

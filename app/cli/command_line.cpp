@@ -61,11 +61,6 @@ void printJson(const QJsonObject& object) {
   std::fputc('\n', stdout);
 }
 
-void printJsonText(const std::string& text) {
-  std::fwrite(text.data(), 1, text.size(), stdout);
-  std::fputc('\n', stdout);
-}
-
 std::pair<double, double> parseRange(const QString& option, const QString& text) {
   const QStringList parts = text.split(':');
   bool okLo = false, okHi = false;

@@ -41,8 +41,6 @@ class CommandLine {
 };
 
 void printJson(const QJsonObject& object);
-// JSON text made elsewhere (json/json_text.h), on stdout with a newline, as printJson does.
-void printJsonText(const std::string& text);
 // "a:b" -> {a, b}; throws CliError naming the option.
 std::pair<double, double> parseRange(const QString& option, const QString& text);
 

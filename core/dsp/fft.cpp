@@ -26,11 +26,12 @@ std::size_t roundUp(std::size_t n, std::size_t step) {
 }
 
 // Buffers for FFTW, SIMD-aligned, from malloc's heap (so free() releases them). Those of a few
-// MB start on a 2 MB boundary and are offered huge pages (huge_pages.h).
+// MB start on a 2 MB boundary and are offered huge pages (huge_pages.h), unless the whole heap
+// already is.
 template <typename T>
 T* allocateBuffer(std::size_t count) {
   const std::size_t bytes = count * sizeof(T);
-  if (bytes < 2 * kHugePageBytes)
+  if (bytes < 2 * kHugePageBytes || heapOffersHugePagesFor(bytes))
     return static_cast<T*>(std::aligned_alloc(64, roundUp(bytes, 64)));
   const std::size_t size = roundUp(bytes, kHugePageBytes);
   void* p = std::aligned_alloc(kHugePageBytes, size);

@@ -39,16 +39,39 @@ std::string numberColumnsText(
   return out;
 }
 
-std::string compactTextWith(const QJsonObject& object, const std::vector<RawMember>& members) {
+namespace {
+
+// The text of `object` with `members` added, handed to `put` piece by piece.
+template <typename Put>
+void compactPieces(const QJsonObject& object, const std::vector<RawMember>& members, Put put) {
   const QByteArray own = QJsonDocument(object).toJson(QJsonDocument::Compact);
-  std::string out(own.constData(), static_cast<std::size_t>(own.size()) - 1);  // without '}'
+  put(std::string_view(own.constData(), static_cast<std::size_t>(own.size()) - 1));  // no '}'
   bool first = object.isEmpty();
   for (const auto& [key, text] : members) {
-    out.append(first ? "\"" : ",\"").append(key).append("\":").append(text);
+    put(first ? "\"" : ",\"");
+    put(key);
+    put("\":");
+    put(text);
     first = false;
   }
-  out += '}';
+  put("}");
+}
+
+}  // namespace
+
+std::string compactTextWith(const QJsonObject& object, const std::vector<RawMember>& members) {
+  std::string out;
+  compactPieces(object, members, [&out](std::string_view piece) { out.append(piece); });
   return out;
+}
+
+bool writeCompactWith(std::FILE* out, const QJsonObject& object,
+                      const std::vector<RawMember>& members) {
+  bool written = true;
+  compactPieces(object, members, [&](std::string_view piece) {
+    written = written && std::fwrite(piece.data(), 1, piece.size(), out) == piece.size();
+  });
+  return written;
 }
 
 }  // namespace rb::json

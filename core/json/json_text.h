@@ -4,6 +4,7 @@
 // on them than the analysis). Numbers are written in the shortest form that reads back to the
 // same double, as QJsonDocument::Compact writes them; non-finite numbers as null, as Qt does.
 #include <QJsonObject>
+#include <cstdio>
 #include <span>
 #include <string>
 #include <utility>
@@ -22,5 +23,9 @@ std::string numberColumnsText(
 
 // The compact text of `object` with `members` added after its own members.
 std::string compactTextWith(const QJsonObject& object, const std::vector<RawMember>& members);
+// The same text written to `out` as it is made (the members' text is not copied again: a
+// 15-min analysis's is ~5 MB); false when a write failed.
+bool writeCompactWith(std::FILE* out, const QJsonObject& object,
+                      const std::vector<RawMember>& members);
 
 }  // namespace rb::json

@@ -64,6 +64,34 @@ class TestCliAnalyze : public QObject {
     QCOMPARE(rows, f.size());
   }
 
+  // A JSON that cannot be written (a full disk) is an error, never a success with no output.
+  void unwritableJsonFails_data() {
+    QTest::addColumn<QString>("psd");
+    QTest::newRow("with the PSD") << QString();
+    QTest::newRow("without it: a few kB") << QString("--no-psd");
+  }
+  void unwritableJsonFails() {
+    QFETCH(QString, psd);
+    RB_REQUIRE_DATA(seapath("seapath330"));
+    RB_REQUIRE_DATA(seapath("seapath200"));
+    QStringList args{"analyze",
+                     "--reference",
+                     seapath("seapath330"),
+                     "--device",
+                     seapath("seapath200"),
+                     "--column",
+                     "roll_deg",
+                     "--json"};
+    if (!psd.isEmpty()) args << psd;
+    QProcess p;
+    p.setStandardOutputFile(QStringLiteral("/dev/full"));
+    p.start(QStringLiteral(ROLLBENCH_CLI), args);
+    QVERIFY(p.waitForFinished(120000));
+    QCOMPARE(p.exitStatus(), QProcess::NormalExit);
+    QVERIFY(p.exitCode() != 0);
+    QVERIFY2(p.readAllStandardError().contains("cannot write the JSON"), "no message");
+  }
+
   // --no-psd leaves only the PSD out; the numbers are those of the full object.
   void noPsdLeavesOnlyThePsdOut() {
     const QStringList args{"analyze",

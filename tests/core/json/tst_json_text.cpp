@@ -4,6 +4,7 @@
 #include <QtTest>
 #include <bit>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 
@@ -62,6 +63,21 @@ class TestJsonText : public QObject {
     QCOMPARE(
         QByteArray::fromStdString(json::compactTextWith({{"b", 2}}, {{"a", "[1]"}, {"c", "{}"}})),
         QByteArray(R"({"b":2,"a":[1],"c":{}})"));
+  }
+
+  // Written to a file as it is made: the same bytes as the text.
+  void writtenTextEqualsTheText() {
+    const QJsonObject object{{"b", 2}, {"name", "x"}};
+    const std::vector<json::RawMember> members{{"a", "[1,2.5]"}, {"c", "{}"}};
+    std::FILE* file = std::tmpfile();
+    QVERIFY(file);
+    QVERIFY(json::writeCompactWith(file, object, members));
+    std::rewind(file);
+    std::string written(4096, '\0');
+    written.resize(std::fread(written.data(), 1, written.size(), file));
+    std::fclose(file);
+    QCOMPARE(QByteArray::fromStdString(written),
+             QByteArray::fromStdString(json::compactTextWith(object, members)));
   }
 
   // An analysis with every array filled: the two-part text reads back as analysisToJson().
