@@ -54,6 +54,8 @@ QJsonObject outcomeJson(const DemoOutcome& o) {
           {"wall_time_s", o.wallTime_s},
           {"plan", demoPlanName(o.plan)},
           {"stand_time_s", o.standTime_s},
+          {"stand_time_test_s", o.testStandTime_s},
+          {"stand_time_validation_s", o.validationStandTime_s},
           {"uncertainty", d["uncertainty"]},
           {"dynamic_period_s", o.stage2.period_s},
           {"dynamic_periods_planned", static_cast<int>(o.stage2.periods)},
@@ -91,6 +93,13 @@ void printOutcome(const DemoOutcome& o) {
                              .arg(demoPlanName(o.plan))
                              .arg(o.standTime_s, 0, 'f', 0)
                              .arg(o.standTime_s / 60.0, 0, 'f', 1)));
+  std::printf("%s\n", qPrintable(QCoreApplication::translate(
+                                     "rb::cli::Demo",
+                                     "                   the sensor's test %1 s (%2 min), the "
+                                     "stand's check against the field record %3 s")
+                                     .arg(o.testStandTime_s, 0, 'f', 0)
+                                     .arg(o.testStandTime_s / 60.0, 0, 'f', 1)
+                                     .arg(o.validationStandTime_s, 0, 'f', 0)));
   std::printf("Wall time          %.1f s\n", o.wallTime_s);
 }
 

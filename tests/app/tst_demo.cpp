@@ -66,6 +66,16 @@ void checkCommon(const QJsonObject& o, const QByteArray& out, const QString& nss
   QVERIFY2(sig.out.contains("Signature is Valid"), sig.out.constData());
 }
 
+// The stand was at least where the test's programs and the field replay kept it, and the total
+// stand time is the two parts'.
+void checkStandTime(const QJsonObject& o, double testAtLeast, double replayAtLeast) {
+  const double total = o["stand_time_s"].toDouble(), test = o["stand_time_test_s"].toDouble(),
+               replay = o["stand_time_validation_s"].toDouble();
+  QVERIFY2(test >= testAtLeast, qPrintable(QString::number(test)));
+  QVERIFY2(replay >= replayAtLeast, qPrintable(QString::number(replay)));
+  QVERIFY2(std::fabs(total - (test + replay)) <= 1e-9 * total, qPrintable(QString::number(total)));
+}
+
 // K = 0.996 / sqrt(1 + (f / 10 Hz)^2): 0.9955 .. 0.9960 over the grid's periods; the points' mean
 // within `tolerance` of 0.9958.
 void checkGainMean(const QJsonArray& points, const QJsonObject& o, double tolerance) {
@@ -134,8 +144,9 @@ class TestDemo : public QObject {
     // The stand was at least where the programs kept it: three multisines of 70 s + 2 x 5 s
     // ramps + 3 s settling, and the dynamic run's ramp in and whole periods, each with 10 s of
     // pre-roll.
-    const double programs = 3 * (10.0 + 83.0) + 10.0 + 10.0 + analysed * 132.0 + 420.0;
-    QVERIFY2(o["stand_time_s"].toDouble() >= programs, demo.out.constData());
+    const double programs = 3 * (10.0 + 83.0) + 10.0 + 10.0 + analysed * 132.0;
+    checkStandTime(o, programs, 420.0);
+    if (QTest::currentTestFailed()) return;
     // The field replay (420 s of LMG1903) and the three-way comparison (issue 15): the multisine
     // run's sigma is the analysis's; E_n = |a - b| / sqrt(Ua^2 + Ub^2) of the figures given.
     const QJsonObject v = o["validation"].toObject();
@@ -218,9 +229,8 @@ class TestDemo : public QObject {
     QVERIFY(o["adaptive_stop"].toString().isEmpty());
     // 12 harmonic runs (6 cycles and two ramps of one period each: 8 periods) and 900 s, each
     // with 10 s of pre-roll.
-    const double programs =
-        13 * 10.0 + 2 * 8 * (3 + 5 + 7 + 10) + 8 * (3 + 5 + 7 + 10) + 900.0 + 420.0;
-    QVERIFY2(o["stand_time_s"].toDouble() >= programs, demo.out.constData());
+    const double programs = 13 * 10.0 + 2 * 8 * (3 + 5 + 7 + 10) + 8 * (3 + 5 + 7 + 10) + 900.0;
+    checkStandTime(o, programs, 420.0);
   }
 };
 

@@ -316,17 +316,18 @@ DemoOutcome runDemoScenario(const DemoOptions& o, const DemoLog& log) {
   std::vector<program::LinearityPoint> points;
   for (const auto& r : linearity) {
     points.insert(points.end(), r.points.begin(), r.points.end());
-    out.standTime_s += standTime_s(r.recording);
+    out.testStandTime_s += standTime_s(r.recording);
   }
   out.linearity = program::makeLinearityTable(points, kLinearityTolerance);
 
   const auto dynamic = dynamicStage(test, emulator, o, out, analysisOptions(metadata), log);
-  out.standTime_s += standTime_s(dynamic);
+  out.testStandTime_s += standTime_s(dynamic);
   std::optional<RecordedRun> replay;
   if (o.replay_s > 0) {
     replay = replayStage(test, emulator, o, emu.limits, log);
-    out.standTime_s += standTime_s(*replay);
+    out.validationStandTime_s = standTime_s(*replay);
   }
+  out.standTime_s = out.testStandTime_s + out.validationStandTime_s;
   emulator.stopEmulation();
   closeSession(test);
   if (!dynamic.runId) throw rb::Error("demo: the dynamic run is not in the session");

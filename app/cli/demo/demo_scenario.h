@@ -45,9 +45,13 @@ struct DemoOutcome {
   program::LinearityTable linearity;
   DynamicStageFacts stage2;
   double standTime_s = 0.0;  // device time of every run, pre-roll, settling, ramps and stops
-  QJsonObject dynamic;       // the stored analysis (rb::json::analysisToJson), revision 1
-  QJsonObject validation;    // multisine, field replay and prediction with E_n (predict_report.h)
-  QString verdict;           // "pass", "fail" or "inconclusive" (decision rule of the protocol)
+  // ... of which the sensor's test (stages 1 and 2) and the stand's check against the field (the
+  // replay of the field record, issue 15's validation): the test plan's own stand time is the
+  // first.
+  double testStandTime_s = 0.0, validationStandTime_s = 0.0;
+  QJsonObject dynamic;     // the stored analysis (rb::json::analysisToJson), revision 1
+  QJsonObject validation;  // multisine, field replay and prediction with E_n (predict_report.h)
+  QString verdict;         // "pass", "fail" or "inconclusive" (decision rule of the protocol)
   bool selfSignedCertificate = false;
   double wallTime_s = 0.0;
 };
