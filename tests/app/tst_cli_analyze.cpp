@@ -21,6 +21,18 @@ QString seapath(const char* unit) {
           .arg(QLatin1String(unit)));
 }
 
+// analyze --json of the two Seapath units' roll.
+QStringList seapathJsonArgs() {
+  return {"analyze",
+          "--reference",
+          seapath("seapath330"),
+          "--device",
+          seapath("seapath200"),
+          "--column",
+          "roll_deg",
+          "--json"};
+}
+
 QString writeFile(const QTemporaryDir& dir, const QString& name, const QByteArray& content) {
   const QString path = dir.filePath(name);
   QFile f(path);
@@ -74,14 +86,7 @@ class TestCliAnalyze : public QObject {
     QFETCH(QString, psd);
     RB_REQUIRE_DATA(seapath("seapath330"));
     RB_REQUIRE_DATA(seapath("seapath200"));
-    QStringList args{"analyze",
-                     "--reference",
-                     seapath("seapath330"),
-                     "--device",
-                     seapath("seapath200"),
-                     "--column",
-                     "roll_deg",
-                     "--json"};
+    QStringList args = seapathJsonArgs();
     if (!psd.isEmpty()) args << psd;
     QProcess p;
     p.setStandardOutputFile(QStringLiteral("/dev/full"));
@@ -94,14 +99,7 @@ class TestCliAnalyze : public QObject {
 
   // --no-psd leaves only the PSD out; the numbers are those of the full object.
   void noPsdLeavesOnlyThePsdOut() {
-    const QStringList args{"analyze",
-                           "--reference",
-                           seapath("seapath330"),
-                           "--device",
-                           seapath("seapath200"),
-                           "--column",
-                           "roll_deg",
-                           "--json"};
+    const QStringList args = seapathJsonArgs();
     const auto full = cli(args);
     const auto lean = cli(args + QStringList{"--no-psd"});
     QCOMPARE(full.exitCode, 0);
