@@ -53,7 +53,7 @@ QJsonObject outcomeJson(const DemoOutcome& o) {
           {"program_band_error_db_max", o.program.program.fidelity.bandErrorDbMax},
           {"wall_time_s", o.wallTime_s},
           {"plan", demoPlanName(o.plan)},
-          {"stand_time_s", o.standTime_s},
+          {"stand_time_s", o.totalStandTime_s()},
           {"stand_time_test_s", o.testStandTime_s},
           {"stand_time_validation_s", o.validationStandTime_s},
           {"uncertainty", d["uncertainty"]},
@@ -91,8 +91,8 @@ void printOutcome(const DemoOutcome& o) {
               qPrintable(QCoreApplication::translate(
                              "rb::cli::Demo", "Plan               %1: stand time %2 s (%3 min)")
                              .arg(demoPlanName(o.plan))
-                             .arg(o.standTime_s, 0, 'f', 0)
-                             .arg(o.standTime_s / 60.0, 0, 'f', 1)));
+                             .arg(o.totalStandTime_s(), 0, 'f', 0)
+                             .arg(o.totalStandTime_s() / 60.0, 0, 'f', 1)));
   std::printf("%s\n", qPrintable(QCoreApplication::translate(
                                      "rb::cli::Demo",
                                      "                   the sensor's test %1 s (%2 min), the "

@@ -60,7 +60,7 @@ void SpectrumPlot::setCurve(const QString& name, const QColor& color,
   };
   const std::size_t n = std::min(values.size(), frequency_hz.size());
   // Usually only leading bins (0 Hz) are skipped: then the spectrum is decimated in place, with
-  // no copy of its ~10^5 bins on the GUI thread (each a fresh mmap under the GUI's malloc policy).
+  // no copy of its ~10^5 bins on the GUI thread.
   std::size_t first = 0;
   while (first < n && skipped(frequency_hz[first], values[first])) ++first;
   std::size_t i = first;

@@ -327,7 +327,6 @@ DemoOutcome runDemoScenario(const DemoOptions& o, const DemoLog& log) {
     replay = replayStage(test, emulator, o, emu.limits, log);
     out.validationStandTime_s = standTime_s(*replay);
   }
-  out.standTime_s = out.testStandTime_s + out.validationStandTime_s;
   emulator.stopEmulation();
   closeSession(test);
   if (!dynamic.runId) throw rb::Error("demo: the dynamic run is not in the session");

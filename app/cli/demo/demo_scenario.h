@@ -44,11 +44,11 @@ struct DemoOutcome {
   program::SynthesisResult program;
   program::LinearityTable linearity;
   DynamicStageFacts stage2;
-  double standTime_s = 0.0;  // device time of every run, pre-roll, settling, ramps and stops
-  // ... of which the sensor's test (stages 1 and 2) and the stand's check against the field (the
-  // replay of the field record, issue 15's validation): the test plan's own stand time is the
-  // first.
+  // Device time of runs, pre-roll, settling, ramps and stops: the sensor's test (stages 1 and 2:
+  // the test plan's own stand time) and the stand's check against the field (the replay of the
+  // field record, issue 15's validation).
   double testStandTime_s = 0.0, validationStandTime_s = 0.0;
+  double totalStandTime_s() const { return testStandTime_s + validationStandTime_s; }
   QJsonObject dynamic;     // the stored analysis (rb::json::analysisToJson), revision 1
   QJsonObject validation;  // multisine, field replay and prediction with E_n (predict_report.h)
   QString verdict;         // "pass", "fail" or "inconclusive" (decision rule of the protocol)
